@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(sarbench VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless told otherwise: sweeps and benchmarks are meaningless in Debug.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The executable lands at build/sarbench, as the README promises.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(SARBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SARBENCH_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SARBENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_library(sarbench_warnings INTERFACE)
+target_compile_options(sarbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(SARBENCH_SANITIZE)
+  target_compile_options(sarbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sarbench_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Git commit for manifests; read at configure time, no network involved.
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SARBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SARBENCH_GIT_COMMIT)
+  set(SARBENCH_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(experiments)
+add_subdirectory(analysis)
+
+if(SARBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SARBENCH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

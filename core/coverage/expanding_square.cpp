@@ -1,0 +1,55 @@
+// Expanding square (Algorithm 3, Appendix B getSquareSearch; IAMSAR legs
+// S, S, 2S, 2S, ...). In a non-square region the squares become concentric
+// rectangles: the innermost one is the central segment of length
+// long - short, and every leg along the long axis is that much longer.
+// Deviation from the thesis, documented in README: the thesis code starts a
+// square search at the centre and stops when it leaves the region, which
+// leaves the ends of a long region unsearched; here the legs are clipped to
+// the region (half a sweep inside its edges) and the pattern ends once the
+// outermost ring is complete. In a non-square region the vehicle first
+// flies from the centre to the west end of the central segment.
+#include <algorithm>
+#include <cmath>
+
+#include "core/coverage/canonical_frame.hpp"
+#include "core/coverage/pattern.hpp"
+
+namespace sarbench {
+
+Waypoints expanding_square(const Rectangle& region, double sw, double altitude) {
+  const detail::CanonicalFrame frame(region);
+  const double L = frame.long_side;
+  const double S = frame.short_side;
+  const double cx = L / 2.0, cy = S / 2.0;
+  const double extra = L - S;  // length of the innermost "rectangle"
+
+  auto clamp_x = [&](double v) { return std::clamp(v, std::min(sw / 2.0, cx), std::max(L - sw / 2.0, cx)); };
+  auto clamp_y = [&](double v) { return std::clamp(v, std::min(sw / 2.0, cy), std::max(S - sw / 2.0, cy)); };
+  // Spiral lattice coordinates -> canonical metres.
+  auto X = [&](long i) { return clamp_x(i >= 1 ? cx + extra / 2.0 + static_cast<double>(i - 1) * sw : cx - extra / 2.0 + static_cast<double>(i) * sw); };
+  auto Y = [&](long j) { return clamp_y(cy + static_cast<double>(j) * sw); };
+
+  // Rings needed beyond the centre line so the outer tracks reach the edges.
+  const long rings = std::max(0L, static_cast<long>(std::ceil((S - sw) / (2.0 * sw) - 1e-9)));
+
+  Waypoints out;
+  detail::append_waypoint(out, frame.to_region(cx, cy, altitude));
+  long i = 0, j = 0;
+  detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+  // Legs east, north, west, south, each reaching one lattice step further;
+  // the last one needed is the north leg of cycle `rings`.
+  for (long k = 0; k <= rings; ++k) {
+    i = k + 1;
+    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    j = k + 1;
+    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    if (k == rings) break;
+    i = -(k + 1);
+    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    j = -(k + 1);
+    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+  }
+  return out;
+}
+
+}  // namespace sarbench

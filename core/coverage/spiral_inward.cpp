@@ -1,0 +1,79 @@
+// Inward rectangular spiral (Algorithm 4, Appendix B getLongEdgeSpiral /
+// getShortEdgeSpiral). The spiral keeps four tracks, one per side of the
+// still-uncovered rectangle; each leg flies along one side's track up to the
+// next side's track, then that side's coverage moves inward by one sweep
+// width. It ends when the uncovered rectangle is empty, which for the thesis
+// region reproduces Appendix B exactly (20 / 21 waypoints, 2990 m).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/coverage/canonical_frame.hpp"
+#include "core/coverage/pattern.hpp"
+
+namespace sarbench {
+
+namespace {
+
+enum Side { kBottom = 0, kRight = 1, kTop = 2, kLeft = 3 };
+
+Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, bool long_edge_first) {
+  const detail::CanonicalFrame frame(region);
+  const double L = frame.long_side;   // canonical x extent
+  const double S = frame.short_side;  // canonical y extent
+  const double eps = 1e-9 * std::max(1.0, L);
+
+  // Covered extents: [0, lo_x) and (hi_x, L] are covered, likewise in y.
+  double lo_x = 0.0, hi_x = L, lo_y = 0.0, hi_y = S;
+  // Track for the low / high edge of an uncovered band (lo, hi): half a sweep
+  // inside the edge, or the band's centre once it is narrower than a sweep.
+  auto next_low = [&](double lo, double hi) { return hi - lo >= sw ? lo + sw / 2.0 : (lo + hi) / 2.0; };
+  auto next_high = [&](double lo, double hi) { return hi - lo >= sw ? hi - sw / 2.0 : (lo + hi) / 2.0; };
+  std::array<double, 4> track{};
+  track[kBottom] = next_low(lo_y, hi_y);
+  track[kTop] = next_high(lo_y, hi_y);
+  track[kLeft] = next_low(lo_x, hi_x);
+  track[kRight] = next_high(lo_x, hi_x);
+
+  // Long edge first runs east along the bottom first (counter-clockwise);
+  // short edge first runs north along the left side first (clockwise).
+  const std::array<Side, 4> ccw = {kBottom, kRight, kTop, kLeft};
+  const std::array<Side, 4> cw = {kLeft, kTop, kRight, kBottom};
+  const std::array<Side, 4>& order = long_edge_first ? ccw : cw;
+
+  Waypoints out;
+  double x = track[kLeft], y = track[kBottom];
+  detail::append_waypoint(out, frame.to_region(x, y, altitude));
+  const int max_legs = 4 * static_cast<int>(std::ceil(L / sw) + std::ceil(S / sw)) + 8;
+  for (int leg = 0; leg < max_legs; ++leg) {
+    if (hi_x - lo_x <= eps || hi_y - lo_y <= eps) break;  // nothing left to cover
+    const Side side = order[leg % 4];
+    const Side next = order[(leg + 1) % 4];
+    if (side == kBottom || side == kTop) {
+      x = track[next];
+    } else {
+      y = track[next];
+    }
+    detail::append_waypoint(out, frame.to_region(x, y, altitude));
+    // This side's strip is now covered; move its track inward.
+    switch (side) {
+      case kBottom: lo_y = track[kBottom] + sw / 2.0; track[kBottom] = next_low(lo_y, hi_y); break;
+      case kTop: hi_y = track[kTop] - sw / 2.0; track[kTop] = next_high(lo_y, hi_y); break;
+      case kLeft: lo_x = track[kLeft] + sw / 2.0; track[kLeft] = next_low(lo_x, hi_x); break;
+      case kRight: hi_x = track[kRight] - sw / 2.0; track[kRight] = next_high(lo_x, hi_x); break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Waypoints spiral_long_edge_first(const Rectangle& region, double sweep_width, double altitude) {
+  return spiral_inward(region, sweep_width, altitude, /*long_edge_first=*/true);
+}
+
+Waypoints spiral_short_edge_first(const Rectangle& region, double sweep_width, double altitude) {
+  return spiral_inward(region, sweep_width, altitude, /*long_edge_first=*/false);
+}
+
+}  // namespace sarbench

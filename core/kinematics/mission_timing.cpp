@@ -1,0 +1,67 @@
+#include "core/kinematics/mission_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sarbench {
+
+double vertical_move_time(double height, double speed, double accel, double jerk) {
+  if (height <= 0.0) return 0.0;
+  return segment_time(height, 0.0, 0.0, speed, accel, jerk);
+}
+
+double descent_and_landing_time(double altitude, const VehicleProfile& p) {
+  if (altitude <= 0.0) return p.landing_time_s;
+  const double hi = std::max(p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m);
+  const double lo = std::max(0.0, p.land_slowdown_alt_low_m);
+  const double v_dn = p.descent_speed_m_s, v_land = p.land_speed_m_s;
+  // Speed as a function of height: v_dn above hi, v_land below lo, linear between.
+  auto speed_at = [&](double h) {
+    if (h >= hi) return v_dn;
+    if (h <= lo) return v_land;
+    return v_land + (v_dn - v_land) * (h - lo) / (hi - lo);
+  };
+  double t = 0.0;
+  if (altitude > hi) t += (altitude - hi) / v_dn;
+  // Blend zone: dt = dh / v(h) with v linear in h integrates to a logarithm.
+  const double top = std::min(altitude, hi), bottom = lo;
+  if (top > bottom) {
+    const double v_top = speed_at(top), v_bottom = speed_at(bottom);
+    t += std::fabs(v_top - v_bottom) < 1e-12 ? (top - bottom) / v_top
+                                              : (top - bottom) / (v_top - v_bottom) * std::log(v_top / v_bottom);
+  }
+  t += std::min(altitude, lo) / v_land;
+  // Getting up to the first descent speed from hover costs the ramp's lost time.
+  const double v0 = speed_at(altitude);
+  const double ramp_t = speed_change_time(0.0, v0, p.accel_down_m_s2, p.jerk_m_s3);
+  const double ramp_d = speed_change_distance(0.0, v0, p.accel_down_m_s2, p.jerk_m_s3);
+  t += ramp_t - ramp_d / v0;
+  return t + p.landing_time_s;
+}
+
+MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
+                           const VehicleProfile& p) {
+  MissionTiming m;
+  if (waypoints.empty()) return m;
+  const double altitude = waypoints.front().z;
+  m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+
+  std::vector<Vec3> flown;
+  flown.reserve(waypoints.size() + 1);
+  flown.push_back({home.x, home.y, altitude});
+  flown.insert(flown.end(), waypoints.begin(), waypoints.end());
+  m.pattern_s = traverse_time(flown, path_limits(p, mission_speed));
+  m.mission_time_s = m.takeoff_s + m.pattern_s;
+
+  const Vec3 last = waypoints.back();
+  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
+  m.rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {home.x, home.y, rtl_alt}};
+  m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+  m.rtl_descent_s = descent_and_landing_time(rtl_alt, p);
+  m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;
+  m.flight_time_s = m.mission_time_s + m.rtl_time_s;
+  return m;
+}
+
+}  // namespace sarbench

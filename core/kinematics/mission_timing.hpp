@@ -1,0 +1,36 @@
+#pragma once
+// Flight time of a complete coverage mission, the way PX4 flies it: take
+// off at home to the mission altitude, fly to the first waypoint and through
+// the pattern, then return to launch (climb to the RTL altitude, fly home at
+// the return speed, descend, land).
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/kinematics/speed_profile.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
+
+namespace sarbench {
+
+struct MissionTiming {
+  double takeoff_s = 0.0;
+  double pattern_s = 0.0;     // home at altitude -> last waypoint, incl. the transit
+  double mission_time_s = 0.0;  // takeoff_s + pattern_s
+  double rtl_climb_s = 0.0;
+  double rtl_cruise_s = 0.0;
+  double rtl_descent_s = 0.0;
+  double rtl_time_s = 0.0;    // last waypoint -> landed at home
+  double flight_time_s = 0.0;
+};
+
+// Vertical move of `height` metres at `speed`, from rest to rest.
+double vertical_move_time(double height, double speed, double accel, double jerk);
+
+// Descent from `altitude` to touchdown with PX4's landing slowdown, plus the
+// profile's landing time.
+double descent_and_landing_time(double altitude, const VehicleProfile& profile);
+
+// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0).
+MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
+                           const VehicleProfile& profile);
+
+}  // namespace sarbench

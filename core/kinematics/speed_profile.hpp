@@ -1,0 +1,56 @@
+#pragma once
+// Time-optimal speed along a waypoint path under speed, acceleration and
+// (optionally) jerk limits, with a speed limit at every corner that depends
+// on the turn angle. Speed changes are S-curves that start and end at zero
+// acceleration (trapezoidal when jerk is 0); the profile is found with the
+// usual forward/backward pass over the corner limits.
+#include <span>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
+
+namespace sarbench {
+
+// Time and distance to change speed from v0 to v1.
+double speed_change_time(double v0, double v1, double accel, double jerk);
+double speed_change_distance(double v0, double v1, double accel, double jerk);
+// Highest speed reachable from v0 within `dist`, capped at `cap`.
+double reachable_speed(double v0, double dist, double cap, double accel, double jerk);
+// Fastest traversal of a straight segment entered at v_in and left at v_out.
+// Requires v_in, v_out feasible for the length (the passes guarantee it).
+double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk);
+
+// Limits for a 3D path: per-segment speed and acceleration follow from the
+// horizontal and vertical limits and the segment's direction.
+struct PathLimits {
+  double speed_xy = 10.0;
+  double accel_xy = 3.0;
+  double jerk = 4.0;
+  double climb_speed = 3.0;
+  double descent_speed = 1.0;
+  double accel_up = 4.0;
+  double accel_down = 3.0;
+  CornerModel corner_model = CornerModel::projection;
+  double corner_accel = 1.5;
+  double acceptance_radius = 2.0;
+};
+
+PathLimits path_limits(const VehicleProfile& profile, double speed_xy);
+
+// Corner speed limit for a heading change of `theta` radians, given the
+// speed cap of the legs on either side.
+double corner_speed(double theta, double leg_cap, const PathLimits& limits);
+
+struct TraverseResult {
+  double time_s = 0.0;
+  std::vector<double> vertex_speed;  // speed at each waypoint
+};
+
+// Travel time along `path`, starting at v_start and ending at v_end.
+// Zero-length segments are skipped; fewer than two points take no time.
+TraverseResult traverse(std::span<const Vec3> path, const PathLimits& limits, double v_start = 0.0,
+                        double v_end = 0.0);
+double traverse_time(std::span<const Vec3> path, const PathLimits& limits);
+
+}  // namespace sarbench

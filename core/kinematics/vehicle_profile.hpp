@@ -1,0 +1,66 @@
+#pragma once
+// Kinematic profiles: the limits the flight-time model obeys. Presets are
+// named; a scenario picks one and may override any parameter by name.
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sarbench {
+
+// How fast the vehicle may pass a waypoint where its heading changes by theta.
+enum class CornerModel {
+  // Keeps the velocity component along the new leg: v_max * max(0, cos theta).
+  // Stops at 90 degrees or more, as PX4 v1.11 did in the thesis's SITL logs.
+  projection,
+  // PX4 >= 1.12 style: sqrt(corner_accel * acceptance_radius * tan(alpha / 2)),
+  // alpha = pi - theta the interior angle.
+  acceptance_radius,
+  // Always stops at a waypoint where the heading changes.
+  stop,
+};
+
+struct VehicleProfile {
+  std::string name;
+  // Horizontal motion.
+  double max_speed_xy_m_s = 12.0;     // cap for the mission speed
+  double accel_xy_m_s2 = 3.0;
+  double jerk_m_s3 = 4.0;             // 0 disables the jerk limit (trapezoidal profile)
+  CornerModel corner_model = CornerModel::projection;
+  double corner_accel_m_s2 = 1.5;     // acceptance_radius model only
+  double acceptance_radius_m = 2.0;   // acceptance_radius model only
+  // Vertical motion.
+  double takeoff_speed_m_s = 1.5;
+  double climb_speed_m_s = 3.0;
+  double descent_speed_m_s = 1.0;
+  double accel_up_m_s2 = 4.0;
+  double accel_down_m_s2 = 3.0;
+  double land_speed_m_s = 0.7;
+  double land_slowdown_alt_high_m = 10.0;  // above: descent speed
+  double land_slowdown_alt_low_m = 5.0;    // below: land speed; blended between
+  double landing_time_s = 5.0;             // touchdown until landed and disarmed
+  // Return to launch.
+  double rtl_speed_m_s = 5.0;
+  double rtl_altitude_m = 30.0;            // climbs to this if lower
+};
+
+// One documented, overridable parameter of a profile.
+struct ProfileParameter {
+  std::string_view name;
+  std::string_view unit;
+  std::string_view source;  // the PX4 parameter it mirrors, or how it was set
+  double VehicleProfile::*field;
+};
+
+std::span<const ProfileParameter> profile_parameters();
+const ProfileParameter* find_profile_parameter(std::string_view name);
+
+std::vector<std::string> profile_names();
+std::optional<VehicleProfile> find_profile(std::string_view name);
+inline constexpr std::string_view kDefaultProfile = "px4_iris_sitl";
+
+std::string_view corner_model_name(CornerModel m);
+std::optional<CornerModel> parse_corner_model(std::string_view name);
+
+}  // namespace sarbench

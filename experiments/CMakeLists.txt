@@ -1,0 +1,17 @@
+# Scenario parsing and validation, sweep expansion, the runner, sinks.
+add_library(sarbench_experiments STATIC
+  scenario/json_reader.cpp
+  scenario/parse_scenario.cpp
+  sweep/trial_space.cpp
+  runner/run_trial.cpp
+  runner/runner.cpp
+  runner/summary_table.cpp
+  sinks/csv_writer.cpp
+  sinks/manifest.cpp
+)
+target_link_libraries(sarbench_experiments PUBLIC sarbench_core nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(sarbench_experiments PRIVATE
+  SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")
+
+add_executable(sarbench cli/main.cpp)
+target_link_libraries(sarbench PRIVATE sarbench_experiments CLI11::CLI11)

@@ -1,0 +1,39 @@
+#pragma once
+// Runs a scenario's trials on a pool of threads and streams the rows, in
+// trial order, to DIR/results.csv (via results.csv.partial) with a manifest.
+#include <cstdint>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+
+#include "experiments/scenario/scenario.hpp"
+
+namespace sarbench {
+
+// The output could not be written (exit code 1, unlike InputError's 2).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string out_dir;       // default results/<scenario name>
+  unsigned jobs = 0;         // 0: all cores
+  bool save_paths = false;
+  bool force = false;        // overwrite an existing results directory
+  std::string command_line;
+};
+
+struct RunStats {
+  std::uint64_t trials = 0;
+  std::uint64_t ok = 0;
+  std::uint64_t errors = 0;
+  std::string results_csv;
+};
+
+std::string default_out_dir(const Scenario& scenario);
+
+// Throws InputError (refusing to overwrite, too many trials) or OutputError.
+RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::ostream& summary_out);
+
+}  // namespace sarbench

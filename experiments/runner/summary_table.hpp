@@ -1,0 +1,34 @@
+#pragma once
+// The compact table `sarbench run` prints when it finishes: one line per
+// (experiment, algorithm, region), metrics averaged over the ok trials.
+// Accumulates as rows stream past, so memory does not grow with trials.
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include "experiments/runner/result_row.hpp"
+
+namespace sarbench {
+
+class SummaryTable {
+ public:
+  void add(const ResultRow& row);
+  void print(std::ostream& out) const;
+
+ private:
+  struct Stat {
+    double sum = 0.0;
+    std::uint64_t n = 0;
+    void add(double v) { sum += v, ++n; }
+    double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+  };
+  struct Group {
+    std::uint64_t order = 0;
+    std::uint64_t trials = 0, ok = 0;
+    Stat waypoints, turns, length, mission, rtl, flight;
+  };
+  std::map<std::tuple<std::string, std::string, std::string>, Group> groups_;
+};
+
+}  // namespace sarbench

@@ -1,0 +1,234 @@
+#include "experiments/scenario/json_reader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace sarbench {
+
+using nlohmann::json;
+
+json parse_json_text(const std::string& text, const std::string& file) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Translate the byte offset into a line and column people can find.
+    std::size_t line = 1, col = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
+    const auto pos = what.find("syntax error");
+    const std::string detail = pos == std::string::npos ? what : what.substr(pos);
+    throw InputError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " +
+                                   std::to_string(col) + ": " + detail);
+  }
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", std::string("cannot read file: ") + std::strerror(errno));
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read file");
+  return parse_json_text(ss.str(), path);
+}
+
+std::string pointer_token(std::string_view key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+namespace {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+}  // namespace
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const std::string& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  // Only suggest when the typo is plausible: at most a third of the word wrong.
+  if (best_d == std::string::npos || best_d > std::max<std::size_t>(2, best.size() / 3)) return "";
+  return best;
+}
+
+std::string join(const std::vector<std::string>& words, std::string_view sep) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i) out += sep;
+    out += words[i];
+  }
+  return out;
+}
+
+JsonReader::JsonReader(const json& value, std::string file, std::string pointer)
+    : value_(&value), file_(std::move(file)), pointer_(std::move(pointer)) {}
+
+void JsonReader::fail(const std::string& problem) const {
+  throw InputError(file_, pointer_.empty() ? "/" : pointer_, problem);
+}
+
+std::string JsonReader::type_name() const {
+  if (value_->is_number()) return "a number";
+  if (value_->is_string()) return "a string";
+  if (value_->is_boolean()) return "a boolean";
+  if (value_->is_null()) return "null";
+  if (value_->is_array()) return "an array";
+  return "an object";
+}
+
+void JsonReader::expect_object() const {
+  if (!value_->is_object()) fail("expected an object, got " + type_name());
+}
+
+void JsonReader::allow_keys(std::initializer_list<std::string_view> allowed) const {
+  std::vector<std::string> v;
+  for (auto k : allowed) v.emplace_back(k);
+  allow_keys(v);
+}
+
+void JsonReader::allow_keys(const std::vector<std::string>& allowed) const {
+  expect_object();
+  for (auto it = value_->begin(); it != value_->end(); ++it) {
+    if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
+    const std::string hint = closest_match(it.key(), allowed);
+    JsonReader child(it.value(), file_, pointer_ + "/" + pointer_token(it.key()));
+    child.fail("unknown key \"" + it.key() + "\"" +
+               (hint.empty() ? "; allowed keys: " + join(allowed) : "; did you mean \"" + hint + "\"?"));
+  }
+}
+
+bool JsonReader::has(std::string_view key) const {
+  return value_->is_object() && value_->contains(std::string(key));
+}
+
+JsonReader JsonReader::at(std::string_view key) const {
+  expect_object();
+  auto it = value_->find(std::string(key));
+  if (it == value_->end()) fail("missing required key \"" + std::string(key) + "\"");
+  return JsonReader(*it, file_, pointer_ + "/" + pointer_token(key));
+}
+
+std::optional<JsonReader> JsonReader::find(std::string_view key) const {
+  expect_object();
+  auto it = value_->find(std::string(key));
+  if (it == value_->end()) return std::nullopt;
+  return JsonReader(*it, file_, pointer_ + "/" + pointer_token(key));
+}
+
+std::size_t JsonReader::array_size() const {
+  if (!value_->is_array()) fail("expected an array, got " + type_name());
+  return value_->size();
+}
+
+JsonReader JsonReader::at(std::size_t index) const {
+  return JsonReader((*value_)[index], file_, pointer_ + "/" + std::to_string(index));
+}
+
+std::string JsonReader::as_string() const {
+  if (!value_->is_string()) fail("expected a string, got " + type_name());
+  return value_->get<std::string>();
+}
+
+double JsonReader::as_number() const {
+  if (!value_->is_number()) fail("expected a number, got " + type_name());
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) fail("expected a finite number");
+  return v;
+}
+
+double JsonReader::as_positive() const {
+  const double v = as_number();
+  if (!(v > 0.0)) {
+    std::ostringstream s;
+    s << "must be greater than 0, got " << v;
+    fail(s.str());
+  }
+  return v;
+}
+
+std::int64_t JsonReader::as_integer() const {
+  if (value_->is_number_integer()) return value_->get<std::int64_t>();
+  const double v = as_number();
+  if (std::floor(v) != v || std::fabs(v) > 9.0e15) fail("expected an integer");
+  return static_cast<std::int64_t>(v);
+}
+
+std::uint64_t JsonReader::as_seed() const {
+  if (value_->is_number_unsigned()) return value_->get<std::uint64_t>();
+  const std::int64_t v = as_integer();
+  if (v < 0) fail("expected a non-negative integer, got " + std::to_string(v));
+  return static_cast<std::uint64_t>(v);
+}
+
+bool JsonReader::as_bool() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + type_name());
+  return value_->get<bool>();
+}
+
+std::vector<double> JsonReader::as_number_list() const {
+  std::vector<double> out;
+  if (value_->is_array()) {
+    if (value_->empty()) fail("expected a number or a non-empty list of numbers, got an empty list");
+    for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).as_number());
+    return out;
+  }
+  if (!value_->is_number()) fail("expected a number or a list of numbers, got " + type_name());
+  out.push_back(as_number());
+  return out;
+}
+
+std::vector<double> JsonReader::as_positive_list() const {
+  if (value_->is_array()) {
+    std::vector<double> out;
+    if (value_->empty()) fail("expected a number or a non-empty list of numbers, got an empty list");
+    for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).as_positive());
+    return out;
+  }
+  if (!value_->is_number()) fail("expected a number or a list of numbers, got " + type_name());
+  return {as_positive()};
+}
+
+std::vector<std::string> JsonReader::as_string_list() const {
+  if (value_->is_string()) return {as_string()};
+  std::vector<std::string> out;
+  const std::size_t n = array_size();
+  for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).as_string());
+  return out;
+}
+
+}  // namespace sarbench

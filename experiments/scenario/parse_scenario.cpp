@@ -1,0 +1,256 @@
+// Scenario format version 1: parsing and validation. Each check names the
+// JSON pointer of the offending value; scenarios/schema.json describes the
+// same format for editors and other tools.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace sarbench {
+
+using nlohmann::json;
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string fnv1a_hex(const std::string& text) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
+  return buf;
+}
+
+Vec2 HomeSpec::resolve(const Rectangle& r) const {
+  switch (kind) {
+    case Kind::centre: return r.centre();
+    case Kind::point: return {x_m, y_m};
+    case Kind::corner:
+      switch (corner) {
+        case 'B': return {r.length_m, 0.0};
+        case 'C': return {r.length_m, r.breadth_m};
+        case 'D': return {0.0, r.breadth_m};
+        default: return {0.0, 0.0};
+      }
+  }
+  return {0.0, 0.0};
+}
+
+std::string HomeSpec::label() const {
+  switch (kind) {
+    case Kind::centre: return "centre";
+    case Kind::corner: return std::string(1, corner);
+    case Kind::point: {
+      std::ostringstream s;
+      s << "(" << x_m << "," << y_m << ")";
+      return s.str();
+    }
+  }
+  return "";
+}
+
+namespace {
+
+bool valid_name(const std::string& s) {
+  if (s.empty() || s.size() > 100) return false;
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+  }) && s != "." && s != "..";
+}
+
+std::string read_name(const JsonReader& r) {
+  const std::string s = r.as_string();
+  if (!valid_name(s)) r.fail("invalid name \"" + s + "\": use 1-100 letters, digits, '_', '-' or '.'");
+  return s;
+}
+
+HomeSpec read_home(const JsonReader& r) {
+  HomeSpec h;
+  if (r.value().is_string()) {
+    const std::string s = r.as_string();
+    if (s == "centre" || s == "center") {
+      h.kind = HomeSpec::Kind::centre;
+    } else if (s.size() == 1 && s[0] >= 'A' && s[0] <= 'D') {
+      h.kind = HomeSpec::Kind::corner;
+      h.corner = s[0];
+    } else {
+      r.fail("unknown home \"" + s + "\"; use a corner \"A\", \"B\", \"C\", \"D\", \"centre\" or {\"x_m\": .., \"y_m\": ..}");
+    }
+    return h;
+  }
+  r.allow_keys({"x_m", "y_m"});
+  h.kind = HomeSpec::Kind::point;
+  h.x_m = r.at("x_m").as_number();
+  h.y_m = r.at("y_m").as_number();
+  return h;
+}
+
+VehicleSpec read_vehicle(const JsonReader& r) {
+  r.allow_keys({"profile", "overrides"});
+  VehicleSpec v;
+  std::string preset(kDefaultProfile);
+  if (auto p = r.find("profile")) {
+    preset = p->as_string();
+    if (!find_profile(preset))
+      p->fail("unknown profile \"" + preset + "\"; known profiles: " + join(profile_names()));
+  }
+  v.base = *find_profile(preset);
+  if (auto o = r.find("overrides")) {
+    o->expect_object();
+    std::vector<std::string> names;
+    for (const ProfileParameter& p : profile_parameters()) names.emplace_back(p.name);
+    names.emplace_back("corner_model");
+    o->allow_keys(names);
+    for (auto it = o->value().begin(); it != o->value().end(); ++it) {
+      const JsonReader item = o->at(it.key());
+      if (it.key() == "corner_model") {
+        const std::string m = item.as_string();
+        const auto model = parse_corner_model(m);
+        if (!model) item.fail("unknown corner model \"" + m + "\"; known: projection, acceptance_radius, stop");
+        v.base.corner_model = *model;
+        continue;
+      }
+      const ProfileParameter* param = find_profile_parameter(it.key());
+      // Jerk 0 switches the jerk limit off and landing time may be 0;
+      // everything else is a speed, acceleration or altitude and must be positive.
+      const bool zero_ok = it.key() == "jerk_m_s3" || it.key() == "landing_time_s" ||
+                           it.key() == "land_slowdown_alt_low_m" || it.key() == "land_slowdown_alt_high_m";
+      std::vector<double> values = item.as_number_list();
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        const bool ok = zero_ok ? values[i] >= 0.0 : values[i] > 0.0;
+        if (!ok) {
+          std::ostringstream s;
+          s << "must be " << (zero_ok ? "at least 0" : "greater than 0") << ", got " << values[i];
+          (item.value().is_array() ? item.at(i) : item).fail(s.str());
+        }
+      }
+      v.overrides.push_back({param, std::move(values)});
+    }
+  }
+  return v;
+}
+
+CoverageSpec read_coverage(const JsonReader& e) {
+  CoverageSpec c;
+  const JsonReader regions = e.at("regions");
+  const std::size_t n = regions.array_size();
+  if (n == 0) regions.fail("expected at least one region");
+  std::set<std::string> names;
+  double min_short_side = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader r = regions.at(i);
+    r.allow_keys({"name", "length_m", "breadth_m", "home"});
+    RegionSpec spec;
+    spec.name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(i);
+    if (!names.insert(spec.name).second) r.at("name").fail("duplicate region name \"" + spec.name + "\"");
+    spec.length_m = r.at("length_m").as_positive_list();
+    spec.breadth_m = r.at("breadth_m").as_positive_list();
+    if (auto h = r.find("home")) spec.home = read_home(*h);
+    for (double l : spec.length_m)
+      for (double b : spec.breadth_m) min_short_side = std::min(min_short_side, std::min(l, b));
+    c.regions.push_back(std::move(spec));
+  }
+  const JsonReader sw = e.at("sweep_width_m");
+  c.sweep_width_m = sw.as_positive_list();
+  for (std::size_t i = 0; i < c.sweep_width_m.size(); ++i) {
+    if (c.sweep_width_m[i] > min_short_side * (1.0 + 1e-12)) {
+      std::ostringstream s;
+      s << "sweep width " << c.sweep_width_m[i] << " m is larger than the short side of a region ("
+        << min_short_side << " m)";
+      (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
+    }
+  }
+  c.altitude_m = e.at("altitude_m").as_positive_list();
+  c.speed_m_s = e.at("speed_m_s").as_positive_list();
+  const JsonReader pats = e.at("patterns");
+  const std::vector<std::string> pattern_names = pats.as_string_list();
+  if (pattern_names.empty()) pats.fail("expected at least one pattern");
+  std::vector<std::string> known;
+  for (Pattern p : all_patterns()) known.emplace_back(pattern_name(p));
+  for (std::size_t i = 0; i < pattern_names.size(); ++i) {
+    const auto p = parse_pattern(pattern_names[i]);
+    const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
+    if (!p) {
+      const std::string hint = closest_match(pattern_names[i], known);
+      item.fail("unknown pattern \"" + pattern_names[i] + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                "; known patterns: " + join(known));
+    }
+    if (std::find(c.patterns.begin(), c.patterns.end(), *p) != c.patterns.end())
+      item.fail("pattern \"" + pattern_names[i] + "\" is listed twice");
+    c.patterns.push_back(*p);
+  }
+  return c;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  const json doc = parse_json_text(text, file);
+  const JsonReader root(doc, file);
+  root.expect_object();
+  root.allow_keys({"format_version", "name", "description", "seed", "vehicle", "experiments"});
+  Scenario s;
+  s.source_file = file;
+  s.source_text = text;
+  s.hash = fnv1a_hex(text);
+  const JsonReader version = root.at("format_version");
+  if (version.as_integer() != kScenarioFormatVersion)
+    version.fail("unsupported format_version " + std::to_string(version.as_integer()) + "; this sarbench reads version " +
+                 std::to_string(kScenarioFormatVersion));
+  s.name = read_name(root.at("name"));
+  if (auto d = root.find("description")) s.description = d->as_string();
+  s.seed = root.has("seed") ? root.at("seed").as_seed() : 0;
+  VehicleSpec vehicle;
+  vehicle.base = *find_profile(kDefaultProfile);
+  if (auto v = root.find("vehicle")) vehicle = read_vehicle(*v);
+
+  const JsonReader exps = root.at("experiments");
+  const std::size_t n = exps.array_size();
+  if (n == 0) exps.fail("expected at least one experiment");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader e = exps.at(i);
+    e.expect_object();
+    ExperimentSpec x;
+    const JsonReader kind = e.at("kind");
+    x.kind = kind.as_string();
+    if (x.kind == "coverage") {
+      e.allow_keys({"name", "kind", "seeds", "vehicle", "regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns"});
+    } else {
+      const std::string hint = closest_match(x.kind, {"coverage"});
+      kind.fail("unknown experiment kind \"" + x.kind + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                "; known kinds: coverage");
+    }
+    x.name = e.has("name") ? read_name(e.at("name")) : "experiment" + std::to_string(i);
+    if (!names.insert(x.name).second) e.at("name").fail("duplicate experiment name \"" + x.name + "\"");
+    if (auto seeds = e.find("seeds")) {
+      const std::int64_t k = seeds->as_integer();
+      if (k < 1) seeds->fail("must be at least 1, got " + std::to_string(k));
+      x.seeds = static_cast<std::uint64_t>(k);
+    }
+    x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
+    x.coverage = read_coverage(e);
+    s.experiments.push_back(std::move(x));
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open scenario file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+}  // namespace sarbench

@@ -1,0 +1,79 @@
+#pragma once
+// A validated scenario (format version 1). Every numeric parameter is held
+// as a list of values: one axis of the parameter sweep.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/coverage/pattern.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
+
+namespace sarbench {
+
+inline constexpr int kScenarioFormatVersion = 1;
+// A scenario that expands to more trials than this is refused unless the
+// user passes --force: it is almost always a typo in a list.
+inline constexpr std::uint64_t kMaxTrialsWithoutForce = 10'000'000;
+
+// Where the vehicle takes off and lands: a corner (A = origin, B = east,
+// C = north-east, D = north) or the centre of the region, or a point.
+struct HomeSpec {
+  enum class Kind { corner, centre, point } kind = Kind::corner;
+  char corner = 'A';
+  double x_m = 0.0, y_m = 0.0;
+  Vec2 resolve(const Rectangle& r) const;
+  std::string label() const;
+};
+
+struct RegionSpec {
+  std::string name;
+  std::vector<double> length_m;
+  std::vector<double> breadth_m;
+  HomeSpec home;
+};
+
+// A swept override of one vehicle-profile parameter.
+struct ProfileOverride {
+  const ProfileParameter* parameter = nullptr;
+  std::vector<double> values;
+};
+
+struct VehicleSpec {
+  VehicleProfile base;  // preset with non-numeric overrides applied
+  std::vector<ProfileOverride> overrides;
+};
+
+struct CoverageSpec {
+  std::vector<RegionSpec> regions;
+  std::vector<double> sweep_width_m;
+  std::vector<double> altitude_m;
+  std::vector<double> speed_m_s;
+  std::vector<Pattern> patterns;
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string kind;  // "coverage"
+  std::uint64_t seeds = 1;
+  VehicleSpec vehicle;
+  CoverageSpec coverage;
+};
+
+struct Scenario {
+  std::string source_file;
+  std::string source_text;   // exactly as read, copied into the manifest
+  std::string hash;          // FNV-1a 64 of source_text, hex
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 0;
+  std::vector<ExperimentSpec> experiments;
+};
+
+// Parses and validates; throws InputError naming the file and JSON pointer.
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& text, const std::string& file);
+
+std::string fnv1a_hex(const std::string& text);
+std::uint64_t fnv1a(std::string_view text);
+
+}  // namespace sarbench

@@ -1,0 +1,67 @@
+#include "experiments/sinks/manifest.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <nlohmann/json.hpp>
+
+#include "experiments/runner/result_row.hpp"
+
+#ifndef SARBENCH_VERSION
+#define SARBENCH_VERSION "0.0.0"
+#endif
+#ifndef SARBENCH_GIT_COMMIT
+#define SARBENCH_GIT_COMMIT "unknown"
+#endif
+
+namespace sarbench {
+
+std::string sarbench_version() { return SARBENCH_VERSION; }
+std::string git_commit() { return SARBENCH_GIT_COMMIT; }
+
+std::string compiler_id() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::string utc_now_iso8601() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
+  nlohmann::ordered_json m;
+  m["sarbench_version"] = sarbench_version();
+  m["git_commit"] = git_commit();
+  m["csv_schema_version"] = kCsvSchemaVersion;
+  m["csv_columns"] = result_columns();
+  m["scenario"] = {{"name", scenario.name}, {"file", scenario.source_file}, {"hash_fnv1a64", scenario.hash},
+                   {"text", scenario.source_text}};
+  m["command_line"] = run.command_line;
+  m["host"] = host_name();
+  m["compiler"] = compiler_id();
+  m["jobs"] = run.jobs;
+  m["trials"] = run.trials;
+  m["start_time"] = run.start_time;
+  m["end_time"] = run.end_time;
+  m["status"] = run.status;
+  return m.dump(2) + "\n";
+}
+
+}  // namespace sarbench

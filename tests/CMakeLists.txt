@@ -1,0 +1,22 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(sarbench_tests
+  test_coverage_patterns.cpp
+  test_coverage_properties.cpp
+  test_kinematics.cpp
+  test_thesis_coverage.cpp
+  test_scenario.cpp
+  test_runner.cpp
+)
+target_link_libraries(sarbench_tests PRIVATE sarbench_experiments Catch2::Catch2WithMain)
+target_compile_definitions(sarbench_tests PRIVATE
+  SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SARBENCH_BINARY="$<TARGET_FILE:sarbench>")
+catch_discover_tests(sarbench_tests)
+
+# Command-line tests: bad input gives one line and exit code 2.
+add_test(NAME cli_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
