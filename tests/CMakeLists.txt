@@ -9,7 +9,7 @@ add_executable(sarbench_tests
   test_scenario.cpp
   test_runner.cpp
 )
-target_link_libraries(sarbench_tests PRIVATE sarbench_experiments Catch2::Catch2WithMain)
+target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
   SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SARBENCH_BINARY="$<TARGET_FILE:sarbench>")

@@ -22,6 +22,11 @@ int cmd_validate(const std::vector<std::string>& files) {
     try {
       const sarbench::Scenario s = sarbench::load_scenario(f);
       const sarbench::TrialSpace space(s);
+      if (space.size() > sarbench::kMaxTrialsWithoutForce)
+        throw sarbench::InputError(f, "/experiments",
+                                   "the scenario expands to " + std::to_string(space.size()) +
+                                       " trials, more than the limit of " +
+                                       std::to_string(sarbench::kMaxTrialsWithoutForce) + " (run it with --force)");
       std::cout << f << ": ok (" << s.experiments.size() << " experiment(s), " << space.size() << " trial(s))\n";
     } catch (const sarbench::InputError& e) {
       std::cerr << "sarbench: error: " << e.what() << "\n";

@@ -12,27 +12,78 @@ namespace sarbench {
 
 using nlohmann::json;
 
+namespace {
+
+std::string line_column(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+bool find_pointer(const json& v, const std::string& needle, std::string& pointer) {
+  if (v.is_string()) return v.get<std::string>() == needle;
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      std::string sub;
+      if (find_pointer(it.value(), needle, sub)) {
+        pointer = "/" + pointer_token(it.key()) + sub;
+        return true;
+      }
+    }
+  } else if (v.is_array()) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      std::string sub;
+      if (find_pointer(v[i], needle, sub)) {
+        pointer = "/" + std::to_string(i) + sub;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// A number too large for a double (1e400) is valid JSON but not a finite
+// value. Find where it is: swap the literal for a marker string, parse
+// again and search for the marker's JSON pointer.
+[[noreturn]] void report_overflow(const std::string& text, const std::string& file, const std::string& what) {
+  const auto q1 = what.find('\''), q2 = what.rfind('\'');
+  const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+  const std::size_t at = literal.empty() ? std::string::npos : text.find(literal);
+  if (at == std::string::npos) throw InputError(file, "", "number out of range: not a finite number");
+  const std::string marker = "\x01sarbench-non-finite";
+  std::string patched = text;
+  patched.replace(at, literal.size(), json(marker).dump());
+  std::string pointer;
+  try {
+    find_pointer(json::parse(patched), marker, pointer);
+  } catch (const json::exception&) {
+    pointer.clear();
+  }
+  throw InputError(file, pointer, "expected a finite number, got " + literal + " (" + line_column(text, at) + ")");
+}
+
+}  // namespace
+
 json parse_json_text(const std::string& text, const std::string& file) {
   try {
     return json::parse(text);
+  } catch (const json::out_of_range& e) {
+    report_overflow(text, file, e.what());
   } catch (const json::parse_error& e) {
     // Translate the byte offset into a line and column people can find.
-    std::size_t line = 1, col = 1;
     const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        col = 1;
-      } else {
-        ++col;
-      }
-    }
     std::string what = e.what();
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error ..."
     const auto pos = what.find("syntax error");
     const std::string detail = pos == std::string::npos ? what : what.substr(pos);
-    throw InputError(file, "", "malformed JSON at line " + std::to_string(line) + ", column " +
-                                   std::to_string(col) + ": " + detail);
+    throw InputError(file, "", "malformed JSON at " + line_column(text, end) + ": " + detail);
   }
 }
 

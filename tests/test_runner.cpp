@@ -1,0 +1,105 @@
+// The runner end to end: files written, determinism across thread counts,
+// refusing to overwrite, saved paths.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
+
+#include "analysis/results_table.hpp"
+#include "experiments/runner/result_row.hpp"
+#include "experiments/runner/runner.hpp"
+#include "experiments/scenario/input_error.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+using namespace sarbench;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sarbench_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+RunStats run(const Scenario& s, const fs::path& dir, unsigned jobs, bool save_paths = false, bool force = false) {
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.jobs = jobs;
+  o.save_paths = save_paths;
+  o.force = force;
+  std::ostringstream sink;
+  return run_scenario(s, o, sink);
+}
+// Rows with the timing columns blanked.
+std::vector<std::vector<std::string>> deterministic_cells(const fs::path& csv) {
+  ResultsTable t = read_results_csv(csv.string());
+  for (auto& row : t.rows)
+    for (std::size_t c = 0; c < t.columns.size(); ++c)
+      if (is_timing_column(t.columns[c])) row[c].clear();
+  return t.rows;
+}
+}  // namespace
+
+TEST_CASE("run writes results.csv with the documented columns and a manifest", "[runner]") {
+  const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json");
+  const fs::path dir = fresh_dir("manifest");
+  const RunStats stats = run(s, dir, 2);
+  CHECK(stats.trials == 4);
+  CHECK(stats.ok == 4);
+  CHECK_FALSE(fs::exists(dir / "results.csv.partial"));
+  const ResultsTable t = read_results_csv((dir / "results.csv").string());
+  const std::vector<std::string> fixed = {"experiment", "trial", "seed", "kind", "algorithm", "region", "length_m",
+                                          "breadth_m", "sweep_width_m", "altitude_m", "speed_m_s", "status", "error",
+                                          "iterations", "waypoints", "path_length_m", "turns", "mission_time_s",
+                                          "rtl_time_s", "flight_time_s", "plan_time_ms"};
+  REQUIRE(t.columns.size() >= fixed.size());
+  CHECK(std::vector<std::string>(t.columns.begin(), t.columns.begin() + fixed.size()) == fixed);
+  REQUIRE(t.rows.size() == 4);
+  CHECK(t.rows[0][t.column("kind")] == "coverage");
+  CHECK(t.rows[0][t.column("iterations")].empty());
+  std::ifstream in(dir / "manifest.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  CHECK(m["status"] == "complete");
+  CHECK(m["scenario"]["hash_fnv1a64"] == s.hash);
+  CHECK(m["scenario"]["text"] == s.source_text);
+  for (const char* key : {"sarbench_version", "git_commit", "command_line", "host", "compiler", "start_time", "end_time"})
+    CHECK(m.contains(key));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("results do not depend on the number of threads", "[runner][determinism]") {
+  const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/coverage_sweep.json");
+  const fs::path d1 = fresh_dir("jobs1"), d2 = fresh_dir("jobs2");
+  run(s, d1, 1);
+  run(s, d2, 2);
+  const auto a = deterministic_cells(d1 / "results.csv");
+  const auto b = deterministic_cells(d2 / "results.csv");
+  CHECK(a.size() == 720);
+  CHECK(a == b);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
+}
+
+TEST_CASE("an existing results directory is not overwritten without --force", "[runner]") {
+  const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json");
+  const fs::path dir = fresh_dir("force");
+  run(s, dir, 1);
+  const auto before = fs::last_write_time(dir / "results.csv");
+  CHECK_THROWS_AS(run(s, dir, 1), InputError);
+  CHECK(fs::last_write_time(dir / "results.csv") == before);
+  CHECK_NOTHROW(run(s, dir, 1, false, true));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("--save-paths writes one x_m,y_m,z_m file per trial", "[runner]") {
+  const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json");
+  const fs::path dir = fresh_dir("paths");
+  run(s, dir, 2, true);
+  for (int trial = 0; trial < 4; ++trial) {
+    const ResultsTable p = read_results_csv((dir / "paths" / (std::to_string(trial) + ".csv")).string());
+    CHECK(p.columns == std::vector<std::string>{"x_m", "y_m", "z_m"});
+    CHECK((p.rows.size() == 20 || p.rows.size() == 21 || p.rows.size() == 60));
+  }
+  fs::remove_all(dir);
+}

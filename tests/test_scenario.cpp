@@ -1,0 +1,91 @@
+// Scenario parsing, validation messages and sweep expansion.
+#include <catch2/catch.hpp>
+#include <set>
+
+#include "experiments/scenario/input_error.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "experiments/sweep/trial_space.hpp"
+
+using namespace sarbench;
+
+namespace {
+std::string minimal(const std::string& experiment_fields) {
+  return R"({"format_version": 1, "name": "t", "seed": 3, "experiments": [{"name": "e", "kind": "coverage",
+    "regions": [{"name": "r", "length_m": 300, "breadth_m": 100}], )" +
+         experiment_fields + "}]}";
+}
+const std::string kGood = R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "s.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("a minimal scenario parses with defaults", "[scenario]") {
+  const Scenario s = parse_scenario(minimal(kGood), "s.json");
+  CHECK(s.name == "t");
+  CHECK(s.seed == 3);
+  REQUIRE(s.experiments.size() == 1);
+  CHECK(s.experiments[0].vehicle.base.name == "px4_iris_sitl");
+  CHECK(TrialSpace(s).size() == 1);
+}
+
+TEST_CASE("lists become a cartesian product", "[scenario][sweep]") {
+  const Scenario s = parse_scenario(
+      R"({"format_version": 1, "name": "t", "experiments": [{"kind": "coverage",
+        "regions": [{"name": "a", "length_m": [100, 200], "breadth_m": 50}, {"name": "b", "length_m": 80, "breadth_m": [60, 70, 80]}],
+        "sweep_width_m": [5, 10], "altitude_m": 25, "speed_m_s": [5, 10, 15],
+        "patterns": ["parallel_line", "creeping_line"], "seeds": 2}],
+        "vehicle": {"overrides": {"accel_xy_m_s2": [2, 3]}}})",
+      "s.json");
+  const TrialSpace space(s);
+  CHECK(space.size() == (2 + 3) * 2 * 3 * 2 * 2 * 2);
+  std::set<std::uint64_t> seeds;
+  std::set<std::string> combos;
+  for (std::uint64_t i = 0; i < space.size(); ++i) {
+    const Trial t = space.trial(i);
+    CHECK(t.index == i);
+    seeds.insert(t.seed);
+    combos.insert(t.region->name + std::to_string(t.rectangle.length_m) + std::to_string(t.rectangle.breadth_m) +
+                  std::to_string(t.sweep_width_m) + std::to_string(t.speed_m_s) + t.algorithm + t.params +
+                  std::to_string(t.seed_index));
+  }
+  CHECK(seeds.size() == space.size());   // every trial its own seed
+  CHECK(combos.size() == space.size());  // every combination exactly once
+}
+
+TEST_CASE("a trial's seed depends on its identity, not its position", "[scenario][sweep]") {
+  const Scenario one = parse_scenario(minimal(kGood), "s.json");
+  const Scenario two = parse_scenario(
+      minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10, "patterns": ["creeping_line", "parallel_line"])"),
+      "s.json");
+  const Trial a = TrialSpace(one).trial(0);
+  const Trial b = TrialSpace(two).trial(1);
+  REQUIRE(a.algorithm == b.algorithm);
+  CHECK(a.seed == b.seed);
+  CHECK(TrialSpace(two).trial(0).seed != a.seed);
+}
+
+TEST_CASE("validation errors name the JSON pointer and the problem", "[scenario]") {
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": -1, "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])")),
+             Catch::Contains("/experiments/0/sweep_width_m") && Catch::Contains("greater than 0"));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 101, "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])")),
+             Catch::Contains("/experiments/0/sweep_width_m") && Catch::Contains("short side"));
+  CHECK_THAT(error_of(minimal(R"("sweep_widht_m": 10, "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])")),
+             Catch::Contains("/experiments/0/sweep_widht_m") && Catch::Contains("did you mean \"sweep_width_m\""));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10, "patterns": ["zigzag"])")),
+             Catch::Contains("/experiments/0/patterns/0") && Catch::Contains("known patterns: parallel_line"));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10, "patterns": [])")),
+             Catch::Contains("/experiments/0/patterns") && Catch::Contains("at least one pattern"));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": "10", "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])")),
+             Catch::Contains("/experiments/0/sweep_width_m") && Catch::Contains("got a string"));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 1e999, "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"])")),
+             Catch::Contains("/experiments/0/sweep_width_m") && Catch::Contains("finite"));
+  CHECK_THAT(error_of("{\"format_version\": 1,\n  \"name\": \"t\",, }"), Catch::Contains("line 2, column"));
+  CHECK_THAT(error_of(R"({"format_version": 2, "name": "t", "experiments": []})"), Catch::Contains("/format_version"));
+}
