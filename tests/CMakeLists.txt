@@ -20,3 +20,8 @@ add_test(NAME cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
+
+# scenarios/schema.json and the C++ validator agree.
+# Debian's python3 (with python3-jsonschema from .ci/setup), not a pyenv one.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})

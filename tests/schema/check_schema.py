@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Keeps scenarios/schema.json and the C++ parser in agreement: every shipped
+scenario must validate against the schema, and every corpus file the C++
+validator rejects for a reason the schema can express must fail it too."""
+import json
+import pathlib
+import sys
+
+import jsonschema
+
+root = pathlib.Path(sys.argv[1])
+schema = json.loads((root / "scenarios" / "schema.json").read_text())
+jsonschema.Draft202012Validator.check_schema(schema)
+validator = jsonschema.Draft202012Validator(schema)
+
+failures = 0
+shipped = sorted((root / "scenarios").glob("*.json"))
+shipped = [p for p in shipped if p.name != "schema.json"]
+for path in shipped:
+    errors = list(validator.iter_errors(json.loads(path.read_text())))
+    if errors:
+        failures += 1
+        print(f"FAIL {path.name}: {errors[0].message} at {list(errors[0].absolute_path)}")
+
+# Corpus files whose problem is structural (types, keys, ranges, enums).
+corpus = root / "tests" / "bad_scenarios"
+semantic_only = {"infinite_sweep.json", "sweep_too_wide.json", "huge_product.json", "duplicate_experiment.json", "bad_version.json"}
+checked = 0
+for path in sorted(corpus.glob("*.json")):
+    try:
+        doc = json.loads(path.read_text())
+    except ValueError:
+        continue  # syntax errors are not the schema's business
+    if path.name in semantic_only:
+        continue
+    checked += 1
+    if validator.is_valid(doc):
+        failures += 1
+        print(f"FAIL {path.name}: the C++ validator rejects it but the schema accepts it")
+
+print(f"{len(shipped)} shipped scenarios, {checked} invalid corpus files checked against the schema")
+print(f"{len(shipped) + checked - failures} passed, {failures} failed")
+sys.exit(1 if failures else 0)
