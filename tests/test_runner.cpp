@@ -92,7 +92,7 @@ TEST_CASE("an existing results directory is not overwritten without --force", "[
   fs::remove_all(dir);
 }
 
-TEST_CASE("--save-paths writes one x_m,y_m,z_m file per trial", "[runner]") {
+TEST_CASE("save_paths writes one x_m,y_m,z_m file per trial", "[runner]") {
   const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json");
   const fs::path dir = fresh_dir("paths");
   run(s, dir, 2, true);
