@@ -2,6 +2,7 @@
 add_library(sarbench_experiments STATIC
   scenario/json_reader.cpp
   scenario/parse_scenario.cpp
+  scenario/parse_reach.cpp
   sweep/trial_space.cpp
   runner/run_trial.cpp
   runner/runner.cpp

@@ -25,3 +25,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 # Debian's python3 (with python3-jsonschema from .ci/setup), not a pyenv one.
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
+
+# Determinism across processes and thread counts, reach planners included.
+add_test(NAME cli_determinism_reach
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/thesis_rrt.json)

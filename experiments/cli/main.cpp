@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_opts.out_dir, "Output directory (default: results/<scenario name>)");
   run->add_option("--jobs,-j", run_opts.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
   run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial");
+  run->add_flag("--save-trees", run_opts.save_trees, "Write DIR/trees/<trial>.csv (tree edges) for reach trials");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
 
   std::vector<std::string> validate_files;
@@ -93,8 +94,8 @@ int main(int argc, char** argv) {
       run_opts.command_line = command_line;
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path);
       const sarbench::RunStats stats = sarbench::run_scenario(s, run_opts, std::cout);
-      std::cerr << "sarbench: " << stats.trials << " trial(s), " << stats.ok << " ok, " << stats.errors
-                << " error(s); results in " << stats.results_csv << "\n";
+      std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
+                << stats.timeout << " timeout, " << stats.errors << " error; results in " << stats.results_csv << "\n";
       return 0;
     }
   } catch (const sarbench::InputError& e) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -29,9 +30,14 @@ struct ResultRow {
   std::string profile;
   std::string home;
   std::string params;
+  // Reach metrics.
+  std::optional<std::int64_t> tree_nodes, collision_checks;
+  std::optional<double> walk_length_m, min_clearance_m;
 
-  // Not written to the CSV: the flown path, for --save-paths.
+  // Not written to the CSV: the flown path and the tree, for --save-paths
+  // and --save-trees.
   std::vector<Vec3> path;
+  std::vector<std::pair<Vec3, Vec3>> tree_edges;
 };
 
 // Column names in CSV order; the first 21 are fixed by the format.

@@ -1,11 +1,16 @@
 #include "experiments/runner/run_trial.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <exception>
 
 #include "core/coverage/pattern.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
+#include "core/planners/planner_registry.hpp"
+#include "core/world/collision_checker.hpp"
+#include "experiments/scenario/parse_reach.hpp"
 
 namespace sarbench {
 
@@ -47,10 +52,48 @@ ResultRow run_coverage(const Trial& t, bool keep_path) {
   return row;
 }
 
+ResultRow run_reach(const Trial& t, bool keep_path, bool keep_tree) {
+  ResultRow row;
+  fill_identity(t, row);
+  row.region = "world";
+  row.speed_m_s = t.speed_m_s;
+  const WorldSpec world = build_world(*t.reach, t.generator_values, t.uav_radius_m, t.world_seed);
+  CollisionChecker checker(world, t.uav_radius_m);
+  std::unique_ptr<Planner> planner = make_planner(t.algorithm, t.planner_params);
+  PlanRequest req;
+  req.start = t.reach->start;
+  req.goal = t.reach->goal;
+  req.goal_tolerance = t.goal_tolerance_m;
+  req.seed = t.seed;
+  req.max_iterations = t.max_iterations;
+  req.time_limit_s = t.time_limit_s;
+  req.record_tree = keep_tree;
+  PlanResult res = planner->plan(req, checker);
+  row.status = to_string(res.status);
+  row.iterations = res.iterations;
+  row.tree_nodes = res.tree_nodes;
+  row.collision_checks = res.collision_checks;
+  row.plan_time_ms = res.plan_time_ms;
+  if (std::isfinite(res.walk_length_m)) row.walk_length_m = res.walk_length_m;
+  if (res.status == PlanStatus::ok) {
+    row.waypoints = static_cast<std::int64_t>(res.path.size());
+    row.path_length_m = path_length(res.path);
+    row.turns = count_turns(res.path);
+    row.min_clearance_m = checker.path_clearance(res.path);
+    // Start and goal are airborne: fly the path from hover to hover.
+    row.mission_time_s = traverse_time(res.path, path_limits(t.profile, t.speed_m_s));
+    row.flight_time_s = row.mission_time_s;
+  }
+  if (keep_path) row.path = std::move(res.path);
+  if (keep_tree) row.tree_edges = std::move(res.tree_edges);
+  return row;
+}
+
 }  // namespace
 
-ResultRow run_trial(const Trial& trial, bool keep_path) {
+ResultRow run_trial(const Trial& trial, bool keep_path, bool keep_tree) {
   try {
+    if (trial.kind == "reach") return run_reach(trial, keep_path, keep_tree);
     return run_coverage(trial, keep_path);
   } catch (const std::exception& e) {
     ResultRow row;

@@ -5,6 +5,6 @@
 namespace sarbench {
 
 // Runs one trial; never throws: a failure becomes a row with status "error".
-ResultRow run_trial(const Trial& trial, bool keep_path);
+ResultRow run_trial(const Trial& trial, bool keep_path, bool keep_tree = false);
 
 }  // namespace sarbench

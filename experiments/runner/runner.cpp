@@ -130,9 +130,10 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     throw InputError(dir.string(), "", "results directory already holds results; pass --force to overwrite it");
   fs::create_directories(dir, ec);
   if (ec) throw OutputError("cannot create results directory " + dir.string() + ": " + ec.message());
-  if (options.save_paths) {
-    fs::create_directories(dir / "paths", ec);
-    if (ec) throw OutputError("cannot create " + (dir / "paths").string() + ": " + ec.message());
+  for (const auto& [wanted, sub] : {std::pair{options.save_paths, "paths"}, std::pair{options.save_trees, "trees"}}) {
+    if (!wanted) continue;
+    fs::create_directories(dir / sub, ec);
+    if (ec) throw OutputError("cannot create " + (dir / sub).string() + ": " + ec.message());
   }
   fs::remove(csv_path, ec);
 
@@ -158,15 +159,17 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     workers.emplace_back([&] {
       try {
         for (std::uint64_t i = next++; i < space.size() && !failed; i = next++) {
-          ResultRow row = run_trial(space.trial(i), options.save_paths);
-          if (options.save_paths && !row.path.empty()) {
-            const fs::path p = dir / "paths" / (std::to_string(row.trial) + ".csv");
+          ResultRow row = run_trial(space.trial(i), options.save_paths, options.save_trees);
+          auto save = [&](const char* sub, const std::string& text) {
+            const fs::path p = dir / sub / (std::to_string(row.trial) + ".csv");
             std::ofstream out(p, std::ios::binary | std::ios::trunc);
-            out << path_csv(row.path);
+            out << text;
             if (!out) throw OutputError("cannot write " + p.string());
-          }
-          row.path.clear();
-          row.path.shrink_to_fit();
+          };
+          if (options.save_paths && !row.path.empty()) save("paths", path_csv(row.path));
+          if (options.save_trees && row.kind == "reach") save("trees", tree_csv(row.tree_edges));
+          row.path = {};
+          row.tree_edges = {};
           rows.put(i, std::move(row));
         }
       } catch (const std::exception& e) {
@@ -192,7 +195,10 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
       }
       summary.add(*row);
       ++stats.trials;
-      (row->status == "ok" ? stats.ok : stats.errors)++;
+      if (row->status == "ok") ++stats.ok;
+      else if (row->status == "failed") ++stats.failed;
+      else if (row->status == "timeout") ++stats.timeout;
+      else ++stats.errors;
     }
     csv.write(pending);
     csv.close();

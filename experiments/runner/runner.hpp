@@ -20,6 +20,7 @@ struct RunOptions {
   std::string out_dir;       // default results/<scenario name>
   unsigned jobs = 0;         // 0: all cores
   bool save_paths = false;
+  bool save_trees = false;   // reach trials: DIR/trees/<trial>.csv, one edge a line
   bool force = false;        // overwrite an existing results directory
   std::string command_line;
 };
@@ -27,6 +28,8 @@ struct RunOptions {
 struct RunStats {
   std::uint64_t trials = 0;
   std::uint64_t ok = 0;
+  std::uint64_t failed = 0;   // reach: limit reached without a path
+  std::uint64_t timeout = 0;  // reach: time limit reached
   std::uint64_t errors = 0;
   std::string results_csv;
 };

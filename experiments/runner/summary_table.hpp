@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "experiments/runner/result_row.hpp"
 
@@ -29,6 +30,22 @@ class SummaryTable {
     Stat waypoints, turns, length, mission, rtl, flight;
   };
   std::map<std::tuple<std::string, std::string, std::string>, Group> groups_;
+
+  // Reach groups (experiment, planner, swept parameters): distributions, so
+  // the values are kept, at most kKeep per metric (then a seeded reservoir).
+  static constexpr std::size_t kKeep = 100000;
+  struct Sample {
+    std::vector<double> values;
+    std::uint64_t seen = 0;
+    void add(double v);
+  };
+  struct ReachGroup {
+    std::uint64_t order = 0;
+    std::uint64_t trials = 0, ok = 0;
+    Sample iterations, length, turns, flight;
+  };
+  std::map<std::tuple<std::string, std::string, std::string>, ReachGroup> reach_;
+  void print_reach(std::ostream& out) const;
 };
 
 }  // namespace sarbench

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "experiments/scenario/json_reader.hpp"
+#include "experiments/scenario/parse_reach.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace sarbench {
@@ -226,10 +227,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     x.kind = kind.as_string();
     if (x.kind == "coverage") {
       e.allow_keys({"name", "kind", "seeds", "vehicle", "regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns"});
+    } else if (x.kind == "reach") {
+      e.allow_keys(std::vector<std::string>(std::begin(kReachKeys), std::end(kReachKeys)));
     } else {
-      const std::string hint = closest_match(x.kind, {"coverage"});
+      const std::string hint = closest_match(x.kind, {"coverage", "reach"});
       kind.fail("unknown experiment kind \"" + x.kind + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
-                "; known kinds: coverage");
+                "; known kinds: coverage, reach");
     }
     x.name = e.has("name") ? read_name(e.at("name")) : "experiment" + std::to_string(i);
     if (!names.insert(x.name).second) e.at("name").fail("duplicate experiment name \"" + x.name + "\"");
@@ -239,7 +242,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       x.seeds = static_cast<std::uint64_t>(k);
     }
     x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
-    x.coverage = read_coverage(e);
+    if (x.kind == "coverage") x.coverage = read_coverage(e);
+    else x.reach = read_reach(e, s.seed);
     s.experiments.push_back(std::move(x));
   }
   return s;

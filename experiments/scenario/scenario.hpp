@@ -7,6 +7,7 @@
 
 #include "core/coverage/pattern.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
+#include "core/world/world.hpp"
 
 namespace sarbench {
 
@@ -51,12 +52,43 @@ struct CoverageSpec {
   std::vector<Pattern> patterns;
 };
 
+// A named numeric parameter with its sweep values.
+struct NamedAxis {
+  std::string name;
+  std::vector<double> values;
+};
+
+// A seeded obstacle generator; its numeric parameters may be swept.
+struct GeneratorSpec {
+  std::string kind;  // forest | urban
+  std::vector<NamedAxis> params;
+};
+
+struct PlannerSpec {
+  std::string name;
+  std::vector<NamedAxis> params;  // planner parameters (step, goal_bias, ...)
+  std::vector<double> max_iterations;
+  std::vector<double> time_limit_s;
+  std::uint64_t configurations() const;
+};
+
+struct ReachSpec {
+  WorldSpec world;  // bounds and explicit obstacles
+  std::vector<GeneratorSpec> generators;
+  Vec3 start, goal;
+  std::vector<double> goal_tolerance_m;
+  std::vector<double> uav_radius_m;
+  std::vector<double> speed_m_s;
+  std::vector<PlannerSpec> planners;
+};
+
 struct ExperimentSpec {
   std::string name;
-  std::string kind;  // "coverage"
+  std::string kind;  // "coverage" | "reach"
   std::uint64_t seeds = 1;
   VehicleSpec vehicle;
   CoverageSpec coverage;
+  ReachSpec reach;
 };
 
 struct Scenario {

@@ -11,7 +11,8 @@ const std::vector<std::string>& result_columns() {
       "altitude_m", "speed_m_s", "status", "error", "iterations", "waypoints", "path_length_m", "turns",
       "mission_time_s", "rtl_time_s", "flight_time_s", "plan_time_ms",
       // Beyond the fixed format:
-      "seed_index", "profile", "home", "params"};
+      "seed_index", "profile", "home", "params", "tree_nodes", "collision_checks", "walk_length_m",
+      "min_clearance_m"};
   return columns;
 }
 
@@ -85,8 +86,20 @@ std::string csv_row_line(const ResultRow& r) {
   put(line, r.profile);
   put(line, r.home);
   put(line, r.params);
+  put(line, r.tree_nodes);
+  put(line, r.collision_checks);
+  put(line, r.walk_length_m);
+  put(line, r.min_clearance_m);
   line += '\n';
   return line;
+}
+
+std::string tree_csv(const std::vector<std::pair<Vec3, Vec3>>& edges) {
+  std::string out = "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m\n";
+  for (const auto& [a, b] : edges)
+    out += format_double(a.x) + ',' + format_double(a.y) + ',' + format_double(a.z) + ',' + format_double(b.x) + ',' +
+           format_double(b.y) + ',' + format_double(b.z) + '\n';
+  return out;
 }
 
 std::string path_csv(const std::vector<Vec3>& path) {

@@ -14,5 +14,7 @@ std::string csv_header_line();
 std::string csv_row_line(const ResultRow& row);
 // x_m,y_m,z_m, one waypoint a line.
 std::string path_csv(const std::vector<Vec3>& path);
+// One tree edge a line: parent then child.
+std::string tree_csv(const std::vector<std::pair<Vec3, Vec3>>& edges);
 
 }  // namespace sarbench

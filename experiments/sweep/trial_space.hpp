@@ -3,6 +3,7 @@
 // parameter, times the seeds. Trials are never materialised; a trial index
 // decodes (mixed radix) into its parameters, so 10^7 trials cost nothing.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,17 @@ struct Trial {
   Pattern pattern = Pattern::parallel_line;
   VehicleProfile profile;
   std::string params;  // swept profile overrides, "name=value;..."
+  // Reach parameters.
+  const ReachSpec* reach = nullptr;
+  std::vector<std::vector<double>> generator_values;  // per generator, per parameter
+  double goal_tolerance_m = 0.0;
+  double uav_radius_m = 0.0;
+  const PlannerSpec* planner = nullptr;
+  std::map<std::string, double> planner_params;
+  std::int64_t max_iterations = 0;
+  double time_limit_s = 0.0;
+  std::uint64_t world_seed = 0;  // same for every planner of a seed index: a fair comparison
+
   std::uint64_t seed_index = 0;
   std::uint64_t seed = 0;  // derived from the scenario seed and the trial's identity
 };
@@ -47,6 +59,7 @@ class TrialSpace {
   std::vector<SweepAxis> axes() const;
 
  private:
+  Trial reach_trial(Trial t, const std::vector<std::uint64_t>& digit) const;
   struct Block {
     const ExperimentSpec* experiment;
     std::uint64_t first;

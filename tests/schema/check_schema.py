@@ -24,7 +24,7 @@ for path in shipped:
 
 # Corpus files whose problem is structural (types, keys, ranges, enums).
 corpus = root / "tests" / "bad_scenarios"
-semantic_only = {"infinite_sweep.json", "sweep_too_wide.json", "huge_product.json", "duplicate_experiment.json", "bad_version.json"}
+semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", "reach_start_outside.json", "reach_zero_step.json", "infinite_sweep.json", "sweep_too_wide.json", "huge_product.json", "duplicate_experiment.json", "bad_version.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:

@@ -1,0 +1,69 @@
+#include "core/planners/rrt_planner.hpp"
+
+#include <limits>
+
+#include "core/planners/goal_connection.hpp"
+#include "core/planners/plan_limits.hpp"
+#include "core/planners/search_tree.hpp"
+#include "core/random/rng.hpp"
+#include "core/world/collision_checker.hpp"
+
+namespace sarbench {
+
+PlanResult RrtPlanner::plan(const PlanRequest& request, CollisionChecker& checker) {
+  const PlanLimits limits(request);
+  const std::int64_t checks_before = checker.collision_checks();
+  PlanResult result;
+  result.walk_length_m = std::numeric_limits<double>::quiet_NaN();
+  auto finish = [&](PlanStatus status) {
+    result.status = status;
+    result.collision_checks = checker.collision_checks() - checks_before;
+    result.plan_time_ms = limits.elapsed_ms();
+    return result;
+  };
+  if (!checker.point_valid(request.start) || !checker.point_valid(request.goal)) return finish(PlanStatus::failed);
+
+  const Vec3 lo = checker.world().bounds_min;
+  const Vec3 hi = checker.world().bounds_max;
+  SearchTree tree(request.start);
+  Rng rng(request.seed);
+  std::int64_t iterations = 0;
+  std::size_t reached = 0;
+
+  auto done = [&](PlanStatus status) {
+    result.iterations = iterations;
+    result.tree_nodes = static_cast<std::int64_t>(tree.size());
+    if (request.record_tree) result.tree_edges = tree.edges();
+    if (status == PlanStatus::ok) {
+      result.path = tree.path_to(reached);
+      append_goal_if_reachable(result.path, request.goal, checker);
+    }
+    return finish(status);
+  };
+
+  if (distance(request.start, request.goal) <= request.goal_tolerance) return done(PlanStatus::ok);
+  for (;;) {
+    if (limits.iterations_exhausted(iterations)) return done(PlanStatus::failed);
+    if (iterations % kClockCheckInterval == 0 && limits.time_exhausted()) return done(PlanStatus::timeout);
+    ++iterations;
+
+    // Always draw the bias coin, so goal_bias does not shift the stream.
+    const bool to_goal = rng.uniform() < goal_bias_;
+    Vec3 sample = request.goal;
+    if (!to_goal) sample = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
+
+    const std::size_t nearest = tree.nearest(sample);
+    const Vec3 from = tree.point(nearest);
+    const double d = distance(from, sample);
+    if (d == 0.0) continue;
+    const Vec3 to = d <= step_ ? sample : from + (step_ / d) * (sample - from);
+    if (!checker.motion_valid(from, to)) continue;
+    const std::size_t node = tree.add(to, nearest);
+    if (distance(to, request.goal) <= request.goal_tolerance) {
+      reached = node;
+      return done(PlanStatus::ok);
+    }
+  }
+}
+
+}  // namespace sarbench
