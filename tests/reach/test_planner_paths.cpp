@@ -60,3 +60,22 @@ TEST_CASE("returned paths are collision-free: dense forest", "[reach][paths]") {
 TEST_CASE("returned paths are collision-free: yawed urban grid", "[reach][paths]") {
   check_all_planners(test::urban_test_world());
 }
+
+TEST_CASE("recorded trees: one edge per non-root node, every edge collision-free", "[reach][paths]") {
+  const auto tw = test::thesis_test_world();
+  for (const std::string& name : planner_names()) {
+    INFO(name);
+    CollisionChecker checker(tw.world, kUavRadius);
+    PlanRequest req = test::test_request(tw, 17, name);
+    req.record_tree = true;
+    const PlanResult r = make_planner(name)->plan(req, checker);
+    REQUIRE(!r.tree_edges.empty());
+    // RRT-Connect's two trees come joined by their connecting edge once solved.
+    CHECK(static_cast<std::int64_t>(r.tree_edges.size()) == r.tree_nodes - 1);
+    for (const auto& [a, b] : r.tree_edges) {
+      const test::PathSample s = test::sample_path(tw.world, {a, b});
+      CHECK(s.inside);
+      CHECK(s.min_distance >= kUavRadius - 1e-5);
+    }
+  }
+}
