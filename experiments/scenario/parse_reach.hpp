@@ -6,7 +6,7 @@
 namespace sarbench {
 
 inline constexpr const char* kReachKeys[] = {"name", "kind", "seeds", "vehicle", "world", "start", "goal",
-                                              "goal_tolerance_m", "uav_radius_m", "speed_m_s", "planners"};
+                                              "goal_tolerance_m", "uav_radius_m", "speed_m_s", "planners", "reference"};
 
 ReachSpec read_reach(const JsonReader& experiment, std::uint64_t scenario_seed);
 

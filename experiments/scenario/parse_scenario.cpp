@@ -193,6 +193,43 @@ CoverageSpec read_coverage(const JsonReader& e) {
   return c;
 }
 
+// Reference figures attached to result groups, e.g. a published table:
+// {"source": "...", "groups": [{"match": {"algorithm": "parallel_line"},
+//   "values": {"mission_time_s": 394}, "note": "..."}]}
+std::vector<ReferenceGroup> read_references(const JsonReader& r) {
+  r.allow_keys({"source", "groups"});
+  const std::string source = r.has("source") ? r.at("source").as_string() : "";
+  std::vector<ReferenceGroup> out;
+  const JsonReader groups = r.at("groups");
+  const std::size_t n = groups.array_size();
+  const std::vector<std::string> match_columns = {"experiment", "algorithm", "region", "length_m", "breadth_m",
+                                                  "sweep_width_m", "altitude_m", "speed_m_s", "profile", "home", "params"};
+  const std::vector<std::string> metric_columns = {"iterations", "waypoints", "path_length_m", "turns",
+                                                   "mission_time_s", "rtl_time_s", "flight_time_s", "tree_nodes",
+                                                   "collision_checks", "walk_length_m", "min_clearance_m",
+                                                   "success_rate"};
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader g = groups.at(i);
+    g.allow_keys({"match", "values", "note"});
+    ReferenceGroup ref;
+    ref.source = source;
+    if (auto note = g.find("note")) ref.note = note->as_string();
+    const JsonReader match = g.at("match");
+    match.allow_keys(match_columns);
+    for (auto it = match.value().begin(); it != match.value().end(); ++it) {
+      const JsonReader v = match.at(it.key());
+      ref.match.emplace_back(it.key(), v.value().is_string() ? v.as_string() : nlohmann::json(v.as_number()).dump());
+    }
+    const JsonReader values = g.at("values");
+    values.allow_keys(metric_columns);
+    if (values.value().empty()) values.fail("expected at least one reference value");
+    for (auto it = values.value().begin(); it != values.value().end(); ++it)
+      ref.values.emplace_back(it.key(), values.at(it.key()).as_number());
+    out.push_back(std::move(ref));
+  }
+  return out;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
@@ -226,7 +263,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     const JsonReader kind = e.at("kind");
     x.kind = kind.as_string();
     if (x.kind == "coverage") {
-      e.allow_keys({"name", "kind", "seeds", "vehicle", "regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns"});
+      e.allow_keys({"name", "kind", "seeds", "vehicle", "regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns",
+                    "reference"});
     } else if (x.kind == "reach") {
       e.allow_keys(std::vector<std::string>(std::begin(kReachKeys), std::end(kReachKeys)));
     } else {
@@ -244,6 +282,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
     if (x.kind == "coverage") x.coverage = read_coverage(e);
     else x.reach = read_reach(e, s.seed);
+    if (auto ref = e.find("reference")) x.references = read_references(*ref);
     s.experiments.push_back(std::move(x));
   }
   return s;

@@ -3,6 +3,7 @@
 // as a list of values: one axis of the parameter sweep.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/coverage/pattern.hpp"
@@ -82,6 +83,15 @@ struct ReachSpec {
   std::vector<PlannerSpec> planners;
 };
 
+// Published figures for a group of results (rows whose columns equal every
+// `match` value), shown by reports beside the measured values.
+struct ReferenceGroup {
+  std::string source;
+  std::string note;
+  std::vector<std::pair<std::string, std::string>> match;
+  std::vector<std::pair<std::string, double>> values;
+};
+
 struct ExperimentSpec {
   std::string name;
   std::string kind;  // "coverage" | "reach"
@@ -89,6 +99,7 @@ struct ExperimentSpec {
   VehicleSpec vehicle;
   CoverageSpec coverage;
   ReachSpec reach;
+  std::vector<ReferenceGroup> references;
 };
 
 struct Scenario {
