@@ -15,4 +15,4 @@ target_compile_definitions(sarbench_experiments PRIVATE
   SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")
 
 add_executable(sarbench cli/main.cpp)
-target_link_libraries(sarbench PRIVATE sarbench_experiments CLI11::CLI11)
+target_link_libraries(sarbench PRIVATE sarbench_experiments sarbench_analysis CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/cli/analysis_commands.hpp"
 #include "core/coverage/pattern.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/runner.hpp"
@@ -74,6 +75,8 @@ int main(int argc, char** argv) {
 
   CLI::App* profiles = app.add_subcommand("profiles", "List vehicle profiles and their parameters");
 
+  sarbench::AnalysisCommands analysis(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
   try {
     if (*validate) return cmd_validate(validate_files);
     if (*profiles) return cmd_profiles();
+    if (analysis.selected()) return analysis.run();
     if (*run) {
       run_opts.command_line = command_line;
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path);
