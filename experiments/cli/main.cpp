@@ -1,6 +1,7 @@
 // The sarbench command line. Exit codes: 0 success, 1 runtime or output
 // failure, 2 bad input (usage, scenario, refusing to overwrite).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -9,6 +10,8 @@
 #include "analysis/cli/analysis_commands.hpp"
 #include "core/coverage/pattern.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
+#include "experiments/runner/merge.hpp"
+#include "experiments/runner/plan.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -52,6 +55,9 @@ int cmd_profiles() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under a file-size limit, writes must fail with EFBIG (reported, rows
+  // kept) instead of the default SIGXFSZ killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
@@ -61,13 +67,34 @@ int main(int argc, char** argv) {
 
   sarbench::RunOptions run_opts;
   std::string scenario_path;
+  sarbench::ScenarioOverrides overrides;
+  std::int64_t seeds = 0;
+  std::string shard_text;
+  auto add_overrides = [&](CLI::App* cmd) {
+    cmd->add_option("--set", overrides.sets, "Override a scenario value: PATH=JSON, PATH a JSON pointer (/a/0/b) or a.0.b; repeatable");
+    cmd->add_option("--seeds", seeds, "Override the number of seeds of every experiment")->check(CLI::PositiveNumber);
+  };
   CLI::App* run = app.add_subcommand("run", "Run a scenario and write DIR/results.csv and DIR/manifest.json");
   run->add_option("scenario", scenario_path, "Scenario file (JSON)")->required();
+  add_overrides(run);
+  run->add_option("--shard", shard_text, "Run only the K-th of N slices of the trials (K/N, 1 <= K <= N)");
+  run->add_flag("--resume", run_opts.resume, "Continue an interrupted run in DIR, skipping finished trials");
+  run->add_flag("--quiet,-q", run_opts.quiet, "No progress on stderr");
   run->add_option("--out", run_opts.out_dir, "Output directory (default: results/<scenario name>)");
   run->add_option("--jobs,-j", run_opts.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
   run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial");
   run->add_flag("--save-trees", run_opts.save_trees, "Write DIR/trees/<trial>.csv (tree edges) for reach trials");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
+
+  CLI::App* plan = app.add_subcommand("plan", "Print the sweep axes, trial count and output size; run nothing");
+  plan->add_option("scenario", scenario_path, "Scenario file (JSON)")->required();
+  add_overrides(plan);
+
+  sarbench::MergeOptions merge_opts;
+  CLI::App* merge = app.add_subcommand("merge", "Merge the shard directories of one run into DIR/results.csv");
+  merge->add_option("dirs", merge_opts.shard_dirs, "Shard results directories")->required();
+  merge->add_option("--out", merge_opts.out_dir, "Output directory")->required();
+  merge->add_flag("--force", merge_opts.force, "Overwrite an existing output directory");
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
@@ -91,12 +118,25 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (seeds > 0) overrides.seeds = seeds;
     if (*validate) return cmd_validate(validate_files);
+    if (*plan) {
+      sarbench::print_plan(sarbench::load_scenario(scenario_path, overrides), std::cout);
+      return 0;
+    }
+    if (*merge) {
+      merge_opts.command_line = command_line;
+      const sarbench::RunStats stats = sarbench::merge_shards(merge_opts);
+      std::cerr << "sarbench: merged " << merge_opts.shard_dirs.size() << " shard(s), " << stats.trials << " rows into "
+                << stats.results_csv << "\n";
+      return 0;
+    }
     if (*profiles) return cmd_profiles();
     if (analysis.selected()) return analysis.run();
     if (*run) {
       run_opts.command_line = command_line;
-      const sarbench::Scenario s = sarbench::load_scenario(scenario_path);
+      if (!shard_text.empty()) run_opts.shard = sarbench::parse_shard(shard_text);
+      const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
       const sarbench::RunStats stats = sarbench::run_scenario(s, run_opts, std::cout);
       std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
                 << stats.timeout << " timeout, " << stats.errors << " error; results in " << stats.results_csv << "\n";
@@ -105,6 +145,9 @@ int main(int argc, char** argv) {
   } catch (const sarbench::InputError& e) {
     std::cerr << "sarbench: error: " << e.what() << "\n";
     return 2;
+  } catch (const sarbench::Interrupted& e) {
+    std::cerr << "sarbench: " << e.what() << "\n";
+    return 130;
   } catch (const sarbench::OutputError& e) {
     std::cerr << "sarbench: error: " << e.what() << "\n";
     return 1;

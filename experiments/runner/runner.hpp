@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "experiments/runner/shard.hpp"
 #include "experiments/scenario/scenario.hpp"
 
 namespace sarbench {
@@ -21,12 +22,22 @@ struct RunOptions {
   unsigned jobs = 0;         // 0: all cores
   bool save_paths = false;
   bool save_trees = false;   // reach trials: DIR/trees/<trial>.csv, one edge a line
-  bool force = false;        // overwrite an existing results directory
+  bool force = false;        // overwrite an existing results directory; allow huge sweeps
+  bool resume = false;       // continue an interrupted run in out_dir
+  bool quiet = false;        // no progress on stderr
+  Shard shard;               // the slice of the trial set to run
   std::string command_line;
 };
 
+// SIGINT or SIGTERM stopped the run; finished rows are kept (exit 130).
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct RunStats {
-  std::uint64_t trials = 0;
+  std::uint64_t trials = 0;   // rows in the CSV (resumed ones included)
+  std::uint64_t resumed = 0;  // rows that were already there
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;   // reach: limit reached without a path
   std::uint64_t timeout = 0;  // reach: time limit reached
@@ -36,7 +47,8 @@ struct RunStats {
 
 std::string default_out_dir(const Scenario& scenario);
 
-// Throws InputError (refusing to overwrite, too many trials) or OutputError.
+// Throws InputError (refusing to overwrite, too many trials, a resume that
+// does not match), OutputError, or Interrupted.
 RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::ostream& summary_out);
 
 }  // namespace sarbench

@@ -233,14 +233,26 @@ std::vector<ReferenceGroup> read_references(const JsonReader& r) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& file) {
-  const json doc = parse_json_text(text, file);
+  return parse_scenario(text, file, ScenarioOverrides{});
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& file, const ScenarioOverrides& overrides) {
+  json doc = parse_json_text(text, file);
+  const bool overridden = !overrides.sets.empty() || overrides.seeds.has_value();
+  if (overridden) apply_overrides(doc, overrides, file);
   const JsonReader root(doc, file);
   root.expect_object();
   root.allow_keys({"format_version", "name", "description", "seed", "vehicle", "experiments"});
   Scenario s;
   s.source_file = file;
   s.source_text = text;
-  s.hash = fnv1a_hex(text);
+  // The identity of a run: the file's text plus the command-line overrides.
+  std::string identity = text;
+  for (const std::string& set : overrides.sets) identity += "\n--set " + set;
+  if (overrides.seeds) identity += "\n--seeds " + std::to_string(*overrides.seeds);
+  s.hash = fnv1a_hex(identity);
+  s.overrides = overrides;
+  s.effective_text = overridden ? doc.dump(2) + "\n" : text;
   const JsonReader version = root.at("format_version");
   if (version.as_integer() != kScenarioFormatVersion)
     version.fail("unsupported format_version " + std::to_string(version.as_integer()) + "; this sarbench reads version " +
@@ -288,12 +300,63 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open scenario file");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+  return parse_scenario(ss.str(), path, overrides);
+}
+
+void apply_overrides(nlohmann::json& doc, const ScenarioOverrides& overrides, const std::string& file) {
+  for (const std::string& set : overrides.sets) {
+    const auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(file, "", "--set " + set + ": expected PATH=VALUE, e.g. /experiments/0/sweep_width_m=[5,10]");
+    std::string path = set.substr(0, eq);
+    const std::string value_text = set.substr(eq + 1);
+    // Accept JSON pointers (/a/0/b) and dotted paths (a.0.b).
+    if (path.front() != '/') {
+      std::string p = "/";
+      for (char c : path) p += c == '.' ? '/' : c;
+      path = p;
+    }
+    json value;
+    try {
+      value = json::parse(value_text);
+    } catch (const json::exception&) {
+      value = value_text;  // a bare word is a string
+    }
+    json::json_pointer ptr;
+    try {
+      ptr = json::json_pointer(path);
+    } catch (const json::exception& e) {
+      throw InputError(file, path, std::string("--set: invalid path: ") + e.what());
+    }
+    // The parent must exist: --set changes or adds one value, it does not
+    // create structure by accident (a typo would otherwise pass silently).
+    if (!ptr.empty()) {
+      const json::json_pointer parent = ptr.parent_pointer();
+      if (!doc.contains(parent))
+        throw InputError(file, parent.to_string(), "--set " + set + ": no such location in the scenario");
+      const json& where = doc.at(parent);
+      if (where.is_array()) {
+        const std::string last = ptr.back();
+        const bool index_ok = !last.empty() && std::all_of(last.begin(), last.end(), ::isdigit) &&
+                              std::stoull(last) < where.size();
+        if (!index_ok) throw InputError(file, path, "--set " + set + ": array index out of range");
+      } else if (!where.is_object()) {
+        throw InputError(file, parent.to_string(), "--set " + set + ": parent is not an object or array");
+      }
+    }
+    doc[ptr] = value;
+  }
+  if (overrides.seeds) {
+    if (*overrides.seeds < 1) throw InputError(file, "", "--seeds must be at least 1");
+    if (doc.is_object() && doc.contains("experiments") && doc["experiments"].is_array())
+      for (json& e : doc["experiments"])
+        if (e.is_object()) e["seeds"] = *overrides.seeds;
+  }
 }
 
 }  // namespace sarbench

@@ -2,6 +2,8 @@
 // A validated scenario (format version 1). Every numeric parameter is held
 // as a list of values: one axis of the parameter sweep.
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -102,10 +104,18 @@ struct ExperimentSpec {
   std::vector<ReferenceGroup> references;
 };
 
+// Command-line changes to a scenario: --set PATH=VALUE and --seeds N.
+struct ScenarioOverrides {
+  std::vector<std::string> sets;
+  std::optional<std::int64_t> seeds;
+};
+
 struct Scenario {
   std::string source_file;
+  ScenarioOverrides overrides;
+  std::string effective_text;  // the scenario after overrides (== source_text without)
   std::string source_text;   // exactly as read, copied into the manifest
-  std::string hash;          // FNV-1a 64 of source_text, hex
+  std::string hash;          // FNV-1a 64 of source_text plus overrides, hex
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
@@ -113,8 +123,11 @@ struct Scenario {
 };
 
 // Parses and validates; throws InputError naming the file and JSON pointer.
-Scenario load_scenario(const std::string& path);
+Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides = {});
 Scenario parse_scenario(const std::string& text, const std::string& file);
+Scenario parse_scenario(const std::string& text, const std::string& file, const ScenarioOverrides& overrides);
+// Applies --set and --seeds to a parsed document; throws InputError.
+void apply_overrides(nlohmann::json& doc, const ScenarioOverrides& overrides, const std::string& file);
 
 std::string fnv1a_hex(const std::string& text);
 std::uint64_t fnv1a(std::string_view text);

@@ -51,13 +51,23 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   m["git_commit"] = git_commit();
   m["csv_schema_version"] = kCsvSchemaVersion;
   m["csv_columns"] = result_columns();
-  m["scenario"] = {{"name", scenario.name}, {"file", scenario.source_file}, {"hash_fnv1a64", scenario.hash},
-                   {"text", scenario.source_text}};
+  m["scenario"] = {{"name", scenario.name},
+                   {"file", scenario.source_file},
+                   {"hash_fnv1a64", scenario.hash},
+                   {"text", scenario.source_text},
+                   {"set", scenario.overrides.sets},
+                   {"seeds", scenario.overrides.seeds ? nlohmann::json(*scenario.overrides.seeds) : nlohmann::json()},
+                   {"effective_text", scenario.effective_text}};
   m["command_line"] = run.command_line;
   m["host"] = host_name();
   m["compiler"] = compiler_id();
   m["jobs"] = run.jobs;
   m["trials"] = run.trials;
+  m["trials_total"] = run.trials_total;
+  m["shard"] = run.shard;
+  m["resumed_from"] = run.resumed_from;
+  m["rows_written"] = run.rows_written;
+  if (!run.error.empty()) m["error"] = run.error;
   m["start_time"] = run.start_time;
   m["end_time"] = run.end_time;
   m["status"] = run.status;

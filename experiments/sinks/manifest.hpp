@@ -15,7 +15,12 @@ struct RunInfo {
   std::string end_time;    // empty while running
   std::string status;      // running | complete | failed
   unsigned jobs = 1;
-  std::uint64_t trials = 0;
+  std::uint64_t trials = 0;        // in this run's shard
+  std::uint64_t trials_total = 0;  // in the whole scenario
+  std::string shard = "1/1";
+  std::uint64_t resumed_from = 0;  // rows already present when resumed
+  std::uint64_t rows_written = 0;  // rows in the CSV when the manifest was written
+  std::string error;               // why the run failed, if it did
 };
 
 std::string sarbench_version();

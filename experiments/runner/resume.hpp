@@ -1,0 +1,28 @@
+#pragma once
+// Reading back what an interrupted run left: the manifest must match the
+// scenario and sarbench version, and results.csv.partial is cut to its last
+// whole, valid row.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "experiments/runner/result_row.hpp"
+#include "experiments/runner/shard.hpp"
+#include "experiments/scenario/scenario.hpp"
+
+namespace sarbench {
+
+// Checks manifest.json in `dir` against this run; throws InputError naming
+// what differs.
+void check_resumable(const std::string& dir, const Scenario& scenario, const Shard& shard);
+
+// Truncates a torn last line, validates the rows (column count, trial
+// order), cuts anything invalid after the last good row, and calls
+// `on_row` for each good row. Returns the number of good rows.
+std::uint64_t recover_partial(const std::string& partial_path, const Shard& shard,
+                              const std::function<void(const ResultRow&)>& on_row);
+
+// The fields of a CSV row the run summary needs.
+ResultRow row_from_cells(const std::vector<std::string>& columns, const std::vector<std::string>& cells);
+
+}  // namespace sarbench
