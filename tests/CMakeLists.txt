@@ -8,6 +8,7 @@ add_executable(sarbench_tests
   test_thesis_coverage.cpp
   test_scenario.cpp
   test_runner.cpp
+  test_runner_scale.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
@@ -29,3 +30,10 @@ add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_D
 # Determinism across processes and thread counts, reach planners included.
 add_test(NAME cli_determinism_reach
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/thesis_rrt.json)
+
+# Crash safety: SIGKILL at 20+ random moments, resumed each time.
+add_test(NAME cli_kill_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/resume_reach.json 20)
+# Unwritable directories and a full disk: exit 1, rows intact and resumable.
+add_test(NAME cli_output_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)

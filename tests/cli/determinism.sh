@@ -21,5 +21,15 @@ if ! cmp -s "$work/a.csv" "$work/b.csv"; then
   echo "FAIL: results differ between --jobs 1 and --jobs 2"; diff "$work/a.csv" "$work/b.csv" | head; exit 1
 fi
 if ! diff -r "$work/a/paths" "$work/b/paths" >/dev/null; then echo "FAIL: saved paths differ"; exit 1; fi
-echo "$rows rows and $(ls "$work/a/paths" | wc -l) paths identical across processes and job counts"
+# Three shards, run in separate processes with different job counts, merged.
+for k in 1 2 3; do
+  "$sarbench" run "$scenario" --out "$work/shard$k" --shard "$k/3" --jobs $(( (k % 2) + 1 )) -q >/dev/null 2>&1 ||
+    { echo "FAIL: shard $k/3"; exit 1; }
+done
+"$sarbench" merge "$work/shard1" "$work/shard2" "$work/shard3" --out "$work/merged" 2>/dev/null || { echo "FAIL: merge"; exit 1; }
+strip "$work/merged/results.csv" >"$work/m.csv"
+if ! cmp -s "$work/a.csv" "$work/m.csv"; then
+  echo "FAIL: merged shards differ from a single run"; diff "$work/a.csv" "$work/m.csv" | head; exit 1
+fi
+echo "$rows rows and $(ls "$work/a/paths" | wc -l) paths identical across processes, --jobs 1/2 and 3 merged shards"
 echo "1 passed, 0 failed"
