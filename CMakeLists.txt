@@ -21,11 +21,21 @@ endif()
 option(SARBENCH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(SARBENCH_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SARBENCH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SARBENCH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 add_library(sarbench_warnings INTERFACE)
 target_compile_options(sarbench_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SARBENCH_SANITIZE)
   target_compile_options(sarbench_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(sarbench_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(SARBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SARBENCH_FUZZ needs clang: configure with CXX=clang++")
+  endif()
+  # Coverage instrumentation everywhere; the fuzzer main only in the target.
+  target_compile_options(sarbench_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   target_link_options(sarbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

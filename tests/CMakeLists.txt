@@ -1,3 +1,9 @@
+if(SARBENCH_FUZZ)
+  add_executable(fuzz_scenario fuzz/fuzz_scenario.cpp)
+  target_link_libraries(fuzz_scenario PRIVATE sarbench_experiments)
+  target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
+endif()
+
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 

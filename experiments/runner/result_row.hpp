@@ -38,6 +38,9 @@ struct ResultRow {
   // and --save-trees.
   std::vector<Vec3> path;
   std::vector<std::pair<Vec3, Vec3>> tree_edges;
+  // The row as a CSV line, formatted by the worker that ran the trial so
+  // that the single writer thread only appends.
+  std::string csv_line;
 };
 
 // Column names in CSV order; the first 21 are fixed by the format.

@@ -151,6 +151,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
             if (options.save_trees && row.kind == "reach") save("trees", tree_csv(row.tree_edges));
             row.path = {};
             row.tree_edges = {};
+            row.csv_line = csv_row_line(row);
             if (!rows.put(j, std::move(row))) break;
           }
         }
@@ -192,7 +193,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         if (!row) break;
       }
       if (row) {
-        csv.append(csv_row_line(*row));
+        csv.append(row->csv_line);
         summary.add(*row);
         tally(stats, *row);
         if (row->status != "ok") ++failures;

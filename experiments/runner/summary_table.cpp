@@ -54,10 +54,15 @@ void SummaryTable::add(const ResultRow& row) {
     if (row.flight_time_s) g.flight.add(*row.flight_time_s);
     return;
   }
-  auto key = std::make_tuple(row.experiment, row.algorithm, row.region);
-  auto [it, inserted] = groups_.try_emplace(key);
-  Group& g = it->second;
-  if (inserted) g.order = groups_.size();
+  // Rows of a group usually come in runs: skip the map lookup (and the key
+  // strings) while the group stays the same.
+  if (!last_ || std::get<0>(last_->first) != row.experiment || std::get<1>(last_->first) != row.algorithm ||
+      std::get<2>(last_->first) != row.region) {
+    auto [it, inserted] = groups_.try_emplace(std::make_tuple(row.experiment, row.algorithm, row.region));
+    if (inserted) it->second.order = groups_.size();
+    last_ = &*it;
+  }
+  Group& g = last_->second;
   ++g.trials;
   if (row.status != "ok") return;
   ++g.ok;

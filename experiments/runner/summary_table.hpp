@@ -30,6 +30,7 @@ class SummaryTable {
     Stat waypoints, turns, length, mission, rtl, flight;
   };
   std::map<std::tuple<std::string, std::string, std::string>, Group> groups_;
+  std::pair<const std::tuple<std::string, std::string, std::string>, Group>* last_ = nullptr;
 
   // Reach groups (experiment, planner, swept parameters): distributions, so
   // the values are kept, at most kKeep per metric (then a seeded reservoir).
