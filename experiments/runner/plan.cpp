@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "experiments/runner/result_row.hpp"
+#include "experiments/runner/run_trial.hpp"
 #include "experiments/sinks/csv_writer.hpp"
 #include "experiments/sweep/trial_space.hpp"
 
@@ -16,32 +17,16 @@ namespace {
 // precision doubles), for sizing the CSV without running the trial.
 std::size_t estimated_row_bytes(const Trial& t) {
   ResultRow r;
-  r.experiment = t.experiment->name;
-  r.trial = t.index;
-  r.seed = t.seed;
-  r.kind = t.kind;
-  r.algorithm = t.algorithm;
-  r.params = t.params;
-  r.profile = t.profile.name;
-  r.seed_index = t.seed_index;
+  fill_identity(t, r);
   r.status = "ok";
   const double typical = 123.45678901234567;
   r.path_length_m = r.mission_time_s = r.flight_time_s = typical;
   r.plan_time_ms = 0.012345;
   r.waypoints = r.turns = 123;
   if (t.kind == "reach") {
-    r.region = "world";
-    r.speed_m_s = t.speed_m_s;
     r.iterations = r.tree_nodes = r.collision_checks = 1234;
     r.walk_length_m = r.min_clearance_m = typical;
   } else {
-    r.region = t.region->name;
-    r.home = t.region->home.label();
-    r.length_m = t.rectangle.length_m;
-    r.breadth_m = t.rectangle.breadth_m;
-    r.sweep_width_m = t.sweep_width_m;
-    r.altitude_m = t.altitude_m;
-    r.speed_m_s = t.speed_m_s;
     r.rtl_time_s = typical;
   }
   return csv_row_line(r).size();

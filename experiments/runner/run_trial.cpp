@@ -14,8 +14,6 @@
 
 namespace sarbench {
 
-namespace {
-
 void fill_identity(const Trial& t, ResultRow& row) {
   row.experiment = t.experiment->name;
   row.trial = t.index;
@@ -25,18 +23,24 @@ void fill_identity(const Trial& t, ResultRow& row) {
   row.seed_index = t.seed_index;
   row.profile = t.profile.name;
   row.params = t.params;
-}
-
-ResultRow run_coverage(const Trial& t, bool keep_path) {
-  ResultRow row;
-  fill_identity(t, row);
+  row.speed_m_s = t.speed_m_s;
+  if (t.kind == "reach") {
+    row.region = "world";
+    return;
+  }
   row.region = t.region->name;
   row.home = t.region->home.label();
   row.length_m = t.rectangle.length_m;
   row.breadth_m = t.rectangle.breadth_m;
   row.sweep_width_m = t.sweep_width_m;
   row.altitude_m = t.altitude_m;
-  row.speed_m_s = t.speed_m_s;
+}
+
+namespace {
+
+ResultRow run_coverage(const Trial& t, bool keep_path) {
+  ResultRow row;
+  fill_identity(t, row);
   const auto start = std::chrono::steady_clock::now();
   std::vector<Vec3> path = generate_pattern(t.pattern, t.rectangle, t.sweep_width_m, t.altitude_m);
   const MissionTiming timing = time_mission(t.home, path, t.speed_m_s, t.profile);
@@ -55,8 +59,6 @@ ResultRow run_coverage(const Trial& t, bool keep_path) {
 ResultRow run_reach(const Trial& t, bool keep_path, bool keep_tree) {
   ResultRow row;
   fill_identity(t, row);
-  row.region = "world";
-  row.speed_m_s = t.speed_m_s;
   const WorldSpec world = build_world(*t.reach, t.generator_values, t.uav_radius_m, t.world_seed);
   CollisionChecker checker(world, t.uav_radius_m);
   std::unique_ptr<Planner> planner = make_planner(t.algorithm, t.planner_params);
@@ -98,7 +100,6 @@ ResultRow run_trial(const Trial& trial, bool keep_path, bool keep_tree) {
   } catch (const std::exception& e) {
     ResultRow row;
     fill_identity(trial, row);
-    if (trial.region) row.region = trial.region->name;
     row.status = "error";
     row.error = e.what();
     return row;
