@@ -43,3 +43,4 @@ add_test(NAME cli_kill_resume
 # Unwritable directories and a full disk: exit 1, rows intact and resumable.
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
+include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)

@@ -59,7 +59,7 @@ TEST_CASE("shards partition the trials round-robin", "[runner][shard]") {
   CHECK_THROWS_AS(parse_shard("2"), InputError);
 }
 
-TEST_CASE("--set and --seeds change the scenario and its identity", "[scenario][overrides]") {
+TEST_CASE("set and seeds overrides change the scenario and its identity", "[scenario][overrides]") {
   const std::string path = SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json";
   const Scenario plain = load_scenario(path);
   ScenarioOverrides o;

@@ -1,18 +1,238 @@
 #include "analysis/cli/analysis_commands.hpp"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "analysis/analysis_error.hpp"
+#include "analysis/columns.hpp"
+#include "analysis/compare/compare.hpp"
+#include "analysis/export/ompl_benchmark_log.hpp"
+#include "analysis/plot/plots.hpp"
+#include "analysis/report/report.hpp"
+#include "experiments/scenario/input_error.hpp"
 
 namespace sarbench {
 
-struct AnalysisCommands::State {
-  CLI::App* app = nullptr;
+namespace {
+
+// Thrown when the output cannot be written: exit code 1, not 2.
+struct OutputFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
-AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<State>()) { state_->app = &app; }
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw OutputFailure(path + ": cannot write");
+}
+
+std::vector<ResultsSet> load_all(const std::vector<std::string>& paths) {
+  std::vector<ResultsSet> sets;
+  for (const std::string& p : paths) sets.push_back(load_results(p));
+  return sets;
+}
+
+std::optional<std::vector<std::string>> optional_list(const std::vector<std::string>& v) {
+  if (v.empty()) return std::nullopt;
+  return v;
+}
+
+// "0.25" or "25%" as a fraction.
+double parse_fraction(const std::string& text, const std::string& option) {
+  std::string s = text;
+  const bool percent = !s.empty() && s.back() == '%';
+  if (percent) s.pop_back();
+  double v = 0.0;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v) || v < 0.0)
+    throw AnalysisInputError(option + ": \"" + text + "\" is not a non-negative number (e.g. 0.01 or 1%)");
+  return percent ? v / 100.0 : v;
+}
+
+}  // namespace
+
+struct AnalysisCommands::State {
+  CLI::App* app = nullptr;
+  CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *plot = nullptr;
+  CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr;
+
+  std::vector<std::string> inputs;
+  std::vector<std::string> by, metrics;
+  std::string format = "md";
+  std::string output;
+  // compare
+  std::string baseline, next;
+  std::vector<std::string> tolerances;
+  std::string timing_threshold = "0.25";
+  // export
+  std::string results;
+  // plot
+  std::uint64_t trial = 0;
+  std::string metric;
+  std::string x_metric = "iterations";
+  bool log_x = false;
+  PlotSize size;
+
+  int run_report();
+  int run_compare();
+  int run_export();
+  int run_plot();
+};
+
+AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.app = &app;
+
+  s.report = app.add_subcommand("report", "Summarise result sets per group (with reference values)");
+  s.report->add_option("results", s.inputs, "Results directories or results.csv files")->required();
+  s.report
+      ->add_option("--by", s.by, "Grouping columns, comma-separated (default: experiment, algorithm, swept parameters)")
+      ->delimiter(',');
+  s.report->add_option("--metrics", s.metrics, "Metric columns, comma-separated (default: all non-empty)")
+      ->delimiter(',');
+  s.report->add_option("--format", s.format, "md, latex, csv or json")
+      ->check(CLI::IsMember({"md", "latex", "csv", "json"}));
+  s.report->add_option("--output,-o", s.output, "Write to FILE instead of stdout");
+
+  s.compare = app.add_subcommand("compare", "Compare two result sets; exit 1 on a regression");
+  s.compare->add_option("baseline", s.baseline, "Baseline results")->required();
+  s.compare->add_option("new", s.next, "New results")->required();
+  s.compare->add_option("--metrics", s.metrics, "Metric columns, comma-separated (default: all)")->delimiter(',');
+  s.compare->add_option("--tolerance", s.tolerances,
+                        "METRIC=REL relative tolerance of a deterministic metric (repeatable)");
+  s.compare->add_option("--timing-threshold", s.timing_threshold,
+                        "Relative change of a timing median that counts as large (default 0.25; 25% also works)");
+  s.compare->add_option("--format", s.format, "md or json")->check(CLI::IsMember({"md", "json"}));
+  s.compare->add_option("--output,-o", s.output, "Write to FILE instead of stdout");
+
+  s.export_cmd = app.add_subcommand("export", "Export results to other tools' formats");
+  s.export_cmd->require_subcommand(1);
+  s.export_ompl =
+      s.export_cmd->add_subcommand("ompl", "OMPL benchmark log(s) for ompl_benchmark_statistics / Planner Arena");
+  s.export_ompl->add_option("results", s.results, "Results directory or results.csv")->required();
+  s.export_ompl->add_option("--out", s.output, "Output FILE.log (FILE-<experiment>.log when several)")->required();
+
+  s.plot = app.add_subcommand("plot", "Write an SVG figure");
+  s.plot->require_subcommand(1);
+  const auto common = [&](CLI::App* p) {
+    p->add_option("--out", s.output, "Output FILE.svg")->required();
+    p->add_option("--width", s.size.width, "Width in px (default 800)")->check(CLI::Range(300, 4000));
+    p->add_option("--height", s.size.height, "Height in px (default 500)")->check(CLI::Range(200, 4000));
+  };
+  s.plot_coverage =
+      s.plot->add_subcommand("coverage", "A coverage trial's path over its region (run with --save-paths)");
+  s.plot_coverage->add_option("results", s.results, "Results directory")->required();
+  s.plot_coverage->add_option("--trial", s.trial, "Trial index (default 0)");
+  common(s.plot_coverage);
+  s.plot_reach = s.plot->add_subcommand("reach", "A reach trial: obstacles, tree, path; top and side views");
+  s.plot_reach->add_option("results", s.results, "Results directory")->required();
+  s.plot_reach->add_option("--trial", s.trial, "Trial index (default 0)");
+  common(s.plot_reach);
+  s.plot_box = s.plot->add_subcommand("box", "Box plots of a metric by group");
+  s.plot_box->add_option("results", s.inputs, "Results directories or results.csv files")->required();
+  s.plot_box->add_option("--metric", s.metric, "Metric column")->required();
+  s.plot_box->add_option("--by", s.by, "Grouping columns, comma-separated")->delimiter(',');
+  common(s.plot_box);
+  s.plot_success = s.plot->add_subcommand("success", "Cumulative success rate per planner");
+  s.plot_success->add_option("results", s.inputs, "Results directories or results.csv files")->required();
+  s.plot_success->add_option("--x", s.x_metric, "iterations (default) or plan_time_ms")
+      ->check(CLI::IsMember({"iterations", "plan_time_ms"}));
+  s.plot_success->add_flag("--log-x", s.log_x, "Logarithmic x axis");
+  common(s.plot_success);
+}
+
 AnalysisCommands::~AnalysisCommands() = default;
 
-bool AnalysisCommands::selected() const { return false; }
+bool AnalysisCommands::selected() const {
+  const State& s = *state_;
+  return *s.report || *s.compare || *s.export_cmd || *s.plot;
+}
 
-int AnalysisCommands::run() { return 2; }
+int AnalysisCommands::run() {
+  State& s = *state_;
+  try {
+    if (*s.report) return s.run_report();
+    if (*s.compare) return s.run_compare();
+    if (*s.export_cmd) return s.run_export();
+    if (*s.plot) return s.run_plot();
+  } catch (const AnalysisInputError& e) {
+    std::cerr << "sarbench: error: " << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "sarbench: error: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputFailure& e) {
+    std::cerr << "sarbench: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
+
+int AnalysisCommands::State::run_report() {
+  const std::vector<ResultsSet> sets = load_all(inputs);
+  const Report r = build_report(sets, {optional_list(by), optional_list(metrics)});
+  std::string text;
+  if (format == "md")
+    text = render_report_markdown(r);
+  else if (format == "latex")
+    text = render_report_latex(r);
+  else if (format == "csv")
+    text = render_report_csv(r);
+  else
+    text = render_report_json(r);
+  write_output(output, text);
+  return 0;
+}
+
+int AnalysisCommands::State::run_compare() {
+  CompareOptions o;
+  o.metrics = optional_list(metrics);
+  for (const std::string& t : tolerances) {
+    const std::size_t eq = t.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw AnalysisInputError("--tolerance: \"" + t + "\" is not METRIC=REL (e.g. path_length_m=0.001)");
+    o.tolerance[t.substr(0, eq)] = parse_fraction(t.substr(eq + 1), "--tolerance " + t.substr(0, eq));
+  }
+  o.timing_threshold = parse_fraction(timing_threshold, "--timing-threshold");
+  const ResultsSet base = load_results(baseline);
+  const ResultsSet fresh = load_results(next);
+  const Comparison c = compare_results(base, fresh, o);
+  write_output(output, format == "json" ? render_comparison_json(c) : render_comparison_markdown(c));
+  return c.regression() ? 1 : 0;
+}
+
+int AnalysisCommands::State::run_export() {
+  const ResultsSet set = load_results(results);
+  const std::vector<OmplLog> logs = ompl_benchmark_logs(set);
+  for (const OmplLog& log : logs) {
+    const std::string path = ompl_log_path(output, log.experiment, logs.size() > 1);
+    write_output(path, log.text);
+    std::cerr << "sarbench: experiment " << log.experiment << ": OMPL benchmark log " << path << "\n";
+  }
+  return 0;
+}
+
+int AnalysisCommands::State::run_plot() {
+  std::string svg;
+  if (*plot_coverage)
+    svg = plot_coverage_svg(load_results(results), trial, size);
+  else if (*plot_reach)
+    svg = plot_reach_svg(load_results(results), trial, size);
+  else if (*plot_box)
+    svg = plot_box_svg(load_all(inputs), metric, optional_list(by), size);
+  else
+    svg = plot_success_svg(load_all(inputs), x_metric, log_x, size);
+  write_output(output, svg);
+  return 0;
+}
 
 }  // namespace sarbench

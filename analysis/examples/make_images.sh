@@ -1,0 +1,29 @@
+#!/bin/bash
+# Regenerates the README figures in this directory with the current build:
+# the four thesis coverage patterns and one RRT tree in the thesis world.
+# Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${1:-$root/build}
+sarbench=$(cd "$build" && pwd)/sarbench
+[ -x "$sarbench" ] || { echo "make_images.sh: no sarbench in $build (build it first)" >&2; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$sarbench" run "$root/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1
+"$sarbench" run "$root/scenarios/thesis_rrt.json" --out "$tmp/rrt" --force --save-paths --save-trees >/dev/null 2>&1
+
+# One figure per pattern, named after it (trial and algorithm from the CSV).
+tail -n +2 "$tmp/cov/results.csv" | cut -d, -f2,5 | while IFS=, read -r trial pattern; do
+  "$sarbench" plot coverage "$tmp/cov" --trial "$trial" --out "$here/coverage_$pattern.svg"
+  echo "$here/coverage_$pattern.svg"
+done
+# The first successful trial of our RRT (goal bias 0.05): a tree worth looking at.
+trial=$(awk -F, '$5 == "rrt" && $12 == "ok" { print $2; exit }' "$tmp/rrt/results.csv")
+"$sarbench" plot reach "$tmp/rrt" --trial "$trial" --out "$here/reach_rrt_tree.svg"
+echo "$here/reach_rrt_tree.svg"
+"$sarbench" plot success "$tmp/rrt" --log-x --out "$here/reach_success.svg"
+echo "$here/reach_success.svg"
+"$sarbench" plot box "$tmp/rrt" --metric path_length_m --out "$here/reach_path_length_box.svg"
+echo "$here/reach_path_length_box.svg"

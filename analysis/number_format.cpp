@@ -1,0 +1,50 @@
+#include "analysis/number_format.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/columns.hpp"
+
+namespace sarbench {
+
+std::string exact_number(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string fixed_number(double v, int decimals) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  std::string s(buf, res.ptr);
+  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // no "-0.0"
+  return s;
+}
+
+std::string display_number(double v, const std::string& column) {
+  if (!std::isfinite(v)) return "";
+  const std::string unit = column_unit(column);
+  int max_decimals = 2;
+  if (unit == "ms") max_decimals = 4;
+  if (is_count_metric(column) || unit.empty()) {
+    if (v == std::round(v)) return fixed_number(v, 0);
+    max_decimals = 1;
+  }
+  const double magnitude = std::abs(v) > 0.0 ? std::floor(std::log10(std::abs(v))) : 0.0;
+  int decimals = 3 - static_cast<int>(magnitude);
+  if (decimals < 0) decimals = 0;
+  if (decimals > max_decimals) decimals = max_decimals;
+  return fixed_number(v, decimals);
+}
+
+std::string signed_percent(double percent) {
+  if (!std::isfinite(percent)) return "";
+  std::string s = fixed_number(percent, 1);
+  if (s[0] != '-') s = "+" + s;
+  return s + " %";
+}
+
+}  // namespace sarbench

@@ -1,0 +1,111 @@
+// Coverage figure: the region, the pattern's path with direction arrows,
+// its turns, the start waypoint and home, a scale bar.
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/analysis_error.hpp"
+#include "analysis/number_format.hpp"
+#include "analysis/plot/plot_frame.hpp"
+#include "analysis/plot/plots.hpp"
+#include "analysis/plot/trial_artifacts.hpp"
+
+namespace sarbench {
+
+namespace {
+
+const std::string kPathColor = "#0072B2";
+const std::string kTurnColor = "#D55E00";
+const std::string kStartColor = "#009E73";
+const std::string kHomeColor = "#000000";
+const std::string kTransitColor = "#777777";
+
+// An arrowhead at (x, y) pointing along (dx, dy) (pixels).
+std::vector<Point2> arrow_head(double x, double y, double dx, double dy, double size) {
+  const double len = std::hypot(dx, dy);
+  const double ux = dx / len, uy = dy / len;
+  return {{x + ux * size, y + uy * size},
+          {x - ux * size * 0.6 - uy * size * 0.6, y - uy * size * 0.6 + ux * size * 0.6},
+          {x - ux * size * 0.6 + uy * size * 0.6, y - uy * size * 0.6 - ux * size * 0.6}};
+}
+
+bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double x1 = b.x - a.x, y1 = b.y - a.y, x2 = c.x - b.x, y2 = c.y - b.y;
+  const double cross = x1 * y2 - y1 * x2, dot = x1 * x2 + y1 * y2;
+  return std::abs(std::atan2(cross, dot)) > 1e-6;
+}
+
+}  // namespace
+
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size) {
+  const std::size_t row = find_trial_row(set, trial);
+  if (set.cell(row, "kind") != "coverage")
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + " is a " + set.cell(row, "kind") +
+                             " trial; use `sarbench plot reach`");
+  const RebuiltTrial rebuilt = rebuild_trial(set, trial);
+  const Trial& t = rebuilt.trial;
+  const std::vector<Vec3> path = read_trial_path(set, trial);
+  const double L = t.rectangle.length_m, B = t.rectangle.breadth_m;
+
+  const std::string title = t.algorithm + ", region " + t.region->name + " (" + exact_number(L) + " m x " +
+                            exact_number(B) + " m), sweep width " + exact_number(t.sweep_width_m) + " m, trial " +
+                            std::to_string(trial);
+  SvgDocument svg(size.width, size.height, title);
+  draw_title(svg, title);
+  std::size_t turns = 0;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
+  const std::vector<LegendEntry> legend = {
+      {LegendEntry::Symbol::line, "path (" + std::to_string(path.size()) + " waypoints)", kPathColor},
+      {LegendEntry::Symbol::arrow, "direction", kPathColor},
+      {LegendEntry::Symbol::dot, "turn (" + std::to_string(turns) + ")", kTurnColor},
+      {LegendEntry::Symbol::dot, "start", kStartColor},
+      {LegendEntry::Symbol::box, "home " + set.cell(row, "home"), kHomeColor},
+      {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
+      {LegendEntry::Symbol::box, "region", "#eef3f8"}};
+  const double legend_w = legend_width(legend);
+  const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
+  const double pad = 0.08 * std::max(L, B);
+  const auto [xs, ys] = equal_aspect_scales(-pad, L + pad, -pad, B + pad, area);
+  draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
+
+  svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")");
+  std::vector<Point2> px;
+  for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
+  if (!px.empty()) {
+    // Takeoff from home to the first waypoint and return from the last.
+    const std::string transit =
+        "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
+    svg.line(xs(t.home.x), ys(t.home.y), px.front().first, px.front().second, transit);
+    svg.line(px.back().first, px.back().second, xs(t.home.x), ys(t.home.y), transit);
+    svg.polyline(px, "fill=\"none\" stroke=\"" + kPathColor + R"(" stroke-width="2.5" stroke-linejoin="round")");
+  }
+  // One arrow per leg long enough to hold it; at most about 40.
+  const std::size_t legs = px.size() > 1 ? px.size() - 1 : 0;
+  const std::size_t every = std::max<std::size_t>(1, (legs + 39) / 40);
+  for (std::size_t i = 0; i < legs; i += every) {
+    const double dx = px[i + 1].first - px[i].first, dy = px[i + 1].second - px[i].second;
+    if (std::hypot(dx, dy) < 24) continue;
+    svg.polygon(arrow_head((px[i].first + px[i + 1].first) / 2, (px[i].second + px[i + 1].second) / 2, dx, dy, 7),
+                "fill=\"" + kPathColor + "\"");
+  }
+  for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    if (is_turn(path[i - 1], path[i], path[i + 1])) {
+      svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
+    }
+  if (!px.empty())
+    svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
+  svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
+  draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
+  draw_legend(svg, size.width - 10, area.top, legend);
+
+  // The row's figures under the legend.
+  const std::vector<std::string> stats = {
+      "path " + display_number(set.number(row, "path_length_m").value_or(NAN), "path_length_m") + " m",
+      "mission " + display_number(set.number(row, "mission_time_s").value_or(NAN), "mission_time_s") + " s",
+      "return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s"};
+  for (std::size_t i = 0; i < stats.size(); ++i)
+    svg.text(size.width - 10, area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i),
+             stats[i], R"(text-anchor="end" font-size="12")");
+  return svg.str();
+}
+
+}  // namespace sarbench

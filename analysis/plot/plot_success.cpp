@@ -1,0 +1,74 @@
+// Cumulative success: for each planner the share of all its trials that
+// reached the goal within x iterations (or milliseconds). Failed, timed-out
+// and errored trials stay in the denominator, so curves end at the success
+// rate.
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/analysis_error.hpp"
+#include "analysis/columns.hpp"
+#include "analysis/number_format.hpp"
+#include "analysis/plot/group_labels.hpp"
+#include "analysis/plot/plot_frame.hpp"
+#include "analysis/plot/plots.hpp"
+#include "analysis/report/group_summary.hpp"
+
+namespace sarbench {
+
+std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::string& x_metric, bool log_x,
+                             PlotSize size) {
+  const std::vector<RowRef> rows = all_rows(sets);
+  const std::vector<Section> sections = make_sections(rows, std::nullopt);
+  struct Curve {
+    std::string label;
+    std::vector<double> x;  // sorted values of the successful trials
+    std::size_t total;
+  };
+  std::vector<Curve> curves;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const LabelledGroup& g : label_groups(sections)) {
+    std::vector<double> x = ok_values(g.group->rows, x_metric);
+    if (log_x) x.erase(std::remove_if(x.begin(), x.end(), [](double v) { return !(v > 0); }), x.end());
+    const std::size_t total = g.group->rows.size();
+    if (x.empty() && g.group->rows.front().cell(x_metric).empty() && g.group->rows.front().cell("kind") != "reach")
+      continue;  // e.g. coverage trials have no iterations
+    std::sort(x.begin(), x.end());
+    for (double v : x) lo = std::min(lo, v), hi = std::max(hi, v);
+    curves.push_back({g.label, x, total});
+  }
+  if (curves.empty() || !std::isfinite(lo))
+    throw AnalysisInputError("plot success: no successful trial has a value of " + x_metric);
+
+  const std::string title = "Cumulative success rate against " + column_label(x_metric);
+  SvgDocument svg(size.width, size.height, title);
+  draw_title(svg, title);
+  double legend_w = 0;
+  for (const Curve& c : curves) legend_w = std::max(legend_w, text_width(c.label + " (100 %)", 12) + 44);
+  const PlotArea area{75, 40, static_cast<double>(size.width) - 20 - legend_w - 10,
+                      static_cast<double>(size.height) - 60};
+  const AxisScale xs =
+      (log_x ? AxisScale(lo, hi, area.left, area.right, true) : AxisScale(0, hi, area.left, area.right)).nice();
+  const AxisScale ys(0, 100, area.bottom, area.top);
+  draw_axes(svg, area, xs, ys, column_label(x_metric) + (log_x ? ", log scale" : ""), "trials solved (%)");
+
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Curve& c = curves[i];
+    const std::string color = palette_color(i);
+    const double n = static_cast<double>(c.total);
+    std::vector<Point2> pts = {{xs(xs.lo()), ys(0)}};
+    for (std::size_t k = 0; k < c.x.size(); ++k) {
+      const double px = xs(c.x[k]);
+      pts.push_back({px, pts.back().second});
+      pts.push_back({px, ys(100.0 * static_cast<double>(k + 1) / n)});
+    }
+    pts.push_back({xs(xs.hi()), pts.back().second});
+    svg.polyline(pts, "fill=\"none\" stroke=\"" + color + R"(" stroke-width="2")");
+    legend.push_back({LegendEntry::Symbol::line,
+                      c.label + " (" + fixed_number(100.0 * static_cast<double>(c.x.size()) / n, 0) + " %)", color});
+  }
+  draw_legend(svg, size.width - 10, area.top, legend);
+  return svg.str();
+}
+
+}  // namespace sarbench

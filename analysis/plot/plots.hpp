@@ -1,0 +1,32 @@
+#pragma once
+// `sarbench plot`: SVG figures written by sarbench itself (no plotting
+// library), deterministic byte for byte: fixed number formatting, no
+// timestamps, elements in data order.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/results_set.hpp"
+
+namespace sarbench {
+
+struct PlotSize {
+  int width = 800;
+  int height = 500;
+};
+
+// A coverage trial's path over its region (needs DIR/paths/<trial>.csv).
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size);
+// A reach trial: obstacles, tree (DIR/trees/<trial>.csv, optional) and path,
+// top (x-y) and side (x-z) views.
+std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size);
+// Box plots of a metric over the successful trials, one box per group.
+std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string& metric,
+                         const std::optional<std::vector<std::string>>& by, PlotSize size);
+// Cumulative success rate against a metric (iterations or plan_time_ms),
+// one curve per group (planner); failed trials count in the denominator.
+std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::string& x_metric, bool log_x,
+                             PlotSize size);
+
+}  // namespace sarbench

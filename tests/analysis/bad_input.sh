@@ -1,0 +1,59 @@
+#!/bin/bash
+# Bad input to the analysis subcommands: exit code 2, exactly one line on
+# stderr starting "sarbench: error:", nothing on stdout, no output file.
+# Usage: bad_input.sh SARBENCH SOURCE_DIR
+set -uo pipefail
+sarbench=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$sarbench" run "$src/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1 || exit 1
+good="$tmp/cov"
+
+mkdir -p "$tmp/empty" "$tmp/truncated" "$tmp/schema2" "$tmp/header" "$tmp/partial" "$tmp/nopaths"
+cp "$good/results.csv" "$good/manifest.json" "$tmp/nopaths/"
+: >"$tmp/empty/results.csv"
+head -c 300 "$good/results.csv" >"$tmp/truncated/results.csv"
+cp "$good/results.csv" "$tmp/schema2/"
+sed 's/"csv_schema_version": 1/"csv_schema_version": 2/' "$good/manifest.json" >"$tmp/schema2/manifest.json"
+sed '1s/path_length_m/path_m/' "$good/results.csv" >"$tmp/header/results.csv"
+cp "$good/results.csv" "$tmp/partial/results.csv.partial"
+
+fail=0
+expect_bad() {  # expect_bad DESCRIPTION EXPECTED_TEXT ARGS...
+  local what=$1 want=$2
+  shift 2
+  rm -f "$tmp/out.any"
+  "$sarbench" "$@" >"$tmp/stdout" 2>"$tmp/stderr"
+  local rc=$? lines
+  lines=$(wc -l <"$tmp/stderr")
+  if [ $rc -ne 2 ] || [ "$lines" -ne 1 ] || [ -s "$tmp/stdout" ] || [ -e "$tmp/out.any" ] ||
+     ! grep -q '^sarbench: error: ' "$tmp/stderr" || ! grep -qF -- "$want" "$tmp/stderr"; then
+    echo "FAIL: $what: exit $rc, $lines stderr line(s), wanted \"$want\":"
+    cat "$tmp/stderr"
+    fail=1
+  else
+    echo "ok: $what: $(cat "$tmp/stderr")"
+  fi
+}
+expect_bad "empty CSV" "empty file" report "$tmp/empty"
+expect_bad "truncated CSV" "truncated" report "$tmp/truncated"
+expect_bad "schema version 2" "csv_schema_version is 2" report "$tmp/schema2"
+expect_bad "different header" 'header column 16 is "path_m"' report "$tmp/header"
+expect_bad "unfinished run" "did not complete" report "$tmp/partial"
+expect_bad "missing directory" "no such file" report "$tmp/nothing"
+expect_bad "unknown --by column" 'unknown column "pattern"' report "$good" --by pattern
+expect_bad "unknown --metrics column" 'unknown column "path_lenght_m"' report "$good" --metrics path_lenght_m
+expect_bad "non-metric --metrics" "not a numeric metric" report "$good" --metrics region
+expect_bad "unknown format" "--format" report "$good" --format html
+expect_bad "compare: truncated new" "truncated" compare "$good" "$tmp/truncated"
+expect_bad "compare: bad tolerance" "is not METRIC=REL" compare "$good" "$good" --tolerance path_length_m
+expect_bad "compare: unknown tolerance metric" 'unknown column "lenght"' compare "$good" "$good" --tolerance lenght=0.1
+expect_bad "compare: negative threshold" "--timing-threshold" compare "$good" "$good" --timing-threshold -1
+expect_bad "export: coverage only" "no reach trials" export ompl "$good" --out "$tmp/out.any"
+expect_bad "plot: unknown trial" "no trial 99" plot coverage "$good" --trial 99 --out "$tmp/out.any"
+expect_bad "plot: no paths saved" "--save-paths" plot coverage "$tmp/nopaths" --trial 0 --out "$tmp/out.any"
+expect_bad "plot: width out of range" "--width" plot coverage "$good" --trial 0 --out "$tmp/out.any" --width 10
+expect_bad "plot: reach on coverage" "sarbench plot coverage" plot reach "$good" --trial 0 --out "$tmp/out.any"
+expect_bad "plot: box unknown metric" 'unknown column "speed"' plot box "$good" --metric speed --out "$tmp/out.any"
+exit $fail

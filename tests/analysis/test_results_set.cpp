@@ -1,0 +1,75 @@
+// Loading result sets: schema checks and one-line errors for bad input.
+#include <catch2/catch.hpp>
+
+#include "analysis/analysis_error.hpp"
+#include "analysis/results_set.hpp"
+#include "synthetic_results.hpp"
+
+using namespace sarbench;
+using namespace sarbench::test;
+
+namespace {
+test::Cells row(int trial) {
+  return {{"experiment", "e"},      {"trial", std::to_string(trial)}, {"seed", "1"},
+          {"kind", "coverage"},     {"algorithm", "parallel_line"},   {"status", "ok"},
+          {"path_length_m", "10.5"}};
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_results(path);
+  } catch (const AnalysisInputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("a results directory and a bare CSV file load") {
+  const std::string dir = write_results("load_ok", {row(0), row(1)});
+  const ResultsSet a = load_results(dir), b = load_results(dir + "/results.csv");
+  CHECK(a.table.rows.size() == 2);
+  CHECK(b.table.rows.size() == 2);
+  CHECK(a.number(1, "path_length_m") == 10.5);
+  CHECK_FALSE(a.number(1, "turns").has_value());
+  CHECK_FALSE(a.manifest.has_value());
+}
+
+TEST_CASE("empty, truncated and foreign CSV files are refused with one line") {
+  const auto dir = temp_dir("load_bad");
+  write_file(dir / "empty.csv", "");
+  CHECK_THAT(error_of((dir / "empty.csv").string()), Catch::Contains("empty file"));
+  const std::string full = csv_text({row(0), row(1)});
+  write_file(dir / "truncated.csv", full.substr(0, full.size() - 5));
+  CHECK_THAT(error_of((dir / "truncated.csv").string()), Catch::Contains("truncated"));
+  write_file(dir / "foreign.csv", "a,b,c\n1,2,3\n");
+  CHECK_THAT(error_of((dir / "foreign.csv").string()), Catch::Contains("header column 1 is \"a\""));
+  std::string extra;  // a newer schema with one more column
+  for (char c : full) extra += c == '\n' ? std::string(",x\n") : std::string(1, c);
+  write_file(dir / "extra.csv", extra);
+  CHECK_THAT(error_of((dir / "extra.csv").string()), Catch::Contains("expected the end of the header"));
+  CHECK_THAT(error_of((dir / "missing.csv").string()), Catch::Contains("no such file"));
+  for (const std::string& e : {error_of((dir / "empty.csv").string()), error_of((dir / "truncated.csv").string())})
+    CHECK(e.find('\n') == std::string::npos);
+}
+
+TEST_CASE("a manifest of another CSV schema version is refused") {
+  const std::string dir = write_results("load_schema", {row(0)});
+  write_file(std::filesystem::path(dir) / "manifest.json", R"({"csv_schema_version": 2, "scenario": {"text": "{}"}})");
+  CHECK_THAT(error_of(dir), Catch::Contains("csv_schema_version is 2"));
+  write_file(std::filesystem::path(dir) / "manifest.json", R"({"csv_schema_version": 1, "scenario": {"text": "{}"}})");
+  CHECK(error_of(dir).empty());
+}
+
+TEST_CASE("a cell that is not a number is reported with its row and column") {
+  Cells bad = row(0);
+  bad["path_length_m"] = "ten";
+  const ResultsSet s = load_results(write_results("load_nan", {bad}));
+  CHECK_THROWS_WITH(s.number(0, "path_length_m"), Catch::Contains("row 2, column path_length_m"));
+}
+
+TEST_CASE("unknown columns are named with the known ones") {
+  const ResultsSet s = load_results(write_results("load_cols", {row(0)}));
+  CHECK_NOTHROW(require_columns(s, {"algorithm", "turns"}, "--by"));
+  CHECK_THROWS_WITH(require_columns(s, {"algoritm"}, "--by"), Catch::StartsWith("--by: unknown column \"algoritm\""));
+}
