@@ -1,6 +1,7 @@
 // Reach-planning benchmarks: FCL queries, nearest-neighbour search, time per
-// planner iteration (our rrt vs OMPL's RRT under the same checker), and one
-// full solve of every planner in the thesis world.
+// planner iteration (our rrt vs OMPL's RRT under the same checker, then every
+// planner), and one full solve of every planner in the thesis world and in a
+// 1000-tree forest.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -147,21 +148,51 @@ BENCHMARK(BM_TreeIterations)
     ->Args({1, 1})
     ->Unit(benchmark::kMillisecond);
 
-// One full solve of the thesis scenario, default parameters, seeds cycling.
-void BM_ThesisSolve(benchmark::State& state) {
-  const std::string name = planner_names()[static_cast<std::size_t>(state.range(0))];
+// Every planner with its defaults, a fixed budget and a vanishing goal
+// tolerance: time per iteration as each planner counts iterations.
+// range(0): world; range(1): index into planner_names().
+void BM_PlannerIteration(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const WorldSpec& w = world_for(which);
+  const std::string name = planner_names()[static_cast<std::size_t>(state.range(1))];
   auto planner = make_planner(name);
   PlanRequest req;
-  req.start = kThesisStart;
-  req.goal = kThesisGoal;
+  req.start = which == 0 ? kThesisStart : Vec3{2, 2, 5};
+  req.goal = which == 0 ? kThesisGoal : Vec3{198, 198, 5};
+  req.goal_tolerance = 1e-9;
+  req.max_iterations = 2000;
+  req.time_limit_s = 60.0;
+  std::int64_t iterations = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    CollisionChecker checker(w, 1.0);
+    req.seed = seed++;
+    iterations += planner->plan(req, checker).iterations;
+  }
+  state.counters["time_per_iter"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(name + " " + world_name(which));
+}
+BENCHMARK(BM_PlannerIteration)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, 7, 1)})->Unit(benchmark::kMicrosecond);
+
+// One full solve, default parameters, seeds cycling. range(0): world;
+// range(1): index into planner_names().
+void BM_Solve(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const WorldSpec& w = world_for(which);
+  const std::string name = planner_names()[static_cast<std::size_t>(state.range(1))];
+  auto planner = make_planner(name);
+  PlanRequest req;
+  req.start = which == 0 ? kThesisStart : Vec3{2, 2, 5};
+  req.goal = which == 0 ? kThesisGoal : Vec3{198, 198, 5};
   req.goal_tolerance = kThesisGoalTolerance;
   req.max_iterations = 20000;
   req.time_limit_s = 10.0;
   std::int64_t iterations = 0, solved = 0, runs = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
-    CollisionChecker checker(thesis_world(), kThesisUavRadius);
-    req.seed = seed++ % 64;
+    CollisionChecker checker(w, kThesisUavRadius);
+    req.seed = seed++ % 64 + 1;
     const PlanResult r = planner->plan(req, checker);
     iterations += r.iterations;
     solved += r.status == PlanStatus::ok;
@@ -169,8 +200,8 @@ void BM_ThesisSolve(benchmark::State& state) {
   }
   state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(runs);
   state.counters["success"] = static_cast<double>(solved) / static_cast<double>(runs);
-  state.SetLabel(name);
+  state.SetLabel(name + " " + world_name(which));
 }
-BENCHMARK(BM_ThesisSolve)->DenseRange(0, 7)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Solve)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, 7, 1)})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

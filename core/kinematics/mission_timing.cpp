@@ -46,11 +46,13 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double
   const double altitude = waypoints.front().z;
   m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
 
-  std::vector<Vec3> flown;
-  flown.reserve(waypoints.size() + 1);
+  // Reused per thread: sweeps time millions of missions.
+  thread_local std::vector<Vec3> flown;
+  flown.clear();
   flown.push_back({home.x, home.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   m.pattern_s = traverse_time(flown, path_limits(p, mission_speed));
+  if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);  // keep no huge buffer
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
   const Vec3 last = waypoints.back();

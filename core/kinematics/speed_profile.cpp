@@ -51,23 +51,113 @@ double reachable_speed(double v0, double dist, double cap, double accel, double 
   return std::min(cap, v0 + std::max(0.0, dv));
 }
 
+namespace {
+
+// Distance of the ramps v_in -> vp -> v_out, increasing in vp.
+double ramp_distance(double vp, double v_in, double v_out, double accel, double jerk) {
+  return speed_change_distance(v_in, vp, accel, jerk) + speed_change_distance(vp, v_out, accel, jerk);
+}
+
+// d/dvp of one ramp's distance from v up to vp (vp > v).
+double ramp_slope(double v, double vp, double accel, double jerk) {
+  const double dv = vp - v;
+  if (jerk <= 0.0) return vp / accel;
+  if (dv >= accel * accel / jerk) return 0.5 * (dv / accel + accel / jerk) + 0.5 * (v + vp) / accel;
+  const double s = std::sqrt(dv / jerk);
+  return s > 0.0 ? s + (v + vp) / (2.0 * jerk * s) : std::numeric_limits<double>::infinity();
+}
+
+// Square root of the rise vp - v for ramps v -> vp -> v covering `length`
+// below the acceleration limit: 2 (v + vp) sqrt((vp - v) / j) = length, so
+// s = sqrt(vp - v) solves the depressed cubic s^3 + p s - c = 0. Cardano's
+// root in the form s = A - p / (3 A), which avoids one cancellation, then a
+// Newton step for the other (p large against c).
+double equal_ends_rise(double v, double length, double jerk) {
+  const double p = 2.0 * v;
+  const double c = 0.5 * length * std::sqrt(jerk);
+  const double big = std::cbrt(0.5 * c + std::sqrt(0.25 * c * c + p * p * p / 27.0));
+  double s = big - p / (3.0 * big);
+  s -= (s * s * s + p * s - c) / (3.0 * s * s + p);
+  return s;
+}
+
+// Peak speed vp in [max(v_in, v_out), cap] whose ramps cover exactly
+// `length`, given that the ramps to `cap` do not fit. The ramp distance is
+// quadratic in vp once both ramps reach the acceleration limit, a cubic in
+// sqrt(vp - v) for equal end speeds below it; otherwise it mixes square
+// roots, solved by Newton steps kept inside a shrinking bracket.
+double peak_speed(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+  const double lo = std::max(v_in, v_out);
+  if (ramp_distance(lo, v_in, v_out, accel, jerk) >= length) return lo;
+  if (jerk <= 0.0) return std::clamp(std::sqrt(accel * length + 0.5 * (v_in * v_in + v_out * v_out)), lo, cap);
+  const double knee = lo + accel * accel / jerk;  // both ramps at the acceleration limit above this
+  if (knee < cap && ramp_distance(knee, v_in, v_out, accel, jerk) <= length) {
+    // vp^2 / a + vp a / j + c = 0 with c <= 0; the cancellation-free root.
+    const double qb = accel / jerk;
+    const double qc = -(v_in * v_in + v_out * v_out) / (2.0 * accel) + (v_in + v_out) * accel / (2.0 * jerk) - length;
+    const double vp = -2.0 * qc / (qb + std::sqrt(qb * qb - 4.0 * qc / accel));
+    return std::clamp(vp, knee, cap);
+  }
+  const double top = std::min(knee, cap);
+  // With both ends at lo the peak has a closed form; otherwise it is an
+  // upper bound and the start for Newton (the lower end's ramp is longer).
+  const double u_equal = std::min(std::sqrt(top - lo), equal_ends_rise(lo, length, jerk));
+  if (v_in == v_out) return std::clamp(lo + u_equal * u_equal, lo, top);
+  // Newton steps in u = sqrt(vp - lo), kept inside the bracket [0, u_top]:
+  // the ramp from lo grows like sqrt(vp - lo), which has an infinite slope
+  // at lo, where the root often lies (the passes make a ramp use the whole
+  // segment); in u it is a cubic with a finite slope.
+  const double v_low = std::min(v_in, v_out);
+  const double root_j = std::sqrt(jerk);
+  auto f = [&](double u) { return ramp_distance(lo + u * u, v_in, v_out, accel, jerk) - length; };
+  double a = 0.0, b = std::sqrt(top - lo), u = u_equal;
+  double fa = f(a), fb = f(b);  // fa < 0 <= fb
+  for (int it = 0; it < 100; ++it) {
+    const double vp = lo + u * u;
+    const double fu = f(u);
+    if (fu == 0.0) return vp;
+    if (fu < 0.0) {
+      a = u;
+      fa = fu;
+    } else {
+      b = u;
+      fb = fu;
+    }
+    const double slope = (2.0 * lo + 3.0 * u * u) / root_j + 2.0 * u * ramp_slope(v_low, vp, accel, jerk);
+    double next = u - fu / slope;
+    // Outside the bracket: the secant through its ends, else bisection. The
+    // upper end is allowed: the root is often there up to rounding.
+    if (!(next > a && next <= b)) next = a - fa * (b - a) / (fb - fa);
+    if (!(next > a && next <= b)) next = 0.5 * (a + b);
+    if (std::fabs(next * next - u * u) <= 1e-15 * vp || (b - a) * (b + a) <= 1e-15 * vp) return lo + next * next;
+    u = next;
+  }
+  return lo + u * u;
+}
+
+}  // namespace
+
 double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk) {
   if (length <= 0.0) return 0.0;
-  auto ramps = [&](double vp) {
-    return speed_change_distance(v_in, vp, accel, jerk) + speed_change_distance(vp, v_out, accel, jerk);
-  };
   double peak = cap;
-  if (ramps(cap) > length) {
-    // Highest peak whose ramps fit: ramps() is increasing in the peak.
-    double lo = std::max(v_in, v_out), hi = cap;
-    for (int it = 0; it < 60 && hi - lo > 1e-12 * (1.0 + hi); ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (ramps(mid) <= length ? lo : hi) = mid;
+  double t_up = speed_change_time(v_in, cap, accel, jerk), t_down = speed_change_time(cap, v_out, accel, jerk);
+  // The same sum as ramp_distance(cap, ...), reusing the ramp times.
+  double ramps = 0.5 * (v_in + cap) * t_up + 0.5 * (cap + v_out) * t_down;
+  if (ramps > length) {
+    peak = peak_speed(length, v_in, v_out, cap, accel, jerk);
+    // Round down until the ramps fit: the cruise term then absorbs the
+    // rounding of a tiny peak - v, which the ramp times alone would not.
+    const double lo = std::max(v_in, v_out);
+    for (double step = 0.0; peak > lo && ramp_distance(peak, v_in, v_out, accel, jerk) > length;) {
+      step = step == 0.0 ? std::nextafter(peak, 0.0) - peak : 2.0 * step;
+      peak = std::max(lo, peak + step);
     }
-    peak = lo;
+    t_up = speed_change_time(v_in, peak, accel, jerk);
+    t_down = speed_change_time(peak, v_out, accel, jerk);
+    ramps = 0.5 * (v_in + peak) * t_up + 0.5 * (peak + v_out) * t_down;
   }
-  const double cruise = std::max(0.0, length - ramps(peak));
-  double t = speed_change_time(v_in, peak, accel, jerk) + speed_change_time(peak, v_out, accel, jerk);
+  const double cruise = std::max(0.0, length - ramps);
+  double t = t_up + t_down;
   if (cruise > 0.0) t += peak > 0.0 ? cruise / peak : std::numeric_limits<double>::infinity();
   return t;
 }
@@ -102,14 +192,20 @@ double corner_speed(double theta, double leg_cap, const PathLimits& limits) {
 }
 
 namespace {
-struct SegmentLimits {
-  double length, cap, accel, jerk;
+
+// A straight piece of the path with its limits; `dir` is the unit direction.
+struct Segment {
+  Vec3 from, dir;
+  double length, cap, accel;
 };
 
-SegmentLimits segment_limits(Vec3 a, Vec3 b, const PathLimits& l) {
+// `len` is |b - a|, already known to the caller.
+Segment make_segment(Vec3 a, Vec3 b, double len, const PathLimits& l) {
   const Vec3 d = b - a;
-  const double len = norm(d);
-  const double h = std::hypot(d.x, d.y) / len;  // horizontal share of the direction
+  const Vec3 dir = (1.0 / len) * d;
+  // Level segments, the bulk of a coverage pattern: h = 1, vz = 0.
+  if (d.z == 0.0) return {a, dir, len, l.speed_xy, l.accel_xy};
+  const double h = std::sqrt(d.x * d.x + d.y * d.y) / len;  // horizontal share of the direction
   const double vz = d.z / len;
   double cap = std::numeric_limits<double>::infinity();
   double accel = cap;
@@ -124,43 +220,94 @@ SegmentLimits segment_limits(Vec3 a, Vec3 b, const PathLimits& l) {
     cap = std::min(cap, l.descent_speed / -vz);
     accel = std::min(accel, l.accel_down / -vz);
   }
-  return {len, cap, accel, l.jerk};
+  return {a, dir, len, cap, accel};
 }
+
+// Speed limit at the vertex between `in` and `out` (which ends at `out_end`).
+double vertex_limit(const Segment& in, const Segment& out, Vec3 out_end, const PathLimits& l) {
+  const double cap = std::min(in.cap, out.cap);
+  // The projection model needs only the turn's cosine: the dot product of
+  // the unit directions, without the atan2 and cos of turn_angle.
+  if (l.corner_model == CornerModel::projection) return cap * std::clamp(dot(in.dir, out.dir), 0.0, 1.0);
+  return corner_speed(turn_angle(in.from, out.from, out_end), cap, l);
+}
+
+// Per-thread buffers: a coverage sweep times millions of paths, and fresh
+// vectors for each would cost more than the arithmetic on short ones.
+struct Scratch {
+  std::vector<Segment> seg;
+  std::vector<double> v;
+};
+
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// Very long paths leave their buffers behind only up to this many elements.
+constexpr std::size_t kKeepCapacity = 1 << 16;
+
+template <class T>
+void trim(std::vector<T>& buffer) {
+  if (buffer.capacity() > kKeepCapacity) std::vector<T>().swap(buffer);
+}
+
+// The time along `path`; v receives the speed at each distinct vertex.
+double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
+             std::vector<double>& v, std::vector<Segment>& seg) {
+  seg.clear();
+  // Zero-length segments are dropped: a vertex joins two real segments.
+  std::size_t distinct = 0;
+  Vec3 last{};
+  for (const Vec3& p : path) {
+    if (distinct > 0) {
+      const double len = distance(last, p);
+      if (!(len > 1e-12)) continue;
+      seg.push_back(make_segment(last, p, len, limits));
+    }
+    last = p;
+    ++distinct;
+  }
+  if (distinct < 2) {
+    v.assign(distinct, 0.0);
+    return 0.0;
+  }
+  const std::size_t n = distinct;
+  v.resize(n);
+  v[0] = std::min(v_start, seg[0].cap);
+  v[n - 1] = std::min(v_end, seg[n - 2].cap);
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    v[i] = vertex_limit(seg[i - 1], seg[i], i + 1 < n - 1 ? seg[i + 1].from : last, limits);
+  for (std::size_t i = 1; i < n; ++i) {
+    const Segment& s = seg[i - 1];
+    v[i] = std::min(v[i], reachable_speed(v[i - 1], s.length, s.cap, s.accel, limits.jerk));
+  }
+  for (std::size_t i = n - 1; i-- > 0;) {
+    const Segment& s = seg[i];
+    v[i] = std::min(v[i], reachable_speed(v[i + 1], s.length, s.cap, s.accel, limits.jerk));
+  }
+  double time = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    time += segment_time(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk);
+  return time;
+}
+
 }  // namespace
 
 TraverseResult traverse(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end) {
   TraverseResult result;
-  std::vector<Vec3> pts;
-  pts.reserve(path.size());
-  for (const Vec3& p : path)
-    if (pts.empty() || distance(pts.back(), p) > 1e-12) pts.push_back(p);
-  if (pts.size() < 2) {
-    result.vertex_speed.assign(pts.size(), 0.0);
-    return result;
-  }
-  const std::size_t n = pts.size();
-  std::vector<SegmentLimits> seg(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) seg[i] = segment_limits(pts[i], pts[i + 1], limits);
-
-  std::vector<double>& v = result.vertex_speed;
-  v.assign(n, 0.0);
-  v[0] = std::min(v_start, seg[0].cap);
-  v[n - 1] = std::min(v_end, seg[n - 2].cap);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double cap = std::min(seg[i - 1].cap, seg[i].cap);
-    v[i] = corner_speed(turn_angle(pts[i - 1], pts[i], pts[i + 1]), cap, limits);
-  }
-  for (std::size_t i = 1; i < n; ++i)
-    v[i] = std::min(v[i], reachable_speed(v[i - 1], seg[i - 1].length, seg[i - 1].cap, seg[i - 1].accel, seg[i - 1].jerk));
-  for (std::size_t i = n - 1; i-- > 0;)
-    v[i] = std::min(v[i], reachable_speed(v[i + 1], seg[i].length, seg[i].cap, seg[i].accel, seg[i].jerk));
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    result.time_s += segment_time(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, seg[i].jerk);
+  Scratch& s = scratch();
+  result.time_s = solve(path, limits, v_start, v_end, result.vertex_speed, s.seg);
+  trim(s.seg);
   return result;
 }
 
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits) {
-  return traverse(path, limits).time_s;
+  Scratch& s = scratch();
+  const double time = solve(path, limits, 0.0, 0.0, s.v, s.seg);
+  trim(s.seg);
+  trim(s.v);
+  return time;
 }
 
 }  // namespace sarbench
