@@ -20,14 +20,23 @@ double turn_angle(Vec3 a, Vec3 b, Vec3 c) {
 }
 
 int count_turns(const std::vector<Vec3>& path, double min_angle_rad) {
+  // angle(u, v) > a  <=>  u.v <= 0 (90 degrees or more, for a < 90) or
+  // |u x v| > tan(a) u.v: no atan2 per vertex, which matters in sweeps.
+  const double tan_min = std::tan(std::min(min_angle_rad, 1.5));
   int turns = 0;
-  // Skip zero-length segments so a repeated point neither hides nor adds a turn.
-  std::vector<Vec3> pts;
-  pts.reserve(path.size());
-  for (const Vec3& p : path)
-    if (pts.empty() || !(p == pts.back())) pts.push_back(p);
-  for (std::size_t i = 2; i < pts.size(); ++i)
-    if (turn_angle(pts[i - 2], pts[i - 1], pts[i]) > min_angle_rad) ++turns;
+  // Walk the distinct points so a repeated point neither hides nor adds a turn.
+  const Vec3* prev = nullptr;
+  const Vec3* cur = nullptr;
+  for (const Vec3& p : path) {
+    if (cur && p == *cur) continue;
+    if (prev) {
+      const Vec3 u = *cur - *prev, v = p - *cur;
+      const double d = dot(u, v);
+      if (d <= 0.0 || norm(cross(u, v)) > tan_min * d) ++turns;
+    }
+    prev = cur;
+    cur = &p;
+  }
   return turns;
 }
 

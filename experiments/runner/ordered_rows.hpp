@@ -39,6 +39,24 @@ class OrderedRows {
     return row;
   }
 
+  // Every row ready in order, waiting at most `timeout` for the first; the
+  // writer takes them in one lock instead of one lock a row.
+  std::size_t take_ready(std::vector<ResultRow>& out, std::chrono::milliseconds timeout, std::size_t max_rows) {
+    std::unique_lock lock(mu_);
+    if (!ready_.wait_for(lock, timeout, [&] { return slots_[next_ % slots_.size()].has_value() || aborted_; }))
+      return 0;
+    std::size_t n = 0;
+    for (; n < max_rows; ++n) {
+      auto& slot = slots_[next_ % slots_.size()];
+      if (!slot) break;
+      out.push_back(std::move(*slot));
+      slot.reset();
+      ++next_;
+    }
+    if (n) space_.notify_all();
+    return n;
+  }
+
   // Wakes and releases every blocked worker.
   void abort() {
     std::lock_guard lock(mu_);

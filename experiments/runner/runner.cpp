@@ -169,6 +169,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   std::uint64_t failures = stats.trials - stats.ok;
   auto last_flush = std::chrono::steady_clock::now();
   bool interrupted = false, abandoned = false;
+  std::vector<ResultRow> batch;
   auto finish_manifest = [&](const std::string& status, const std::string& error) {
     info.end_time = utc_now_iso8601();
     info.status = status;
@@ -186,17 +187,16 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         abandoned = true;
         break;
       }
-      std::optional<ResultRow> row = rows.take_for(std::chrono::milliseconds(100));
-      if (!row && stop && finished_workers == jobs) {
+      batch.clear();
+      if (!rows.take_ready(batch, std::chrono::milliseconds(100), 4096) && stop && finished_workers == jobs) {
         // Workers are gone: whatever is not in the slots now never will be.
-        row = rows.take_for(std::chrono::milliseconds(0));
-        if (!row) break;
+        if (!rows.take_ready(batch, std::chrono::milliseconds(0), 4096)) break;
       }
-      if (row) {
-        csv.append(row->csv_line);
-        summary.add(*row);
-        tally(stats, *row);
-        if (row->status != "ok") ++failures;
+      for (const ResultRow& row : batch) {
+        csv.append(row.csv_line);
+        summary.add(row);
+        tally(stats, row);
+        if (row.status != "ok") ++failures;
         ++done;
       }
       const auto now = std::chrono::steady_clock::now();

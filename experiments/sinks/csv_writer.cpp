@@ -38,16 +38,28 @@ std::string format_double(double v) {
 }
 
 namespace {
+// Numbers go straight into the line through to_chars: no temporary strings.
+template <class T>
+void append_number(std::string& line, T v) {
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(v)) {
+      line += format_double(v);
+      return;
+    }
+  }
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  line.append(buf, res.ptr);
+}
 template <class T>
 void put(std::string& line, const std::optional<T>& v) {
   line += ',';
-  if (!v) return;
-  if constexpr (std::is_floating_point_v<T>) line += format_double(*v);
-  else line += std::to_string(*v);
+  if (v) append_number(line, *v);
 }
 void put(std::string& line, const std::string& s) {
   line += ',';
-  line += csv_escape(s);
+  if (s.find_first_of(",\"\r\n") == std::string::npos) line += s;
+  else line += csv_escape(s);
 }
 }  // namespace
 
@@ -61,9 +73,13 @@ std::string csv_header_line() {
 }
 
 std::string csv_row_line(const ResultRow& r) {
-  std::string line = csv_escape(r.experiment);
-  line += ',' + std::to_string(r.trial);
-  line += ',' + std::to_string(r.seed);
+  std::string line;
+  line.reserve(256);
+  line += csv_escape(r.experiment);
+  line += ',';
+  append_number(line, r.trial);
+  line += ',';
+  append_number(line, r.seed);
   put(line, r.kind);
   put(line, r.algorithm);
   put(line, r.region);
@@ -82,7 +98,8 @@ std::string csv_row_line(const ResultRow& r) {
   put(line, r.rtl_time_s);
   put(line, r.flight_time_s);
   put(line, std::optional<double>(r.plan_time_ms));
-  line += ',' + std::to_string(r.seed_index);
+  line += ',';
+  append_number(line, r.seed_index);
   put(line, r.profile);
   put(line, r.home);
   put(line, r.params);
