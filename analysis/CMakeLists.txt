@@ -2,7 +2,6 @@
 # the CLI subcommands that reach them. No FCL or OMPL headers here: the
 # reach plot rebuilds a trial's world through sarbench_experiments.
 add_library(sarbench_analysis STATIC
-  results_table.cpp
   results_set.cpp
   columns.cpp
   statistics.cpp

@@ -31,7 +31,7 @@ TEST_CASE("a minimal scenario parses with defaults", "[scenario]") {
   CHECK(s.name == "t");
   CHECK(s.seed == 3);
   REQUIRE(s.experiments.size() == 1);
-  CHECK(s.experiments[0].vehicle.base.name == "px4_iris_sitl");
+  CHECK(s.experiments[0].vehicle.bases.at(0).name == "px4_iris_sitl");
   CHECK(TrialSpace(s).size() == 1);
 }
 
@@ -88,4 +88,29 @@ TEST_CASE("validation errors name the JSON pointer and the problem", "[scenario]
              Catch::Contains("/experiments/0/sweep_width_m") && Catch::Contains("finite"));
   CHECK_THAT(error_of("{\"format_version\": 1,\n  \"name\": \"t\",, }"), Catch::Contains("line 2, column"));
   CHECK_THAT(error_of(R"({"format_version": 2, "name": "t", "experiments": []})"), Catch::Contains("/format_version"));
+}
+
+TEST_CASE("vehicle presets and corner models are named sweep axes", "[scenario][sweep]") {
+  const Scenario s = parse_scenario(
+      R"({"format_version": 1, "name": "t", "experiments": [{"kind": "coverage",
+        "regions": [{"name": "r", "length_m": 300, "breadth_m": 100}], "sweep_width_m": 10, "altitude_m": 25,
+        "speed_m_s": 10, "patterns": ["parallel_line"]}],
+        "vehicle": {"profile": ["px4_iris_sitl", "ideal_point_mass"], "overrides": {"corner_model": ["projection", "stop"]}}})",
+      "s.json");
+  const TrialSpace space(s);
+  REQUIRE(space.size() == 4);
+  std::set<std::string> labels;
+  for (std::uint64_t i = 0; i < space.size(); ++i) {
+    const Trial t = space.trial(i);
+    labels.insert(t.params);
+    CHECK_THAT(t.params, Catch::Contains("profile=" + t.profile.name));
+    CHECK_THAT(t.params, Catch::Contains(std::string("corner_model=") + std::string(corner_model_name(t.profile.corner_model))));
+  }
+  CHECK(labels.size() == 4);
+  CHECK_THAT(error_of(R"({"format_version": 1, "name": "t", "vehicle": {"profile": ["px4_iris_sitl", "px4_iris_sitll"]},
+      "experiments": []})"),
+             Catch::Contains("/vehicle/profile/1") && Catch::Contains("did you mean \"px4_iris_sitl\""));
+  CHECK_THAT(error_of(R"({"format_version": 1, "name": "t", "vehicle": {"overrides": {"corner_model": ["stop", "stop"]}},
+      "experiments": []})"),
+             Catch::Contains("/vehicle/overrides/corner_model/1") && Catch::Contains("listed twice"));
 }

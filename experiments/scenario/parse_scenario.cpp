@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -99,28 +100,64 @@ HomeSpec read_home(const JsonReader& r) {
 VehicleSpec read_vehicle(const JsonReader& r) {
   r.allow_keys({"profile", "overrides"});
   VehicleSpec v;
-  std::string preset(kDefaultProfile);
+  // Presets and corner models are named parameters: a list is a sweep axis.
+  std::vector<std::string> presets = {std::string(kDefaultProfile)};
   if (auto p = r.find("profile")) {
-    preset = p->as_string();
-    if (!find_profile(preset))
-      p->fail("unknown profile \"" + preset + "\"; known profiles: " + join(profile_names()));
+    presets = p->as_string_list();
+    if (presets.empty()) p->fail("expected a profile name or a non-empty list of them");
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+      const JsonReader item = p->value().is_array() ? p->at(i) : *p;
+      if (!find_profile(presets[i])) {
+        const std::string hint = closest_match(presets[i], profile_names());
+        item.fail("unknown profile \"" + presets[i] + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                  "; known profiles: " + join(profile_names()));
+      }
+      if (std::find(presets.begin(), presets.begin() + static_cast<std::ptrdiff_t>(i), presets[i]) !=
+          presets.begin() + static_cast<std::ptrdiff_t>(i))
+        item.fail("profile \"" + presets[i] + "\" is listed twice");
+    }
   }
-  v.base = *find_profile(preset);
+  std::vector<std::optional<CornerModel>> models = {std::nullopt};
   if (auto o = r.find("overrides")) {
     o->expect_object();
+    if (auto cm = o->find("corner_model")) {
+      models.clear();
+      const std::vector<std::string> names = cm->as_string_list();
+      if (names.empty()) cm->fail("expected a corner model or a non-empty list of them");
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        const auto model = parse_corner_model(names[i]);
+        const JsonReader item = cm->value().is_array() ? cm->at(i) : *cm;
+        if (!model) item.fail("unknown corner model \"" + names[i] + "\"; known: projection, acceptance_radius, stop");
+        if (std::find(models.begin(), models.end(), model) != models.end())
+          item.fail("corner model \"" + names[i] + "\" is listed twice");
+        models.push_back(model);
+      }
+    }
+  }
+  for (const std::string& preset : presets)
+    for (const auto& model : models) {
+      VehicleProfile base = *find_profile(preset);
+      std::string label;
+      if (presets.size() > 1) label = "profile=" + preset;
+      if (model) {
+        base.corner_model = *model;
+        if (models.size() > 1) {
+          if (!label.empty()) label += ';';
+          label += "corner_model=";
+          label += corner_model_name(*model);
+        }
+      }
+      v.bases.push_back(std::move(base));
+      v.labels.push_back(std::move(label));
+    }
+  if (auto o = r.find("overrides")) {
     std::vector<std::string> names;
     for (const ProfileParameter& p : profile_parameters()) names.emplace_back(p.name);
     names.emplace_back("corner_model");
     o->allow_keys(names);
     for (auto it = o->value().begin(); it != o->value().end(); ++it) {
       const JsonReader item = o->at(it.key());
-      if (it.key() == "corner_model") {
-        const std::string m = item.as_string();
-        const auto model = parse_corner_model(m);
-        if (!model) item.fail("unknown corner model \"" + m + "\"; known: projection, acceptance_radius, stop");
-        v.base.corner_model = *model;
-        continue;
-      }
+      if (it.key() == "corner_model") continue;  // handled above
       const ProfileParameter* param = find_profile_parameter(it.key());
       // Jerk 0 switches the jerk limit off and landing time may be 0;
       // everything else is a speed, acceleration or altitude and must be positive.
@@ -261,7 +298,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (auto d = root.find("description")) s.description = d->as_string();
   s.seed = root.has("seed") ? root.at("seed").as_seed() : 0;
   VehicleSpec vehicle;
-  vehicle.base = *find_profile(kDefaultProfile);
+  vehicle.bases = {*find_profile(kDefaultProfile)};
+  vehicle.labels = {""};
   if (auto v = root.find("vehicle")) vehicle = read_vehicle(*v);
 
   const JsonReader exps = root.at("experiments");

@@ -42,8 +42,11 @@ struct ProfileOverride {
   std::vector<double> values;
 };
 
+// The vehicle of an experiment: one or more presets (a named sweep axis,
+// also over corner models), then swept numeric overrides.
 struct VehicleSpec {
-  VehicleProfile base;  // preset with non-numeric overrides applied
+  std::vector<VehicleProfile> bases;  // presets with the corner model applied
+  std::vector<std::string> labels;    // per base: "profile=..;corner_model=.." when swept, else ""
   std::vector<ProfileOverride> overrides;
 };
 

@@ -46,6 +46,7 @@ TrialSpace::TrialSpace(const Scenario& scenario) : scenario_(&scenario) {
       b.radix.push_back(r.goal_tolerance_m.size());
       b.radix.push_back(r.uav_radius_m.size());
       b.radix.push_back(r.speed_m_s.size());
+      b.radix.push_back(e.vehicle.bases.size());
       for (const ProfileOverride& o : e.vehicle.overrides) b.radix.push_back(o.values.size());
       std::uint64_t configs = 0;
       for (const PlannerSpec& p : r.planners) configs += p.configurations();
@@ -56,6 +57,7 @@ TrialSpace::TrialSpace(const Scenario& scenario) : scenario_(&scenario) {
       b.radix.push_back(c.sweep_width_m.size());
       b.radix.push_back(c.altitude_m.size());
       b.radix.push_back(c.speed_m_s.size());
+      b.radix.push_back(e.vehicle.bases.size());
       for (const ProfileOverride& o : e.vehicle.overrides) b.radix.push_back(o.values.size());
       b.radix.push_back(c.patterns.size());
     }
@@ -80,6 +82,7 @@ std::vector<SweepAxis> TrialSpace::axes() const {
       out.push_back({e.name, "goal_tolerance_m", r.goal_tolerance_m.size()});
       out.push_back({e.name, "uav_radius_m", r.uav_radius_m.size()});
       out.push_back({e.name, "speed_m_s", r.speed_m_s.size()});
+      out.push_back({e.name, "vehicle.profile x corner_model", e.vehicle.bases.size()});
       for (const ProfileOverride& o : e.vehicle.overrides)
         out.push_back({e.name, "vehicle." + std::string(o.parameter->name), o.values.size()});
       out.push_back({e.name, "planner configurations", b.radix[b.radix.size() - 2]});
@@ -91,6 +94,7 @@ std::vector<SweepAxis> TrialSpace::axes() const {
     out.push_back({e.name, "sweep_width_m", c.sweep_width_m.size()});
     out.push_back({e.name, "altitude_m", c.altitude_m.size()});
     out.push_back({e.name, "speed_m_s", c.speed_m_s.size()});
+    out.push_back({e.name, "vehicle.profile x corner_model", e.vehicle.bases.size()});
     for (const ProfileOverride& o : e.vehicle.overrides)
       out.push_back({e.name, "vehicle." + std::string(o.parameter->name), o.values.size()});
     out.push_back({e.name, "patterns", c.patterns.size()});
@@ -119,7 +123,9 @@ Trial TrialSpace::reach_trial(Trial t, const std::vector<std::uint64_t>& digit) 
   t.goal_tolerance_m = r.goal_tolerance_m[digit[k++]];
   t.uav_radius_m = r.uav_radius_m[digit[k++]];
   t.speed_m_s = r.speed_m_s[digit[k++]];
-  t.profile = e.vehicle.base;
+  const std::uint64_t vb = digit[k++];
+  t.profile = e.vehicle.bases[vb];
+  if (!e.vehicle.labels[vb].empty()) t.params += (t.params.empty() ? "" : ";") + e.vehicle.labels[vb];
   for (const ProfileOverride& o : e.vehicle.overrides) {
     const double v = o.values[digit[k++]];
     t.profile.*(o.parameter->field) = v;
@@ -208,8 +214,10 @@ Trial TrialSpace::trial(std::uint64_t index) const {
   t.sweep_width_m = c.sweep_width_m[digit[1]];
   t.altitude_m = c.altitude_m[digit[2]];
   t.speed_m_s = c.speed_m_s[digit[3]];
-  t.profile = e.vehicle.base;
-  std::size_t k = 4;
+  const std::uint64_t vb = digit[4];
+  t.profile = e.vehicle.bases[vb];
+  t.params = e.vehicle.labels[vb];
+  std::size_t k = 5;
   for (const ProfileOverride& o : e.vehicle.overrides) {
     const double v = o.values[digit[k++]];
     t.profile.*(o.parameter->field) = v;
