@@ -3,7 +3,8 @@
 
 Figures are medians over repetitions, divided by BM_Calibration from the
 same program run, so that a faster or busier machine scales them all alike.
-A figure that grows by more than the threshold (default 50 %) over the
+A figure that grows by more than the threshold (default 30 %; CI passes
+--threshold 0.5, see .ci/run) over the
 committed baseline fails the check, as does a benchmark missing from the new
 run; new benchmarks are reported for information. `run` repeats the
 selection (up to --attempts times) while it fails and keeps each figure's
@@ -28,7 +29,7 @@ import tempfile
 
 CALIBRATION = "BM_Calibration"
 BASELINE_FORMAT = "sarbench-bench-baseline"
-DEFAULT_THRESHOLD = 0.50
+DEFAULT_THRESHOLD = 0.30
 
 # The CI selection: short, single-threaded, CPU-bound benchmarks of our own
 # code (no file I/O, no thread hand-offs, no OMPL internals, nothing whose
