@@ -21,7 +21,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "core/planners/goal_connection.hpp"
-#include "core/planners/plan_limits.hpp"
+#include "core/planners/plan_bookkeeping.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
 
@@ -132,19 +132,12 @@ enum class StopReason { none, iterations, time };
 PlanResult OmplPlanner::plan(const PlanRequest& request, CollisionChecker& checker) {
   silence_ompl();
   const std::lock_guard<std::mutex> lock(ompl_mutex());
-  const PlanLimits limits(request);
-  const std::int64_t checks_before = checker.collision_checks();
+  PlanBookkeeping book(request, checker, std::numeric_limits<double>::quiet_NaN());
+  const PlanLimits& limits = book.limits;
+  PlanResult& result = book.result;
   const std::int64_t motions_before = checker.motion_checks();
-
-  PlanResult result;
-  result.walk_length_m = std::numeric_limits<double>::quiet_NaN();
-  auto finish = [&](PlanStatus status) {
-    result.status = status;
-    result.collision_checks = checker.collision_checks() - checks_before;
-    result.plan_time_ms = limits.elapsed_ms();
-    return result;
-  };
-  if (!checker.point_valid(request.start) || !checker.point_valid(request.goal)) return finish(PlanStatus::failed);
+  auto finish = [&](PlanStatus status) { return book.finish(status); };
+  if (!book.endpoints_valid(request)) return finish(PlanStatus::failed);
 
   // Before any OMPL object exists: every RNG created from here on draws its
   // seed from the freshly restarted generator, in a fixed order.

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "core/planners/goal_connection.hpp"
-#include "core/planners/plan_limits.hpp"
+#include "core/planners/plan_bookkeeping.hpp"
 #include "core/planners/search_tree.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
@@ -11,17 +11,11 @@
 namespace sarbench {
 
 PlanResult RrtPlanner::plan(const PlanRequest& request, CollisionChecker& checker) {
-  const PlanLimits limits(request);
-  const std::int64_t checks_before = checker.collision_checks();
-  PlanResult result;
-  result.walk_length_m = std::numeric_limits<double>::quiet_NaN();
-  auto finish = [&](PlanStatus status) {
-    result.status = status;
-    result.collision_checks = checker.collision_checks() - checks_before;
-    result.plan_time_ms = limits.elapsed_ms();
-    return result;
-  };
-  if (!checker.point_valid(request.start) || !checker.point_valid(request.goal)) return finish(PlanStatus::failed);
+  PlanBookkeeping book(request, checker, std::numeric_limits<double>::quiet_NaN());
+  const PlanLimits& limits = book.limits;
+  PlanResult& result = book.result;
+  auto finish = [&](PlanStatus status) { return book.finish(status); };
+  if (!book.endpoints_valid(request)) return finish(PlanStatus::failed);
 
   const Vec3 lo = checker.world().bounds_min;
   const Vec3 hi = checker.world().bounds_max;

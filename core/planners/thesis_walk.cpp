@@ -6,7 +6,7 @@
 
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/move_vectors.hpp"
-#include "core/planners/plan_limits.hpp"
+#include "core/planners/plan_bookkeeping.hpp"
 #include "core/planners/search_tree.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
@@ -75,17 +75,11 @@ class MoveMaker {
 }  // namespace
 
 PlanResult run_thesis_walk(const ThesisWalkConfig& config, const PlanRequest& request, CollisionChecker& checker) {
-  const PlanLimits limits(request);
-  const std::int64_t checks_before = checker.collision_checks();
-  PlanResult result;
-  result.walk_length_m = 0.0;
-  auto finish = [&](PlanStatus status) {
-    result.status = status;
-    result.collision_checks = checker.collision_checks() - checks_before;
-    result.plan_time_ms = limits.elapsed_ms();
-    return result;
-  };
-  if (!checker.point_valid(request.start) || !checker.point_valid(request.goal)) return finish(PlanStatus::failed);
+  PlanBookkeeping book(request, checker, 0.0);
+  const PlanLimits& limits = book.limits;
+  PlanResult& result = book.result;
+  auto finish = [&](PlanStatus status) { return book.finish(status); };
+  if (!book.endpoints_valid(request)) return finish(PlanStatus::failed);
 
   const MoveMaker moves(checker.world(), config.step);
   SearchTree tree(request.start);

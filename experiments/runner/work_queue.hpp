@@ -30,7 +30,7 @@ class WorkQueue {
 
   // Next chunk for worker `w`, its own or stolen; nullopt when all are taken.
   std::optional<Range> next(unsigned w) {
-    if (auto r = pop(w, w)) return r;
+    if (auto r = pop(w)) return r;
     // Steal from whoever has the most left.
     for (;;) {
       unsigned victim = w;
@@ -44,7 +44,7 @@ class WorkQueue {
         }
       }
       if (most == 0) return std::nullopt;
-      if (auto r = pop(victim, victim)) return r;
+      if (auto r = pop(victim)) return r;
     }
   }
 
@@ -54,7 +54,7 @@ class WorkQueue {
     std::uint64_t next = 0, count = 0;
   };
 
-  std::optional<Range> pop(unsigned owner, unsigned /*taker*/) {
+  std::optional<Range> pop(unsigned owner) {
     Owner& o = owners_[owner];
     std::uint64_t k;
     {

@@ -251,27 +251,28 @@ bool JsonReader::as_bool() const {
   return value_->get<bool>();
 }
 
-std::vector<double> JsonReader::as_number_list() const {
-  std::vector<double> out;
-  if (value_->is_array()) {
-    if (value_->empty()) fail("expected a number or a non-empty list of numbers, got an empty list");
-    for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).as_number());
-    return out;
+namespace {
+// A number or a non-empty array of numbers, each element read by `one` so
+// that an error names the element's own pointer.
+template <class ReadOne>
+std::vector<double> read_list(const JsonReader& r, ReadOne one) {
+  if (!r.value().is_array()) {
+    if (!r.value().is_number()) r.fail("expected a number or a list of numbers, got " + r.type_name());
+    return {one(r)};
   }
-  if (!value_->is_number()) fail("expected a number or a list of numbers, got " + type_name());
-  out.push_back(as_number());
+  if (r.value().empty()) r.fail("expected a number or a non-empty list of numbers, got an empty list");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < r.value().size(); ++i) out.push_back(one(r.at(i)));
   return out;
+}
+}  // namespace
+
+std::vector<double> JsonReader::as_number_list() const {
+  return read_list(*this, [](const JsonReader& e) { return e.as_number(); });
 }
 
 std::vector<double> JsonReader::as_positive_list() const {
-  if (value_->is_array()) {
-    std::vector<double> out;
-    if (value_->empty()) fail("expected a number or a non-empty list of numbers, got an empty list");
-    for (std::size_t i = 0; i < value_->size(); ++i) out.push_back(at(i).as_positive());
-    return out;
-  }
-  if (!value_->is_number()) fail("expected a number or a list of numbers, got " + type_name());
-  return {as_positive()};
+  return read_list(*this, [](const JsonReader& e) { return e.as_positive(); });
 }
 
 std::vector<std::string> JsonReader::as_string_list() const {

@@ -18,14 +18,22 @@ const std::vector<std::string>& result_columns() {
 
 bool is_timing_column(const std::string& name) { return name == "plan_time_ms"; }
 
-std::string csv_escape(const std::string& field) {
-  if (field.find_first_of(",\"\r\n") == std::string::npos) return field;
-  std::string out = "\"";
+void append_csv_field(std::string& out, const std::string& field) {
+  if (field.find_first_of(",\"\r\n") == std::string::npos) {
+    out += field;
+    return;
+  }
+  out += '"';
   for (char c : field) {
     if (c == '"') out += '"';
     out += c;
   }
   out += '"';
+}
+
+std::string csv_escape(const std::string& field) {
+  std::string out;
+  append_csv_field(out, field);
   return out;
 }
 
@@ -58,8 +66,7 @@ void put(std::string& line, const std::optional<T>& v) {
 }
 void put(std::string& line, const std::string& s) {
   line += ',';
-  if (s.find_first_of(",\"\r\n") == std::string::npos) line += s;
-  else line += csv_escape(s);
+  append_csv_field(line, s);
 }
 }  // namespace
 
@@ -75,7 +82,7 @@ std::string csv_header_line() {
 std::string csv_row_line(const ResultRow& r) {
   std::string line;
   line.reserve(256);
-  line += csv_escape(r.experiment);
+  append_csv_field(line, r.experiment);
   line += ',';
   append_number(line, r.trial);
   line += ',';

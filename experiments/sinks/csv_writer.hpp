@@ -9,6 +9,8 @@
 namespace sarbench {
 
 std::string csv_escape(const std::string& field);
+// Appends the field, quoted only when it must be (a row is built in place).
+void append_csv_field(std::string& out, const std::string& field);
 std::string format_double(double v);
 std::string csv_header_line();
 std::string csv_row_line(const ResultRow& row);
