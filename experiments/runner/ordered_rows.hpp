@@ -27,18 +27,6 @@ class OrderedRows {
     return true;
   }
 
-  // The next row in order, waiting at most `timeout`; nullopt if none yet.
-  std::optional<ResultRow> take_for(std::chrono::milliseconds timeout) {
-    std::unique_lock lock(mu_);
-    auto& slot = slots_[next_ % slots_.size()];
-    if (!ready_.wait_for(lock, timeout, [&] { return slot.has_value() || aborted_; }) || !slot) return std::nullopt;
-    std::optional<ResultRow> row = std::move(slot);
-    slot.reset();
-    ++next_;
-    space_.notify_all();
-    return row;
-  }
-
   // Every row ready in order, waiting at most `timeout` for the first; the
   // writer takes them in one lock instead of one lock a row.
   std::size_t take_ready(std::vector<ResultRow>& out, std::chrono::milliseconds timeout, std::size_t max_rows) {
@@ -63,11 +51,6 @@ class OrderedRows {
     aborted_ = true;
     space_.notify_all();
     ready_.notify_all();
-  }
-
-  std::uint64_t next_index() {
-    std::lock_guard lock(mu_);
-    return next_;
   }
 
  private:
