@@ -50,9 +50,25 @@ if(NOT SARBENCH_GIT_COMMIT)
   set(SARBENCH_GIT_COMMIT "unknown")
 endif()
 
+# Each library exposes only its own folder to its dependants: the sources
+# include "core/...", "experiments/..." from the repository root, but a
+# target sees a folder only through a per-library include root holding a
+# link to it. An include of a library the target does not link (analysis
+# reaching into experiments, say) then fails to compile.
+function(sarbench_expose_headers target folder)
+  set(root ${CMAKE_BINARY_DIR}/include_roots/${folder})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>)
+endfunction()
+
 add_subdirectory(core)
+add_subdirectory(result_format)
 add_subdirectory(experiments)
 add_subdirectory(analysis)
+add_subdirectory(app)
 
 if(SARBENCH_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,6 @@
-# Reading result CSVs back; reports, comparisons, exports and plots, and
-# the CLI subcommands that reach them. No FCL or OMPL headers here: the
-# reach plot rebuilds a trial's world through sarbench_experiments.
+# Reading result CSVs back; reports, comparisons, exports and plots. Uses
+# core/ and result_format/; never experiments/ (the CLI in app/ hands the
+# plots a trial's scene). No FCL or OMPL headers here.
 add_library(sarbench_analysis STATIC
   results_set.cpp
   columns.cpp
@@ -29,13 +29,6 @@ add_library(sarbench_analysis STATIC
   plot/plot_reach.cpp
   plot/plot_box.cpp
   plot/plot_success.cpp
-  cli/analysis_commands.cpp
 )
-target_link_libraries(sarbench_analysis PUBLIC sarbench_warnings sarbench_experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(sarbench_analysis PUBLIC ${CMAKE_SOURCE_DIR})
-
-# The analysis tests live in tests/analysis.cmake; until tests/CMakeLists.txt
-# includes it, build them from here.
-if(SARBENCH_BUILD_TESTS AND NOT SARBENCH_ANALYSIS_TESTS_FROM_TESTS_DIR)
-  include(${CMAKE_SOURCE_DIR}/tests/analysis.cmake)
-endif()
+sarbench_expose_headers(sarbench_analysis analysis)
+target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json)

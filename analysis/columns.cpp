@@ -2,21 +2,22 @@
 
 #include <algorithm>
 
-#include "experiments/runner/result_row.hpp"
+#include "result_format/columns.hpp"
 
 namespace sarbench {
 
 const std::vector<std::string>& identity_columns() {
-  static const std::vector<std::string> c = {"experiment", "kind",      "algorithm",     "region",
-                                             "length_m",   "breadth_m", "sweep_width_m", "altitude_m",
-                                             "speed_m_s",  "profile",   "home",          "params"};
+  static const std::vector<std::string> c = column_names(ColumnRole::parameter);
   return c;
 }
 
 const std::vector<std::string>& metric_columns() {
-  static const std::vector<std::string> c = {"iterations",       "waypoints",     "path_length_m",   "turns",
-                                             "mission_time_s",   "rtl_time_s",    "flight_time_s",   "tree_nodes",
-                                             "collision_checks", "walk_length_m", "min_clearance_m", "plan_time_ms"};
+  static const std::vector<std::string> c = [] {
+    std::vector<std::string> out;
+    for (const ColumnInfo& info : columns())
+      if (info.role == ColumnRole::metric || info.role == ColumnRole::timing) out.emplace_back(info.name);
+    return out;
+  }();
   return c;
 }
 
@@ -25,11 +26,14 @@ bool is_metric_column(const std::string& name) {
   return std::find(c.begin(), c.end(), name) != c.end();
 }
 
-bool is_timing_metric(const std::string& name) { return is_timing_column(name); }
+bool is_timing_metric(const std::string& name) {
+  const auto c = find_column(name);
+  return c && column_info(*c).role == ColumnRole::timing;
+}
 
 bool is_count_metric(const std::string& name) {
-  return name == "iterations" || name == "waypoints" || name == "turns" || name == "tree_nodes" ||
-         name == "collision_checks";
+  const auto c = find_column(name);
+  return c && is_whole_number_type(column_info(*c).type);
 }
 
 namespace {
@@ -39,6 +43,8 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 }  // namespace
 
 std::string column_unit(const std::string& name) {
+  if (const auto c = find_column(name)) return std::string(column_info(*c).unit);
+  // Columns of other tools' files or newer sarbench versions: by suffix.
   if (ends_with(name, "_m_s")) return "m/s";
   if (ends_with(name, "_ms")) return "ms";
   if (ends_with(name, "_m")) return "m";
@@ -49,9 +55,9 @@ std::string column_unit(const std::string& name) {
 std::string column_label(const std::string& name) {
   const std::string unit = column_unit(name);
   std::string base = name;
-  if (unit == "m/s")
+  if (unit == "m/s" && ends_with(name, "_m_s"))
     base.resize(name.size() - 4);
-  else if (!unit.empty())
+  else if (!unit.empty() && ends_with(name, "_" + unit))
     base.resize(name.size() - unit.size() - 1);
   std::replace(base.begin(), base.end(), '_', ' ');
   return unit.empty() ? base : base + " (" + unit + ")";

@@ -1,5 +1,6 @@
 #include "analysis/results_set.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -7,8 +8,8 @@
 #include <sstream>
 
 #include "analysis/analysis_error.hpp"
-#include "experiments/runner/result_row.hpp"
-#include "experiments/sinks/manifest.hpp"
+#include "result_format/columns.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace sarbench {
 
@@ -55,24 +56,23 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
+// Any schema version: older files have fewer columns, newer ones more;
+// columns are read by name.
 void check_manifest(const std::string& file, const nlohmann::json& m) {
   if (!m.is_object() || !m.contains("csv_schema_version"))
     throw AnalysisInputError(file + ": no csv_schema_version (not a sarbench manifest?)");
   const nlohmann::json& v = m["csv_schema_version"];
-  if (!v.is_number_integer() || v.get<long long>() != kCsvSchemaVersion)
-    throw AnalysisInputError(file + ": csv_schema_version is " + v.dump() + ", this sarbench reads version " +
-                             std::to_string(kCsvSchemaVersion));
+  if (!v.is_number_integer() || v.get<long long>() < 1)
+    throw AnalysisInputError(file + ": csv_schema_version is " + v.dump() + ", expected a positive integer");
 }
 
+// The columns every command relies on.
 void check_header(const std::string& file, const std::vector<std::string>& header) {
-  const std::vector<std::string>& expected = result_columns();
-  for (std::size_t i = 0; i < std::max(header.size(), expected.size()); ++i) {
-    if (i < header.size() && i < expected.size() && header[i] == expected[i]) continue;
-    const std::string got = i < header.size() ? "\"" + header[i] + "\"" : "the end of the header";
-    const std::string want = i < expected.size() ? "\"" + expected[i] + "\"" : "the end of the header";
-    throw AnalysisInputError(file + ": header column " + std::to_string(i + 1) + " is " + got + ", expected " + want +
-                             " (not a results.csv of schema version " + std::to_string(kCsvSchemaVersion) + ")");
-  }
+  std::string missing;
+  for (const char* name : {"experiment", "trial", "seed", "kind", "algorithm", "status"})
+    if (std::find(header.begin(), header.end(), name) == header.end()) missing += (missing.empty() ? "" : ", ") + std::string(name);
+  if (!missing.empty())
+    throw AnalysisInputError(file + ": missing column(s) " + missing + " (not a sarbench results.csv?)");
 }
 
 }  // namespace
@@ -84,8 +84,9 @@ ResultsSet load_results(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     set.directory = path;
-    csv_path = (fs::path(path) / "results.csv").string();
-    const std::string manifest_path = (fs::path(path) / "manifest.json").string();
+    const ResultsLayout layout{path};
+    csv_path = layout.results_csv().string();
+    const std::string manifest_path = layout.manifest().string();
     if (!fs::exists(csv_path, ec)) {
       const bool partial = fs::exists(csv_path + ".partial", ec);
       throw AnalysisInputError(csv_path + (partial ? ": missing (the run did not complete; results.csv.partial exists)"
@@ -126,6 +127,9 @@ void require_columns(const ResultsSet& set, const std::vector<std::string>& name
     if (set.table.column(n) >= 0) continue;
     std::string known;
     for (const std::string& c : set.table.columns) known += (known.empty() ? "" : ", ") + c;
+    if (const auto c = find_column(n))
+      throw AnalysisInputError(option + ": " + set.name + " has no column \"" + n + "\" (added in CSV schema version " +
+                               std::to_string(column_info(*c).since) + "; these results are older); columns are " + known);
     throw AnalysisInputError(option + ": unknown column \"" + n + "\"; columns are " + known);
   }
 }

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "analysis/results_table.hpp"
+#include "result_format/results_table.hpp"
 
 namespace sarbench {
 

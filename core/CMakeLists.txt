@@ -1,18 +1,29 @@
 # The core library: geometry, regions, coverage patterns, kinematics, metrics,
 # and (from reach.cmake) 3D worlds, collision checking and planners.
 # No file I/O, no CLI, no global state.
+find_package(Boost REQUIRED)  # Boost.Geometry (header-only) for exact coverage
+
 add_library(sarbench_core STATIC
-  coverage/pattern.cpp
+  params/param_info.cpp
+  region/region.cpp
+  coverage/swaths.cpp
+  coverage/route.cpp
+  coverage/canonical_frame.cpp
   coverage/lawnmower.cpp
   coverage/spiral_inward.cpp
   coverage/expanding_square.cpp
+  coverage/sector_search.cpp
+  coverage/pattern_registry.cpp
+  coverage/swept_coverage.cpp
   path/path_metrics.cpp
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
   kinematics/mission_timing.cpp
 )
-target_include_directories(sarbench_core PUBLIC ${CMAKE_SOURCE_DIR})
+sarbench_expose_headers(sarbench_core core)
 target_link_libraries(sarbench_core PUBLIC sarbench_warnings)
+# Only swept_coverage.cpp includes Boost.Geometry.
+target_include_directories(sarbench_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 
 # Reach planning (worlds, FCL, planners, OMPL adapters) lives in its own
 # file so that the coverage part builds without the heavy dependencies.

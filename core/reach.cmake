@@ -7,15 +7,13 @@ target_sources(sarbench_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/world/collision_checker.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/thesis_world.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/world_generators.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/world/generator_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/planner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/move_vectors.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/nearest_neighbor_index.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/search_tree.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/goal_connection.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/thesis_walk.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/thesis_rrt.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/thesis_rrt_biased.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/thesis_rrt_goal.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/rrt_planner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/ompl_planner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/planner_registry.cpp

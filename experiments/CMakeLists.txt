@@ -1,13 +1,12 @@
-# The results CSV reader is shared by resume (here) and analysis/.
-add_library(sarbench_results_csv STATIC ${CMAKE_SOURCE_DIR}/analysis/results_table.cpp)
-target_include_directories(sarbench_results_csv PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(sarbench_results_csv PUBLIC sarbench_warnings)
-
-# Scenario parsing and validation, sweep expansion, the runner, sinks.
+# Scenario parsing and validation, experiment kinds, sweep expansion, the
+# runner and its sinks. Uses core/ and result_format/; never analysis/.
 add_library(sarbench_experiments STATIC
   scenario/json_reader.cpp
+  scenario/param_axes.cpp
   scenario/parse_scenario.cpp
-  scenario/parse_reach.cpp
+  kinds/kind_registry.cpp
+  kinds/coverage_kind.cpp
+  kinds/reach_kind.cpp
   sweep/trial_space.cpp
   runner/run_trial.cpp
   runner/runner.cpp
@@ -19,12 +18,12 @@ add_library(sarbench_experiments STATIC
   runner/merge.cpp
   runner/plan.cpp
   sinks/line_file.cpp
-  sinks/csv_writer.cpp
+  sinks/csv_sink.cpp
+  sinks/artifact_sink.cpp
   sinks/manifest.cpp
 )
-target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_results_csv nlohmann_json::nlohmann_json Threads::Threads)
+sarbench_expose_headers(sarbench_experiments experiments)
+target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
+                                                  Threads::Threads)
 target_compile_definitions(sarbench_experiments PRIVATE
   SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")
-
-add_executable(sarbench cli/main.cpp)
-target_link_libraries(sarbench PRIVATE sarbench_experiments sarbench_analysis CLI11::CLI11)

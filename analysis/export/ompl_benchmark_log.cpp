@@ -7,6 +7,7 @@
 #include "analysis/analysis_error.hpp"
 #include "analysis/number_format.hpp"
 #include "analysis/report/grouping.hpp"
+#include "result_format/columns.hpp"
 
 namespace sarbench {
 
@@ -27,46 +28,44 @@ std::string ompl_log_path(const std::string& out, const std::string& experiment,
 namespace {
 
 struct RunProperty {
-  const char* name;  // OMPL style: words separated by spaces
+  std::string name;  // OMPL style: words separated by spaces
   const char* type;
+  std::string column;  // the results column it comes from; empty: computed
 };
-constexpr RunProperty kRunProperties[] = {
-    {"time", "REAL"},
-    {"solved", "BOOLEAN"},
-    {"status", "ENUM"},
-    {"graph states", "INTEGER"},
-    {"solution length", "REAL"},
-    {"solution segments", "INTEGER"},
-    {"solution clearance", "REAL"},
-    {"iterations", "INTEGER"},
-    {"collision checks", "INTEGER"},
-    {"flight time", "REAL"},
-    {"turns", "INTEGER"},
-    {"walk length", "REAL"},
-    {"trial", "INTEGER"},
-    {"seed index", "INTEGER"},
-};
+
+// OMPL's own run properties first (computed from several columns), then
+// every column the column table maps to an OMPL property.
+const std::vector<RunProperty>& run_properties() {
+  static const std::vector<RunProperty> props = [] {
+    std::vector<RunProperty> p = {{"time", "REAL", ""}, {"solved", "BOOLEAN", ""}, {"status", "ENUM", ""},
+                                  {"solution segments", "INTEGER", ""}};
+    for (const ColumnInfo& c : columns())
+      if (!c.ompl.empty())
+        p.push_back({std::string(c.ompl), is_whole_number_type(c.type) ? "INTEGER" : "REAL", std::string(c.name)});
+    return p;
+  }();
+  return props;
+}
 
 std::vector<std::string> run_values(const RowRef& r) {
   const std::string& status = r.cell("status");
-  std::string time;
-  if (const auto ms = r.number("plan_time_ms")) time = exact_number(*ms / 1000.0);
-  std::string segments;
-  if (const auto w = r.number("waypoints"); w && *w >= 1) segments = exact_number(*w - 1);
-  return {time,
-          status == "ok" ? "1" : "0",
-          std::to_string(ompl_status_value(status)),
-          r.cell("tree_nodes"),
-          r.cell("path_length_m"),
-          segments,
-          r.cell("min_clearance_m"),
-          r.cell("iterations"),
-          r.cell("collision_checks"),
-          r.cell("flight_time_s"),
-          r.cell("turns"),
-          r.cell("walk_length_m"),
-          r.cell("trial"),
-          r.cell("seed_index")};
+  std::vector<std::string> out;
+  for (const RunProperty& p : run_properties()) {
+    if (!p.column.empty()) {
+      out.push_back(r.cell(p.column));
+    } else if (p.name == "time") {
+      const auto ms = r.number("plan_time_ms");
+      out.push_back(ms ? exact_number(*ms / 1000.0) : "");
+    } else if (p.name == "solved") {
+      out.push_back(status == "ok" ? "1" : "0");
+    } else if (p.name == "status") {
+      out.push_back(std::to_string(ompl_status_value(status)));
+    } else {  // solution segments
+      const auto w = r.number("waypoints");
+      out.push_back(w && *w >= 1 ? exact_number(*w - 1) : "");
+    }
+  }
+  return out;
 }
 
 // "name=value;name=value" as (name, value) pairs.
@@ -115,15 +114,15 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
 
   // Experiment properties: parameters that are the same for every trial.
   std::vector<std::string> props;
-  for (const char* name : {"kind", "region", "length_m", "breadth_m", "sweep_width_m", "altitude_m", "speed_m_s",
-                           "profile", "home", "params"}) {
-    const std::string c = name;
+  for (const ColumnInfo& info : columns()) {
+    if (info.role != ColumnRole::parameter || info.id == Column::experiment || info.id == Column::algorithm) continue;
+    const std::string c(info.name);
     if (std::find(by.begin(), by.end(), c) != by.end() || rows.front().cell(c).empty()) continue;
     if (c == "params") {
       for (const auto& [k, v] : split_params(rows.front().cell(c))) props.push_back(sql_name(k) + " REAL = " + v);
       continue;
     }
-    const bool numeric = c.size() > 2 && (c.ends_with("_m") || c.ends_with("_s"));
+    const bool numeric = info.type != ColumnType::text;
     props.push_back(c + (numeric ? " REAL = " : " STRING = ") + rows.front().cell(c));
   }
   double time_limit = 0.0;
@@ -194,8 +193,8 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
     }
     out += name + "\n" + std::to_string(common.size()) + " common properties\n";
     for (const std::string& c : common) out += c + "\n";
-    out += std::to_string(std::size(kRunProperties)) + " properties for each run\n";
-    for (const RunProperty& p : kRunProperties) out += std::string(p.name) + " " + p.type + "\n";
+    out += std::to_string(run_properties().size()) + " properties for each run\n";
+    for (const RunProperty& p : run_properties()) out += p.name + " " + p.type + "\n";
     out += std::to_string(g.rows.size()) + " runs\n";
     for (const RowRef& r : g.rows) {
       for (const std::string& v : run_values(r)) out += v + "; ";

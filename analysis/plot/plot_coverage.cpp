@@ -8,6 +8,7 @@
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
+#include "core/region/region.hpp"
 
 namespace sarbench {
 
@@ -36,17 +37,13 @@ bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size) {
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& t, PlotSize size) {
   const std::size_t row = find_trial_row(set, trial);
-  if (set.cell(row, "kind") != "coverage")
-    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + " is a " + set.cell(row, "kind") +
-                             " trial; use `sarbench plot reach`");
-  const RebuiltTrial rebuilt = rebuild_trial(set, trial);
-  const Trial& t = rebuilt.trial;
   const std::vector<Vec3> path = read_trial_path(set, trial);
-  const double L = t.rectangle.length_m, B = t.rectangle.breadth_m;
+  const Box2 box = t.region.bounds();
+  const double L = box.width(), B = box.height();
 
-  const std::string title = t.algorithm + ", region " + t.region->name + " (" + exact_number(L) + " m x " +
+  const std::string title = t.algorithm + ", region " + t.region_name + " (" + exact_number(L) + " m x " +
                             exact_number(B) + " m), sweep width " + exact_number(t.sweep_width_m) + " m, trial " +
                             std::to_string(trial);
   SvgDocument svg(size.width, size.height, title);
@@ -64,10 +61,22 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSi
   const double legend_w = legend_width(legend);
   const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
   const double pad = 0.08 * std::max(L, B);
-  const auto [xs, ys] = equal_aspect_scales(-pad, L + pad, -pad, B + pad, area);
+  const auto [xs, ys] = equal_aspect_scales(box.min.x - pad, box.max.x + pad, box.min.y - pad, box.max.y + pad, area);
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
 
-  svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")");
+  const std::string region_style = R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
+  if (t.region.as_rectangle() && t.region.holes().empty()) {
+    svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), region_style);
+  } else {
+    std::vector<Point2> outer;
+    for (const Vec2& p : t.region.outer()) outer.push_back({xs(p.x), ys(p.y)});
+    svg.polygon(outer, region_style);
+    for (const Ring& h : t.region.holes()) {
+      std::vector<Point2> hole;
+      for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
+      svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+    }
+  }
   std::vector<Point2> px;
   for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
   if (!px.empty()) {
@@ -102,9 +111,11 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSi
       "path " + display_number(set.number(row, "path_length_m").value_or(NAN), "path_length_m") + " m",
       "mission " + display_number(set.number(row, "mission_time_s").value_or(NAN), "mission_time_s") + " s",
       "return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s"};
-  for (std::size_t i = 0; i < stats.size(); ++i)
+  std::vector<std::string> extra = stats;
+  if (const auto c = set.number(row, "coverage_ratio")) extra.push_back("coverage " + fixed_number(*c * 100.0, 2) + " %");
+  for (std::size_t i = 0; i < extra.size(); ++i)
     svg.text(size.width - 10, area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i),
-             stats[i], R"(text-anchor="end" font-size="12")");
+             extra[i], R"(text-anchor="end" font-size="12")");
   return svg.str();
 }
 

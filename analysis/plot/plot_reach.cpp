@@ -9,7 +9,6 @@
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
-#include "experiments/scenario/parse_reach.hpp"
 
 namespace sarbench {
 
@@ -101,14 +100,9 @@ void draw_view(SvgDocument& svg, const PlotArea& area, const View& view, const W
 
 }  // namespace
 
-std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size) {
+std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const ReachScene& t, PlotSize size) {
   const std::size_t row = find_trial_row(set, trial);
-  if (set.cell(row, "kind") != "reach")
-    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + " is a " + set.cell(row, "kind") +
-                             " trial; use `sarbench plot coverage`");
-  const RebuiltTrial rebuilt = rebuild_trial(set, trial);
-  const Trial& t = rebuilt.trial;
-  const WorldSpec world = build_world(*t.reach, t.generator_values, t.uav_radius_m, t.world_seed);
+  const WorldSpec& world = t.world;
   const std::string status = set.cell(row, "status");
   const std::vector<Vec3> path = status == "ok" ? read_trial_path(set, trial) : std::vector<Vec3>{};
   const std::vector<std::pair<Vec3, Vec3>> tree = read_trial_tree(set, trial);
@@ -129,8 +123,8 @@ std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, PlotSize 
   const double panel_w = (w - 60 - legend_w - gap - 10) / 2;
   const PlotArea top{60, 55, 60 + panel_w, h - 50};
   const PlotArea side{top.right + gap, 55, top.right + gap + panel_w, h - 50};
-  draw_view(svg, top, View{false}, world, tree, path, t.reach->start, t.reach->goal, t.goal_tolerance_m);
-  draw_view(svg, side, View{true}, world, tree, path, t.reach->start, t.reach->goal, t.goal_tolerance_m);
+  draw_view(svg, top, View{false}, world, tree, path, t.start, t.goal, t.goal_tolerance_m);
+  draw_view(svg, side, View{true}, world, tree, path, t.start, t.goal, t.goal_tolerance_m);
 
   draw_legend(svg, w - 10, 55, legend);
   std::vector<std::string> stats;

@@ -8,8 +8,28 @@
 #include <vector>
 
 #include "analysis/results_set.hpp"
+#include "core/region/region.hpp"
+#include "core/world/world.hpp"
 
 namespace sarbench {
+
+// What a trial plot draws besides the saved path: the trial's inputs,
+// rebuilt by the caller from the manifest's scenario.
+struct CoverageScene {
+  Region region;
+  std::string region_name;
+  Vec2 home{};
+  double sweep_width_m = 0.0;
+  std::string algorithm;
+};
+struct ReachScene {
+  WorldSpec world;
+  Vec3 start{}, goal{};
+  double goal_tolerance_m = 0.0;
+  std::string algorithm;
+  std::string params;
+  std::uint64_t seed_index = 0;
+};
 
 struct PlotSize {
   int width = 800;
@@ -17,10 +37,10 @@ struct PlotSize {
 };
 
 // A coverage trial's path over its region (needs DIR/paths/<trial>.csv).
-std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size);
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& scene, PlotSize size);
 // A reach trial: obstacles, tree (DIR/trees/<trial>.csv, optional) and path,
 // top (x-y) and side (x-z) views.
-std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, PlotSize size);
+std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const ReachScene& scene, PlotSize size);
 // Box plots of a metric over the successful trials, one box per group.
 std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string& metric,
                          const std::optional<std::vector<std::string>>& by, PlotSize size);

@@ -1,30 +1,18 @@
 #pragma once
-// What a plot of one trial needs beyond results.csv: the trial's row, its
-// saved path and tree files, and the trial itself rebuilt from the
-// scenario in the manifest (region, home, world).
+// What a plot of one trial needs beyond results.csv: the trial's row and
+// its saved path and tree files.
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "analysis/results_set.hpp"
 #include "core/geometry/vec.hpp"
-#include "experiments/scenario/scenario.hpp"
-#include "experiments/sweep/trial_space.hpp"
 
 namespace sarbench {
 
 // Index of the row whose trial column is `trial`; AnalysisInputError if none.
 std::size_t find_trial_row(const ResultsSet& set, std::uint64_t trial);
-
-struct RebuiltTrial {
-  std::unique_ptr<Scenario> scenario;  // owns what `trial` points into
-  Trial trial;
-};
-// Rebuilds the trial from the manifest's scenario text and checks that its
-// seed is the one in results.csv (the same scenario produced the row).
-RebuiltTrial rebuild_trial(const ResultsSet& set, std::uint64_t trial);
 
 // DIR/paths/<trial>.csv (x_m,y_m,z_m); AnalysisInputError when missing.
 std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial);

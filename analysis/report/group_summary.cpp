@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "experiments/scenario/scenario.hpp"
+#include "core/random/fnv1a.hpp"
 
 namespace sarbench {
 

@@ -6,7 +6,7 @@
 #include "analysis/columns.hpp"
 #include "analysis/number_format.hpp"
 #include "analysis/report/report.hpp"
-#include "experiments/sinks/csv_writer.hpp"
+#include "result_format/csv_text.hpp"
 
 namespace sarbench {
 

@@ -1,8 +1,10 @@
 #pragma once
-// Patterns are written once for a region whose long side runs along x; a
-// region with the long side along y is handled by swapping the axes, which
-// maps corner A onto itself.
-#include "core/coverage/pattern.hpp"
+// The thesis's rectangle patterns (inward spirals, expanding square) are
+// written once for a region whose long side runs along x; a region with the
+// long side along y is handled by swapping the axes, which maps corner A
+// onto itself.
+#include "core/coverage/coverage_pattern.hpp"
+#include "core/region/rectangle.hpp"
 
 namespace sarbench::detail {
 
@@ -19,17 +21,11 @@ struct CanonicalFrame {
   }
 };
 
-// Appends a waypoint unless it repeats the previous one: patterns never emit
-// zero-length segments (degenerate cases such as sweep width == short side).
-inline void append_waypoint(Waypoints& out, Vec3 p, double eps = 1e-9) {
-  if (!out.empty() && distance(out.back(), p) <= eps) return;
-  out.push_back(p);
-}
+// The request's region as a rectangle, after checking the sweep width
+// against its short side. Throws std::invalid_argument.
+const Rectangle& rectangle_of(const CoverageRequest& request, const char* pattern);
 
-// Positions of parallel tracks across a side of `extent` metres: the first
-// half a sweep width inside the edge, then one sweep width apart, the last
-// moved inward so it is half a sweep width from the far edge (the thesis's
-// shortened final cross leg). Always at least one track.
-std::vector<double> track_positions(double extent, double sweep_width);
+// A positive sweep width no wider than the region's bounding box.
+void check_sweep_width(const CoverageRequest& request);
 
 }  // namespace sarbench::detail

@@ -12,9 +12,12 @@
 #include <cmath>
 
 #include "core/coverage/canonical_frame.hpp"
-#include "core/coverage/pattern.hpp"
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/route.hpp"
 
 namespace sarbench {
+
+namespace {
 
 Waypoints expanding_square(const Rectangle& region, double sw, double altitude) {
   const detail::CanonicalFrame frame(region);
@@ -33,23 +36,40 @@ Waypoints expanding_square(const Rectangle& region, double sw, double altitude) 
   const long rings = std::max(0L, static_cast<long>(std::ceil((S - sw) / (2.0 * sw) - 1e-9)));
 
   Waypoints out;
-  detail::append_waypoint(out, frame.to_region(cx, cy, altitude));
+  append_waypoint(out, frame.to_region(cx, cy, altitude));
   long i = 0, j = 0;
-  detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+  append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
   // Legs east, north, west, south, each reaching one lattice step further;
   // the last one needed is the north leg of cycle `rings`.
   for (long k = 0; k <= rings; ++k) {
     i = k + 1;
-    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
     j = k + 1;
-    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
     if (k == rings) break;
     i = -(k + 1);
-    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
     j = -(k + 1);
-    detail::append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
+    append_waypoint(out, frame.to_region(X(i), Y(j), altitude));
   }
   return out;
+}
+
+class ExpandingSquare final : public CoveragePattern {
+ public:
+  Waypoints plan(const CoverageRequest& request) const override {
+    return expanding_square(detail::rectangle_of(request, "the expanding square"), request.sweep_width,
+                            request.altitude);
+  }
+};
+
+}  // namespace
+
+PatternEntry expanding_square_entry() {
+  return {"expanding_square",
+          "IAMSAR expanding square (Algorithm 3): from the centre outward, legs growing by one sweep width every two legs",
+          {}, true,
+          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<ExpandingSquare>(); }};
 }
 
 }  // namespace sarbench

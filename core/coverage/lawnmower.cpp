@@ -1,52 +1,47 @@
 // Parallel line (Algorithm 1) and creeping line (Algorithm 2): back-and-forth
 // legs along one axis, stepping one sweep width along the other. Parallel
-// line flies its search legs along the long side, creeping line along the
-// short side. Both start at (sw/2, sw/2) next to corner A, as Appendix B does.
-#include <utility>
-
+// line flies its search legs along the long side of the region's bounding
+// box, creeping line along the short side. On a rectangle both start at
+// (sw/2, sw/2) next to corner A, as Appendix B does.
+// Stages: swaths (region_swaths) -> order (boustrophedon_route) -> waypoints.
 #include "core/coverage/canonical_frame.hpp"
-#include "core/coverage/pattern.hpp"
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/route.hpp"
 
 namespace sarbench {
 
 namespace {
 
-// Legs along canonical u (extent `leg_extent`), tracks across v.
-// `legs_along_long` picks which canonical axis the legs follow.
-Waypoints lawnmower(const Rectangle& region, double sw, double altitude, bool legs_along_long) {
-  const detail::CanonicalFrame frame(region);
-  const double leg_extent = legs_along_long ? frame.long_side : frame.short_side;
-  const double cross_extent = legs_along_long ? frame.short_side : frame.long_side;
-  const std::vector<double> tracks = detail::track_positions(cross_extent, sw);
-  const double leg_start = sw / 2.0;
-  const double leg_end = leg_extent - sw / 2.0 > leg_start ? leg_extent - sw / 2.0 : leg_extent / 2.0;
-  const double first = leg_end > leg_start ? leg_start : leg_end;
+class Lawnmower final : public CoveragePattern {
+ public:
+  explicit Lawnmower(bool legs_along_long) : legs_along_long_(legs_along_long) {}
 
-  Waypoints out;
-  out.reserve(tracks.size() * 2);
-  bool forward = true;
-  for (double t : tracks) {
-    const double a = forward ? first : leg_end;
-    const double b = forward ? leg_end : first;
-    for (double s : {a, b}) {
-      // (leg coordinate, track coordinate) -> canonical (u along long, v along short)
-      const double u = legs_along_long ? s : t;
-      const double v = legs_along_long ? t : s;
-      detail::append_waypoint(out, frame.to_region(u, v, altitude));
-    }
-    forward = !forward;
+  Waypoints plan(const CoverageRequest& request) const override {
+    detail::check_sweep_width(request);
+    const Box2 b = request.region.bounds();
+    const bool long_along_x = b.width() >= b.height();
+    // Legs along x when they should follow the long side and it runs along
+    // x (or the short side and it does); otherwise along y.
+    const bool legs_along_x = legs_along_long_ == long_along_x;
+    const TrackFrame frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
+    return boustrophedon_route(region_swaths(request.region, request.sweep_width, frame), request.altitude);
   }
-  return out;
-}
+
+ private:
+  bool legs_along_long_;
+};
 
 }  // namespace
 
-Waypoints parallel_line(const Rectangle& region, double sweep_width, double altitude) {
-  return lawnmower(region, sweep_width, altitude, /*legs_along_long=*/true);
+PatternEntry parallel_line_entry() {
+  return {"parallel_line", "IAMSAR parallel track (Algorithm 1): legs along the long side, one sweep width apart", {},
+          true, [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(true); }};
 }
 
-Waypoints creeping_line(const Rectangle& region, double sweep_width, double altitude) {
-  return lawnmower(region, sweep_width, altitude, /*legs_along_long=*/false);
+PatternEntry creeping_line_entry() {
+  return {"creeping_line", "IAMSAR creeping line (Algorithm 2): legs along the short side, advancing along the long side",
+          {}, true,
+          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(false); }};
 }
 
 }  // namespace sarbench

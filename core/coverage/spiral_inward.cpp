@@ -9,7 +9,8 @@
 #include <cmath>
 
 #include "core/coverage/canonical_frame.hpp"
-#include "core/coverage/pattern.hpp"
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/route.hpp"
 
 namespace sarbench {
 
@@ -43,7 +44,7 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
 
   Waypoints out;
   double x = track[kLeft], y = track[kBottom];
-  detail::append_waypoint(out, frame.to_region(x, y, altitude));
+  append_waypoint(out, frame.to_region(x, y, altitude));
   const int max_legs = 4 * static_cast<int>(std::ceil(L / sw) + std::ceil(S / sw)) + 8;
   for (int leg = 0; leg < max_legs; ++leg) {
     if (hi_x - lo_x <= eps || hi_y - lo_y <= eps) break;  // nothing left to cover
@@ -54,7 +55,7 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
     } else {
       y = track[next];
     }
-    detail::append_waypoint(out, frame.to_region(x, y, altitude));
+    append_waypoint(out, frame.to_region(x, y, altitude));
     // This side's strip is now covered; move its track inward.
     switch (side) {
       case kBottom: lo_y = track[kBottom] + sw / 2.0; track[kBottom] = next_low(lo_y, hi_y); break;
@@ -66,14 +67,30 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   return out;
 }
 
+class SpiralInward final : public CoveragePattern {
+ public:
+  explicit SpiralInward(bool long_edge_first) : long_edge_first_(long_edge_first) {}
+  Waypoints plan(const CoverageRequest& request) const override {
+    return spiral_inward(detail::rectangle_of(request, "an inward spiral"), request.sweep_width, request.altitude,
+                         long_edge_first_);
+  }
+
+ private:
+  bool long_edge_first_;
+};
+
 }  // namespace
 
-Waypoints spiral_long_edge_first(const Rectangle& region, double sweep_width, double altitude) {
-  return spiral_inward(region, sweep_width, altitude, /*long_edge_first=*/true);
+PatternEntry spiral_long_edge_first_entry() {
+  return {"spiral_long_edge_first", "inward rectangular spiral whose first leg runs along the long side (Algorithm 4)",
+          {}, true,
+          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<SpiralInward>(true); }};
 }
 
-Waypoints spiral_short_edge_first(const Rectangle& region, double sweep_width, double altitude) {
-  return spiral_inward(region, sweep_width, altitude, /*long_edge_first=*/false);
+PatternEntry spiral_short_edge_first_entry() {
+  return {"spiral_short_edge_first", "inward rectangular spiral whose first leg runs along the short side (Algorithm 4)",
+          {}, true,
+          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<SpiralInward>(false); }};
 }
 
 }  // namespace sarbench

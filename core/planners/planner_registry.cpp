@@ -1,28 +1,14 @@
 #include "core/planners/planner_registry.hpp"
 
-#include <cmath>
-#include <functional>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/planners/ompl_planner.hpp"
 #include "core/planners/rrt_planner.hpp"
-#include "core/planners/thesis_rrt.hpp"
-#include "core/planners/thesis_rrt_biased.hpp"
-#include "core/planners/thesis_rrt_goal.hpp"
+#include "core/planners/thesis_walk.hpp"
 
 namespace sarbench {
 
 namespace {
-
-using Values = std::map<std::string, double>;
-
-struct Entry {
-  std::string name;
-  std::string description;
-  std::vector<ParamInfo> params;
-  std::function<std::unique_ptr<Planner>(const Values&)> make;
-};
 
 const ParamInfo kStep{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"};
 const ParamInfo kStepOmpl{"step", 5.0, 1e-3, 1e4, "longest extension in metres (OMPL range)"};
@@ -31,9 +17,18 @@ const ParamInfo kRandomMoves{"random_moves_after_collision", 10.0, 0.0, 1e6,
 const ParamInfo kGoalBias{"goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal"};
 const ParamInfo kRewire{"rewire_factor", 1.1, 1.0, 100.0, "scales the RRT* rewiring neighbourhood"};
 const ParamInfo kOptimize{"optimize", 0.0, 0.0, 1.0,
-                          "0: stop at the first solution; 1: refine until the iteration or time limit", true};
+                          "false: stop at the first solution; true: refine until the iteration or time limit", true,
+                          true};
 
-std::unique_ptr<Planner> make_ompl(OmplAlgorithm algorithm, const Values& v) {
+template <GreedyMove greedy>
+std::unique_ptr<Planner> make_thesis_walk(const ParamValues& v) {
+  ThesisWalkConfig config{v.at("step"), greedy, 0};
+  if (greedy != GreedyMove::none) config.random_moves_after_collision = static_cast<int>(v.at("random_moves_after_collision"));
+  return std::make_unique<ThesisWalkPlanner>(config);
+}
+
+template <OmplAlgorithm algorithm>
+std::unique_ptr<Planner> make_ompl(const ParamValues& v) {
   OmplPlannerParams p;
   p.step = v.at("step");
   if (v.count("goal_bias")) p.goal_bias = v.at("goal_bias");
@@ -42,88 +37,59 @@ std::unique_ptr<Planner> make_ompl(OmplAlgorithm algorithm, const Values& v) {
   return std::make_unique<OmplPlanner>(algorithm, p);
 }
 
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> entries = {
+std::unique_ptr<Planner> make_rrt(const ParamValues& v) {
+  return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias"));
+}
+
+const std::vector<PlannerEntry>& registry() {
+  static const std::vector<PlannerEntry> entries = {
       {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
-       [](const Values& v) { return std::make_unique<ThesisRrtPlanner>(v.at("step")); }},
+       make_thesis_walk<GreedyMove::none>},
       {"thesis_rrt_biased", "thesis Algorithm 6: move vector nearest the goal direction, random moves after a collision",
-       {kStep, kRandomMoves},
-       [](const Values& v) {
-         return std::make_unique<ThesisRrtBiasedPlanner>(v.at("step"),
-                                                          static_cast<int>(v.at("random_moves_after_collision")));
-       }},
+       {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::best_move_vector>},
       {"thesis_rrt_goal", "thesis Appendix C runToGoal: step straight at the goal, random moves after a collision",
-       {kStep, kRandomMoves},
-       [](const Values& v) {
-         return std::make_unique<ThesisRrtGoalPlanner>(v.at("step"),
-                                                        static_cast<int>(v.at("random_moves_after_collision")));
-       }},
-      {"rrt", "classic RRT with goal bias and an exact nearest-neighbour index", {kStep, kGoalBias},
-       [](const Values& v) { return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias")); }},
-      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias},
-       [](const Values& v) { return make_ompl(OmplAlgorithm::rrt, v); }},
-      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl},
-       [](const Values& v) { return make_ompl(OmplAlgorithm::rrt_connect, v); }},
+       {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::exact_direction>},
+      {"rrt", "classic RRT with goal bias and an exact nearest-neighbour index", {kStep, kGoalBias}, make_rrt},
+      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias}, make_ompl<OmplAlgorithm::rrt>},
+      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl}, make_ompl<OmplAlgorithm::rrt_connect>},
       {"ompl_rrt_star", "OMPL 1.5 RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       [](const Values& v) { return make_ompl(OmplAlgorithm::rrt_star, v); }},
+       make_ompl<OmplAlgorithm::rrt_star>},
       {"ompl_informed_rrt_star", "OMPL 1.5 Informed RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       [](const Values& v) { return make_ompl(OmplAlgorithm::informed_rrt_star, v); }},
+       make_ompl<OmplAlgorithm::informed_rrt_star>},
   };
   return entries;
 }
 
-const Entry& find(const std::string& name) {
-  for (const Entry& e : registry())
-    if (e.name == name) return e;
-  std::ostringstream msg;
-  msg << "unknown planner '" << name << "'; known planners:";
-  const char* sep = " ";
-  for (const Entry& e : registry()) {
-    msg << sep << e.name;
-    sep = ", ";
-  }
-  throw std::invalid_argument(msg.str());
+const PlannerEntry& find_or_throw(const std::string& name) {
+  if (const PlannerEntry* e = find_planner(name)) return *e;
+  std::string known;
+  for (const PlannerEntry& e : registry()) known += (known.empty() ? " " : ", ") + e.name;
+  throw std::invalid_argument("unknown planner '" + name + "'; known planners:" + known);
 }
 
 }  // namespace
 
+std::span<const PlannerEntry> planner_entries() { return registry(); }
+
+const PlannerEntry* find_planner(const std::string& name) {
+  for (const PlannerEntry& e : registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;
-  for (const Entry& e : registry()) names.push_back(e.name);
+  for (const PlannerEntry& e : registry()) names.push_back(e.name);
   return names;
 }
 
-std::string planner_description(const std::string& name) { return find(name).description; }
+std::string planner_description(const std::string& name) { return find_or_throw(name).description; }
 
-std::vector<ParamInfo> planner_params(const std::string& name) { return find(name).params; }
+std::vector<ParamInfo> planner_params(const std::string& name) { return find_or_throw(name).params; }
 
-std::unique_ptr<Planner> make_planner(const std::string& name, const std::map<std::string, double>& params) {
-  const Entry& entry = find(name);
-  Values values;
-  for (const ParamInfo& p : entry.params) values[p.name] = p.default_value;
-  for (const auto& [key, value] : params) {
-    const ParamInfo* info = nullptr;
-    for (const ParamInfo& p : entry.params)
-      if (p.name == key) info = &p;
-    if (info == nullptr) {
-      std::ostringstream msg;
-      msg << "planner '" << name << "' has no parameter '" << key << "'; known parameters:";
-      const char* sep = " ";
-      for (const ParamInfo& p : entry.params) {
-        msg << sep << p.name;
-        sep = ", ";
-      }
-      throw std::invalid_argument(msg.str());
-    }
-    if (!(value >= info->min && value <= info->max) || (info->integer && std::floor(value) != value)) {
-      std::ostringstream msg;
-      msg << "parameter '" << key << "' of planner '" << name << "' must be " << (info->integer ? "a whole number " : "")
-          << "in [" << info->min << ", " << info->max << "], got " << value;
-      throw std::invalid_argument(msg.str());
-    }
-    values[key] = value;
-  }
-  return entry.make(values);
+std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues& params) {
+  const PlannerEntry& entry = find_or_throw(name);
+  return entry.make(complete_params(entry.params, params, "planner '" + name + "'"));
 }
 
 }  // namespace sarbench

@@ -1,39 +1,40 @@
 #pragma once
-// Planners by name, with their parameters, for scenarios and the CLI.
-#include <map>
+// Planners by name, with their declared parameters, for scenarios and the
+// CLI. A new planner is one class plus one entry in planner_registry.cpp.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/params/param_info.hpp"
 #include "core/planners/planner.hpp"
 
 namespace sarbench {
 
-struct ParamInfo {
+struct PlannerEntry {
   std::string name;
-  double default_value;
-  double min;  // inclusive
-  double max;  // inclusive
-  std::string help;
-  bool integer = false;  // value must be a whole number
+  std::string description;
+  std::vector<ParamInfo> params;
+  // Builds the planner from complete, validated values (complete_params).
+  std::unique_ptr<Planner> (*make)(const ParamValues& values);
 };
+
+std::span<const PlannerEntry> planner_entries();
+// nullptr for an unknown name.
+const PlannerEntry* find_planner(const std::string& name);
 
 // thesis_rrt, thesis_rrt_biased, thesis_rrt_goal, rrt, ompl_rrt,
 // ompl_rrt_connect, ompl_rrt_star, ompl_informed_rrt_star.
 std::vector<std::string> planner_names();
 
-// One line describing the planner. Throws std::invalid_argument for an
-// unknown name (listing the known ones).
+// Throw std::invalid_argument for an unknown name (listing the known ones).
 std::string planner_description(const std::string& name);
-
-// Parameters the planner accepts, with defaults and ranges. Throws
-// std::invalid_argument for an unknown name.
 std::vector<ParamInfo> planner_params(const std::string& name);
 
 // Builds a planner; missing parameters take their defaults. Throws
 // std::invalid_argument naming the known planners for an unknown name, the
 // known parameters for an unknown parameter, and the range for a value out
 // of range.
-std::unique_ptr<Planner> make_planner(const std::string& name, const std::map<std::string, double>& params = {});
+std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues& params = {});
 
 }  // namespace sarbench

@@ -74,7 +74,8 @@ class MoveMaker {
 
 }  // namespace
 
-PlanResult run_thesis_walk(const ThesisWalkConfig& config, const PlanRequest& request, CollisionChecker& checker) {
+PlanResult ThesisWalkPlanner::plan(const PlanRequest& request, CollisionChecker& checker) {
+  const ThesisWalkConfig& config = config_;
   PlanBookkeeping book(request, checker, 0.0);
   const PlanLimits& limits = book.limits;
   PlanResult& result = book.result;

@@ -1,6 +1,8 @@
 #pragma once
 // The thesis "RRT" (chapter 6.3, Appendix C): a random walk that grows a tree.
-// The three thesis planners are this walk with different move choices.
+// One planner class; the registry declares its three thesis configurations
+// (thesis_rrt: unbiased; thesis_rrt_biased: Algorithm 6; thesis_rrt_goal:
+// Appendix C runToGoal), which differ only in how a move is chosen.
 //
 // Each iteration proposes a candidate = current + step * direction, clamped
 // to the bounds. A candidate whose motion from the current node collides is
@@ -37,6 +39,13 @@ struct ThesisWalkConfig {
   int random_moves_after_collision = 10;
 };
 
-PlanResult run_thesis_walk(const ThesisWalkConfig& config, const PlanRequest& request, CollisionChecker& checker);
+class ThesisWalkPlanner final : public Planner {
+ public:
+  explicit ThesisWalkPlanner(ThesisWalkConfig config) : config_(config) {}
+  PlanResult plan(const PlanRequest& request, CollisionChecker& checker) override;
+
+ private:
+  ThesisWalkConfig config_;
+};
 
 }  // namespace sarbench

@@ -10,9 +10,10 @@
 #include "experiments/runner/resume.hpp"
 #include "experiments/runner/shard.hpp"
 #include "experiments/scenario/input_error.hpp"
-#include "experiments/sinks/csv_writer.hpp"
-#include "experiments/sinks/line_file.hpp"
+#include "experiments/sinks/csv_sink.hpp"
 #include "experiments/sinks/manifest.hpp"
+#include "result_format/csv_text.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace sarbench {
 
@@ -104,10 +105,10 @@ RunStats merge_shards(const MergeOptions& options) {
     if (!by_index.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(n);
   if (!missing.empty()) throw InputError("merge", "", "missing shard(s) " + missing);
 
-  const fs::path out = options.out_dir;
-  const fs::path csv_path = out / "results.csv", partial_path = out / "results.csv.partial";
+  const ResultsLayout layout{options.out_dir};
+  const fs::path& out = layout.dir;
   std::error_code ec;
-  if (!options.force && (fs::exists(csv_path, ec) || fs::exists(out / "manifest.json", ec)))
+  if (!options.force && (fs::exists(layout.results_csv(), ec) || fs::exists(layout.manifest(), ec)))
     throw InputError(out.string(), "", "results directory already holds results; pass --force to overwrite it");
   fs::create_directories(out, ec);
   if (ec) throw OutputError("cannot create " + out.string() + ": " + ec.message());
@@ -122,8 +123,8 @@ RunStats merge_shards(const MergeOptions& options) {
       throw InputError(p.string(), "", "header differs from this sarbench's CSV columns");
   }
   const std::uint64_t total = first.manifest.value("trials_total", std::uint64_t{0});
-  LineFile csv(partial_path.string(), true);
-  csv.append(header);
+  CsvSink csv(layout, /*append=*/false, header);
+  csv.begin();
   RunStats stats;
   std::string record;
   // Trial t lives in shard (t mod N) + 1: the merged order is round-robin.
@@ -135,17 +136,14 @@ RunStats merge_shards(const MergeOptions& options) {
     if (trial_of(record, file) != t)
       throw InputError(file.string(), "",
                        "expected trial " + std::to_string(t) + ", found " + std::to_string(trial_of(record, file)));
-    csv.append(record);
+    csv.write_line(record);
     ++stats.trials;
-    if (csv.buffered() > (1u << 16)) csv.flush();
   }
   for (std::uint64_t k = 0; k < n; ++k)
     if (readers[k]->next(record))
       throw InputError((by_index[k + 1]->dir / "results.csv").string(), "",
                        "holds more rows than its shard of " + std::to_string(total) + " trials");
-  csv.close();
-  fs::rename(partial_path, csv_path, ec);
-  if (ec) throw OutputError("cannot rename " + partial_path.string() + ": " + ec.message());
+  csv.finish(RunEnd::complete, "");
 
   nlohmann::ordered_json m = nlohmann::ordered_json::parse(first.manifest.dump());
   m["shard"] = "1/1";
@@ -161,14 +159,8 @@ RunStats merge_shards(const MergeOptions& options) {
                                 {"end_time", by_index[k]->manifest.value("end_time", "")}});
   m["end_time"] = utc_now_iso8601();
   m["status"] = "complete";
-  {
-    std::ofstream mo(out / "manifest.json.tmp", std::ios::binary | std::ios::trunc);
-    mo << m.dump(2) << "\n";
-    if (!mo) throw OutputError("cannot write " + (out / "manifest.json.tmp").string());
-  }
-  fs::rename(out / "manifest.json.tmp", out / "manifest.json", ec);
-  if (ec) throw OutputError("cannot write " + (out / "manifest.json").string() + ": " + ec.message());
-  stats.results_csv = csv_path.string();
+  write_file_atomically(layout.manifest(), m.dump(2) + "\n");
+  stats.results_csv = layout.results_csv().string();
   return stats;
 }
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "experiments/runner/result_row.hpp"
+#include "result_format/result_row.hpp"
 
 namespace sarbench {
 

@@ -4,30 +4,29 @@
 #include <cstdio>
 #include <ostream>
 
-#include "experiments/runner/result_row.hpp"
 #include "experiments/runner/run_trial.hpp"
-#include "experiments/sinks/csv_writer.hpp"
 #include "experiments/sweep/trial_space.hpp"
+#include "result_format/csv_text.hpp"
 
 namespace sarbench {
 
 namespace {
 
-// A row with this trial's identity and metric cells of typical width (full
-// precision doubles), for sizing the CSV without running the trial.
+// A row with this trial's identity and, in every metric column its kind
+// fills, a value of typical width (full precision doubles), for sizing the
+// CSV without running the trial.
 std::size_t estimated_row_bytes(const Trial& t) {
   ResultRow r;
   fill_identity(t, r);
-  r.status = "ok";
-  const double typical = 123.45678901234567;
-  r.path_length_m = r.mission_time_s = r.flight_time_s = typical;
-  r.plan_time_ms = 0.012345;
-  r.waypoints = r.turns = 123;
-  if (t.kind == "reach") {
-    r.iterations = r.tree_nodes = r.collision_checks = 1234;
-    r.walk_length_m = r.min_clearance_m = typical;
-  } else {
-    r.rtl_time_s = typical;
+  r.set_text(Column::status, "ok");
+  r.set_real(Column::plan_time_ms, 0.012345);
+  for (Column c : t.experiment->spec->metric_columns()) {
+    switch (column_info(c).type) {
+      case ColumnType::real: r.set_real(c, 123.45678901234567); break;
+      case ColumnType::integer: r.set_integer(c, 1234); break;
+      case ColumnType::count: r.set_count(c, 1234); break;
+      case ColumnType::text: r.set_text(c, "text"); break;
+    }
   }
   return csv_row_line(r).size();
 }
@@ -52,7 +51,8 @@ void print_plan(const Scenario& scenario, std::ostream& out) {
       current = a.experiment;
       out << "experiment " << current << "\n";
     }
-    out << "  " << a.name << ": " << a.size << (a.size == 1 ? " value" : " values") << "\n";
+    out << "  " << a.info.name << ": " << a.info.size << (a.info.size == 1 ? " value" : " values")
+        << (a.info.enters_seed ? "" : " (not in the seed)") << "\n";
   }
   out << "trials: " << space.size() << "\n";
   // Average row size over up to 1000 trials spread evenly over the space.

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analysis/results_table.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
-#include "experiments/sinks/csv_writer.hpp"
 #include "experiments/sinks/manifest.hpp"
+#include "result_format/csv_text.hpp"
+#include "result_format/results_table.hpp"
 
 namespace sarbench {
 
@@ -43,41 +43,6 @@ void check_resumable(const std::string& dir, const Scenario& scenario, const Sha
                      "these results are shard " + text("/shard"_json_pointer) + ", not " + shard.label());
 }
 
-ResultRow row_from_cells(const std::vector<std::string>& columns, const std::vector<std::string>& cells) {
-  ResultRow r;
-  auto cell = [&](const char* name) -> const std::string& {
-    static const std::string empty;
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return cells[i];
-    return empty;
-  };
-  auto num = [&](const char* name) -> std::optional<double> {
-    const std::string& s = cell(name);
-    if (s.empty()) return std::nullopt;
-    return std::stod(s);
-  };
-  auto integer = [&](const char* name) -> std::optional<std::int64_t> {
-    const std::string& s = cell(name);
-    if (s.empty()) return std::nullopt;
-    return std::stoll(s);
-  };
-  r.experiment = cell("experiment");
-  r.trial = std::stoull(cell("trial"));
-  r.kind = cell("kind");
-  r.algorithm = cell("algorithm");
-  r.region = cell("region");
-  r.params = cell("params");
-  r.status = cell("status");
-  r.iterations = integer("iterations");
-  r.waypoints = integer("waypoints");
-  r.turns = integer("turns");
-  r.path_length_m = num("path_length_m");
-  r.mission_time_s = num("mission_time_s");
-  r.rtl_time_s = num("rtl_time_s");
-  r.flight_time_s = num("flight_time_s");
-  return r;
-}
-
 std::uint64_t recover_partial(const std::string& partial_path, const Shard& shard,
                               const std::function<void(const ResultRow&)>& on_row) {
   std::ifstream in(partial_path, std::ios::binary);
@@ -97,7 +62,7 @@ std::uint64_t recover_partial(const std::string& partial_path, const Shard& shar
   std::uint64_t good = 0;
   std::size_t good_end = header.size();
   std::size_t pos = header.size();
-  const auto& columns = result_columns();
+  const std::vector<std::string> columns = column_names();
   while (pos < text.size()) {
     // Records may contain quoted newlines: find the record's end honouring quotes.
     bool quoted = false;
@@ -120,7 +85,7 @@ std::uint64_t recover_partial(const std::string& partial_path, const Shard& shar
     } catch (const std::exception&) {
       break;
     }
-    if (row.trial != shard.global(good)) break;
+    if (!row.has(Column::trial) || row.count(Column::trial) != shard.global(good)) break;
     on_row(row);
     ++good;
     pos = end + 1;

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "experiments/runner/result_row.hpp"
+#include "result_format/result_row.hpp"
 #include "experiments/runner/shard.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -21,8 +21,5 @@ void check_resumable(const std::string& dir, const Scenario& scenario, const Sha
 // `on_row` for each good row. Returns the number of good rows.
 std::uint64_t recover_partial(const std::string& partial_path, const Shard& shard,
                               const std::function<void(const ResultRow&)>& on_row);
-
-// The fields of a CSV row the run summary needs.
-ResultRow row_from_cells(const std::vector<std::string>& columns, const std::vector<std::string>& cells);
 
 }  // namespace sarbench

@@ -1,13 +1,14 @@
 #pragma once
-#include "experiments/runner/result_row.hpp"
-#include "experiments/sweep/trial_space.hpp"
+#include "experiments/kinds/experiment_kind.hpp"
+#include "result_format/result_row.hpp"
 
 namespace sarbench {
 
-// The identity columns of a trial's row (names, seed, parameters).
+// The identity and parameter columns of a trial's row.
 void fill_identity(const Trial& trial, ResultRow& row);
 
-// Runs one trial; never throws: a failure becomes a row with status "error".
-ResultRow run_trial(const Trial& trial, bool keep_path, bool keep_tree = false);
+// Runs one trial through its kind; never throws: a failure becomes a row
+// with status "error".
+ResultRow run_trial(const Trial& trial, const RunFlags& flags);
 
 }  // namespace sarbench

@@ -5,11 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <mutex>
-#include <optional>
 #include <ostream>
 #include <thread>
 #include <vector>
@@ -22,10 +20,11 @@
 #include "experiments/runner/summary_table.hpp"
 #include "experiments/runner/work_queue.hpp"
 #include "experiments/scenario/input_error.hpp"
-#include "experiments/sinks/csv_writer.hpp"
-#include "experiments/sinks/line_file.hpp"
+#include "experiments/sinks/artifact_sink.hpp"
+#include "experiments/sinks/csv_sink.hpp"
 #include "experiments/sinks/manifest.hpp"
 #include "experiments/sweep/trial_space.hpp"
+#include "result_format/csv_text.hpp"
 
 namespace sarbench {
 
@@ -35,30 +34,38 @@ std::string default_out_dir(const Scenario& scenario) { return "results/" + scen
 
 namespace {
 
-void write_file_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw OutputError("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw OutputError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-}
-
 void tally(RunStats& stats, const ResultRow& row) {
   ++stats.trials;
-  if (row.status == "ok") ++stats.ok;
-  else if (row.status == "failed") ++stats.failed;
-  else if (row.status == "timeout") ++stats.timeout;
+  const std::string& status = row.text(Column::status);
+  if (status == "ok") ++stats.ok;
+  else if (status == "failed") ++stats.failed;
+  else if (status == "timeout") ++stats.timeout;
   else ++stats.errors;
 }
+
+// The sinks of a run, begun in order and finished in reverse.
+class Sinks {
+ public:
+  void add(std::unique_ptr<ResultSink> s) { sinks_.push_back(std::move(s)); }
+  void begin() {
+    for (auto& s : sinks_) s->begin();
+  }
+  void write_artifacts(const ResultRow& row) {
+    for (auto& s : sinks_) s->write_artifacts(row);
+  }
+  void write(const ResultRow& row) {
+    for (auto& s : sinks_) s->write(row);
+  }
+  void flush() {
+    for (auto& s : sinks_) s->flush();
+  }
+  void finish(RunEnd end, const std::string& error) {
+    for (auto it = sinks_.rbegin(); it != sinks_.rend(); ++it) (*it)->finish(end, error);
+  }
+
+ private:
+  std::vector<std::unique_ptr<ResultSink>> sinks_;
+};
 
 }  // namespace
 
@@ -66,10 +73,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   const TrialSpace space(scenario);
   const Shard shard = options.shard;
   const std::uint64_t total = shard.size(space.size());
-  const fs::path dir = options.out_dir.empty() ? fs::path(default_out_dir(scenario)) : fs::path(options.out_dir);
-  const fs::path csv_path = dir / "results.csv";
-  const fs::path partial_path = dir / "results.csv.partial";
-  const fs::path manifest_path = dir / "manifest.json";
+  const ResultsLayout layout{options.out_dir.empty() ? fs::path(default_out_dir(scenario)) : fs::path(options.out_dir)};
 
   if (space.size() > kMaxTrialsWithoutForce && !options.force)
     throw InputError(scenario.source_file, "/experiments",
@@ -77,51 +81,47 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
                          std::to_string(kMaxTrialsWithoutForce) + "; pass --force to run it anyway");
 
   RunStats stats;
-  SummaryTable summary;
+  SummaryTable summary(scenario);
   std::uint64_t done = 0;  // rows of this shard already in the partial file
   std::error_code ec;
   if (options.resume) {
-    check_resumable(dir.string(), scenario, shard);
-    if (fs::exists(csv_path, ec) && !fs::exists(partial_path, ec))
-      throw InputError(dir.string(), "", "the run in this directory is already complete; nothing to resume");
-    done = recover_partial(partial_path.string(), shard, [&](const ResultRow& row) {
+    check_resumable(layout.dir.string(), scenario, shard);
+    if (fs::exists(layout.results_csv(), ec) && !fs::exists(layout.partial_csv(), ec))
+      throw InputError(layout.dir.string(), "", "the run in this directory is already complete; nothing to resume");
+    done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
       summary.add(row);
       tally(stats, row);
     });
     stats.resumed = done;
   } else {
-    if (!options.force && (fs::exists(csv_path, ec) || fs::exists(partial_path, ec) || fs::exists(manifest_path, ec)))
-      throw InputError(dir.string(), "",
+    if (!options.force && (fs::exists(layout.results_csv(), ec) || fs::exists(layout.partial_csv(), ec) ||
+                           fs::exists(layout.manifest(), ec)))
+      throw InputError(layout.dir.string(), "",
                        "results directory already holds results; pass --resume to continue or --force to overwrite");
-    fs::create_directories(dir, ec);
-    if (ec) throw OutputError("cannot create results directory " + dir.string() + ": " + ec.message());
-    fs::remove(csv_path, ec);
-  }
-  for (const auto& [wanted, sub] : {std::pair{options.save_paths, "paths"}, std::pair{options.save_trees, "trees"}}) {
-    if (!wanted) continue;
-    fs::create_directories(dir / sub, ec);
-    if (ec) throw OutputError("cannot create " + (dir / sub).string() + ": " + ec.message());
+    fs::create_directories(layout.dir, ec);
+    if (ec) throw OutputError("cannot create results directory " + layout.dir.string() + ": " + ec.message());
+    fs::remove(layout.results_csv(), ec);
   }
 
   const unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   RunInfo info;
   info.command_line = options.command_line;
   info.start_time = utc_now_iso8601();
-  info.status = "running";
   info.jobs = jobs;
   info.trials = total;
   info.trials_total = space.size();
   info.shard = shard.label();
   info.resumed_from = done;
   info.rows_written = done;
-  write_file_atomically(manifest_path, manifest_json(scenario, info));
+  Sinks sinks;
+  sinks.add(std::make_unique<ArtifactSink>(layout, options.save_paths, options.save_trees));
+  auto manifest_owner = std::make_unique<ManifestSink>(layout, scenario, info);
+  ManifestSink* manifest = manifest_owner.get();
+  sinks.add(std::move(manifest_owner));
+  sinks.add(std::make_unique<CsvSink>(layout, /*append=*/options.resume));
+  sinks.begin();
 
-  LineFile csv(partial_path.string(), /*truncate=*/!options.resume);
-  if (!options.resume) {
-    csv.append(csv_header_line());
-    csv.flush();
-  }
-
+  const RunFlags flags{options.save_paths, options.save_trees};
   // Chunks small enough to balance slow reach trials, large enough that
   // fast coverage trials do not contend on the queues.
   const std::uint64_t chunk = std::clamp<std::uint64_t>((total - done) / (jobs * 64ULL + 1), 1, 256);
@@ -140,15 +140,8 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
           const auto range = queue.next(w);
           if (!range) break;
           for (std::uint64_t j = range->begin; j < range->end && !stop; ++j) {
-            ResultRow row = run_trial(space.trial(shard.global(j)), options.save_paths, options.save_trees);
-            auto save = [&](const char* sub, const std::string& text) {
-              const fs::path p = dir / sub / (std::to_string(row.trial) + ".csv");
-              std::ofstream out(p, std::ios::binary | std::ios::trunc);
-              out << text;
-              if (!out) throw OutputError("cannot write " + p.string());
-            };
-            if (options.save_paths && !row.path.empty()) save("paths", path_csv(row.path));
-            if (options.save_trees && row.kind == "reach") save("trees", tree_csv(row.tree_edges));
+            ResultRow row = run_trial(space.trial(shard.global(j)), flags);
+            sinks.write_artifacts(row);
             row.path = {};
             row.tree_edges = {};
             row.csv_line = csv_row_line(row);
@@ -170,13 +163,6 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   auto last_flush = std::chrono::steady_clock::now();
   bool interrupted = false, abandoned = false;
   std::vector<ResultRow> batch;
-  auto finish_manifest = [&](const std::string& status, const std::string& error) {
-    info.end_time = utc_now_iso8601();
-    info.status = status;
-    info.error = error;
-    info.rows_written = done;
-    write_file_atomically(manifest_path, manifest_json(scenario, info));
-  };
   try {
     while (done < total) {
       if (InterruptGuard::signals_received() >= 1 && !stop) {
@@ -193,26 +179,26 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         if (!rows.take_ready(batch, std::chrono::milliseconds(0), 4096)) break;
       }
       for (const ResultRow& row : batch) {
-        csv.append(row.csv_line);
+        sinks.write(row);
         summary.add(row);
         tally(stats, row);
-        if (row.status != "ok") ++failures;
+        if (row.text(Column::status) != "ok") ++failures;
         ++done;
       }
       const auto now = std::chrono::steady_clock::now();
-      if (csv.buffered() > (1u << 16) || now - last_flush > std::chrono::milliseconds(500)) {
-        csv.flush();
+      if (now - last_flush > std::chrono::milliseconds(500)) {
+        sinks.flush();
         last_flush = now;
       }
       progress.update(done, failures);
     }
-    csv.sync();
+    sinks.flush();
   } catch (const OutputError& e) {
     stop = true;
     rows.abort();
     for (auto& t : workers) t.join();
     try {
-      finish_manifest("failed", e.what());
+      sinks.finish(RunEnd::failed, e.what());
     } catch (const OutputError&) {
       // The disk may be full for the manifest too; the CSV rows stay intact.
     }
@@ -220,9 +206,10 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   }
   if (abandoned) {
     // Second signal: do not wait for in-flight trials.
-    finish_manifest("interrupted", "abandoned in-flight trials on a second signal");
+    manifest->finish_as("interrupted", "abandoned in-flight trials on a second signal");
     std::fprintf(stderr, "sarbench: interrupted; %llu of %llu rows kept in %s (continue with --resume)\n",
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), partial_path.c_str());
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
+                 layout.partial_csv().c_str());
     std::fflush(stderr);
     std::_Exit(130);
   }
@@ -231,20 +218,16 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   for (auto& t : workers) t.join();
   progress.finish(done, failures);
   if (!worker_error.empty()) {
-    finish_manifest("failed", worker_error);
+    sinks.finish(RunEnd::failed, worker_error);
     throw OutputError(worker_error);
   }
   if (interrupted || done < total) {
-    finish_manifest("interrupted", "");
-    csv.close();
+    sinks.finish(RunEnd::interrupted, "");
     throw Interrupted("interrupted; " + std::to_string(done) + " of " + std::to_string(total) + " rows kept in " +
-                      partial_path.string() + " (continue with --resume)");
+                      layout.partial_csv().string() + " (continue with --resume)");
   }
-  csv.close();
-  fs::rename(partial_path, csv_path, ec);
-  if (ec) throw OutputError("cannot rename " + partial_path.string() + ": " + ec.message());
-  finish_manifest("complete", "");
-  stats.results_csv = csv_path.string();
+  sinks.finish(RunEnd::complete, "");
+  stats.results_csv = layout.results_csv().string();
   summary.print(summary_out);
   return stats;
 }

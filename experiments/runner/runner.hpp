@@ -8,14 +8,9 @@
 
 #include "experiments/runner/shard.hpp"
 #include "experiments/scenario/scenario.hpp"
+#include "result_format/output_error.hpp"
 
 namespace sarbench {
-
-// The output could not be written (exit code 1, unlike InputError's 2).
-class OutputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct RunOptions {
   std::string out_dir;       // default results/<scenario name>

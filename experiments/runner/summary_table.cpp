@@ -2,27 +2,73 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "core/random/rng.hpp"
 #include <cstdio>
 #include <ostream>
-#include <vector>
+
+#include "core/random/rng.hpp"
 
 namespace sarbench {
 
-void SummaryTable::Sample::add(double v) {
+void SummaryTable::Metric::add(double v, bool keep) {
+  sum += v;
+  ++n;
+  whole = whole && std::floor(v) == v;
+  if (!keep) return;
   ++seen;
-  if (values.size() < kKeep) {
-    values.push_back(v);
+  if (kept.size() < kKeep) {
+    kept.push_back(v);
     return;
   }
   // Reservoir sampling with a fixed generator: deterministic for a given row order.
   std::uint64_t state = seen;
   const std::uint64_t j = splitmix64(state) % seen;
-  if (j < kKeep) values[j] = v;
+  if (j < kKeep) kept[j] = v;
+}
+
+SummaryTable::SummaryTable(const Scenario& scenario) {
+  for (const ExperimentSpec& e : scenario.experiments) {
+    const std::string kind(e.kind->name());
+    if (by_kind_.count(kind)) continue;
+    by_kind_[kind] = sections_.size();
+    sections_.push_back({kind, e.spec->summary(), {}, 0});
+  }
+}
+
+void SummaryTable::add(const ResultRow& row) {
+  const std::string& kind = row.text(Column::kind);
+  if (!last_section_ || last_section_->kind != kind) {
+    const auto it = by_kind_.find(kind);
+    if (it == by_kind_.end()) return;  // a row of another scenario (never from the runner)
+    last_section_ = &sections_[it->second];
+    last_group_ = nullptr;
+  }
+  Section& s = *last_section_;
+  // Rows of a group usually come in runs: skip the map lookup while the
+  // group stays the same.
+  bool same = last_group_ != nullptr;
+  for (std::size_t i = 0; same && i < s.style.group_by.size(); ++i) same = row.text(s.style.group_by[i]) == last_key_[i];
+  if (!same) {
+    last_key_.clear();
+    for (Column c : s.style.group_by) last_key_.push_back(row.text(c));
+    auto [it, inserted] = s.groups.try_emplace(last_key_);
+    if (inserted) {
+      it->second.order = s.groups.size();
+      it->second.metrics.resize(s.style.metrics.size());
+      if (s.order == 0) s.order = 1;
+    }
+    last_group_ = &it->second;
+  }
+  Group& g = *last_group_;
+  ++g.trials;
+  if (row.text(Column::status) != "ok") return;
+  ++g.ok;
+  const bool keep = s.style.aggregate == SummaryStyle::Aggregate::median_iqr;
+  for (std::size_t m = 0; m < s.style.metrics.size(); ++m)
+    if (const auto v = row.number(s.style.metrics[m].column)) g.metrics[m].add(*v, keep);
 }
 
 namespace {
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -31,109 +77,92 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
 }
-std::string median_iqr(const std::vector<double>& v, int decimals) {
-  if (v.empty()) return "-";
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.*f [%.*f, %.*f]", decimals, quantile(v, 0.5), decimals, quantile(v, 0.25),
-                decimals, quantile(v, 0.75));
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   return buf;
 }
-}  // namespace
 
-void SummaryTable::add(const ResultRow& row) {
-  if (row.kind == "reach") {
-    auto [it, inserted] = reach_.try_emplace(std::make_tuple(row.experiment, row.algorithm, row.params));
-    ReachGroup& g = it->second;
-    if (inserted) g.order = reach_.size();
-    ++g.trials;
-    if (row.status != "ok") return;
-    ++g.ok;
-    if (row.iterations) g.iterations.add(static_cast<double>(*row.iterations));
-    if (row.path_length_m) g.length.add(*row.path_length_m);
-    if (row.turns) g.turns.add(static_cast<double>(*row.turns));
-    if (row.flight_time_s) g.flight.add(*row.flight_time_s);
-    return;
-  }
-  // Rows of a group usually come in runs: skip the map lookup (and the key
-  // strings) while the group stays the same.
-  if (!last_ || std::get<0>(last_->first) != row.experiment || std::get<1>(last_->first) != row.algorithm ||
-      std::get<2>(last_->first) != row.region) {
-    auto [it, inserted] = groups_.try_emplace(std::make_tuple(row.experiment, row.algorithm, row.region));
-    if (inserted) it->second.order = groups_.size();
-    last_ = &*it;
-  }
-  Group& g = last_->second;
-  ++g.trials;
-  if (row.status != "ok") return;
-  ++g.ok;
-  if (row.waypoints) g.waypoints.add(static_cast<double>(*row.waypoints));
-  if (row.turns) g.turns.add(static_cast<double>(*row.turns));
-  if (row.path_length_m) g.length.add(*row.path_length_m);
-  if (row.mission_time_s) g.mission.add(*row.mission_time_s);
-  if (row.rtl_time_s) g.rtl.add(*row.rtl_time_s);
-  if (row.flight_time_s) g.flight.add(*row.flight_time_s);
+// Counts print as integers: a mean of whole numbers that is itself whole
+// prints without decimals.
+std::string mean_text(double mean, bool whole, int decimals) {
+  if (whole && std::floor(mean) == mean) return fixed(mean, 0);
+  return fixed(mean, decimals);
 }
 
-void SummaryTable::print_reach(std::ostream& out) const {
-  std::vector<std::pair<const std::tuple<std::string, std::string, std::string>*, const ReachGroup*>> rows;
-  for (const auto& [k, g] : reach_) rows.emplace_back(&k, &g);
-  std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
-  std::size_t we = 10, wa = 7, wp = 6;
-  for (auto& [k, g] : rows) {
-    we = std::max(we, std::get<0>(*k).size());
-    wa = std::max(wa, std::get<1>(*k).size());
-    wp = std::max(wp, std::get<2>(*k).size());
+}  // namespace
+
+void SummaryTable::print_section(const Section& s, std::ostream& out) const {
+  const bool median = s.style.aggregate == SummaryStyle::Aggregate::median_iqr;
+  std::vector<std::string> header;
+  for (Column c : s.style.group_by) header.emplace_back(column_info(c).name);
+  header.push_back("trials");
+  header.push_back(median ? "success" : "ok");
+  for (const auto& m : s.style.metrics)
+    header.push_back(std::string(column_info(m.column).name) + (median ? " median [IQR]" : ""));
+  const std::size_t key_columns = s.style.group_by.size();
+
+  std::vector<std::pair<const std::vector<std::string>*, const Group*>> groups;
+  for (const auto& [k, g] : s.groups) groups.emplace_back(&k, &g);
+  std::sort(groups.begin(), groups.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
+  std::vector<std::vector<std::string>> lines;
+  for (const auto& [key, g] : groups) {
+    std::vector<std::string> line = *key;
+    for (std::string& cell : line)
+      if (cell.empty()) cell = "-";
+    line.push_back(std::to_string(g->trials));
+    if (median)
+      line.push_back(fixed(g->trials ? 100.0 * static_cast<double>(g->ok) / static_cast<double>(g->trials) : 0.0, 0) + " %");
+    else
+      line.push_back(std::to_string(g->ok));
+    for (std::size_t m = 0; m < s.style.metrics.size(); ++m) {
+      const Metric& x = g->metrics[m];
+      const int d = s.style.metrics[m].decimals;
+      if (x.n == 0) {
+        line.push_back("-");
+      } else if (median) {
+        const int dd = x.whole ? 0 : d;
+        line.push_back(fixed(quantile(x.kept, 0.5), dd) + " [" + fixed(quantile(x.kept, 0.25), dd) + ", " +
+                       fixed(quantile(x.kept, 0.75), dd) + "]");
+      } else {
+        line.push_back(mean_text(x.sum / static_cast<double>(x.n), x.whole, d));
+      }
+    }
+    lines.push_back(std::move(line));
   }
-  char buf[768];
-  std::snprintf(buf, sizeof buf, "%-*s  %-*s  %-*s  %6s  %8s  %-26s  %-26s  %-20s  %-26s\n", int(we), "experiment",
-                int(wa), "planner", int(wp), "params", "trials", "success", "iterations median [IQR]",
-                "path_length_m median [IQR]", "turns median [IQR]", "flight_time_s median [IQR]");
-  out << buf;
-  for (auto& [k, g] : rows) {
-    const double rate = g->trials ? 100.0 * static_cast<double>(g->ok) / static_cast<double>(g->trials) : 0.0;
-    char success[16];
-    std::snprintf(success, sizeof success, "%.0f %%", rate);
-    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %-*s  %6llu  %8s  %-26s  %-26s  %-20s  %-26s\n", int(we),
-                  std::get<0>(*k).c_str(), int(wa), std::get<1>(*k).c_str(), int(wp),
-                  std::get<2>(*k).empty() ? "-" : std::get<2>(*k).c_str(), static_cast<unsigned long long>(g->trials),
-                  success, median_iqr(g->iterations.values, 0).c_str(), median_iqr(g->length.values, 1).c_str(),
-                  median_iqr(g->turns.values, 0).c_str(), median_iqr(g->flight.values, 1).c_str());
-    out << buf;
+  std::vector<std::size_t> width(header.size());
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    width[c] = header[c].size();
+    for (const auto& l : lines) width[c] = std::max(width[c], l[c].size());
   }
-  out << "(medians and interquartile ranges over the successful trials)\n";
+  auto emit = [&](const std::vector<std::string>& cells) {
+    std::string text;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (c) text += "  ";
+      const std::string pad(width[c] - cells[c].size(), ' ');
+      // Names left-aligned; numbers right-aligned (median cells left).
+      const bool left = c < key_columns || (median && c >= key_columns + 2);
+      text += left ? cells[c] + (c + 1 < cells.size() ? pad : "") : pad + cells[c];
+    }
+    out << text << "\n";
+  };
+  emit(header);
+  for (const auto& l : lines) emit(l);
+  if (median)
+    out << "(medians and interquartile ranges over the successful trials)\n";
+  else if (std::any_of(groups.begin(), groups.end(), [](auto& g) { return g.second->trials > 1; }))
+    out << "(metrics are means over the ok trials of each group)\n";
 }
 
 void SummaryTable::print(std::ostream& out) const {
-  if (!reach_.empty()) {
-    print_reach(out);
-    if (groups_.empty()) return;
-    out << "\n";
+  std::vector<const Section*> present;
+  for (const Section& s : sections_)
+    if (!s.groups.empty()) present.push_back(&s);
+  for (std::size_t i = 0; i < present.size(); ++i) {
+    if (i) out << "\n";
+    print_section(*present[i], out);
   }
-  if (groups_.empty()) return;
-  std::vector<std::pair<const std::tuple<std::string, std::string, std::string>*, const Group*>> rows;
-  for (const auto& [k, g] : groups_) rows.emplace_back(&k, &g);
-  std::sort(rows.begin(), rows.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
-  std::size_t we = 10, wa = 9, wr = 6;
-  for (auto& [k, g] : rows) {
-    we = std::max(we, std::get<0>(*k).size());
-    wa = std::max(wa, std::get<1>(*k).size());
-    wr = std::max(wr, std::get<2>(*k).size());
-  }
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%-*s  %-*s  %-*s  %7s  %7s  %9s  %6s  %13s  %14s  %10s  %13s\n", int(we), "experiment",
-                int(wa), "algorithm", int(wr), "region", "trials", "ok", "waypoints", "turns", "path_length_m",
-                "mission_time_s", "rtl_time_s", "flight_time_s");
-  out << buf;
-  for (auto& [k, g] : rows) {
-    std::snprintf(buf, sizeof buf, "%-*s  %-*s  %-*s  %7llu  %7llu  %9.1f  %6.1f  %13.1f  %14.1f  %10.1f  %13.1f\n",
-                  int(we), std::get<0>(*k).c_str(), int(wa), std::get<1>(*k).c_str(), int(wr),
-                  std::get<2>(*k).c_str(), static_cast<unsigned long long>(g->trials),
-                  static_cast<unsigned long long>(g->ok), g->waypoints.mean(), g->turns.mean(), g->length.mean(),
-                  g->mission.mean(), g->rtl.mean(), g->flight.mean());
-    out << buf;
-  }
-  if (std::any_of(rows.begin(), rows.end(), [](auto& r) { return r.second->trials > 1; }))
-    out << "(metrics are means over the ok trials of each group)\n";
 }
 
 }  // namespace sarbench

@@ -1,52 +1,54 @@
 #pragma once
-// The compact table `sarbench run` prints when it finishes: one line per
-// (experiment, algorithm, region), metrics averaged over the ok trials.
-// Accumulates as rows stream past, so memory does not grow with trials.
+// The compact table `sarbench run` prints when it finishes: per kind, one
+// line per group the kind's SummaryStyle names, its metrics averaged (or
+// as median and interquartile range) over the ok trials. Accumulates as
+// rows stream past, so memory stays bounded whatever the trial count.
+#include <cstdint>
 #include <iosfwd>
 #include <map>
 #include <string>
-#include <tuple>
 #include <vector>
 
-#include "experiments/runner/result_row.hpp"
+#include "experiments/kinds/experiment_kind.hpp"
+#include "result_format/result_row.hpp"
 
 namespace sarbench {
 
 class SummaryTable {
  public:
+  explicit SummaryTable(const Scenario& scenario);
   void add(const ResultRow& row);
   void print(std::ostream& out) const;
 
  private:
-  struct Stat {
+  // Values of a median group are kept, at most kKeep per metric (then a
+  // seeded reservoir).
+  static constexpr std::size_t kKeep = 100000;
+  struct Metric {
     double sum = 0.0;
     std::uint64_t n = 0;
-    void add(double v) { sum += v, ++n; }
-    double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+    bool whole = true;  // every value a whole number
+    std::vector<double> kept;
+    std::uint64_t seen = 0;
+    void add(double v, bool keep);
   };
   struct Group {
     std::uint64_t order = 0;
     std::uint64_t trials = 0, ok = 0;
-    Stat waypoints, turns, length, mission, rtl, flight;
+    std::vector<Metric> metrics;
   };
-  std::map<std::tuple<std::string, std::string, std::string>, Group> groups_;
-  std::pair<const std::tuple<std::string, std::string, std::string>, Group>* last_ = nullptr;
-
-  // Reach groups (experiment, planner, swept parameters): distributions, so
-  // the values are kept, at most kKeep per metric (then a seeded reservoir).
-  static constexpr std::size_t kKeep = 100000;
-  struct Sample {
-    std::vector<double> values;
-    std::uint64_t seen = 0;
-    void add(double v);
-  };
-  struct ReachGroup {
+  struct Section {
+    std::string kind;
+    SummaryStyle style;
+    std::map<std::vector<std::string>, Group> groups;
     std::uint64_t order = 0;
-    std::uint64_t trials = 0, ok = 0;
-    Sample iterations, length, turns, flight;
   };
-  std::map<std::tuple<std::string, std::string, std::string>, ReachGroup> reach_;
-  void print_reach(std::ostream& out) const;
+  std::vector<Section> sections_;       // one per kind present in the scenario
+  std::map<std::string, std::size_t> by_kind_;
+  Section* last_section_ = nullptr;
+  Group* last_group_ = nullptr;
+  std::vector<std::string> last_key_;
+  void print_section(const Section& s, std::ostream& out) const;
 };
 
 }  // namespace sarbench

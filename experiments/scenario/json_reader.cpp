@@ -1,6 +1,7 @@
 #include "experiments/scenario/json_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -281,6 +282,16 @@ std::vector<std::string> JsonReader::as_string_list() const {
   const std::size_t n = array_size();
   for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).as_string());
   return out;
+}
+
+std::string read_name(const JsonReader& r) {
+  const std::string s = r.as_string();
+  const bool ok = !s.empty() && s.size() <= 100 && s != "." && s != ".." &&
+                  std::all_of(s.begin(), s.end(), [](unsigned char c) {
+                    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+                  });
+  if (!ok) r.fail("invalid name \"" + s + "\": use 1-100 letters, digits, '_', '-' or '.'");
+  return s;
 }
 
 }  // namespace sarbench

@@ -25,6 +25,10 @@ std::string pointer_token(std::string_view key);
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 std::string join(const std::vector<std::string>& words, std::string_view sep = ", ");
 
+class JsonReader;
+// A name for results: 1-100 letters, digits, '_', '-' or '.'; fails otherwise.
+std::string read_name(const JsonReader& r);
+
 class JsonReader {
  public:
   JsonReader(const nlohmann::json& value, std::string file, std::string pointer = "");

@@ -10,22 +10,15 @@
 #include <set>
 #include <sstream>
 
+#include "core/random/fnv1a.hpp"
+#include "experiments/kinds/experiment_kind.hpp"
 #include "experiments/scenario/json_reader.hpp"
-#include "experiments/scenario/parse_reach.hpp"
 #include "experiments/scenario/scenario.hpp"
+#include "result_format/columns.hpp"
 
 namespace sarbench {
 
 using nlohmann::json;
-
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 std::string fnv1a_hex(const std::string& text) {
   char buf[17];
@@ -33,69 +26,7 @@ std::string fnv1a_hex(const std::string& text) {
   return buf;
 }
 
-Vec2 HomeSpec::resolve(const Rectangle& r) const {
-  switch (kind) {
-    case Kind::centre: return r.centre();
-    case Kind::point: return {x_m, y_m};
-    case Kind::corner:
-      switch (corner) {
-        case 'B': return {r.length_m, 0.0};
-        case 'C': return {r.length_m, r.breadth_m};
-        case 'D': return {0.0, r.breadth_m};
-        default: return {0.0, 0.0};
-      }
-  }
-  return {0.0, 0.0};
-}
-
-std::string HomeSpec::label() const {
-  switch (kind) {
-    case Kind::centre: return "centre";
-    case Kind::corner: return std::string(1, corner);
-    case Kind::point: {
-      std::ostringstream s;
-      s << "(" << x_m << "," << y_m << ")";
-      return s.str();
-    }
-  }
-  return "";
-}
-
 namespace {
-
-bool valid_name(const std::string& s) {
-  if (s.empty() || s.size() > 100) return false;
-  return std::all_of(s.begin(), s.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-  }) && s != "." && s != "..";
-}
-
-std::string read_name(const JsonReader& r) {
-  const std::string s = r.as_string();
-  if (!valid_name(s)) r.fail("invalid name \"" + s + "\": use 1-100 letters, digits, '_', '-' or '.'");
-  return s;
-}
-
-HomeSpec read_home(const JsonReader& r) {
-  HomeSpec h;
-  if (r.value().is_string()) {
-    const std::string s = r.as_string();
-    if (s == "centre" || s == "center") {
-      h.kind = HomeSpec::Kind::centre;
-    } else if (s.size() == 1 && s[0] >= 'A' && s[0] <= 'D') {
-      h.kind = HomeSpec::Kind::corner;
-      h.corner = s[0];
-    } else {
-      r.fail("unknown home \"" + s + "\"; use a corner \"A\", \"B\", \"C\", \"D\", \"centre\" or {\"x_m\": .., \"y_m\": ..}");
-    }
-    return h;
-  }
-  r.allow_keys({"x_m", "y_m"});
-  h.kind = HomeSpec::Kind::point;
-  h.x_m = r.at("x_m").as_number();
-  h.y_m = r.at("y_m").as_number();
-  return h;
-}
 
 VehicleSpec read_vehicle(const JsonReader& r) {
   r.allow_keys({"profile", "overrides"});
@@ -178,58 +109,6 @@ VehicleSpec read_vehicle(const JsonReader& r) {
   return v;
 }
 
-CoverageSpec read_coverage(const JsonReader& e) {
-  CoverageSpec c;
-  const JsonReader regions = e.at("regions");
-  const std::size_t n = regions.array_size();
-  if (n == 0) regions.fail("expected at least one region");
-  std::set<std::string> names;
-  double min_short_side = 1e300;
-  for (std::size_t i = 0; i < n; ++i) {
-    const JsonReader r = regions.at(i);
-    r.allow_keys({"name", "length_m", "breadth_m", "home"});
-    RegionSpec spec;
-    spec.name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(i);
-    if (!names.insert(spec.name).second) r.at("name").fail("duplicate region name \"" + spec.name + "\"");
-    spec.length_m = r.at("length_m").as_positive_list();
-    spec.breadth_m = r.at("breadth_m").as_positive_list();
-    if (auto h = r.find("home")) spec.home = read_home(*h);
-    for (double l : spec.length_m)
-      for (double b : spec.breadth_m) min_short_side = std::min(min_short_side, std::min(l, b));
-    c.regions.push_back(std::move(spec));
-  }
-  const JsonReader sw = e.at("sweep_width_m");
-  c.sweep_width_m = sw.as_positive_list();
-  for (std::size_t i = 0; i < c.sweep_width_m.size(); ++i) {
-    if (c.sweep_width_m[i] > min_short_side * (1.0 + 1e-12)) {
-      std::ostringstream s;
-      s << "sweep width " << c.sweep_width_m[i] << " m is larger than the short side of a region ("
-        << min_short_side << " m)";
-      (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
-    }
-  }
-  c.altitude_m = e.at("altitude_m").as_positive_list();
-  c.speed_m_s = e.at("speed_m_s").as_positive_list();
-  const JsonReader pats = e.at("patterns");
-  const std::vector<std::string> pattern_names = pats.as_string_list();
-  if (pattern_names.empty()) pats.fail("expected at least one pattern");
-  std::vector<std::string> known;
-  for (Pattern p : all_patterns()) known.emplace_back(pattern_name(p));
-  for (std::size_t i = 0; i < pattern_names.size(); ++i) {
-    const auto p = parse_pattern(pattern_names[i]);
-    const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
-    if (!p) {
-      const std::string hint = closest_match(pattern_names[i], known);
-      item.fail("unknown pattern \"" + pattern_names[i] + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
-                "; known patterns: " + join(known));
-    }
-    if (std::find(c.patterns.begin(), c.patterns.end(), *p) != c.patterns.end())
-      item.fail("pattern \"" + pattern_names[i] + "\" is listed twice");
-    c.patterns.push_back(*p);
-  }
-  return c;
-}
-
 // Reference figures attached to result groups, e.g. a published table:
 // {"source": "...", "groups": [{"match": {"algorithm": "parallel_line"},
 //   "values": {"mission_time_s": 394}, "note": "..."}]}
@@ -239,12 +118,11 @@ std::vector<ReferenceGroup> read_references(const JsonReader& r) {
   std::vector<ReferenceGroup> out;
   const JsonReader groups = r.at("groups");
   const std::size_t n = groups.array_size();
-  const std::vector<std::string> match_columns = {"experiment", "algorithm", "region", "length_m", "breadth_m",
-                                                  "sweep_width_m", "altitude_m", "speed_m_s", "profile", "home", "params"};
-  const std::vector<std::string> metric_columns = {"iterations", "waypoints", "path_length_m", "turns",
-                                                   "mission_time_s", "rtl_time_s", "flight_time_s", "tree_nodes",
-                                                   "collision_checks", "walk_length_m", "min_clearance_m",
-                                                   "success_rate"};
+  // Groups are matched on parameter columns; values name metrics (or the
+  // success rate, which reports compute per group).
+  const std::vector<std::string> match_columns = column_names(ColumnRole::parameter);
+  std::vector<std::string> metric_columns = column_names(ColumnRole::metric);
+  metric_columns.push_back("success_rate");
   for (std::size_t i = 0; i < n; ++i) {
     const JsonReader g = groups.at(i);
     g.allow_keys({"match", "values", "note"});
@@ -311,17 +189,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     e.expect_object();
     ExperimentSpec x;
     const JsonReader kind = e.at("kind");
-    x.kind = kind.as_string();
-    if (x.kind == "coverage") {
-      e.allow_keys({"name", "kind", "seeds", "vehicle", "regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns",
-                    "reference"});
-    } else if (x.kind == "reach") {
-      e.allow_keys(std::vector<std::string>(std::begin(kReachKeys), std::end(kReachKeys)));
-    } else {
-      const std::string hint = closest_match(x.kind, {"coverage", "reach"});
-      kind.fail("unknown experiment kind \"" + x.kind + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
-                "; known kinds: coverage, reach");
+    x.kind = find_experiment_kind(kind.as_string());
+    if (!x.kind) {
+      const std::string k = kind.as_string();
+      const std::string hint = closest_match(k, experiment_kind_names());
+      kind.fail("unknown experiment kind \"" + k + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                "; known kinds: " + join(experiment_kind_names()));
     }
+    std::vector<std::string> keys = {"name", "kind", "seeds", "vehicle", "reference"};
+    for (const std::string& k : x.kind->keys()) keys.push_back(k);
+    e.allow_keys(keys);
     x.name = e.has("name") ? read_name(e.at("name")) : "experiment" + std::to_string(i);
     if (!names.insert(x.name).second) e.at("name").fail("duplicate experiment name \"" + x.name + "\"");
     if (auto seeds = e.find("seeds")) {
@@ -330,8 +207,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
       x.seeds = static_cast<std::uint64_t>(k);
     }
     x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
-    if (x.kind == "coverage") x.coverage = read_coverage(e);
-    else x.reach = read_reach(e, s.seed);
+    x.spec = x.kind->parse(e, KindContext{s.seed, x.name, &x.vehicle});
     if (auto ref = e.find("reference")) x.references = read_references(*ref);
     s.experiments.push_back(std::move(x));
   }

@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "experiments/runner/runner.hpp"
+#include "result_format/output_error.hpp"
 
 namespace sarbench {
 

@@ -6,7 +6,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
-#include "experiments/runner/result_row.hpp"
+#include "result_format/columns.hpp"
 
 #ifndef SARBENCH_VERSION
 #define SARBENCH_VERSION "0.0.0"
@@ -50,7 +50,7 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   m["sarbench_version"] = sarbench_version();
   m["git_commit"] = git_commit();
   m["csv_schema_version"] = kCsvSchemaVersion;
-  m["csv_columns"] = result_columns();
+  m["csv_columns"] = column_names();
   m["scenario"] = {{"name", scenario.name},
                    {"file", scenario.source_file},
                    {"hash_fnv1a64", scenario.hash},
@@ -72,6 +72,22 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   m["end_time"] = run.end_time;
   m["status"] = run.status;
   return m.dump(2) + "\n";
+}
+
+void ManifestSink::begin() {
+  info_.status = "running";
+  write_file_atomically(layout_.manifest(), manifest_json(scenario_, info_));
+}
+
+void ManifestSink::finish(RunEnd end, const std::string& error) {
+  finish_as(end == RunEnd::complete ? "complete" : end == RunEnd::interrupted ? "interrupted" : "failed", error);
+}
+
+void ManifestSink::finish_as(const std::string& status, const std::string& error) {
+  info_.end_time = utc_now_iso8601();
+  info_.status = status;
+  info_.error = error;
+  write_file_atomically(layout_.manifest(), manifest_json(scenario_, info_));
 }
 
 }  // namespace sarbench

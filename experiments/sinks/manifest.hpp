@@ -4,10 +4,10 @@
 #include <string>
 
 #include "experiments/scenario/scenario.hpp"
+#include "experiments/sinks/result_sink.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace sarbench {
-
-inline constexpr int kCsvSchemaVersion = 1;
 
 struct RunInfo {
   std::string command_line;
@@ -30,5 +30,23 @@ std::string host_name();
 std::string utc_now_iso8601();
 
 std::string manifest_json(const Scenario& scenario, const RunInfo& run);
+
+// manifest.json as a sink: "running" at begin, the final status (and the
+// rows written) at finish. Written atomically each time.
+class ManifestSink final : public ResultSink {
+ public:
+  ManifestSink(ResultsLayout layout, const Scenario& scenario, RunInfo info)
+      : layout_(std::move(layout)), scenario_(scenario), info_(std::move(info)) {}
+  void begin() override;
+  void write(const ResultRow&) override { ++info_.rows_written; }
+  void finish(RunEnd end, const std::string& error) override;
+  // The status text of a run that stopped without finishing normally.
+  void finish_as(const std::string& status, const std::string& error);
+
+ private:
+  ResultsLayout layout_;
+  const Scenario& scenario_;
+  RunInfo info_;
+};
 
 }  // namespace sarbench

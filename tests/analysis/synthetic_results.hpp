@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/runner/result_row.hpp"
-#include "experiments/sinks/csv_writer.hpp"
+#include "result_format/columns.hpp"
+#include "result_format/csv_text.hpp"
 
 namespace sarbench::test {
 
@@ -19,7 +19,7 @@ inline std::string csv_text(const std::vector<Cells>& rows) {
   for (const Cells& r : rows) {
     std::string line;
     bool first = true;
-    for (const std::string& c : result_columns()) {
+    for (const std::string& c : column_names()) {
       if (!first) line += ',';
       first = false;
       const auto it = r.find(c);

@@ -1,4 +1,4 @@
-#include "analysis/results_table.hpp"
+#include "result_format/results_table.hpp"
 
 #include <fstream>
 #include <sstream>

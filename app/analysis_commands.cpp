@@ -1,4 +1,4 @@
-#include "analysis/cli/analysis_commands.hpp"
+#include "app/analysis_commands.hpp"
 
 #include <CLI/CLI.hpp>
 #include <charconv>
@@ -13,6 +13,7 @@
 #include "analysis/export/ompl_benchmark_log.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/report/report.hpp"
+#include "app/trial_scenes.hpp"
 #include "experiments/scenario/input_error.hpp"
 
 namespace sarbench {
@@ -223,10 +224,13 @@ int AnalysisCommands::State::run_export() {
 
 int AnalysisCommands::State::run_plot() {
   std::string svg;
-  if (*plot_coverage)
-    svg = plot_coverage_svg(load_results(results), trial, size);
-  else if (*plot_reach)
-    svg = plot_reach_svg(load_results(results), trial, size);
+  if (*plot_coverage) {
+    const ResultsSet set = load_results(results);
+    svg = plot_coverage_svg(set, trial, coverage_scene(set, trial), size);
+  } else if (*plot_reach) {
+    const ResultsSet set = load_results(results);
+    svg = plot_reach_svg(set, trial, reach_scene(set, trial), size);
+  }
   else if (*plot_box)
     svg = plot_box_svg(load_all(inputs), metric, optional_list(by), size);
   else

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cli/analysis_commands.hpp"
-#include "core/coverage/pattern.hpp"
+#include "app/analysis_commands.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"

@@ -1,0 +1,68 @@
+#include "app/trial_scenes.hpp"
+
+#include "analysis/analysis_error.hpp"
+#include "analysis/plot/trial_artifacts.hpp"
+#include "experiments/kinds/coverage_kind.hpp"
+#include "experiments/kinds/reach_kind.hpp"
+#include "experiments/scenario/input_error.hpp"
+#include "experiments/sweep/trial_space.hpp"
+
+namespace sarbench {
+
+namespace {
+
+struct Rebuilt {
+  Scenario scenario;
+  Trial trial;
+};
+
+// The manifest's scenario after its --set/--seeds overrides, and the trial.
+Rebuilt rebuild(const ResultsSet& set, std::uint64_t trial) {
+  const std::size_t row = find_trial_row(set, trial);
+  if (!set.manifest || !set.manifest->contains("scenario") || !(*set.manifest)["scenario"].contains("text"))
+    throw AnalysisInputError(set.name + ": needs a results directory with manifest.json (scenario text) to plot a trial");
+  const nlohmann::json& s = (*set.manifest)["scenario"];
+  const std::string text = s.contains("effective_text") && s["effective_text"].is_string()
+                               ? s["effective_text"].get<std::string>()
+                               : s["text"].get<std::string>();
+  Rebuilt out;
+  try {
+    out.scenario = parse_scenario(text, set.name + "/manifest.json#scenario");
+  } catch (const InputError& e) {
+    throw AnalysisInputError(e.what());
+  }
+  const TrialSpace space(out.scenario);
+  if (trial >= space.size())
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + " is not in the manifest's scenario");
+  out.trial = space.trial(trial);
+  if (std::to_string(out.trial.seed) != set.cell(row, "seed"))
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) +
+                             ": the manifest's scenario gives another seed than results.csv (edited files?)");
+  return out;
+}
+
+template <class Recipe>
+const Recipe& recipe_of(const ResultsSet& set, const Rebuilt& r, const char* want, const char* command) {
+  const auto* recipe = dynamic_cast<const Recipe*>(r.trial.recipe.get());
+  if (!recipe)
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(r.trial.index) + " is a " +
+                             std::string(r.trial.experiment->kind->name()) + " trial, not a " + want + " trial; use `" +
+                             command + "`");
+  return *recipe;
+}
+
+}  // namespace
+
+CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
+  const Rebuilt r = rebuild(set, trial);
+  const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
+  return {c.region->shape, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm};
+}
+
+ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
+  const Rebuilt r = rebuild(set, trial);
+  const auto& c = recipe_of<ReachRecipe>(set, r, "reach", "sarbench plot coverage");
+  return {c.world, c.start, c.goal, c.goal_tolerance_m, r.trial.algorithm, r.trial.params, r.trial.seed_index};
+}
+
+}  // namespace sarbench

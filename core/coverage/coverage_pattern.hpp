@@ -1,0 +1,31 @@
+#pragma once
+// The interface every area-coverage pattern implements (thesis chapter 4.1,
+// Appendix B; IAMSAR patterns). A pattern is a pure function of the request
+// and its declared parameters, returning waypoints in the region's local
+// frame. Coverage model: the sensor footprint is a square of side
+// `sweep_width` centred under the vehicle and aligned with its heading.
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/region/region.hpp"
+
+namespace sarbench {
+
+using Waypoints = std::vector<Vec3>;
+
+struct CoverageRequest {
+  const Region& region;
+  double sweep_width = 0.0;
+  double altitude = 0.0;
+};
+
+class CoveragePattern {
+ public:
+  virtual ~CoveragePattern() = default;
+  // Throws std::invalid_argument when the pattern cannot be flown over the
+  // request (a sweep width wider than the region, a region shape the
+  // pattern does not handle).
+  virtual Waypoints plan(const CoverageRequest& request) const = 0;
+};
+
+}  // namespace sarbench

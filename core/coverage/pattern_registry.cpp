@@ -1,0 +1,43 @@
+#include "core/coverage/pattern_registry.hpp"
+
+#include <stdexcept>
+
+namespace sarbench {
+
+namespace {
+const std::vector<PatternEntry>& registry() {
+  static const std::vector<PatternEntry> entries = {
+      parallel_line_entry(),
+      creeping_line_entry(),
+      spiral_long_edge_first_entry(),
+      spiral_short_edge_first_entry(),
+      expanding_square_entry(),
+      sector_search_entry(),
+  };
+  return entries;
+}
+}  // namespace
+
+std::span<const PatternEntry> pattern_entries() { return registry(); }
+
+const PatternEntry* find_pattern(const std::string& name) {
+  for (const PatternEntry& e : registry())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::vector<std::string> pattern_names() {
+  std::vector<std::string> names;
+  for (const PatternEntry& e : registry()) names.push_back(e.name);
+  return names;
+}
+
+Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
+                           const ParamValues& params) {
+  const PatternEntry* entry = find_pattern(name);
+  if (!entry) throw std::invalid_argument("unknown pattern '" + name + "'");
+  const auto pattern = entry->make(complete_params(entry->params, params, "pattern '" + name + "'"));
+  return pattern->plan({region, sweep_width, altitude});
+}
+
+}  // namespace sarbench

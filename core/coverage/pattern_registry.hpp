@@ -1,0 +1,43 @@
+#pragma once
+// Coverage patterns by name, with their declared parameters, the way
+// planners are registered. A new pattern is one file defining its entry
+// plus one line in pattern_registry.cpp.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/coverage/coverage_pattern.hpp"
+#include "core/params/param_info.hpp"
+
+namespace sarbench {
+
+struct PatternEntry {
+  std::string name;
+  std::string description;
+  std::vector<ParamInfo> params;
+  // True when the pattern is meant to cover the whole region (the
+  // conformance tests hold it to coverage_ratio 1); false for datum-centred
+  // searches such as the sector search.
+  bool full_coverage = true;
+  // Builds the pattern from complete, validated values (complete_params).
+  std::unique_ptr<CoveragePattern> (*make)(const ParamValues& values);
+};
+
+std::span<const PatternEntry> pattern_entries();
+const PatternEntry* find_pattern(const std::string& name);  // nullptr when unknown
+std::vector<std::string> pattern_names();
+
+// Validates `params` (std::invalid_argument), checks the request and plans.
+Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
+                           const ParamValues& params = {});
+
+// The pattern entries each pattern file defines.
+PatternEntry parallel_line_entry();
+PatternEntry creeping_line_entry();
+PatternEntry spiral_long_edge_first_entry();
+PatternEntry spiral_short_edge_first_entry();
+PatternEntry expanding_square_entry();
+PatternEntry sector_search_entry();
+
+}  // namespace sarbench

@@ -1,0 +1,20 @@
+#pragma once
+// The second stage of a sweep pattern (as Fields2Cover's route planning):
+// the order in which swaths are flown, and the waypoints that fly them.
+#include <vector>
+
+#include "core/coverage/coverage_pattern.hpp"
+#include "core/coverage/swaths.hpp"
+
+namespace sarbench {
+
+// Boustrophedon: tracks in order, alternating direction, starting forward;
+// a backward track flies its swaths in reverse. Consecutive repeated
+// waypoints are dropped.
+Waypoints boustrophedon_route(const std::vector<std::vector<Swath>>& tracks, double altitude);
+
+// Appends a waypoint unless it repeats the previous one: patterns never emit
+// zero-length segments (degenerate cases such as sweep width == short side).
+void append_waypoint(Waypoints& out, Vec3 p, double eps = 1e-9);
+
+}  // namespace sarbench

@@ -1,0 +1,35 @@
+#pragma once
+// The first stage of a sweep pattern (as Fields2Cover's swath generation):
+// straight tracks one sweep width apart across the region, each clipped to
+// the region. Legs run along `along`; tracks are stacked along `across`.
+// The frame is orthonormal and may be a reflection (swapped axes).
+#include <vector>
+
+#include "core/region/region.hpp"
+
+namespace sarbench {
+
+struct TrackFrame {
+  Vec2 along{1.0, 0.0};
+  Vec2 across{0.0, 1.0};
+  Vec2 point(double u, double v) const { return {u * along.x + v * across.x, u * along.y + v * across.y}; }
+};
+
+// One part of a track inside the region, from start to end (increasing
+// along-coordinate), inset half a sweep width from the region's boundary
+// at both ends (a single point when the part is narrower than a sweep).
+struct Swath {
+  Vec2 start, end;
+};
+
+// Positions of parallel tracks across a side of `extent` metres: the first
+// half a sweep width inside the edge, then one sweep width apart, the last
+// moved inward so it is half a sweep width from the far edge (the thesis's
+// shortened final cross leg). Always at least one track.
+std::vector<double> track_positions(double extent, double sweep_width);
+
+// Per track (in order across the region), its swaths in order along it.
+// Holes split a track into several swaths.
+std::vector<std::vector<Swath>> region_swaths(const Region& region, double sweep_width, const TrackFrame& frame);
+
+}  // namespace sarbench

@@ -1,0 +1,313 @@
+// Reach experiments (kind "reach").
+#include "experiments/kinds/reach_kind.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "core/kinematics/mission_timing.hpp"
+#include "core/path/path_metrics.hpp"
+#include "core/random/fnv1a.hpp"
+#include "core/random/rng.hpp"
+#include "core/world/collision_checker.hpp"
+#include "core/world/generator_registry.hpp"
+#include "core/world/thesis_world.hpp"
+#include "experiments/kinds/sweep_axes.hpp"
+
+namespace sarbench {
+
+namespace {
+
+Vec3 read_vec3(const JsonReader& r) {
+  if (r.array_size() != 3) r.fail("expected [x, y, z], an array of 3 numbers");
+  return {r.at(std::size_t{0}).as_number(), r.at(std::size_t{1}).as_number(), r.at(std::size_t{2}).as_number()};
+}
+
+Obstacle read_obstacle(const JsonReader& r) {
+  r.expect_object();
+  const JsonReader kind = r.at("kind");
+  const std::string k = kind.as_string();
+  if (k == "cylinder" || k == "cone") {
+    r.allow_keys({"kind", "base", "radius", "height"});
+    const Vec3 base = read_vec3(r.at("base"));
+    const double rad = r.at("radius").as_positive(), h = r.at("height").as_positive();
+    return k == "cylinder" ? make_cylinder(base, rad, h) : make_cone(base, rad, h);
+  }
+  if (k == "sphere") {
+    r.allow_keys({"kind", "centre", "radius"});
+    return make_sphere(read_vec3(r.at("centre")), r.at("radius").as_positive());
+  }
+  if (k == "box") {
+    r.allow_keys({"kind", "centre", "size", "yaw_deg"});
+    const JsonReader size = r.at("size");
+    const Vec3 s = read_vec3(size);
+    if (!(s.x > 0 && s.y > 0 && s.z > 0)) size.fail("box sizes must all be greater than 0");
+    return make_box(read_vec3(r.at("centre")), s, r.has("yaw_deg") ? r.at("yaw_deg").as_number() : 0.0);
+  }
+  kind.fail("unknown obstacle kind \"" + k + "\"; known kinds: cylinder, cone, sphere, box");
+}
+
+// A generator with one sweep axis per declared parameter (defaults filled).
+struct GeneratorSpec {
+  const GeneratorEntry* entry = nullptr;
+  std::vector<NamedAxis> params;  // in declared order
+};
+
+GeneratorSpec read_generator(const JsonReader& r) {
+  r.expect_object();
+  GeneratorSpec g;
+  g.entry = find_generator(read_known_name(r.at("kind"), generator_names(), "generator"));
+  std::vector<std::string> keys = {"kind"};
+  for (const ParamInfo& p : g.entry->params) keys.push_back(p.name);
+  r.allow_keys(keys);
+  const std::vector<NamedAxis> given = read_param_axes(r, g.entry->params, "generator " + g.entry->name, {"kind"});
+  for (const ParamInfo& p : g.entry->params) {
+    NamedAxis axis{p.name, {p.default_value}};
+    for (const NamedAxis& a : given)
+      if (a.name == p.name) axis.values = a.values;
+    g.params.push_back(std::move(axis));
+  }
+  return g;
+}
+
+AlgorithmSpec read_planner(const JsonReader& r) {
+  AlgorithmSpec p;
+  if (r.value().is_string()) {
+    p.name = read_known_name(r, planner_names(), "planner");
+    p.limits = {{"max_iterations", {10000}}, {"time_limit_s", {10}}};
+    return p;
+  }
+  r.allow_keys({"name", "params", "max_iterations", "time_limit_s"});
+  p = read_planner(r.at("name"));
+  if (auto params = r.find("params")) p.params = read_param_axes(*params, find_planner(p.name)->params, "planner " + p.name);
+  if (auto it = r.find("max_iterations")) {
+    p.limits[0].values = it->as_positive_list();
+    for (std::size_t i = 0; i < p.limits[0].values.size(); ++i) {
+      const double v = p.limits[0].values[i];
+      if (std::floor(v) != v || v > 1e12) (it->value().is_array() ? it->at(i) : *it).fail("expected a whole number of iterations");
+    }
+  }
+  if (auto t = r.find("time_limit_s")) p.limits[1].values = t->as_positive_list();
+  return p;
+}
+
+class ReachSpec final : public KindSpec {
+ public:
+  ReachSpec(const JsonReader& e, const KindContext& context);
+
+  const ExperimentKind& kind() const override { return reach_kind(); }
+  std::vector<SweepAxisInfo> axes() const override { return axis_infos(axes_); }
+
+  void decode(const std::vector<std::uint64_t>& digits, Trial& t) const override {
+    auto r = std::make_shared<ReachRecipe>();
+    r->world = world_;
+    r->start = start_;
+    r->goal = goal_;
+    r->generator_values.resize(generators_.size());
+    apply_axes(axes_, digits, *r, t);
+    // World identity: generator values and seed index; the planner
+    // configuration is not part of it, so all planners of a seed index fly
+    // the same generated world.
+    std::uint64_t h = hash_combine(scenario_seed_, fnv1a(experiment_));
+    for (std::size_t g = 0; g < generators_.size(); ++g)
+      for (const ParamInfo& p : generators_[g].entry->params)
+        h = hash_combine(h, std::bit_cast<std::uint64_t>(r->generator_values[g].at(p.name)));
+    r->world_seed = hash_combine(h, t.seed_index);
+    std::uint64_t s = hash_combine(r->world_seed, fnv1a(r->world_params));
+    for (double v : {r->goal_tolerance_m, r->uav_radius_m, r->speed_m_s}) s = hash_combine(s, std::bit_cast<std::uint64_t>(v));
+    s = hash_combine(s, fnv1a(t.algorithm));
+    s = hash_combine(s, fnv1a(t.params));
+    t.seed = hash_combine(s, static_cast<std::uint64_t>(r->max_iterations));
+    const GeneratorContext ctx{world_.bounds_min, world_.bounds_max, start_, goal_, r->uav_radius_m};
+    for (std::size_t g = 0; g < generators_.size(); ++g) {
+      const WorldSpec part = generators_[g].entry->generate(r->generator_values[g], ctx, hash_combine(r->world_seed, g));
+      r->world.obstacles.insert(r->world.obstacles.end(), part.obstacles.begin(), part.obstacles.end());
+    }
+    t.recipe = std::move(r);
+  }
+
+  void fill_identity(const Trial& t, ResultRow& row) const override {
+    row.set_text(Column::region, "world");
+    row.set_real(Column::speed_m_s, static_cast<const ReachRecipe&>(*t.recipe).speed_m_s);
+  }
+
+  void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
+    const auto& r = static_cast<const ReachRecipe&>(*t.recipe);
+    CollisionChecker checker(r.world, r.uav_radius_m);
+    const std::unique_ptr<Planner> planner = r.planner->make(r.planner_params);
+    PlanRequest req;
+    req.start = r.start;
+    req.goal = r.goal;
+    req.goal_tolerance = r.goal_tolerance_m;
+    req.seed = t.seed;
+    req.max_iterations = r.max_iterations;
+    req.time_limit_s = r.time_limit_s;
+    req.record_tree = flags.keep_tree;
+    PlanResult res = planner->plan(req, checker);
+    row.set_text(Column::status, to_string(res.status));
+    row.set_integer(Column::iterations, res.iterations);
+    row.set_integer(Column::tree_nodes, res.tree_nodes);
+    row.set_integer(Column::collision_checks, res.collision_checks);
+    row.set_real(Column::plan_time_ms, res.plan_time_ms);
+    if (std::isfinite(res.walk_length_m)) row.set_real(Column::walk_length_m, res.walk_length_m);
+    if (res.status == PlanStatus::ok) {
+      row.set_integer(Column::waypoints, static_cast<std::int64_t>(res.path.size()));
+      row.set_real(Column::path_length_m, path_length(res.path));
+      row.set_integer(Column::turns, count_turns(res.path));
+      row.set_real(Column::min_clearance_m, checker.path_clearance(res.path));
+      // Start and goal are airborne: fly the path from hover to hover.
+      const double flight = traverse_time(res.path, path_limits(t.profile, r.speed_m_s));
+      row.set_real(Column::mission_time_s, flight);
+      row.set_real(Column::flight_time_s, flight);
+    }
+    if (flags.keep_path) row.path = std::move(res.path);
+    if (flags.keep_tree) row.tree_edges = std::move(res.tree_edges);
+  }
+
+  std::vector<Column> metric_columns() const override {
+    return {Column::iterations,    Column::waypoints,     Column::path_length_m,    Column::turns,
+            Column::mission_time_s, Column::flight_time_s, Column::tree_nodes,       Column::collision_checks,
+            Column::walk_length_m, Column::min_clearance_m};
+  }
+
+  SummaryStyle summary() const override {
+    return {{Column::experiment, Column::algorithm, Column::params},
+            {{Column::iterations, 0}, {Column::path_length_m, 1}, {Column::turns, 0}, {Column::flight_time_s, 1}},
+            SummaryStyle::Aggregate::median_iqr};
+  }
+
+ private:
+  std::uint64_t scenario_seed_;
+  std::string experiment_;
+  VehicleSpec vehicle_;
+  WorldSpec world_;  // bounds and explicit obstacles
+  std::vector<GeneratorSpec> generators_;
+  Vec3 start_{}, goal_{};
+  std::vector<double> goal_tolerance_m_, uav_radius_m_, speed_m_s_;
+  std::vector<AlgorithmSpec> planners_;
+  std::vector<Axis<ReachRecipe>> axes_;
+};
+
+ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
+    : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
+  const JsonReader w = e.at("world");
+  w.allow_keys({"preset", "bounds", "obstacles", "generators"});
+  if (auto preset = w.find("preset")) {
+    if (preset->as_string() != "thesis") preset->fail("unknown world preset \"" + preset->as_string() + "\"; known presets: thesis");
+    world_ = thesis_world();
+  } else if (!w.has("bounds")) {
+    w.fail("missing required key \"bounds\" (or a \"preset\")");
+  }
+  if (auto b = w.find("bounds")) {
+    b->allow_keys({"min", "max"});
+    world_.bounds_min = read_vec3(b->at("min"));
+    world_.bounds_max = read_vec3(b->at("max"));
+    const Vec3 lo = world_.bounds_min, hi = world_.bounds_max;
+    if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) b->at("max").fail("bounds max must exceed min on every axis");
+  }
+  if (auto obs = w.find("obstacles")) {
+    const std::size_t n = obs->array_size();
+    for (std::size_t i = 0; i < n; ++i) world_.obstacles.push_back(read_obstacle(obs->at(i)));
+  }
+  const std::optional<JsonReader> gens = w.find("generators");
+  if (gens) {
+    const std::size_t n = gens->array_size();
+    for (std::size_t i = 0; i < n; ++i) generators_.push_back(read_generator(gens->at(i)));
+  }
+  const JsonReader start = e.at("start"), goal = e.at("goal");
+  start_ = read_vec3(start);
+  goal_ = read_vec3(goal);
+  goal_tolerance_m_ = e.at("goal_tolerance_m").as_positive_list();
+  uav_radius_m_ = e.has("uav_radius_m") ? e.at("uav_radius_m").as_positive_list() : std::vector<double>{1.0};
+  speed_m_s_ = e.has("speed_m_s") ? e.at("speed_m_s").as_positive_list() : std::vector<double>{5.0};
+
+  // Start and goal must be free for every UAV radius in the sweep.
+  for (double radius : uav_radius_m_) {
+    CollisionChecker checker(world_, radius);
+    for (auto [p, at, what] : {std::tuple{start_, &start, "start"}, std::tuple{goal_, &goal, "goal"}}) {
+      if (!checker.inside_bounds(p)) at->fail(std::string(what) + " lies outside the world bounds");
+      if (!checker.point_valid(p)) {
+        std::ostringstream s;
+        s << what << " is in collision with an obstacle (UAV radius " << radius << " m)";
+        at->fail(s.str());
+      }
+    }
+  }
+  // Every generator setting must be placeable (tried with a fixed seed).
+  const GeneratorContext ctx{world_.bounds_min, world_.bounds_max, start_, goal_, uav_radius_m_.front()};
+  for (std::size_t g = 0; g < generators_.size(); ++g) {
+    const GeneratorSpec& gen = generators_[g];
+    std::vector<std::size_t> idx(gen.params.size(), 0);
+    std::size_t tried = 0;
+    for (bool more = true; more && tried < 256; ++tried) {
+      ParamValues v;
+      for (std::size_t k = 0; k < idx.size(); ++k) v[gen.params[k].name] = gen.params[k].values[idx[k]];
+      try {
+        gen.entry->generate(v, ctx, hash_combine(scenario_seed_, g));
+      } catch (const std::invalid_argument& ex) {
+        gens->at(g).fail(ex.what());
+      }
+      more = false;
+      for (std::size_t k = idx.size(); k-- > 0;) {
+        if (++idx[k] < gen.params[k].values.size()) {
+          more = true;
+          break;
+        }
+        idx[k] = 0;
+      }
+    }
+  }
+  const JsonReader planners = e.at("planners");
+  const std::size_t n = planners.array_size();
+  if (n == 0) planners.fail("expected at least one planner; known planners: " + join(planner_names()));
+  for (std::size_t i = 0; i < n; ++i) planners_.push_back(read_planner(planners.at(i)));
+
+  // Axes, outermost first: every generator parameter, goal tolerance, UAV
+  // radius, speed, vehicle, planner configuration.
+  for (std::size_t g = 0; g < generators_.size(); ++g)
+    for (const NamedAxis& a : generators_[g].params)
+      axes_.push_back({{"world." + generators_[g].entry->name + "." + a.name, a.values.size(), true},
+                       [this, g, &a](std::uint64_t i, ReachRecipe& r, Trial& t) {
+                         r.generator_values[g][a.name] = a.values[i];
+                         if (a.values.size() > 1) t.add_param(generators_[g].entry->name + "." + a.name, a.values[i]);
+                       }});
+  axes_.push_back(number_axis("goal_tolerance_m", goal_tolerance_m_, &ReachRecipe::goal_tolerance_m));
+  axes_.push_back(number_axis("uav_radius_m", uav_radius_m_, &ReachRecipe::uav_radius_m));
+  axes_.push_back(number_axis("speed_m_s", speed_m_s_, &ReachRecipe::speed_m_s));
+  add_vehicle_axes(axes_, vehicle_);
+  axes_.push_back({{"planner configurations", configurations(planners_), true},
+                   [this](std::uint64_t i, ReachRecipe& r, Trial& t) {
+                     const AlgorithmConfig c = configuration(planners_, i);
+                     r.planner = find_planner(c.algorithm->name);
+                     r.planner_params = with_defaults(r.planner->params, c.params);
+                     r.max_iterations = static_cast<std::int64_t>(c.limits[0]);
+                     r.time_limit_s = c.limits[1];
+                     r.world_params = t.params;
+                     t.algorithm = c.algorithm->name;
+                     t.add_label(c.label);
+                   }});
+}
+
+class ReachKind final : public ExperimentKind {
+ public:
+  std::string_view name() const override { return "reach"; }
+  std::vector<std::string> keys() const override {
+    return {"world", "start", "goal", "goal_tolerance_m", "uav_radius_m", "speed_m_s", "planners"};
+  }
+  std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
+    return std::make_shared<const ReachSpec>(e, context);
+  }
+};
+
+}  // namespace
+
+const ExperimentKind& reach_kind() {
+  static const ReachKind kind;
+  return kind;
+}
+
+}  // namespace sarbench

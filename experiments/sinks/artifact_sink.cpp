@@ -1,0 +1,35 @@
+#include "experiments/sinks/artifact_sink.hpp"
+
+#include <fstream>
+
+#include "result_format/artifact_csv.hpp"
+#include "result_format/output_error.hpp"
+
+namespace sarbench {
+
+namespace fs = std::filesystem;
+
+namespace {
+void save(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw OutputError("cannot write " + p.string());
+}
+}  // namespace
+
+void ArtifactSink::begin() {
+  for (const auto& [wanted, dir] : {std::pair{paths_, layout_.paths_dir()}, std::pair{trees_, layout_.trees_dir()}}) {
+    if (!wanted) continue;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("cannot create " + dir.string() + ": " + ec.message());
+  }
+}
+
+void ArtifactSink::write_artifacts(const ResultRow& row) {
+  const std::uint64_t trial = row.count(Column::trial);
+  if (paths_ && !row.path.empty()) save(layout_.path_file(trial), path_csv(row.path));
+  if (trees_ && !row.tree_edges.empty()) save(layout_.tree_file(trial), tree_csv(row.tree_edges));
+}
+
+}  // namespace sarbench

@@ -1,0 +1,13 @@
+# The results format: the column table, result rows, CSV text and tables,
+# artifact files, the results-directory layout and atomic writes. Below
+# both experiments/ (which writes results) and analysis/ (which reads them).
+add_library(sarbench_result_format STATIC
+  columns.cpp
+  result_row.cpp
+  csv_text.cpp
+  results_table.cpp
+  artifact_csv.cpp
+  results_layout.cpp
+)
+sarbench_expose_headers(sarbench_result_format result_format)
+target_link_libraries(sarbench_result_format PUBLIC sarbench_core)

@@ -1,0 +1,84 @@
+#include "result_format/artifact_csv.hpp"
+
+#include <charconv>
+#include <stdexcept>
+
+#include "result_format/csv_text.hpp"
+#include "result_format/results_table.hpp"
+
+namespace sarbench {
+
+namespace {
+
+const std::vector<std::string> kPathHeader = {"x_m", "y_m", "z_m"};
+const std::vector<std::string> kTreeHeader = {"x0_m", "y0_m", "z0_m", "x1_m", "y1_m", "z1_m"};
+
+std::string header_line(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out + "\n";
+}
+
+void append_point(std::string& out, const Vec3& p) {
+  append_number(out, p.x);
+  out += ',';
+  append_number(out, p.y);
+  out += ',';
+  append_number(out, p.z);
+}
+
+// Rows of numbers under the expected header.
+std::vector<std::vector<double>> numbers(const std::string& text, const std::string& file,
+                                         const std::vector<std::string>& header) {
+  const ResultsTable t = parse_results_csv(text, file);
+  if (t.columns != header) throw std::runtime_error(file + ": unexpected header (expected " + header_line(header).substr(0, header_line(header).size() - 1) + ")");
+  std::vector<std::vector<double>> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<double> row;
+    for (const std::string& s : t.rows[r]) {
+      double v = 0.0;
+      const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size())
+        throw std::runtime_error(file + ": line " + std::to_string(r + 2) + ": \"" + s + "\" is not a number");
+      row.push_back(v);
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string path_csv(const std::vector<Vec3>& path) {
+  std::string out = header_line(kPathHeader);
+  for (const Vec3& p : path) {
+    append_point(out, p);
+    out += '\n';
+  }
+  return out;
+}
+
+std::string tree_csv(const std::vector<std::pair<Vec3, Vec3>>& edges) {
+  std::string out = header_line(kTreeHeader);
+  for (const auto& [a, b] : edges) {
+    append_point(out, a);
+    out += ',';
+    append_point(out, b);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<Vec3> parse_path_csv(const std::string& text, const std::string& file) {
+  std::vector<Vec3> out;
+  for (const auto& v : numbers(text, file, kPathHeader)) out.push_back({v[0], v[1], v[2]});
+  return out;
+}
+
+std::vector<std::pair<Vec3, Vec3>> parse_tree_csv(const std::string& text, const std::string& file) {
+  std::vector<std::pair<Vec3, Vec3>> out;
+  for (const auto& v : numbers(text, file, kTreeHeader)) out.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+  return out;
+}
+
+}  // namespace sarbench

@@ -1,0 +1,20 @@
+#pragma once
+// The per-trial artifact files of a results directory: a path (x_m,y_m,z_m,
+// one waypoint a line) and a tree (x0_m,...,z1_m, parent then child).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+
+namespace sarbench {
+
+std::string path_csv(const std::vector<Vec3>& path);
+std::string tree_csv(const std::vector<std::pair<Vec3, Vec3>>& edges);
+
+// Throw std::runtime_error naming `file` and the line on a wrong header or
+// a cell that is not a number.
+std::vector<Vec3> parse_path_csv(const std::string& text, const std::string& file);
+std::vector<std::pair<Vec3, Vec3>> parse_tree_csv(const std::string& text, const std::string& file);
+
+}  // namespace sarbench

@@ -1,0 +1,59 @@
+#include "result_format/csv_text.hpp"
+
+#include <limits>
+
+#include "result_format/columns.hpp"
+#include "result_format/result_row.hpp"
+
+namespace sarbench {
+
+void append_csv_field(std::string& out, const std::string& field) {
+  if (field.find_first_of(",\"\r\n") == std::string::npos) {
+    out += field;
+    return;
+  }
+  out += '"';
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  out += '"';
+}
+
+std::string csv_escape(const std::string& field) {
+  std::string out;
+  append_csv_field(out, field);
+  return out;
+}
+
+std::string format_double(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+double parse_special(const std::string& s) {
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string csv_header_line() {
+  std::string line;
+  for (const ColumnInfo& c : columns()) {
+    if (!line.empty()) line += ',';
+    line += c.name;
+  }
+  return line + "\n";
+}
+
+std::string csv_row_line(const ResultRow& row) {
+  std::string line;
+  line.reserve(256);
+  row.append_csv(line);
+  return line;
+}
+
+}  // namespace sarbench

@@ -1,0 +1,65 @@
+#pragma once
+// One row of results.csv: a typed cell per column of the table, empty until
+// set. Trial kinds fill the columns they measure; the CSV writer and reader
+// walk the table, so a new column needs no change here.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "result_format/columns.hpp"
+
+namespace sarbench {
+
+class ResultRow {
+ public:
+  // Each setter checks the column's declared type (std::logic_error).
+  void set_text(Column c, std::string value);
+  void set_integer(Column c, std::int64_t value);
+  void set_count(Column c, std::uint64_t value);
+  void set_real(Column c, double value);
+  void clear(Column c) { cells_[index(c)].set = false; }
+
+  bool has(Column c) const { return cells_[index(c)].set; }
+  // Empty string when unset.
+  const std::string& text(Column c) const { return texts_[index(c)]; }
+  std::optional<std::int64_t> integer(Column c) const;
+  std::uint64_t count(Column c) const;  // 0 when unset
+  // Any numeric column as a double; nullopt when unset.
+  std::optional<double> number(Column c) const;
+
+  // The row as a CSV line (with its newline), in table order.
+  void append_csv(std::string& line) const;
+
+  // Not written to the CSV: the flown path and the tree, for --save-paths
+  // and --save-trees.
+  std::vector<Vec3> path;
+  std::vector<std::pair<Vec3, Vec3>> tree_edges;
+  // The CSV line, formatted by the worker that ran the trial so that the
+  // single writer thread only appends.
+  std::string csv_line;
+
+ private:
+  static std::size_t index(Column c) { return static_cast<std::size_t>(c); }
+  struct Cell {
+    bool set = false;
+    union {
+      double real;
+      std::int64_t integer;
+      std::uint64_t count;
+    };
+    Cell() : real(0.0) {}
+  };
+  std::array<Cell, kColumnCount> cells_{};
+  std::array<std::string, kColumnCount> texts_{};
+};
+
+// A row read back from CSV cells, matched to the table by header name;
+// columns this build does not know are ignored. Throws std::runtime_error
+// on a cell that does not parse as its column's type.
+ResultRow row_from_cells(const std::vector<std::string>& header, const std::vector<std::string>& cells);
+
+}  // namespace sarbench

@@ -1,0 +1,29 @@
+#pragma once
+// The files of a results directory, named in one place:
+//   results.csv            the rows (results.csv.partial while running)
+//   manifest.json          provenance: version, scenario, command, status
+//   paths/<trial>.csv      --save-paths: the flown waypoints
+//   trees/<trial>.csv      --save-trees: reach trees, one edge a line
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace sarbench {
+
+struct ResultsLayout {
+  std::filesystem::path dir;
+
+  std::filesystem::path results_csv() const { return dir / "results.csv"; }
+  std::filesystem::path partial_csv() const { return dir / "results.csv.partial"; }
+  std::filesystem::path manifest() const { return dir / "manifest.json"; }
+  std::filesystem::path paths_dir() const { return dir / "paths"; }
+  std::filesystem::path trees_dir() const { return dir / "trees"; }
+  std::filesystem::path path_file(std::uint64_t trial) const { return paths_dir() / (std::to_string(trial) + ".csv"); }
+  std::filesystem::path tree_file(std::uint64_t trial) const { return trees_dir() / (std::to_string(trial) + ".csv"); }
+};
+
+// Writes `text` to path.tmp and renames it over `path`: readers see the old
+// file or the new one, never half of one. Throws OutputError.
+void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace sarbench
