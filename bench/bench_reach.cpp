@@ -173,7 +173,9 @@ void BM_PlannerIteration(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel(name + " " + world_name(which));
 }
-BENCHMARK(BM_PlannerIteration)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, 7, 1)})->Unit(benchmark::kMicrosecond);
+// The planner range follows the registry.
+const auto kLastPlanner = static_cast<int>(planner_names().size()) - 1;
+BENCHMARK(BM_PlannerIteration)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, kLastPlanner, 1)})->Unit(benchmark::kMicrosecond);
 
 // One full solve, default parameters, seeds cycling. range(0): world;
 // range(1): index into planner_names().
@@ -202,6 +204,6 @@ void BM_Solve(benchmark::State& state) {
   state.counters["success"] = static_cast<double>(solved) / static_cast<double>(runs);
   state.SetLabel(name + " " + world_name(which));
 }
-BENCHMARK(BM_Solve)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, 7, 1)})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Solve)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, kLastPlanner, 1)})->Unit(benchmark::kMicrosecond);
 
 }  // namespace

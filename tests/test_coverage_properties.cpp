@@ -7,7 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/coverage/pattern.hpp"
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/swept_coverage.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/rng.hpp"
 
@@ -67,9 +68,11 @@ TEST_CASE("every pattern covers random rectangles and stays inside", "[coverage]
     if (n % 41 == 0) f = 0.01;
     const double sw = f * r.short_side();
     const double alt = rng.uniform(5.0, 120.0);
-    for (Pattern p : all_patterns()) {
-      const Waypoints w = generate_pattern(p, r, sw, alt);
-      INFO(pattern_name(p) << " on " << r.length_m << " x " << r.breadth_m << " m, sweep " << sw << " m");
+    const Region region = Region::rectangle(r);
+    for (const PatternEntry& e : pattern_entries()) {
+      if (!e.full_coverage) continue;  // datum searches: see the conformance test below
+      const Waypoints w = generate_pattern(e.name, region, sw, alt);
+      INFO(e.name << " on " << r.length_m << " x " << r.breadth_m << " m, sweep " << sw << " m");
       REQUIRE(!w.empty());
       REQUIRE(w.size() < 100000);
       for (const Vec3& q : w) {
@@ -84,8 +87,41 @@ TEST_CASE("every pattern covers random rectangles and stays inside", "[coverage]
       CHECK(count_turns(w) == independent_turns(w));
       const double cov = covered_fraction(r, w, sw, 400);
       CHECK(cov >= 0.999);
+      // The exact swept area: the whole rectangle.
+      CHECK(coverage_ratio(region, w, sw) == Approx(1.0).epsilon(1e-9));
       ++cases;
     }
   }
   CHECK(cases == 220 * 5);
+}
+
+// Every registered pattern, full-coverage or not: waypoints inside the
+// region at the mission altitude, no zero-length segments, turns as an
+// independent count says, and an exact coverage ratio that the raster
+// estimate agrees with.
+TEST_CASE("pattern conformance: every registered pattern", "[coverage][property]") {
+  Rng rng(7);
+  int cases = 0;
+  for (int n = 0; n < 60; ++n) {
+    Rectangle r{rng.uniform(50.0, 2000.0), rng.uniform(50.0, 2000.0)};
+    const double sw = std::exp(rng.uniform(std::log(0.02), std::log(0.3))) * r.short_side();
+    const Region region = Region::rectangle(r);
+    for (const PatternEntry& e : pattern_entries()) {
+      INFO(e.name << " on " << r.length_m << " x " << r.breadth_m << " m, sweep " << sw << " m");
+      const Waypoints w = generate_pattern(e.name, region, sw, 30);
+      REQUIRE(!w.empty());
+      for (const Vec3& q : w) {
+        REQUIRE(region.contains(xy(q), 1e-6));
+        REQUIRE(q.z == 30);
+      }
+      for (std::size_t k = 1; k < w.size(); ++k) REQUIRE(distance(w[k - 1], w[k]) > 1e-9);
+      CHECK(count_turns(w) == independent_turns(w));
+      const double exact = coverage_ratio(region, w, sw);
+      CHECK(exact <= 1.0);
+      CHECK(exact > 0.0);
+      if (e.full_coverage) CHECK(exact == Approx(1.0).epsilon(1e-9));
+      ++cases;
+    }
+  }
+  CHECK(cases == 60 * static_cast<int>(pattern_entries().size()));
 }

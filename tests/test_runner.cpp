@@ -7,8 +7,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "analysis/results_table.hpp"
-#include "experiments/runner/result_row.hpp"
+#include "result_format/columns.hpp"
+#include "result_format/results_table.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -36,7 +36,7 @@ std::vector<std::vector<std::string>> deterministic_cells(const fs::path& csv) {
   ResultsTable t = read_results_csv(csv.string());
   for (auto& row : t.rows)
     for (std::size_t c = 0; c < t.columns.size(); ++c)
-      if (is_timing_column(t.columns[c])) row[c].clear();
+      if (const auto col = find_column(t.columns[c]); col && column_info(*col).role == ColumnRole::timing) row[c].clear();
   return t.rows;
 }
 }  // namespace

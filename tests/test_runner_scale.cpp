@@ -18,7 +18,7 @@
 #include "experiments/runner/work_queue.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
-#include "experiments/sinks/csv_writer.hpp"
+#include "result_format/csv_text.hpp"
 #include "experiments/sweep/trial_space.hpp"
 
 using namespace sarbench;
@@ -66,8 +66,15 @@ TEST_CASE("set and seeds overrides change the scenario and its identity", "[scen
   o.sets = {"/experiments/0/sweep_width_m=[5,10,20]", "experiments.0.speed_m_s=8"};
   o.seeds = 3;
   const Scenario changed = load_scenario(path, o);
-  CHECK(changed.experiments[0].coverage.sweep_width_m == std::vector<double>{5, 10, 20});
-  CHECK(changed.experiments[0].coverage.speed_m_s == std::vector<double>{8});
+  const auto axes = TrialSpace(changed).axes();
+  auto size_of = [&](const std::string& name) {
+    for (const SweepAxis& a : axes)
+      if (a.info.name == name) return a.info.size;
+    return std::uint64_t{0};
+  };
+  CHECK(size_of("sweep_width_m") == 3);
+  CHECK(size_of("speed_m_s") == 1);
+  CHECK(changed.effective_text.find("\"speed_m_s\": 8") != std::string::npos);
   CHECK(changed.experiments[0].seeds == 3);
   CHECK(TrialSpace(changed).size() == 4 * 3 * 3);
   CHECK(changed.hash != plain.hash);
@@ -113,7 +120,7 @@ TEST_CASE("resume cuts a torn last line and keeps the whole rows", "[runner][res
   std::ofstream(partial, std::ios::binary) << torn;
   std::uint64_t seen = 0;
   const std::uint64_t good = recover_partial(partial.string(), Shard{}, [&](const ResultRow& r) {
-    CHECK(r.trial == seen);
+    CHECK(r.count(Column::trial) == seen);
     ++seen;
   });
   CHECK(good == 100);

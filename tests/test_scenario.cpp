@@ -4,6 +4,7 @@
 
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
+#include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/sweep/trial_space.hpp"
 
 using namespace sarbench;
@@ -51,8 +52,9 @@ TEST_CASE("lists become a cartesian product", "[scenario][sweep]") {
     const Trial t = space.trial(i);
     CHECK(t.index == i);
     seeds.insert(t.seed);
-    combos.insert(t.region->name + std::to_string(t.rectangle.length_m) + std::to_string(t.rectangle.breadth_m) +
-                  std::to_string(t.sweep_width_m) + std::to_string(t.speed_m_s) + t.algorithm + t.params +
+    const auto& r = dynamic_cast<const CoverageRecipe&>(*t.recipe);
+    combos.insert(r.region->name + std::to_string(r.region->length_m) + std::to_string(r.region->breadth_m) +
+                  std::to_string(r.sweep_width_m) + std::to_string(r.speed_m_s) + t.algorithm + t.params +
                   std::to_string(t.seed_index));
   }
   CHECK(seeds.size() == space.size());   // every trial its own seed
@@ -113,4 +115,41 @@ TEST_CASE("vehicle presets and corner models are named sweep axes", "[scenario][
   CHECK_THAT(error_of(R"({"format_version": 1, "name": "t", "vehicle": {"overrides": {"corner_model": ["stop", "stop"]}},
       "experiments": []})"),
              Catch::Contains("/vehicle/overrides/corner_model/1") && Catch::Contains("listed twice"));
+}
+
+TEST_CASE("pattern parameters are declared, swept and labelled; flags take booleans", "[scenario][sweep]") {
+  const Scenario s = parse_scenario(
+      minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10,
+        "patterns": ["parallel_line", {"name": "sector_search", "params": {"radius_m": [20, 30], "sectors": 6}}])"),
+      "s.json");
+  const TrialSpace space(s);
+  REQUIRE(space.size() == 3);
+  CHECK(space.trial(1).algorithm == "sector_search");
+  CHECK(space.trial(1).params == "radius_m=20;sectors=6");
+  CHECK(space.trial(2).params == "radius_m=30;sectors=6");
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10,
+        "patterns": [{"name": "sector_search", "params": {"radius": 20}}])")),
+             Catch::Contains("/experiments/0/patterns/0/params/radius") && Catch::Contains("did you mean \"radius_m\""));
+  CHECK_THAT(error_of(minimal(R"("sweep_width_m": 10, "altitude_m": 25, "speed_m_s": 10,
+        "patterns": [{"name": "sector_search", "params": {"sectors": 2.5}}])")),
+             Catch::Contains("/experiments/0/patterns/0/params/sectors") && Catch::Contains("whole number"));
+  // A boolean planner parameter is a flag: true and false are accepted.
+  const std::string reach = R"({"format_version": 1, "name": "t", "experiments": [{"kind": "reach",
+      "world": {"preset": "thesis"}, "start": [80, 78, 5], "goal": [7, 50, 20], "goal_tolerance_m": 3,
+      "planners": [{"name": "ompl_rrt_star", "params": {"optimize": [false, true]}}]}]})";
+  const Scenario r = parse_scenario(reach, "r.json");
+  REQUIRE(TrialSpace(r).size() == 2);
+  CHECK(TrialSpace(r).trial(1).params == "optimize=1");
+  CHECK_THAT(error_of(R"({"format_version": 1, "name": "t", "experiments": [{"kind": "reach",
+      "world": {"preset": "thesis"}, "start": [80, 78, 5], "goal": [7, 50, 20], "goal_tolerance_m": 3,
+      "planners": [{"name": "rrt", "params": {"goal_bias": true}}]}]})"),
+             Catch::Contains("/experiments/0/planners/0/params/goal_bias") && Catch::Contains("expected a number"));
+}
+
+TEST_CASE("every kind declares its axes; plan and expansion agree", "[scenario][sweep]") {
+  const Scenario s = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/forest_sweep.json");
+  const TrialSpace space(s);
+  std::uint64_t product = 1;
+  for (const SweepAxis& a : space.axes()) product *= a.info.size;
+  CHECK(product == space.size());
 }

@@ -29,18 +29,21 @@ TEST_CASE("thesis_coverage.json reproduces Table 6.4", "[thesis][coverage]") {
   REQUIRE(space.size() == 4);
   std::map<std::string, double> mission;
   for (std::uint64_t i = 0; i < space.size(); ++i) {
-    const ResultRow row = run_trial(space.trial(i), false);
-    INFO(row.algorithm << ": mission " << *row.mission_time_s << " s, rtl " << *row.rtl_time_s << " s");
-    REQUIRE(row.status == "ok");
-    REQUIRE(kTable64.count(row.algorithm) == 1);
-    const Thesis& t = kTable64.at(row.algorithm);
-    CHECK(*row.turns == t.turns);
-    CHECK(*row.waypoints == t.waypoints);
-    CHECK(*row.path_length_m == Approx(2990.0).epsilon(0.005));
-    CHECK(*row.mission_time_s == Approx(t.mission_s).epsilon(0.05));
-    CHECK(*row.rtl_time_s == Approx(t.rtl_s).epsilon(0.10));
-    CHECK(*row.flight_time_s == Approx(*row.mission_time_s + *row.rtl_time_s));
-    mission[row.algorithm] = *row.mission_time_s;
+    const ResultRow row = run_trial(space.trial(i), RunFlags{});
+    const std::string algorithm = row.text(Column::algorithm);
+    const double m = *row.number(Column::mission_time_s), rtl = *row.number(Column::rtl_time_s);
+    INFO(algorithm << ": mission " << m << " s, rtl " << rtl << " s");
+    REQUIRE(row.text(Column::status) == "ok");
+    REQUIRE(kTable64.count(algorithm) == 1);
+    const Thesis& t = kTable64.at(algorithm);
+    CHECK(*row.integer(Column::turns) == t.turns);
+    CHECK(*row.integer(Column::waypoints) == t.waypoints);
+    CHECK(*row.number(Column::path_length_m) == Approx(2990.0).epsilon(0.005));
+    CHECK(m == Approx(t.mission_s).epsilon(0.05));
+    CHECK(rtl == Approx(t.rtl_s).epsilon(0.10));
+    CHECK(*row.number(Column::flight_time_s) == Approx(m + rtl));
+    CHECK(*row.number(Column::coverage_ratio) == Approx(1.0).epsilon(1e-9));
+    mission[algorithm] = m;
   }
   // The thesis's ordering by mission time: parallel < spiral long < spiral short < creeping.
   CHECK(mission["parallel_line"] < mission["spiral_long_edge_first"]);

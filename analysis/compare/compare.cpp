@@ -79,8 +79,13 @@ Comparison compare_results(const ResultsSet& baseline, const ResultsSet& next, c
   out.baseline_name = baseline.name;
   out.new_name = next.name;
   out.options = options;
-  for (const std::string& m : options.metrics ? *options.metrics : metric_columns())
+  for (const std::string& m : options.metrics ? *options.metrics : metric_columns()) {
+    if (!options.metrics && (baseline.table.column(m) < 0 || next.table.column(m) < 0)) {
+      if (baseline.table.column(m) >= 0 || next.table.column(m) >= 0) out.skipped_metrics.push_back(m);
+      continue;
+    }
     (is_timing_metric(m) ? out.timing_metrics : out.deterministic_metrics).push_back(m);
+  }
 
   // One grouping over both sets, so a group means the same in each.
   std::vector<RowRef> rows;

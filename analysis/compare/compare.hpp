@@ -48,6 +48,9 @@ struct Comparison {
   std::string baseline_name, new_name;
   std::size_t groups_compared = 0, trials_compared = 0, values_compared = 0, timing_groups_compared = 0;
   std::vector<std::string> deterministic_metrics, timing_metrics;
+  // Metric columns only one of the sets has (results of different schema
+  // versions): not compared, listed in the report.
+  std::vector<std::string> skipped_metrics;
   CompareOptions options;
   std::vector<Change> changes;
   bool regression() const;

@@ -28,6 +28,11 @@ std::string render_comparison_markdown(const Comparison& c) {
            " group(s), flagged when they change by " + exact_number(c.options.timing_threshold * 100.0) +
            " % or more with p < " + exact_number(c.options.alpha) + " (two-sided Mann-Whitney U)";
   out += ".\n\n";
+  if (!c.skipped_metrics.empty()) {
+    out += "Not compared (a column of only one set, e.g. results of an older sarbench):";
+    for (const std::string& m : c.skipped_metrics) out += " `" + m + "`";
+    out += "\n\n";
+  }
   std::size_t regressions = 0;
   for (const Change& ch : c.changes) regressions += ch.regression ? 1 : 0;
   out += c.regression() ? "Result: **regression** (" + std::to_string(regressions) + " of " +
@@ -59,6 +64,7 @@ std::string render_comparison_json(const Comparison& c) {
   j["timing_groups_compared"] = c.timing_groups_compared;
   j["deterministic_metrics"] = c.deterministic_metrics;
   j["timing_metrics"] = c.timing_metrics;
+  j["skipped_metrics"] = c.skipped_metrics;
   j["tolerance"] = c.options.tolerance;
   j["timing_threshold"] = c.options.timing_threshold;
   j["alpha"] = c.options.alpha;

@@ -37,10 +37,19 @@ struct RunProperty {
 // every column the column table maps to an OMPL property.
 const std::vector<RunProperty>& run_properties() {
   static const std::vector<RunProperty> props = [] {
-    std::vector<RunProperty> p = {{"time", "REAL", ""}, {"solved", "BOOLEAN", ""}, {"status", "ENUM", ""},
-                                  {"solution segments", "INTEGER", ""}};
+    std::vector<RunProperty> p = {{"time", "REAL", ""}, {"solved", "BOOLEAN", ""}, {"status", "ENUM", ""}};
+    auto mapped = [](std::string_view ompl) {
+      for (const ColumnInfo& c : columns())
+        if (c.ompl == ompl) return RunProperty{std::string(c.ompl), is_whole_number_type(c.type) ? "INTEGER" : "REAL",
+                                               std::string(c.name)};
+      return RunProperty{std::string(ompl), "INTEGER", ""};  // computed: solution segments
+    };
+    // OMPL's usual properties in OMPL's order, then sarbench's own.
+    const std::vector<std::string_view> standard = {"graph states", "solution length", "solution segments",
+                                                    "solution clearance"};
+    for (std::string_view name : standard) p.push_back(mapped(name));
     for (const ColumnInfo& c : columns())
-      if (!c.ompl.empty())
+      if (!c.ompl.empty() && std::find(standard.begin(), standard.end(), c.ompl) == standard.end())
         p.push_back({std::string(c.ompl), is_whole_number_type(c.type) ? "INTEGER" : "REAL", std::string(c.name)});
     return p;
   }();

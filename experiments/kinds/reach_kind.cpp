@@ -269,12 +269,15 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
   // Axes, outermost first: every generator parameter, goal tolerance, UAV
   // radius, speed, vehicle, planner configuration.
   for (std::size_t g = 0; g < generators_.size(); ++g)
-    for (const NamedAxis& a : generators_[g].params)
-      axes_.push_back({{"world." + generators_[g].entry->name + "." + a.name, a.values.size(), true},
-                       [this, g, &a](std::uint64_t i, ReachRecipe& r, Trial& t) {
-                         r.generator_values[g][a.name] = a.values[i];
-                         if (a.values.size() > 1) t.add_param(generators_[g].entry->name + "." + a.name, a.values[i]);
-                       }});
+    for (const NamedAxis& a : generators_[g].params) {
+      Axis<ReachRecipe> axis;
+      axis.info = {"world." + generators_[g].entry->name + "." + a.name, a.values.size(), true};
+      axis.apply = [this, g, &a](std::uint64_t i, ReachRecipe& r, Trial& t) {
+        r.generator_values[g][a.name] = a.values[i];
+        if (a.values.size() > 1) t.add_param(generators_[g].entry->name + "." + a.name, a.values[i]);
+      };
+      axes_.push_back(std::move(axis));
+    }
   axes_.push_back(number_axis("goal_tolerance_m", goal_tolerance_m_, &ReachRecipe::goal_tolerance_m));
   axes_.push_back(number_axis("uav_radius_m", uav_radius_m_, &ReachRecipe::uav_radius_m));
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &ReachRecipe::speed_m_s));

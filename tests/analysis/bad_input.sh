@@ -15,8 +15,8 @@ cp "$good/results.csv" "$good/manifest.json" "$tmp/nopaths/"
 : >"$tmp/empty/results.csv"
 head -c 300 "$good/results.csv" >"$tmp/truncated/results.csv"
 cp "$good/results.csv" "$tmp/schema2/"
-sed 's/"csv_schema_version": 1/"csv_schema_version": 2/' "$good/manifest.json" >"$tmp/schema2/manifest.json"
-sed '1s/path_length_m/path_m/' "$good/results.csv" >"$tmp/header/results.csv"
+sed 's/"csv_schema_version": [0-9]*/"csv_schema_version": "two"/' "$good/manifest.json" >"$tmp/schema2/manifest.json"
+sed '1s/,status,/,state,/' "$good/results.csv" >"$tmp/header/results.csv"
 cp "$good/results.csv" "$tmp/partial/results.csv.partial"
 
 fail=0
@@ -38,8 +38,9 @@ expect_bad() {  # expect_bad DESCRIPTION EXPECTED_TEXT ARGS...
 }
 expect_bad "empty CSV" "empty file" report "$tmp/empty"
 expect_bad "truncated CSV" "truncated" report "$tmp/truncated"
-expect_bad "schema version 2" "csv_schema_version is 2" report "$tmp/schema2"
-expect_bad "different header" 'header column 16 is "path_m"' report "$tmp/header"
+expect_bad "schema version not a number" 'csv_schema_version is "two"' report "$tmp/schema2"
+expect_bad "a needed column missing" 'missing column(s) status' report "$tmp/header"
+expect_bad "a metric an older file lacks" 'added in CSV schema version 2' report "$src/tests/data/v1_results/thesis_coverage" --metrics coverage_ratio
 expect_bad "unfinished run" "did not complete" report "$tmp/partial"
 expect_bad "missing directory" "no such file" report "$tmp/nothing"
 expect_bad "unknown --by column" 'unknown column "pattern"' report "$good" --by pattern

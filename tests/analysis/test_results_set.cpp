@@ -3,6 +3,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/results_set.hpp"
+#include "result_format/results_table.hpp"
 #include "synthetic_results.hpp"
 
 using namespace sarbench;
@@ -43,22 +44,52 @@ TEST_CASE("empty, truncated and foreign CSV files are refused with one line") {
   write_file(dir / "truncated.csv", full.substr(0, full.size() - 5));
   CHECK_THAT(error_of((dir / "truncated.csv").string()), Catch::Contains("truncated"));
   write_file(dir / "foreign.csv", "a,b,c\n1,2,3\n");
-  CHECK_THAT(error_of((dir / "foreign.csv").string()), Catch::Contains("header column 1 is \"a\""));
-  std::string extra;  // a newer schema with one more column
-  for (char c : full) extra += c == '\n' ? std::string(",x\n") : std::string(1, c);
-  write_file(dir / "extra.csv", extra);
-  CHECK_THAT(error_of((dir / "extra.csv").string()), Catch::Contains("expected the end of the header"));
+  CHECK_THAT(error_of((dir / "foreign.csv").string()),
+             Catch::Contains("missing column(s) experiment, trial, seed, kind, algorithm, status"));
   CHECK_THAT(error_of((dir / "missing.csv").string()), Catch::Contains("no such file"));
   for (const std::string& e : {error_of((dir / "empty.csv").string()), error_of((dir / "truncated.csv").string())})
     CHECK(e.find('\n') == std::string::npos);
 }
 
-TEST_CASE("a manifest of another CSV schema version is refused") {
+TEST_CASE("columns are read by name: newer files with more columns, older ones with fewer") {
+  const auto dir = temp_dir("load_versions");
+  const std::string full = csv_text({row(0), row(1)});
+  std::string extra;  // a newer schema with one more column
+  for (char c : full) extra += c == '\n' ? std::string(",x\n") : std::string(1, c);
+  write_file(dir / "extra.csv", extra);
+  const ResultsSet newer = load_results((dir / "extra.csv").string());
+  CHECK(newer.number(1, "path_length_m") == 10.5);
+  CHECK(newer.cell(0, "x") == "x");
+  // An older file: no coverage_ratio column (schema version 1).
+  const ResultsTable t = parse_results_csv(full, "full");
+  std::string older;
+  const int drop = t.column("coverage_ratio");
+  REQUIRE(drop >= 0);
+  for (const auto* r : {&t.columns, &t.rows[0], &t.rows[1]}) {
+    std::string line;
+    for (std::size_t c = 0; c < r->size(); ++c)
+      if (static_cast<int>(c) != drop) line += (line.empty() ? "" : ",") + csv_escape((*r)[c]);
+    older += line + "\n";
+  }
+  write_file(dir / "older.csv", older);
+  const ResultsSet old_set = load_results((dir / "older.csv").string());
+  CHECK(old_set.number(1, "path_length_m") == 10.5);
+  CHECK_FALSE(old_set.number(0, "coverage_ratio").has_value());
+  CHECK_THROWS_WITH(require_columns(old_set, {"coverage_ratio"}, "--metrics"),
+                    Catch::Contains("no column \"coverage_ratio\" (added in CSV schema version 2"));
+}
+
+TEST_CASE("a manifest's CSV schema version must be a positive integer; any version loads") {
   const std::string dir = write_results("load_schema", {row(0)});
-  write_file(std::filesystem::path(dir) / "manifest.json", R"({"csv_schema_version": 2, "scenario": {"text": "{}"}})");
-  CHECK_THAT(error_of(dir), Catch::Contains("csv_schema_version is 2"));
-  write_file(std::filesystem::path(dir) / "manifest.json", R"({"csv_schema_version": 1, "scenario": {"text": "{}"}})");
-  CHECK(error_of(dir).empty());
+  for (const char* v : {"1", "2", "3"}) {
+    write_file(std::filesystem::path(dir) / "manifest.json",
+               std::string(R"({"csv_schema_version": )") + v + R"(, "scenario": {"text": "{}"}})");
+    CHECK(error_of(dir).empty());
+  }
+  write_file(std::filesystem::path(dir) / "manifest.json", R"({"csv_schema_version": "two", "scenario": {"text": "{}"}})");
+  CHECK_THAT(error_of(dir), Catch::Contains("csv_schema_version is \"two\""));
+  write_file(std::filesystem::path(dir) / "manifest.json", R"({"scenario": {"text": "{}"}})");
+  CHECK_THAT(error_of(dir), Catch::Contains("no csv_schema_version"));
 }
 
 TEST_CASE("a cell that is not a number is reported with its row and column") {
