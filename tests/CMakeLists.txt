@@ -44,3 +44,7 @@ add_test(NAME cli_kill_resume
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
 include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)
+
+# Idempotent reruns: --resume on a complete run and merge --force exit 0.
+add_test(NAME cli_rerun
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rerun.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)

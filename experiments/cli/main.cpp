@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -138,6 +139,11 @@ int main(int argc, char** argv) {
       if (!shard_text.empty()) run_opts.shard = sarbench::parse_shard(shard_text);
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
       const sarbench::RunStats stats = sarbench::run_scenario(s, run_opts, std::cout);
+      if (stats.already_complete) {
+        std::cerr << "sarbench: the run in " << std::filesystem::path(stats.results_csv).parent_path().string()
+                  << " is already complete; nothing to do\n";
+        return 0;
+      }
       std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
                 << stats.timeout << " timeout, " << stats.errors << " error; results in " << stats.results_csv << "\n";
       return 0;

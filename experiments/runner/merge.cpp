@@ -107,6 +107,11 @@ RunStats merge_shards(const MergeOptions& options) {
   const fs::path out = options.out_dir;
   const fs::path csv_path = out / "results.csv", partial_path = out / "results.csv.partial";
   std::error_code ec;
+  // Merging into a shard's own directory would replace that shard's results.
+  for (const ShardDir& s : shards)
+    if (fs::equivalent(s.dir, out, ec))
+      throw InputError(out.string(), "", "the output directory is also an input (shard " + s.shard.label() +
+                                             "); merge into another directory");
   if (!options.force && (fs::exists(csv_path, ec) || fs::exists(out / "manifest.json", ec)))
     throw InputError(out.string(), "", "results directory already holds results; pass --force to overwrite it");
   fs::create_directories(out, ec);

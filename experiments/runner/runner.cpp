@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <thread>
@@ -52,6 +53,13 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   if (ec) throw OutputError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
 }
 
+// The manifest's "status" ("" when unreadable).
+std::string manifest_status(const fs::path& manifest_path) {
+  std::ifstream in(manifest_path);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return m.is_object() && m.contains("status") && m["status"].is_string() ? m["status"].get<std::string>() : "";
+}
+
 void tally(RunStats& stats, const ResultRow& row) {
   ++stats.trials;
   if (row.status == "ok") ++stats.ok;
@@ -82,8 +90,16 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   std::error_code ec;
   if (options.resume) {
     check_resumable(dir.string(), scenario, shard);
-    if (fs::exists(csv_path, ec) && !fs::exists(partial_path, ec))
-      throw InputError(dir.string(), "", "the run in this directory is already complete; nothing to resume");
+    if (fs::exists(csv_path, ec) && !fs::exists(partial_path, ec)) {
+      // A finished run (a requeued or rerun array task): nothing to do, and
+      // not an error. Results and manifest stay untouched.
+      if (manifest_status(manifest_path) == "complete") {
+        stats.already_complete = true;
+        stats.results_csv = csv_path.string();
+        return stats;
+      }
+      throw InputError(dir.string(), "", "results.csv exists but manifest.json does not say the run is complete; rerun with --force");
+    }
     done = recover_partial(partial_path.string(), shard, [&](const ResultRow& row) {
       summary.add(row);
       tally(stats, row);

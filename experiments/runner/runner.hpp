@@ -43,6 +43,7 @@ struct RunStats {
   std::uint64_t timeout = 0;  // reach: time limit reached
   std::uint64_t errors = 0;
   std::string results_csv;
+  bool already_complete = false;  // --resume on a finished run: nothing was done
 };
 
 std::string default_out_dir(const Scenario& scenario);
