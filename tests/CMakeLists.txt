@@ -48,3 +48,14 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)
 # Idempotent reruns: --resume on a complete run and merge --force exit 0.
 add_test(NAME cli_rerun
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rerun.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
+
+# The cluster scripts under the real engines (ctest -L cluster): a
+# single-node Slurm cluster started by the test (job array, afterok merge,
+# rerun, preemption and resume) and GNU parallel. Exit 77 = skipped (the
+# daemons or tools cannot run here), with the reason in the output.
+add_test(NAME cluster_slurm_array
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_array.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME cluster_gnu_parallel
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/gnu_parallel.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cluster_slurm_array cluster_gnu_parallel PROPERTIES
+  LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
