@@ -38,6 +38,15 @@ work="$(mktemp -d /tmp/sarbench-slurm.XXXXXX)"
 chmod 0700 "$work"
 pids=()
 cleanup() {
+  # Jobs still queued or running in this test's cluster (after a failure):
+  # cancel them first, so that no job step outlives slurmd.
+  if [ -n "${SLURM_CONF:-}" ] && [ "${#pids[@]}" -ge 3 ]; then
+    jobs_left="$(squeue -h -o %A 2>/dev/null)"
+    if [ -n "$jobs_left" ]; then
+      scancel $jobs_left 2>/dev/null
+      for _ in $(seq 40); do [ -z "$(squeue -h -o %A 2>/dev/null)" ] && break; sleep 0.25; done
+    fi
+  fi
   # Only the daemons this test started, by their process id.
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
   for _ in $(seq 50); do
@@ -140,8 +149,15 @@ array_script="$src/experiments/cluster/slurm_array.sh"
 job_field() { scontrol -o show job "$1" 2>/dev/null | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n 1; }
 # Waits until every job id given has left the queue, within the deadline.
 wait_gone() {
+  local queued
   while [ "$SECONDS" -lt "$deadline" ]; do
-    [ -z "$(squeue -h -j "$(IFS=,; echo "$*")" -o %i 2>/dev/null)" ] && return 0
+    queued="$(squeue -h -j "$(IFS=,; echo "$*")" -o '%i %r' 2>/dev/null)"
+    [ -z "$queued" ] && return 0
+    # A dependency on a task that failed: it would wait forever.
+    if grep -q DependencyNeverSatisfied <<<"$queued"; then
+      squeue
+      fail "a job's dependency can never be satisfied (a job it waits for failed)"
+    fi
     sleep 0.5
   done
   squeue
