@@ -21,11 +21,15 @@ if [ "$#" -gt 0 ] && [[ "$1" =~ ^[0-9]+$ ]]; then
 fi
 sarbench="${SARBENCH:-build/sarbench}"
 mkdir -p "$out"
-# One command line per shard (--resume when an earlier attempt left a
-# manifest); parallel runs them, as many at a time as there are cores.
+# One command line per shard (--resume when an earlier attempt left
+# results); parallel runs them, as many at a time as there are cores.
 for k in $(seq 1 "$n"); do
   resume=()
-  [ -f "$out/shard-$k/manifest.json" ] && resume=(--resume)
+  if [ -f "$out/shard-$k/results.csv" ] || [ -f "$out/shard-$k/results.csv.partial" ]; then
+    resume=(--resume)
+  elif [ -f "$out/shard-$k/manifest.json" ]; then
+    resume=(--force)  # an attempt killed before its first row
+  fi
   printf '%q ' "$sarbench" run "$scenario" --shard "$k/$n" --jobs 1 --quiet --out "$out/shard-$k" "${resume[@]}" "$@"
   echo
 done | parallel --halt now,fail=1

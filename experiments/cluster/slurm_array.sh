@@ -49,6 +49,11 @@ jobs="${SLURM_CPUS_PER_TASK:-${SLURM_CPUS_ON_NODE:-${SLURM_JOB_CPUS_PER_NODE:-1}
 jobs="${jobs%%[!0-9]*}"
 [ -n "$jobs" ] && [ "$jobs" -ge 1 ] || jobs=1
 dir="$out/shard-$k"
+# Continue an earlier attempt; one killed before it wrote a row starts afresh.
 resume=()
-[ -f "$dir/manifest.json" ] && resume=(--resume)
+if [ -f "$dir/results.csv" ] || [ -f "$dir/results.csv.partial" ]; then
+  resume=(--resume)
+elif [ -f "$dir/manifest.json" ]; then
+  resume=(--force)
+fi
 exec "$sarbench" run "$scenario" --shard "$k/$n" --jobs "$jobs" --quiet --out "$dir" "${resume[@]}" "$@"
