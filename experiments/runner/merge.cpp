@@ -108,6 +108,11 @@ RunStats merge_shards(const MergeOptions& options) {
   const ResultsLayout layout{options.out_dir};
   const fs::path& out = layout.dir;
   std::error_code ec;
+  // Merging into a shard's own directory would replace that shard's results.
+  for (const ShardDir& s : shards)
+    if (fs::equivalent(s.dir, out, ec))
+      throw InputError(out.string(), "", "the output directory is also an input (shard " + s.shard.label() +
+                                             "); merge into another directory");
   if (!options.force && (fs::exists(layout.results_csv(), ec) || fs::exists(layout.manifest(), ec)))
     throw InputError(out.string(), "", "results directory already holds results; pass --force to overwrite it");
   fs::create_directories(out, ec);

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
 #include <vector>
@@ -33,6 +35,13 @@ namespace fs = std::filesystem;
 std::string default_out_dir(const Scenario& scenario) { return "results/" + scenario.name; }
 
 namespace {
+
+// The manifest's "status" ("" when unreadable).
+std::string manifest_status(const fs::path& manifest_path) {
+  std::ifstream in(manifest_path);
+  const nlohmann::json m = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return m.is_object() && m.contains("status") && m["status"].is_string() ? m["status"].get<std::string>() : "";
+}
 
 void tally(RunStats& stats, const ResultRow& row) {
   ++stats.trials;
@@ -86,8 +95,20 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   std::error_code ec;
   if (options.resume) {
     check_resumable(layout.dir.string(), scenario, shard);
-    if (fs::exists(layout.results_csv(), ec) && !fs::exists(layout.partial_csv(), ec))
-      throw InputError(layout.dir.string(), "", "the run in this directory is already complete; nothing to resume");
+    if (fs::exists(layout.results_csv(), ec) && !fs::exists(layout.partial_csv(), ec)) {
+      // A finished run (a requeued or rerun array task): nothing to do, and
+      // not an error. Results and manifest stay untouched.
+      if (manifest_status(layout.manifest()) == "complete") {
+        stats.already_complete = true;
+        stats.results_csv = layout.results_csv().string();
+        return stats;
+      }
+      // Stopped between the rename of the finished CSV and the manifest
+      // update: take the file back as the partial one; resuming validates
+      // its rows and completes the run.
+      fs::rename(layout.results_csv(), layout.partial_csv(), ec);
+      if (ec) throw OutputError("cannot rename " + layout.results_csv().string() + ": " + ec.message());
+    }
     done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
       summary.add(row);
       tally(stats, row);
