@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/analysis_commands.hpp"
+#include "result_format/columns.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   validate->add_option("files", validate_files, "Scenario files")->required();
 
   CLI::App* profiles = app.add_subcommand("profiles", "List vehicle profiles and their parameters");
+  CLI::App* columns = app.add_subcommand("columns", "Print the results.csv column table (Markdown)");
 
   sarbench::AnalysisCommands analysis(app);
 
@@ -132,6 +134,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*profiles) return cmd_profiles();
+    if (*columns) {
+      std::cout << sarbench::columns_markdown();
+      return 0;
+    }
     if (analysis.selected()) return analysis.run();
     if (*run) {
       run_opts.command_line = command_line;

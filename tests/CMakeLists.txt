@@ -37,6 +37,10 @@ add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME cli_determinism_reach
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/thesis_rrt.json)
 
+# The README's column table is generated from the column table.
+add_test(NAME readme_columns_match_code
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_columns.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/README.md)
+
 # Crash safety: SIGKILL at 20+ random moments, resumed each time.
 add_test(NAME cli_kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/resume_reach.json 20)
@@ -59,3 +63,23 @@ add_test(NAME cluster_gnu_parallel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/gnu_parallel.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cluster_slurm_array cluster_gnu_parallel PROPERTIES
   LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Layering: a library sees only the headers of what it links. Probes are
+# built only by the test (EXCLUDE_FROM_ALL); the forbidden ones must fail.
+foreach(probe allowed_includes:sarbench_analysis analysis_includes_experiments:sarbench_analysis
+              experiments_includes_analysis:sarbench_experiments
+              result_format_includes_experiments:sarbench_result_format
+              core_includes_result_format:sarbench_core)
+  string(REPLACE ":" ";" parts ${probe})
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  if(name STREQUAL "allowed_includes")
+    set(target layering_probe_allowed)
+  else()
+    set(target layering_probe_${name})
+  endif()
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/layering/${name}.cpp)
+  target_link_libraries(${target} PRIVATE ${lib})
+endforeach()
+add_test(NAME layering_forbidden_includes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})

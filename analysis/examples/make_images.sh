@@ -1,6 +1,7 @@
 #!/bin/bash
 # Regenerates the README figures in this directory with the current build:
-# the four thesis coverage patterns and one RRT tree in the thesis world.
+# the four thesis coverage patterns, the sector search and one RRT tree in
+# the thesis world.
 # Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -19,6 +20,11 @@ tail -n +2 "$tmp/cov/results.csv" | cut -d, -f2,5 | while IFS=, read -r trial pa
   "$sarbench" plot coverage "$tmp/cov" --trial "$trial" --out "$here/coverage_$pattern.svg"
   echo "$here/coverage_$pattern.svg"
 done
+# The IAMSAR sector search, both passes, over the thesis region.
+"$sarbench" run "$root/scenarios/thesis_coverage.json" --out "$tmp/sector" --force --save-paths --quiet \
+  --set '/experiments/0/patterns=[{"name": "sector_search", "params": {"sectors": 6}}]' >/dev/null 2>&1
+"$sarbench" plot coverage "$tmp/sector" --trial 0 --out "$here/coverage_sector_search.svg"
+echo "$here/coverage_sector_search.svg"
 # The first successful trial of our RRT (goal bias 0.05): a tree worth looking at.
 trial=$(awk -F, '$5 == "rrt" && $12 == "ok" { print $2; exit }' "$tmp/rrt/results.csv")
 "$sarbench" plot reach "$tmp/rrt" --trial "$trial" --out "$here/reach_rrt_tree.svg"

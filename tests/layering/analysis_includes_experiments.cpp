@@ -1,0 +1,2 @@
+// Must NOT compile: analysis/ may not include experiments/ headers.
+#include "experiments/scenario/scenario.hpp"

@@ -1,0 +1,2 @@
+// Must NOT compile: core/ knows nothing of results files.
+#include "result_format/columns.hpp"

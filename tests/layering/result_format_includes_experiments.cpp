@@ -1,0 +1,2 @@
+// Must NOT compile: result_format/ sits below experiments/ and analysis/.
+#include "experiments/runner/runner.hpp"
