@@ -11,7 +11,7 @@ update=0
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 # Every metric but the timing column: these depend only on scenario and seed.
-metrics=iterations,waypoints,path_length_m,turns,mission_time_s,rtl_time_s,flight_time_s,tree_nodes,collision_checks,walk_length_m,min_clearance_m
+metrics=iterations,waypoints,path_length_m,turns,mission_time_s,rtl_time_s,flight_time_s,tree_nodes,collision_checks,walk_length_m,min_clearance_m,coverage_ratio
 pass=0
 fail=0
 for scenario in "$root"/scenarios/thesis_*.json; do
