@@ -35,14 +35,11 @@ std::string read_text(const fs::path& path) {
   return ss.str();
 }
 
-}  // namespace
-
-std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
-  const fs::path path = layout_of(set).path_file(trial);
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw AnalysisInputError(path.string() + ": missing (run the scenario with --save-paths)");
+// Parses an artifact file; its format errors become one-line input errors.
+template <class Parse>
+auto parse_artifact(const fs::path& path, Parse parse) {
   try {
-    return parse_path_csv(read_text(path), path.string());
+    return parse(read_text(path), path.string());
   } catch (const AnalysisInputError&) {
     throw;
   } catch (const std::runtime_error& e) {
@@ -50,17 +47,20 @@ std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
   }
 }
 
+}  // namespace
+
+std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
+  const fs::path path = layout_of(set).path_file(trial);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw AnalysisInputError(path.string() + ": missing (run the scenario with --save-paths)");
+  return parse_artifact(path, parse_path_csv);
+}
+
 std::vector<std::pair<Vec3, Vec3>> read_trial_tree(const ResultsSet& set, std::uint64_t trial) {
   const fs::path path = layout_of(set).tree_file(trial);
   std::error_code ec;
   if (!fs::exists(path, ec)) return {};
-  try {
-    return parse_tree_csv(read_text(path), path.string());
-  } catch (const AnalysisInputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    throw AnalysisInputError(e.what());
-  }
+  return parse_artifact(path, parse_tree_csv);
 }
 
 }  // namespace sarbench

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/params/named_entries.hpp"
+
 namespace sarbench {
 
 namespace {
@@ -20,17 +22,9 @@ const std::vector<PatternEntry>& registry() {
 
 std::span<const PatternEntry> pattern_entries() { return registry(); }
 
-const PatternEntry* find_pattern(const std::string& name) {
-  for (const PatternEntry& e : registry())
-    if (e.name == name) return &e;
-  return nullptr;
-}
+const PatternEntry* find_pattern(const std::string& name) { return find_named(pattern_entries(), name); }
 
-std::vector<std::string> pattern_names() {
-  std::vector<std::string> names;
-  for (const PatternEntry& e : registry()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> pattern_names() { return names_of(pattern_entries()); }
 
 Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
                            const ParamValues& params) {

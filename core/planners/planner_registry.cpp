@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/params/named_entries.hpp"
+
 #include "core/planners/ompl_planner.hpp"
 #include "core/planners/rrt_planner.hpp"
 #include "core/planners/thesis_walk.hpp"
@@ -71,17 +73,9 @@ const PlannerEntry& find_or_throw(const std::string& name) {
 
 std::span<const PlannerEntry> planner_entries() { return registry(); }
 
-const PlannerEntry* find_planner(const std::string& name) {
-  for (const PlannerEntry& e : registry())
-    if (e.name == name) return &e;
-  return nullptr;
-}
+const PlannerEntry* find_planner(const std::string& name) { return find_named(planner_entries(), name); }
 
-std::vector<std::string> planner_names() {
-  std::vector<std::string> names;
-  for (const PlannerEntry& e : registry()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> planner_names() { return names_of(planner_entries()); }
 
 std::string planner_description(const std::string& name) { return find_or_throw(name).description; }
 

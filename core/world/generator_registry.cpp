@@ -1,5 +1,6 @@
 #include "core/world/generator_registry.hpp"
 
+#include "core/params/named_entries.hpp"
 #include "core/world/world_generators.hpp"
 
 namespace sarbench {
@@ -76,16 +77,8 @@ const std::vector<GeneratorEntry>& registry() {
 
 std::span<const GeneratorEntry> generator_entries() { return registry(); }
 
-const GeneratorEntry* find_generator(const std::string& name) {
-  for (const GeneratorEntry& e : registry())
-    if (e.name == name) return &e;
-  return nullptr;
-}
+const GeneratorEntry* find_generator(const std::string& name) { return find_named(generator_entries(), name); }
 
-std::vector<std::string> generator_names() {
-  std::vector<std::string> names;
-  for (const GeneratorEntry& e : registry()) names.push_back(e.name);
-  return names;
-}
+std::vector<std::string> generator_names() { return names_of(generator_entries()); }
 
 }  // namespace sarbench

@@ -68,7 +68,10 @@ TEST_CASE("columns are read by name: newer files with more columns, older ones w
   for (const auto* r : {&t.columns, &t.rows[0], &t.rows[1]}) {
     std::string line;
     for (std::size_t c = 0; c < r->size(); ++c)
-      if (static_cast<int>(c) != drop) line += (line.empty() ? "" : ",") + csv_escape((*r)[c]);
+      if (static_cast<int>(c) != drop) {
+        if (!line.empty()) line += ',';
+        line += csv_escape((*r)[c]);
+      }
     older += line + "\n";
   }
   write_file(dir / "older.csv", older);
