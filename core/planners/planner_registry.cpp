@@ -12,16 +12,6 @@ namespace sarbench {
 
 namespace {
 
-const ParamInfo kStep{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"};
-const ParamInfo kStepOmpl{"step", 5.0, 1e-3, 1e4, "longest extension in metres (OMPL range)"};
-const ParamInfo kRandomMoves{"random_moves_after_collision", 10.0, 0.0, 1e6,
-                             "random attempts after a greedy move collides", true};
-const ParamInfo kGoalBias{"goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal"};
-const ParamInfo kRewire{"rewire_factor", 1.1, 1.0, 100.0, "scales the RRT* rewiring neighbourhood"};
-const ParamInfo kOptimize{"optimize", 0.0, 0.0, 1.0,
-                          "false: stop at the first solution; true: refine until the iteration or time limit", true,
-                          true};
-
 template <GreedyMove greedy>
 std::unique_ptr<Planner> make_thesis_walk(const ParamValues& v) {
   ThesisWalkConfig config{v.at("step"), greedy, 0};
@@ -43,7 +33,18 @@ std::unique_ptr<Planner> make_rrt(const ParamValues& v) {
   return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias"));
 }
 
+// Function-local: the registry may be first used during another
+// translation unit's static initialisation (benchmark registration).
 const std::vector<PlannerEntry>& registry() {
+  static const ParamInfo kStep{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"};
+  static const ParamInfo kStepOmpl{"step", 5.0, 1e-3, 1e4, "longest extension in metres (OMPL range)"};
+  static const ParamInfo kRandomMoves{"random_moves_after_collision", 10.0, 0.0, 1e6,
+                               "random attempts after a greedy move collides", true};
+  static const ParamInfo kGoalBias{"goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal"};
+  static const ParamInfo kRewire{"rewire_factor", 1.1, 1.0, 100.0, "scales the RRT* rewiring neighbourhood"};
+  static const ParamInfo kOptimize{"optimize", 0.0, 0.0, 1.0,
+                            "false: stop at the first solution; true: refine until the iteration or time limit", true,
+                            true};
   static const std::vector<PlannerEntry> entries = {
       {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
        make_thesis_walk<GreedyMove::none>},
