@@ -1,5 +1,7 @@
 #include "app/trial_scenes.hpp"
 
+#include <cstdio>
+
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
@@ -56,7 +58,14 @@ const Recipe& recipe_of(const ResultsSet& set, const Rebuilt& r, const char* wan
 CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
-  return {c.region->shape, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm};
+  std::string origin;
+  if (r.scenario.origin) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", r.scenario.origin->lat_deg, r.scenario.origin->lon_deg);
+    origin = buf;
+  }
+  return {c.region->shape(), c.region->area.no_fly, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
+          origin};
 }
 
 ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {

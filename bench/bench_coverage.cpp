@@ -18,10 +18,11 @@ const PatternEntry& pattern_at(benchmark::State& state) {
 void run_pattern(benchmark::State& state, const Region& region, double sweep) {
   const PatternEntry& entry = pattern_at(state);
   const auto pattern = entry.make(with_defaults(entry.params, {}));
+  const SearchArea area = SearchArea::plain(region);
   const VehicleProfile profile = *find_profile("px4_iris_sitl");
   std::size_t waypoints = 0;
   for (auto _ : state) {
-    const Waypoints w = pattern->plan({region, sweep, 25});
+    const Waypoints w = pattern->plan({area, sweep, 25, std::nullopt, std::nullopt});
     const MissionTiming t = time_mission({0, 0}, w, 10, profile);
     benchmark::DoNotOptimize(t.flight_time_s);
     waypoints = w.size();
@@ -34,7 +35,8 @@ void run_pattern(benchmark::State& state, const Region& region, double sweep) {
 void BM_CoverageRatio(benchmark::State& state) {
   const Region region = Region::rectangle({300, 100});
   const PatternEntry& entry = pattern_at(state);
-  const Waypoints w = entry.make(with_defaults(entry.params, {}))->plan({region, 10, 25});
+  const SearchArea area = SearchArea::plain(region);
+  const Waypoints w = entry.make(with_defaults(entry.params, {}))->plan({area, 10, 25, std::nullopt, std::nullopt});
   for (auto _ : state) benchmark::DoNotOptimize(coverage_ratio(region, w, 10));
   state.SetLabel(entry.name);
 }

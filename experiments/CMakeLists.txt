@@ -4,6 +4,8 @@ add_library(sarbench_experiments STATIC
   scenario/json_reader.cpp
   scenario/param_axes.cpp
   scenario/parse_scenario.cpp
+  areas/vector_file.cpp
+  areas/area_reader.cpp
   kinds/kind_registry.cpp
   kinds/coverage_kind.cpp
   kinds/reach_kind.cpp
@@ -25,5 +27,9 @@ add_library(sarbench_experiments STATIC
 sarbench_expose_headers(sarbench_experiments experiments)
 target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
                                                   Threads::Threads)
+# GDAL/OGR reads GIS files (areas, no-fly zones); only areas/vector_file.cpp
+# includes it.
+find_package(GDAL CONFIG REQUIRED)
+target_link_libraries(sarbench_experiments PRIVATE GDAL::GDAL)
 target_compile_definitions(sarbench_experiments PRIVATE
   SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")

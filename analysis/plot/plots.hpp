@@ -9,6 +9,7 @@
 
 #include "analysis/results_set.hpp"
 #include "core/region/region.hpp"
+#include "core/region/search_area.hpp"
 #include "core/world/world.hpp"
 
 namespace sarbench {
@@ -17,10 +18,12 @@ namespace sarbench {
 // rebuilt by the caller from the manifest's scenario.
 struct CoverageScene {
   Region region;
+  std::vector<Ring> no_fly;  // as given (drawn hatched)
   std::string region_name;
   Vec2 home{};
   double sweep_width_m = 0.0;
   std::string algorithm;
+  std::string origin;  // "47.39774 N, 8.54559 E" for geographic areas, else empty
 };
 struct ReachScene {
   WorldSpec world;

@@ -4,19 +4,27 @@
 // and its declared parameters, returning waypoints in the region's local
 // frame. Coverage model: the sensor footprint is a square of side
 // `sweep_width` centred under the vehicle and aligned with its heading.
+#include <optional>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
-#include "core/region/region.hpp"
+#include "core/region/search_area.hpp"
 
 namespace sarbench {
 
 using Waypoints = std::vector<Vec3>;
 
 struct CoverageRequest {
-  const Region& region;
+  const SearchArea& area;
   double sweep_width = 0.0;
   double altitude = 0.0;
+  // Direction of the search legs, degrees counter-clockwise from east;
+  // unset: the pattern's own choice (the long side for a parallel track).
+  std::optional<double> direction_deg;
+  // Centre of a datum search (sector, expanding square); unset: the
+  // region's centroid.
+  std::optional<Vec2> datum;
+  const Region& region() const { return area.region; }
 };
 
 class CoveragePattern {

@@ -7,6 +7,9 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/transit.hpp"
+
+#include <stdexcept>
 
 namespace sarbench {
 
@@ -18,13 +21,22 @@ class Lawnmower final : public CoveragePattern {
 
   Waypoints plan(const CoverageRequest& request) const override {
     detail::check_sweep_width(request);
-    const Box2 b = request.region.bounds();
-    const bool long_along_x = b.width() >= b.height();
-    // Legs along x when they should follow the long side and it runs along
-    // x (or the short side and it does); otherwise along y.
-    const bool legs_along_x = legs_along_long_ == long_along_x;
-    const TrackFrame frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
-    return boustrophedon_route(region_swaths(request.region, request.sweep_width, frame), request.altitude);
+    TrackFrame frame;
+    if (request.direction_deg) {
+      // The legs of a creeping line cross those of a parallel track.
+      frame = TrackFrame::at_angle(*request.direction_deg + (legs_along_long_ ? 0.0 : 90.0));
+    } else {
+      const Box2 b = request.region().bounds();
+      const bool long_along_x = b.width() >= b.height();
+      // Legs along x when they should follow the long side and it runs
+      // along x (or the short side and it does); otherwise along y.
+      const bool legs_along_x = legs_along_long_ == long_along_x;
+      frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
+    }
+    const auto tracks = region_swaths(request.area.searchable, request.sweep_width, frame);
+    if (tracks.empty()) throw std::invalid_argument("no track fits the area at this sweep width");
+    const Waypoints path = cell_route(boustrophedon_cells(tracks, frame), request.altitude);
+    return route_around(path, request.area.keep_out);
   }
 
  private:

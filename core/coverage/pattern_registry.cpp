@@ -26,12 +26,17 @@ const PatternEntry* find_pattern(const std::string& name) { return find_named(pa
 
 std::vector<std::string> pattern_names() { return names_of(pattern_entries()); }
 
-Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
-                           const ParamValues& params) {
+Waypoints generate_pattern(const std::string& name, const CoverageRequest& request, const ParamValues& params) {
   const PatternEntry* entry = find_pattern(name);
   if (!entry) throw std::invalid_argument("unknown pattern '" + name + "'");
   const auto pattern = entry->make(complete_params(entry->params, params, "pattern '" + name + "'"));
-  return pattern->plan({region, sweep_width, altitude});
+  return pattern->plan(request);
+}
+
+Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
+                           const ParamValues& params) {
+  const SearchArea area = SearchArea::plain(region);
+  return generate_pattern(name, CoverageRequest{area, sweep_width, altitude, std::nullopt, std::nullopt}, params);
 }
 
 }  // namespace sarbench

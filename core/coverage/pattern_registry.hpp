@@ -31,6 +31,7 @@ std::vector<std::string> pattern_names();
 // Validates `params` (std::invalid_argument), checks the request and plans.
 Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
                            const ParamValues& params = {});
+Waypoints generate_pattern(const std::string& name, const CoverageRequest& request, const ParamValues& params = {});
 
 // The pattern entries each pattern file defines.
 PatternEntry parallel_line_entry();

@@ -17,4 +17,9 @@ Waypoints boustrophedon_route(const std::vector<std::vector<Swath>>& tracks, dou
 // zero-length segments (degenerate cases such as sweep width == short side).
 void append_waypoint(Waypoints& out, Vec3 p, double eps = 1e-9);
 
+// Cells flown one after another, each boustrophedon: the first from its
+// first swath's start; every next one the unvisited cell with the entry
+// (first or last swath, either end) nearest to where the last one ended.
+Waypoints cell_route(const std::vector<std::vector<Swath>>& cells, double altitude);
+
 }  // namespace sarbench

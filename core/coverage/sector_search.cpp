@@ -13,6 +13,7 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/transit.hpp"
 
 namespace sarbench {
 
@@ -25,9 +26,9 @@ class SectorSearch final : public CoveragePattern {
 
   Waypoints plan(const CoverageRequest& request) const override {
     detail::check_sweep_width(request);
-    const Region& region = request.region;
-    const Vec2 datum = region.centroid();
-    if (!region.contains(datum)) throw std::invalid_argument("the sector search datum (centroid) lies outside the region");
+    const Region& region = request.region();
+    const Vec2 datum = request.datum ? *request.datum : region.centroid();
+    if (!region.contains(datum)) throw std::invalid_argument("the sector search datum lies outside the region");
     double r = radius_;
     if (r == 0.0) {
       r = region.boundary_distance(datum) - request.sweep_width / 2.0;
@@ -53,7 +54,7 @@ class SectorSearch final : public CoveragePattern {
     for (const Vec3& p : out)
       if (!region.contains(xy(p), 1e-6))
         throw std::invalid_argument("a sector search of radius " + std::to_string(r) + " m leaves the region");
-    return out;
+    return route_around(out, request.area.keep_out);
   }
 
  private:

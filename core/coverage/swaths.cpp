@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace sarbench {
 
@@ -18,6 +19,18 @@ std::vector<double> track_positions(double extent, double sweep_width) {
   for (double p = first; p < last - eps; p += sweep_width) tracks.push_back(p);
   tracks.push_back(last);
   return tracks;
+}
+
+TrackFrame TrackFrame::at_angle(double degrees) {
+  double a = std::fmod(degrees, 360.0);
+  if (a < 0) a += 360.0;
+  Vec2 d;
+  if (a == 0.0) d = {1.0, 0.0};
+  else if (a == 90.0) d = {0.0, 1.0};
+  else if (a == 180.0) d = {-1.0, 0.0};
+  else if (a == 270.0) d = {0.0, -1.0};
+  else d = {std::cos(a * std::numbers::pi / 180.0), std::sin(a * std::numbers::pi / 180.0)};
+  return {d, {-d.y, d.x}};
 }
 
 namespace {
@@ -37,18 +50,25 @@ void crossings(const Ring& ring, const TrackFrame& f, double v, std::vector<doub
 }  // namespace
 
 std::vector<std::vector<Swath>> region_swaths(const Region& region, double sw, const TrackFrame& f) {
-  double lo = dot(region.outer().front(), f.across), hi = lo;
-  for (const Vec2& p : region.outer()) {
-    lo = std::min(lo, dot(p, f.across));
-    hi = std::max(hi, dot(p, f.across));
-  }
+  return region_swaths(std::vector<Region>{region}, sw, f);
+}
+
+std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, double sw, const TrackFrame& f) {
+  double lo = dot(parts.front().outer().front(), f.across), hi = lo;
+  for (const Region& part : parts)
+    for (const Vec2& p : part.outer()) {
+      lo = std::min(lo, dot(p, f.across));
+      hi = std::max(hi, dot(p, f.across));
+    }
   std::vector<std::vector<Swath>> tracks;
   std::vector<double> u;
   for (double t : track_positions(hi - lo, sw)) {
     const double v = lo + t;
     u.clear();
-    crossings(region.outer(), f, v, u);
-    for (const Ring& h : region.holes()) crossings(h, f, v, u);
+    for (const Region& part : parts) {
+      crossings(part.outer(), f, v, u);
+      for (const Ring& h : part.holes()) crossings(h, f, v, u);
+    }
     std::sort(u.begin(), u.end());
     std::vector<Swath> track;
     for (std::size_t k = 0; k + 1 < u.size(); k += 2) {
@@ -61,6 +81,35 @@ std::vector<std::vector<Swath>> region_swaths(const Region& region, double sw, c
     if (!track.empty()) tracks.push_back(std::move(track));
   }
   return tracks;
+}
+
+std::vector<std::vector<Swath>> boustrophedon_cells(const std::vector<std::vector<Swath>>& tracks,
+                                                    const TrackFrame& f) {
+  std::vector<std::vector<Swath>> cells;
+  std::vector<std::size_t> open;  // cells continued by the previous track, one per swath
+  for (const std::vector<Swath>& track : tracks) {
+    std::vector<std::size_t> next;
+    const bool same_count = track.size() == open.size();
+    for (std::size_t k = 0; k < track.size(); ++k) {
+      const Swath& s = track[k];
+      bool continued = false;
+      if (same_count) {
+        const Swath& prev = cells[open[k]].back();
+        const double a0 = dot(s.start, f.along), a1 = dot(s.end, f.along);
+        const double b0 = dot(prev.start, f.along), b1 = dot(prev.end, f.along);
+        continued = a0 <= b1 && b0 <= a1;  // the legs overlap along the track
+      }
+      if (continued) {
+        cells[open[k]].push_back(s);
+        next.push_back(open[k]);
+      } else {
+        cells.push_back({s});
+        next.push_back(cells.size() - 1);
+      }
+    }
+    open = std::move(next);
+  }
+  return cells;
 }
 
 }  // namespace sarbench

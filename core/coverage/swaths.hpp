@@ -13,6 +13,9 @@ struct TrackFrame {
   Vec2 along{1.0, 0.0};
   Vec2 across{0.0, 1.0};
   Vec2 point(double u, double v) const { return {u * along.x + v * across.x, u * along.y + v * across.y}; }
+  // Legs along `degrees` (counter-clockwise from east), tracks stacked to
+  // its left. Multiples of 90 degrees are exact (no rounding of cos/sin).
+  static TrackFrame at_angle(double degrees);
 };
 
 // One part of a track inside the region, from start to end (increasing
@@ -31,5 +34,15 @@ std::vector<double> track_positions(double extent, double sweep_width);
 // Per track (in order across the region), its swaths in order along it.
 // Holes split a track into several swaths.
 std::vector<std::vector<Swath>> region_swaths(const Region& region, double sweep_width, const TrackFrame& frame);
+// The same over several disjoint parts (a region cut by no-fly zones).
+std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, double sweep_width,
+                                              const TrackFrame& frame);
+
+// Boustrophedon cells: runs of consecutive tracks whose swaths continue one
+// another (one swath per track, overlapping along the legs). A track whose
+// swath count changes (a hole or a non-convex bay begins or ends) starts
+// new cells. Each cell lists its swaths in track order.
+std::vector<std::vector<Swath>> boustrophedon_cells(const std::vector<std::vector<Swath>>& tracks,
+                                                    const TrackFrame& frame);
 
 }  // namespace sarbench

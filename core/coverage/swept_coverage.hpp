@@ -10,11 +10,18 @@
 
 namespace sarbench {
 
-// Area of the region (outer ring minus holes) inside the union of the
-// footprints swept along `path` (its xy; altitude is ignored).
-double covered_area(const Region& region, const Waypoints& path, double sweep_width);
+struct CoverageFigures {
+  double area_m2 = 0.0;          // searchable: region minus holes minus no-fly zones
+  double covered_area_m2 = 0.0;  // of it, inside the union of the footprints
+  double coverage_ratio = 0.0;   // covered / searchable, in [0, 1]
+  double overlap_ratio = 0.0;    // area swept two or more times / searchable
+};
 
-// covered_area / region.area(), in [0, 1].
+// The footprints swept along `path` (its xy; altitude is ignored) against
+// the searchable area.
+CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, double sweep_width);
+
+// coverage_figures(...).coverage_ratio for a region without no-fly zones.
 double coverage_ratio(const Region& region, const Waypoints& path, double sweep_width);
 
 }  // namespace sarbench

@@ -117,4 +117,61 @@ double Region::boundary_distance(Vec2 p) const {
   return d;
 }
 
+namespace {
+
+double orient2d(Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+
+bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+// Closed segments a-b and c-d share a point.
+bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const double d1 = orient2d(c, d, a), d2 = orient2d(c, d, b), d3 = orient2d(a, b, c), d4 = orient2d(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  return (d1 == 0 && on_segment(c, d, a)) || (d2 == 0 && on_segment(c, d, b)) || (d3 == 0 && on_segment(a, b, c)) ||
+         (d4 == 0 && on_segment(a, b, d));
+}
+
+}  // namespace
+
+bool ring_contains(const Ring& ring, Vec2 p) { return inside_ring(ring, p); }
+
+std::string ring_problem(const Ring& ring) {
+  Ring r;
+  for (const Vec2& p : ring)
+    if (r.empty() || !(r.back() == p)) r.push_back(p);
+  while (r.size() > 1 && r.front() == r.back()) r.pop_back();
+  if (r.size() < 3) return "needs at least three distinct vertices";
+  if (!(std::abs(signed_area(r)) > 0.0)) return "has zero area";
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      if (segments_meet(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]))
+        return "is self-intersecting (edges " + std::to_string(i) + " and " + std::to_string(j) + " meet)";
+    }
+  return "";
+}
+
+bool rings_touch(const Ring& a, const Ring& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (segments_meet(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) return true;
+  return false;
+}
+
+std::string polygon_problem(const Ring& outer, const std::vector<Ring>& holes) {
+  if (const std::string p = ring_problem(outer); !p.empty()) return "the outer ring " + p;
+  for (std::size_t h = 0; h < holes.size(); ++h) {
+    const std::string which = "hole " + std::to_string(h);
+    if (const std::string p = ring_problem(holes[h]); !p.empty()) return which + " " + p;
+    if (rings_touch(outer, holes[h]) || !inside_ring(outer, holes[h].front())) return which + " is not inside the outer ring";
+    for (std::size_t k = 0; k < h; ++k)
+      if (rings_touch(holes[k], holes[h]) || inside_ring(holes[k], holes[h].front()) || inside_ring(holes[h], holes[k].front()))
+        return which + " overlaps hole " + std::to_string(k);
+  }
+  return "";
+}
+
 }  // namespace sarbench

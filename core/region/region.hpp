@@ -4,6 +4,7 @@
 // constructor stores the outer ring counter-clockwise and holes clockwise.
 // A rectangle is one constructor (corner A at the origin).
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -47,5 +48,16 @@ class Region {
 };
 
 double signed_area(const Ring& ring);  // > 0 counter-clockwise
+
+// What is wrong with a ring as a polygon boundary (fewer than three
+// distinct vertices, zero area, edges that cross or touch), or empty.
+std::string ring_problem(const Ring& ring);
+// The same for a polygon: each ring, and holes that are not inside the
+// outer ring or that overlap one another ("hole 2 ..."), or empty.
+std::string polygon_problem(const Ring& outer, const std::vector<Ring>& holes);
+// Whether two rings' boundaries cross or touch.
+bool rings_touch(const Ring& a, const Ring& b);
+// Whether p lies strictly inside the ring (even-odd rule).
+bool ring_contains(const Ring& ring, Vec2 p);
 
 }  // namespace sarbench

@@ -1,78 +1,27 @@
 // Coverage experiments (kind "coverage").
 #include "experiments/kinds/coverage_kind.hpp"
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
+#include <numbers>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/coverage/swept_coverage.hpp"
+#include "core/coverage/swaths.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
+#include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
 
 namespace {
-
-// Where the vehicle takes off and lands: a corner (A = origin, B = east,
-// C = north-east, D = north) or the centre of the region, or a point.
-struct HomeSpec {
-  enum class Kind { corner, centre, point } kind = Kind::corner;
-  char corner = 'A';
-  double x_m = 0.0, y_m = 0.0;
-
-  Vec2 resolve(const Rectangle& r) const {
-    switch (kind) {
-      case Kind::centre: return r.centre();
-      case Kind::point: return {x_m, y_m};
-      case Kind::corner:
-        switch (corner) {
-          case 'B': return {r.length_m, 0.0};
-          case 'C': return {r.length_m, r.breadth_m};
-          case 'D': return {0.0, r.breadth_m};
-          default: return {0.0, 0.0};
-        }
-    }
-    return {0.0, 0.0};
-  }
-  std::string label() const {
-    switch (kind) {
-      case Kind::centre: return "centre";
-      case Kind::corner: return std::string(1, corner);
-      case Kind::point: {
-        std::ostringstream s;
-        s << "(" << x_m << "," << y_m << ")";
-        return s.str();
-      }
-    }
-    return "";
-  }
-};
-
-HomeSpec read_home(const JsonReader& r) {
-  HomeSpec h;
-  if (r.value().is_string()) {
-    const std::string s = r.as_string();
-    if (s == "centre" || s == "center") {
-      h.kind = HomeSpec::Kind::centre;
-    } else if (s.size() == 1 && s[0] >= 'A' && s[0] <= 'D') {
-      h.kind = HomeSpec::Kind::corner;
-      h.corner = s[0];
-    } else {
-      r.fail("unknown home \"" + s + "\"; use a corner \"A\", \"B\", \"C\", \"D\", \"centre\" or {\"x_m\": .., \"y_m\": ..}");
-    }
-    return h;
-  }
-  r.allow_keys({"x_m", "y_m"});
-  h.kind = HomeSpec::Kind::point;
-  h.x_m = r.at("x_m").as_number();
-  h.y_m = r.at("y_m").as_number();
-  return h;
-}
 
 AlgorithmSpec read_pattern(const JsonReader& r) {
   AlgorithmSpec p;
@@ -87,6 +36,46 @@ AlgorithmSpec read_pattern(const JsonReader& r) {
   return p;
 }
 
+CameraSpec read_camera(const JsonReader& c) {
+  c.allow_keys({"sensor_width_mm", "sensor_height_mm", "focal_length_mm", "image_width_px", "side_overlap_pct",
+                "front_overlap_pct"});
+  CameraSpec cam;
+  cam.sensor_width_mm = c.at("sensor_width_mm").as_number();
+  cam.sensor_height_mm = c.at("sensor_height_mm").as_number();
+  cam.focal_length_mm = c.at("focal_length_mm").as_number();
+  cam.image_width_px = c.at("image_width_px").as_number();
+  cam.side_overlap_pct = c.has("side_overlap_pct") ? c.at("side_overlap_pct").as_number() : 0.0;
+  cam.front_overlap_pct = c.has("front_overlap_pct") ? c.at("front_overlap_pct").as_number() : 0.0;
+  if (const std::string p = camera_problem(cam); !p.empty()) c.fail("impossible camera: " + p);
+  return cam;
+}
+
+// Directions "best" tries: every edge direction of the area, its holes and
+// keep-out zones (legs parallel to a boundary), then every whole degree;
+// each in [0, 180), the first occurrence kept.
+std::vector<double> candidate_angles(const SearchArea& area) {
+  std::vector<double> out;
+  auto add = [&](double deg) {
+    deg = std::fmod(deg, 180.0);
+    if (deg < 0.0) deg += 180.0;
+    if (deg >= 180.0 - 1e-12) deg = 0.0;
+    for (double d : out)
+      if (std::abs(d - deg) < 1e-9) return;
+    out.push_back(deg);
+  };
+  auto edges = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 d = ring[(i + 1) % ring.size()] - ring[i];
+      if (norm(d) > 0.0) add(std::atan2(d.y, d.x) * 180.0 / std::numbers::pi);
+    }
+  };
+  edges(area.region.outer());
+  for (const Ring& h : area.region.holes()) edges(h);
+  for (const Ring& z : area.keep_out) edges(z);
+  for (int deg = 0; deg < 180; ++deg) add(deg);
+  return out;
+}
+
 class CoverageSpec final : public KindSpec {
  public:
   CoverageSpec(const JsonReader& e, const KindContext& context);
@@ -97,6 +86,7 @@ class CoverageSpec final : public KindSpec {
   void decode(const std::vector<std::uint64_t>& digits, Trial& t) const override {
     auto recipe = std::make_shared<CoverageRecipe>();
     apply_axes(axes_, digits, *recipe, t);
+    if (recipe->camera) recipe->sweep_width_m = camera_footprint(*recipe->camera, recipe->altitude_m).sweep_width_m;
     // Seed from identity: scenario seed, names and parameter values. Adding
     // a pattern or a sweep value elsewhere leaves this trial's seed unchanged.
     std::uint64_t h = hash_combine(scenario_seed_, fnv1a(experiment_));
@@ -106,12 +96,17 @@ class CoverageSpec final : public KindSpec {
       h = hash_combine(h, std::bit_cast<std::uint64_t>(v));
     h = hash_combine(h, fnv1a(t.params));
     h = hash_combine(h, fnv1a(t.algorithm));
+    // A given sweep direction is part of the identity (none keeps the seeds
+    // of scenarios written before directions existed).
+    if (recipe->sweep_angle.best) h = hash_combine(h, fnv1a("sweep_angle_deg=best"));
+    else if (recipe->sweep_angle.degrees) h = hash_combine(h, std::bit_cast<std::uint64_t>(*recipe->sweep_angle.degrees));
     t.seed = hash_combine(h, t.seed_index);
     t.recipe = std::move(recipe);
   }
 
   void fill_identity(const Trial& t, ResultRow& row) const override {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
+    if (r.camera) row.set_real(Column::gsd_cm_px, camera_footprint(*r.camera, r.altitude_m).gsd_m_px * 100.0);
     row.set_text(Column::region, r.region->name);
     row.set_text(Column::home, r.region->home_label);
     row.set_real(Column::length_m, r.region->length_m);
@@ -125,24 +120,65 @@ class CoverageSpec final : public KindSpec {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = r.pattern->make(r.pattern_params);
-    std::vector<Vec3> path = pattern->plan({r.region->shape, r.sweep_width_m, r.altitude_m});
-    const MissionTiming timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
+    CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
+    MissionTiming timing;
+    std::vector<Vec3> path;
+    if (r.sweep_angle.best) {
+      // Every candidate direction, the best by the objective (first on ties).
+      double best = 0.0;
+      bool found = false;
+      std::string last_error;
+      for (double angle : candidate_angles(r.region->area)) {
+        request.direction_deg = angle;
+        std::vector<Vec3> p;
+        try {
+          p = pattern->plan(request);
+        } catch (const std::invalid_argument& e) {
+          last_error = e.what();
+          continue;
+        }
+        const MissionTiming m = time_mission(r.region->home, p, r.speed_m_s, t.profile);
+        const double score = objective_ == Objective::turns         ? count_turns(p)
+                             : objective_ == Objective::path_length ? path_length(p)
+                                                                    : m.flight_time_s;
+        if (!found || score < best) {
+          found = true, best = score, path = std::move(p), timing = m;
+          row.set_real(Column::sweep_angle_deg, angle);
+        }
+      }
+      if (!found) throw std::invalid_argument(last_error);
+    } else {
+      path = pattern->plan(request);
+      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
+      if (r.sweep_angle.degrees) row.set_real(Column::sweep_angle_deg, *r.sweep_angle.degrees);
+    }
     row.set_real(Column::plan_time_ms,
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     row.set_text(Column::status, "ok");
     row.set_integer(Column::waypoints, static_cast<std::int64_t>(path.size()));
-    row.set_real(Column::path_length_m, path_length(path));
+    const double length = path_length(path);
+    row.set_real(Column::path_length_m, length);
     row.set_integer(Column::turns, count_turns(path));
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
-    row.set_real(Column::coverage_ratio, coverage_ratio(r.region->shape, path, r.sweep_width_m));
+    const CoverageFigures cover = coverage_figures(r.region->area, path, r.sweep_width_m);
+    row.set_real(Column::coverage_ratio, cover.coverage_ratio);
+    row.set_real(Column::area_m2, cover.area_m2);
+    row.set_real(Column::covered_area_m2, cover.covered_area_m2);
+    row.set_real(Column::overlap_ratio, cover.overlap_ratio);
+    if (r.camera) {
+      const CameraFootprint f = camera_footprint(*r.camera, r.altitude_m);
+      row.set_real(Column::gsd_cm_px, f.gsd_m_px * 100.0);
+      row.set_integer(Column::photos, static_cast<std::int64_t>(std::floor(length / f.trigger_distance_m)) + 1);
+    }
     if (flags.keep_path) row.path = std::move(path);
   }
 
   std::vector<Column> metric_columns() const override {
-    return {Column::waypoints,  Column::path_length_m, Column::turns,         Column::mission_time_s,
-            Column::rtl_time_s, Column::flight_time_s, Column::coverage_ratio};
+    return {Column::waypoints,      Column::path_length_m, Column::turns,           Column::mission_time_s,
+            Column::rtl_time_s,     Column::flight_time_s, Column::coverage_ratio,  Column::area_m2,
+            Column::covered_area_m2, Column::overlap_ratio, Column::sweep_angle_deg};
   }
 
   SummaryStyle summary() const override {
@@ -163,44 +199,75 @@ class CoverageSpec final : public KindSpec {
   VehicleSpec vehicle_;
   std::vector<std::shared_ptr<const CoverageRegion>> regions_;
   std::vector<double> sweep_width_m_, altitude_m_, speed_m_s_;
+  std::optional<CameraSpec> camera_;  // instead of sweep_width_m
+  std::vector<SweepAngle> sweep_angles_;
+  enum class Objective { flight_time, turns, path_length } objective_ = Objective::flight_time;
+  std::optional<Vec2> datum_;
   std::vector<AlgorithmSpec> patterns_;
   std::vector<Axis<CoverageRecipe>> axes_;
 };
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
     : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
+  double margin = 0.0;
+  if (auto m = e.find("no_fly_margin_m")) {
+    margin = m->as_number();
+    if (margin < 0.0) m->fail("must be at least 0");
+  }
   const JsonReader regions = e.at("regions");
   const std::size_t n = regions.array_size();
   if (n == 0) regions.fail("expected at least one region");
   std::set<std::string> names;
-  double min_short_side = 1e300;
   for (std::size_t i = 0; i < n; ++i) {
     const JsonReader r = regions.at(i);
-    r.allow_keys({"name", "length_m", "breadth_m", "home"});
-    const std::string name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(i);
-    if (!names.insert(name).second) r.at("name").fail("duplicate region name \"" + name + "\"");
-    const std::vector<double> lengths = r.at("length_m").as_positive_list();
-    const std::vector<double> breadths = r.at("breadth_m").as_positive_list();
-    HomeSpec home;
-    if (auto h = r.find("home")) home = read_home(*h);
-    // Each length x breadth is one value of the region axis.
-    for (double l : lengths)
-      for (double b : breadths) {
-        min_short_side = std::min(min_short_side, std::min(l, b));
-        const Rectangle rect{l, b};
-        regions_.push_back(std::make_shared<const CoverageRegion>(
-            CoverageRegion{name, Region::rectangle(rect), home.resolve(rect), home.label(), l, b}));
-      }
-  }
-  const JsonReader sw = e.at("sweep_width_m");
-  sweep_width_m_ = sw.as_positive_list();
-  for (std::size_t i = 0; i < sweep_width_m_.size(); ++i) {
-    if (sweep_width_m_[i] > min_short_side * (1.0 + 1e-12)) {
-      std::ostringstream s;
-      s << "sweep width " << sweep_width_m_[i] << " m is larger than the short side of a region (" << min_short_side
-        << " m)";
-      (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
+    for (auto& region : read_region(r, i, margin, *context.geo)) {
+      if (region == nullptr) continue;
+      regions_.push_back(std::move(region));
     }
+    if (!names.insert(regions_.back()->name).second) r.at("name").fail("duplicate region name \"" + regions_.back()->name + "\"");
+  }
+  double min_short_side = 1e300;
+  for (const auto& r : regions_) min_short_side = std::min({min_short_side, r->length_m, r->breadth_m});
+  if (e.has("sweep_width_m") == e.has("camera"))
+    e.fail(e.has("camera") ? "give sweep_width_m or camera, not both" : "missing required key \"sweep_width_m\" (or a \"camera\")");
+  if (auto c = e.find("camera")) {
+    camera_ = read_camera(*c);
+  } else {
+    const JsonReader sw = e.at("sweep_width_m");
+    sweep_width_m_ = sw.as_positive_list();
+    for (std::size_t i = 0; i < sweep_width_m_.size(); ++i) {
+      if (sweep_width_m_[i] > min_short_side * (1.0 + 1e-12)) {
+        std::ostringstream s;
+        s << "sweep width " << sweep_width_m_[i] << " m is larger than the short side of a region (" << min_short_side
+          << " m)";
+        (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
+      }
+    }
+  }
+  sweep_angles_ = {SweepAngle{}};
+  if (auto a = e.find("sweep_angle_deg")) {
+    sweep_angles_.clear();
+    const std::size_t k = a->value().is_array() ? a->array_size() : 1;
+    if (k == 0) a->fail("expected a number, \"best\" or a non-empty list of them");
+    for (std::size_t i = 0; i < k; ++i) {
+      const JsonReader item = a->value().is_array() ? a->at(i) : *a;
+      if (item.value().is_string()) {
+        if (item.as_string() != "best") item.fail("expected a number of degrees or \"best\"");
+        sweep_angles_.push_back({std::nullopt, true});
+      } else {
+        sweep_angles_.push_back({item.as_number(), false});
+      }
+    }
+  }
+  if (auto o = e.find("best_angle_objective")) {
+    const std::string v = read_known_name(*o, {"flight_time", "turns", "path_length"}, "objective");
+    objective_ = v == "turns" ? Objective::turns : v == "path_length" ? Objective::path_length : Objective::flight_time;
+  }
+  if (auto d = e.find("datum")) {
+    if (d->array_size() != 2) d->fail("expected [x, y], an array of 2 numbers");
+    datum_ = Vec2{d->at(std::size_t{0}).as_number(), d->at(std::size_t{1}).as_number()};
+    for (const auto& r : regions_)
+      if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
   altitude_m_ = e.at("altitude_m").as_positive_list();
   speed_m_s_ = e.at("speed_m_s").as_positive_list();
@@ -220,7 +287,12 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   // altitude, speed, vehicle, pattern configuration.
   axes_.push_back({{"region x length x breadth", regions_.size(), true},
                    [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.region = regions_[i]; }});
-  axes_.push_back(number_axis("sweep_width_m", sweep_width_m_, &CoverageRecipe::sweep_width_m));
+  if (camera_)
+    axes_.push_back({{"camera", 1, true}, [this](std::uint64_t, CoverageRecipe& r, Trial&) { r.camera = camera_; }});
+  else
+    axes_.push_back(number_axis("sweep_width_m", sweep_width_m_, &CoverageRecipe::sweep_width_m));
+  axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
+                   [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);
@@ -237,7 +309,8 @@ class CoverageKind final : public ExperimentKind {
  public:
   std::string_view name() const override { return "coverage"; }
   std::vector<std::string> keys() const override {
-    return {"regions", "sweep_width_m", "altitude_m", "speed_m_s", "patterns"};
+    return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
+            "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -5,23 +5,36 @@
 #include <memory>
 #include <string>
 
+#include <optional>
+
+#include "core/coverage/camera.hpp"
 #include "core/coverage/pattern_registry.hpp"
-#include "core/region/region.hpp"
+#include "core/region/search_area.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
 
 namespace sarbench {
 
-// One region of the sweep (one length x breadth of a `regions` entry).
+// One region of the sweep (one length x breadth of a `regions` entry, or
+// one polygon, circle or file area with its no-fly zones).
 struct CoverageRegion {
   std::string name;
-  Region shape;
+  SearchArea area;
   Vec2 home;
   std::string home_label;  // "A".."D", "centre" or "(x,y)"
-  double length_m = 0.0, breadth_m = 0.0;
+  double length_m = 0.0, breadth_m = 0.0;  // the rectangle, or the area's bounding box
+  const Region& shape() const { return area.region; }
+};
+
+// How a trial chooses the direction of its search legs.
+struct SweepAngle {
+  std::optional<double> degrees;  // unset: the pattern's own (long side), or "best"
+  bool best = false;
 };
 
 struct CoverageRecipe final : TrialRecipe {
   std::shared_ptr<const CoverageRegion> region;
+  SweepAngle sweep_angle;
+  std::optional<CameraSpec> camera;  // when set, sweep_width_m follows from it and the altitude
   double sweep_width_m = 0.0;
   double altitude_m = 0.0;
   double speed_m_s = 0.0;

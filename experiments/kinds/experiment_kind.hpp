@@ -83,11 +83,14 @@ class KindSpec {
   virtual SummaryStyle summary() const = 0;
 };
 
+struct GeoContext;
+
 // What a kind's parser may need from the rest of the scenario.
 struct KindContext {
   std::uint64_t scenario_seed = 0;
   std::string experiment;  // name
   const VehicleSpec* vehicle = nullptr;
+  GeoContext* geo = nullptr;  // the scenario file, its geodetic origin (experiments/areas)
 };
 
 class ExperimentKind {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/random/fnv1a.hpp"
+#include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -157,7 +158,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (overridden) apply_overrides(doc, overrides, file);
   const JsonReader root(doc, file);
   root.expect_object();
-  root.allow_keys({"format_version", "name", "description", "seed", "vehicle", "experiments"});
+  root.allow_keys({"format_version", "name", "description", "seed", "vehicle", "origin", "experiments"});
   Scenario s;
   s.source_file = file;
   s.source_text = text;
@@ -175,6 +176,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   s.name = read_name(root.at("name"));
   if (auto d = root.find("description")) s.description = d->as_string();
   s.seed = root.has("seed") ? root.at("seed").as_seed() : 0;
+  GeoContext geo;
+  geo.scenario_file = file;
+  if (auto o = root.find("origin")) {
+    o->allow_keys({"lat_deg", "lon_deg", "alt_m"});
+    GeoPoint g{o->at("lat_deg").as_number(), o->at("lon_deg").as_number(), o->has("alt_m") ? o->at("alt_m").as_number() : 0.0};
+    if (!(g.lat_deg >= -90.0 && g.lat_deg <= 90.0)) o->at("lat_deg").fail("latitude must be in [-90, 90]");
+    if (!(g.lon_deg >= -180.0 && g.lon_deg <= 180.0)) o->at("lon_deg").fail("longitude must be in [-180, 180]");
+    geo.origin = g;
+    geo.origin_source = "scenario";
+  }
   VehicleSpec vehicle;
   vehicle.bases = {*find_profile(kDefaultProfile)};
   vehicle.labels = {""};
@@ -207,10 +218,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
       x.seeds = static_cast<std::uint64_t>(k);
     }
     x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
-    x.spec = x.kind->parse(e, KindContext{s.seed, x.name, &x.vehicle});
+    x.spec = x.kind->parse(e, KindContext{s.seed, x.name, &x.vehicle, &geo});
     if (auto ref = e.find("reference")) x.references = read_references(*ref);
     s.experiments.push_back(std::move(x));
   }
+  s.origin = geo.origin;
+  s.origin_source = geo.origin_source;
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/geo/local_frame.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 
 namespace sarbench {
@@ -68,6 +69,10 @@ struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
+  // The local frame's geodetic origin: the scenario's `origin`, or the
+  // centroid of its first geographic area; unset for local scenarios.
+  std::optional<GeoPoint> origin;
+  std::string origin_source;
   std::vector<ExperimentSpec> experiments;
 };
 

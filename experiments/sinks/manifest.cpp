@@ -58,6 +58,9 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
                    {"set", scenario.overrides.sets},
                    {"seeds", scenario.overrides.seeds ? nlohmann::json(*scenario.overrides.seeds) : nlohmann::json()},
                    {"effective_text", scenario.effective_text}};
+  if (scenario.origin)
+    m["origin"] = {{"lat_deg", scenario.origin->lat_deg}, {"lon_deg", scenario.origin->lon_deg},
+                   {"alt_m", scenario.origin->alt_m}, {"source", scenario.origin_source}};
   m["command_line"] = run.command_line;
   m["host"] = host_name();
   m["compiler"] = compiler_id();

@@ -1,0 +1,71 @@
+#include "core/coverage/transit.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+#include "core/coverage/route.hpp"
+
+namespace sarbench {
+
+namespace {
+
+bool clear(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
+  for (const Ring& z : zones)
+    if (segment_enters(z, a, b)) return false;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& keep_out) {
+  if (keep_out.empty() || clear(a, b, keep_out)) return {};
+  // Nodes: a, b, then every corner of the slightly grown zones.
+  std::vector<Vec2> nodes = {a, b};
+  double scale = 1.0;
+  for (const Ring& z : keep_out)
+    for (const Vec2& p : z) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
+  for (const Ring& z : keep_out)
+    for (const Vec2& p : inflate_ring(z, 1e-7 * scale)) nodes.push_back(p);
+  const std::size_t n = nodes.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> prev(n, n);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  dist[0] = 0.0;
+  queue.push({0.0, 0});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[u]) continue;
+    if (u == 1) break;
+    for (std::size_t v = 1; v < n; ++v) {
+      if (v == u) continue;
+      const double nd = d + norm(nodes[v] - nodes[u]);
+      if (nd >= dist[v] || !clear(nodes[u], nodes[v], keep_out)) continue;
+      dist[v] = nd;
+      prev[v] = u;
+      queue.push({nd, v});
+    }
+  }
+  if (prev[1] == n) throw std::invalid_argument("no transit around the no-fly zones between two waypoints");
+  std::vector<Vec2> corners;
+  for (std::size_t v = prev[1]; v != 0; v = prev[v]) corners.push_back(nodes[v]);
+  std::reverse(corners.begin(), corners.end());
+  return corners;
+}
+
+Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out) {
+  if (keep_out.empty() || path.size() < 2) return path;
+  Waypoints out;
+  out.reserve(path.size());
+  out.push_back(path.front());
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    for (const Vec2& c : detour(xy(path[i - 1]), xy(path[i]), keep_out)) append_waypoint(out, {c.x, c.y, path[i - 1].z});
+    append_waypoint(out, path[i]);
+  }
+  return out;
+}
+
+}  // namespace sarbench

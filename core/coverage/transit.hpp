@@ -1,0 +1,21 @@
+#pragma once
+// Transits that keep out of no-fly zones: the shortest path between two
+// points that enters no keep-out ring, over the visibility graph of the
+// rings' corners (pushed a hair outward so that running along a boundary
+// is not entering it).
+#include <vector>
+
+#include "core/coverage/coverage_pattern.hpp"
+#include "core/region/search_area.hpp"
+
+namespace sarbench {
+
+// The corners to fly through from a to b (empty when a-b is clear).
+// Throws std::invalid_argument when no such path exists (a or b inside a zone).
+std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& keep_out);
+
+// The path with every segment that would enter a zone replaced by its
+// detour (at the altitude of the segment's start).
+Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out);
+
+}  // namespace sarbench

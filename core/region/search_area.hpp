@@ -1,0 +1,37 @@
+#pragma once
+// What a coverage plan works on: the region (its holes need no search but
+// may be overflown) and the no-fly zones no part of the flight may enter,
+// inflated by a margin. The searchable area (region minus holes minus the
+// inflated zones, possibly in several parts) is derived once, when the
+// scenario is read.
+#include <vector>
+
+#include "core/region/region.hpp"
+
+namespace sarbench {
+
+struct SearchArea {
+  Region region;
+  std::vector<Ring> no_fly;   // as given
+  double no_fly_margin_m = 0.0;
+  // Derived by make_search_area:
+  std::vector<Region> searchable;  // parts, each an outer ring with holes
+  std::vector<Ring> keep_out;      // the no-fly zones inflated by the margin
+  double searchable_area_m2 = 0.0;
+
+  // A region without no-fly zones: searchable is the region itself.
+  static SearchArea plain(Region region);
+};
+
+// Throws std::invalid_argument when the no-fly zones leave nothing to search.
+SearchArea make_search_area(Region region, std::vector<Ring> no_fly, double margin_m);
+
+// True when the segment a-b passes through the interior of a keep-out ring
+// (touching its boundary is allowed).
+bool segment_enters(const Ring& zone, Vec2 a, Vec2 b);
+
+// The ring grown outward by `distance` (mitred corners: a superset of the
+// points within `distance`).
+Ring inflate_ring(const Ring& ring, double distance);
+
+}  // namespace sarbench

@@ -1,0 +1,269 @@
+#include "experiments/areas/area_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiments/areas/vector_file.hpp"
+
+namespace sarbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A circle as a polygon: 256 vertices keep the area within 1e-4 of pi r^2.
+constexpr int kCircleVertices = 256;
+
+Vec2 read_xy(const JsonReader& r) {
+  if (r.array_size() != 2) r.fail("expected [x, y], an array of 2 numbers");
+  return {r.at(std::size_t{0}).as_number(), r.at(std::size_t{1}).as_number()};
+}
+
+Ring read_ring(const JsonReader& r) {
+  Ring ring;
+  const std::size_t n = r.array_size();
+  for (std::size_t i = 0; i < n; ++i) ring.push_back(read_xy(r.at(i)));
+  return ring;
+}
+
+std::string resolve(const GeoContext& geo, const std::string& file) {
+  const fs::path p(file);
+  if (p.is_absolute()) return file;
+  return (fs::path(geo.scenario_file).parent_path() / p).string();
+}
+
+bool truthy(const std::string& v) { return v == "1" || v == "true" || v == "yes" || v == "True" || v == "TRUE"; }
+
+const std::vector<VectorFeature>& features_of(GeoContext& geo, const JsonReader& at, const std::string& path) {
+  auto it = geo.files.find(path);
+  if (it != geo.files.end()) return it->second;
+  try {
+    return geo.files.emplace(path, read_vector_file(path)).first->second;
+  } catch (const std::runtime_error& e) {
+    at.fail(e.what());
+  }
+}
+
+void check_coordinates(const JsonReader& at, const VectorFeature& f) {
+  for (const auto& ring : f.rings)
+    for (const GeoPoint& p : ring) {
+      std::ostringstream s;
+      if (!(p.lat_deg >= -90.0 && p.lat_deg <= 90.0)) s << "latitude " << p.lat_deg << " outside [-90, 90]";
+      else if (!(p.lon_deg >= -180.0 && p.lon_deg <= 180.0)) s << "longitude " << p.lon_deg << " outside [-180, 180]";
+      if (!s.str().empty()) at.fail("feature " + std::to_string(f.index) + ": " + s.str());
+    }
+}
+
+// The frame of the scenario, set from this feature when none is yet.
+LocalFrame frame_for(GeoContext& geo, const VectorFeature& f, const std::string& file) {
+  if (!geo.origin) {
+    double lat = 0.0, lon = 0.0;
+    for (const GeoPoint& p : f.rings.front()) lat += p.lat_deg, lon += p.lon_deg;
+    const double n = static_cast<double>(f.rings.front().size());
+    geo.origin = GeoPoint{lat / n, lon / n, 0.0};
+    geo.origin_source = "centroid of " + file + " feature " + std::to_string(f.index);
+  }
+  return LocalFrame(*geo.origin);
+}
+
+Ring to_local(const LocalFrame& frame, const std::vector<GeoPoint>& ring) {
+  Ring out;
+  for (const GeoPoint& p : ring) {
+    const Vec3 v = frame.to_local(p);
+    out.push_back({v.x, v.y});
+  }
+  return out;
+}
+
+const VectorFeature& pick_feature(const JsonReader& r, const std::vector<VectorFeature>& features, const std::string& file,
+                                  const std::optional<JsonReader>& which, const std::string& no_fly_property) {
+  if (!which) {
+    for (const VectorFeature& f : features)
+      if (f.is_polygon() && (no_fly_property.empty() || !truthy(f.fields.count(no_fly_property) ? f.fields.at(no_fly_property) : "")))
+        return f;
+    r.at("file").fail(file + " holds no polygon feature");
+  }
+  if (which->value().is_string()) {
+    const std::string name = which->as_string();
+    std::string names;
+    for (const VectorFeature& f : features) {
+      if (f.name == name) return f;
+      if (!f.name.empty()) names += (names.empty() ? "" : ", ") + ("\"" + f.name + "\"");
+    }
+    which->fail("no feature named \"" + name + "\" in " + file + (names.empty() ? "" : "; names: " + names));
+  }
+  const std::int64_t k = which->as_integer();
+  if (k < 0 || static_cast<std::size_t>(k) >= features.size())
+    which->fail("feature " + std::to_string(k) + " is not in " + file + " (it has " + std::to_string(features.size()) +
+                " feature(s))");
+  return features[static_cast<std::size_t>(k)];
+}
+
+void require_polygon(const JsonReader& at, const VectorFeature& f, const std::string& file) {
+  if (!f.is_polygon())
+    at.fail(file + " feature " + std::to_string(f.index) + " is a " + f.geometry_type + ", not a polygon");
+}
+
+std::string label_of(Vec2 p) {
+  std::ostringstream s;
+  s << "(" << p.x << "," << p.y << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader& r, std::size_t index,
+                                                               double no_fly_margin_m, GeoContext& geo) {
+  r.allow_keys({"name", "length_m", "breadth_m", "polygon", "holes", "circle", "file", "feature", "no_fly",
+                "no_fly_property", "home"});
+  const std::string name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(index);
+  const int forms = (r.has("length_m") || r.has("breadth_m")) + r.has("polygon") + r.has("circle") + r.has("file");
+  if (forms != 1) r.fail("give exactly one of length_m and breadth_m, polygon, circle or file");
+  if (r.has("holes") && !r.has("polygon")) r.at("holes").fail("holes belong to a \"polygon\" region");
+  if (r.has("feature") && !r.has("file")) r.at("feature").fail("feature belongs to a \"file\" region");
+  std::optional<LocalFrame> frame;
+  const std::string no_fly_property = r.has("no_fly_property") ? r.at("no_fly_property").as_string() : "";
+
+  // The shapes: several for a swept rectangle.
+  struct Shape {
+    Region region;
+    std::optional<Rectangle> rectangle;
+  };
+  std::vector<Shape> shapes;
+  std::string file_path;
+  if (r.has("length_m") || r.has("breadth_m")) {
+    for (double l : r.at("length_m").as_positive_list())
+      for (double b : r.at("breadth_m").as_positive_list()) shapes.push_back({Region::rectangle({l, b}), Rectangle{l, b}});
+  } else if (auto poly = r.find("polygon")) {
+    const Ring outer = read_ring(*poly);
+    std::vector<Ring> holes;
+    if (auto h = r.find("holes"))
+      for (std::size_t i = 0; i < h->array_size(); ++i) holes.push_back(read_ring(h->at(i)));
+    if (const std::string p = polygon_problem(outer, holes); !p.empty()) poly->fail(p);
+    shapes.push_back({Region(outer, holes), std::nullopt});
+  } else if (auto c = r.find("circle")) {
+    c->allow_keys({"centre", "radius_m"});
+    const Vec2 centre = read_xy(c->at("centre"));
+    const double radius = c->at("radius_m").as_positive();
+    Ring ring;
+    for (int i = 0; i < kCircleVertices; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / kCircleVertices;
+      ring.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+    }
+    shapes.push_back({Region(ring), std::nullopt});
+  } else {
+    const JsonReader f = r.at("file");
+    file_path = resolve(geo, f.as_string());
+    const auto& features = features_of(geo, f, file_path);
+    const std::optional<JsonReader> which = r.find("feature");
+    const VectorFeature& feature = pick_feature(r, features, f.as_string(), which, no_fly_property);
+    require_polygon(which ? *which : f, feature, f.as_string());
+    check_coordinates(which ? *which : f, feature);
+    frame = frame_for(geo, feature, f.as_string());
+    const Ring outer = to_local(*frame, feature.rings.front());
+    std::vector<Ring> holes;
+    for (std::size_t i = 1; i < feature.rings.size(); ++i) holes.push_back(to_local(*frame, feature.rings[i]));
+    if (const std::string p = polygon_problem(outer, holes); !p.empty())
+      (which ? *which : f).fail("feature " + std::to_string(feature.index) + ": " + p);
+    shapes.push_back({Region(outer, holes), std::nullopt});
+  }
+
+  // No-fly zones: local rings, or polygon features of a file whose
+  // no_fly_property field is true ({"file": ..., "property": ...}).
+  std::vector<Ring> no_fly;
+  if (auto nf = r.find("no_fly")) {
+    for (std::size_t i = 0; i < nf->array_size(); ++i) {
+      const JsonReader z = nf->at(i);
+      if (z.value().is_array()) {
+        const Ring ring = read_ring(z);
+        if (const std::string p = ring_problem(ring); !p.empty()) z.fail("the no-fly zone " + p);
+        no_fly.push_back(ring);
+        continue;
+      }
+      z.allow_keys({"file", "property"});
+      const std::string rel = z.has("file") ? z.at("file").as_string() : "";
+      const std::string path = rel.empty() ? file_path : resolve(geo, rel);
+      if (path.empty()) z.fail("give the \"file\" that holds the no-fly zones");
+      const std::string property = z.at("property").as_string();
+      const auto& features = features_of(geo, z, path);
+      std::size_t found = 0;
+      for (const VectorFeature& f : features) {
+        const auto it = f.fields.find(property);
+        if (it == f.fields.end() || !truthy(it->second)) continue;
+        require_polygon(z, f, rel.empty() ? r.at("file").as_string() : rel);
+        check_coordinates(z, f);
+        if (!frame) frame = frame_for(geo, f, rel);
+        const Ring ring = to_local(*frame, f.rings.front());
+        if (const std::string p = ring_problem(ring); !p.empty())
+          z.fail("feature " + std::to_string(f.index) + ": the no-fly zone " + p);
+        no_fly.push_back(ring);
+        ++found;
+      }
+      if (found == 0) z.fail("no polygon feature of " + path + " has \"" + property + "\" set to true");
+    }
+  }
+
+  std::vector<std::shared_ptr<const CoverageRegion>> out;
+  for (Shape& shape : shapes) {
+    CoverageRegion region;
+    region.name = name;
+    try {
+      region.area = make_search_area(shape.region, no_fly, no_fly_margin_m);
+    } catch (const std::invalid_argument& e) {
+      r.at("no_fly").fail(e.what());
+    }
+    const Box2 box = shape.region.bounds();
+    region.length_m = shape.rectangle ? shape.rectangle->length_m : box.width();
+    region.breadth_m = shape.rectangle ? shape.rectangle->breadth_m : box.height();
+    // Home: a corner of a rectangle (default A), the centre, or a point.
+    std::string home = "A";
+    if (!shape.rectangle) {
+      region.home = shape.region.outer().front();
+      region.home_label = label_of(region.home);
+    }
+    if (auto h = r.find("home")) {
+      if (h->value().is_string()) {
+        home = h->as_string();
+        if (home == "centre" || home == "center") {
+          region.home = shape.region.centroid();
+          region.home_label = "centre";
+        } else if (home.size() == 1 && home[0] >= 'A' && home[0] <= 'D') {
+          if (!shape.rectangle) h->fail("corner homes A-D need a rectangle; use \"centre\" or {\"x_m\": .., \"y_m\": ..}");
+        } else {
+          h->fail("unknown home \"" + home + "\"; use a corner \"A\", \"B\", \"C\", \"D\", \"centre\" or {\"x_m\": .., \"y_m\": ..}");
+        }
+      } else if (h->has("lat_deg") || h->has("lon_deg")) {
+        h->allow_keys({"lat_deg", "lon_deg"});
+        if (!geo.origin) h->fail("a geographic home needs a geographic area or the scenario's origin");
+        const GeoPoint g{h->at("lat_deg").as_number(), h->at("lon_deg").as_number(), 0.0};
+        if (!(g.lat_deg >= -90 && g.lat_deg <= 90)) h->at("lat_deg").fail("latitude outside [-90, 90]");
+        const Vec3 v = LocalFrame(*geo.origin).to_local(g);
+        region.home = {v.x, v.y};
+        region.home_label = label_of(region.home);
+      } else {
+        h->allow_keys({"x_m", "y_m"});
+        region.home = {h->at("x_m").as_number(), h->at("y_m").as_number()};
+        std::ostringstream s;
+        s << "(" << region.home.x << "," << region.home.y << ")";
+        region.home_label = s.str();
+      }
+    }
+    if (shape.rectangle && (home.size() == 1 && home[0] >= 'A' && home[0] <= 'D')) {
+      const Rectangle& rc = *shape.rectangle;
+      region.home = home == "B" ? Vec2{rc.length_m, 0.0} : home == "C" ? Vec2{rc.length_m, rc.breadth_m}
+                                                       : home == "D" ? Vec2{0.0, rc.breadth_m} : Vec2{0.0, 0.0};
+      region.home_label = home;
+    }
+    for (std::size_t k = 0; k < region.area.keep_out.size(); ++k)
+      if (ring_contains(region.area.keep_out[k], region.home))
+        (r.has("home") ? r.at("home") : r.at("no_fly")).fail("home lies inside no-fly zone " + std::to_string(k));
+    out.push_back(std::make_shared<const CoverageRegion>(std::move(region)));
+  }
+  return out;
+}
+
+}  // namespace sarbench
