@@ -39,6 +39,8 @@ if(SARBENCH_FUZZ)
   target_link_options(sarbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)

@@ -1,9 +1,14 @@
 # The core library: geometry, regions, coverage patterns, kinematics, metrics,
 # and (from reach.cmake) 3D worlds, collision checking and planners.
-# No file I/O, no CLI, no global state.
+# No file I/O, no CLI; the only global state is the registries, which
+# plugins append to.
 find_package(Boost REQUIRED)  # Boost.Geometry (header-only) for exact coverage
 
-add_library(sarbench_core STATIC
+# SHARED: the executable and every plugin (a MODULE linked to
+# sarbench::core) must see one instance of the registries, so core is one
+# libsarbench_core.so that both load. FCL, OMPL and Boost stay PRIVATE to it.
+add_library(sarbench_core SHARED
+  plugin/plugin.cpp
   params/param_info.cpp
   region/region.cpp
   coverage/swaths.cpp
@@ -21,7 +26,24 @@ add_library(sarbench_core STATIC
   kinematics/mission_timing.cpp
 )
 sarbench_expose_headers(sarbench_core core)
-target_link_libraries(sarbench_core PUBLIC sarbench_warnings)
+add_library(sarbench::core ALIAS sarbench_core)
+set_target_properties(sarbench_core PROPERTIES
+  EXPORT_NAME core
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Calls inside the library bind locally (no PLT indirection, inlining
+# allowed), so the shared build is as fast as the static one was.
+target_compile_options(sarbench_core PRIVATE -fno-semantic-interposition)
+# The public headers are C++20 (std::span, designated initialisers):
+# plugins get the standard with the target.
+target_compile_features(sarbench_core PUBLIC cxx_std_20)
+# The version and plugin-ABI header, generated into its own include root.
+configure_file(plugin/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/plugin/version.hpp @ONLY)
+target_include_directories(sarbench_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sarbench>)
+# The warnings are for this project's own code, not for plugins.
+target_link_libraries(sarbench_core PUBLIC $<BUILD_INTERFACE:sarbench_warnings>)
 # Only swept_coverage.cpp includes Boost.Geometry.
 target_include_directories(sarbench_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 

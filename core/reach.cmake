@@ -25,6 +25,6 @@ target_include_directories(sarbench_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 # OMPL_LIBRARIES lists boost .so files that Debian ships only in -dev
 # packages; libompl.so (the first entry) already links boost at run time.
 list(GET OMPL_LIBRARIES 0 SARBENCH_OMPL_LIBRARY)
-# PRIVATE: sarbench_core is static, so CMake still passes these on to
-# whatever links it.
+# PRIVATE: sarbench_core is shared, so nothing that links it (the CLI, the
+# tests, plugins) sees or links FCL or OMPL.
 target_link_libraries(sarbench_core PRIVATE fcl ${SARBENCH_OMPL_LIBRARY})

@@ -2,11 +2,13 @@
 
 #include <stdexcept>
 
+#include "core/plugin/plugin.hpp"
+
 namespace sarbench {
 
 namespace {
-const std::vector<PatternEntry>& registry() {
-  static const std::vector<PatternEntry> entries = {
+std::deque<PatternEntry>& registry() {
+  static std::deque<PatternEntry> entries = {
       parallel_line_entry(),
       creeping_line_entry(),
       spiral_long_edge_first_entry(),
@@ -18,7 +20,7 @@ const std::vector<PatternEntry>& registry() {
 }
 }  // namespace
 
-std::span<const PatternEntry> pattern_entries() { return registry(); }
+const std::deque<PatternEntry>& pattern_entries() { return registry(); }
 
 const PatternEntry* find_pattern(const std::string& name) {
   for (const PatternEntry& e : registry())
@@ -38,6 +40,15 @@ Waypoints generate_pattern(const std::string& name, const Region& region, double
   if (!entry) throw std::invalid_argument("unknown pattern '" + name + "'");
   const auto pattern = entry->make(complete_params(entry->params, params, "pattern '" + name + "'"));
   return pattern->plan({region, sweep_width, altitude});
+}
+
+void register_pattern(PatternEntry entry) {
+  check_registration("pattern", entry.name, entry.make != nullptr, entry.params);
+  if (const PatternEntry* e = find_pattern(entry.name))
+    throw std::invalid_argument("pattern '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
 }
 
 }  // namespace sarbench

@@ -1,9 +1,10 @@
 #pragma once
 // Coverage patterns by name, with their declared parameters, the way
 // planners are registered. A new pattern is one file defining its entry
-// plus one line in pattern_registry.cpp.
+// plus one line in pattern_registry.cpp, or a plugin calling
+// register_pattern (core/plugin/plugin.hpp).
+#include <deque>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -22,15 +23,22 @@ struct PatternEntry {
   bool full_coverage = true;
   // Builds the pattern from complete, validated values (complete_params).
   std::unique_ptr<CoveragePattern> (*make)(const ParamValues& values);
+  // "" for a built-in pattern; "<plugin name>@<version>" for a plugin's.
+  std::string plugin = {};
 };
 
-std::span<const PatternEntry> pattern_entries();
+// Built-ins first, then registrations; entries never move.
+const std::deque<PatternEntry>& pattern_entries();
 const PatternEntry* find_pattern(const std::string& name);  // nullptr when unknown
 std::vector<std::string> pattern_names();
 
 // Validates `params` (std::invalid_argument), checks the request and plans.
 Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
                            const ParamValues& params = {});
+
+// Appends a pattern (from a plugin); std::invalid_argument for a name
+// already registered (or empty, or a null make). Not thread-safe.
+void register_pattern(PatternEntry entry);
 
 // The pattern entries each pattern file defines.
 PatternEntry parallel_line_entry();

@@ -51,4 +51,21 @@ ParamValues complete_params(const std::vector<ParamInfo>& declared, const ParamV
   return values;
 }
 
+void check_registration(const std::string& what, const std::string& name, bool has_factory,
+                        const std::vector<ParamInfo>& declared) {
+  if (name.empty()) throw std::invalid_argument("a " + what + " needs a name");
+  if (!has_factory) throw std::invalid_argument(what + " '" + name + "' has no factory function");
+  for (std::size_t i = 0; i < declared.size(); ++i) {
+    const ParamInfo& p = declared[i];
+    if (p.name.empty()) throw std::invalid_argument(what + " '" + name + "': a parameter needs a name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (declared[j].name == p.name)
+        throw std::invalid_argument(what + " '" + name + "': parameter '" + p.name + "' is declared twice");
+    if (!(p.min <= p.max)) throw std::invalid_argument(what + " '" + name + "': parameter '" + p.name + "' has min > max");
+    const std::string problem = param_problem(p, p.default_value);
+    if (!problem.empty())
+      throw std::invalid_argument(what + " '" + name + "': default of parameter '" + p.name + "' " + problem);
+  }
+}
+
 }  // namespace sarbench

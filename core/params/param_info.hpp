@@ -37,6 +37,12 @@ ParamValues with_defaults(const std::vector<ParamInfo>& declared, const ParamVal
 // `owner` for an unknown name or an invalid value.
 ParamValues complete_params(const std::vector<ParamInfo>& declared, const ParamValues& given, const std::string& owner);
 
+// Checks a registration (from a plugin): a non-empty name, a factory, and
+// parameters with unique names whose defaults lie in their own ranges.
+// Throws std::invalid_argument naming the `what` ("planner") and name.
+void check_registration(const std::string& what, const std::string& name, bool has_factory,
+                        const std::vector<ParamInfo>& declared);
+
 // "step, goal_bias" (or "none").
 std::string param_names(const std::vector<ParamInfo>& declared);
 

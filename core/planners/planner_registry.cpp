@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "core/plugin/plugin.hpp"
+
 #include "core/planners/ompl_planner.hpp"
 #include "core/planners/rrt_planner.hpp"
 #include "core/planners/thesis_walk.hpp"
@@ -41,8 +43,8 @@ std::unique_ptr<Planner> make_rrt(const ParamValues& v) {
   return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias"));
 }
 
-const std::vector<PlannerEntry>& registry() {
-  static const std::vector<PlannerEntry> entries = {
+std::deque<PlannerEntry>& registry() {
+  static std::deque<PlannerEntry> entries = {
       {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
        make_thesis_walk<GreedyMove::none>},
       {"thesis_rrt_biased", "thesis Algorithm 6: move vector nearest the goal direction, random moves after a collision",
@@ -69,7 +71,7 @@ const PlannerEntry& find_or_throw(const std::string& name) {
 
 }  // namespace
 
-std::span<const PlannerEntry> planner_entries() { return registry(); }
+const std::deque<PlannerEntry>& planner_entries() { return registry(); }
 
 const PlannerEntry* find_planner(const std::string& name) {
   for (const PlannerEntry& e : registry())
@@ -90,6 +92,15 @@ std::vector<ParamInfo> planner_params(const std::string& name) { return find_or_
 std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues& params) {
   const PlannerEntry& entry = find_or_throw(name);
   return entry.make(complete_params(entry.params, params, "planner '" + name + "'"));
+}
+
+void register_planner(PlannerEntry entry) {
+  check_registration("planner", entry.name, entry.make != nullptr, entry.params);
+  if (const PlannerEntry* e = find_planner(entry.name))
+    throw std::invalid_argument("planner '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
 }
 
 }  // namespace sarbench

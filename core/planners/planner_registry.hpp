@@ -1,8 +1,9 @@
 #pragma once
 // Planners by name, with their declared parameters, for scenarios and the
-// CLI. A new planner is one class plus one entry in planner_registry.cpp.
+// CLI. A new planner is one class plus one entry in planner_registry.cpp,
+// or a plugin calling register_planner (core/plugin/plugin.hpp).
+#include <deque>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,14 @@ struct PlannerEntry {
   std::vector<ParamInfo> params;
   // Builds the planner from complete, validated values (complete_params).
   std::unique_ptr<Planner> (*make)(const ParamValues& values);
+  // "" for a built-in planner; "<plugin name>@<version>" for one a plugin
+  // registered (set by register_planner).
+  std::string plugin = {};
 };
 
-std::span<const PlannerEntry> planner_entries();
+// Built-ins first, then registrations in order. Entries never move (a
+// deque), so pointers from find_planner stay valid after a registration.
+const std::deque<PlannerEntry>& planner_entries();
 // nullptr for an unknown name.
 const PlannerEntry* find_planner(const std::string& name);
 
@@ -36,5 +42,11 @@ std::vector<ParamInfo> planner_params(const std::string& name);
 // known parameters for an unknown parameter, and the range for a value out
 // of range.
 std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues& params = {});
+
+// Appends a planner (from a plugin). Throws std::invalid_argument when the
+// name is already registered, the name is empty, make is null or a default
+// parameter value is out of its own range. Not thread-safe: register before
+// running trials.
+void register_planner(PlannerEntry entry);
 
 }  // namespace sarbench

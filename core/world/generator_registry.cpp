@@ -1,5 +1,8 @@
 #include "core/world/generator_registry.hpp"
 
+#include <stdexcept>
+
+#include "core/plugin/plugin.hpp"
 #include "core/world/world_generators.hpp"
 
 namespace sarbench {
@@ -43,8 +46,8 @@ WorldSpec generate_urban(const ParamValues& v, const GeneratorContext& c, std::u
 
 constexpr double kBig = 1e9;
 
-const std::vector<GeneratorEntry>& registry() {
-  static const std::vector<GeneratorEntry> entries = {
+std::deque<GeneratorEntry>& registry() {
+  static std::deque<GeneratorEntry> entries = {
       {"forest",
        "vertical cylinders (trunks) standing on the floor of the bounds",
        {{"count", 100, 1, 1e6, "number of trunks", true},
@@ -74,7 +77,7 @@ const std::vector<GeneratorEntry>& registry() {
 
 }  // namespace
 
-std::span<const GeneratorEntry> generator_entries() { return registry(); }
+const std::deque<GeneratorEntry>& generator_entries() { return registry(); }
 
 const GeneratorEntry* find_generator(const std::string& name) {
   for (const GeneratorEntry& e : registry())
@@ -86,6 +89,15 @@ std::vector<std::string> generator_names() {
   std::vector<std::string> names;
   for (const GeneratorEntry& e : registry()) names.push_back(e.name);
   return names;
+}
+
+void register_generator(GeneratorEntry entry) {
+  check_registration("generator", entry.name, entry.generate != nullptr, entry.params);
+  if (const GeneratorEntry* e = find_generator(entry.name))
+    throw std::invalid_argument("generator '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
 }
 
 }  // namespace sarbench

@@ -1,9 +1,10 @@
 #pragma once
 // Seeded world generators by name, with their declared parameters (the
 // same ParamInfo and validator as planners). A new generator is one
-// function plus one entry in generator_registry.cpp.
+// function plus one entry in generator_registry.cpp, or a plugin calling
+// register_generator (core/plugin/plugin.hpp).
 #include <cstdint>
-#include <span>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,17 @@ struct GeneratorEntry {
   // Complete, validated values; throws std::invalid_argument when the
   // world cannot be generated (too dense, wider than the bounds).
   WorldSpec (*generate)(const ParamValues& values, const GeneratorContext& context, std::uint64_t seed);
+  // "" for a built-in generator; "<plugin name>@<version>" for a plugin's.
+  std::string plugin = {};
 };
 
-std::span<const GeneratorEntry> generator_entries();
+// Built-ins first, then registrations; entries never move.
+const std::deque<GeneratorEntry>& generator_entries();
 const GeneratorEntry* find_generator(const std::string& name);  // nullptr when unknown
 std::vector<std::string> generator_names();
+
+// Appends a generator (from a plugin); std::invalid_argument for a name
+// already registered (or empty, or a null generate). Not thread-safe.
+void register_generator(GeneratorEntry entry);
 
 }  // namespace sarbench

@@ -106,6 +106,9 @@ class CoverageSpec final : public KindSpec {
       h = hash_combine(h, std::bit_cast<std::uint64_t>(v));
     h = hash_combine(h, fnv1a(t.params));
     h = hash_combine(h, fnv1a(t.algorithm));
+    // A plugin's pattern: its plugin's name and version too (built-ins add
+    // nothing, so their seeds are unchanged).
+    if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
     t.recipe = std::move(recipe);
   }

@@ -113,14 +113,19 @@ class ReachSpec final : public KindSpec {
     // configuration is not part of it, so all planners of a seed index fly
     // the same generated world.
     std::uint64_t h = hash_combine(scenario_seed_, fnv1a(experiment_));
-    for (std::size_t g = 0; g < generators_.size(); ++g)
+    for (std::size_t g = 0; g < generators_.size(); ++g) {
       for (const ParamInfo& p : generators_[g].entry->params)
         h = hash_combine(h, std::bit_cast<std::uint64_t>(r->generator_values[g].at(p.name)));
+      // A plugin's generator: its plugin's name and version too (built-ins
+      // add nothing, so their seeds are unchanged).
+      if (!generators_[g].entry->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + generators_[g].entry->plugin));
+    }
     r->world_seed = hash_combine(h, t.seed_index);
     std::uint64_t s = hash_combine(r->world_seed, fnv1a(r->world_params));
     for (double v : {r->goal_tolerance_m, r->uav_radius_m, r->speed_m_s}) s = hash_combine(s, std::bit_cast<std::uint64_t>(v));
     s = hash_combine(s, fnv1a(t.algorithm));
     s = hash_combine(s, fnv1a(t.params));
+    if (!r->planner->plugin.empty()) s = hash_combine(s, fnv1a("plugin:" + r->planner->plugin));
     t.seed = hash_combine(s, static_cast<std::uint64_t>(r->max_iterations));
     const GeneratorContext ctx{world_.bounds_min, world_.bounds_max, start_, goal_, r->uav_radius_m};
     for (std::size_t g = 0; g < generators_.size(); ++g) {
