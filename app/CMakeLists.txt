@@ -4,6 +4,8 @@ add_executable(sarbench
   main.cpp
   analysis_commands.cpp
   trial_scenes.cpp
+  registry_listing.cpp
 )
 target_link_libraries(sarbench PRIVATE sarbench_experiments sarbench_analysis CLI11::CLI11)
 target_include_directories(sarbench PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(sarbench PRIVATE SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

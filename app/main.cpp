@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "app/analysis_commands.hpp"
+#include "app/registry_listing.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
+#include "experiments/plugins/plugin_loader.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -64,6 +66,19 @@ int main(int argc, char** argv) {
   CLI::App app{"sarbench: experiments and benchmarks for UAV search-and-rescue path planning"};
   app.set_version_flag("--version", sarbench::sarbench_version() + " (" + sarbench::git_commit() + ")");
   app.require_subcommand(1);
+  app.add_flag_callback(
+      "--data-dir",
+      [] {
+        const std::string dir = sarbench::data_dir();
+        if (dir.empty()) throw CLI::RuntimeError("sarbench: error: no data directory (share/sarbench) found", 1);
+        std::cout << dir << "\n";
+        throw CLI::Success();
+      },
+      "Print the directory of the installed scenarios and schema (<prefix>/share/sarbench) and exit");
+  std::vector<std::string> plugin_paths;
+  auto add_plugin_option = [&](CLI::App* cmd) {
+    cmd->add_option("--plugin", plugin_paths, "Load a plugin (shared library) that registers planners, patterns or generators; repeatable");
+  };
 
   sarbench::RunOptions run_opts;
   std::string scenario_path;
@@ -85,10 +100,12 @@ int main(int argc, char** argv) {
   run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial");
   run->add_flag("--save-trees", run_opts.save_trees, "Write DIR/trees/<trial>.csv (tree edges) for reach trials");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
+  add_plugin_option(run);
 
   CLI::App* plan = app.add_subcommand("plan", "Print the sweep axes, trial count and output size; run nothing");
   plan->add_option("scenario", scenario_path, "Scenario file (JSON)")->required();
   add_overrides(plan);
+  add_plugin_option(plan);
 
   sarbench::MergeOptions merge_opts;
   CLI::App* merge = app.add_subcommand("merge", "Merge the shard directories of one run into DIR/results.csv");
@@ -99,8 +116,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
   validate->add_option("files", validate_files, "Scenario files")->required();
+  add_plugin_option(validate);
 
   CLI::App* profiles = app.add_subcommand("profiles", "List vehicle profiles and their parameters");
+  CLI::App* planners = app.add_subcommand("planners", "List the planners (built in and from plugins) and their parameters");
+  CLI::App* patterns = app.add_subcommand("patterns", "List the coverage patterns and their parameters");
+  CLI::App* generators = app.add_subcommand("generators", "List the world generators and their parameters");
+  for (CLI::App* cmd : {planners, patterns, generators}) add_plugin_option(cmd);
 
   sarbench::AnalysisCommands analysis(app);
 
@@ -112,6 +134,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::Success& e) {  // --data-dir
+    return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {  // --data-dir without a data directory
+    std::cerr << e.what() << "\n";
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     std::cerr << "sarbench: error: " << e.what() << " (see sarbench --help)\n";
     return 2;
@@ -119,6 +146,15 @@ int main(int argc, char** argv) {
 
   try {
     if (seeds > 0) overrides.seeds = seeds;
+    // Before any scenario is read, so that it may name what they register.
+    for (const std::string& p : plugin_paths) sarbench::load_plugin(p);
+    if (*planners || *patterns || *generators) {
+      if (*planners) sarbench::list_planners(std::cout);
+      if (*patterns) sarbench::list_patterns(std::cout);
+      if (*generators) sarbench::list_generators(std::cout);
+      sarbench::list_plugins(std::cout);
+      return 0;
+    }
     if (*validate) return cmd_validate(validate_files);
     if (*plan) {
       sarbench::print_plan(sarbench::load_scenario(scenario_path, overrides), std::cout);

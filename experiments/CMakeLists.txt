@@ -21,9 +21,11 @@ add_library(sarbench_experiments STATIC
   sinks/csv_sink.cpp
   sinks/artifact_sink.cpp
   sinks/manifest.cpp
+  plugins/sha256.cpp
+  plugins/plugin_loader.cpp
 )
 sarbench_expose_headers(sarbench_experiments experiments)
 target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
-                                                  Threads::Threads)
+                                                  Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sarbench_experiments PRIVATE
   SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")

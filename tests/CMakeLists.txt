@@ -15,6 +15,7 @@ add_executable(sarbench_tests
   test_scenario.cpp
   test_runner.cpp
   test_runner_scale.cpp
+  test_plugins.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
@@ -59,3 +60,4 @@ add_test(NAME cluster_gnu_parallel
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/gnu_parallel.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cluster_slurm_array cluster_gnu_parallel PROPERTIES
   LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
+

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,6 +13,7 @@
 
 #include "core/random/fnv1a.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
+#include "experiments/plugins/plugin_loader.hpp"
 #include "experiments/scenario/json_reader.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "result_format/columns.hpp"
@@ -157,7 +159,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (overridden) apply_overrides(doc, overrides, file);
   const JsonReader root(doc, file);
   root.expect_object();
-  root.allow_keys({"format_version", "name", "description", "seed", "vehicle", "experiments"});
+  root.allow_keys({"format_version", "name", "description", "seed", "plugins", "vehicle", "experiments"});
   Scenario s;
   s.source_file = file;
   s.source_text = text;
@@ -173,6 +175,20 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     version.fail("unsupported format_version " + std::to_string(version.as_integer()) + "; this sarbench reads version " +
                  std::to_string(kScenarioFormatVersion));
   s.name = read_name(root.at("name"));
+  // Plugins first, so that the experiments may name what they register.
+  // Paths are relative to the scenario file.
+  if (auto plugins = root.find("plugins")) {
+    const std::size_t n = plugins->array_size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JsonReader item = plugins->at(i);
+      const std::filesystem::path given = item.as_string();
+      if (given.empty()) item.fail("expected a plugin path, got an empty string");
+      const std::filesystem::path resolved =
+          given.is_absolute() ? given : std::filesystem::path(file).parent_path() / given;
+      s.plugins.push_back(resolved.string());
+      load_plugin(resolved.string());
+    }
+  }
   if (auto d = root.find("description")) s.description = d->as_string();
   s.seed = root.has("seed") ? root.at("seed").as_seed() : 0;
   VehicleSpec vehicle;

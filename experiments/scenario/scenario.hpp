@@ -68,6 +68,7 @@ struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
+  std::vector<std::string> plugins;  // "plugins" paths, resolved against the scenario's folder (loaded when parsed)
   std::vector<ExperimentSpec> experiments;
 };
 

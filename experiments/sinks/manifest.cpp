@@ -6,6 +6,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "experiments/plugins/plugin_loader.hpp"
 #include "result_format/columns.hpp"
 
 #ifndef SARBENCH_VERSION
@@ -58,6 +59,12 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
                    {"set", scenario.overrides.sets},
                    {"seeds", scenario.overrides.seeds ? nlohmann::json(*scenario.overrides.seeds) : nlohmann::json()},
                    {"effective_text", scenario.effective_text}};
+  // Every plugin loaded (from the scenario or --plugin): what produced the
+  // rows of its algorithms.
+  nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
+  for (const LoadedPlugin& p : loaded_plugins())
+    plugins.push_back({{"path", p.path}, {"sha256", p.sha256}, {"name", p.name}, {"version", p.version}});
+  m["plugins"] = plugins;
   m["command_line"] = run.command_line;
   m["host"] = host_name();
   m["compiler"] = compiler_id();
