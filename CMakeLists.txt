@@ -71,6 +71,8 @@ add_subdirectory(result_format)
 add_subdirectory(experiments)
 add_subdirectory(analysis)
 add_subdirectory(app)
+# Install rules, the CMake package (sarbench::core) and CPack (.deb).
+include(cmake/install.cmake)
 
 if(SARBENCH_BUILD_TESTS)
   enable_testing()

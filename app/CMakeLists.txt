@@ -9,3 +9,5 @@ add_executable(sarbench
 target_link_libraries(sarbench PRIVATE sarbench_experiments sarbench_analysis CLI11::CLI11)
 target_include_directories(sarbench PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(sarbench PRIVATE SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Installed as <prefix>/bin/sarbench, it finds <prefix>/lib/libsarbench_core.so.
+set_target_properties(sarbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

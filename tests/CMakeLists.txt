@@ -61,3 +61,5 @@ add_test(NAME cluster_gnu_parallel
 set_tests_properties(cluster_slurm_array cluster_gnu_parallel PROPERTIES
   LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Install rules, CMake package, plugins, .deb.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
