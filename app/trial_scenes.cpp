@@ -4,6 +4,7 @@
 #include "analysis/plot/trial_artifacts.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/reach_kind.hpp"
+#include "experiments/plugins/plugin_loader.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/sweep/trial_space.hpp"
 
@@ -22,11 +23,22 @@ Rebuilt rebuild(const ResultsSet& set, std::uint64_t trial) {
   if (!set.manifest || !set.manifest->contains("scenario") || !(*set.manifest)["scenario"].contains("text"))
     throw AnalysisInputError(set.name + ": needs a results directory with manifest.json (scenario text) to plot a trial");
   const nlohmann::json& s = (*set.manifest)["scenario"];
-  const std::string text = s.contains("effective_text") && s["effective_text"].is_string()
-                               ? s["effective_text"].get<std::string>()
-                               : s["text"].get<std::string>();
+  std::string text = s.contains("effective_text") && s["effective_text"].is_string()
+                         ? s["effective_text"].get<std::string>()
+                         : s["text"].get<std::string>();
   Rebuilt out;
   try {
+    // The plugins the run loaded, by the absolute paths the manifest
+    // recorded; the scenario's own (relative) list is dropped, as it is
+    // relative to a file that is not here.
+    if (set.manifest->contains("plugins") && (*set.manifest)["plugins"].is_array())
+      for (const nlohmann::json& p : (*set.manifest)["plugins"])
+        if (p.is_object() && p.contains("path") && p["path"].is_string()) load_plugin(p["path"].get<std::string>());
+    nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+    if (doc.is_object() && doc.contains("plugins")) {
+      doc.erase("plugins");
+      text = doc.dump();
+    }
     out.scenario = parse_scenario(text, set.name + "/manifest.json#scenario");
   } catch (const InputError& e) {
     throw AnalysisInputError(e.what());

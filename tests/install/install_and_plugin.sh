@@ -73,7 +73,7 @@ mkdir "$tmp/run" && cd "$tmp/run"
 "$S" patterns | grep '^parallel_line: ' >/dev/null || fail "patterns does not list parallel_line"
 "$S" generators | grep '^forest: ' >/dev/null || fail "generators does not list forest"
 "$S" validate "$ex/scenario.json" >/dev/null || fail "validate of the plugin scenario"
-"$S" run "$ex/scenario.json" --quiet >/dev/null
+"$S" run "$ex/scenario.json" --quiet --save-paths --save-trees >/dev/null
 csv=results/external_planner/results.csv
 python3 - "$csv" results/external_planner/manifest.json "$plugin" <<'PY' || fail "results or manifest"
 import csv, hashlib, json, sys
@@ -97,6 +97,9 @@ PY
 "$S" report results/external_planner | grep straight_line_rrt >/dev/null || fail "report lacks the plugin planner"
 "$S" export ompl results/external_planner --out "$tmp/export.log" >/dev/null
 grep -q "geometric_straight_line_rrt" "$tmp/export.log" || fail "OMPL export lacks the plugin planner"
+# A plot of a plugin trial rebuilds its scene through the recorded plugin.
+"$S" plot reach results/external_planner --trial 0 --out "$tmp/plugin_trial.svg" >/dev/null
+grep -q "<svg" "$tmp/plugin_trial.svg" || fail "plot reach of a plugin trial"
 # --plugin on the command line is the same as the scenario's list.
 python3 - "$ex/scenario.json" "$tmp/cli_plugin.json" <<'PY'
 import json, sys
