@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "experiments/plugins/plugin_loader.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/sinks/manifest.hpp"
@@ -41,6 +42,23 @@ void check_resumable(const std::string& dir, const Scenario& scenario, const Sha
   if (text("/shard"_json_pointer) != shard.label())
     throw InputError(manifest.string(), "/shard",
                      "these results are shard " + text("/shard"_json_pointer) + ", not " + shard.label());
+  // The same plugins (name, version and file contents): they decide the
+  // rows and seeds of their algorithms. No "plugins" key: none were loaded.
+  const auto describe = [](const std::vector<std::string>& ids) {
+    std::string out;
+    for (const std::string& id : ids) out += (out.empty() ? "" : ", ") + id;
+    return out.empty() ? std::string("none") : out;
+  };
+  std::vector<std::string> then, now;
+  if (m.contains("plugins") && m["plugins"].is_array())
+    for (const nlohmann::json& p : m["plugins"])
+      then.push_back(p.value("name", "?") + "@" + p.value("version", "?") + " (sha256 " + p.value("sha256", "?").substr(0, 12) + ")");
+  for (const LoadedPlugin& p : loaded_plugins())
+    now.push_back(p.name + "@" + p.version + " (sha256 " + p.sha256.substr(0, 12) + ")");
+  if (then != now)
+    throw InputError(manifest.string(), "/plugins",
+                     "these results were written with plugins " + describe(then) + ", now " + describe(now) +
+                         "; rerun with --force instead of --resume");
 }
 
 std::uint64_t recover_partial(const std::string& partial_path, const Shard& shard,

@@ -126,6 +126,12 @@ cmake -S "$P/share/sarbench/examples/external_planner" -B "$tmp/example2" -DCMAK
 cmake --build "$tmp/example2" >/dev/null
 "$S" run "$tmp/example2/scenario.json" --quiet --out v101 >/dev/null
 [ "$(seeds "$csv" rrt)" = "$(seeds v101/results.csv rrt)" ] || fail "rrt seeds depend on the plugin version"
+# --resume refuses results written with another plugin (same scenario text).
+rc=0
+"$S" run "$tmp/example2/scenario.json" --quiet --resume --out results/external_planner >/dev/null 2>"$tmp/resume.err" || rc=$?
+[ "$rc" = 2 ] && grep -q "written with plugins external_planner@1.0.0 (sha256 .*), now external_planner@1.0.1" "$tmp/resume.err" ||
+  fail "resume with another plugin version: exit $rc: $(cat "$tmp/resume.err")"
+"$S" run "$ex/scenario.json" --quiet --resume --out results/external_planner >/dev/null 2>&1 || fail "resume with the same plugin"
 [ "$(seeds "$csv" straight_line_rrt)" != "$(seeds v101/results.csv straight_line_rrt)" ] || fail "the plugin version does not enter its seeds"
 # And a rerun with the same plugin is identical (deterministic).
 "$S" run "$ex/scenario.json" --quiet --out again >/dev/null
