@@ -15,8 +15,7 @@ set(SARBENCH_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sarbench)
 
 install(TARGETS sarbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sarbench_core EXPORT sarbenchTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sarbench)
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every core header: none of them includes FCL, OMPL or Boost (a test
 # checks the installed tree), so a plugin needs only sarbench::core.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sarbench/core
