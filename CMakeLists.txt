@@ -39,6 +39,8 @@ if(SARBENCH_FUZZ)
   target_link_options(sarbench_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
@@ -69,6 +71,8 @@ add_subdirectory(result_format)
 add_subdirectory(experiments)
 add_subdirectory(analysis)
 add_subdirectory(app)
+# Install rules, the CMake package (sarbench::core) and CPack (.deb).
+include(cmake/install.cmake)
 
 if(SARBENCH_BUILD_TESTS)
   enable_testing()

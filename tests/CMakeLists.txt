@@ -15,6 +15,7 @@ add_executable(sarbench_tests
   test_scenario.cpp
   test_runner.cpp
   test_runner_scale.cpp
+  test_plugins.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
@@ -83,3 +84,5 @@ foreach(probe allowed_includes:sarbench_analysis analysis_includes_experiments:s
 endforeach()
 add_test(NAME layering_forbidden_includes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+# Install rules, CMake package, plugins, .deb.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)

@@ -3,12 +3,13 @@
 #include <stdexcept>
 
 #include "core/params/named_entries.hpp"
+#include "core/plugin/plugin.hpp"
 
 namespace sarbench {
 
 namespace {
-const std::vector<PatternEntry>& registry() {
-  static const std::vector<PatternEntry> entries = {
+std::deque<PatternEntry>& registry() {
+  static std::deque<PatternEntry> entries = {
       parallel_line_entry(),
       creeping_line_entry(),
       spiral_long_edge_first_entry(),
@@ -20,7 +21,7 @@ const std::vector<PatternEntry>& registry() {
 }
 }  // namespace
 
-std::span<const PatternEntry> pattern_entries() { return registry(); }
+const std::deque<PatternEntry>& pattern_entries() { return registry(); }
 
 const PatternEntry* find_pattern(const std::string& name) { return find_named(pattern_entries(), name); }
 
@@ -37,6 +38,15 @@ Waypoints generate_pattern(const std::string& name, const Region& region, double
                            const ParamValues& params) {
   const SearchArea area = SearchArea::plain(region);
   return generate_pattern(name, CoverageRequest{area, sweep_width, altitude, std::nullopt, std::nullopt}, params);
+}
+
+void register_pattern(PatternEntry entry) {
+  check_registration("pattern", entry.name, entry.make != nullptr, entry.params);
+  if (const PatternEntry* e = find_pattern(entry.name))
+    throw std::invalid_argument("pattern '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
 }
 
 }  // namespace sarbench

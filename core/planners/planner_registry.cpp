@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/params/named_entries.hpp"
+#include "core/plugin/plugin.hpp"
 
 #include "core/planners/ompl_planner.hpp"
 #include "core/planners/rrt_planner.hpp"
@@ -35,7 +36,7 @@ std::unique_ptr<Planner> make_rrt(const ParamValues& v) {
 
 // Function-local: the registry may be first used during another
 // translation unit's static initialisation (benchmark registration).
-const std::vector<PlannerEntry>& registry() {
+std::deque<PlannerEntry>& registry() {
   static const ParamInfo kStep{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"};
   static const ParamInfo kStepOmpl{"step", 5.0, 1e-3, 1e4, "longest extension in metres (OMPL range)"};
   static const ParamInfo kRandomMoves{"random_moves_after_collision", 10.0, 0.0, 1e6,
@@ -45,7 +46,7 @@ const std::vector<PlannerEntry>& registry() {
   static const ParamInfo kOptimize{"optimize", 0.0, 0.0, 1.0,
                             "false: stop at the first solution; true: refine until the iteration or time limit", true,
                             true};
-  static const std::vector<PlannerEntry> entries = {
+  static std::deque<PlannerEntry> entries = {
       {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
        make_thesis_walk<GreedyMove::none>},
       {"thesis_rrt_biased", "thesis Algorithm 6: move vector nearest the goal direction, random moves after a collision",
@@ -72,7 +73,7 @@ const PlannerEntry& find_or_throw(const std::string& name) {
 
 }  // namespace
 
-std::span<const PlannerEntry> planner_entries() { return registry(); }
+const std::deque<PlannerEntry>& planner_entries() { return registry(); }
 
 const PlannerEntry* find_planner(const std::string& name) { return find_named(planner_entries(), name); }
 
@@ -85,6 +86,15 @@ std::vector<ParamInfo> planner_params(const std::string& name) { return find_or_
 std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues& params) {
   const PlannerEntry& entry = find_or_throw(name);
   return entry.make(complete_params(entry.params, params, "planner '" + name + "'"));
+}
+
+void register_planner(PlannerEntry entry) {
+  check_registration("planner", entry.name, entry.make != nullptr, entry.params);
+  if (const PlannerEntry* e = find_planner(entry.name))
+    throw std::invalid_argument("planner '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
 }
 
 }  // namespace sarbench

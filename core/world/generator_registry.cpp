@@ -1,6 +1,9 @@
 #include "core/world/generator_registry.hpp"
 
 #include "core/params/named_entries.hpp"
+#include <stdexcept>
+
+#include "core/plugin/plugin.hpp"
 #include "core/world/world_generators.hpp"
 
 namespace sarbench {
@@ -44,8 +47,8 @@ WorldSpec generate_urban(const ParamValues& v, const GeneratorContext& c, std::u
 
 constexpr double kBig = 1e9;
 
-const std::vector<GeneratorEntry>& registry() {
-  static const std::vector<GeneratorEntry> entries = {
+std::deque<GeneratorEntry>& registry() {
+  static std::deque<GeneratorEntry> entries = {
       {"forest",
        "vertical cylinders (trunks) standing on the floor of the bounds",
        {{"count", 100, 1, 1e6, "number of trunks", true},
@@ -75,10 +78,19 @@ const std::vector<GeneratorEntry>& registry() {
 
 }  // namespace
 
-std::span<const GeneratorEntry> generator_entries() { return registry(); }
+const std::deque<GeneratorEntry>& generator_entries() { return registry(); }
 
 const GeneratorEntry* find_generator(const std::string& name) { return find_named(generator_entries(), name); }
 
 std::vector<std::string> generator_names() { return names_of(generator_entries()); }
+
+void register_generator(GeneratorEntry entry) {
+  check_registration("generator", entry.name, entry.generate != nullptr, entry.params);
+  if (const GeneratorEntry* e = find_generator(entry.name))
+    throw std::invalid_argument("generator '" + entry.name + "' is already registered" +
+                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
+  entry.plugin = registering_plugin();
+  registry().push_back(std::move(entry));
+}
 
 }  // namespace sarbench

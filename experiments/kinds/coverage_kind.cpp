@@ -100,6 +100,9 @@ class CoverageSpec final : public KindSpec {
     // of scenarios written before directions existed).
     if (recipe->sweep_angle.best) h = hash_combine(h, fnv1a("sweep_angle_deg=best"));
     else if (recipe->sweep_angle.degrees) h = hash_combine(h, std::bit_cast<std::uint64_t>(*recipe->sweep_angle.degrees));
+    // A plugin's pattern: its plugin's name and version too (built-ins add
+    // nothing, so their seeds are unchanged).
+    if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
     t.recipe = std::move(recipe);
   }

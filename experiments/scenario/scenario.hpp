@@ -73,6 +73,7 @@ struct Scenario {
   // centroid of its first geographic area; unset for local scenarios.
   std::optional<GeoPoint> origin;
   std::string origin_source;
+  std::vector<std::string> plugins;  // "plugins" paths, resolved against the scenario's folder (loaded when parsed)
   std::vector<ExperimentSpec> experiments;
 };
 

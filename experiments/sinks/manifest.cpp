@@ -6,6 +6,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "experiments/plugins/plugin_loader.hpp"
 #include "result_format/columns.hpp"
 
 #ifndef SARBENCH_VERSION
@@ -61,6 +62,12 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   if (scenario.origin)
     m["origin"] = {{"lat_deg", scenario.origin->lat_deg}, {"lon_deg", scenario.origin->lon_deg},
                    {"alt_m", scenario.origin->alt_m}, {"source", scenario.origin_source}};
+  // Every plugin loaded (from the scenario or --plugin): what produced the
+  // rows of its algorithms.
+  nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
+  for (const LoadedPlugin& p : loaded_plugins())
+    plugins.push_back({{"path", p.path}, {"sha256", p.sha256}, {"name", p.name}, {"version", p.version}});
+  m["plugins"] = plugins;
   m["command_line"] = run.command_line;
   m["host"] = host_name();
   m["compiler"] = compiler_id();
