@@ -14,6 +14,10 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/swaths.hpp"
+#include "core/coverage/transit.hpp"
+
+#include <stdexcept>
 
 namespace sarbench {
 
@@ -55,11 +59,40 @@ Waypoints expanding_square(const Rectangle& region, double sw, double altitude) 
   return out;
 }
 
+// Any other area (or a datum off the centre): the IAMSAR square spiral
+// around the datum, legs S, S, 2S, 2S, ..., until it encloses the area,
+// each leg clipped to the searchable area; the pieces are flown in spiral
+// order, joined by transits around the no-fly zones.
+Waypoints square_spiral(const CoverageRequest& request) {
+  const double sw = request.sweep_width;
+  const Vec2 datum = request.datum ? *request.datum : request.region().centroid();
+  if (!request.region().contains(datum)) throw std::invalid_argument("the expanding square datum lies outside the region");
+  const Box2 b = request.region().bounds();
+  const double reach = std::max({datum.x - b.min.x, b.max.x - datum.x, datum.y - b.min.y, b.max.y - datum.y});
+  const long legs = 2 * static_cast<long>(std::ceil(reach / sw)) + 2;
+  Waypoints out;
+  Vec2 p = datum;
+  const Vec2 dirs[4] = {{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}};  // north, east, south, west
+  for (long k = 0; k < legs; ++k) {
+    const Vec2 q = p + (static_cast<double>(k / 2 + 1) * sw) * dirs[k % 4];
+    for (const Swath& piece : clip_segment(request.area.searchable, p, q)) {
+      append_waypoint(out, {piece.start.x, piece.start.y, request.altitude});
+      append_waypoint(out, {piece.end.x, piece.end.y, request.altitude});
+    }
+    p = q;
+  }
+  if (out.empty()) throw std::invalid_argument("the expanding square does not reach the searchable area");
+  return route_around(out, request.area.keep_out);
+}
+
 class ExpandingSquare final : public CoveragePattern {
  public:
   Waypoints plan(const CoverageRequest& request) const override {
-    return expanding_square(detail::rectangle_of(request, "the expanding square"), request.sweep_width,
-                            request.altitude);
+    if (request.region().as_rectangle() && request.area.keep_out.empty() && !request.datum)
+      return expanding_square(detail::rectangle_of(request, "the expanding square"), request.sweep_width,
+                              request.altitude);
+    detail::check_sweep_width(request);
+    return square_spiral(request);
   }
 };
 

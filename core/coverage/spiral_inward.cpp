@@ -11,6 +11,7 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/transit.hpp"
 
 namespace sarbench {
 
@@ -67,12 +68,59 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   return out;
 }
 
+// Any other area: successive inward offsets of the searchable area, half a
+// sweep width inside its boundary and then one sweep width apart, each ring
+// flown once round. The first ring starts at its longest (or shortest)
+// edge; every later ring at its vertex nearest to where the last one ended.
+Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
+  const double sw = request.sweep_width;
+  Waypoints out;
+  bool first = true;
+  for (int k = 0;; ++k) {
+    const std::vector<Region> rings = offset_inward(request.area.searchable, sw / 2.0 + k * sw);
+    if (rings.empty()) break;
+    std::vector<Ring> loops;
+    for (const Region& r : rings) {
+      loops.push_back(r.outer());
+      for (const Ring& h : r.holes()) loops.push_back(h);
+    }
+    for (const Ring& loop : loops) {
+      std::size_t start = 0;
+      if (first) {
+        for (std::size_t i = 1; i < loop.size(); ++i) {
+          const double li = norm(loop[(i + 1) % loop.size()] - loop[i]);
+          const double ls = norm(loop[(start + 1) % loop.size()] - loop[start]);
+          if (long_edge_first ? li > ls : li < ls) start = i;
+        }
+        first = false;
+      } else {
+        const Vec2 here = xy(out.back());
+        for (std::size_t i = 1; i < loop.size(); ++i)
+          if (norm(loop[i] - here) < norm(loop[start] - here)) start = i;
+      }
+      for (std::size_t i = 0; i <= loop.size(); ++i) {
+        const Vec2 p = loop[(start + i) % loop.size()];
+        append_waypoint(out, {p.x, p.y, request.altitude});
+      }
+    }
+    if (k > 100000) break;  // a guard; offsets shrink to nothing long before
+  }
+  if (out.empty()) {  // narrower than a sweep: one pass through the middle
+    const Vec2 c = request.area.searchable.front().centroid();
+    out.push_back({c.x, c.y, request.altitude});
+  }
+  return route_around(out, request.area.keep_out);
+}
+
 class SpiralInward final : public CoveragePattern {
  public:
   explicit SpiralInward(bool long_edge_first) : long_edge_first_(long_edge_first) {}
   Waypoints plan(const CoverageRequest& request) const override {
-    return spiral_inward(detail::rectangle_of(request, "an inward spiral"), request.sweep_width, request.altitude,
-                         long_edge_first_);
+    if (request.region().as_rectangle() && request.area.keep_out.empty())
+      return spiral_inward(detail::rectangle_of(request, "an inward spiral"), request.sweep_width, request.altitude,
+                           long_edge_first_);
+    detail::check_sweep_width(request);
+    return spiral_offsets(request, long_edge_first_);
   }
 
  private:

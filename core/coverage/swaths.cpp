@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/region/search_area.hpp"
+
 namespace sarbench {
 
 std::vector<double> track_positions(double extent, double sweep_width) {
@@ -61,18 +63,41 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
       hi = std::max(hi, dot(p, f.across));
     }
   std::vector<std::vector<Swath>> tracks;
-  std::vector<double> u;
+  std::vector<double> u, extra;
+  auto all_crossings = [&](double v, std::vector<double>& out) {
+    for (const Region& part : parts) {
+      crossings(part.outer(), f, v, out);
+      for (const Ring& h : part.holes()) crossings(h, f, v, out);
+    }
+  };
   for (double t : track_positions(hi - lo, sw)) {
     const double v = lo + t;
     u.clear();
-    for (const Region& part : parts) {
-      crossings(part.outer(), f, v, u);
-      for (const Ring& h : part.holes()) crossings(h, f, v, u);
-    }
+    all_crossings(v, u);
     std::sort(u.begin(), u.end());
+    // Where the boundary reaches within the track's band (the footprint's
+    // width), beyond its centre line: crossings of the band's edges and the
+    // vertices inside it. A leg is extended to cover them, never past the
+    // neighbouring crossing of its centre line.
+    extra.clear();
+    all_crossings(v - sw / 2.0, extra);
+    all_crossings(v + sw / 2.0, extra);
+    for (const Region& part : parts) {
+      auto vertices = [&](const Ring& ring) {
+        for (const Vec2& p : ring)
+          if (std::abs(dot(p, f.across) - v) < sw / 2.0) extra.push_back(dot(p, f.along));
+      };
+      vertices(part.outer());
+      for (const Ring& h : part.holes()) vertices(h);
+    }
     std::vector<Swath> track;
     for (std::size_t k = 0; k + 1 < u.size(); k += 2) {
-      const double a = u[k], b = u[k + 1];
+      double a = u[k], b = u[k + 1];
+      const double before = k > 0 ? u[k - 1] : -1e300, after = k + 2 < u.size() ? u[k + 2] : 1e300;
+      for (double x : extra) {
+        if (x < a && x > before) a = x;
+        if (x > b && x < after) b = x;
+      }
       const double leg_start = a + sw / 2.0;
       const double leg_end = b - sw / 2.0 > leg_start ? b - sw / 2.0 : (a + b) / 2.0;
       const double first = leg_end > leg_start ? leg_start : leg_end;
@@ -110,6 +135,36 @@ std::vector<std::vector<Swath>> boustrophedon_cells(const std::vector<std::vecto
     open = std::move(next);
   }
   return cells;
+}
+
+std::vector<Swath> clip_segment(const std::vector<Region>& parts, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  std::vector<double> ts = {0.0, 1.0};
+  auto ring_cuts = [&](const Ring& ring) {
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+      const Vec2 p = ring[i], q = ring[(i + 1) % n], e = q - p;
+      const double den = d.x * e.y - d.y * e.x;
+      if (den == 0.0) continue;
+      const Vec2 w = p - a;
+      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
+      if (t > 0.0 && t < 1.0 && s >= 0.0 && s <= 1.0) ts.push_back(t);
+    }
+  };
+  for (const Region& r : parts) {
+    ring_cuts(r.outer());
+    for (const Ring& h : r.holes()) ring_cuts(h);
+  }
+  std::sort(ts.begin(), ts.end());
+  std::vector<Swath> out;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    if (ts[i + 1] - ts[i] <= 1e-12) continue;
+    const double mid = (ts[i] + ts[i + 1]) / 2.0;
+    if (!parts_contain(parts, a + mid * d, 0.0)) continue;
+    const Vec2 s = a + ts[i] * d, e = a + ts[i + 1] * d;
+    if (!out.empty() && norm(out.back().end - s) <= 1e-9) out.back().end = e;
+    else out.push_back({s, e});
+  }
+  return out;
 }
 
 }  // namespace sarbench

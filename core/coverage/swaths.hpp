@@ -38,6 +38,10 @@ std::vector<std::vector<Swath>> region_swaths(const Region& region, double sweep
 std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, double sweep_width,
                                               const TrackFrame& frame);
 
+// The parts of segment a-b inside the parts, as (start, end) points in
+// order from a.
+std::vector<Swath> clip_segment(const std::vector<Region>& parts, Vec2 a, Vec2 b);
+
 // Boustrophedon cells: runs of consecutive tracks whose swaths continue one
 // another (one swath per track, overlapping along the legs). A track whose
 // swath count changes (a hole or a non-convex bay begins or ends) starts

@@ -108,4 +108,29 @@ bool segment_enters(const Ring& zone, Vec2 a, Vec2 b) {
   return bg::relate(seg, poly, bg::de9im::mask("T********"));
 }
 
+std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance) {
+  std::vector<Region> out;
+  for (const Region& part : parts) {
+    BgMulti shrunk;
+    bg::buffer(to_bg(part.outer(), part.holes()), shrunk, bg::strategy::buffer::distance_symmetric<double>(-distance),
+               bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(4.0),
+               bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
+    for (const BgPolygon& p : shrunk) {
+      const Ring outer = from_bg(p.outer());
+      if (outer.size() < 3 || !(bg::area(p) > 1e-9)) continue;
+      std::vector<Ring> holes;
+      for (const BgRing& h : p.inners())
+        if (h.size() >= 4) holes.push_back(from_bg(h));
+      out.emplace_back(outer, holes);
+    }
+  }
+  return out;
+}
+
+bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol) {
+  for (const Region& r : parts)
+    if (r.contains(p, tol)) return true;
+  return false;
+}
+
 }  // namespace sarbench

@@ -30,6 +30,13 @@ SearchArea make_search_area(Region region, std::vector<Ring> no_fly, double marg
 // (touching its boundary is allowed).
 bool segment_enters(const Ring& zone, Vec2 a, Vec2 b);
 
+// The parts shrunk by `distance` (holes grow): the area at least
+// `distance` inside their boundary, possibly in several parts or empty.
+std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance);
+
+// Whether p lies in one of the parts (within `tol` of a boundary counts).
+bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol = 1e-9);
+
 // The ring grown outward by `distance` (mitred corners: a superset of the
 // points within `distance`).
 Ring inflate_ring(const Ring& ring, double distance);
