@@ -3,15 +3,18 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "app/analysis_commands.hpp"
+#include "app/debug_planners.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
+#include "experiments/runner/process_pool.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -58,6 +61,9 @@ int main(int argc, char** argv) {
   // Under a file-size limit, writes must fail with EFBIG (reported, rows
   // kept) instead of the default SIGXFSZ killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  sarbench::register_debug_planners_if_enabled();
+  // Hidden: a worker process of `run` (experiments/runner/process_pool.hpp).
+  if (argc > 1 && std::string(argv[1]) == "__worker") return sarbench::worker_main({argv + 2, argv + argc});
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
@@ -135,6 +141,15 @@ int main(int argc, char** argv) {
     if (analysis.selected()) return analysis.run();
     if (*run) {
       run_opts.command_line = command_line;
+      std::error_code ec;
+      const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+      // SARBENCH_WORKERS=0: no worker processes (a diagnostic; OMPL trials then take turns in threads).
+      const char* workers_env = std::getenv("SARBENCH_WORKERS");
+      if (!ec && !(workers_env && std::string(workers_env) == "0")) {
+        run_opts.worker_command = {exe.string(), "__worker", "--scenario", scenario_path};
+        for (const std::string& s : overrides.sets) run_opts.worker_command.insert(run_opts.worker_command.end(), {"--set", s});
+        if (overrides.seeds) run_opts.worker_command.insert(run_opts.worker_command.end(), {"--seeds", std::to_string(*overrides.seeds)});
+      }
       if (!shard_text.empty()) run_opts.shard = sarbench::parse_shard(shard_text);
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
       const sarbench::RunStats stats = sarbench::run_scenario(s, run_opts, std::cout);
@@ -144,7 +159,9 @@ int main(int argc, char** argv) {
         return 0;
       }
       std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
-                << stats.timeout << " timeout, " << stats.errors << " error; results in " << stats.results_csv << "\n";
+                << stats.timeout << " timeout, " << stats.errors << " error";
+      if (stats.crash || stats.memory) std::cerr << ", " << stats.crash << " crash, " << stats.memory << " memory";
+      std::cerr << "; results in " << stats.results_csv << "\n";
       return 0;
     }
   } catch (const sarbench::InputError& e) {

@@ -10,6 +10,7 @@ add_library(sarbench_experiments STATIC
   sweep/trial_space.cpp
   runner/run_trial.cpp
   runner/runner.cpp
+  runner/process_pool.cpp
   runner/summary_table.cpp
   runner/shard.cpp
   runner/interrupt.cpp

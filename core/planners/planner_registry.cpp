@@ -41,8 +41,8 @@ std::unique_ptr<Planner> make_rrt(const ParamValues& v) {
   return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias"));
 }
 
-const std::vector<PlannerEntry>& registry() {
-  static const std::vector<PlannerEntry> entries = {
+std::vector<PlannerEntry>& registry() {
+  static std::vector<PlannerEntry> entries = {
       {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
        make_thesis_walk<GreedyMove::none>},
       {"thesis_rrt_biased", "thesis Algorithm 6: move vector nearest the goal direction, random moves after a collision",
@@ -50,12 +50,12 @@ const std::vector<PlannerEntry>& registry() {
       {"thesis_rrt_goal", "thesis Appendix C runToGoal: step straight at the goal, random moves after a collision",
        {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::exact_direction>},
       {"rrt", "classic RRT with goal bias and an exact nearest-neighbour index", {kStep, kGoalBias}, make_rrt},
-      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias}, make_ompl<OmplAlgorithm::rrt>},
-      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl}, make_ompl<OmplAlgorithm::rrt_connect>},
+      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias}, make_ompl<OmplAlgorithm::rrt>, true},
+      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl}, make_ompl<OmplAlgorithm::rrt_connect>, true},
       {"ompl_rrt_star", "OMPL 1.5 RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       make_ompl<OmplAlgorithm::rrt_star>},
+       make_ompl<OmplAlgorithm::rrt_star>, true},
       {"ompl_informed_rrt_star", "OMPL 1.5 Informed RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       make_ompl<OmplAlgorithm::informed_rrt_star>},
+       make_ompl<OmplAlgorithm::informed_rrt_star>, true},
   };
   return entries;
 }
@@ -68,6 +68,8 @@ const PlannerEntry& find_or_throw(const std::string& name) {
 }
 
 }  // namespace
+
+void register_planner(PlannerEntry entry) { registry().push_back(std::move(entry)); }
 
 std::span<const PlannerEntry> planner_entries() { return registry(); }
 

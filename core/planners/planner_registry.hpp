@@ -17,7 +17,15 @@ struct PlannerEntry {
   std::vector<ParamInfo> params;
   // Builds the planner from complete, validated values (complete_params).
   std::unique_ptr<Planner> (*make)(const ParamValues& values);
+  // The planner uses process-wide state (OMPL seeds every RNG from one
+  // global generator), so threads must take turns: the runner gives its
+  // trials worker processes, which also isolates crashes and hangs.
+  bool process_isolation = false;
 };
+
+// Adds a planner (the CLI's test-only debug planners). Call before any
+// lookup: entries returned earlier may move.
+void register_planner(PlannerEntry entry);
 
 std::span<const PlannerEntry> planner_entries();
 // nullptr for an unknown name.

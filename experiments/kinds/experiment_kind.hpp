@@ -52,6 +52,14 @@ struct RunFlags {
   bool keep_tree = false;  // --save-trees
 };
 
+// Whether a trial runs in a worker process (experiments/runner/
+// process_pool.hpp) and the guards put on it there.
+struct TrialIsolation {
+  bool process = false;          // false: a thread of the runner runs it
+  double time_limit_s = 0.0;     // > 0: killed after this plus a grace period (status timeout)
+  double memory_limit_mb = 0.0;  // > 0: address space the trial may add (status memory)
+};
+
 // How the run summary groups and aggregates this kind's rows.
 struct SummaryStyle {
   enum class Aggregate { mean, median_iqr };
@@ -81,6 +89,9 @@ class KindSpec {
   // The metric columns a row of this kind fills (plan's size estimate).
   virtual std::vector<Column> metric_columns() const = 0;
   virtual SummaryStyle summary() const = 0;
+  // Kinds whose trials use process-wide state, or that want crash and hang
+  // isolation, ask for a worker process here.
+  virtual TrialIsolation isolation(const Trial&) const { return {}; }
 };
 
 // What a kind's parser may need from the rest of the scenario.

@@ -78,10 +78,10 @@ AlgorithmSpec read_planner(const JsonReader& r) {
   AlgorithmSpec p;
   if (r.value().is_string()) {
     p.name = read_known_name(r, planner_names(), "planner");
-    p.limits = {{"max_iterations", {10000}}, {"time_limit_s", {10}}};
+    p.limits = {{"max_iterations", {10000}}, {"time_limit_s", {10}}, {"memory_limit_mb", {4096}}};
     return p;
   }
-  r.allow_keys({"name", "params", "max_iterations", "time_limit_s"});
+  r.allow_keys({"name", "params", "max_iterations", "time_limit_s", "memory_limit_mb"});
   p = read_planner(r.at("name"));
   if (auto params = r.find("params")) p.params = read_param_axes(*params, find_planner(p.name)->params, "planner " + p.name);
   if (auto it = r.find("max_iterations")) {
@@ -92,6 +92,7 @@ AlgorithmSpec read_planner(const JsonReader& r) {
     }
   }
   if (auto t = r.find("time_limit_s")) p.limits[1].values = t->as_positive_list();
+  if (auto m = r.find("memory_limit_mb")) p.limits[2].values = m->as_positive_list();
   return p;
 }
 
@@ -172,6 +173,11 @@ class ReachSpec final : public KindSpec {
     return {Column::iterations,    Column::waypoints,     Column::path_length_m,    Column::turns,
             Column::mission_time_s, Column::flight_time_s, Column::tree_nodes,       Column::collision_checks,
             Column::walk_length_m, Column::min_clearance_m};
+  }
+
+  TrialIsolation isolation(const Trial& t) const override {
+    const auto& r = static_cast<const ReachRecipe&>(*t.recipe);
+    return {r.planner->process_isolation, r.time_limit_s, r.memory_limit_mb};
   }
 
   SummaryStyle summary() const override {
@@ -289,6 +295,7 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
                      r.planner_params = with_defaults(r.planner->params, c.params);
                      r.max_iterations = static_cast<std::int64_t>(c.limits[0]);
                      r.time_limit_s = c.limits[1];
+                     r.memory_limit_mb = c.limits[2];
                      r.world_params = t.params;
                      t.algorithm = c.algorithm->name;
                      t.add_label(c.label);

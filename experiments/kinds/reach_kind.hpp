@@ -21,6 +21,7 @@ struct ReachRecipe final : TrialRecipe {
   ParamValues planner_params;  // complete, validated when the scenario was read
   std::int64_t max_iterations = 0;
   double time_limit_s = 0.0;
+  double memory_limit_mb = 0.0;  // enforced in worker processes
   // Per generator, its complete parameter values.
   std::vector<ParamValues> generator_values;
   std::uint64_t world_seed = 0;  // same for every planner of a seed index: a fair comparison

@@ -1,6 +1,7 @@
 #include "experiments/runner/run_trial.hpp"
 
 #include <exception>
+#include <new>
 
 namespace sarbench {
 
@@ -21,6 +22,14 @@ ResultRow run_trial(const Trial& trial, const RunFlags& flags) {
   fill_identity(trial, row);
   try {
     trial.experiment->spec->run(trial, flags, row);
+  } catch (const std::bad_alloc&) {
+    // Under a worker's memory_limit_mb (or a real shortage): status memory.
+    ResultRow failed;
+    fill_identity(trial, failed);
+    failed.set_text(Column::status, "memory");
+    failed.set_text(Column::error, "allocation failed (memory_limit_mb)");
+    failed.set_real(Column::plan_time_ms, 0.0);
+    return failed;
   } catch (const std::exception& e) {
     ResultRow failed;
     fill_identity(trial, failed);

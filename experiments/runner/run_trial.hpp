@@ -8,7 +8,7 @@ namespace sarbench {
 void fill_identity(const Trial& trial, ResultRow& row);
 
 // Runs one trial through its kind; never throws: a failure becomes a row
-// with status "error".
+// with status "error" (std::bad_alloc: "memory").
 ResultRow run_trial(const Trial& trial, const RunFlags& flags);
 
 }  // namespace sarbench

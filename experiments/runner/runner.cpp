@@ -16,6 +16,7 @@
 
 #include "experiments/runner/interrupt.hpp"
 #include "experiments/runner/ordered_rows.hpp"
+#include "experiments/runner/process_pool.hpp"
 #include "experiments/runner/progress.hpp"
 #include "experiments/runner/resume.hpp"
 #include "experiments/runner/run_trial.hpp"
@@ -49,6 +50,8 @@ void tally(RunStats& stats, const ResultRow& row) {
   if (status == "ok") ++stats.ok;
   else if (status == "failed") ++stats.failed;
   else if (status == "timeout") ++stats.timeout;
+  else if (status == "crash") ++stats.crash;
+  else if (status == "memory") ++stats.memory;
   else ++stats.errors;
 }
 
@@ -153,19 +156,36 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   std::mutex error_mu;
   std::string worker_error;
   std::vector<std::thread> workers;
+  WorkerLaunch launch;
+  launch.argv = options.worker_command;
+  launch.scenario_hash = scenario.hash;
+  if (!launch.argv.empty()) {
+    launch.argv.insert(launch.argv.end(), {"--out", layout.dir.string()});
+    if (options.save_paths) launch.argv.push_back("--save-paths");
+    if (options.save_trees) launch.argv.push_back("--save-trees");
+  }
   InterruptGuard interrupts;
   for (unsigned w = 0; w < jobs; ++w) {
     workers.emplace_back([&, w] {
       try {
+        std::unique_ptr<WorkerClient> client;  // this thread's worker process, started on demand
         while (!stop) {
           const auto range = queue.next(w);
           if (!range) break;
           for (std::uint64_t j = range->begin; j < range->end && !stop; ++j) {
-            ResultRow row = run_trial(space.trial(shard.global(j)), flags);
-            sinks.write_artifacts(row);
-            row.path = {};
-            row.tree_edges = {};
-            row.csv_line = csv_row_line(row);
+            const Trial trial = space.trial(shard.global(j));
+            const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
+            ResultRow row;
+            if (isolation.process && !launch.argv.empty()) {
+              if (!client) client = std::make_unique<WorkerClient>(launch);
+              row = client->run(trial, isolation);  // artifacts written by the worker
+            } else {
+              row = run_trial(trial, flags);
+              sinks.write_artifacts(row);
+              row.path = {};
+              row.tree_edges = {};
+              row.csv_line = csv_row_line(row);
+            }
             if (!rows.put(j, std::move(row))) break;
           }
         }
@@ -227,6 +247,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   }
   if (abandoned) {
     // Second signal: do not wait for in-flight trials.
+    kill_all_workers();
     manifest->finish_as("interrupted", "abandoned in-flight trials on a second signal");
     std::fprintf(stderr, "sarbench: interrupted; %llu of %llu rows kept in %s (continue with --resume)\n",
                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),

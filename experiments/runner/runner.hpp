@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "experiments/runner/shard.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -22,6 +23,11 @@ struct RunOptions {
   bool quiet = false;        // no progress on stderr
   Shard shard;               // the slice of the trial set to run
   std::string command_line;
+  // How to start a worker process (`sarbench __worker --scenario FILE
+  // [--set ..] [--seeds N]`, see process_pool.hpp) for the trials whose kind
+  // asks for one; the runner adds the output options. Empty: every trial
+  // runs in a thread (OMPL's then take turns).
+  std::vector<std::string> worker_command;
 };
 
 // SIGINT or SIGTERM stopped the run; finished rows are kept (exit 130).
@@ -36,6 +42,8 @@ struct RunStats {
   std::uint64_t ok = 0;
   std::uint64_t failed = 0;   // reach: limit reached without a path
   std::uint64_t timeout = 0;  // reach: time limit reached
+  std::uint64_t crash = 0;    // worker died on the trial
+  std::uint64_t memory = 0;   // memory_limit_mb exceeded
   std::uint64_t errors = 0;
   std::string results_csv;
   bool already_complete = false;  // --resume on a finished run: nothing was done
