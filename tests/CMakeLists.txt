@@ -40,6 +40,14 @@ add_test(NAME cli_determinism_reach
 # Crash safety: SIGKILL at 20+ random moments, resumed each time.
 add_test(NAME cli_kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/resume_reach.json 20)
+# OMPL trials in worker processes: crash, abort, hang and memory guards
+# (test hook debug_fault), the other trials unchanged, no worker left.
+add_test(NAME cli_worker_isolation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_isolation.sh $<TARGET_FILE:sarbench>)
+# Workers under SIGKILL of the parent, SIGKILL of a worker and SIGINT:
+# identical results after resume, exit 130, no orphan or zombie.
+add_test(NAME cli_worker_signals
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_signals.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/bench/thesis_ompl.json)
 # Unwritable directories and a full disk: exit 1, rows intact and resumable.
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)

@@ -15,7 +15,8 @@ int ompl_status_value(const std::string& status) {
   if (status == "ok") return 6;
   if (status == "timeout") return 4;
   if (status == "failed") return 8;
-  return 7;
+  if (status == "memory") return 8;  // OMPL has no memory status: "Unknown status", as its ABORT
+  return 7;  // crash and error: Crash
 }
 
 std::string ompl_log_path(const std::string& out, const std::string& experiment, bool several) {

@@ -31,7 +31,8 @@ inline constexpr const char* kOmplStatusEnum =
     "Exact solution|Crash|Unknown status";
 // Our status as an index into that enum: ok = Exact solution, timeout =
 // Timeout, failed (iteration limit, no path) = ABORT ("did not find a
-// solution for some other reason", printed "Unknown status"), error = Crash.
+// solution for some other reason", printed "Unknown status"), error and
+// crash = Crash, memory = ABORT ("Unknown status"; OMPL has no memory status).
 int ompl_status_value(const std::string& status);
 
 }  // namespace sarbench

@@ -18,8 +18,11 @@ StatusCounts count_statuses(const std::vector<RowRef>& rows) {
       ++c.failed;
     else if (s == "timeout")
       ++c.timeout;
-    else
-      ++c.error;  // "error" and anything unexpected: counted, never dropped
+    else {
+      ++c.error;  // "error", "crash", "memory" and anything unexpected: counted, never dropped
+      if (s == "crash") ++c.crash;
+      else if (s == "memory") ++c.memory;
+    }
   }
   return c;
 }

@@ -12,6 +12,9 @@ namespace sarbench {
 
 struct StatusCounts {
   std::size_t total = 0, ok = 0, failed = 0, timeout = 0, error = 0;
+  // Of `error`: trials whose worker process died (crash) or that exceeded
+  // memory_limit_mb (memory); tables count them as errors, JSON also apart.
+  std::size_t crash = 0, memory = 0;
   double success_rate() const { return total ? static_cast<double>(ok) / static_cast<double>(total) : 0.0; }
 };
 

@@ -32,6 +32,8 @@ std::string render_report_json(const Report& report) {
       j["n_failed"] = s.counts.failed;
       j["n_timeout"] = s.counts.timeout;
       j["n_error"] = s.counts.error;
+      j["n_crash"] = s.counts.crash;
+      j["n_memory"] = s.counts.memory;
       j["success_rate"] = s.counts.success_rate();
       j["metrics"] = nlohmann::ordered_json::object();
       for (const MetricSummary& m : s.metrics)
