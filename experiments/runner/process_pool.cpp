@@ -203,51 +203,79 @@ bool WorkerClient::read_frame(std::string& payload, double timeout_s, bool& time
   }
 }
 
-WorkerClient::Outcome WorkerClient::attempt(const Trial& trial, double timeout_s, std::string& payload,
-                                            std::string& death) {
-  if (pid_ < 0) start();
-  if (!write_all(fd_, std::to_string(trial.index) + "\n")) {
-    death = reap();
-    return Outcome::died;
-  }
-  bool timed_out = false;
-  if (read_frame(payload, timeout_s, timed_out)) return Outcome::row;
-  if (timed_out) {
-    stop(true);
-    return Outcome::timed_out;
-  }
-  death = reap();
-  return Outcome::died;
+namespace {
+
+double guard_seconds(const TrialIsolation& isolation) {
+  return isolation.time_limit_s > 0.0 ? isolation.time_limit_s * 1.5 + 1.0 : 0.0;
 }
 
-ResultRow WorkerClient::run(const Trial& trial, const TrialIsolation& isolation) {
-  const double timeout_s = isolation.time_limit_s > 0.0 ? isolation.time_limit_s * 1.5 + 1.0 : 0.0;
-  const auto t0 = Clock::now();
-  std::string payload, death;
-  Outcome outcome = Outcome::died;
-  // A second death on the same trial is the trial's doing, not an outside kill.
-  for (int tries = 0; tries < 2 && outcome == Outcome::died; ++tries) outcome = attempt(trial, timeout_s, payload, death);
-  if (outcome == Outcome::row) {
-    const ResultsTable table = parse_results_csv(header_ + payload, "worker output");
-    if (table.rows.size() != 1) throw OutputError("a worker process sent a malformed row");
-    ResultRow row = row_from_cells(table.columns, table.rows[0]);
-    row.csv_line = std::move(payload);
-    return row;
+}  // namespace
+
+std::size_t WorkerClient::run(const std::vector<Trial>& trials, const std::vector<TrialIsolation>& isolation,
+                              const std::function<bool(std::size_t, ResultRow)>& emit, const std::atomic<bool>& stop_sending) {
+  const std::size_t n = trials.size();
+  std::size_t sent = 0, done = 0;  // requests sent to the current worker, rows emitted
+  int head_deaths = 0;             // deaths of workers while trials[done] ran
+  auto head_start = Clock::now();  // when trials[done] started (about)
+  auto finish_head = [&](const char* status, const std::string& error) {
+    ResultRow row;
+    fill_identity(trials[done], row);
+    row.set_text(Column::status, status);
+    row.set_text(Column::error, error);
+    row.set_real(Column::plan_time_ms, std::chrono::duration<double, std::milli>(Clock::now() - head_start).count());
+    row.csv_line = csv_row_line(row);
+    head_deaths = 0;
+    head_start = Clock::now();
+    return emit(done++, std::move(row));
+  };
+  while (done < n) {
+    if (pid_ < 0) {
+      start();
+      sent = done;  // a fresh worker: send again what the dead one had
+      head_start = Clock::now();
+    }
+    bool broken = false;
+    while (sent < n && sent - done < kWindow && !stop_sending) {
+      if (!write_all(fd_, std::to_string(trials[sent].index) + "\n")) {
+        broken = true;
+        break;
+      }
+      if (sent == done) head_start = Clock::now();
+      ++sent;
+    }
+    if (sent == done && !broken) break;  // stopped, nothing in flight
+    const double guard = guard_seconds(isolation[done]);
+    double left = 0.0;
+    if (guard > 0.0) {
+      left = guard - std::chrono::duration<double>(Clock::now() - head_start).count();
+      if (left <= 0.0) left = 1e-3;
+    }
+    std::string payload;
+    bool timed_out = false;
+    if (!broken && read_frame(payload, left, timed_out)) {
+      const ResultsTable table = parse_results_csv(header_ + payload, "worker output");
+      if (table.rows.size() != 1) throw OutputError("a worker process sent a malformed row");
+      ResultRow row = row_from_cells(table.columns, table.rows[0]);
+      row.csv_line = std::move(payload);
+      head_deaths = 0;
+      head_start = Clock::now();
+      if (!emit(done++, std::move(row))) return done;
+      continue;
+    }
+    if (timed_out) {
+      stop(true);
+      char text[128];
+      std::snprintf(text, sizeof text, "no answer within %g s (time_limit_s * 1.5 + 1 s); worker killed", guard);
+      if (!finish_head("timeout", text)) return done;
+      continue;
+    }
+    // The worker died. A second death on the same trial is the trial's
+    // doing, not an outside kill: record it and go on with a new worker.
+    const std::string death = reap();
+    if (++head_deaths < 2) continue;
+    if (!finish_head("crash", death)) return done;
   }
-  ResultRow row;
-  fill_identity(trial, row);
-  if (outcome == Outcome::timed_out) {
-    row.set_text(Column::status, "timeout");
-    char text[128];
-    std::snprintf(text, sizeof text, "no answer within %g s (time_limit_s * 1.5 + 1 s); worker killed", timeout_s);
-    row.set_text(Column::error, text);
-  } else {
-    row.set_text(Column::status, "crash");
-    row.set_text(Column::error, death);
-  }
-  row.set_real(Column::plan_time_ms, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  row.csv_line = csv_row_line(row);
-  return row;
+  return done;
 }
 
 void kill_all_workers() {

@@ -11,13 +11,15 @@
 //  - crash: the worker dies (a signal, or an exit): the trial is retried
 //    once in a fresh worker, so a worker killed from outside changes no
 //    result; dying again records status `crash`, the signal in `error`;
-//  - timeout: no answer within time_limit_s * 1.5 + 1 s: the worker is
-//    killed and the trial recorded `timeout`;
+//  - timeout: no answer within time_limit_s * 1.5 + 1 s of the trial's
+//    start: the worker is killed and the trial recorded `timeout`;
 //  - memory: during a trial the worker's address space may grow by
 //    memory_limit_mb (RLIMIT_AS); std::bad_alloc gives status `memory`.
 // Workers run in their own process group (a terminal's Ctrl-C reaches only
 // the runner, which coordinates) and die with their runner thread
 // (PR_SET_PDEATHSIG) or when their socket closes.
+#include <atomic>
+#include <functional>
 #include <string>
 #include <sys/types.h>
 #include <vector>
@@ -39,14 +41,20 @@ class WorkerClient {
   WorkerClient(const WorkerClient&) = delete;
   WorkerClient& operator=(const WorkerClient&) = delete;
 
-  // The trial's row, csv_line set. Throws OutputError when no worker starts.
-  ResultRow run(const Trial& trial, const TrialIsolation& isolation);
+  // Runs the trials in order, calling emit(i, row) (csv_line set) for each
+  // in order; up to kWindow requests are in flight, so the worker never
+  // waits for this thread to wake up. Once `stop_sending` is set no new trial is
+  // sent and the ones sent finish. Returns how many trials were emitted
+  // (fewer than given: stopped, or emit returned false). Throws OutputError
+  // when no worker starts.
+  std::size_t run(const std::vector<Trial>& trials, const std::vector<TrialIsolation>& isolation,
+                  const std::function<bool(std::size_t, ResultRow)>& emit, const std::atomic<bool>& stop_sending);
+
+  static constexpr std::size_t kWindow = 4;
 
  private:
-  enum class Outcome { row, died, timed_out };
   void start();
   void stop(bool kill);
-  Outcome attempt(const Trial& trial, double timeout_s, std::string& payload, std::string& death);
   // One frame ("<length>\n<bytes>"); false on EOF, error or the deadline.
   bool read_frame(std::string& payload, double timeout_s, bool& timed_out);
   std::string reap();  // waits for the dead worker: "signal 11 (SIGSEGV)", ...

@@ -172,22 +172,38 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         while (!stop) {
           const auto range = queue.next(w);
           if (!range) break;
-          for (std::uint64_t j = range->begin; j < range->end && !stop; ++j) {
-            const Trial trial = space.trial(shard.global(j));
-            const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
-            ResultRow row;
+          bool aborted = false;
+          for (std::uint64_t j = range->begin; j < range->end && !stop && !aborted;) {
+            Trial trial = space.trial(shard.global(j));
+            TrialIsolation isolation = trial.experiment->spec->isolation(trial);
             if (isolation.process && !launch.argv.empty()) {
+              // The run of trials of this chunk that want a worker, in one go.
+              std::vector<Trial> batch;
+              std::vector<TrialIsolation> guards;
+              for (std::uint64_t k = j;;) {
+                batch.push_back(std::move(trial));
+                guards.push_back(isolation);
+                if (++k >= range->end) break;
+                trial = space.trial(shard.global(k));
+                isolation = trial.experiment->spec->isolation(trial);
+                if (!isolation.process) break;  // decoded again below; cheap
+              }
               if (!client) client = std::make_unique<WorkerClient>(launch);
-              row = client->run(trial, isolation);  // artifacts written by the worker
-            } else {
-              row = run_trial(trial, flags);
-              sinks.write_artifacts(row);
-              row.path = {};
-              row.tree_edges = {};
-              row.csv_line = csv_row_line(row);
+              const std::size_t ran = client->run(  // artifacts written by the worker
+                  batch, guards, [&](std::size_t i, ResultRow row) { return rows.put(j + i, std::move(row)); }, stop);
+              aborted = ran < batch.size() && !stop;
+              j += ran;
+              continue;
             }
+            ResultRow row = run_trial(trial, flags);
+            sinks.write_artifacts(row);
+            row.path = {};
+            row.tree_edges = {};
+            row.csv_line = csv_row_line(row);
             if (!rows.put(j, std::move(row))) break;
+            ++j;
           }
+          if (aborted) break;
         }
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mu);
