@@ -136,6 +136,7 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
     props.push_back(c + (numeric ? " REAL = " : " STRING = ") + rows.front().cell(c));
   }
   double time_limit = 0.0;
+  double memory_limit = 0.0;  // MB, enforced per trial in worker processes
   std::string scenario_seed = "0";
   if (const nlohmann::json* e = set.scenario_experiment(experiment)) {
     for (const char* k : {"goal_tolerance_m", "uav_radius_m"})
@@ -152,6 +153,16 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
               if (v.is_number()) limit = std::max(limit, v.get<double>());
         }
         time_limit = std::max(time_limit, limit);
+        double memory = 4096.0;  // the runner's default memory_limit_mb
+        if (p.is_object() && p.contains("memory_limit_mb")) {
+          const nlohmann::json& m = p["memory_limit_mb"];
+          if (m.is_number()) memory = m.get<double>();
+          if (m.is_array()) memory = 0.0;
+          if (m.is_array())
+            for (const nlohmann::json& v : m)
+              if (v.is_number()) memory = std::max(memory, v.get<double>());
+        }
+        memory_limit = std::max(memory_limit, memory);
       }
     if (set.scenario->contains("seed") && (*set.scenario)["seed"].is_number_integer())
       scenario_seed = std::to_string((*set.scenario)["seed"].get<long long>());
@@ -180,7 +191,7 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
   out += "<<<|\ncompiler " + manifest_string(set, "compiler", "unknown") + "\n|>>>\n";
   out += scenario_seed + " is the random seed\n";
   out += exact_number(time_limit) + " seconds per run\n";
-  out += "0 MB per run\n";  // sarbench sets no memory limit
+  out += exact_number(memory_limit) + " MB per run\n";
   if (run_counts.size() == 1) out += std::to_string(*run_counts.begin()) + " runs per planner\n";
   out += exact_number(total_s) + " seconds spent to collect the data\n";
   out += std::string("1 enum type\n") + kOmplStatusEnum + "\n";
