@@ -16,35 +16,38 @@ sarbench="$build/sarbench"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-secs() {  # wall seconds of "$@"
-  local t0 t1
-  t0=$(date +%s.%N)
-  "$@" >/dev/null 2>&1
-  t1=$(date +%s.%N)
-  echo "$t1 - $t0" | bc -l
+secs() {  # "wall cpu" seconds of "$@" (cpu: user + sys of it and its children)
+  /usr/bin/time -o "$work/time" -f "%e %U %S" "$@" >/dev/null 2>&1
+  awk '{printf "%s %.2f", $1, $2 + $3}' "$work/time"
 }
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {m=(NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2; printf "%.3f", m}'; }
-srun() { "$sarbench" run "$@" -q --force --out "$work/out"; }
 
 declare -a b1 b2 om s1 s2 w0 w1
 for _ in $(seq "$reps"); do
-  b1+=("$(secs srun "$root/bench/thesis_ompl.json" --seeds 100 --jobs 1)")
-  b2+=("$(secs srun "$root/bench/thesis_ompl.json" --seeds 100 --jobs 2)")
+  b1+=("$(secs "$sarbench" run -q --force --out "$work/out" "$root/bench/thesis_ompl.json" --seeds 100 --jobs 1)")
+  b2+=("$(secs "$sarbench" run -q --force --out "$work/out" "$root/bench/thesis_ompl.json" --seeds 100 --jobs 2)")
   om+=("$(secs "$build/ompl_tools_benchmark" 100)")
-  s1+=("$(secs srun "$root/bench/thesis_ompl.json" --jobs 1)")
-  s2+=("$(secs srun "$root/bench/thesis_ompl.json" --jobs 2)")
-  w1+=("$(secs srun "$root/scenarios/thesis_rrt.json" --jobs 1)")
+  s1+=("$(secs "$sarbench" run -q --force --out "$work/out" "$root/bench/thesis_ompl.json" --jobs 1)")
+  s2+=("$(secs "$sarbench" run -q --force --out "$work/out" "$root/bench/thesis_ompl.json" --jobs 2)")
+  w1+=("$(secs "$sarbench" run -q --force --out "$work/out" "$root/scenarios/thesis_rrt.json" --jobs 1)")
   w0+=("$(secs env SARBENCH_WORKERS=0 "$sarbench" run "$root/scenarios/thesis_rrt.json" -q --force --out "$work/out" --jobs 1)")
 done
-mb1=$(median "${b1[@]}"); mb2=$(median "${b2[@]}"); mom=$(median "${om[@]}")
-ms1=$(median "${s1[@]}"); ms2=$(median "${s2[@]}"); mw0=$(median "${w0[@]}"); mw1=$(median "${w1[@]}")
-echo "$(date -u +%F) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg), medians of $reps"
-echo "| what | wall s |"
-echo "|---|---|"
-echo "| OMPL tools::Benchmark, 400 runs | $mom |"
-echo "| sarbench --jobs 1, the same 400 runs | $mb1 |"
-echo "| sarbench --jobs 2, the same 400 runs | $mb2 |"
-echo "| sarbench thesis_ompl 1200 trials --jobs 1 | $ms1 |"
-echo "| sarbench thesis_ompl 1200 trials --jobs 2 | $ms2 (speed-up $(echo "$ms1 / $ms2" | bc -l | xargs printf '%.2f')x) |"
-echo "| thesis_rrt.json --jobs 1, OMPL in threads (SARBENCH_WORKERS=0) | $mw0 |"
-echo "| thesis_rrt.json --jobs 1, OMPL in a worker process | $mw1 ($(echo "($mw1 / $mw0 - 1) * 100" | bc -l | xargs printf '%+.1f') %) |"
+wall() { local v=(); for x in "$@"; do v+=("${x% *}"); done; median "${v[@]}"; }
+cpu() { local v=(); for x in "$@"; do v+=("${x#* }"); done; median "${v[@]}"; }
+row() { local name="$1"; shift; echo "| $name | $(wall "$@") | $(cpu "$@") |"; }
+echo "$(date -u +%F) $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg) at the end, medians of $reps"
+echo "| what | wall s | CPU s (user + sys) |"
+echo "|---|---|---|"
+row "OMPL tools::Benchmark, 400 runs" "${om[@]}"
+row "sarbench --jobs 1, the same 400 runs" "${b1[@]}"
+row "sarbench --jobs 2, the same 400 runs" "${b2[@]}"
+row "bench/thesis_ompl.json, 1200 trials, --jobs 1" "${s1[@]}"
+row "bench/thesis_ompl.json, 1200 trials, --jobs 2" "${s2[@]}"
+row "scenarios/thesis_rrt.json --jobs 1, OMPL in threads (SARBENCH_WORKERS=0)" "${w0[@]}"
+row "scenarios/thesis_rrt.json --jobs 1, OMPL in a worker process" "${w1[@]}"
+ratio() { echo "$1 / $2" | bc -l | xargs printf '%.2f'; }
+echo
+echo "--jobs 2 speed-up (wall): 1200 trials $(ratio "$(wall "${s1[@]}")" "$(wall "${s2[@]}")")x, 400 runs $(ratio "$(wall "${b1[@]}")" "$(wall "${b2[@]}")")x;" \
+  "OMPL Benchmark / sarbench --jobs 1: $(ratio "$(wall "${om[@]}")" "$(wall "${b1[@]}")")x;" \
+  "worker overhead at --jobs 1 (thesis_rrt): wall $(echo "($(wall "${w1[@]}") / $(wall "${w0[@]}") - 1) * 100" | bc -l | xargs printf '%+.1f') %," \
+  "CPU $(echo "($(cpu "${w1[@]}") / $(cpu "${w0[@]}") - 1) * 100" | bc -l | xargs printf '%+.1f') %"
