@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
@@ -211,40 +212,54 @@ double guard_seconds(const TrialIsolation& isolation) {
 
 }  // namespace
 
-std::size_t WorkerClient::run(const std::vector<Trial>& trials, const std::vector<TrialIsolation>& isolation,
-                              const std::function<bool(std::size_t, ResultRow)>& emit, const std::atomic<bool>& stop_sending) {
-  const std::size_t n = trials.size();
-  std::size_t sent = 0, done = 0;  // requests sent to the current worker, rows emitted
-  int head_deaths = 0;             // deaths of workers while trials[done] ran
-  auto head_start = Clock::now();  // when trials[done] started (about)
-  auto finish_head = [&](const char* status, const std::string& error) {
+bool WorkerClient::run(const std::function<Pull(WorkerJob&)>& next,
+                       const std::function<bool(const WorkerJob&, ResultRow)>& emit) {
+  std::deque<WorkerJob> flight;    // pulled, not yet emitted, in order
+  std::size_t sent = 0;            // of `flight`, sent to the current worker
+  bool more = true;
+  int head_deaths = 0;             // deaths of workers while flight.front() ran
+  auto head_start = Clock::now();  // when flight.front() started (about)
+  auto pop_head = [&](ResultRow row) {
+    const WorkerJob job = std::move(flight.front());
+    flight.pop_front();
+    if (sent > 0) --sent;
+    head_deaths = 0;
+    head_start = Clock::now();
+    return emit(job, std::move(row));
+  };
+  auto fail_head = [&](const char* status, const std::string& error) {
     ResultRow row;
-    fill_identity(trials[done], row);
+    fill_identity(flight.front().trial, row);
     row.set_text(Column::status, status);
     row.set_text(Column::error, error);
     row.set_real(Column::plan_time_ms, std::chrono::duration<double, std::milli>(Clock::now() - head_start).count());
     row.csv_line = csv_row_line(row);
-    head_deaths = 0;
-    head_start = Clock::now();
-    return emit(done++, std::move(row));
+    return pop_head(std::move(row));
   };
-  while (done < n) {
+  for (;;) {
+    while (more && flight.size() < kWindow) {
+      WorkerJob job;
+      const Pull pull = next(job);
+      if (pull == Pull::done) more = false;
+      if (pull != Pull::job) break;
+      flight.push_back(std::move(job));
+    }
+    if (flight.empty()) return true;
     if (pid_ < 0) {
       start();
-      sent = done;  // a fresh worker: send again what the dead one had
+      sent = 0;  // a fresh worker: send again what the dead one had
       head_start = Clock::now();
     }
     bool broken = false;
-    while (sent < n && sent - done < kWindow && !stop_sending) {
-      if (!write_all(fd_, std::to_string(trials[sent].index) + "\n")) {
+    while (sent < flight.size()) {
+      if (!write_all(fd_, std::to_string(flight[sent].trial.index) + "\n")) {
         broken = true;
         break;
       }
-      if (sent == done) head_start = Clock::now();
+      if (sent == 0) head_start = Clock::now();
       ++sent;
     }
-    if (sent == done && !broken) break;  // stopped, nothing in flight
-    const double guard = guard_seconds(isolation[done]);
+    const double guard = guard_seconds(flight.front().isolation);
     double left = 0.0;
     if (guard > 0.0) {
       left = guard - std::chrono::duration<double>(Clock::now() - head_start).count();
@@ -257,25 +272,24 @@ std::size_t WorkerClient::run(const std::vector<Trial>& trials, const std::vecto
       if (table.rows.size() != 1) throw OutputError("a worker process sent a malformed row");
       ResultRow row = row_from_cells(table.columns, table.rows[0]);
       row.csv_line = std::move(payload);
-      head_deaths = 0;
-      head_start = Clock::now();
-      if (!emit(done++, std::move(row))) return done;
+      if (!pop_head(std::move(row))) return false;
       continue;
     }
     if (timed_out) {
       stop(true);
+      sent = 0;
       char text[128];
       std::snprintf(text, sizeof text, "no answer within %g s (time_limit_s * 1.5 + 1 s); worker killed", guard);
-      if (!finish_head("timeout", text)) return done;
+      if (!fail_head("timeout", text)) return false;
       continue;
     }
     // The worker died. A second death on the same trial is the trial's
     // doing, not an outside kill: record it and go on with a new worker.
     const std::string death = reap();
+    sent = 0;
     if (++head_deaths < 2) continue;
-    if (!finish_head("crash", death)) return done;
+    if (!fail_head("crash", death)) return false;
   }
-  return done;
 }
 
 void kill_all_workers() {

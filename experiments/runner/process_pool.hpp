@@ -20,6 +20,7 @@
 // (PR_SET_PDEATHSIG) or when their socket closes.
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <sys/types.h>
 #include <vector>
@@ -34,6 +35,13 @@ struct WorkerLaunch {
   std::string scenario_hash;      // what the worker must report
 };
 
+// One trial for a worker; `slot` is the runner's position for its row.
+struct WorkerJob {
+  std::uint64_t slot = 0;
+  Trial trial;
+  TrialIsolation isolation;
+};
+
 class WorkerClient {
  public:
   explicit WorkerClient(const WorkerLaunch& launch);
@@ -41,14 +49,14 @@ class WorkerClient {
   WorkerClient(const WorkerClient&) = delete;
   WorkerClient& operator=(const WorkerClient&) = delete;
 
-  // Runs the trials in order, calling emit(i, row) (csv_line set) for each
-  // in order; up to kWindow requests are in flight, so the worker never
-  // waits for this thread to wake up. Once `stop_sending` is set no new trial is
-  // sent and the ones sent finish. Returns how many trials were emitted
-  // (fewer than given: stopped, or emit returned false). Throws OutputError
-  // when no worker starts.
-  std::size_t run(const std::vector<Trial>& trials, const std::vector<TrialIsolation>& isolation,
-                  const std::function<bool(std::size_t, ResultRow)>& emit, const std::atomic<bool>& stop_sending);
+  // Pulls trials from `next` (done: no more) and keeps up to kWindow
+  // of them in flight, so the worker never waits for this thread to wake
+  // up, not even between the runner's chunks; calls emit(job, row)
+  // (csv_line set) for each, in the order pulled. False when emit returned
+  // false. Throws OutputError when no worker starts. The worker is started
+  // on the first trial.
+  enum class Pull { job, later, done };  // later: ask again after a row came back
+  bool run(const std::function<Pull(WorkerJob&)>& next, const std::function<bool(const WorkerJob&, ResultRow)>& emit);
 
   static constexpr std::size_t kWindow = 4;
 

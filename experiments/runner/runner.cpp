@@ -9,6 +9,8 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <deque>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
@@ -150,7 +152,8 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   // fast coverage trials do not contend on the queues.
   const std::uint64_t chunk = std::clamp<std::uint64_t>((total - done) / (jobs * 64ULL + 1), 1, 256);
   WorkQueue queue(done, total, jobs, chunk);
-  OrderedRows rows(done, std::max<std::uint64_t>(1024, 4ULL * jobs * chunk));
+  const std::uint64_t window = std::max<std::uint64_t>(1024, 4ULL * jobs * chunk);
+  OrderedRows rows(done, window);
   std::atomic<bool> stop{false};
   std::atomic<unsigned> finished_workers{0};
   std::mutex error_mu;
@@ -168,42 +171,50 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   for (unsigned w = 0; w < jobs; ++w) {
     workers.emplace_back([&, w] {
       try {
-        std::unique_ptr<WorkerClient> client;  // this thread's worker process, started on demand
-        while (!stop) {
-          const auto range = queue.next(w);
-          if (!range) break;
-          bool aborted = false;
-          for (std::uint64_t j = range->begin; j < range->end && !stop && !aborted;) {
+        // This thread's trials in order, chunk after chunk.
+        std::optional<WorkQueue::Range> range;
+        std::uint64_t next_j = 0;
+        bool aborted = false;
+        // The next trial that wants a worker; the others met on the way run
+        // here, in this thread (their rows may go ahead of the worker's),
+        // but never window/2 past the oldest row still in the worker, so
+        // that OrderedRows never waits on a row this thread holds.
+        std::deque<std::uint64_t> in_worker;  // slots handed to the worker, in order
+        auto next_job = [&](WorkerJob& job) {
+          using Pull = WorkerClient::Pull;
+          while (!stop && !aborted) {
+            if (!range || next_j >= range->end) {
+              range = queue.next(w);
+              if (!range) return Pull::done;
+              next_j = range->begin;
+            }
+            if (!in_worker.empty() && next_j >= in_worker.front() + window / 2) return Pull::later;
+            const std::uint64_t j = next_j++;
             Trial trial = space.trial(shard.global(j));
-            TrialIsolation isolation = trial.experiment->spec->isolation(trial);
+            const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
             if (isolation.process && !launch.argv.empty()) {
-              // The run of trials of this chunk that want a worker, in one go.
-              std::vector<Trial> batch;
-              std::vector<TrialIsolation> guards;
-              for (std::uint64_t k = j;;) {
-                batch.push_back(std::move(trial));
-                guards.push_back(isolation);
-                if (++k >= range->end) break;
-                trial = space.trial(shard.global(k));
-                isolation = trial.experiment->spec->isolation(trial);
-                if (!isolation.process) break;  // decoded again below; cheap
-              }
-              if (!client) client = std::make_unique<WorkerClient>(launch);
-              const std::size_t ran = client->run(  // artifacts written by the worker
-                  batch, guards, [&](std::size_t i, ResultRow row) { return rows.put(j + i, std::move(row)); }, stop);
-              aborted = ran < batch.size() && !stop;
-              j += ran;
-              continue;
+              job = WorkerJob{j, std::move(trial), isolation};
+              in_worker.push_back(j);
+              return Pull::job;
             }
             ResultRow row = run_trial(trial, flags);
             sinks.write_artifacts(row);
             row.path = {};
             row.tree_edges = {};
             row.csv_line = csv_row_line(row);
-            if (!rows.put(j, std::move(row))) break;
-            ++j;
+            if (!rows.put(j, std::move(row))) aborted = true;
           }
-          if (aborted) break;
+          return Pull::done;
+        };
+        if (launch.argv.empty()) {
+          WorkerJob unused;
+          next_job(unused);  // runs everything here
+        } else {
+          WorkerClient client(launch);  // started on the first trial that wants it
+          client.run(next_job, [&](const WorkerJob& job, ResultRow row) {
+            in_worker.pop_front();
+            return rows.put(job.slot, std::move(row));
+          });
         }
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mu);
