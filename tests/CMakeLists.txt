@@ -44,6 +44,9 @@ add_test(NAME cli_kill_resume
 # (test hook debug_fault), the other trials unchanged, no worker left.
 add_test(NAME cli_worker_isolation
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_isolation.sh $<TARGET_FILE:sarbench>)
+# OMPL trials in workers between thousands of coverage trials in threads.
+add_test(NAME cli_worker_mixed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_mixed.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 # Workers under SIGKILL of the parent, SIGKILL of a worker and SIGINT:
 # identical results after resume, exit 130, no orphan or zombie.
 add_test(NAME cli_worker_signals
