@@ -18,7 +18,6 @@
 // Workers run in their own process group (a terminal's Ctrl-C reaches only
 // the runner, which coordinates) and die with their runner thread
 // (PR_SET_PDEATHSIG) or when their socket closes.
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
