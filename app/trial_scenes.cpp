@@ -41,7 +41,10 @@ Rebuilt rebuild(const ResultsSet& set, std::uint64_t trial) {
       doc.erase("plugins");
       text = doc.dump();
     }
-    out.scenario = parse_scenario(text, set.name + "/manifest.json#scenario");
+    // Under the original file name: area files are relative to it.
+    const std::string file = s.contains("file") && s["file"].is_string() ? s["file"].get<std::string>()
+                                                                           : set.name + "/manifest.json#scenario";
+    out.scenario = parse_scenario(text, file);
   } catch (const InputError& e) {
     throw AnalysisInputError(e.what());
   }
@@ -71,9 +74,9 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
   std::string origin;
-  if (r.scenario.origin) {
+  if (c.region->origin) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", r.scenario.origin->lat_deg, r.scenario.origin->lon_deg);
+    std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", c.region->origin->lat_deg, c.region->origin->lon_deg);
     origin = buf;
   }
   return {c.region->shape(), c.region->area.no_fly, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,

@@ -48,7 +48,7 @@ target_include_directories(sarbench_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sarbench>)
 # The warnings are for this project's own code, not for plugins.
 target_link_libraries(sarbench_core PUBLIC $<BUILD_INTERFACE:sarbench_warnings>)
-# Only swept_coverage.cpp and search_area.cpp include Boost.Geometry.
+# Only search_area.cpp includes Boost.Geometry (difference, buffer).
 target_include_directories(sarbench_core SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 # GeographicLib (Debian libgeographiclib-dev): the local ENU frame and
 # geodesic areas, behind core/geo/local_frame.hpp.

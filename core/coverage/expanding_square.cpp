@@ -69,7 +69,8 @@ Waypoints square_spiral(const CoverageRequest& request) {
   if (!request.region().contains(datum)) throw std::invalid_argument("the expanding square datum lies outside the region");
   const Box2 b = request.region().bounds();
   const double reach = std::max({datum.x - b.min.x, b.max.x - datum.x, datum.y - b.min.y, b.max.y - datum.y});
-  const long legs = 2 * static_cast<long>(std::ceil(reach / sw)) + 2;
+  // Every two legs the square grows by half a sweep width on each side.
+  const long legs = 4 * static_cast<long>(std::ceil(reach / sw)) + 4;
   Waypoints out;
   Vec2 p = datum;
   const Vec2 dirs[4] = {{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}};  // north, east, south, west

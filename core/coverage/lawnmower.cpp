@@ -33,7 +33,17 @@ class Lawnmower final : public CoveragePattern {
       const bool legs_along_x = legs_along_long_ == long_along_x;
       frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
     }
-    const auto tracks = region_swaths(request.area.searchable, request.sweep_width, frame);
+    auto tracks = region_swaths(request.area.searchable, request.sweep_width, frame);
+    if (!request.area.keep_out.empty()) {
+      // Legs stretched to the band's reach stop at the no-fly zones.
+      for (auto& track : tracks) {
+        std::vector<Swath> kept;
+        for (const Swath& s : track)
+          for (const auto& [a, b] : outside_zones(request.area.keep_out, s.start, s.end)) kept.push_back({a, b});
+        track = std::move(kept);
+      }
+      std::erase_if(tracks, [](const auto& t) { return t.empty(); });
+    }
     if (tracks.empty()) throw std::invalid_argument("no track fits the area at this sweep width");
     const Waypoints path = cell_route(boustrophedon_cells(tracks, frame), request.altitude);
     return route_around(path, request.area.keep_out);
@@ -47,13 +57,15 @@ class Lawnmower final : public CoveragePattern {
 
 PatternEntry parallel_line_entry() {
   return {"parallel_line", "IAMSAR parallel track (Algorithm 1): legs along the long side, one sweep width apart", {},
-          true, [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(true); }};
+          true, [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(true); },
+          /*directional=*/true};
 }
 
 PatternEntry creeping_line_entry() {
   return {"creeping_line", "IAMSAR creeping line (Algorithm 2): legs along the short side, advancing along the long side",
           {}, true,
-          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(false); }};
+          [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<Lawnmower>(false); },
+          /*directional=*/true};
 }
 
 }  // namespace sarbench

@@ -23,6 +23,9 @@ struct PatternEntry {
   bool full_coverage = true;
   // Builds the pattern from complete, validated values (complete_params).
   std::unique_ptr<CoveragePattern> (*make)(const ParamValues& values);
+  // True when the pattern flies its legs along CoverageRequest::direction_deg
+  // (the sweep patterns); others ignore the direction.
+  bool directional = false;
   // "" for a built-in pattern; "<plugin name>@<version>" for a plugin's.
   std::string plugin = {};
 };

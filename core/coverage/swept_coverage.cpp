@@ -1,22 +1,14 @@
 #include "core/coverage/swept_coverage.hpp"
 
 #include <algorithm>
+#include <array>
 #include <tuple>
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-#include <boost/geometry/geometries/multi_polygon.hpp>
 #include <cmath>
 #include <vector>
 
 namespace sarbench {
 
 namespace {
-
-namespace bg = boost::geometry;
-using BgPoint = bg::model::d2::point_xy<double>;
-using BgPolygon = bg::model::polygon<BgPoint>;  // clockwise, closed
-using BgMulti = bg::model::multi_polygon<BgPolygon>;
 
 struct Rect {
   double x0, y0, x1, y1;
@@ -69,27 +61,108 @@ std::pair<double, double> union_and_overlap_area(const std::vector<Rect>& rects)
   return {once, twice};
 }
 
-BgPolygon to_polygon(const Ring& outer, const std::vector<Ring>& holes) {
-  // Boost.Geometry's default polygon is clockwise with clockwise-reversed
-  // (counter-clockwise) holes; our outer ring is counter-clockwise.
-  BgPolygon poly;
-  for (auto it = outer.rbegin(); it != outer.rend(); ++it) poly.outer().emplace_back(it->x, it->y);
-  for (const Ring& h : holes) {
-    poly.inners().emplace_back();
-    for (auto it = h.rbegin(); it != h.rend(); ++it) poly.inners().back().emplace_back(it->x, it->y);
+// Areas covered at least once and at least twice by convex footprints,
+// inside the rings (even-odd). Between consecutive event abscissae (every
+// vertex and every crossing of two edges) each footprint and ring meets a
+// vertical line in intervals whose ends move linearly and keep their order,
+// so the covered length is linear in x there and the midpoint rule
+// integrates it exactly. Only intervals are compared: nothing depends on
+// the topology that makes polygon unions fragile with nearly coincident
+// edges (neighbouring tracks share their long sides).
+std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& feet, const std::vector<const Ring*>& rings) {
+  struct Edge {
+    Vec2 a, b;
+    double x0, x1;
+  };
+  std::vector<Edge> edges;
+  std::vector<double> xs;
+  auto add_edge = [&](Vec2 a, Vec2 b) {
+    edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x)});
+    xs.push_back(a.x);
+  };
+  for (const auto& f : feet)
+    for (int i = 0; i < 4; ++i) add_edge(f[i], f[(i + 1) % 4]);
+  for (const Ring* r : rings)
+    for (std::size_t i = 0; i < r->size(); ++i) add_edge((*r)[i], (*r)[(i + 1) % r->size()]);
+  // Edge crossings, found by a sweep over the edges sorted by their left end.
+  std::vector<std::size_t> order(edges.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return edges[i].x0 < edges[j].x0; });
+  for (std::size_t oi = 0; oi < order.size(); ++oi) {
+    const Edge& e = edges[order[oi]];
+    for (std::size_t oj = oi + 1; oj < order.size() && edges[order[oj]].x0 <= e.x1; ++oj) {
+      const Edge& g = edges[order[oj]];
+      const Vec2 d = e.b - e.a, h = g.b - g.a;
+      const double den = d.x * h.y - d.y * h.x;
+      if (den == 0.0) continue;
+      const Vec2 w = g.a - e.a;
+      const double t = (w.x * h.y - w.y * h.x) / den, u = (w.x * d.y - w.y * d.x) / den;
+      if (t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0) xs.push_back(e.a.x + t * d.x);
+    }
   }
-  bg::correct(poly);
-  return poly;
-}
-
-// Union of many polygons by halves: keeps each union small.
-BgMulti union_of(std::vector<BgMulti>& parts, std::size_t lo, std::size_t hi) {
-  if (hi - lo == 1) return parts[lo];
-  const std::size_t mid = lo + (hi - lo) / 2;
-  const BgMulti a = union_of(parts, lo, mid), b = union_of(parts, mid, hi);
-  BgMulti out;
-  bg::union_(a, b, out);
-  return out;
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  // Footprints by their x extent, for the slabs.
+  std::vector<std::pair<double, double>> fx;
+  for (const auto& f : feet) {
+    double lo = f[0].x, hi = f[0].x;
+    for (const Vec2& p : f) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
+    fx.emplace_back(lo, hi);
+  }
+  std::vector<double> cuts;
+  std::vector<std::pair<double, int>> events;
+  double once = 0.0, twice = 0.0;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    const double xa = xs[i], xb = xs[i + 1];
+    if (!(xb - xa > 0.0)) continue;
+    const double x = 0.5 * (xa + xb);
+    // Where the searchable rings are at x (even-odd pairs).
+    cuts.clear();
+    for (const Ring* r : rings)
+      for (std::size_t k = 0; k < r->size(); ++k) {
+        const Vec2 a = (*r)[k], b = (*r)[(k + 1) % r->size()];
+        if ((a.x < x) != (b.x < x)) cuts.push_back(a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x));
+      }
+    if (cuts.size() < 2) continue;
+    std::sort(cuts.begin(), cuts.end());
+    // Footprint intervals at x: +1 at the bottom, -1 at the top; the
+    // region's inside as a second count.
+    events.clear();
+    for (std::size_t k = 0; k < feet.size(); ++k) {
+      if (!(fx[k].first < x && x < fx[k].second)) continue;
+      double lo = 1e300, hi = -1e300;
+      const auto& f = feet[k];
+      for (int j = 0; j < 4; ++j) {
+        const Vec2 a = f[j], b = f[(j + 1) % 4];
+        if ((a.x < x) != (b.x < x)) {
+          const double y = a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x);
+          lo = std::min(lo, y), hi = std::max(hi, y);
+        }
+      }
+      if (hi > lo) {
+        events.emplace_back(lo, +1);
+        events.emplace_back(hi, -1);
+      }
+    }
+    if (events.empty()) continue;
+    for (std::size_t k = 0; k + 1 < cuts.size(); k += 2) {
+      events.emplace_back(cuts[k], +1000);  // entering the searchable area
+      events.emplace_back(cuts[k + 1], -1000);
+    }
+    std::sort(events.begin(), events.end());
+    int depth = 0;
+    double len1 = 0.0, len2 = 0.0;
+    for (std::size_t k = 0; k + 1 < events.size(); ++k) {
+      depth += events[k].second;
+      const double dy = events[k + 1].first - events[k].first;
+      const int feet_here = depth % 1000, inside = depth / 1000;
+      if (inside > 0 && feet_here >= 1) len1 += dy;
+      if (inside > 0 && feet_here >= 2) len2 += dy;
+    }
+    once += len1 * (xb - xa);
+    twice += len2 * (xb - xa);
+  }
+  return {once, twice};
 }
 
 }  // namespace
@@ -121,34 +194,15 @@ CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, 
     }
     std::tie(once, twice) = union_and_overlap_area(rects);
   } else {
-    std::vector<BgMulti> parts;
-    std::vector<BgPolygon> polys;
-    std::vector<bg::model::box<BgPoint>> boxes;
-    for (const auto& [a, b] : segments) {
-      const auto c = footprint(a, b, half);
-      polys.push_back(to_polygon({c.begin(), c.end()}, {}));
-      parts.push_back(BgMulti{polys.back()});
-      boxes.push_back(bg::return_envelope<bg::model::box<BgPoint>>(polys.back()));
+    std::vector<std::array<Vec2, 4>> feet;
+    feet.reserve(segments.size());
+    for (const auto& [a, b] : segments) feet.push_back(footprint(a, b, half));
+    std::vector<const Ring*> rings;
+    for (const Region& r : area.searchable) {
+      rings.push_back(&r.outer());
+      for (const Ring& h : r.holes()) rings.push_back(&h);
     }
-    BgMulti searchable;
-    for (const Region& r : area.searchable) searchable.push_back(to_polygon(r.outer(), r.holes()));
-    BgMulti inside;
-    bg::intersection(union_of(parts, 0, parts.size()), searchable, inside);
-    once = bg::area(inside);
-    // Swept twice or more: the union of the pairwise overlaps.
-    std::vector<BgMulti> overlaps;
-    for (std::size_t i = 0; i < polys.size(); ++i)
-      for (std::size_t j = i + 1; j < polys.size(); ++j) {
-        if (!bg::intersects(boxes[i], boxes[j])) continue;
-        BgMulti o;
-        bg::intersection(polys[i], polys[j], o);
-        if (!o.empty() && bg::area(o) > 0.0) overlaps.push_back(std::move(o));
-      }
-    if (!overlaps.empty()) {
-      BgMulti twice_inside;
-      bg::intersection(union_of(overlaps, 0, overlaps.size()), searchable, twice_inside);
-      twice = bg::area(twice_inside);
-    }
+    std::tie(once, twice) = slab_areas(feet, rings);
   }
   f.covered_area_m2 = std::min(once, f.area_m2);
   f.coverage_ratio = std::clamp(once / f.area_m2, 0.0, 1.0);

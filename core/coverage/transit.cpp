@@ -17,16 +17,60 @@ bool clear(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
   return true;
 }
 
+double scale_of(const std::vector<Ring>& zones) {
+  double scale = 1.0;
+  for (const Ring& z : zones)
+    for (const Vec2& p : z) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
+  return scale;
+}
+
+// The zones a hair smaller: a point on a zone's boundary (where a clipped
+// leg ends) is outside, whatever the rounding.
+std::vector<Ring> shrunk(const std::vector<Ring>& zones) {
+  std::vector<Ring> out;
+  const double eps = 1e-7 * scale_of(zones);
+  for (const Ring& z : zones) out.push_back(inflate_ring(z, -eps));
+  return out;
+}
+
 }  // namespace
 
-std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& keep_out) {
-  if (keep_out.empty() || clear(a, b, keep_out)) return {};
+std::vector<std::pair<Vec2, Vec2>> outside_zones(const std::vector<Ring>& zones, Vec2 a, Vec2 b) {
+  if (zones.empty()) return {{a, b}};
+  const Vec2 d = b - a;
+  std::vector<double> ts = {0.0, 1.0};
+  for (const Ring& ring : zones)
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+      const Vec2 p = ring[i], e = ring[(i + 1) % n] - p;
+      const double den = d.x * e.y - d.y * e.x;
+      if (den == 0.0) continue;
+      const Vec2 w = p - a;
+      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
+      if (t > 0.0 && t < 1.0 && s >= 0.0 && s <= 1.0) ts.push_back(t);
+    }
+  std::sort(ts.begin(), ts.end());
+  std::vector<std::pair<Vec2, Vec2>> out;
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    if (ts[i + 1] - ts[i] <= 1e-12) continue;
+    const Vec2 mid = a + ((ts[i] + ts[i + 1]) / 2.0) * d;
+    bool inside = false;
+    for (const Ring& z : zones) inside = inside || ring_contains(z, mid);
+    if (inside) continue;
+    const Vec2 s = a + ts[i] * d, e = a + ts[i + 1] * d;
+    if (!out.empty() && norm(out.back().second - s) <= 1e-9) out.back().second = e;
+    else out.emplace_back(s, e);
+  }
+  return out;
+}
+
+std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
+  if (zones.empty()) return {};
+  const std::vector<Ring> keep_out = shrunk(zones);
+  if (clear(a, b, keep_out)) return {};
   // Nodes: a, b, then every corner of the slightly grown zones.
   std::vector<Vec2> nodes = {a, b};
-  double scale = 1.0;
-  for (const Ring& z : keep_out)
-    for (const Vec2& p : z) scale = std::max({scale, std::abs(p.x), std::abs(p.y)});
-  for (const Ring& z : keep_out)
+  const double scale = scale_of(zones);
+  for (const Ring& z : zones)
     for (const Vec2& p : inflate_ring(z, 1e-7 * scale)) nodes.push_back(p);
   const std::size_t n = nodes.size();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());

@@ -14,6 +14,9 @@ namespace sarbench {
 // Throws std::invalid_argument when no such path exists (a or b inside a zone).
 std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& keep_out);
 
+// The parts of segment a-b outside every zone, in order from a.
+std::vector<std::pair<Vec2, Vec2>> outside_zones(const std::vector<Ring>& zones, Vec2 a, Vec2 b);
+
 // The path with every segment that would enter a zone replaced by its
 // detour (at the altitude of the segment's start).
 Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out);

@@ -54,12 +54,12 @@ std::deque<PlannerEntry>& registry() {
       {"thesis_rrt_goal", "thesis Appendix C runToGoal: step straight at the goal, random moves after a collision",
        {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::exact_direction>},
       {"rrt", "classic RRT with goal bias and an exact nearest-neighbour index", {kStep, kGoalBias}, make_rrt},
-      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias}, make_ompl<OmplAlgorithm::rrt>},
-      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl}, make_ompl<OmplAlgorithm::rrt_connect>},
+      {"ompl_rrt", "OMPL 1.5 RRT", {kStepOmpl, kGoalBias}, make_ompl<OmplAlgorithm::rrt>, {}, true},
+      {"ompl_rrt_connect", "OMPL 1.5 RRTConnect (bidirectional)", {kStepOmpl}, make_ompl<OmplAlgorithm::rrt_connect>, {}, true},
       {"ompl_rrt_star", "OMPL 1.5 RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       make_ompl<OmplAlgorithm::rrt_star>},
+       make_ompl<OmplAlgorithm::rrt_star>, {}, true},
       {"ompl_informed_rrt_star", "OMPL 1.5 Informed RRT*", {kStepOmpl, kGoalBias, kRewire, kOptimize},
-       make_ompl<OmplAlgorithm::informed_rrt_star>},
+       make_ompl<OmplAlgorithm::informed_rrt_star>, {}, true},
   };
   return entries;
 }

@@ -21,6 +21,10 @@ struct PlannerEntry {
   // "" for a built-in planner; "<plugin name>@<version>" for one a plugin
   // registered (set by register_planner).
   std::string plugin = {};
+  // The planner uses process-wide state (OMPL seeds every RNG from one
+  // global generator), so threads must take turns: the runner gives its
+  // trials worker processes, which also isolates crashes and hangs.
+  bool process_isolation = false;
 };
 
 // Built-ins first, then registrations in order. Entries never move (a

@@ -51,7 +51,7 @@ SearchArea SearchArea::plain(Region region) {
 }
 
 Ring inflate_ring(const Ring& ring, double distance) {
-  if (!(distance > 0.0)) return ring;
+  if (distance == 0.0) return ring;
   BgPolygon poly;
   for (const Vec2& p : ring) poly.outer().emplace_back(p.x, p.y);
   bg::correct(poly);

@@ -38,7 +38,7 @@ std::vector<Region> offset_inward(const std::vector<Region>& parts, double dista
 bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol = 1e-9);
 
 // The ring grown outward by `distance` (mitred corners: a superset of the
-// points within `distance`).
+// points within `distance`); a negative distance shrinks it.
 Ring inflate_ring(const Ring& ring, double distance);
 
 }  // namespace sarbench

@@ -58,16 +58,14 @@ void check_coordinates(const JsonReader& at, const VectorFeature& f) {
     }
 }
 
-// The frame of the scenario, set from this feature when none is yet.
-LocalFrame frame_for(GeoContext& geo, const VectorFeature& f, const std::string& file) {
-  if (!geo.origin) {
-    double lat = 0.0, lon = 0.0;
-    for (const GeoPoint& p : f.rings.front()) lat += p.lat_deg, lon += p.lon_deg;
-    const double n = static_cast<double>(f.rings.front().size());
-    geo.origin = GeoPoint{lat / n, lon / n, 0.0};
-    geo.origin_source = "centroid of " + file + " feature " + std::to_string(f.index);
-  }
-  return LocalFrame(*geo.origin);
+// The scenario's frame, or the feature's own: its centroid (of the outer
+// ring's vertices, on the ellipsoid's surface).
+GeoPoint origin_for(const GeoContext& geo, const VectorFeature& f) {
+  if (geo.origin) return *geo.origin;
+  double lat = 0.0, lon = 0.0;
+  for (const GeoPoint& p : f.rings.front()) lat += p.lat_deg, lon += p.lon_deg;
+  const double n = static_cast<double>(f.rings.front().size());
+  return GeoPoint{lat / n, lon / n, 0.0};
 }
 
 Ring to_local(const LocalFrame& frame, const std::vector<GeoPoint>& ring) {
@@ -126,6 +124,8 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
   if (r.has("holes") && !r.has("polygon")) r.at("holes").fail("holes belong to a \"polygon\" region");
   if (r.has("feature") && !r.has("file")) r.at("feature").fail("feature belongs to a \"file\" region");
   std::optional<LocalFrame> frame;
+  std::optional<GeoPoint> origin = geo.origin;
+  if (origin) frame = LocalFrame(*origin);
   const std::string no_fly_property = r.has("no_fly_property") ? r.at("no_fly_property").as_string() : "";
 
   // The shapes: several for a swept rectangle.
@@ -163,7 +163,8 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     const VectorFeature& feature = pick_feature(r, features, f.as_string(), which, no_fly_property);
     require_polygon(which ? *which : f, feature, f.as_string());
     check_coordinates(which ? *which : f, feature);
-    frame = frame_for(geo, feature, f.as_string());
+    origin = origin_for(geo, feature);
+    frame = LocalFrame(*origin);
     const Ring outer = to_local(*frame, feature.rings.front());
     std::vector<Ring> holes;
     for (std::size_t i = 1; i < feature.rings.size(); ++i) holes.push_back(to_local(*frame, feature.rings[i]));
@@ -196,7 +197,11 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
         if (it == f.fields.end() || !truthy(it->second)) continue;
         require_polygon(z, f, rel.empty() ? r.at("file").as_string() : rel);
         check_coordinates(z, f);
-        if (!frame) frame = frame_for(geo, f, rel);
+        if (!frame) {
+          if (!geo.origin) z.fail("no-fly zones from a file need a geographic area or the scenario's origin");
+          origin = geo.origin;
+          frame = LocalFrame(*origin);
+        }
         const Ring ring = to_local(*frame, f.rings.front());
         if (const std::string p = ring_problem(ring); !p.empty())
           z.fail("feature " + std::to_string(f.index) + ": the no-fly zone " + p);
@@ -211,6 +216,7 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
   for (Shape& shape : shapes) {
     CoverageRegion region;
     region.name = name;
+    region.origin = origin;
     try {
       region.area = make_search_area(shape.region, no_fly, no_fly_margin_m);
     } catch (const std::invalid_argument& e) {
@@ -238,10 +244,10 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
         }
       } else if (h->has("lat_deg") || h->has("lon_deg")) {
         h->allow_keys({"lat_deg", "lon_deg"});
-        if (!geo.origin) h->fail("a geographic home needs a geographic area or the scenario's origin");
+        if (!frame) h->fail("a geographic home needs a geographic area or the scenario's origin");
         const GeoPoint g{h->at("lat_deg").as_number(), h->at("lon_deg").as_number(), 0.0};
         if (!(g.lat_deg >= -90 && g.lat_deg <= 90)) h->at("lat_deg").fail("latitude outside [-90, 90]");
-        const Vec3 v = LocalFrame(*geo.origin).to_local(g);
+        const Vec3 v = frame->to_local(g);
         region.home = {v.x, v.y};
         region.home_label = label_of(region.home);
       } else {
@@ -261,6 +267,7 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     for (std::size_t k = 0; k < region.area.keep_out.size(); ++k)
       if (ring_contains(region.area.keep_out[k], region.home))
         (r.has("home") ? r.at("home") : r.at("no_fly")).fail("home lies inside no-fly zone " + std::to_string(k));
+    if (region.origin) geo.area_origins.emplace_back(region.name, *region.origin);
     out.push_back(std::make_shared<const CoverageRegion>(std::move(region)));
   }
   return out;

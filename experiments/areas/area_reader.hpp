@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <map>
+#include <utility>
 
 #include "core/geo/local_frame.hpp"
 #include "experiments/areas/vector_file.hpp"
@@ -17,12 +18,14 @@
 
 namespace sarbench {
 
-// The scenario's geodetic origin: given (`origin`), or the centroid of the
-// first geographic area read; recorded in the manifest.
+// The scenario's geodetic origin, when it gives one (`origin`): the frame
+// of every geographic area. Without it each geographic area is placed in
+// the frame of its own centroid (CoverageRegion::origin).
 struct GeoContext {
   std::string scenario_file;  // relative file paths are relative to its folder
   std::optional<GeoPoint> origin;
-  std::string origin_source;  // "scenario" or "centroid of <file>"
+  std::string origin_source;  // "scenario"
+  std::vector<std::pair<std::string, GeoPoint>> area_origins;  // per geographic region: its frame's origin
   std::map<std::string, std::vector<VectorFeature>> files;  // each file read once per parse
 };
 

@@ -126,7 +126,8 @@ class CoverageSpec final : public KindSpec {
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
     MissionTiming timing;
     std::vector<Vec3> path;
-    if (r.sweep_angle.best) {
+    if (!r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
+    if (r.sweep_angle.best && r.pattern->directional) {
       // Every candidate direction, the best by the objective (first on ties).
       double best = 0.0;
       bool found = false;
@@ -153,7 +154,7 @@ class CoverageSpec final : public KindSpec {
     } else {
       path = pattern->plan(request);
       timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
-      if (r.sweep_angle.degrees) row.set_real(Column::sweep_angle_deg, *r.sweep_angle.degrees);
+      if (request.direction_deg) row.set_real(Column::sweep_angle_deg, *request.direction_deg);
     }
     row.set_real(Column::plan_time_ms,
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

@@ -22,6 +22,9 @@ struct CoverageRegion {
   Vec2 home;
   std::string home_label;  // "A".."D", "centre" or "(x,y)"
   double length_m = 0.0, breadth_m = 0.0;  // the rectangle, or the area's bounding box
+  // The geodetic origin of the local frame the area is in (geographic
+  // areas: the scenario's origin, or the area's own centroid).
+  std::optional<GeoPoint> origin;
   const Region& shape() const { return area.region; }
 };
 

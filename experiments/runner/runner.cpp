@@ -9,6 +9,8 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <deque>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
@@ -16,6 +18,7 @@
 
 #include "experiments/runner/interrupt.hpp"
 #include "experiments/runner/ordered_rows.hpp"
+#include "experiments/runner/process_pool.hpp"
 #include "experiments/runner/progress.hpp"
 #include "experiments/runner/resume.hpp"
 #include "experiments/runner/run_trial.hpp"
@@ -49,6 +52,8 @@ void tally(RunStats& stats, const ResultRow& row) {
   if (status == "ok") ++stats.ok;
   else if (status == "failed") ++stats.failed;
   else if (status == "timeout") ++stats.timeout;
+  else if (status == "crash") ++stats.crash;
+  else if (status == "memory") ++stats.memory;
   else ++stats.errors;
 }
 
@@ -147,27 +152,69 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   // fast coverage trials do not contend on the queues.
   const std::uint64_t chunk = std::clamp<std::uint64_t>((total - done) / (jobs * 64ULL + 1), 1, 256);
   WorkQueue queue(done, total, jobs, chunk);
-  OrderedRows rows(done, std::max<std::uint64_t>(1024, 4ULL * jobs * chunk));
+  const std::uint64_t window = std::max<std::uint64_t>(1024, 4ULL * jobs * chunk);
+  OrderedRows rows(done, window);
   std::atomic<bool> stop{false};
   std::atomic<unsigned> finished_workers{0};
   std::mutex error_mu;
   std::string worker_error;
   std::vector<std::thread> workers;
+  WorkerLaunch launch;
+  launch.argv = options.worker_command;
+  launch.scenario_hash = scenario.hash;
+  if (!launch.argv.empty()) {
+    launch.argv.insert(launch.argv.end(), {"--out", layout.dir.string()});
+    if (options.save_paths) launch.argv.push_back("--save-paths");
+    if (options.save_trees) launch.argv.push_back("--save-trees");
+  }
   InterruptGuard interrupts;
   for (unsigned w = 0; w < jobs; ++w) {
     workers.emplace_back([&, w] {
       try {
-        while (!stop) {
-          const auto range = queue.next(w);
-          if (!range) break;
-          for (std::uint64_t j = range->begin; j < range->end && !stop; ++j) {
-            ResultRow row = run_trial(space.trial(shard.global(j)), flags);
+        // This thread's trials in order, chunk after chunk.
+        std::optional<WorkQueue::Range> range;
+        std::uint64_t next_j = 0;
+        bool aborted = false;
+        // The next trial that wants a worker; the others met on the way run
+        // here, in this thread (their rows may go ahead of the worker's),
+        // but never window/2 past the oldest row still in the worker, so
+        // that OrderedRows never waits on a row this thread holds.
+        std::deque<std::uint64_t> in_worker;  // slots handed to the worker, in order
+        auto next_job = [&](WorkerJob& job) {
+          using Pull = WorkerClient::Pull;
+          while (!stop && !aborted) {
+            if (!range || next_j >= range->end) {
+              range = queue.next(w);
+              if (!range) return Pull::done;
+              next_j = range->begin;
+            }
+            if (!in_worker.empty() && next_j >= in_worker.front() + window / 2) return Pull::later;
+            const std::uint64_t j = next_j++;
+            Trial trial = space.trial(shard.global(j));
+            const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
+            if (isolation.process && !launch.argv.empty()) {
+              job = WorkerJob{j, std::move(trial), isolation};
+              in_worker.push_back(j);
+              return Pull::job;
+            }
+            ResultRow row = run_trial(trial, flags);
             sinks.write_artifacts(row);
             row.path = {};
             row.tree_edges = {};
             row.csv_line = csv_row_line(row);
-            if (!rows.put(j, std::move(row))) break;
+            if (!rows.put(j, std::move(row))) aborted = true;
           }
+          return Pull::done;
+        };
+        if (launch.argv.empty()) {
+          WorkerJob unused;
+          next_job(unused);  // runs everything here
+        } else {
+          WorkerClient client(launch);  // started on the first trial that wants it
+          client.run(next_job, [&](const WorkerJob& job, ResultRow row) {
+            in_worker.pop_front();
+            return rows.put(job.slot, std::move(row));
+          });
         }
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mu);
@@ -227,6 +274,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   }
   if (abandoned) {
     // Second signal: do not wait for in-flight trials.
+    kill_all_workers();
     manifest->finish_as("interrupted", "abandoned in-flight trials on a second signal");
     std::fprintf(stderr, "sarbench: interrupted; %llu of %llu rows kept in %s (continue with --resume)\n",
                  static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),

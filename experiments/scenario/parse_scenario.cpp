@@ -240,6 +240,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   }
   s.origin = geo.origin;
   s.origin_source = geo.origin_source;
+  s.area_origins = geo.area_origins;
   return s;
 }
 

@@ -62,6 +62,13 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   if (scenario.origin)
     m["origin"] = {{"lat_deg", scenario.origin->lat_deg}, {"lon_deg", scenario.origin->lon_deg},
                    {"alt_m", scenario.origin->alt_m}, {"source", scenario.origin_source}};
+  if (!scenario.area_origins.empty()) {
+    // The local frame of each geographic region (ENU about this point).
+    nlohmann::ordered_json origins = nlohmann::ordered_json::object();
+    for (const auto& [region, o] : scenario.area_origins)
+      origins[region] = {{"lat_deg", o.lat_deg}, {"lon_deg", o.lon_deg}, {"alt_m", o.alt_m}};
+    m["region_origins"] = origins;
+  }
   // Every plugin loaded (from the scenario or --plugin): what produced the
   // rows of its algorithms.
   nlohmann::ordered_json plugins = nlohmann::ordered_json::array();
