@@ -8,6 +8,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_executable(sarbench_tests
+  areas/test_search_areas.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp
@@ -32,6 +33,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 # scenarios/schema.json and the C++ validator agree.
 # Debian's python3 (with python3-jsonschema from .ci/setup), not a pyenv one.
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+# Coverage figures on random polygons with holes and no-fly zones agree
+# with shapely (GEOS), an independent implementation.
+add_test(NAME areas_shapely_cross_check
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/areas/shapely_check.py $<TARGET_FILE:sarbench>)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.

@@ -25,6 +25,11 @@ done
   --set '/experiments/0/patterns=[{"name": "sector_search", "params": {"sectors": 6}}]' >/dev/null 2>&1
 "$sarbench" plot coverage "$tmp/sector" --trial 0 --out "$here/coverage_sector_search.svg"
 echo "$here/coverage_sector_search.svg"
+# A geographic search area with a lake and a no-fly corridor, parallel
+# track in the best direction (area_sweep trial 48).
+"$sarbench" run "$root/scenarios/area_sweep.json" --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1
+"$sarbench" plot coverage "$tmp/area" --trial 48 --out "$here/coverage_zurich_best.svg"
+echo "$here/coverage_zurich_best.svg"
 # The first successful trial of our RRT (goal bias 0.05): a tree worth looking at.
 trial=$(awk -F, '$5 == "rrt" && $12 == "ok" { print $2; exit }' "$tmp/rrt/results.csv")
 "$sarbench" plot reach "$tmp/rrt" --trial "$trial" --out "$here/reach_rrt_tree.svg"

@@ -43,14 +43,17 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const Box2 box = t.region.bounds();
   const double L = box.width(), B = box.height();
 
-  const std::string title = t.algorithm + ", region " + t.region_name + " (" + exact_number(L) + " m x " +
-                            exact_number(B) + " m), sweep width " + exact_number(t.sweep_width_m) + " m, trial " +
-                            std::to_string(trial);
+  // A rectangle's sides exactly; another area's bounding box to the metre.
+  const bool rect = t.region.as_rectangle().has_value();
+  const std::string size_text = rect ? exact_number(L) + " m x " + exact_number(B) + " m"
+                                     : fixed_number(L, 0) + " m x " + fixed_number(B, 0) + " m box";
+  const std::string title = t.algorithm + ", region " + t.region_name + " (" + size_text + "), sweep width " +
+                            exact_number(t.sweep_width_m) + " m, trial " + std::to_string(trial);
   SvgDocument svg(size.width, size.height, title);
   draw_title(svg, title);
   std::size_t turns = 0;
   for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
-  const std::vector<LegendEntry> legend = {
+  std::vector<LegendEntry> legend = {
       {LegendEntry::Symbol::line, "path (" + std::to_string(path.size()) + " waypoints)", kPathColor},
       {LegendEntry::Symbol::arrow, "direction", kPathColor},
       {LegendEntry::Symbol::dot, "turn (" + std::to_string(turns) + ")", kTurnColor},
@@ -58,6 +61,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       {LegendEntry::Symbol::box, "home " + set.cell(row, "home"), kHomeColor},
       {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
       {LegendEntry::Symbol::box, "region", "#eef3f8"}};
+  if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
   const double legend_w = legend_width(legend);
   const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
   const double pad = 0.08 * std::max(L, B);
@@ -75,6 +79,16 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       std::vector<Point2> hole;
       for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
       svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+    }
+  }
+  // No-fly zones, hatched.
+  if (!t.no_fly.empty()) {
+    svg.raw(R"svg(<defs><pattern id="nofly" patternUnits="userSpaceOnUse" width="8" height="8" patternTransform="rotate(45)">)svg"
+            R"svg(<line x1="0" y1="0" x2="0" y2="8" stroke="#CC0000" stroke-width="2"/></pattern></defs>)svg");
+    for (const Ring& z : t.no_fly) {
+      std::vector<Point2> zone;
+      for (const Vec2& p : z) zone.push_back({xs(p.x), ys(p.y)});
+      svg.polygon(zone, R"svg(fill="url(#nofly)" fill-opacity="0.6" stroke="#CC0000" stroke-width="1.5")svg");
     }
   }
   std::vector<Point2> px;
@@ -112,6 +126,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       "mission " + display_number(set.number(row, "mission_time_s").value_or(NAN), "mission_time_s") + " s",
       "return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s"};
   std::vector<std::string> extra = stats;
+  if (!t.origin.empty()) extra.push_back(t.origin);
   if (const auto c = set.number(row, "coverage_ratio")) extra.push_back("coverage " + fixed_number(*c * 100.0, 2) + " %");
   for (std::size_t i = 0; i < extra.size(); ++i)
     svg.text(size.width - 10, area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i),
