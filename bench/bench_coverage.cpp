@@ -6,6 +6,10 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
+#include "core/random/rng.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 using namespace sarbench;
 
@@ -51,3 +55,53 @@ const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
 BENCHMARK(BM_ThesisRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
+
+namespace {
+
+// A 1000-vertex star-shaped polygon (r 2-3 km) with 10 square holes.
+SearchArea big_area() {
+  Rng rng(5);
+  Ring outer;
+  for (int i = 0; i < 1000; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 1000.0, r = rng.uniform(2000.0, 3000.0);
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  std::vector<Ring> holes;
+  for (int k = 0; k < 10; ++k) {
+    const double a = 2.0 * 3.141592653589793 * k / 10.0, cx = 1000.0 * std::cos(a), cy = 1000.0 * std::sin(a);
+    holes.push_back({{cx - 60, cy - 60}, {cx + 60, cy - 60}, {cx + 60, cy + 60}, {cx - 60, cy + 60}});
+  }
+  return SearchArea::plain(Region(outer, holes));
+}
+
+// Issue target: the best of 180 directions for a parallel track over that
+// area, each timed by the kinematic model, < 50 ms.
+void BM_BestDirection(benchmark::State& state) {
+  const SearchArea area = big_area();
+  const auto pattern = find_pattern("parallel_line")->make({});
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
+  const double sw = static_cast<double>(state.range(0));
+  for (auto _ : state) {
+    double best = 1e300;
+    for (int deg = 0; deg < 180; ++deg) {
+      const Waypoints w = pattern->plan({area, sw, 40, static_cast<double>(deg), std::nullopt});
+      best = std::min(best, time_mission({0, 0}, w, 10, profile).flight_time_s);
+    }
+    benchmark::DoNotOptimize(best);
+  }
+  state.SetLabel("180 directions, sweep " + std::to_string(state.range(0)) + " m");
+}
+
+// Issue target: the coverage figures of a 10^4-waypoint path, < 20 ms.
+void BM_CoverageFigures10k(benchmark::State& state) {
+  const SearchArea area = big_area();
+  Waypoints w = find_pattern("parallel_line")->make({})->plan({area, 1.2, 40, 30.0, std::nullopt});
+  w.resize(std::min<std::size_t>(w.size(), 10000));
+  for (auto _ : state) benchmark::DoNotOptimize(coverage_figures(area, w, 1.2));
+  state.counters["waypoints"] = static_cast<double>(w.size());
+}
+
+}  // namespace
+
+BENCHMARK(BM_BestDirection)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CoverageFigures10k)->Unit(benchmark::kMillisecond);

@@ -143,7 +143,6 @@ std::string ring_problem(const Ring& ring) {
     if (r.empty() || !(r.back() == p)) r.push_back(p);
   while (r.size() > 1 && r.front() == r.back()) r.pop_back();
   if (r.size() < 3) return "needs at least three distinct vertices";
-  if (!(std::abs(signed_area(r)) > 0.0)) return "has zero area";
   const std::size_t n = r.size();
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
@@ -151,6 +150,7 @@ std::string ring_problem(const Ring& ring) {
       if (segments_meet(r[i], r[(i + 1) % n], r[j], r[(j + 1) % n]))
         return "is self-intersecting (edges " + std::to_string(i) + " and " + std::to_string(j) + " meet)";
     }
+  if (!(std::abs(signed_area(r)) > 0.0)) return "has zero area";
   return "";
 }
 
