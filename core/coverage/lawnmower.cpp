@@ -45,6 +45,9 @@ class Lawnmower final : public CoveragePattern {
       std::erase_if(tracks, [](const auto& t) { return t.empty(); });
     }
     if (tracks.empty()) throw std::invalid_argument("no track fits the area at this sweep width");
+    // One convex part: every track is one swath, one cell (the thesis case).
+    const bool convex_box = request.area.searchable.size() == 1 && request.area.searchable.front().as_rectangle();
+    if (convex_box && request.area.keep_out.empty()) return boustrophedon_route(tracks, request.altitude);
     const Waypoints path = cell_route(boustrophedon_cells(tracks, frame), request.altitude);
     return route_around(path, request.area.keep_out);
   }

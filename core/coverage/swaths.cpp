@@ -64,6 +64,8 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
     }
   std::vector<std::vector<Swath>> tracks;
   std::vector<double> u, extra;
+  const bool straight_box = parts.size() == 1 && parts.front().as_rectangle() &&
+                            ((f.along.x == 0.0 || f.along.y == 0.0) && (f.across.x == 0.0 || f.across.y == 0.0));
   auto all_crossings = [&](double v, std::vector<double>& out) {
     for (const Region& part : parts) {
       crossings(part.outer(), f, v, out);
@@ -80,6 +82,9 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
     // vertices inside it. A leg is extended to cover them, never past the
     // neighbouring crossing of its centre line.
     extra.clear();
+    // An axis-aligned rectangle swept along its sides has no boundary to
+    // reach beyond the centre line's crossings: skip the search.
+    if (!straight_box) {
     all_crossings(v - sw / 2.0, extra);
     all_crossings(v + sw / 2.0, extra);
     for (const Region& part : parts) {
@@ -89,6 +94,7 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
       };
       vertices(part.outer());
       for (const Ring& h : part.holes()) vertices(h);
+    }
     }
     std::vector<Swath> track;
     for (std::size_t k = 0; k + 1 < u.size(); k += 2) {

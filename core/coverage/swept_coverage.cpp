@@ -25,38 +25,82 @@ std::array<Vec2, 4> footprint(Vec2 a, Vec2 b, double half) {
 }
 
 // Areas covered at least once and at least twice by axis-aligned
-// rectangles: a sweep over x slabs, counting the rectangles over each y.
-std::pair<double, double> union_and_overlap_area(const std::vector<Rect>& rects) {
-  std::vector<double> xs;
-  xs.reserve(rects.size() * 2);
-  for (const Rect& r : rects) {
-    xs.push_back(r.x0);
-    xs.push_back(r.x1);
+// rectangles: a sweep along x over the rectangles' edges with a segment
+// tree over the (compressed) y coordinates that keeps, per node, how many
+// rectangles cover it whole and the length covered once and twice below
+// it. O(n log n) whatever the pattern's shape.
+class CoverTree {
+ public:
+  explicit CoverTree(std::vector<double> ys) : ys_(std::move(ys)), n_(ys_.size() - 1), node_(4 * n_ + 4) {}
+  void add(double y0, double y1, int delta) {
+    const auto lo = static_cast<std::size_t>(std::lower_bound(ys_.begin(), ys_.end(), y0) - ys_.begin());
+    const auto hi = static_cast<std::size_t>(std::lower_bound(ys_.begin(), ys_.end(), y1) - ys_.begin());
+    if (lo < hi) update(1, 0, n_, lo, hi, delta);
   }
-  std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  std::vector<std::pair<double, int>> events;
-  double once = 0.0, twice = 0.0;
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    const double xa = xs[i], xb = xs[i + 1];
-    events.clear();
-    for (const Rect& r : rects)
-      if (r.x0 <= xa && r.x1 >= xb) {
-        events.emplace_back(r.y0, +1);
-        events.emplace_back(r.y1, -1);
-      }
-    if (events.empty()) continue;
-    std::sort(events.begin(), events.end());
+  double once() const { return node_[1].len1; }
+  double twice() const { return node_[1].len2; }
+
+ private:
+  struct Node {
+    int count = 0;
     double len1 = 0.0, len2 = 0.0;
-    int depth = 0;
-    for (std::size_t k = 0; k + 1 < events.size(); ++k) {
-      depth += events[k].second;
-      const double dy = events[k + 1].first - events[k].first;
-      if (depth >= 1) len1 += dy;
-      if (depth >= 2) len2 += dy;
+  };
+  void update(std::size_t v, std::size_t l, std::size_t r, std::size_t lo, std::size_t hi, int delta) {
+    if (hi <= l || r <= lo) return;
+    if (lo <= l && r <= hi) {
+      node_[v].count += delta;
+    } else {
+      const std::size_t m = (l + r) / 2;
+      update(2 * v, l, m, lo, hi, delta);
+      update(2 * v + 1, m, r, lo, hi, delta);
     }
-    once += len1 * (xb - xa);
-    twice += len2 * (xb - xa);
+    pull(v, l, r);
+  }
+  void pull(std::size_t v, std::size_t l, std::size_t r) {
+    Node& x = node_[v];
+    const double full = ys_[r] - ys_[l];
+    const bool leaf = r - l == 1;
+    const double below1 = leaf ? 0.0 : node_[2 * v].len1 + node_[2 * v + 1].len1;
+    const double below2 = leaf ? 0.0 : node_[2 * v].len2 + node_[2 * v + 1].len2;
+    if (x.count >= 2) x.len1 = x.len2 = full;
+    else if (x.count == 1) x.len1 = full, x.len2 = below1;
+    else x.len1 = below1, x.len2 = below2;
+  }
+  std::vector<double> ys_;
+  std::size_t n_;
+  std::vector<Node> node_;
+};
+
+std::pair<double, double> union_and_overlap_area(const std::vector<Rect>& rects) {
+  if (rects.empty()) return {0.0, 0.0};
+  std::vector<double> ys;
+  ys.reserve(rects.size() * 2);
+  struct Event {
+    double x;
+    int delta;
+    double y0, y1;
+  };
+  std::vector<Event> events;
+  events.reserve(rects.size() * 2);
+  for (const Rect& r : rects) {
+    ys.push_back(r.y0);
+    ys.push_back(r.y1);
+    events.push_back({r.x0, +1, r.y0, r.y1});
+    events.push_back({r.x1, -1, r.y0, r.y1});
+  }
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  if (ys.size() < 2) return {0.0, 0.0};
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.x < b.x; });
+  CoverTree tree(std::move(ys));
+  double once = 0.0, twice = 0.0;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (i > 0) {
+      const double dx = events[i].x - events[i - 1].x;
+      once += tree.once() * dx;
+      twice += tree.twice() * dx;
+    }
+    tree.add(events[i].y0, events[i].y1, events[i].delta);
   }
   return {once, twice};
 }
