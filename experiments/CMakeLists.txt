@@ -30,9 +30,14 @@ add_library(sarbench_experiments STATIC
 sarbench_expose_headers(sarbench_experiments experiments)
 target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
                                                   Threads::Threads ${CMAKE_DL_LIBS})
-# GDAL/OGR reads GIS files (areas, no-fly zones); only areas/vector_file.cpp
-# includes it.
+# GDAL/OGR reads GIS files (areas, no-fly zones) in a module of its own,
+# opened on the first file read (areas/vector_file.cpp): GDAL's hundred
+# libraries are not loaded by runs that read none, nor by worker processes.
 find_package(GDAL CONFIG REQUIRED)
-target_link_libraries(sarbench_experiments PRIVATE GDAL::GDAL)
+add_library(sarbench_gis MODULE areas/ogr_reader.cpp)
+target_link_libraries(sarbench_gis PRIVATE GDAL::GDAL sarbench_warnings)
+target_include_directories(sarbench_gis PRIVATE ${CMAKE_SOURCE_DIR})
+set_target_properties(sarbench_gis PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} PREFIX "lib")
+add_dependencies(sarbench_experiments sarbench_gis)
 target_compile_definitions(sarbench_experiments PRIVATE
   SARBENCH_VERSION="${PROJECT_VERSION}" SARBENCH_GIT_COMMIT="${SARBENCH_GIT_COMMIT}")

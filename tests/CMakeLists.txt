@@ -102,3 +102,7 @@ add_test(NAME layering_forbidden_includes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
 # Install rules, CMake package, plugins, .deb.
 include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+
+# These drive cmake on the build tree itself (building probe targets,
+# installing, packaging): never at the same time.
+set_tests_properties(layering_forbidden_includes install_and_plugin deb_package PROPERTIES RESOURCE_LOCK build_tree)

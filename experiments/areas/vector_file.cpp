@@ -1,9 +1,10 @@
 #include "experiments/areas/vector_file.hpp"
 
-#include <gdal/ogrsf_frmts.h>
+#include <dlfcn.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
-#include <memory>
 #include <mutex>
 #include <stdexcept>
 
@@ -11,74 +12,47 @@ namespace sarbench {
 
 namespace {
 
-struct DatasetCloser {
-  void operator()(GDALDataset* d) const { GDALClose(d); }
-};
+using ReadFn = int (*)(const char*, std::vector<VectorFeature>*, std::string*);
 
-void read_rings(const OGRPolygon& poly, OGRCoordinateTransformation* to_wgs84, VectorFeature& f) {
-  auto ring_points = [&](const OGRLinearRing* ring) {
-    std::vector<GeoPoint> out;
-    const int n = ring->getNumPoints();
-    for (int i = 0; i < n; ++i) {
-      double x = ring->getX(i), y = ring->getY(i);
-      if (to_wgs84 && !to_wgs84->Transform(1, &x, &y)) throw std::runtime_error("cannot transform a vertex to WGS84");
-      out.push_back({y, x, 0.0});  // traditional GIS order: x = longitude
+// libsarbench_gis.so beside the executable (build tree) or in ../lib
+// (installed); SARBENCH_GIS_MODULE overrides.
+ReadFn gis_reader() {
+  static std::once_flag once;
+  static ReadFn fn = nullptr;
+  static std::string failure;
+  std::call_once(once, [] {
+    std::vector<std::string> candidates;
+    if (const char* env = std::getenv("SARBENCH_GIS_MODULE")) candidates.push_back(env);
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      candidates.push_back((exe.parent_path() / "libsarbench_gis.so").string());
+      candidates.push_back((exe.parent_path().parent_path() / "lib" / "libsarbench_gis.so").string());
     }
-    if (out.size() > 1 && out.front().lat_deg == out.back().lat_deg && out.front().lon_deg == out.back().lon_deg)
-      out.pop_back();  // files close their rings; ours are open
-    return out;
-  };
-  f.rings.push_back(ring_points(poly.getExteriorRing()));
-  for (int i = 0; i < poly.getNumInteriorRings(); ++i) f.rings.push_back(ring_points(poly.getInteriorRing(i)));
+    candidates.push_back("libsarbench_gis.so");  // the loader's search path
+    for (const std::string& c : candidates) {
+      void* handle = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        failure = ::dlerror();
+        continue;
+      }
+      fn = reinterpret_cast<ReadFn>(::dlsym(handle, "sarbench_gis_read"));
+      if (fn) return;
+      failure = c + " has no sarbench_gis_read";
+    }
+  });
+  if (!fn) throw std::runtime_error("cannot load the GIS reader (libsarbench_gis.so): " + failure);
+  return fn;
 }
 
 }  // namespace
 
 std::vector<VectorFeature> read_vector_file(const std::string& path) {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error("no such file " + path);
-  std::unique_ptr<GDALDataset, DatasetCloser> ds(
-      static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) throw std::runtime_error("GDAL cannot read " + path + " as a vector file: " + CPLGetLastErrorMsg());
-  OGRSpatialReference wgs84;
-  wgs84.importFromEPSG(4326);
-  wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   std::vector<VectorFeature> out;
-  for (OGRLayer* layer : ds->GetLayers()) {
-    std::unique_ptr<OGRCoordinateTransformation> to_wgs84;
-    if (const OGRSpatialReference* srs = layer->GetSpatialRef()) {
-      OGRSpatialReference source(*srs);
-      source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-      if (!source.IsSame(&wgs84)) {
-        to_wgs84.reset(OGRCreateCoordinateTransformation(&source, &wgs84));
-        if (!to_wgs84) throw std::runtime_error(path + ": cannot transform its CRS to WGS84");
-      }
-    }
-    layer->ResetReading();
-    for (auto& feature : *layer) {
-      VectorFeature f;
-      f.index = out.size();
-      for (int i = 0; i < feature->GetFieldCount(); ++i) {
-        const std::string key = feature->GetFieldDefnRef(i)->GetNameRef();
-        if (feature->IsFieldSetAndNotNull(i)) f.fields[key] = feature->GetFieldAsString(i);
-      }
-      for (const char* key : {"name", "Name", "NAME"})
-        if (f.fields.count(key)) {
-          f.name = f.fields[key];
-          break;
-        }
-      const OGRGeometry* g = feature->GetGeometryRef();
-      f.geometry_type = g ? OGRGeometryTypeToName(g->getGeometryType()) : "none";
-      if (g && wkbFlatten(g->getGeometryType()) == wkbPolygon) {
-        read_rings(*g->toPolygon(), to_wgs84.get(), f);
-      } else if (g && wkbFlatten(g->getGeometryType()) == wkbMultiPolygon && g->toMultiPolygon()->getNumGeometries() == 1) {
-        read_rings(*g->toMultiPolygon()->getGeometryRef(0), to_wgs84.get(), f);
-      }
-      out.push_back(std::move(f));
-    }
-  }
+  std::string error;
+  if (gis_reader()(path.c_str(), &out, &error) != 0) throw std::runtime_error(error);
   return out;
 }
 
