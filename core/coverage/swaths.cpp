@@ -66,6 +66,20 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
   std::vector<double> u, extra;
   const bool straight_box = parts.size() == 1 && parts.front().as_rectangle() &&
                             ((f.along.x == 0.0 || f.along.y == 0.0) && (f.across.x == 0.0 || f.across.y == 0.0));
+  if (straight_box && f.along.x >= 0.0 && f.along.y >= 0.0 && f.across.x >= 0.0 && f.across.y >= 0.0) {
+    // An axis-aligned rectangle swept along a side (the thesis case): every
+    // track crosses the whole rectangle, [0, extent] along it. The same
+    // swaths as the general loop below, without its crossing search.
+    const Rectangle& rect = *parts.front().as_rectangle();
+    const double extent = f.along.x > 0.0 ? rect.length_m : rect.breadth_m;
+    const double leg_start = sw / 2.0;
+    const double leg_end = extent - sw / 2.0 > leg_start ? extent - sw / 2.0 : extent / 2.0;
+    const double first = leg_end > leg_start ? leg_start : leg_end;
+    const std::vector<double> positions = track_positions(hi - lo, sw);
+    tracks.reserve(positions.size());
+    for (double t : positions) tracks.push_back({Swath{f.point(first, lo + t), f.point(leg_end, lo + t)}});
+    return tracks;
+  }
   auto all_crossings = [&](double v, std::vector<double>& out) {
     for (const Region& part : parts) {
       crossings(part.outer(), f, v, out);
