@@ -41,12 +41,8 @@ Waypoints generate_pattern(const std::string& name, const Region& region, double
 }
 
 void register_pattern(PatternEntry entry) {
-  check_registration("pattern", entry.name, entry.make != nullptr, entry.params);
-  if (const PatternEntry* e = find_pattern(entry.name))
-    throw std::invalid_argument("pattern '" + entry.name + "' is already registered" +
-                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
-  entry.plugin = registering_plugin();
-  registry().push_back(std::move(entry));
+  const bool has_factory = entry.make != nullptr;
+  append_registration(registry(), std::move(entry), "pattern", has_factory);
 }
 
 }  // namespace sarbench

@@ -89,12 +89,8 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues
 }
 
 void register_planner(PlannerEntry entry) {
-  check_registration("planner", entry.name, entry.make != nullptr, entry.params);
-  if (const PlannerEntry* e = find_planner(entry.name))
-    throw std::invalid_argument("planner '" + entry.name + "' is already registered" +
-                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
-  entry.plugin = registering_plugin();
-  registry().push_back(std::move(entry));
+  const bool has_factory = entry.make != nullptr;
+  append_registration(registry(), std::move(entry), "planner", has_factory);
 }
 
 }  // namespace sarbench

@@ -1,4 +1,6 @@
 #pragma once
+#include <stdexcept>
+#include <string>
 // Writing a sarbench plugin: a shared library (CMake: add_library(mine
 // MODULE ...) linked to sarbench::core) that registers planners, coverage
 // patterns or world generators in the same registries as the built-in ones.
@@ -53,5 +55,19 @@ class PluginRegistrationScope {
 
 // The plugin being registered ("" outside a PluginRegistrationScope).
 const std::string& registering_plugin();
+
+// The registration every registry shares: checks the entry, refuses a name
+// that is already registered (saying by whom), stamps the registering
+// plugin and appends. `kind` is "planner", "pattern" or "generator".
+template <class Entries, class Entry>
+void append_registration(Entries& registry, Entry entry, const char* kind, bool has_factory) {
+  check_registration(kind, entry.name, has_factory, entry.params);
+  for (const auto& e : registry)
+    if (e.name == entry.name)
+      throw std::invalid_argument(std::string(kind) + " '" + entry.name + "' is already registered" +
+                                  (e.plugin.empty() ? " (built in)" : " by plugin " + e.plugin));
+  entry.plugin = registering_plugin();
+  registry.push_back(std::move(entry));
+}
 
 }  // namespace sarbench

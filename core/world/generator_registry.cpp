@@ -85,12 +85,8 @@ const GeneratorEntry* find_generator(const std::string& name) { return find_name
 std::vector<std::string> generator_names() { return names_of(generator_entries()); }
 
 void register_generator(GeneratorEntry entry) {
-  check_registration("generator", entry.name, entry.generate != nullptr, entry.params);
-  if (const GeneratorEntry* e = find_generator(entry.name))
-    throw std::invalid_argument("generator '" + entry.name + "' is already registered" +
-                                (e->plugin.empty() ? " (built in)" : " by plugin " + e->plugin));
-  entry.plugin = registering_plugin();
-  registry().push_back(std::move(entry));
+  const bool has_factory = entry.generate != nullptr;
+  append_registration(registry(), std::move(entry), "generator", has_factory);
 }
 
 }  // namespace sarbench
