@@ -2,6 +2,7 @@
 // The results.csv columns, declared once in columns.def: name, type, unit,
 // role, the schema version that added it, its OMPL run property and a
 // one-line meaning. Writers, readers and the analysis derive from this.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -26,6 +27,29 @@ inline constexpr std::size_t kColumnCount = 0
 #include "result_format/columns.def"
 #undef SARBENCH_COLUMN
     ;
+
+// Text cells live apart from the numbers (a row moves between threads
+// several times; nine strings move faster than thirty-six). A column's slot
+// among the text columns, or kColumnCount for a numeric one.
+inline constexpr std::size_t kTextColumnCount = 0
+#define SARBENCH_COLUMN(name, type, unit, role, since, ompl, meaning) +(ColumnType::type == ColumnType::text ? 1 : 0)
+#include "result_format/columns.def"
+#undef SARBENCH_COLUMN
+    ;
+namespace detail {
+inline constexpr std::array<std::size_t, kColumnCount> kTextSlots = [] {
+  constexpr ColumnType types[] = {
+#define SARBENCH_COLUMN(name, type, unit, role, since, ompl, meaning) ColumnType::type,
+#include "result_format/columns.def"
+#undef SARBENCH_COLUMN
+  };
+  std::array<std::size_t, kColumnCount> slots{};
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < kColumnCount; ++i) slots[i] = types[i] == ColumnType::text ? next++ : kColumnCount;
+  return slots;
+}();
+}  // namespace detail
+inline constexpr std::size_t text_slot(Column c) { return detail::kTextSlots[static_cast<std::size_t>(c)]; }
 
 // The newest `since` in the table: written to manifests. Readers accept any
 // version, older (fewer columns) or newer (more), and read columns by name.

@@ -19,7 +19,13 @@ void expect_type(Column c, ColumnType want) {
 void ResultRow::set_text(Column c, std::string value) {
   expect_type(c, ColumnType::text);
   cells_[index(c)].set = true;
-  texts_[index(c)] = std::move(value);
+  texts_[text_slot(c)] = std::move(value);
+}
+
+const std::string& ResultRow::text(Column c) const {
+  static const std::string empty;
+  const std::size_t slot = text_slot(c);
+  return slot < kTextColumnCount ? texts_[slot] : empty;
 }
 
 void ResultRow::set_integer(Column c, std::int64_t value) {
@@ -70,7 +76,7 @@ void ResultRow::append_csv(std::string& line) const {
     const Cell& cell = cells_[i];
     if (!cell.set) continue;
     switch (info.type) {
-      case ColumnType::text: append_csv_field(line, texts_[i]); break;
+      case ColumnType::text: append_csv_field(line, texts_[text_slot(static_cast<Column>(i))]); break;
       case ColumnType::integer: append_number(line, cell.integer); break;
       case ColumnType::count: append_number(line, cell.count); break;
       case ColumnType::real: append_number(line, cell.real); break;

@@ -25,7 +25,7 @@ class ResultRow {
 
   bool has(Column c) const { return cells_[index(c)].set; }
   // Empty string when unset.
-  const std::string& text(Column c) const { return texts_[index(c)]; }
+  const std::string& text(Column c) const;
   std::optional<std::int64_t> integer(Column c) const;
   std::uint64_t count(Column c) const;  // 0 when unset
   // Any numeric column as a double; nullopt when unset.
@@ -54,7 +54,7 @@ class ResultRow {
     Cell() : real(0.0) {}
   };
   std::array<Cell, kColumnCount> cells_{};
-  std::array<std::string, kColumnCount> texts_{};
+  std::array<std::string, kTextColumnCount> texts_{};
 };
 
 // A row read back from CSV cells, matched to the table by header name;

@@ -14,6 +14,9 @@ struct Rect {
   double x0, y0, x1, y1;
 };
 
+// Up to this many rectangles the banded pass beats the segment tree.
+constexpr std::size_t kBandedMax = 96;
+
 // The footprint of segment a-b as its four corners (counter-clockwise).
 std::array<Vec2, 4> footprint(Vec2 a, Vec2 b, double half) {
   Vec2 d = b - a;
@@ -71,8 +74,77 @@ class CoverTree {
   std::vector<Node> node_;
 };
 
-std::pair<double, double> union_and_overlap_area(const std::vector<Rect>& rects) {
+// The same two areas for a few rectangles (a pattern over a rectangle has
+// tens): bands between consecutive distinct y edges, each crossed by the
+// rectangles active in it (started below, not yet ended), kept in x0 order
+// by insertion so that a band is one linear merge. A lawnmower has two or
+// three rectangles active per band, so this is far cheaper than building
+// the segment tree. A point is covered twice when a later-starting interval
+// begins before the furthest end seen so far, so both lengths come from the
+// same pass.
+std::pair<double, double> banded_areas(std::vector<Rect>& rects) {
+  // By start, then x0: each band's newcomers arrive already in x0 order.
+  std::sort(rects.begin(), rects.end(),
+            [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
+  const std::size_t n = rects.size();
+  double ys[2 * kBandedMax];
+  std::size_t m = 0;
+  for (const Rect& r : rects) ys[m++] = r.y0, ys[m++] = r.y1;
+  std::sort(ys, ys + m);
+  m = static_cast<std::size_t>(std::unique(ys, ys + m) - ys);
+  const Rect* active[kBandedMax];
+  const Rect* staged[kBandedMax];
+  std::size_t n_active = 0, next = 0;
+  double once = 0.0, twice = 0.0;
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double lo = ys[j], hi = ys[j + 1];
+    // Every edge is a band edge: an active rectangle spans the whole band.
+    // Drop the ended ones and merge in the newcomers, both lists in x0 order.
+    const std::size_t first_new = next;
+    while (next < n && rects[next].y0 <= lo) ++next;
+    std::size_t merged = 0, a = 0, b = first_new;
+    while (a < n_active || b < next) {
+      if (a < n_active && active[a]->y1 <= lo) {
+        ++a;
+      } else if (b < next && (a == n_active || rects[b].x0 < active[a]->x0)) {
+        staged[merged++] = &rects[b++];
+      } else {
+        staged[merged++] = active[a++];
+      }
+    }
+    std::copy(staged, staged + merged, active);
+    n_active = merged;
+    double end1 = -1e300, run1_start = 0.0, len1 = 0.0;  // the union, merged in x0 order
+    double end2 = -1e300, run2_start = 0.0, len2 = 0.0;  // the twice-covered part, the same way
+    for (std::size_t k = 0; k < n_active; ++k) {
+      const double s = active[k]->x0, e = active[k]->x1;
+      const double te = std::min(e, end1);  // covered by this one and an earlier one
+      if (te > s) {
+        if (s > end2) {
+          if (end2 > run2_start) len2 += end2 - run2_start;
+          run2_start = s, end2 = te;
+        } else if (te > end2) {
+          end2 = te;
+        }
+      }
+      if (s > end1) {
+        if (end1 > run1_start) len1 += end1 - run1_start;
+        run1_start = s, end1 = e;
+      } else if (e > end1) {
+        end1 = e;
+      }
+    }
+    if (end1 > run1_start) len1 += end1 - run1_start;
+    if (end2 > run2_start) len2 += end2 - run2_start;
+    once += len1 * (hi - lo);
+    twice += len2 * (hi - lo);
+  }
+  return {once, twice};
+}
+
+std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   if (rects.empty()) return {0.0, 0.0};
+  if (rects.size() <= kBandedMax) return banded_areas(rects);
   std::vector<double> ys;
   ys.reserve(rects.size() * 2);
   struct Event {
@@ -216,31 +288,41 @@ CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, 
   f.area_m2 = area.searchable_area_m2;
   if (path.empty() || !(sw > 0.0) || !(f.area_m2 > 0.0)) return f;
   const double half = sw / 2.0;
-  std::vector<std::pair<Vec2, Vec2>> segments;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (!(xy(path[i - 1]) == xy(path[i]))) segments.emplace_back(xy(path[i - 1]), xy(path[i]));
-  if (segments.empty()) segments.emplace_back(xy(path[0]), xy(path[0]));
-
-  const bool axis_parallel = std::all_of(segments.begin(), segments.end(), [](const auto& s) {
-    return s.first.x == s.second.x || s.first.y == s.second.y;
-  });
   double once = 0.0, twice = 0.0;
-  if (area.searchable.size() == 1 && area.searchable.front().as_rectangle() && axis_parallel) {
-    // Axis-aligned footprints clipped to the rectangle: the union of
-    // rectangles is a sweep, far cheaper than general polygon operations.
+  // Axis-aligned footprints clipped to a rectangle (every pattern over an
+  // axis-aligned rectangle): a union of rectangles, far cheaper than the
+  // general integration. Built straight from the path, stopping at the
+  // first oblique leg.
+  bool done = false;
+  if (area.searchable.size() == 1 && area.searchable.front().as_rectangle()) {
     const Rectangle& box = *area.searchable.front().as_rectangle();
     std::vector<Rect> rects;
-    rects.reserve(segments.size());
-    for (const auto& [a, b] : segments) {
-      Rect r{std::min(a.x, b.x) - half, std::min(a.y, b.y) - half, std::max(a.x, b.x) + half, std::max(a.y, b.y) + half};
-      r = {std::max(r.x0, 0.0), std::max(r.y0, 0.0), std::min(r.x1, box.length_m), std::min(r.y1, box.breadth_m)};
+    rects.reserve(path.size());
+    bool axis_parallel = true, moved = false;
+    auto add = [&](Vec2 a, Vec2 b) {
+      const Rect r{std::max(std::min(a.x, b.x) - half, 0.0), std::max(std::min(a.y, b.y) - half, 0.0),
+                   std::min(std::max(a.x, b.x) + half, box.length_m), std::min(std::max(a.y, b.y) + half, box.breadth_m)};
       if (r.x1 > r.x0 && r.y1 > r.y0) rects.push_back(r);
+    };
+    for (std::size_t i = 1; i < path.size() && axis_parallel; ++i) {
+      const Vec2 a = xy(path[i - 1]), b = xy(path[i]);
+      if (a == b) continue;
+      moved = true;
+      if (a.x != b.x && a.y != b.y) axis_parallel = false;
+      else add(a, b);
     }
-    std::tie(once, twice) = union_and_overlap_area(rects);
-  } else {
+    if (axis_parallel) {
+      if (!moved) add(xy(path[0]), xy(path[0]));
+      std::tie(once, twice) = union_and_overlap_area(rects);
+      done = true;
+    }
+  }
+  if (!done) {
     std::vector<std::array<Vec2, 4>> feet;
-    feet.reserve(segments.size());
-    for (const auto& [a, b] : segments) feet.push_back(footprint(a, b, half));
+    feet.reserve(path.size());
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(footprint(xy(path[i - 1]), xy(path[i]), half));
+    if (feet.empty()) feet.push_back(footprint(xy(path[0]), xy(path[0]), half));
     std::vector<const Ring*> rings;
     for (const Region& r : area.searchable) {
       rings.push_back(&r.outer());

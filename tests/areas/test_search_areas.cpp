@@ -113,6 +113,32 @@ TEST_CASE("coverage figures: exact on hand-made cases", "[areas]") {
   CHECK(f.overlap_ratio < f.coverage_ratio);
 }
 
+TEST_CASE("coverage figures: the rectangle fast paths agree with the general integration", "[areas]") {
+  // Axis-parallel paths on a grid (many coincident footprint edges, as
+  // neighbouring tracks have), short ones taking the banded pass and long
+  // ones the segment tree, against the same rectangle given as a general
+  // polygon (slab integration).
+  const SearchArea rect = SearchArea::plain(Region::rectangle({200, 120}));
+  const SearchArea poly = SearchArea::plain(Region({{0, 0}, {200, 0}, {200, 120}, {100, 120}, {0, 120}}));
+  Rng rng(7);
+  for (int n : {1, 2, 5, 20, 60, 95, 97, 150, 260}) {
+    Waypoints w{{rng.below(21) * 10.0, rng.below(13) * 10.0, 5}};
+    for (int k = 0; k < n; ++k) {
+      Vec3 p = w.back();
+      if (rng.below(2) == 0) p.x = rng.below(21) * 10.0;
+      else p.y = rng.below(13) * 10.0;
+      w.push_back(p);
+    }
+    for (double sw : {10.0, 15.0}) {
+      INFO(n << " legs, sweep " << sw);
+      const CoverageFigures a = coverage_figures(rect, w, sw), b = coverage_figures(poly, w, sw);
+      CHECK(a.covered_area_m2 == Approx(b.covered_area_m2).epsilon(1e-9));
+      CHECK(a.overlap_ratio == Approx(b.overlap_ratio).epsilon(1e-9).margin(1e-12));
+      CHECK(a.coverage_ratio > 0.0);
+    }
+  }
+}
+
 TEST_CASE("the Fields2Cover field loads with its geodesic area", "[areas][gis]") {
   const std::vector<VectorFeature> features = read_vector_file(SARBENCH_SOURCE_DIR "/scenarios/areas/f2c_test_field.geojson");
   REQUIRE(features.size() == 1);
