@@ -58,12 +58,19 @@ BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicr
 
 namespace {
 
-// A 1000-vertex star-shaped polygon (r 2-3 km) with 10 square holes.
-SearchArea big_area() {
+// A 1000-vertex search area (r 2-3 km) with 10 square holes. The outline
+// is the kind a GIS file holds: a boundary that winds smoothly, digitised
+// with small wiggles (+-10 m). `spiky` makes it a star whose every vertex
+// lies at a random radius, a thousand spikes 15 m wide and up to 1 km
+// deep: a stress case (each spike is its own boustrophedon cell), not a
+// search area.
+SearchArea big_area(bool spiky = false) {
   Rng rng(5);
   Ring outer;
   for (int i = 0; i < 1000; ++i) {
-    const double a = 2.0 * 3.141592653589793 * i / 1000.0, r = rng.uniform(2000.0, 3000.0);
+    const double a = 2.0 * 3.141592653589793 * i / 1000.0;
+    const double r = spiky ? rng.uniform(2000.0, 3000.0)
+                           : 2500.0 + 300.0 * std::sin(3.0 * a) + 150.0 * std::cos(7.0 * a + 1.0) + rng.uniform(-10.0, 10.0);
     outer.push_back({r * std::cos(a), r * std::sin(a)});
   }
   std::vector<Ring> holes;
@@ -77,7 +84,7 @@ SearchArea big_area() {
 // Issue target: the best of 180 directions for a parallel track over that
 // area, each timed by the kinematic model, < 50 ms.
 void BM_BestDirection(benchmark::State& state) {
-  const SearchArea area = big_area();
+  const SearchArea area = big_area(state.range(1) != 0);
   const auto pattern = find_pattern("parallel_line")->make({});
   const VehicleProfile profile = *find_profile("px4_iris_sitl");
   const double sw = static_cast<double>(state.range(0));
@@ -89,7 +96,8 @@ void BM_BestDirection(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(best);
   }
-  state.SetLabel("180 directions, sweep " + std::to_string(state.range(0)) + " m");
+  state.SetLabel(std::string(state.range(1) ? "spiky star" : "search area") + ", 180 directions, sweep " +
+                 std::to_string(state.range(0)) + " m");
 }
 
 // Issue target: the coverage figures of a 10^4-waypoint path, < 20 ms.
@@ -103,5 +111,5 @@ void BM_CoverageFigures10k(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_BestDirection)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BestDirection)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageFigures10k)->Unit(benchmark::kMillisecond);

@@ -37,17 +37,74 @@ TrackFrame TrackFrame::at_angle(double degrees) {
 
 namespace {
 
-// Along-coordinates where the line across == v crosses the ring's edges.
-// Half-open edge spans count a vertex once.
-void crossings(const Ring& ring, const TrackFrame& f, double v, std::vector<double>& out) {
-  for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-    const Vec2 a = ring[i], b = ring[(i + 1) % n];
-    const double av = dot(a, f.across), bv = dot(b, f.across);
-    if (av == bv || v < std::min(av, bv) || v >= std::max(av, bv)) continue;
-    const double au = dot(a, f.along), bu = dot(b, f.along);
-    out.push_back(au + (v - av) * (bu - au) / (bv - av));
+// The boundary edges projected into the track frame, for a sweep across
+// the tracks: edges sorted by their lower across-coordinate become active
+// as the query line passes it and expire past the upper one, so each line
+// tests only the few edges that span it, not all of them (a 1000-vertex
+// area has a thousand edges and a line crosses a handful).
+// The boundary projected into the track frame once: edges sorted by their
+// lower across-coordinate, vertices by across.
+struct FrameEdges {
+  struct Edge {
+    double lo, hi, av, bv, au, bu;
+  };
+  std::vector<Edge> edges;
+  std::vector<std::pair<double, double>> vertices;  // (across, along), sorted
+
+  FrameEdges(const std::vector<Region>& parts, const TrackFrame& f) {
+    auto add_ring = [&](const Ring& ring) {
+      for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 a = ring[i], b = ring[(i + 1) % n];
+        const double av = dot(a, f.across), bv = dot(b, f.across);
+        if (av == bv) continue;  // parallel to the tracks: never crossed
+        edges.push_back({std::min(av, bv), std::max(av, bv), av, bv, dot(a, f.along), dot(b, f.along)});
+      }
+      for (const Vec2& p : ring) vertices.push_back({dot(p, f.across), dot(p, f.along)});
+    };
+    for (const Region& part : parts) {
+      add_ring(part.outer());
+      for (const Ring& h : part.holes()) add_ring(h);
+    }
+    std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.lo < b.lo; });
+    std::sort(vertices.begin(), vertices.end());
   }
-}
+
+  // Along-coordinates of the vertices strictly within (lo, hi) across.
+  void vertices_between(double lo, double hi, std::vector<double>& out) const {
+    auto it = std::upper_bound(vertices.begin(), vertices.end(), std::pair{lo, 1e300});
+    for (; it != vertices.end() && it->first < hi; ++it) out.push_back(it->second);
+  }
+};
+
+// A sweep of lines across the tracks over those edges: an edge becomes
+// active as the line passes its lower end and expires past the upper one,
+// so each line tests only the few edges that span it, not all of them (a
+// 1000-vertex area has a thousand edges and a line crosses a handful).
+class EdgeSweep {
+ public:
+  explicit EdgeSweep(const FrameEdges& edges) : edges_(edges.edges) {}
+
+  // Along-coordinates where the line across == v crosses the boundary.
+  // Lines must come in nondecreasing v. Half-open spans [lo, hi) count a
+  // vertex once.
+  void crossings(double v, std::vector<double>& out) {
+    while (next_ < edges_.size() && edges_[next_].lo <= v) active_.push_back(next_++);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < active_.size(); ++k) {
+      const FrameEdges::Edge& e = edges_[active_[k]];
+      if (e.hi <= v) continue;  // expired for this and every later line
+      active_[kept++] = active_[k];
+      if (v < e.lo) continue;
+      out.push_back(e.au + (v - e.av) * (e.bu - e.au) / (e.bv - e.av));
+    }
+    active_.resize(kept);
+  }
+
+ private:
+  const std::vector<FrameEdges::Edge>& edges_;
+  std::vector<std::size_t> active_;
+  std::size_t next_ = 0;
+};
 
 }  // namespace
 
@@ -80,16 +137,14 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
     for (double t : positions) tracks.push_back({Swath{f.point(first, lo + t), f.point(leg_end, lo + t)}});
     return tracks;
   }
-  auto all_crossings = [&](double v, std::vector<double>& out) {
-    for (const Region& part : parts) {
-      crossings(part.outer(), f, v, out);
-      for (const Ring& h : part.holes()) crossings(h, f, v, out);
-    }
-  };
+  // Three sweeps: the track centre lines and the two edges of each track's
+  // band, every one in increasing order across.
+  const FrameEdges boundary(parts, f);
+  EdgeSweep centre(boundary), below(boundary), above(boundary);
   for (double t : track_positions(hi - lo, sw)) {
     const double v = lo + t;
     u.clear();
-    all_crossings(v, u);
+    centre.crossings(v, u);
     std::sort(u.begin(), u.end());
     // Where the boundary reaches within the track's band (the footprint's
     // width), beyond its centre line: crossings of the band's edges and the
@@ -99,25 +154,20 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
     // An axis-aligned rectangle swept along its sides has no boundary to
     // reach beyond the centre line's crossings: skip the search.
     if (!straight_box) {
-    all_crossings(v - sw / 2.0, extra);
-    all_crossings(v + sw / 2.0, extra);
-    for (const Region& part : parts) {
-      auto vertices = [&](const Ring& ring) {
-        for (const Vec2& p : ring)
-          if (std::abs(dot(p, f.across) - v) < sw / 2.0) extra.push_back(dot(p, f.along));
-      };
-      vertices(part.outer());
-      for (const Ring& h : part.holes()) vertices(h);
+      below.crossings(v - sw / 2.0, extra);
+      above.crossings(v + sw / 2.0, extra);
+      boundary.vertices_between(v - sw / 2.0, v + sw / 2.0, extra);
     }
-    }
+    std::sort(extra.begin(), extra.end());
     std::vector<Swath> track;
     for (std::size_t k = 0; k + 1 < u.size(); k += 2) {
       double a = u[k], b = u[k + 1];
       const double before = k > 0 ? u[k - 1] : -1e300, after = k + 2 < u.size() ? u[k + 2] : 1e300;
-      for (double x : extra) {
-        if (x < a && x > before) a = x;
-        if (x > b && x < after) b = x;
-      }
+      // The furthest reach before the neighbouring crossings: the first
+      // extra point past `before` and the last one short of `after`.
+      if (auto it = std::upper_bound(extra.begin(), extra.end(), before); it != extra.end() && *it < a) a = *it;
+      if (auto it = std::lower_bound(extra.begin(), extra.end(), after); it != extra.begin() && *(it - 1) > b)
+        b = *(it - 1);
       const double leg_start = a + sw / 2.0;
       const double leg_end = b - sw / 2.0 > leg_start ? b - sw / 2.0 : (a + b) / 2.0;
       const double first = leg_end > leg_start ? leg_start : leg_end;
@@ -130,29 +180,42 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
 
 std::vector<std::vector<Swath>> boustrophedon_cells(const std::vector<std::vector<Swath>>& tracks,
                                                     const TrackFrame& f) {
+  // A swath continues the cell of a swath of the previous track when each
+  // overlaps the other and nothing else along the legs (no split or merge
+  // between the two tracks: the decomposition's critical points are where
+  // that fails). Both tracks are in order along, so the overlaps are found
+  // by a merge.
   std::vector<std::vector<Swath>> cells;
-  std::vector<std::size_t> open;  // cells continued by the previous track, one per swath
+  std::vector<std::size_t> open;  // the cell of each swath of the previous track
+  const std::vector<Swath>* prev = nullptr;
+  std::vector<int> prev_hits, hits;
+  std::vector<std::size_t> partner;
   for (const std::vector<Swath>& track : tracks) {
-    std::vector<std::size_t> next;
-    const bool same_count = track.size() == open.size();
-    for (std::size_t k = 0; k < track.size(); ++k) {
-      const Swath& s = track[k];
-      bool continued = false;
-      if (same_count) {
-        const Swath& prev = cells[open[k]].back();
-        const double a0 = dot(s.start, f.along), a1 = dot(s.end, f.along);
-        const double b0 = dot(prev.start, f.along), b1 = dot(prev.end, f.along);
-        continued = a0 <= b1 && b0 <= a1;  // the legs overlap along the track
+    hits.assign(track.size(), 0);
+    partner.assign(track.size(), 0);
+    if (prev) {
+      prev_hits.assign(prev->size(), 0);
+      std::size_t i = 0, j = 0;
+      while (i < prev->size() && j < track.size()) {
+        const double p0 = dot((*prev)[i].start, f.along), p1 = dot((*prev)[i].end, f.along);
+        const double s0 = dot(track[j].start, f.along), s1 = dot(track[j].end, f.along);
+        if (p0 <= s1 && s0 <= p1) ++prev_hits[i], ++hits[j], partner[j] = i;
+        if (p1 < s1) ++i;
+        else ++j;
       }
-      if (continued) {
-        cells[open[k]].push_back(s);
-        next.push_back(open[k]);
+    }
+    std::vector<std::size_t> next(track.size());
+    for (std::size_t k = 0; k < track.size(); ++k) {
+      if (prev && hits[k] == 1 && prev_hits[partner[k]] == 1) {
+        cells[open[partner[k]]].push_back(track[k]);
+        next[k] = open[partner[k]];
       } else {
-        cells.push_back({s});
-        next.push_back(cells.size() - 1);
+        cells.push_back({track[k]});
+        next[k] = cells.size() - 1;
       }
     }
     open = std::move(next);
+    prev = &track;
   }
   return cells;
 }

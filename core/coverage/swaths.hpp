@@ -43,9 +43,10 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
 std::vector<Swath> clip_segment(const std::vector<Region>& parts, Vec2 a, Vec2 b);
 
 // Boustrophedon cells: runs of consecutive tracks whose swaths continue one
-// another (one swath per track, overlapping along the legs). A track whose
-// swath count changes (a hole or a non-convex bay begins or ends) starts
-// new cells. Each cell lists its swaths in track order.
+// another (a swath overlapping, along the legs, exactly one swath of the
+// previous track, which overlaps only it). Where a hole or a bay of the
+// boundary begins or ends, a swath splits or merges and new cells start.
+// Each cell lists its swaths in track order.
 std::vector<std::vector<Swath>> boustrophedon_cells(const std::vector<std::vector<Swath>>& tracks,
                                                     const TrackFrame& frame);
 

@@ -185,46 +185,122 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
 // integrates it exactly. Only intervals are compared: nothing depends on
 // the topology that makes polygon unions fragile with nearly coincident
 // edges (neighbouring tracks share their long sides).
-std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& feet, const std::vector<const Ring*>& rings) {
+//
+// The sweep runs across the path's longest leg (the frame is rotated so
+// that leg is vertical): a sweep pattern's tracks then each span a narrow
+// range of x, and a slab meets only the few footprints and boundary edges
+// active there (kept in lists as the sweep advances), not all of them.
+std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& feet_in,
+                                     const std::vector<const Ring*>& rings_in) {
+  // The frame: the longest footprint side becomes the y axis.
+  Vec2 dir{0.0, 1.0};
+  double longest = -1.0;
+  for (const auto& f : feet_in)
+    for (int i = 0; i < 2; ++i) {
+      const Vec2 d = f[i + 1] - f[i];
+      if (dot(d, d) > longest) longest = dot(d, d), dir = d;
+    }
+  const double len = norm(dir);
+  dir = len > 0.0 ? (1.0 / len) * dir : Vec2{0.0, 1.0};
+  const Vec2 ex{dir.y, -dir.x};  // x' across the longest leg, y' along it
+  auto to_frame = [&](Vec2 p) { return Vec2{dot(p, ex), dot(p, dir)}; };
+  std::vector<std::array<Vec2, 4>> feet(feet_in.size());
+  for (std::size_t k = 0; k < feet.size(); ++k)
+    for (int i = 0; i < 4; ++i) feet[k][i] = to_frame(feet_in[k][i]);
+
   struct Edge {
     Vec2 a, b;
     double x0, x1;
+    std::size_t owner;  // footprint index, or kRing
   };
+  constexpr std::size_t kRing = static_cast<std::size_t>(-1);
   std::vector<Edge> edges;
   std::vector<double> xs;
-  auto add_edge = [&](Vec2 a, Vec2 b) {
-    edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x)});
+  auto add_edge = [&](Vec2 a, Vec2 b, std::size_t owner) {
+    edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x), owner});
     xs.push_back(a.x);
   };
-  for (const auto& f : feet)
-    for (int i = 0; i < 4; ++i) add_edge(f[i], f[(i + 1) % 4]);
-  for (const Ring* r : rings)
-    for (std::size_t i = 0; i < r->size(); ++i) add_edge((*r)[i], (*r)[(i + 1) % r->size()]);
-  // Edge crossings, found by a sweep over the edges sorted by their left end.
-  std::vector<std::size_t> order(edges.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return edges[i].x0 < edges[j].x0; });
-  for (std::size_t oi = 0; oi < order.size(); ++oi) {
-    const Edge& e = edges[order[oi]];
-    for (std::size_t oj = oi + 1; oj < order.size() && edges[order[oj]].x0 <= e.x1; ++oj) {
-      const Edge& g = edges[order[oj]];
+  std::size_t ring_edges = 0;
+  for (const Ring* r : rings_in) ring_edges += r->size();
+  edges.reserve(4 * feet.size() + ring_edges);
+  xs.reserve(16 * feet.size() + 2 * ring_edges);
+  for (std::size_t k = 0; k < feet.size(); ++k)
+    for (int i = 0; i < 4; ++i) add_edge(feet[k][i], feet[k][(i + 1) % 4], k);
+  for (const Ring* r : rings_in)
+    for (std::size_t i = 0; i < r->size(); ++i) add_edge(to_frame((*r)[i]), to_frame((*r)[(i + 1) % r->size()]), kRing);
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.x0 < b.x0; });
+  // Edge crossings, found by a sweep over the edges sorted by their left
+  // end. An edge vertical in this frame (a track's long side) crosses
+  // others only at its own abscissa, already an event: left out, which
+  // leaves the sweep the few oblique and short edges.
+  const double flat = 1e-9 * (1.0 + std::max(std::abs(edges.front().x0), std::abs(edges.back().x1)));
+  std::vector<const Edge*> oblique;
+  oblique.reserve(edges.size());
+  for (const Edge& e : edges)
+    if (e.x1 - e.x0 > flat) oblique.push_back(&e);
+  for (std::size_t i = 0; i < oblique.size(); ++i) {
+    const Edge& e = *oblique[i];
+    for (std::size_t j = i + 1; j < oblique.size() && oblique[j]->x0 <= e.x1; ++j) {
+      const Edge& g = *oblique[j];
+      if (e.owner == g.owner && e.owner != kRing) continue;  // a convex footprint's own sides meet at corners
+      if (std::max(e.a.y, e.b.y) < std::min(g.a.y, g.b.y) || std::max(g.a.y, g.b.y) < std::min(e.a.y, e.b.y)) continue;
       const Vec2 d = e.b - e.a, h = g.b - g.a;
-      const double den = d.x * h.y - d.y * h.x;
+      double den = d.x * h.y - d.y * h.x;
       if (den == 0.0) continue;
       const Vec2 w = g.a - e.a;
-      const double t = (w.x * h.y - w.y * h.x) / den, u = (w.x * d.y - w.y * d.x) / den;
-      if (t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0) xs.push_back(e.a.x + t * d.x);
+      double tn = w.x * h.y - w.y * h.x, un = w.x * d.y - w.y * d.x;
+      if (den < 0.0) den = -den, tn = -tn, un = -un;
+      // Strictly inside both (t, u in (0, 1)), decided before dividing.
+      if (tn > 0.0 && tn < den && un > 0.0 && un < den) xs.push_back(e.a.x + (tn / den) * d.x);
     }
   }
   std::sort(xs.begin(), xs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  // Footprints by their x extent, for the slabs.
-  std::vector<std::pair<double, double>> fx;
-  for (const auto& f : feet) {
-    double lo = f[0].x, hi = f[0].x;
-    for (const Vec2& p : f) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
-    fx.emplace_back(lo, hi);
+  // Events closer than rounding are one event: a crossing with a side that
+  // is vertical in this frame (a track's) lies at that side's abscissa but
+  // for the rotation's last bits. A slab that thin holds no area worth the
+  // work (width 1e-9 of the extent).
+  {
+    const double tol = 1e-9 * std::max({1.0, std::abs(xs.front()), std::abs(xs.back())});
+    std::size_t kept = 0;
+    for (double x : xs)
+      if (kept == 0 || x - xs[kept - 1] > tol) xs[kept++] = x;
+    xs.resize(kept);
   }
+
+  // Footprints and boundary edges by the left end of their x extent, made
+  // active as the sweep reaches it and dropped once it has passed.
+  struct Span {
+    double x0, x1;
+    std::size_t index;
+    bool box = false;  // a rectangle square to this frame (a track, a step between tracks)
+    double y0 = 0.0, y1 = 0.0;
+  };
+  std::vector<Span> foot_spans, ring_spans;
+  for (std::size_t k = 0; k < feet.size(); ++k) {
+    const auto& f = feet[k];
+    Span sp{f[0].x, f[0].x, k};
+    sp.y0 = sp.y1 = f[0].y;
+    sp.box = true;
+    for (int j = 0; j < 4; ++j) {
+      const Vec2 a = f[j], b = f[(j + 1) % 4];
+      sp.x0 = std::min(sp.x0, a.x), sp.x1 = std::max(sp.x1, a.x);
+      sp.y0 = std::min(sp.y0, a.y), sp.y1 = std::max(sp.y1, a.y);
+      if (std::abs(b.x - a.x) > flat && std::abs(b.y - a.y) > flat) sp.box = false;
+    }
+    foot_spans.push_back(sp);
+  }
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    if (edges[i].owner == kRing) ring_spans.push_back({edges[i].x0, edges[i].x1, i});
+  auto by_x0 = [](const Span& a, const Span& b) { return a.x0 < b.x0; };
+  std::sort(foot_spans.begin(), foot_spans.end(), by_x0);
+  std::sort(ring_spans.begin(), ring_spans.end(), by_x0);
+  std::vector<std::size_t> feet_on, rings_on;  // indices into the span lists
+  std::size_t next_foot = 0, next_ring = 0;
+  auto advance = [](double x, const std::vector<Span>& spans, std::size_t& next, std::vector<std::size_t>& on) {
+    while (next < spans.size() && spans[next].x0 < x) on.push_back(next++);
+    std::erase_if(on, [&](std::size_t i) { return !(spans[i].x1 > x); });
+  };
+
   std::vector<double> cuts;
   std::vector<std::pair<double, int>> events;
   double once = 0.0, twice = 0.0;
@@ -232,22 +308,28 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
     const double xa = xs[i], xb = xs[i + 1];
     if (!(xb - xa > 0.0)) continue;
     const double x = 0.5 * (xa + xb);
+    advance(x, foot_spans, next_foot, feet_on);
+    advance(x, ring_spans, next_ring, rings_on);
     // Where the searchable rings are at x (even-odd pairs).
     cuts.clear();
-    for (const Ring* r : rings)
-      for (std::size_t k = 0; k < r->size(); ++k) {
-        const Vec2 a = (*r)[k], b = (*r)[(k + 1) % r->size()];
-        if ((a.x < x) != (b.x < x)) cuts.push_back(a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x));
-      }
-    if (cuts.size() < 2) continue;
+    for (std::size_t r : rings_on) {
+      const Edge& e = edges[ring_spans[r].index];
+      if ((e.a.x < x) != (e.b.x < x)) cuts.push_back(e.a.y + (x - e.a.x) * (e.b.y - e.a.y) / (e.b.x - e.a.x));
+    }
+    if (cuts.size() < 2 || feet_on.empty()) continue;
     std::sort(cuts.begin(), cuts.end());
     // Footprint intervals at x: +1 at the bottom, -1 at the top; the
-    // region's inside as a second count.
+    // region's inside as a second count (+2, -2).
     events.clear();
-    for (std::size_t k = 0; k < feet.size(); ++k) {
-      if (!(fx[k].first < x && x < fx[k].second)) continue;
+    for (std::size_t fi : feet_on) {
+      const Span& sp = foot_spans[fi];
+      if (sp.box) {  // the same interval all along its x extent
+        events.emplace_back(sp.y0, +1);
+        events.emplace_back(sp.y1, -1);
+        continue;
+      }
+      const auto& f = feet[sp.index];
       double lo = 1e300, hi = -1e300;
-      const auto& f = feet[k];
       for (int j = 0; j < 4; ++j) {
         const Vec2 a = f[j], b = f[(j + 1) % 4];
         if ((a.x < x) != (b.x < x)) {
@@ -262,16 +344,18 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
     }
     if (events.empty()) continue;
     for (std::size_t k = 0; k + 1 < cuts.size(); k += 2) {
-      events.emplace_back(cuts[k], +1000);  // entering the searchable area
-      events.emplace_back(cuts[k + 1], -1000);
+      events.emplace_back(cuts[k], +2);  // entering the searchable area
+      events.emplace_back(cuts[k + 1], -2);
     }
-    std::sort(events.begin(), events.end());
-    int depth = 0;
+    // By position only: events at the same y enclose nothing, in any order.
+    std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    int feet_here = 0, inside = 0;
     double len1 = 0.0, len2 = 0.0;
     for (std::size_t k = 0; k + 1 < events.size(); ++k) {
-      depth += events[k].second;
+      const int c = events[k].second;
+      if (c == 1 || c == -1) feet_here += c;
+      else inside += c / 2;
       const double dy = events[k + 1].first - events[k].first;
-      const int feet_here = depth % 1000, inside = depth / 1000;
       if (inside > 0 && feet_here >= 1) len1 += dy;
       if (inside > 0 && feet_here >= 2) len2 += dy;
     }
