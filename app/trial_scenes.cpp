@@ -79,8 +79,8 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
     std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", c.region->origin->lat_deg, c.region->origin->lon_deg);
     origin = buf;
   }
-  return {c.region->shape(), c.region->area.no_fly, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
-          origin};
+  return {c.region->shape(),   c.region->area.no_fly, c.region->area.keep_out, c.region->name,
+          c.region->home,      c.sweep_width_m,       r.trial.algorithm,        origin};
 }
 
 ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {

@@ -8,6 +8,7 @@
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
+#include "core/coverage/transit.hpp"
 #include "core/region/region.hpp"
 
 namespace sarbench {
@@ -97,8 +98,15 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     // Takeoff from home to the first waypoint and return from the last.
     const std::string transit =
         "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
-    svg.line(xs(t.home.x), ys(t.home.y), px.front().first, px.front().second, transit);
-    svg.line(px.back().first, px.back().second, xs(t.home.x), ys(t.home.y), transit);
+    // Round the no-fly zones as the mission flies them.
+    const HomeLegs legs = home_legs(t.home, path, t.keep_out);
+    std::vector<Point2> out_leg = {{xs(t.home.x), ys(t.home.y)}}, back_leg = {px.back()};
+    for (const Vec2& c : legs.outbound) out_leg.push_back({xs(c.x), ys(c.y)});
+    out_leg.push_back(px.front());
+    for (const Vec2& c : legs.inbound) back_leg.push_back({xs(c.x), ys(c.y)});
+    back_leg.push_back({xs(t.home.x), ys(t.home.y)});
+    svg.polyline(out_leg, transit);
+    svg.polyline(back_leg, transit);
     svg.polyline(px, "fill=\"none\" stroke=\"" + kPathColor + R"(" stroke-width="2.5" stroke-linejoin="round")");
   }
   // One arrow per leg long enough to hold it; at most about 40.

@@ -19,6 +19,7 @@ namespace sarbench {
 struct CoverageScene {
   Region region;
   std::vector<Ring> no_fly;  // as given (drawn hatched)
+  std::vector<Ring> keep_out;  // inflated by the margin: the legs home fly round these
   std::string region_name;
   Vec2 home{};
   double sweep_width_m = 0.0;

@@ -65,8 +65,15 @@ Waypoints expanding_square(const Rectangle& region, double sw, double altitude) 
 // order, joined by transits around the no-fly zones.
 Waypoints square_spiral(const CoverageRequest& request) {
   const double sw = request.sweep_width;
-  const Vec2 datum = request.datum ? *request.datum : request.region().centroid();
-  if (!request.region().contains(datum)) throw std::invalid_argument("the expanding square datum lies outside the region");
+  const Vec2 datum = request.datum ? *request.datum : default_datum(request.area);
+  if (!ring_contains(request.region().outer(), datum))
+    throw std::invalid_argument("the expanding square datum lies outside the region");
+  for (const Ring& z : request.area.keep_out)
+    if (ring_contains(z, datum))
+      throw std::invalid_argument("the expanding square datum lies in a no-fly zone");
+  // Legs are kept where the footprint still sees the area: within half a
+  // sweep of it (so the edges' strips are searched), never in a no-fly zone.
+  const std::vector<Region> seen = grown_outside(request.area.searchable, sw / 2.0, request.area.keep_out);
   const Box2 b = request.region().bounds();
   const double reach = std::max({datum.x - b.min.x, b.max.x - datum.x, datum.y - b.min.y, b.max.y - datum.y});
   // Every two legs the square grows by half a sweep width on each side.
@@ -76,7 +83,7 @@ Waypoints square_spiral(const CoverageRequest& request) {
   const Vec2 dirs[4] = {{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}};  // north, east, south, west
   for (long k = 0; k < legs; ++k) {
     const Vec2 q = p + (static_cast<double>(k / 2 + 1) * sw) * dirs[k % 4];
-    for (const Swath& piece : clip_segment(request.area.searchable, p, q)) {
+    for (const Swath& piece : clip_segment(seen, p, q)) {
       append_waypoint(out, {piece.start.x, piece.start.y, request.altitude});
       append_waypoint(out, {piece.end.x, piece.end.y, request.altitude});
     }

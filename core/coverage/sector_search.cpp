@@ -27,7 +27,7 @@ class SectorSearch final : public CoveragePattern {
   Waypoints plan(const CoverageRequest& request) const override {
     detail::check_sweep_width(request);
     const Region& region = request.region();
-    const Vec2 datum = request.datum ? *request.datum : region.centroid();
+    const Vec2 datum = request.datum ? *request.datum : default_datum(request.area);
     if (!region.contains(datum)) throw std::invalid_argument("the sector search datum lies outside the region");
     double r = radius_;
     if (r == 0.0) {

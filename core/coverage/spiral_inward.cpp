@@ -11,6 +11,7 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/swaths.hpp"
 #include "core/coverage/transit.hpp"
 
 namespace sarbench {
@@ -68,23 +69,65 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   return out;
 }
 
+// Into a sharp corner: a ring's vertex where the region's interior angle is
+// under 90 degrees lies further from the corner (or from the previous
+// ring's vertex) than its legs' footprints reach. Flying out along the
+// bisector until the footprint's front meets it and back covers that tip.
+// `gap` is how far inside the boundary (or the previous ring) this ring
+// runs; `keep_out` zones cut the excursion short of them.
+void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, const std::vector<Region>& area,
+                       const std::vector<Ring>& keep_out, std::vector<std::vector<Vec2>>& out_per_vertex) {
+  const std::size_t n = loop.size();
+  out_per_vertex.assign(n, {});
+  // +1 when the searchable side is on the left of the ring's direction:
+  // inside an outer ring, outside a hole.
+  const double orient = (signed_area(loop) > 0.0) != is_hole ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 v = loop[i], prev = loop[(i + n - 1) % n], next = loop[(i + 1) % n];
+    Vec2 a = v - prev, b = next - v;
+    if (!(norm(a) > 0.0 && norm(b) > 0.0)) continue;
+    a = (1.0 / norm(a)) * a, b = (1.0 / norm(b)) * b;
+    const double turn = orient * (a.x * b.y - a.y * b.x);  // > 0: a convex corner of the ring
+    const double cos_turn = dot(a, b);
+    if (!(turn > 0.0) || !(cos_turn < -1e-9)) continue;  // turning by 90 degrees or less: covered
+    // Interior angle alpha = pi - turning angle; sin(alpha / 2) = cos(turn / 2).
+    const double half_alpha_sin = std::sqrt(std::max(0.0, (1.0 + cos_turn) / 2.0));
+    if (!(half_alpha_sin > 1e-6)) continue;
+    const double reach = gap / half_alpha_sin - sw / 2.0;
+    if (!(reach > 1e-9)) continue;
+    Vec2 w = a - b;
+    w = (1.0 / norm(w)) * w;
+    Vec2 tip = v + reach * w;
+    // Where the offsets changed shape the vertex need not face a corner at
+    // that distance: never beyond the area.
+    const std::vector<Swath> inside = clip_segment(area, v, tip);
+    if (inside.empty() || norm(inside.front().start - v) > 1e-9) continue;
+    tip = inside.front().end;
+    bool blocked = false;
+    for (const Ring& z : keep_out)
+      if (segment_enters(z, v, tip)) blocked = true;
+    if (!blocked && norm(tip - v) > 1e-9) out_per_vertex[i] = {tip, v};
+  }
+}
+
 // Any other area: successive inward offsets of the searchable area, half a
 // sweep width inside its boundary and then one sweep width apart, each ring
-// flown once round. The first ring starts at its longest (or shortest)
-// edge; every later ring at its vertex nearest to where the last one ended.
+// flown once round, with an excursion into every corner sharper than a
+// right angle, and a loop round every piece the rings' bands miss. The
+// first ring starts at its longest (or shortest) edge; every later one at
+// its vertex nearest to where the last one ended.
 Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   const double sw = request.sweep_width;
   Waypoints out;
   bool first = true;
-  for (int k = 0;; ++k) {
-    const std::vector<Region> rings = offset_inward(request.area.searchable, sw / 2.0 + k * sw);
-    if (rings.empty()) break;
-    std::vector<Ring> loops;
+  std::vector<std::vector<Vec2>> excursions;
+  auto fly_loops = [&](const std::vector<Region>& rings, double gap) {
+    std::vector<std::pair<Ring, bool>> loops;  // (ring, is a hole)
     for (const Region& r : rings) {
-      loops.push_back(r.outer());
-      for (const Ring& h : r.holes()) loops.push_back(h);
+      loops.emplace_back(r.outer(), false);
+      for (const Ring& h : r.holes()) loops.emplace_back(h, true);
     }
-    for (const Ring& loop : loops) {
+    for (const auto& [loop, is_hole] : loops) {
       std::size_t start = 0;
       if (first) {
         for (std::size_t i = 1; i < loop.size(); ++i) {
@@ -98,12 +141,32 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
         for (std::size_t i = 1; i < loop.size(); ++i)
           if (norm(loop[i] - here) < norm(loop[start] - here)) start = i;
       }
+      corner_excursions(loop, is_hole, gap, sw, request.area.searchable, request.area.keep_out, excursions);
       for (std::size_t i = 0; i <= loop.size(); ++i) {
-        const Vec2 p = loop[(start + i) % loop.size()];
+        const std::size_t at = (start + i) % loop.size();
+        const Vec2 p = loop[at];
         append_waypoint(out, {p.x, p.y, request.altitude});
+        if (i < loop.size())
+          for (const Vec2& q : excursions[at]) append_waypoint(out, {q.x, q.y, request.altitude});
       }
     }
-    if (k > 100000) break;  // a guard; offsets shrink to nothing long before
+  };
+  // Rings at sw/2 + k sw. What a ring's band misses where the offsets
+  // change shape (a neck between a hole and the boundary closing, a part
+  // narrower than a sweep, the last core) is the set of points of the
+  // previous level's interior beyond half a sweep of this level's area:
+  // pieces narrower than a sweep, each flown round its own boundary (the
+  // footprint then reaches across it).
+  const double sliver = 0.05 * sw * sw;  // smaller pieces are rounding, not area
+  std::vector<Region> inside = request.area.searchable;  // the points deeper than k sw
+  for (int k = 0; k < 100000; ++k) {
+    const std::vector<Region> rings = offset_inward(request.area.searchable, sw / 2.0 + k * sw);
+    const std::vector<Region> missed = beyond_reach(inside, rings, sw / 2.0, sliver);
+    if (rings.empty() && missed.empty()) break;
+    if (!rings.empty()) fly_loops(rings, k == 0 ? sw / 2.0 : sw);
+    if (!missed.empty()) fly_loops(missed, sw / 2.0);
+    if (rings.empty()) break;
+    inside = offset_inward(request.area.searchable, (k + 1) * sw);
   }
   if (out.empty()) {  // narrower than a sweep: one pass through the middle
     const Vec2 c = request.area.searchable.front().centroid();

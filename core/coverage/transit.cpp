@@ -112,4 +112,12 @@ Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out)
   return out;
 }
 
+HomeLegs home_legs(Vec2 home, const Waypoints& path, const std::vector<Ring>& keep_out) {
+  HomeLegs legs;
+  if (keep_out.empty() || path.empty()) return legs;
+  legs.outbound = detour(home, xy(path.front()), keep_out);
+  legs.inbound = detour(xy(path.back()), home, keep_out);
+  return legs;
+}
+
 }  // namespace sarbench

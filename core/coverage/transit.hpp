@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/coverage/coverage_pattern.hpp"
+#include "core/kinematics/mission_timing.hpp"
 #include "core/region/search_area.hpp"
 
 namespace sarbench {
@@ -20,5 +21,10 @@ std::vector<std::pair<Vec2, Vec2>> outside_zones(const std::vector<Ring>& zones,
 // The path with every segment that would enter a zone replaced by its
 // detour (at the altitude of the segment's start).
 Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out);
+
+// The corners the takeoff transit (home to the first waypoint) and the
+// return (last waypoint to home) fly through to keep out of the zones;
+// both empty without zones or when the straight legs are clear.
+HomeLegs home_legs(Vec2 home, const Waypoints& path, const std::vector<Ring>& keep_out);
 
 }  // namespace sarbench

@@ -40,7 +40,7 @@ double descent_and_landing_time(double altitude, const VehicleProfile& p) {
 }
 
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& p) {
+                           const VehicleProfile& p, const HomeLegs& legs) {
   MissionTiming m;
   if (waypoints.empty()) return m;
   const double altitude = waypoints.front().z;
@@ -50,6 +50,7 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double
   thread_local std::vector<Vec3> flown;
   flown.clear();
   flown.push_back({home.x, home.y, altitude});
+  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   m.pattern_s = traverse_time(flown, path_limits(p, mission_speed));
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);  // keep no huge buffer
@@ -58,8 +59,15 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double
   const Vec3 last = waypoints.back();
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
   m.rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
-  const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {home.x, home.y, rtl_alt}};
-  m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+  if (legs.inbound.empty()) {
+    const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {home.x, home.y, rtl_alt}};
+    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+  } else {
+    std::vector<Vec3> leg = {{last.x, last.y, rtl_alt}};
+    for (const Vec2& c : legs.inbound) leg.push_back({c.x, c.y, rtl_alt});
+    leg.push_back({home.x, home.y, rtl_alt});
+    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+  }
   m.rtl_descent_s = descent_and_landing_time(rtl_alt, p);
   m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;

@@ -29,8 +29,15 @@ double vertical_move_time(double height, double speed, double accel, double jerk
 // profile's landing time.
 double descent_and_landing_time(double altitude, const VehicleProfile& profile);
 
+// Corners of the legs between home and the pattern, when they fly round
+// no-fly zones: `outbound` from home to the first waypoint (at mission
+// altitude), `inbound` from the last waypoint home (at the RTL altitude).
+struct HomeLegs {
+  std::vector<Vec2> outbound, inbound;
+};
+
 // `waypoints` are at mission altitude (their z), `home` on the ground (z = 0).
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& profile);
+                           const VehicleProfile& profile, const HomeLegs& legs = {});
 
 }  // namespace sarbench

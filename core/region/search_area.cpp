@@ -1,9 +1,15 @@
 #include "core/region/search_area.hpp"
 
+// Boost.Geometry 1.74's rescale policy trips GCC 12's -Wmaybe-uninitialized
+// inside its own headers (a false positive in the set operations); the
+// warning is silenced for them only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/multi_polygon.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
 #include <stdexcept>
 
 namespace sarbench {
@@ -34,6 +40,37 @@ BgPolygon to_bg(const Ring& outer, const std::vector<Ring>& holes) {
   return poly;
 }
 
+// A ring without repeated or collinear vertices. Boost.Geometry's mitred
+// buffer intersects the offset lines of consecutive edges and asserts they
+// cross; with parallel neighbours (a vertex on a straight edge) it computes
+// garbage in a release build, which drops parts of the result.
+BgPolygon clean_polygon(const Ring& ring) {
+  Ring r;
+  for (const Vec2& p : ring)
+    if (r.empty() || norm(p - r.back()) > 1e-9) r.push_back(p);
+  while (r.size() > 1 && norm(r.front() - r.back()) <= 1e-9) r.pop_back();
+  // Collinear within a relative 1e-9 (the sine of the turn), repeated
+  // until none is left.
+  for (bool changed = true; changed && r.size() > 3;) {
+    changed = false;
+    Ring kept;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2 a = kept.empty() ? r[(i + r.size() - 1) % r.size()] : kept.back(), b = r[i], c = r[(i + 1) % r.size()];
+      const Vec2 u = b - a, v = c - b;
+      if (r.size() - (i + 1 - kept.size()) > 3 && std::abs(u.x * v.y - u.y * v.x) <= 1e-9 * norm(u) * norm(v)) {
+        changed = true;  // b lies on the line a-c: dropped
+        continue;
+      }
+      kept.push_back(b);
+    }
+    r = std::move(kept);
+  }
+  BgPolygon poly;
+  for (const Vec2& p : r) poly.outer().emplace_back(p.x, p.y);
+  bg::correct(poly);
+  return poly;
+}
+
 Ring from_bg(const BgRing& r) {
   Ring out;
   for (std::size_t i = 0; i + 1 < r.size(); ++i) out.push_back({bg::get<0>(r[i]), bg::get<1>(r[i])});  // drop the closing point
@@ -52,9 +89,7 @@ SearchArea SearchArea::plain(Region region) {
 
 Ring inflate_ring(const Ring& ring, double distance) {
   if (distance == 0.0) return ring;
-  BgPolygon poly;
-  for (const Vec2& p : ring) poly.outer().emplace_back(p.x, p.y);
-  bg::correct(poly);
+  const BgPolygon poly = clean_polygon(ring);
   BgMulti grown;
   bg::buffer(poly, grown, bg::strategy::buffer::distance_symmetric<double>(distance),
              bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(4.0),
@@ -109,22 +144,138 @@ bool segment_enters(const Ring& zone, Vec2 a, Vec2 b) {
 }
 
 std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance) {
+  // The outer ring shrunk and each hole grown, then the one minus the
+  // others: Boost.Geometry's negative buffer of a polygon with holes drops
+  // the holes once they have grown a little (Debian 12's Boost 1.74), so the
+  // rings are buffered one by one. Mitred corners: an inward offset keeps
+  // sharp corners sharp (the spiral flies into them).
+  namespace sb = bg::strategy::buffer;
   std::vector<Region> out;
   for (const Region& part : parts) {
+    const BgPolygon outer = clean_polygon(part.outer());
     BgMulti shrunk;
-    bg::buffer(to_bg(part.outer(), part.holes()), shrunk, bg::strategy::buffer::distance_symmetric<double>(-distance),
-               bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(4.0),
-               bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
+    bg::buffer(outer, shrunk, sb::distance_symmetric<double>(-distance), sb::side_straight(), sb::join_miter(1000.0),
+               sb::end_flat(), sb::point_square());
+    for (const Ring& h : part.holes()) {
+      if (shrunk.empty()) break;
+      const BgPolygon hole = clean_polygon(h);
+      BgMulti grown, rest;
+      bg::buffer(hole, grown, sb::distance_symmetric<double>(distance), sb::side_straight(), sb::join_miter(4.0),
+                 sb::end_flat(), sb::point_square());
+      bg::difference(shrunk, grown, rest);
+      shrunk = std::move(rest);
+    }
     for (const BgPolygon& p : shrunk) {
-      const Ring outer = from_bg(p.outer());
-      if (outer.size() < 3 || !(bg::area(p) > 1e-9)) continue;
+      const Ring ring = from_bg(p.outer());
+      if (ring.size() < 3 || !(bg::area(p) > 1e-9)) continue;
       std::vector<Ring> holes;
       for (const BgRing& h : p.inners())
-        if (h.size() >= 4) holes.push_back(from_bg(h));
-      out.emplace_back(outer, holes);
+        if (h.size() >= 4 && std::abs(bg::area(h)) > 1e-9) holes.push_back(from_bg(h));
+      try {
+        out.emplace_back(ring, holes);
+      } catch (const std::invalid_argument&) {
+        // A sliver Boost left (fewer than three distinct vertices): nothing to fly.
+      }
     }
   }
   return out;
+}
+
+namespace {
+
+BgMulti to_multi(const std::vector<Region>& parts) {
+  BgMulti m;
+  for (const Region& r : parts) m.push_back(to_bg(r.outer(), r.holes()));
+  return m;
+}
+
+std::vector<Region> from_multi(const BgMulti& m, double min_area) {
+  std::vector<Region> out;
+  for (const BgPolygon& p : m) {
+    const Ring ring = from_bg(p.outer());
+    if (ring.size() < 3 || !(bg::area(p) > min_area)) continue;
+    std::vector<Ring> holes;
+    for (const BgRing& h : p.inners())
+      if (h.size() >= 4 && std::abs(bg::area(h)) > 1e-9) holes.push_back(from_bg(h));
+    try {
+      out.emplace_back(ring, holes);
+    } catch (const std::invalid_argument&) {
+      // A sliver with fewer than three distinct vertices: nothing there.
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+// The parts grown ring by ring (see offset_inward for why).
+BgMulti grow(const std::vector<Region>& parts, double distance) {
+  namespace sb = bg::strategy::buffer;
+  BgMulti grown;
+  for (const Region& part : parts) {
+    BgMulti g;
+    // Round joins (chords inside the arcs): nothing farther than `distance`.
+    bg::buffer(clean_polygon(part.outer()), g, sb::distance_symmetric<double>(distance), sb::side_straight(),
+               sb::join_round(32), sb::end_flat(), sb::point_square());
+    for (const Ring& h : part.holes()) {
+      BgMulti shrunk_hole, rest;
+      bg::buffer(clean_polygon(h), shrunk_hole, sb::distance_symmetric<double>(-distance), sb::side_straight(),
+                 sb::join_miter(1000.0), sb::end_flat(), sb::point_square());
+      bg::difference(g, shrunk_hole, rest);
+      g = std::move(rest);
+    }
+    BgMulti merged;
+    bg::union_(grown, g, merged);
+    grown = std::move(merged);
+  }
+  return grown;
+}
+
+}  // namespace
+
+std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::vector<Region>& cores, double distance,
+                                 double min_area) {
+  BgMulti rest;
+  bg::difference(to_multi(parts), grow(cores, distance), rest);
+  return from_multi(rest, min_area);
+}
+
+std::vector<Region> grown_outside(const std::vector<Region>& parts, double distance, const std::vector<Ring>& keep_out) {
+  BgMulti g = grow(parts, distance);
+  for (const Ring& z : keep_out) {
+    BgMulti rest;
+    bg::difference(g, clean_polygon(z), rest);
+    g = std::move(rest);
+  }
+  return from_multi(g, 1e-9);
+}
+
+Vec2 default_datum(const SearchArea& area) {
+  const Vec2 c = area.region.centroid();
+  bool ok = ring_contains(area.region.outer(), c);
+  for (const Ring& z : area.keep_out) ok = ok && !ring_contains(z, c);
+  if (ok) return c;
+  const Region* largest = &area.searchable.front();
+  for (const Region& r : area.searchable)
+    if (r.area() > largest->area()) largest = &r;
+  const double y = largest->centroid().y;
+  std::vector<double> xs;
+  auto cuts = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+      if ((a.y <= y) != (b.y <= y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+  };
+  cuts(largest->outer());
+  for (const Ring& h : largest->holes()) cuts(h);
+  std::sort(xs.begin(), xs.end());
+  Vec2 best = largest->outer().front();
+  double widest = -1.0;
+  for (std::size_t i = 0; i + 1 < xs.size(); i += 2)
+    if (xs[i + 1] - xs[i] > widest) widest = xs[i + 1] - xs[i], best = {(xs[i] + xs[i + 1]) / 2.0, y};
+  return best;
 }
 
 bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol) {

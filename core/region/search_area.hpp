@@ -34,6 +34,25 @@ bool segment_enters(const Ring& zone, Vec2 a, Vec2 b);
 // `distance` inside their boundary, possibly in several parts or empty.
 std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance);
 
+// What of `parts` lies farther than `distance` from every point of
+// `cores`: the parts minus the cores grown by `distance` (outer rings grown
+// with round corners drawn as chords, holes shrunk). Pieces smaller than
+// `min_area` are dropped.
+std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::vector<Region>& cores, double distance,
+                                 double min_area);
+
+// The parts grown by `distance` as above, minus the keep-out rings: where a
+// vehicle may fly to see the parts' edges with a footprint reaching
+// `distance`.
+std::vector<Region> grown_outside(const std::vector<Region>& parts, double distance, const std::vector<Ring>& keep_out);
+
+// Where a datum-centred pattern starts when no datum is given: the
+// region's centroid when it lies inside the outer ring and outside every
+// no-fly zone (a hole may be overflown), otherwise the middle of the widest
+// searchable stretch of the horizontal line through the centroid of the
+// largest searchable part.
+Vec2 default_datum(const SearchArea& area);
+
 // Whether p lies in one of the parts (within `tol` of a boundary counts).
 bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol = 1e-9);
 

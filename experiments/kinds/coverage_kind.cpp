@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/coverage/swept_coverage.hpp"
+#include "core/coverage/transit.hpp"
 #include "core/coverage/swaths.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
@@ -52,13 +53,16 @@ CameraSpec read_camera(const JsonReader& c) {
 
 // Directions "best" tries: every edge direction of the area, its holes and
 // keep-out zones (legs parallel to a boundary), then every whole degree;
-// each in [0, 180), the first occurrence kept.
+// each in [0, 360), the first occurrence kept. Both senses of a direction
+// are tried: they start the pattern at opposite sides, and which side is
+// nearer home changes the flight time (a rotated area then gives the same
+// answer as the axis-aligned one).
 std::vector<double> candidate_angles(const SearchArea& area) {
   std::vector<double> out;
   auto add = [&](double deg) {
-    deg = std::fmod(deg, 180.0);
-    if (deg < 0.0) deg += 180.0;
-    if (deg >= 180.0 - 1e-12) deg = 0.0;
+    deg = std::fmod(deg, 360.0);
+    if (deg < 0.0) deg += 360.0;
+    if (deg >= 360.0 - 1e-12) deg = 0.0;
     for (double d : out)
       if (std::abs(d - deg) < 1e-9) return;
     out.push_back(deg);
@@ -66,13 +70,17 @@ std::vector<double> candidate_angles(const SearchArea& area) {
   auto edges = [&](const Ring& ring) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
       const Vec2 d = ring[(i + 1) % ring.size()] - ring[i];
-      if (norm(d) > 0.0) add(std::atan2(d.y, d.x) * 180.0 / std::numbers::pi);
+      if (norm(d) > 0.0) {
+        const double deg = std::atan2(d.y, d.x) * 180.0 / std::numbers::pi;
+        add(deg);
+        add(deg + 180.0);
+      }
     }
   };
   edges(area.region.outer());
   for (const Ring& h : area.region.holes()) edges(h);
   for (const Ring& z : area.keep_out) edges(z);
-  for (int deg = 0; deg < 180; ++deg) add(deg);
+  for (int deg = 0; deg < 360; ++deg) add(deg);
   return out;
 }
 
@@ -141,7 +149,8 @@ class CoverageSpec final : public KindSpec {
           last_error = e.what();
           continue;
         }
-        const MissionTiming m = time_mission(r.region->home, p, r.speed_m_s, t.profile);
+        const MissionTiming m =
+            time_mission(r.region->home, p, r.speed_m_s, t.profile, home_legs(r.region->home, p, r.region->area.keep_out));
         const double score = objective_ == Objective::turns         ? count_turns(p)
                              : objective_ == Objective::path_length ? path_length(p)
                                                                     : m.flight_time_s;
@@ -153,7 +162,8 @@ class CoverageSpec final : public KindSpec {
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = pattern->plan(request);
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
+      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
+                            home_legs(r.region->home, path, r.region->area.keep_out));
       if (request.direction_deg) row.set_real(Column::sweep_angle_deg, *request.direction_deg);
     }
     row.set_real(Column::plan_time_ms,

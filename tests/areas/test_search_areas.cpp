@@ -2,16 +2,25 @@
 // exact coverage figures, geographic files.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <unistd.h>
 #include <numbers>
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
+#include "core/coverage/transit.hpp"
 #include "core/geo/local_frame.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/rng.hpp"
 #include "experiments/areas/vector_file.hpp"
+#include "experiments/runner/runner.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "result_format/results_table.hpp"
 
 using namespace sarbench;
 
@@ -56,38 +65,144 @@ TEST_CASE("a rotated rectangle with the best direction flies like the axis-align
   }
 }
 
-TEST_CASE("sweep patterns on random polygons with holes and no-fly zones", "[areas][property]") {
+// A random convex polygon around (0, 0): the hull of points on a circle.
+Ring convex_polygon(Rng& rng, int n, double r0) {
+  std::vector<double> angles;
+  for (int i = 0; i < n; ++i) angles.push_back(rng.uniform(0.0, 2.0 * std::numbers::pi));
+  std::sort(angles.begin(), angles.end());
+  Ring ring;
+  for (double a : angles) ring.push_back({r0 * std::cos(a), r0 * std::sin(a)});
+  return ring;
+}
+
+TEST_CASE("\"best\" on a rotated rectangle flies like on the axis-aligned one (through the runner)", "[areas]") {
+  // One scenario: the thesis rectangle and copies rotated about corner A,
+  // home at the rotated corner A, parallel line with "best" directions.
+  nlohmann::json regions = nlohmann::json::array();
+  regions.push_back({{"name", "axis"}, {"length_m", 300}, {"breadth_m", 100}, {"home", "A"}});
+  for (double deg : {17.0, 33.3, 90.0, 123.0, 251.5}) {
+    nlohmann::json ring = nlohmann::json::array();
+    for (const Vec2& p : rotated_rectangle(300, 100, deg, {0, 0})) ring.push_back({p.x, p.y});
+    regions.push_back({{"name", "rot" + std::to_string(static_cast<int>(deg * 10))},
+                       {"polygon", ring},
+                       {"home", {{"x_m", 0.0}, {"y_m", 0.0}}}});
+  }
+  const nlohmann::json scenario = {
+      {"format_version", 1}, {"name", "best_rotated"}, {"seed", 1},
+      {"experiments",
+       {{{"name", "e"}, {"kind", "coverage"}, {"regions", regions}, {"sweep_width_m", 10}, {"altitude_m", 25},
+         {"speed_m_s", 10}, {"sweep_angle_deg", "best"}, {"patterns", {"parallel_line", "creeping_line"}}}}}};
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sarbench_best_rotated_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.quiet = true;
+  std::ostringstream summary;
+  run_scenario(parse_scenario(scenario.dump(), "best_rotated.json"), options, summary);
+  const ResultsTable t = read_results_csv((dir / "results.csv").string());
+  std::filesystem::remove_all(dir);
+  auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin());
+  };
+  const std::size_t region = col("region"), algorithm = col("algorithm"), status = col("status"), turns = col("turns"),
+                    length = col("path_length_m"), flight = col("flight_time_s"), coverage = col("coverage_ratio");
+  int compared = 0;
+  for (const auto& axis : t.rows) {
+    if (axis[region] != "axis") continue;
+    for (const auto& row : t.rows) {
+      if (row[region] == "axis" || row[algorithm] != axis[algorithm]) continue;
+      INFO(row[algorithm] << " on " << row[region]);
+      REQUIRE(row[status] == "ok");
+      CHECK(row[turns] == axis[turns]);
+      CHECK(std::stod(row[length]) == Approx(std::stod(axis[length])).epsilon(1e-6));
+      CHECK(std::stod(row[flight]) == Approx(std::stod(axis[flight])).epsilon(1e-6));
+      CHECK(std::stod(row[coverage]) == Approx(1.0).epsilon(1e-6));
+      ++compared;
+    }
+  }
+  CHECK(compared == 10);
+}
+
+TEST_CASE("every pattern on random polygons with holes and no-fly zones", "[areas][property]") {
+  // Convex and star-shaped (non-convex) areas, with a hole near the centre
+  // and a no-fly square off-centre (margin 2 m), at random sweep widths and
+  // directions. Every pattern that claims full coverage covers 99.5 % of
+  // the searchable area, no segment (home legs included) enters an
+  // inflated zone, and every waypoint lies within half a sweep of the
+  // area's bounding box (the footprint's reach).
   Rng rng(42);
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
   int cases = 0;
-  for (int n = 0; n < 30; ++n) {
+  double worst = 1.0;
+  for (int n = 0; n < 40; ++n) {
     const double r0 = rng.uniform(200.0, 600.0);
-    const Ring outer = star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
-    // A hole near the centre and a no-fly square off-centre.
+    const bool convex = n % 2 == 0;
+    const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
+                              : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
     const double h = r0 * 0.1;
     const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
     const double z = r0 * 0.08, zx = r0 * 0.35;
     const Ring zone = {{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}};
     const SearchArea area = make_search_area(Region(outer, {hole}), {zone}, 2.0);
     const double sw = r0 * rng.uniform(0.03, 0.08);
-    for (const char* name : {"parallel_line", "creeping_line"}) {
-      const double deg = rng.uniform(0.0, 180.0);
-      const Waypoints w = generate_pattern(name, CoverageRequest{area, sw, 30, deg, std::nullopt});
-      INFO(name << " case " << n << ", sweep " << sw << " m at " << deg << " degrees");
+    const Vec2 home = {-0.5 * r0 * 0.6, 0.0};
+    const Box2 box = area.region.bounds();
+    for (const PatternEntry& entry : pattern_entries()) {
+      if (!entry.full_coverage) continue;  // sector search covers its sectors, not the area
+      const std::optional<double> deg =
+          entry.directional ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
+      const Waypoints w = entry.make({})->plan(CoverageRequest{area, sw, 30, deg, std::nullopt});
+      INFO(entry.name << " case " << n << (convex ? " (convex)" : " (star)") << ", sweep " << sw << " m");
       REQUIRE(!w.empty());
-      // No segment enters the inflated no-fly zone.
-      for (std::size_t k = 1; k < w.size(); ++k)
-        for (const Ring& keep_out : area.keep_out) {
-          const Ring inner = inflate_ring(keep_out, -1e-4);  // boundary contact is allowed
-          CHECK_FALSE(segment_enters(inner, xy(w[k - 1]), xy(w[k])));
-        }
+      // The whole flight: home, the legs round the zones, the pattern, home.
+      const HomeLegs legs = home_legs(home, w, area.keep_out);
+      std::vector<Vec2> flight = {home};
+      flight.insert(flight.end(), legs.outbound.begin(), legs.outbound.end());
+      for (const Vec3& p : w) flight.push_back(xy(p));
+      flight.insert(flight.end(), legs.inbound.begin(), legs.inbound.end());
+      flight.push_back(home);
+      bool clear = true;
+      for (std::size_t k = 1; k < flight.size(); ++k)
+        for (const Ring& keep_out : area.keep_out)
+          if (segment_enters(inflate_ring(keep_out, -1e-4), flight[k - 1], flight[k])) clear = false;  // touching is allowed
+      CHECK(clear);
+      bool inside = true;
+      for (const Vec3& p : w)
+        if (p.x < box.min.x - sw / 2 - 1e-6 || p.x > box.max.x + sw / 2 + 1e-6 || p.y < box.min.y - sw / 2 - 1e-6 ||
+            p.y > box.max.y + sw / 2 + 1e-6)
+          inside = false;
+      CHECK(inside);
       const CoverageFigures f = coverage_figures(area, w, sw);
-      CHECK(f.coverage_ratio >= 0.98);
+      CHECK(f.coverage_ratio >= 0.995);
+      worst = std::min(worst, f.coverage_ratio);
       CHECK(f.area_m2 == Approx(area.searchable_area_m2));
       CHECK(f.covered_area_m2 <= f.area_m2 * (1 + 1e-9));
+      // The routed legs are never shorter than the straight ones, and the
+      // return's timing flies them (its cruise starts and ends at rest, so
+      // a longer leg takes longer).
+      double routed = 0.0;
+      for (std::size_t k = 1; k < flight.size(); ++k) routed += norm(flight[k] - flight[k - 1]);
+      CHECK(routed >= path_length(w) + norm(xy(w.front()) - home) + norm(xy(w.back()) - home) - 1e-6);
+      CHECK(time_mission(home, w, 10, profile, legs).rtl_cruise_s >= time_mission(home, w, 10, profile).rtl_cruise_s - 1e-9);
       ++cases;
     }
   }
-  CHECK(cases == 60);
+  CHECK(cases == 40 * 5);
+  WARN("lowest coverage ratio " << worst);
+}
+
+TEST_CASE("the legs home fly round a no-fly zone between home and the pattern", "[areas]") {
+  // A corridor zone between home (west) and a 200 x 200 m area (east).
+  const SearchArea area = make_search_area(Region(Ring{{100, -100}, {300, -100}, {300, 100}, {100, 100}}),
+                                           {Ring{{40, -300}, {60, -300}, {60, 300}, {40, 300}}}, 0.0);
+  const Waypoints w = generate_pattern("parallel_line", CoverageRequest{area, 20, 30, std::nullopt, std::nullopt});
+  const HomeLegs legs = home_legs({0, 0}, w, area.keep_out);
+  REQUIRE(!legs.outbound.empty());
+  REQUIRE(!legs.inbound.empty());
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
+  // Round the corridor's end, about 300 m each way: longer than straight.
+  CHECK(time_mission({0, 0}, w, 10, profile, legs).rtl_time_s > time_mission({0, 0}, w, 10, profile).rtl_time_s + 20.0);
 }
 
 TEST_CASE("coverage figures: exact on hand-made cases", "[areas]") {
