@@ -27,9 +27,14 @@ for i in range(12):
     regions.append({"name": f"p{i}", "polygon": outer, "holes": [hole], "no_fly": [zone],
                     "home": {"x_m": outer[0][0], "y_m": outer[0][1]}})
 scenario = {"format_version": 1, "name": "shapely_check", "seed": 3,
-            "experiments": [{"name": "e", "kind": "coverage", "regions": regions, "sweep_width_m": [15, 30],
+            # Directions only for the patterns that have one (the others
+            # would repeat the same path three times).
+            "experiments": [{"name": "tracks", "kind": "coverage", "regions": regions, "sweep_width_m": [15, 30],
                              "sweep_angle_deg": [0, 37, 90], "altitude_m": 30, "speed_m_s": 8,
-                             "patterns": ["parallel_line", "creeping_line", "spiral_long_edge_first", "expanding_square"]}]}
+                             "patterns": ["parallel_line", "creeping_line"]},
+                            {"name": "rings", "kind": "coverage", "regions": regions, "sweep_width_m": [15, 30],
+                             "altitude_m": 30, "speed_m_s": 8,
+                             "patterns": ["spiral_long_edge_first", "expanding_square"]}]}
 work = pathlib.Path(tempfile.mkdtemp())
 (work / "s.json").write_text(json.dumps(scenario))
 subprocess.run([sarbench, "run", str(work / "s.json"), "--out", str(work / "out"), "--quiet", "--save-paths"],
@@ -64,8 +69,19 @@ for row in csv.DictReader(open(work / "out" / "results.csv")):
     segs = [(pts[k - 1], pts[k]) for k in range(1, len(pts)) if pts[k - 1][:2] != pts[k][:2]]
     feet = [footprint(a, b, sw / 2) for a, b in segs] or [footprint(pts[0], pts[0], sw / 2)]
     covered = unary_union(feet).intersection(searchable).area
-    pairs = [feet[i].intersection(feet[j]) for i in range(len(feet)) for j in range(i + 1, len(feet))
-             if feet[i].intersects(feet[j])]
+    # Pairs that meet: a sweep over the footprints' x extents (all pairs
+    # would be quadratic in the path length).
+    bounds = [f.bounds for f in feet]
+    order = sorted(range(len(feet)), key=lambda k: bounds[k][0])
+    pairs = []
+    for a, i in enumerate(order):
+        bi = bounds[i]
+        for j in order[a + 1:]:
+            bj = bounds[j]
+            if bj[0] > bi[2]:
+                break
+            if bj[1] <= bi[3] and bi[1] <= bj[3] and feet[i].intersects(feet[j]):
+                pairs.append(feet[i].intersection(feet[j]))
     twice = unary_union([p for p in pairs if p.area > 0]).intersection(searchable).area
     area = searchable.area
     for what, mine, theirs in (("area_m2", float(row["area_m2"]), area),
