@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", run_opts.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
   run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial");
   run->add_flag("--save-trees", run_opts.save_trees, "Write DIR/trees/<trial>.csv (tree edges) for reach trials");
+  run->add_flag("--save-curves", run_opts.save_curves,
+                "Write DIR/curves/<trial>.csv (time_s,distance_m,pos) for coverage trials with a target");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
   add_plugin_option(run);
 

@@ -28,6 +28,9 @@ add_library(sarbench_core SHARED
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
   kinematics/mission_timing.cpp
+  search/probability_grid.cpp
+  search/timed_path.cpp
+  search/detection.cpp
 )
 sarbench_expose_headers(sarbench_core core)
 add_library(sarbench::core ALIAS sarbench_core)

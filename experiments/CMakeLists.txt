@@ -5,9 +5,11 @@ add_library(sarbench_experiments STATIC
   scenario/param_axes.cpp
   scenario/parse_scenario.cpp
   areas/vector_file.cpp
+  areas/raster_file.cpp
   areas/area_reader.cpp
   kinds/kind_registry.cpp
   kinds/coverage_kind.cpp
+  kinds/target_spec.cpp
   kinds/reach_kind.cpp
   sweep/trial_space.cpp
   runner/run_trial.cpp
@@ -34,7 +36,7 @@ target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_
 # opened on the first file read (areas/vector_file.cpp): GDAL's hundred
 # libraries are not loaded by runs that read none, nor by worker processes.
 find_package(GDAL CONFIG REQUIRED)
-add_library(sarbench_gis MODULE areas/ogr_reader.cpp)
+add_library(sarbench_gis MODULE areas/ogr_reader.cpp areas/gdal_raster.cpp)
 target_link_libraries(sarbench_gis PRIVATE GDAL::GDAL sarbench_warnings)
 target_include_directories(sarbench_gis PRIVATE ${CMAKE_SOURCE_DIR})
 set_target_properties(sarbench_gis PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} PREFIX "lib")

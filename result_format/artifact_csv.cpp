@@ -12,6 +12,7 @@ namespace {
 
 const std::vector<std::string> kPathHeader = {"x_m", "y_m", "z_m"};
 const std::vector<std::string> kTreeHeader = {"x0_m", "y0_m", "z0_m", "x1_m", "y1_m", "z1_m"};
+const std::vector<std::string> kCurveHeader = {"time_s", "distance_m", "pos"};
 
 std::string header_line(const std::vector<std::string>& names) {
   std::string out;
@@ -78,6 +79,25 @@ std::vector<Vec3> parse_path_csv(const std::string& text, const std::string& fil
 std::vector<std::pair<Vec3, Vec3>> parse_tree_csv(const std::string& text, const std::string& file) {
   std::vector<std::pair<Vec3, Vec3>> out;
   for (const auto& v : numbers(text, file, kTreeHeader)) out.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+  return out;
+}
+
+std::string curve_csv(const std::vector<std::array<double, 3>>& curve) {
+  std::string out = header_line(kCurveHeader);
+  for (const auto& c : curve) {
+    append_number(out, c[0]);
+    out += ',';
+    append_number(out, c[1]);
+    out += ',';
+    append_number(out, c[2]);
+    out += '\n';
+  }
+  return out;
+}
+
+std::vector<std::array<double, 3>> parse_curve_csv(const std::string& text, const std::string& file) {
+  std::vector<std::array<double, 3>> out;
+  for (const auto& v : numbers(text, file, kCurveHeader)) out.push_back({v[0], v[1], v[2]});
   return out;
 }
 

@@ -29,7 +29,7 @@ inline constexpr std::size_t kColumnCount = 0
 
 // The newest `since` in the table: written to manifests. Readers accept any
 // version, older (fewer columns) or newer (more), and read columns by name.
-inline constexpr int kCsvSchemaVersion = 2;
+inline constexpr int kCsvSchemaVersion = 3;
 
 struct ColumnInfo {
   std::string_view name;

@@ -38,6 +38,8 @@ class ResultRow {
   // and --save-trees.
   std::vector<Vec3> path;
   std::vector<std::pair<Vec3, Vec3>> tree_edges;
+  // --save-curves: POS against time, (time_s, distance_m, pos) a point.
+  std::vector<std::array<double, 3>> curve;
   // The CSV line, formatted by the worker that ran the trial so that the
   // single writer thread only appends.
   std::string csv_line;

@@ -4,6 +4,7 @@
 //   manifest.json          provenance: version, scenario, command, status
 //   paths/<trial>.csv      --save-paths: the flown waypoints
 //   trees/<trial>.csv      --save-trees: reach trees, one edge a line
+//   curves/<trial>.csv     --save-curves: POS against time (time_s,distance_m,pos)
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -20,6 +21,8 @@ struct ResultsLayout {
   std::filesystem::path trees_dir() const { return dir / "trees"; }
   std::filesystem::path path_file(std::uint64_t trial) const { return paths_dir() / (std::to_string(trial) + ".csv"); }
   std::filesystem::path tree_file(std::uint64_t trial) const { return trees_dir() / (std::to_string(trial) + ".csv"); }
+  std::filesystem::path curves_dir() const { return dir / "curves"; }
+  std::filesystem::path curve_file(std::uint64_t trial) const { return curves_dir() / (std::to_string(trial) + ".csv"); }
 };
 
 // Writes `text` to path.tmp and renames it over `path`: readers see the old

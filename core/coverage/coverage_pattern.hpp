@@ -12,6 +12,8 @@
 
 namespace sarbench {
 
+struct ProbabilityGrid;
+
 using Waypoints = std::vector<Vec3>;
 
 struct CoverageRequest {
@@ -24,6 +26,12 @@ struct CoverageRequest {
   // Centre of a datum search (sector, expanding square); unset: the
   // region's centroid.
   std::optional<Vec2> datum;
+  // Experiments with a target: the prior (core/search/probability_grid.hpp;
+  // patterns that need it say so in their entry) and the search budget, as
+  // the length of the flown path from home (0: none). Patterns that ignore
+  // them are cut to the budget after planning.
+  const ProbabilityGrid* prior = nullptr;
+  double budget_m = 0.0;
   const Region& region() const { return area.region; }
 };
 

@@ -28,6 +28,9 @@ struct PatternEntry {
   bool directional = false;
   // "" for a built-in pattern; "<plugin name>@<version>" for a plugin's.
   std::string plugin = {};
+  // True when the pattern plans from the target prior (CoverageRequest::
+  // prior): experiments without a `target` refuse it.
+  bool needs_prior = false;
 };
 
 // Built-ins first, then registrations; entries never move.

@@ -302,6 +302,86 @@ TraverseResult traverse(std::span<const Vec3> path, const PathLimits& limits, do
   return result;
 }
 
+SegmentTiming segment_timing(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+  SegmentTiming g;
+  g.length = length;
+  g.v_in = v_in;
+  g.v_out = v_out;
+  g.time_s = segment_time(length, v_in, v_out, cap, accel, jerk);
+  if (length <= 0.0) return g;
+  // The peak speed segment_time settles on, recovered from its total: with
+  // ramps to `cap` fitting, the peak is cap; otherwise peak_speed's value.
+  double peak = cap;
+  if (ramp_distance(cap, v_in, v_out, accel, jerk) > length) {
+    peak = peak_speed(length, v_in, v_out, cap, accel, jerk);
+    const double lo = std::max(v_in, v_out);
+    for (double step = 0.0; peak > lo && ramp_distance(peak, v_in, v_out, accel, jerk) > length;) {
+      step = step == 0.0 ? std::nextafter(peak, 0.0) - peak : 2.0 * step;
+      peak = std::max(lo, peak + step);
+    }
+  }
+  g.peak = peak;
+  g.t_up = speed_change_time(v_in, peak, accel, jerk);
+  g.d_up = 0.5 * (v_in + peak) * g.t_up;
+  g.t_down = speed_change_time(peak, v_out, accel, jerk);
+  g.d_down = 0.5 * (peak + v_out) * g.t_down;
+  if (g.d_up + g.d_down > length) {  // rounding: scale the ramps into the segment
+    const double k = length / (g.d_up + g.d_down);
+    g.d_up *= k;
+    g.d_down *= k;
+  }
+  return g;
+}
+
+namespace {
+// Time to cover `s` of a ramp of distance d from speed v0 to v1 under
+// constant acceleration (total 2 d / (v0 + v1)).
+double ramp_time_at(double s, double d, double v0, double v1) {
+  if (d <= 0.0 || s <= 0.0) return 0.0;
+  const double a = (v1 * v1 - v0 * v0) / (2.0 * d);
+  if (std::fabs(a) < 1e-12) return v0 > 0.0 ? s / v0 : 0.0;
+  const double v = std::sqrt(std::max(0.0, v0 * v0 + 2.0 * a * std::min(s, d)));
+  return (v - v0) / a;
+}
+}  // namespace
+
+double SegmentTiming::time_at(double s) const {
+  if (s <= 0.0) return 0.0;
+  if (s >= length) return time_s;
+  if (s <= d_up) return ramp_time_at(s, d_up, v_in, peak);
+  const double cruise_len = std::max(0.0, length - d_up - d_down);
+  const double t_ramp_up = d_up > 0.0 ? 2.0 * d_up / (v_in + peak) : 0.0;
+  const double t_ramp_down = d_down > 0.0 ? 2.0 * d_down / (peak + v_out) : 0.0;
+  const double t_cruise = std::max(0.0, time_s - t_ramp_up - t_ramp_down);
+  if (s <= d_up + cruise_len) return t_ramp_up + (cruise_len > 0.0 ? (s - d_up) / cruise_len * t_cruise : 0.0);
+  const double into = s - d_up - cruise_len;
+  return std::min(time_s, t_ramp_up + t_cruise + ramp_time_at(into, d_down, peak, v_out));
+}
+
+TraverseProfile traverse_profile(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end) {
+  TraverseProfile out;
+  std::vector<double> v;
+  std::vector<Segment> seg;
+  solve(path, limits, v_start, v_end, v, seg);
+  if (seg.empty()) {
+    if (!path.empty()) out.vertices.push_back(path.front());
+    return out;
+  }
+  out.vertices.reserve(seg.size() + 1);
+  out.segments.reserve(seg.size());
+  for (std::size_t i = 0; i < seg.size(); ++i) {
+    out.vertices.push_back(seg[i].from);
+    out.segments.push_back(segment_timing(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk));
+  }
+  // The last distinct vertex as given (not rebuilt from the direction).
+  for (std::size_t i = path.size(); i-- > 0;)
+    if (distance(path[i], seg.back().from) > 1e-12) {
+      out.vertices.push_back(path[i]);
+      break;
+    }
+  return out;
+}
+
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits) {
   Scratch& s = scratch();
   const double time = solve(path, limits, 0.0, 0.0, s.v, s.seg);

@@ -53,4 +53,29 @@ TraverseResult traverse(std::span<const Vec3> path, const PathLimits& limits, do
                         double v_end = 0.0);
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits);
 
+// The speed profile of one segment as traverse flies it: a ramp from the
+// entry speed to the peak, a cruise, a ramp down to the exit speed.
+struct SegmentTiming {
+  double length = 0.0;
+  double v_in = 0.0, peak = 0.0, v_out = 0.0;
+  double d_up = 0.0, t_up = 0.0;      // the ramp up
+  double d_down = 0.0, t_down = 0.0;  // the ramp down
+  double time_s = 0.0;                // the whole segment (segment_time)
+  // Time from the segment's start to `s` metres along it: exact at both
+  // ends and at the ends of the ramps (a ramp of distance d between speeds
+  // v0 and v1 lasts 2 d / (v0 + v1) whatever its jerk), within a ramp the
+  // constant-acceleration shape.
+  double time_at(double s) const;
+};
+
+// The distinct vertices of `path` (zero-length segments dropped, as
+// traverse does) and each segment's timing; sum of the times equals
+// traverse_time.
+struct TraverseProfile {
+  std::vector<Vec3> vertices;
+  std::vector<SegmentTiming> segments;  // vertices.size() - 1 of them
+};
+TraverseProfile traverse_profile(std::span<const Vec3> path, const PathLimits& limits, double v_start = 0.0,
+                                 double v_end = 0.0);
+
 }  // namespace sarbench

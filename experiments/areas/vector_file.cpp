@@ -14,11 +14,13 @@ namespace {
 
 using ReadFn = int (*)(const char*, std::vector<VectorFeature>*, std::string*);
 
+}  // namespace
+
 // libsarbench_gis.so beside the executable (build tree) or in ../lib
 // (installed); SARBENCH_GIS_MODULE overrides.
-ReadFn gis_reader() {
+void* gis_module_symbol(const char* name) {
   static std::once_flag once;
-  static ReadFn fn = nullptr;
+  static void* handle = nullptr;
   static std::string failure;
   std::call_once(once, [] {
     std::vector<std::string> candidates;
@@ -31,20 +33,26 @@ ReadFn gis_reader() {
     }
     candidates.push_back("libsarbench_gis.so");  // the loader's search path
     for (const std::string& c : candidates) {
-      void* handle = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!handle) {
+      void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!h) {
         failure = ::dlerror();
         continue;
       }
-      fn = reinterpret_cast<ReadFn>(::dlsym(handle, "sarbench_gis_read"));
-      if (fn) return;
+      if (::dlsym(h, "sarbench_gis_read")) {
+        handle = h;
+        return;
+      }
       failure = c + " has no sarbench_gis_read";
     }
   });
-  if (!fn) throw std::runtime_error("cannot load the GIS reader (libsarbench_gis.so): " + failure);
-  return fn;
+  if (!handle) throw std::runtime_error("cannot load the GIS reader (libsarbench_gis.so): " + failure);
+  void* sym = ::dlsym(handle, name);
+  if (!sym) throw std::runtime_error(std::string("the GIS module (libsarbench_gis.so) has no ") + name);
+  return sym;
 }
 
+namespace {
+ReadFn gis_reader() { return reinterpret_cast<ReadFn>(gis_module_symbol("sarbench_gis_read")); }
 }  // namespace
 
 std::vector<VectorFeature> read_vector_file(const std::string& path) {

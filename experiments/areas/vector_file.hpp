@@ -24,4 +24,8 @@ struct VectorFeature {
 // the file is missing or GDAL cannot read it.
 std::vector<VectorFeature> read_vector_file(const std::string& path);
 
+// A symbol of the GIS module (opened once, on first use); throws
+// std::runtime_error when the module or the symbol is missing.
+void* gis_module_symbol(const char* name);
+
 }  // namespace sarbench

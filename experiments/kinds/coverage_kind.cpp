@@ -16,6 +16,8 @@
 #include "core/path/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
+#include "core/search/detection.hpp"
+#include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
@@ -124,6 +126,8 @@ class CoverageSpec final : public KindSpec {
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
+    if (r.target) request.prior = r.target->grid.get();
+    if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
     std::vector<Vec3> path;
     if (!r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
@@ -156,6 +160,15 @@ class CoverageSpec final : public KindSpec {
       timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
       if (request.direction_deg) row.set_real(Column::sweep_angle_deg, *request.direction_deg);
     }
+    // The budget: the search stops there (return and landing follow).
+    if (r.budget && r.budget->path_length_m) {
+      path = cut_to_length(r.region->home, path, *r.budget->path_length_m);
+      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
+    } else if (r.budget && r.budget->flight_time_s) {
+      path = cut_to_mission_time(r.region->home, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
+      if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
+      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
+    }
     row.set_real(Column::plan_time_ms,
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     row.set_text(Column::status, "ok");
@@ -176,25 +189,80 @@ class CoverageSpec final : public KindSpec {
       row.set_real(Column::gsd_cm_px, f.gsd_m_px * 100.0);
       row.set_integer(Column::photos, static_cast<std::int64_t>(std::floor(length / f.trigger_distance_m)) + 1);
     }
+    if (r.target) fill_search_figures(t, r, path, flags, row);
     if (flags.keep_path) row.path = std::move(path);
   }
 
+  // The length a prior-aware pattern may plan: the path-length budget, or
+  // for a flight-time budget the distance the mission speed covers in it
+  // after the takeoff (an upper bound; the exact cut follows).
+  static double planning_budget_m(const CoverageRecipe& r, const VehicleProfile& profile) {
+    if (r.budget->path_length_m) return *r.budget->path_length_m;
+    const double takeoff = vertical_move_time(r.altitude_m, profile.takeoff_speed_m_s, profile.accel_up_m_s2,
+                                              profile.jerk_m_s3);
+    return std::max(0.0, *r.budget->flight_time_s - takeoff) * std::min(r.speed_m_s, profile.max_speed_xy_m_s);
+  }
+
+  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<Vec3>& path,
+                                  const RunFlags& flags, ResultRow& row) {
+    const RegionTarget& target = *r.target;
+    const TimedPath flown = time_search_path(r.region->home, path, r.speed_m_s, t.profile);
+    const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
+    const SearchFigures f = evaluate_search(*target.grid, flown, model, target.poa, flags.keep_curve ? 500 : 0);
+    row.set_real(Column::poa, target.poa);
+    row.set_real(Column::pos, f.pos);
+    if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
+    if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
+    if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
+    if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
+      Rng rng(t.seed);
+      const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
+      const TargetFigures found = find_targets(targets, flown, model, rng);
+      row.set_real(Column::found_pct, 100.0 * static_cast<double>(found.found) / static_cast<double>(n));
+      if (found.found > 0) {
+        double sum = 0.0;
+        for (double v : found.times_s) sum += v;
+        row.set_real(Column::mean_time_to_find_s, sum / static_cast<double>(found.found));
+        const std::size_t k = found.found;
+        row.set_real(Column::median_time_to_find_s,
+                     k % 2 == 1 ? found.times_s[k / 2] : 0.5 * (found.times_s[k / 2 - 1] + found.times_s[k / 2]));
+      }
+    }
+    if (flags.keep_curve) {
+      row.curve.reserve(f.curve.size());
+      for (const CurvePoint& c : f.curve) row.curve.push_back({c.time_s, c.distance_m, c.pos});
+    }
+  }
+
   std::vector<Column> metric_columns() const override {
-    return {Column::waypoints,      Column::path_length_m, Column::turns,           Column::mission_time_s,
-            Column::rtl_time_s,     Column::flight_time_s, Column::coverage_ratio,  Column::area_m2,
-            Column::covered_area_m2, Column::overlap_ratio, Column::sweep_angle_deg};
+    std::vector<Column> c = {Column::waypoints,      Column::path_length_m, Column::turns,
+                             Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
+                             Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
+                             Column::overlap_ratio,  Column::sweep_angle_deg};
+    if (target_) {
+      c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
+      if (target_->targets_per_trial > 0)
+        c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
+    }
+    return c;
   }
 
   SummaryStyle summary() const override {
-    return {{Column::experiment, Column::algorithm, Column::region},
-            {{Column::waypoints, 1},
-             {Column::turns, 1},
-             {Column::path_length_m, 1},
-             {Column::mission_time_s, 1},
-             {Column::rtl_time_s, 1},
-             {Column::flight_time_s, 1},
-             {Column::coverage_ratio, 4}},
-            SummaryStyle::Aggregate::mean};
+    SummaryStyle s{{Column::experiment, Column::algorithm, Column::region},
+                   {{Column::waypoints, 1},
+                    {Column::turns, 1},
+                    {Column::path_length_m, 1},
+                    {Column::mission_time_s, 1},
+                    {Column::rtl_time_s, 1},
+                    {Column::flight_time_s, 1},
+                    {Column::coverage_ratio, 4}},
+                   SummaryStyle::Aggregate::mean};
+    if (target_) {
+      s.metrics.push_back({Column::pos, 4});
+      s.metrics.push_back({Column::t_pos50_s, 1});
+      if (target_->targets_per_trial > 0) s.metrics.push_back({Column::found_pct, 1});
+    }
+    return s;
   }
 
  private:
@@ -209,6 +277,9 @@ class CoverageSpec final : public KindSpec {
   std::optional<Vec2> datum_;
   std::vector<AlgorithmSpec> patterns_;
   std::vector<Axis<CoverageRecipe>> axes_;
+  std::optional<TargetSpec> target_;
+  std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
+  std::optional<Budget> budget_;
 };
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
@@ -273,6 +344,32 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
     for (const auto& r : regions_)
       if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
+  if (auto b = e.find("budget")) budget_ = read_budget(*b);
+  if (auto tg = e.find("target")) {
+    target_ = read_target(*tg, *context.geo);
+    const JsonReader prior = tg->at("prior");
+    for (const auto& region : regions_) {
+      auto rt = std::make_shared<RegionTarget>();
+      rt->spec = &*target_;
+      TargetPrior p = target_->prior;
+      if (p.grid_m <= 0.0) {
+        // The default grid for continuous priors: 1 m, or 1/500 of the
+        // region's longer side when that is coarser.
+        const Box2 b = region->shape().bounds();
+        p.grid_m = std::max(1.0, std::max(b.width(), b.height()) / 500.0);
+      }
+      try {
+        rt->grid = p.grid_for(region->area);
+      } catch (const std::invalid_argument& ex) {
+        prior.fail(std::string(ex.what()) + " (region \"" + region->name + "\")");
+      }
+      rt->poa = probability_of_area(*rt->grid, region->area);
+      if (!(rt->poa > 0.0))
+        prior.fail("the prior puts no mass in the searchable area of region \"" + region->name +
+                   "\" (poa = 0): it lies entirely outside");
+      region_targets_.push_back(std::move(rt));
+    }
+  }
   altitude_m_ = e.at("altitude_m").as_positive_list();
   speed_m_s_ = e.at("speed_m_s").as_positive_list();
   const JsonReader pats = e.at("patterns");
@@ -282,6 +379,9 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   for (std::size_t i = 0; i < np; ++i) {
     const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
     patterns_.push_back(read_pattern(item));
+    if (find_pattern(patterns_.back().name)->needs_prior && !e.has("target"))
+      (item.value().is_string() ? item : item.at("name"))
+          .fail("pattern \"" + patterns_.back().name + "\" plans from the target prior: the experiment needs a \"target\"");
     for (std::size_t j = 0; j < i; ++j)
       if (pats.value().is_array() && pats.at(j).value() == item.value())
         item.fail("pattern \"" + patterns_.back().name + "\" is listed twice");
@@ -290,7 +390,11 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   // Axes, outermost first: region (x length x breadth), sweep width,
   // altitude, speed, vehicle, pattern configuration.
   axes_.push_back({{"region x length x breadth", regions_.size(), true},
-                   [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.region = regions_[i]; }});
+                   [this](std::uint64_t i, CoverageRecipe& r, Trial&) {
+                     r.region = regions_[i];
+                     if (!region_targets_.empty()) r.target = region_targets_[i];
+                     if (budget_) r.budget = &*budget_;
+                   }});
   if (camera_)
     axes_.push_back({{"camera", 1, true}, [this](std::uint64_t, CoverageRecipe& r, Trial&) { r.camera = camera_; }});
   else
@@ -314,7 +418,8 @@ class CoverageKind final : public ExperimentKind {
   std::string_view name() const override { return "coverage"; }
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
-            "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns"};
+            "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
+            "target",          "budget"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -11,6 +11,7 @@
 #include "core/coverage/pattern_registry.hpp"
 #include "core/region/search_area.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
+#include "experiments/kinds/target_spec.hpp"
 
 namespace sarbench {
 
@@ -43,6 +44,8 @@ struct CoverageRecipe final : TrialRecipe {
   double speed_m_s = 0.0;
   const PatternEntry* pattern = nullptr;
   ParamValues pattern_params;  // complete, validated when the scenario was read
+  std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
+  const Budget* budget = nullptr;              // the experiment's budget, or none
 };
 
 }  // namespace sarbench

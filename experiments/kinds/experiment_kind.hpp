@@ -50,6 +50,7 @@ struct SweepAxisInfo {
 struct RunFlags {
   bool keep_path = false;  // --save-paths
   bool keep_tree = false;  // --save-trees
+  bool keep_curve = false;  // --save-curves (coverage trials with a target)
 };
 
 // Whether a trial runs in a worker process (experiments/runner/

@@ -355,6 +355,7 @@ int worker_main(const std::vector<std::string>& args) {
     else if (a == "--plugin" && has_value) plugins.push_back(args[++i]);
     else if (a == "--save-paths") flags.keep_path = true;
     else if (a == "--save-trees") flags.keep_tree = true;
+    else if (a == "--save-curves") flags.keep_curve = true;
     else {
       std::cerr << "sarbench: error: __worker: unexpected argument " << a << " (an internal subcommand)\n";
       return 2;
@@ -375,7 +376,8 @@ int worker_main(const std::vector<std::string>& args) {
     for (const std::string& p : plugins) load_plugin(p);
     const Scenario scenario = load_scenario(scenario_path, overrides);
     const TrialSpace space(scenario);
-    ArtifactSink artifacts(ResultsLayout{out_dir.empty() ? "." : out_dir}, flags.keep_path, flags.keep_tree);
+    ArtifactSink artifacts(ResultsLayout{out_dir.empty() ? "." : out_dir}, flags.keep_path, flags.keep_tree,
+                           flags.keep_curve);
     if (!send_all(kWorkerFd, frame(scenario.hash))) return 1;
     std::string buffer;
     char buf[4096];

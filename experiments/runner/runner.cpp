@@ -140,14 +140,14 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   info.resumed_from = done;
   info.rows_written = done;
   Sinks sinks;
-  sinks.add(std::make_unique<ArtifactSink>(layout, options.save_paths, options.save_trees));
+  sinks.add(std::make_unique<ArtifactSink>(layout, options.save_paths, options.save_trees, options.save_curves));
   auto manifest_owner = std::make_unique<ManifestSink>(layout, scenario, info);
   ManifestSink* manifest = manifest_owner.get();
   sinks.add(std::move(manifest_owner));
   sinks.add(std::make_unique<CsvSink>(layout, /*append=*/options.resume));
   sinks.begin();
 
-  const RunFlags flags{options.save_paths, options.save_trees};
+  const RunFlags flags{options.save_paths, options.save_trees, options.save_curves};
   // Chunks small enough to balance slow reach trials, large enough that
   // fast coverage trials do not contend on the queues.
   const std::uint64_t chunk = std::clamp<std::uint64_t>((total - done) / (jobs * 64ULL + 1), 1, 256);
@@ -166,6 +166,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     launch.argv.insert(launch.argv.end(), {"--out", layout.dir.string()});
     if (options.save_paths) launch.argv.push_back("--save-paths");
     if (options.save_trees) launch.argv.push_back("--save-trees");
+    if (options.save_curves) launch.argv.push_back("--save-curves");
   }
   InterruptGuard interrupts;
   for (unsigned w = 0; w < jobs; ++w) {

@@ -18,6 +18,7 @@ struct RunOptions {
   unsigned jobs = 0;         // 0: all cores
   bool save_paths = false;
   bool save_trees = false;   // reach trials: DIR/trees/<trial>.csv, one edge a line
+  bool save_curves = false;  // coverage trials with a target: DIR/curves/<trial>.csv
   bool force = false;        // overwrite an existing results directory; allow huge sweeps
   bool resume = false;       // continue an interrupted run in out_dir
   bool quiet = false;        // no progress on stderr

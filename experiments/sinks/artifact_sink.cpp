@@ -18,7 +18,8 @@ void save(const fs::path& p, const std::string& text) {
 }  // namespace
 
 void ArtifactSink::begin() {
-  for (const auto& [wanted, dir] : {std::pair{paths_, layout_.paths_dir()}, std::pair{trees_, layout_.trees_dir()}}) {
+  for (const auto& [wanted, dir] : {std::pair{paths_, layout_.paths_dir()}, std::pair{trees_, layout_.trees_dir()},
+                                 std::pair{curves_, layout_.curves_dir()}}) {
     if (!wanted) continue;
     std::error_code ec;
     fs::create_directories(dir, ec);
@@ -30,6 +31,7 @@ void ArtifactSink::write_artifacts(const ResultRow& row) {
   const std::uint64_t trial = row.count(Column::trial);
   if (paths_ && !row.path.empty()) save(layout_.path_file(trial), path_csv(row.path));
   if (trees_ && !row.tree_edges.empty()) save(layout_.tree_file(trial), tree_csv(row.tree_edges));
+  if (curves_ && !row.curve.empty()) save(layout_.curve_file(trial), curve_csv(row.curve));
 }
 
 }  // namespace sarbench

@@ -1,0 +1,330 @@
+#include "core/search/detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace sarbench {
+
+double DetectionModel::reach_m() const {
+  switch (kind) {
+    case Kind::footprint: return 0.5 * width_m * std::numbers::sqrt2;  // the square's corners
+    case Kind::disc: return radius_m;
+    case Kind::inverse_cube: return 5.0 * width_m;
+  }
+  return 0.0;
+}
+
+double DetectionModel::pass_gap_m() const {
+  return kind == Kind::disc ? 2.0 * radius_m : width_m;
+}
+
+namespace {
+
+struct Segment2 {
+  Vec2 a, b, d, n;  // ends, unit direction, unit normal
+  double length;
+};
+
+Segment2 segment(const TimedPath& p, std::size_t i) {
+  Segment2 s;
+  s.a = p.xy[i];
+  s.b = p.xy[i + 1];
+  const Vec2 v = s.b - s.a;
+  s.length = norm(v);
+  s.d = s.length > 0.0 ? (1.0 / s.length) * v : Vec2{1.0, 0.0};
+  s.n = {-s.d.y, s.d.x};
+  return s;
+}
+
+// The along-segment interval [lo, hi] during which p is inside the sensor
+// (footprint or disc); false when it never is.
+bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double& lo, double& hi) {
+  const Vec2 q = p - s.a;
+  const double u = dot(q, s.d);
+  if (m.kind == DetectionModel::Kind::disc) {
+    // Inclusion by the distance to the segment (the clamped projection), the
+    // definition SAREnv's score uses; the interval gives the entry time.
+    const Vec2 ab = s.b - s.a;
+    const double len2 = dot(ab, ab);
+    double t = len2 > 0.0 ? dot(q, ab) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Vec2 c = s.a + t * ab;
+    const Vec2 e = p - c;
+    const double r2 = m.radius_m * m.radius_m;
+    if (dot(e, e) > r2) return false;
+    const double x = dot(q, s.n);
+    const double h = std::sqrt(std::max(0.0, r2 - x * x));
+    lo = std::clamp(u - h, 0.0, s.length);
+    hi = std::clamp(u + h, 0.0, s.length);
+    return true;
+  }
+  const double half = 0.5 * m.width_m;
+  if (std::fabs(dot(q, s.n)) > half) return false;
+  if (u + half < 0.0 || u - half > s.length) return false;
+  lo = std::clamp(u - half, 0.0, s.length);
+  hi = std::clamp(u + half, 0.0, s.length);
+  return true;
+}
+
+// Koopman exposure of p from the segment: c * [z / (x^2 sqrt(x^2 + z^2))]
+// for z from -u to length - u, and its inverse (the along-distance at which
+// the partial exposure reaches e).
+struct Exposure {
+  double c, x2, u;
+  static double prim(double z, double x2) { return z / (x2 * std::sqrt(x2 + z * z)); }
+  double upto(double along) const { return c * (prim(along - u, x2) - prim(-u, x2)); }
+  double along_at(double e) const {
+    const double w = (e / c + prim(-u, x2)) * x2;  // z / sqrt(x^2 + z^2)
+    if (w >= 1.0) return std::numeric_limits<double>::infinity();
+    return u + w * std::sqrt(x2) / std::sqrt(1.0 - w * w);
+  }
+};
+
+Exposure exposure_of(const Segment2& s, Vec2 p, const DetectionModel& m) {
+  const Vec2 q = p - s.a;
+  const double x = dot(q, s.n);
+  const double floor_x = 1e-9 * m.width_m;
+  return {m.width_m * m.width_m / (8.0 * std::numbers::pi), std::max(x * x, floor_x * floor_x), dot(q, s.d)};
+}
+
+// Calls f(row, col_lo, col_hi) for the rows of a grid (origin o, cell size
+// `cell`, rows x cols) whose cells' centres may lie within `reach` of the
+// segment: per row, the segment's part within reach in y, widened by reach.
+template <class F>
+void for_each_candidate_row(const Segment2& s, double reach, Vec2 o, double cell, std::size_t rows, std::size_t cols,
+                            F&& f) {
+  const double ymin = std::min(s.a.y, s.b.y) - reach, ymax = std::max(s.a.y, s.b.y) + reach;
+  const double r_lo = std::ceil((ymin - o.y) / cell - 0.5), r_hi = std::floor((ymax - o.y) / cell - 0.5);
+  if (r_hi < 0.0 || r_lo > static_cast<double>(rows) - 1.0) return;
+  const std::size_t r0 = static_cast<std::size_t>(std::max(0.0, r_lo));
+  const std::size_t r1 = static_cast<std::size_t>(std::min(static_cast<double>(rows) - 1.0, r_hi));
+  const double dy = s.b.y - s.a.y;
+  for (std::size_t r = r0; r <= r1; ++r) {
+    const double yc = o.y + (static_cast<double>(r) + 0.5) * cell;
+    double t0 = 0.0, t1 = 1.0;
+    if (std::fabs(dy) > 1e-12) {
+      double ta = (yc - reach - s.a.y) / dy, tb = (yc + reach - s.a.y) / dy;
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(0.0, ta);
+      t1 = std::min(1.0, tb);
+      if (t0 > t1) continue;
+    } else if (std::fabs(yc - s.a.y) > reach) {
+      continue;
+    }
+    const double xa = s.a.x + t0 * (s.b.x - s.a.x), xb = s.a.x + t1 * (s.b.x - s.a.x);
+    const double xmin = std::min(xa, xb) - reach, xmax = std::max(xa, xb) + reach;
+    const double c_lo = std::ceil((xmin - o.x) / cell - 0.5), c_hi = std::floor((xmax - o.x) / cell - 0.5);
+    if (c_hi < 0.0 || c_lo > static_cast<double>(cols) - 1.0) continue;
+    f(r, static_cast<std::size_t>(std::max(0.0, c_lo)),
+      static_cast<std::size_t>(std::min(static_cast<double>(cols) - 1.0, c_hi)));
+  }
+}
+
+// Per-cell (or per-target) state of one evaluation, reused by the thread:
+// a generation stamp marks which entries belong to the current evaluation.
+struct State {
+  std::vector<std::uint32_t> stamp;
+  std::vector<double> last_exit;  // path distance where the current pass ended
+  std::vector<double> exposure;   // inverse cube
+  std::vector<std::uint32_t> passes;
+  std::uint32_t generation = 0;
+  void begin(std::size_t n) {
+    if (stamp.size() < n) {
+      stamp.resize(n, 0);
+      last_exit.resize(n);
+      exposure.resize(n);
+      passes.resize(n);
+    }
+    if (++generation == 0) {
+      std::fill(stamp.begin(), stamp.end(), 0);
+      generation = 1;
+    }
+  }
+  void touch(std::size_t i) {
+    if (stamp[i] != generation) {
+      stamp[i] = generation;
+      last_exit[i] = -std::numeric_limits<double>::infinity();
+      exposure[i] = 0.0;
+      passes[i] = 0;
+    }
+  }
+};
+
+State& scratch_state() {
+  thread_local State s;
+  return s;
+}
+
+struct Event {
+  double t, s, dpos;
+};
+
+}  // namespace
+
+SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
+                              double poa, std::size_t curve_points) {
+  SearchFigures out;
+  State& st = scratch_state();
+  st.begin(grid.mass.size());
+  thread_local std::vector<Event> events;
+  events.clear();
+  const double reach = model.reach_m();
+  const bool cube = model.kind == DetectionModel::Kind::inverse_cube;
+  const double miss = 1.0 - model.pd;
+  const double gap = model.pass_gap_m();
+  for (std::size_t i = 0; i < path.segments(); ++i) {
+    const Segment2 s = segment(path, i);
+    for_each_candidate_row(s, reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
+                           [&](std::size_t r, std::size_t c0, std::size_t c1) {
+      const std::size_t base = r * grid.cols;
+      for (std::size_t c = c0; c <= c1; ++c) {
+        const double m = grid.mass[base + c];
+        if (!(m > 0.0)) continue;
+        const Vec2 p = grid.centre(r, c);
+        const std::size_t k = base + c;
+        if (cube) {
+          const Vec2 q = p - s.a;
+          const double u = dot(q, s.d), x = dot(q, s.n);
+          if (std::fabs(x) > reach || u < -reach || u > s.length + reach) continue;
+          const Exposure e = exposure_of(s, p, model);
+          const double add = e.upto(s.length);
+          if (!(add > 0.0)) continue;
+          st.touch(k);
+          const double before = st.exposure[k];
+          st.exposure[k] += add;
+          const double dpos = m * (std::exp(-before) - std::exp(-st.exposure[k]));
+          if (dpos > 0.0) {
+            const double along = std::clamp(u, 0.0, s.length);
+            events.push_back({path.time_at(i, along), path.s[i] + along, dpos});
+          }
+          continue;
+        }
+        double lo, hi;
+        if (!inside_interval(s, p, model, lo, hi)) continue;
+        st.touch(k);
+        const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
+        if (g_lo <= st.last_exit[k] + gap) {  // the same pass (across a waypoint, a corner)
+          st.last_exit[k] = std::max(st.last_exit[k], g_hi);
+          continue;
+        }
+        st.last_exit[k] = g_hi;
+        const std::uint32_t n = st.passes[k]++;
+        const double dpos = m * model.pd * (n == 0 ? 1.0 : std::pow(miss, static_cast<double>(n)));
+        if (dpos > 0.0) events.push_back({path.time_at(i, lo), g_lo, dpos});
+      }
+    });
+  }
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  double sum = 0.0, weighted = 0.0;
+  const double step = curve_points > 0 && path.segments() > 0
+                          ? (path.end_time() - path.t.front()) / static_cast<double>(curve_points)
+                          : 0.0;
+  if (curve_points > 0 && !path.t.empty()) out.curve.push_back({path.t.front(), 0.0, 0.0});
+  for (std::size_t j = 0; j < events.size(); ++j) {
+    const Event& e = events[j];
+    sum += e.dpos;
+    weighted += e.t * e.dpos;
+    if (!out.t_pos50_s && sum >= 0.5 * poa * (1.0 - 1e-12)) out.t_pos50_s = e.t;
+    if (!out.t_pos90_s && sum >= 0.9 * poa * (1.0 - 1e-12)) out.t_pos90_s = e.t;
+    if (curve_points > 0) {
+      const bool last = j + 1 == events.size();
+      if (last || (events[j + 1].t > e.t && e.t - out.curve.back().time_s >= step))
+        out.curve.push_back({e.t, e.s, sum});
+    }
+  }
+  if (curve_points > 0 && !path.t.empty() && path.end_time() > out.curve.back().time_s)
+    out.curve.push_back({path.end_time(), path.length(), sum});
+  out.pos = sum;
+  if (sum > 0.0) out.etd_s = weighted / sum;
+  if (events.capacity() > (1u << 20)) std::vector<Event>().swap(events);
+  return out;
+}
+
+TargetFigures find_targets(const std::vector<Vec2>& targets, const TimedPath& path, const DetectionModel& model,
+                           Rng& rng) {
+  TargetFigures out;
+  out.targets = targets.size();
+  const std::size_t n = targets.size();
+  if (n == 0) return out;
+  const bool cube = model.kind == DetectionModel::Kind::inverse_cube;
+  // Per target, drawn up front in target order: the pass that detects it
+  // (geometric in pd) or the exposure it takes (inverse cube).
+  std::vector<double> need(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = rng.uniform();
+    if (cube) need[i] = -std::log1p(-u);
+    else need[i] = model.pd >= 1.0 ? 1.0 : std::max(1.0, std::ceil(std::log1p(-u) / std::log1p(-model.pd)));
+  }
+  // Targets in buckets over their bounding box.
+  Box2 b{targets[0], targets[0]};
+  for (const Vec2& p : targets) {
+    b.min.x = std::min(b.min.x, p.x), b.min.y = std::min(b.min.y, p.y);
+    b.max.x = std::max(b.max.x, p.x), b.max.y = std::max(b.max.y, p.y);
+  }
+  const double reach = model.reach_m();
+  const double extent = std::max({b.width(), b.height(), 1e-6});
+  const double bucket = std::max(reach, extent / 512.0);
+  const std::size_t cols = static_cast<std::size_t>(b.width() / bucket) + 1;
+  const std::size_t rows = static_cast<std::size_t>(b.height() / bucket) + 1;
+  std::vector<std::uint32_t> start(rows * cols + 1, 0), order(n);
+  auto bucket_of = [&](Vec2 p) {
+    const std::size_t c = std::min(cols - 1, static_cast<std::size_t>((p.x - b.min.x) / bucket));
+    const std::size_t r = std::min(rows - 1, static_cast<std::size_t>((p.y - b.min.y) / bucket));
+    return r * cols + c;
+  };
+  for (const Vec2& p : targets) ++start[bucket_of(p) + 1];
+  for (std::size_t i = 0; i < rows * cols; ++i) start[i + 1] += start[i];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order[fill[bucket_of(targets[i])]++] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<double> last_exit(n, -std::numeric_limits<double>::infinity()), got(n, 0.0), when(n, -1.0);
+  // A bucket's centre within reach + half its diagonal may hold a target in reach.
+  const double bucket_reach = reach + bucket * std::numbers::sqrt2 * 0.5;
+  const double gap = model.pass_gap_m();
+  for (std::size_t i = 0; i < path.segments(); ++i) {
+    const Segment2 s = segment(path, i);
+    for_each_candidate_row(s, bucket_reach, b.min, bucket, rows, cols, [&](std::size_t r, std::size_t c0, std::size_t c1) {
+      for (std::size_t c = c0; c <= c1; ++c) {
+        const std::size_t k = r * cols + c;
+        for (std::uint32_t j = start[k]; j < start[k + 1]; ++j) {
+          const std::uint32_t t = order[j];
+          if (when[t] >= 0.0) continue;
+          const Vec2 p = targets[t];
+          if (cube) {
+            const Vec2 q = p - s.a;
+            const double u = dot(q, s.d), x = dot(q, s.n);
+            if (std::fabs(x) > reach || u < -reach || u > s.length + reach) continue;
+            const Exposure e = exposure_of(s, p, model);
+            const double add = e.upto(s.length);
+            if (got[t] + add >= need[t]) {
+              const double along = std::clamp(e.along_at(need[t] - got[t]), 0.0, s.length);
+              when[t] = path.time_at(i, along);
+            }
+            got[t] += add;
+            continue;
+          }
+          double lo, hi;
+          if (!inside_interval(s, p, model, lo, hi)) continue;
+          const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
+          if (g_lo <= last_exit[t] + gap) {
+            last_exit[t] = std::max(last_exit[t], g_hi);
+            continue;
+          }
+          last_exit[t] = g_hi;
+          got[t] += 1.0;
+          if (got[t] >= need[t]) when[t] = path.time_at(i, lo);
+        }
+      }
+    });
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (when[i] >= 0.0) out.times_s.push_back(when[i]);
+  out.found = out.times_s.size();
+  std::sort(out.times_s.begin(), out.times_s.end());
+  return out;
+}
+
+}  // namespace sarbench

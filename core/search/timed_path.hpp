@@ -1,0 +1,48 @@
+#pragma once
+// The flown search trajectory with the kinematic model's clock: home at
+// mission altitude (reached after the takeoff), the transit to the first
+// waypoint, then the pattern. Times count from takeoff on the ground, so a
+// target is detected at the moment the trajectory first detects it, not at
+// distance / speed. Also the budget: cutting a pattern where the search must
+// stop (return and landing follow, as for any pattern).
+#include <cstddef>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/kinematics/speed_profile.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
+
+namespace sarbench {
+
+struct TimedPath {
+  std::vector<Vec2> xy;         // distinct vertices, horizontal positions
+  std::vector<double> s;        // path distance at each vertex (3D length, metres)
+  std::vector<double> t;        // time at each vertex since takeoff on the ground
+  std::vector<SegmentTiming> seg;  // xy.size() - 1 segments
+  double takeoff_s = 0.0;
+  std::size_t segments() const { return seg.size(); }
+  double length() const { return s.empty() ? 0.0 : s.back(); }
+  double end_time() const { return t.empty() ? 0.0 : t.back(); }
+  // Time at `along` metres into segment i.
+  double time_at(std::size_t i, double along) const { return t[i] + seg[i].time_at(along); }
+  // Time at path distance d (clamped to the path).
+  double time_at_distance(double d) const;
+};
+
+// `waypoints` at mission altitude (their z), `home` on the ground; the same
+// trajectory time_mission times (its end time equals mission_time_s).
+TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
+                           const VehicleProfile& profile);
+
+// What a budget leaves of a pattern: the waypoints up to the point where the
+// flown path (the transit from home included) reaches `max_length_m`, the
+// cut point being the new last waypoint. Unchanged when it fits.
+std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, double max_length_m);
+
+// The longest prefix (cut as above) whose mission time (takeoff, transit,
+// pattern to a stop at the cut point) is at most `max_time_s`, to 1 mm.
+// Empty when even the takeoff does not fit.
+std::vector<Vec3> cut_to_mission_time(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
+                                      const VehicleProfile& profile, double max_time_s);
+
+}  // namespace sarbench
