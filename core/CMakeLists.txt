@@ -21,6 +21,8 @@ add_library(sarbench_core SHARED
   coverage/spiral_inward.cpp
   coverage/expanding_square.cpp
   coverage/sector_search.cpp
+  coverage/density_strips.cpp
+  coverage/greedy_lookahead.cpp
   coverage/pattern_registry.cpp
   coverage/swept_coverage.cpp
   coverage/camera.cpp
@@ -31,6 +33,7 @@ add_library(sarbench_core SHARED
   search/probability_grid.cpp
   search/timed_path.cpp
   search/detection.cpp
+  search/prior_planning.cpp
 )
 sarbench_expose_headers(sarbench_core core)
 add_library(sarbench::core ALIAS sarbench_core)

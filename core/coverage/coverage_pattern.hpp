@@ -32,6 +32,9 @@ struct CoverageRequest {
   // them are cut to the budget after planning.
   const ProbabilityGrid* prior = nullptr;
   double budget_m = 0.0;
+  // Where the flight starts (at mission altitude after the takeoff); unset:
+  // the region's centroid.
+  std::optional<Vec2> home = std::nullopt;
   const Region& region() const { return area.region; }
 };
 

@@ -16,6 +16,8 @@ std::deque<PatternEntry>& registry() {
       spiral_short_edge_first_entry(),
       expanding_square_entry(),
       sector_search_entry(),
+      density_strips_entry(),
+      greedy_lookahead_entry(),
   };
   return entries;
 }

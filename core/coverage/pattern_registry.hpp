@@ -54,5 +54,8 @@ PatternEntry spiral_long_edge_first_entry();
 PatternEntry spiral_short_edge_first_entry();
 PatternEntry expanding_square_entry();
 PatternEntry sector_search_entry();
+// Prior-aware patterns (they need CoverageRequest::prior).
+PatternEntry density_strips_entry();
+PatternEntry greedy_lookahead_entry();
 
 }  // namespace sarbench

@@ -95,6 +95,7 @@ Exposure exposure_of(const Segment2& s, Vec2 p, const DetectionModel& m) {
 template <class F>
 void for_each_candidate_row(const Segment2& s, double reach, Vec2 o, double cell, std::size_t rows, std::size_t cols,
                             F&& f) {
+  reach += 1e-6;  // rounding never drops a cell exactly at the reach
   const double ymin = std::min(s.a.y, s.b.y) - reach, ymax = std::max(s.a.y, s.b.y) + reach;
   const double r_lo = std::ceil((ymin - o.y) / cell - 0.5), r_hi = std::floor((ymax - o.y) / cell - 0.5);
   if (r_hi < 0.0 || r_lo > static_cast<double>(rows) - 1.0) return;

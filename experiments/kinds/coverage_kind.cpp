@@ -127,6 +127,7 @@ class CoverageSpec final : public KindSpec {
     const auto pattern = r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
     if (r.target) request.prior = r.target->grid.get();
+    request.home = r.region->home;
     if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
     std::vector<Vec3> path;

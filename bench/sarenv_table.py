@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""The per-map SAREnv table of the README: sarbench's patterns and its
+prior-aware planners under SAREnv's medium evaluation (disc of 33.14 m,
+100 km path-length budget, map cropped to 1.8 km) beside SAREnv's published
+baselines and the oracle bound (the highest-probability cells the budget's
+swept area, 100 km x 2 r + pi r^2, could hold, ignoring connectivity).
+
+usage: bench/sarenv_table.py SARBENCH SARENV_DIR [OUT_DIR]
+SARENV_DIR holds map_<n>.npy and published_n1_budget100000.csv.
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
+            "expanding_square", "sector_search", "density_strips", "greedy_lookahead"]
+PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
+R = 80 * math.tan(0.5 * 45 * math.pi / 180)
+BUDGET = 100000.0
+
+
+def oracle(path):
+    a = np.load(path)
+    rows, cols = a.shape
+    xs = -0.5 * 30 * cols + (np.arange(cols) + 0.5) * 30
+    ys = -0.5 * 30 * rows + (np.arange(rows) + 0.5) * 30
+    gx, gy = np.meshgrid(xs, ys)
+    m = np.where(np.hypot(gx, gy) > 1800, 0.0, a / a.sum())
+    k = int(round((BUDGET * 2 * R + math.pi * R * R) / 900.0))
+    return float(np.sort(m.ravel())[::-1][:k].sum())
+
+
+def main():
+    sarbench, src = sys.argv[1], sys.argv[2]
+    out = sys.argv[3] if len(sys.argv) > 3 else tempfile.mkdtemp()
+    maps = sorted(int(f[4:-4]) for f in os.listdir(src) if f.startswith("map_") and f.endswith(".npy"))
+    published = {}
+    with open(os.path.join(src, "published_n1_budget100000.csv")) as f:
+        for row in csv.DictReader(f):
+            published.setdefault(int(row["Dataset"]), {})[row["Algorithm"]] = float(row["Likelihood Score"])
+    experiments = []
+    for n in maps:
+        experiments.append({
+            "name": "map_%d" % n, "kind": "coverage",
+            "regions": [{"name": "medium", "circle": {"centre": [0, 0], "radius_m": 1800}, "home": "centre"}],
+            "sweep_width_m": 66.28, "altitude_m": 80, "speed_m_s": 10, "patterns": PATTERNS,
+            "target": {"prior": {"kind": "raster", "file": os.path.abspath(os.path.join(src, "map_%d.npy" % n)),
+                                 "cell_m": 30, "centre": [0, 0], "row0": "south", "crop_radius_m": 1800},
+                       "detection": {"kind": "disc", "fov_deg": 45}},
+            "budget": {"path_length_m": BUDGET}})
+    scenario = {"format_version": 1, "name": "sarenv_table", "seed": 1, "experiments": experiments}
+    os.makedirs(out, exist_ok=True)
+    sfile = os.path.join(out, "sarenv_table.json")
+    with open(sfile, "w") as f:
+        json.dump(scenario, f, indent=1)
+    subprocess.run([sarbench, "run", sfile, "--out", os.path.join(out, "results"), "--force", "--quiet"], check=True,
+                   stdout=subprocess.DEVNULL)
+    pos = {}
+    with open(os.path.join(out, "results", "results.csv")) as f:
+        for row in csv.DictReader(f):
+            pos.setdefault(int(row["experiment"][4:]), {})[row["algorithm"]] = float(row["pos"]) if row["pos"] else float("nan")
+    base_names = ["RandomWalk", "Greedy", "Spiral", "Concentric", "Pizza"]
+    print("| map | " + " | ".join(PATTERNS) + " | " + " | ".join("SAREnv " + b for b in base_names) +
+          " | oracle | best prior-aware vs best SAREnv | gap closed |")
+    print("|---" * (len(PATTERNS) + len(base_names) + 4) + "|")
+    closures = []
+    all_ok = True
+    for n in maps:
+        ours = pos[n]
+        pub = published.get(n, {})
+        orc = oracle(os.path.join(src, "map_%d.npy" % n))
+        best_pa = max(ours[p] for p in PRIOR_AWARE)
+        best_pub = max(pub.values())
+        closure = (best_pa - best_pub) / (orc - best_pub)
+        closures.append(closure)
+        all_ok = all_ok and best_pa >= best_pub
+        cells = ["%.4f" % ours[p] for p in PATTERNS] + ["%.4f" % pub[b] for b in base_names]
+        print("| %d | %s | %.4f | %.4f vs %.4f (%+.1f %%) | %.0f %% |" %
+              (n, " | ".join(cells), orc, best_pa, best_pub, 100 * (best_pa / best_pub - 1), 100 * closure))
+    print()
+    print("best prior-aware >= best published on every map: %s; mean gap closed: %.0f %%" %
+          ("yes" if all_ok else "NO", 100 * sum(closures) / len(closures)))
+
+
+if __name__ == "__main__":
+    main()
