@@ -17,6 +17,7 @@ add_executable(sarbench_tests
   test_runner.cpp
   test_runner_scale.cpp
   test_plugins.cpp
+  search/test_search.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
@@ -37,6 +38,13 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 # with shapely (GEOS), an independent implementation.
 add_test(NAME areas_shapely_cross_check
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/areas/shapely_check.py $<TARGET_FILE:sarbench>)
+# SAREnv equivalence (issue 11): pos under the disc model equals SAREnv's
+# likelihood score, computed independently with numpy, on the shipped map
+# and on every SAREnv map of ../shared/data/sarenv that is present.
+file(GLOB SARENV_MAPS ${CMAKE_SOURCE_DIR}/../shared/data/sarenv/map_*.npy)
+add_test(NAME sarenv_equivalence
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/sarenv_equivalence.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy ${SARENV_MAPS})
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.

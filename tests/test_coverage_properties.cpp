@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/coverage/pattern_registry.hpp"
+#include "core/search/probability_grid.hpp"
 #include "core/coverage/swept_coverage.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/rng.hpp"
@@ -106,9 +107,24 @@ TEST_CASE("pattern conformance: every registered pattern", "[coverage][property]
     Rectangle r{rng.uniform(50.0, 2000.0), rng.uniform(50.0, 2000.0)};
     const double sw = std::exp(rng.uniform(std::log(0.02), std::log(0.3))) * r.short_side();
     const Region region = Region::rectangle(r);
+    // Prior-aware patterns plan from a prior: a gaussian around the
+    // centroid, with a budget of half the full coverage's length.
+    TargetPrior prior;
+    prior.kind = TargetPrior::Kind::gaussian;
+    prior.centre = region.centroid();
+    prior.sigma_x_m = prior.sigma_y_m = r.short_side() / 3.0;
+    prior.grid_m = sw / 2.0;
+    const SearchArea area = SearchArea::plain(region);
+    const auto grid = prior.grid_for(area);
     for (const PatternEntry& e : pattern_entries()) {
       INFO(e.name << " on " << r.length_m << " x " << r.breadth_m << " m, sweep " << sw << " m");
-      const Waypoints w = generate_pattern(e.name, region, sw, 30);
+      CoverageRequest request{area, sw, 30, std::nullopt, std::nullopt};
+      if (e.needs_prior) {
+        request.prior = grid.get();
+        request.budget_m = 0.5 * r.area() / sw;
+      }
+      const Waypoints w = generate_pattern(e.name, request);
+      if (e.needs_prior) CHECK(path_length(w) <= request.budget_m + 1e-6);
       REQUIRE(!w.empty());
       for (const Vec3& q : w) {
         REQUIRE(region.contains(xy(q), 1e-6));

@@ -220,8 +220,8 @@ Plan route_selection(const Tiles& t, const std::vector<char>& selected, std::siz
         plan.score += best_route.run_value[n / 2] * (budget - used - transit) / leg;
       used += transit + leg;
       p = best_route.points[n + 1];
-      plan.waypoints.push_back({best_route.points[n].x, best_route.points[n].y, alt});
-      plan.waypoints.push_back({p.x, p.y, alt});
+      append_waypoint(plan.waypoints, {best_route.points[n].x, best_route.points[n].y, alt});
+      append_waypoint(plan.waypoints, {p.x, p.y, alt});
     }
     at = p;
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/route.hpp"
 #include "core/search/prior_planning.hpp"
 
 namespace sarbench {
@@ -168,7 +169,7 @@ class Greedy final : public CoveragePattern {
       mark(point(at), point(next));
       used += norm(point(next) - point(at));
       at = next;
-      out.push_back({point(at).x, point(at).y, req.altitude});
+      append_waypoint(out, {point(at).x, point(at).y, req.altitude});
     }
     if (out.empty()) throw std::invalid_argument("greedy_lookahead: the prior puts no mass within reach");
     return finish_plan(req, std::move(out));

@@ -243,6 +243,7 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
           h->fail("unknown home \"" + home + "\"; use a corner \"A\", \"B\", \"C\", \"D\", \"centre\" or {\"x_m\": .., \"y_m\": ..}");
         }
       } else if (h->has("lat_deg") || h->has("lon_deg")) {
+        home.clear();  // not a corner: the rectangle's default A must not replace it
         h->allow_keys({"lat_deg", "lon_deg"});
         if (!frame) h->fail("a geographic home needs a geographic area or the scenario's origin");
         const GeoPoint g{h->at("lat_deg").as_number(), h->at("lon_deg").as_number(), 0.0};
@@ -251,6 +252,7 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
         region.home = {v.x, v.y};
         region.home_label = label_of(region.home);
       } else {
+        home.clear();
         h->allow_keys({"x_m", "y_m"});
         region.home = {h->at("x_m").as_number(), h->at("y_m").as_number()};
         std::ostringstream s;

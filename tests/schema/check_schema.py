@@ -29,7 +29,11 @@ semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", 
                  "area_corner_home_polygon.json", "area_feature_missing.json", "area_feature_name.json",
                  "area_hole_outside.json", "area_missing_file.json", "area_no_fly_covers_all.json",
                  "area_no_fly_covers_home.json", "area_not_polygon.json", "area_self_intersecting.json",
-                 "area_two_vertices.json", "datum_outside.json"}
+                 "area_two_vertices.json", "datum_outside.json",
+                 # target priors: what the raster files hold, where the prior lies
+                 "target_raster_missing.json", "target_npy_header.json", "target_npy_dtype.json",
+                 "target_npy_size.json", "target_raster_negative.json", "target_raster_nan.json",
+                 "target_raster_zeros.json", "target_prior_outside.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:

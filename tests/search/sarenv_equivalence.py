@@ -55,8 +55,8 @@ def main():
     failures = 0
     checked = 0
     with tempfile.TemporaryDirectory() as work:
-        for m in maps:
-            name = os.path.splitext(os.path.basename(m))[0]
+        for index, m in enumerate(maps):
+            name = "m%d_%s" % (index, os.path.splitext(os.path.basename(m))[0])
             scenario = {
                 "format_version": 1, "name": "eq_" + name, "seed": 1,
                 "experiments": [{
@@ -66,7 +66,7 @@ def main():
                     "sweep_width_m": [66.28, 50], "altitude_m": ALTITUDE, "speed_m_s": 10,
                     "sweep_angle_deg": [0, 30],
                     "patterns": ["parallel_line", "creeping_line", "spiral_long_edge_first",
-                                 "expanding_square", "sector_search"],
+                                 "expanding_square", "sector_search", "density_strips", "greedy_lookahead"],
                     "target": {"prior": {"kind": "raster", "file": os.path.abspath(m), "cell_m": CELL,
                                          "centre": [0, 0], "row0": "south", "crop_radius_m": RADIUS_CROP},
                                "detection": {"kind": "disc", "fov_deg": FOV_DEG}},
