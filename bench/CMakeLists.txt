@@ -7,6 +7,9 @@ set(SARBENCH_BENCH_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/bench_calibration.cpp
 add_executable(bench_coverage bench_coverage.cpp ${SARBENCH_BENCH_CALIBRATION})
 target_link_libraries(bench_coverage PRIVATE sarbench_core benchmark::benchmark_main)
 
+add_executable(bench_search bench_search.cpp ${SARBENCH_BENCH_CALIBRATION})
+target_link_libraries(bench_search PRIVATE sarbench_core benchmark::benchmark_main)
+
 add_executable(bench_runner bench_runner.cpp ${SARBENCH_BENCH_CALIBRATION})
 target_link_libraries(bench_runner PRIVATE sarbench_experiments benchmark::benchmark_main)
 

@@ -21,6 +21,10 @@ import numpy as np
 PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
             "expanding_square", "sector_search", "density_strips", "greedy_lookahead"]
 PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
+# A variant with 22 m tiles and no bridging: it follows the cell grid
+# closely enough to hold three columns of cell centres in a 66 m swath, so
+# it can score above the area-based "oracle" (see the README).
+VARIANT = {"name": "density_strips", "params": {"tile_split": 3, "bridge_tiles": 0}}
 R = 80 * math.tan(0.5 * 45 * math.pi / 180)
 BUDGET = 100000.0
 
@@ -36,6 +40,9 @@ def oracle(path):
     return float(np.sort(m.ravel())[::-1][:k].sum())
 
 
+WITH_VARIANT = os.environ.get("SARENV_VARIANT", "1") != "0"
+
+
 def main():
     sarbench, src = sys.argv[1], sys.argv[2]
     out = sys.argv[3] if len(sys.argv) > 3 else tempfile.mkdtemp()
@@ -49,7 +56,8 @@ def main():
         experiments.append({
             "name": "map_%d" % n, "kind": "coverage",
             "regions": [{"name": "medium", "circle": {"centre": [0, 0], "radius_m": 1800}, "home": "centre"}],
-            "sweep_width_m": 66.28, "altitude_m": 80, "speed_m_s": 10, "patterns": PATTERNS,
+            "sweep_width_m": 66.28, "altitude_m": 80, "speed_m_s": 10,
+            "patterns": PATTERNS + ([VARIANT] if WITH_VARIANT else []),
             "target": {"prior": {"kind": "raster", "file": os.path.abspath(os.path.join(src, "map_%d.npy" % n)),
                                  "cell_m": 30, "centre": [0, 0], "row0": "south", "crop_radius_m": 1800},
                        "detection": {"kind": "disc", "fov_deg": 45}},
@@ -64,28 +72,35 @@ def main():
     pos = {}
     with open(os.path.join(out, "results", "results.csv")) as f:
         for row in csv.DictReader(f):
-            pos.setdefault(int(row["experiment"][4:]), {})[row["algorithm"]] = float(row["pos"]) if row["pos"] else float("nan")
+            key = row["algorithm"] + ("*" if row["params"] else "")
+            pos.setdefault(int(row["experiment"][4:]), {})[key] = float(row["pos"]) if row["pos"] else float("nan")
     base_names = ["RandomWalk", "Greedy", "Spiral", "Concentric", "Pizza"]
-    print("| map | " + " | ".join(PATTERNS) + " | " + " | ".join("SAREnv " + b for b in base_names) +
+    columns = PATTERNS + (["density_strips*"] if WITH_VARIANT else [])
+    print("| map | " + " | ".join(columns) + " | " + " | ".join("SAREnv " + b for b in base_names) +
           " | oracle | best prior-aware vs best SAREnv | gap closed |")
-    print("|---" * (len(PATTERNS) + len(base_names) + 4) + "|")
+    print("|---" * (len(columns) + len(base_names) + 4) + "|")
     closures = []
     all_ok = True
     for n in maps:
         ours = pos[n]
         pub = published.get(n, {})
         orc = oracle(os.path.join(src, "map_%d.npy" % n))
-        best_pa = max(ours[p] for p in PRIOR_AWARE)
+        best_pa = max(ours[p] for p in PRIOR_AWARE)  # the defaults
         best_pub = max(pub.values())
         closure = (best_pa - best_pub) / (orc - best_pub)
         closures.append(closure)
         all_ok = all_ok and best_pa >= best_pub
-        cells = ["%.4f" % ours[p] for p in PATTERNS] + ["%.4f" % pub[b] for b in base_names]
+        cells = ["%.4f" % ours[p] for p in columns] + ["%.4f" % pub[b] for b in base_names]
         print("| %d | %s | %.4f | %.4f vs %.4f (%+.1f %%) | %.0f %% |" %
               (n, " | ".join(cells), orc, best_pa, best_pub, 100 * (best_pa / best_pub - 1), 100 * closure))
     print()
     print("best prior-aware >= best published on every map: %s; mean gap closed: %.0f %%" %
           ("yes" if all_ok else "NO", 100 * sum(closures) / len(closures)))
+    if WITH_VARIANT:
+        v = [(max(pos[n][p] for p in PRIOR_AWARE + ["density_strips*"]) - max(published[n].values())) /
+             (oracle(os.path.join(src, "map_%d.npy" % n)) - max(published[n].values())) for n in maps]
+        print("with the variant density_strips* (tile_split 3, bridge_tiles 0): mean gap closed %.0f %%" %
+              (100 * sum(v) / len(v)))
 
 
 if __name__ == "__main__":

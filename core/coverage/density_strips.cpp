@@ -289,7 +289,14 @@ class DensityStrips final : public CoveragePattern {
     if (req.direction_deg) angles.push_back(*req.direction_deg);
     else
       for (int i = 0; i < directions_; ++i) angles.push_back(180.0 * i / directions_);
-    Plan best;
+    // The few best plans by tile mass; the one kept is the best by the
+    // prior mass its finished flight detects (transits and turns included).
+    std::vector<Plan> kept;
+    const auto keep = [&](Plan p) {
+      kept.push_back(std::move(p));
+      std::stable_sort(kept.begin(), kept.end(), [](const Plan& a, const Plan& b) { return a.score > b.score; });
+      if (kept.size() > 4) kept.pop_back();
+    };
     std::vector<std::pair<double, double>> frames;
     for (double angle : angles)
       for (int ph = 0; ph < phases_; ++ph) frames.push_back({angle, static_cast<double>(ph) / phases_});
@@ -330,13 +337,21 @@ class DensityStrips final : public CoveragePattern {
         for (double k : {1.0, 1.04, 1.08, 1.15, 1.25}) {
           const std::size_t m = std::min(order.size(), static_cast<std::size_t>(std::ceil(k * static_cast<double>(fit))));
           Plan p = plan_top(m);
-          if (p.score > best.score) best = std::move(p);
+          keep(std::move(p));
           if (m == order.size()) break;
         }
       }
     }
-    if (best.waypoints.empty()) throw std::invalid_argument("density_strips: the prior puts no mass in the area");
-    return finish_plan(req, std::move(best.waypoints));
+    Waypoints best;
+    double best_pos = -1.0;
+    for (Plan& p : kept) {
+      if (p.waypoints.empty()) continue;
+      Waypoints w = finish_plan(req, std::move(p.waypoints));
+      const double pos = planning_score(grid, start, w, req.sweep_width);
+      if (pos > best_pos) best_pos = pos, best = std::move(w);
+    }
+    if (best.empty()) throw std::invalid_argument("density_strips: the prior puts no mass in the area");
+    return best;
   }
 
  private:
@@ -351,7 +366,7 @@ PatternEntry density_strips_entry() {
   PatternEntry e{"density_strips",
                  "prior-aware: boustrophedon strips over the most probable tiles (one sweep width square), cell by "
                  "cell, as many as the budget allows; the best of several directions",
-                 {{"directions", 12.0, 1.0, 180.0, "track directions tried, evenly over 180 degrees (a given sweep_angle_deg: that one)", true},
+                 {{"directions", 8.0, 1.0, 180.0, "track directions tried, evenly over 180 degrees (a given sweep_angle_deg: that one)", true},
                   {"bridge_tiles", 4.0, 0.0, 100.0, "gaps of at most this many unselected tiles along a track are flown over", true},
                   {"tile_split", 1.0, 1.0, 10.0, "tiles per sweep width along the track (finer selections)", true},
                   {"phases", 1.0, 1.0, 8.0, "track offsets tried per direction (fractions of the spacing)", true}},

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <deque>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -121,8 +123,21 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::speed_m_s, r.speed_m_s);
   }
 
-  void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
-    const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
+  // What a trial flies, before the search figures: a pure function of the
+  // trial's parameters (not of its seed).
+  struct Planned {
+    std::vector<Vec3> path;
+    MissionTiming timing;
+    std::optional<double> angle;
+    double plan_ms = 0.0;
+    CoverageFigures cover;
+    std::string algorithm, params;  // checked on a cache hit
+  };
+
+  std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
+    auto out = std::make_shared<Planned>();
+    out->algorithm = t.algorithm;
+    out->params = t.params;
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
@@ -152,14 +167,14 @@ class CoverageSpec final : public KindSpec {
                                                                     : m.flight_time_s;
         if (!found || score < best) {
           found = true, best = score, path = std::move(p), timing = m;
-          row.set_real(Column::sweep_angle_deg, angle);
+          out->angle = angle;
         }
       }
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = pattern->plan(request);
       timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
-      if (request.direction_deg) row.set_real(Column::sweep_angle_deg, *request.direction_deg);
+      out->angle = request.direction_deg;
     }
     // The budget: the search stops there (return and landing follow).
     if (r.budget && r.budget->path_length_m) {
@@ -170,8 +185,37 @@ class CoverageSpec final : public KindSpec {
       if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
       timing = time_mission(r.region->home, path, r.speed_m_s, t.profile);
     }
-    row.set_real(Column::plan_time_ms,
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out->cover = coverage_figures(r.region->area, path, r.sweep_width_m);
+    out->path = std::move(path);
+    out->timing = timing;
+    return out;
+  }
+
+  // Trials that differ only in their seed fly the same plan: with several
+  // seeds (sampled targets) it is made once and shared (the last few kept).
+  std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
+    if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
+    const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
+    {
+      std::lock_guard<std::mutex> lock(cache_mu_);
+      for (const auto& [key, plan] : cache_)
+        if (key == group && plan->algorithm == t.algorithm && plan->params == t.params) return plan;
+    }
+    auto plan = plan_trial(t, r);
+    std::lock_guard<std::mutex> lock(cache_mu_);
+    cache_.emplace_back(group, plan);
+    if (cache_.size() > 16) cache_.pop_front();
+    return plan;
+  }
+
+  void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
+    const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
+    const std::shared_ptr<const Planned> plan = planned(t, r);
+    const std::vector<Vec3>& path = plan->path;
+    const MissionTiming& timing = plan->timing;
+    if (plan->angle) row.set_real(Column::sweep_angle_deg, *plan->angle);
+    row.set_real(Column::plan_time_ms, plan->plan_ms);
     row.set_text(Column::status, "ok");
     row.set_integer(Column::waypoints, static_cast<std::int64_t>(path.size()));
     const double length = path_length(path);
@@ -180,7 +224,7 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
-    const CoverageFigures cover = coverage_figures(r.region->area, path, r.sweep_width_m);
+    const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);
     row.set_real(Column::covered_area_m2, cover.covered_area_m2);
@@ -191,7 +235,7 @@ class CoverageSpec final : public KindSpec {
       row.set_integer(Column::photos, static_cast<std::int64_t>(std::floor(length / f.trigger_distance_m)) + 1);
     }
     if (r.target) fill_search_figures(t, r, path, flags, row);
-    if (flags.keep_path) row.path = std::move(path);
+    if (flags.keep_path) row.path = path;
   }
 
   // The length a prior-aware pattern may plan: the path-length budget, or
@@ -281,6 +325,8 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
+  mutable std::mutex cache_mu_;
+  mutable std::deque<std::pair<std::uint64_t, std::shared_ptr<const Planned>>> cache_;
 };
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
