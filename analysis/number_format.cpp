@@ -29,7 +29,9 @@ std::string display_number(double v, const std::string& column) {
   const std::string unit = column_unit(column);
   int max_decimals = 2;
   if (unit == "ms") max_decimals = 4;
-  if (is_count_metric(column) || unit.empty()) {
+  if (column == "pos" || column == "poa") {
+    max_decimals = 4;  // probabilities: SAREnv's scores differ in the third decimal
+  } else if (is_count_metric(column) || unit.empty()) {
     if (v == std::round(v)) return fixed_number(v, 0);
     max_decimals = 1;
   }

@@ -64,7 +64,8 @@ double parse_fraction(const std::string& text, const std::string& option) {
 struct AnalysisCommands::State {
   CLI::App* app = nullptr;
   CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *plot = nullptr;
-  CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr;
+  CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr,
+           *plot_pos = nullptr;
 
   std::vector<std::string> inputs;
   std::vector<std::string> by, metrics;
@@ -149,6 +150,9 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
       ->check(CLI::IsMember({"iterations", "plan_time_ms"}));
   s.plot_success->add_flag("--log-x", s.log_x, "Logarithmic x axis");
   common(s.plot_success);
+  s.plot_pos = s.plot->add_subcommand("pos", "POS against time per algorithm (run with a target and --save-curves)");
+  s.plot_pos->add_option("results", s.inputs, "Results directories")->required();
+  common(s.plot_pos);
 }
 
 AnalysisCommands::~AnalysisCommands() = default;
@@ -233,6 +237,8 @@ int AnalysisCommands::State::run_plot() {
   }
   else if (*plot_box)
     svg = plot_box_svg(load_all(inputs), metric, optional_list(by), size);
+  else if (*plot_pos)
+    svg = plot_pos_svg(load_all(inputs), size);
   else
     svg = plot_success_svg(load_all(inputs), x_metric, log_x, size);
   write_output(output, svg);

@@ -53,3 +53,10 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
                              PlotSize size);
 
 }  // namespace sarbench
+
+namespace sarbench {
+// POS against time since takeoff, one curve per algorithm: the mean over
+// its trials of each trial's POS curve (DIR/curves/<trial>.csv, from
+// `run --save-curves`), on a common time grid.
+std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size);
+}  // namespace sarbench

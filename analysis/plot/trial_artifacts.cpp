@@ -56,6 +56,14 @@ std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
   return parse_artifact(path, parse_path_csv);
 }
 
+std::vector<std::array<double, 3>> read_trial_curve(const ResultsSet& set, std::uint64_t trial) {
+  const fs::path path = layout_of(set).curve_file(trial);
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw AnalysisInputError(path.string() + ": missing (run the scenario, with a target, with --save-curves)");
+  return parse_artifact(path, parse_curve_csv);
+}
+
 std::vector<std::pair<Vec3, Vec3>> read_trial_tree(const ResultsSet& set, std::uint64_t trial) {
   const fs::path path = layout_of(set).tree_file(trial);
   std::error_code ec;

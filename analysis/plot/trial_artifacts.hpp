@@ -1,6 +1,7 @@
 #pragma once
 // What a plot of one trial needs beyond results.csv: the trial's row and
 // its saved path and tree files.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -16,6 +17,8 @@ std::size_t find_trial_row(const ResultsSet& set, std::uint64_t trial);
 
 // DIR/paths/<trial>.csv (x_m,y_m,z_m); AnalysisInputError when missing.
 std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial);
+// DIR/curves/<trial>.csv (time_s,distance_m,pos); AnalysisInputError when missing.
+std::vector<std::array<double, 3>> read_trial_curve(const ResultsSet& set, std::uint64_t trial);
 // DIR/trees/<trial>.csv (parent then child); empty when the file is absent.
 std::vector<std::pair<Vec3, Vec3>> read_trial_tree(const ResultsSet& set, std::uint64_t trial);
 

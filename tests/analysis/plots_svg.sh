@@ -11,6 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$sarbench" run "$src/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1
 "$sarbench" run "$src/scenarios/thesis_rrt.json" --out "$tmp/rrt" --force --save-paths --save-trees >/dev/null 2>&1
+"$sarbench" run "$src/scenarios/sarenv_medium.json" --out "$tmp/sarenv" --force --save-curves >/dev/null 2>&1
 
 svgs=()
 plot() {  # plot NAME ARGS...
@@ -36,6 +37,7 @@ plot box_by_algorithm box "$tmp/rrt" "$tmp/rrt" --metric turns --by algorithm
 plot success_iterations success "$tmp/rrt" --log-x
 plot success_time success "$tmp/rrt" --x plan_time_ms
 plot small_coverage coverage "$tmp/cov" --trial 1 --width 400 --height 300
+plot pos pos "$tmp/sarenv"
 
 xmllint --noout "${svgs[@]}"
 for f in "${svgs[@]}"; do grep -q '<svg xmlns="http://www.w3.org/2000/svg"' "$f"; done
@@ -51,4 +53,10 @@ expected_turns=$(awk -F, 'NR == 2 { print $17 }' "$tmp/cov/results.csv")
 edges=$(($(wc -l <"$tmp/rrt/trees/0.csv") - 1))
 drawn=$(grep -c '<line x1=[^>]*  */>' "$tmp/reach_0.svg" || true)
 [ "$drawn" -ge $((2 * edges)) ] || { echo "FAIL: $drawn tree lines drawn for $edges edges in two views"; exit 1; }
+# POS curves: one per algorithm, the legend's final POS is the CSV's.
+curves=$(grep -c '<polyline' "$tmp/pos.svg")
+algos=$(($(wc -l <"$tmp/sarenv/results.csv") - 1))
+[ "$curves" -ge "$algos" ] || { echo "FAIL: $curves POS curves for $algos algorithms"; exit 1; }
+final=$(awk -F, 'NR > 1 && $5 == "density_strips" { printf "%.1f", 100 * $38 }' "$tmp/sarenv/results.csv")
+grep -q "density_strips ($final %)" "$tmp/pos.svg" || { echo "FAIL: the legend does not show density_strips at $final %"; exit 1; }
 echo "ok: ${#svgs[@]} SVGs well-formed and deterministic"

@@ -73,3 +73,11 @@ rc=0
 [ $rc -eq 1 ] || { echo "FAIL: compare with a missing trial exited $rc"; exit 1; }
 grep -q '"change": "group missing in new"' "$tmp/fewer.json"
 echo "ok: compare exit codes 0 / 1 / 1"
+# Search effectiveness: the report carries pos, poa, t_pos50_s and etd_s,
+# pos to four decimals, as the CSV has it.
+"$sarbench" run "$src/scenarios/sarenv_medium.json" --out "$tmp/sarenv" --quiet >/dev/null
+"$sarbench" report "$tmp/sarenv" >"$tmp/sarenv.md"
+pos=$(awk -F, 'NR > 1 && $5 == "density_strips" { printf "%.4f", $38 }' "$tmp/sarenv/results.csv")
+grep -q "| density_strips | pos | 1 | $pos |" "$tmp/sarenv.md" || { echo "FAIL: report lacks density_strips pos $pos"; exit 1; }
+for m in "poa" "t pos50 (s)" "etd (s)"; do grep -q "| density_strips | $m |" "$tmp/sarenv.md" || { echo "FAIL: report lacks $m"; exit 1; }; done
+echo "ok: report carries the search metrics"
