@@ -41,7 +41,9 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
   const Vec2 centre = r.has("centre") ? read_point(r.at("centre")) : Vec2{0.0, 0.0};
   g->origin = {centre.x - 0.5 * g->cell_m * static_cast<double>(g->cols),
                centre.y - 0.5 * g->cell_m * static_cast<double>(g->rows)};
-  bool north_first = false;
+  // SAREnv's .npy maps start with the southern row; GIS rasters (GeoTIFF,
+  // ESRI ASCII grid) with the northern one.
+  bool north_first = std::filesystem::path(path).extension() != ".npy";
   if (auto o = r.find("row0")) north_first = read_known_name(*o, {"south", "north"}, "row0 value") == "north";
   g->mass.resize(data.values.size());
   double total = 0.0;

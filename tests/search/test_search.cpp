@@ -348,3 +348,28 @@ TEST_CASE("prior-aware patterns need a prior and respect budget and no-fly zones
     "speed_m_s": 8, "patterns": ["density_strips"]}]})", "x.json"),
                     Catch::Contains("needs a \"target\""));
 }
+
+TEST_CASE("GIS rasters through GDAL: an ESRI ASCII grid, northern row first", "[search][gdal]") {
+  const std::string asc = write_temp("prior.asc",
+                                     "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 10\nNODATA_value -9999\n"
+                                     "1 2 3\n4 5 -9999\n");
+  const RasterData r = read_raster_file(asc);
+  REQUIRE(r.rows == 2);
+  REQUIRE(r.cols == 3);
+  CHECK(r.values[0] == 1);
+  CHECK(r.values[3] == 4);
+  CHECK(r.has_nodata);
+  CHECK(r.values[5] == r.nodata);
+  CHECK(r.georeferenced);
+  CHECK(r.geotransform[1] == 10);
+  // In a scenario: the first row is the northern one, no-data is zero mass.
+  const std::string text = R"({"format_version": 1, "name": "s", "experiments": [{"name": "e", "kind": "coverage",
+    "regions": [{"name": "north", "polygon": [[0, 10], [30, 10], [30, 20], [0, 20]]}], "sweep_width_m": 10, "altitude_m": 25,
+    "speed_m_s": 8, "patterns": ["parallel_line"],
+    "target": {"prior": {"kind": "raster", "file": ")" + asc + R"(", "cell_m": 10, "centre": [15, 10]}}}]})";
+  const auto rows = run_all(text);
+  REQUIRE(rows[0].text(Column::status) == "ok");
+  // The northern half holds the file's first row: (1 + 2 + 3) / 15.
+  CHECK(*rows[0].number(Column::poa) == Approx(0.4));
+  CHECK(*rows[0].number(Column::pos) >= 0.4 - 1e-12);
+}
