@@ -8,6 +8,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <deque>
+#include <future>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -131,13 +132,10 @@ class CoverageSpec final : public KindSpec {
     std::optional<double> angle;
     double plan_ms = 0.0;
     CoverageFigures cover;
-    std::string algorithm, params;  // checked on a cache hit
   };
 
   std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
     auto out = std::make_shared<Planned>();
-    out->algorithm = t.algorithm;
-    out->params = t.params;
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
@@ -193,20 +191,32 @@ class CoverageSpec final : public KindSpec {
   }
 
   // Trials that differ only in their seed fly the same plan: with several
-  // seeds (sampled targets) it is made once and shared (the last few kept).
+  // seeds (sampled targets) it is made once and shared (the last few kept);
+  // a thread that needs a plan another is making waits for it.
   std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
     if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
     const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
+    const std::string id = t.algorithm + "|" + t.params;
+    std::promise<std::shared_ptr<const Planned>> promise;
     {
-      std::lock_guard<std::mutex> lock(cache_mu_);
-      for (const auto& [key, plan] : cache_)
-        if (key == group && plan->algorithm == t.algorithm && plan->params == t.params) return plan;
+      std::unique_lock<std::mutex> lock(cache_mu_);
+      for (const CacheEntry& e : cache_)
+        if (e.group == group && e.id == id) {
+          const auto future = e.plan;
+          lock.unlock();
+          return future.get();  // rethrows the planning error, as for the first seed
+        }
+      cache_.push_back({group, id, promise.get_future().share()});
+      if (cache_.size() > 16) cache_.pop_front();
     }
-    auto plan = plan_trial(t, r);
-    std::lock_guard<std::mutex> lock(cache_mu_);
-    cache_.emplace_back(group, plan);
-    if (cache_.size() > 16) cache_.pop_front();
-    return plan;
+    try {
+      auto plan = plan_trial(t, r);
+      promise.set_value(plan);
+      return plan;
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+      throw;
+    }
   }
 
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
@@ -326,7 +336,12 @@ class CoverageSpec final : public KindSpec {
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
   mutable std::mutex cache_mu_;
-  mutable std::deque<std::pair<std::uint64_t, std::shared_ptr<const Planned>>> cache_;
+  struct CacheEntry {
+    std::uint64_t group;
+    std::string id;
+    std::shared_future<std::shared_ptr<const Planned>> plan;
+  };
+  mutable std::deque<CacheEntry> cache_;
 };
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
