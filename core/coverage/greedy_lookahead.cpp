@@ -28,11 +28,12 @@ constexpr int kDy[kDirs] = {0, 1, 1, 1, 0, -1, -1, -1};
 
 class Greedy final : public CoveragePattern {
  public:
-  explicit Greedy(int depth) : depth_(depth) {}
+  Greedy(int depth, double step) : depth_(depth), step_(step) {}
 
   Waypoints plan(const CoverageRequest& req) const override {
     const ProbabilityGrid& grid = require_prior(req, "greedy_lookahead");
-    const double w = req.sweep_width, r = 0.5 * w, r2 = r * r;
+    // w: the lattice spacing; r: the detection disc the gains count.
+    const double w = req.sweep_width * step_, r = 0.5 * req.sweep_width, r2 = r * r;
     const Vec2 start = planning_start(req);
     const double budget = req.budget_m > 0.0 ? req.budget_m : 1e300;
     std::vector<char> seen(grid.mass.size(), 0);
@@ -145,27 +146,34 @@ class Greedy final : public CoveragePattern {
     double used = 0.0;
     mark(start, start);
     if (!inside[at]) throw std::invalid_argument("greedy_lookahead: the start lies outside the region");
+    double found = 0.0;  // mass detected so far (for the mean rate)
     while (used < budget && remaining > 1e-15) {
       ++step;
       trail.assign({at});
       const Best b = search(at, depth_);
+      const double local = b.first >= 0 ? b.mass / b.length : 0.0;
       int next = -1;
-      if (b.first >= 0 && b.mass > 0.0) {
-        next = at + kDy[b.first] * nx + kDx[b.first];
-      } else {
-        // Nothing in reach: the lattice point with the most undetected mass
-        // around it per metre of transit (finish_plan routes the transit
-        // around no-fly zones).
+      // Little left in reach (under a fifth of the mean rate so far, or
+      // nothing): the lattice point with the most undetected mass around it
+      // per metre of transit, when that beats the local move (finish_plan
+      // routes the transit around no-fly zones).
+      const double mean_rate = used > 0.0 ? found / used : 0.0;
+      if (!(local > 0.0) || local < 0.2 * mean_rate) {
         double best_jump = 0.0;
         for (int q = 0; q < nx * ny; ++q) {
-          if (!searchable[q]) continue;
+          if (!searchable[q] || q == at) continue;
           const double g = gain(point(q), point(q));
           if (!(g > 0.0)) continue;
           const double rate = g / (norm(point(q) - point(at)) + w);
           if (rate > best_jump) best_jump = rate, next = q;
         }
-        if (next < 0) break;
+        if (local > best_jump) next = -1;
       }
+      if (next < 0) {
+        if (!(b.first >= 0 && b.mass > 0.0)) break;
+        next = at + kDy[b.first] * nx + kDx[b.first];
+      }
+      found += gain(point(at), point(next));
       mark(point(at), point(next));
       used += norm(point(next) - point(at));
       at = next;
@@ -177,6 +185,7 @@ class Greedy final : public CoveragePattern {
 
  private:
   int depth_;
+  double step_;
 };
 
 }  // namespace
@@ -185,10 +194,11 @@ PatternEntry greedy_lookahead_entry() {
   PatternEntry e{"greedy_lookahead",
                  "prior-aware: greedy moves on a lattice one sweep width apart, each the start of the best sequence of "
                  "`depth` moves by undetected prior mass per metre; jumps to the richest point when nothing is in reach",
-                 {{"depth", 3.0, 1.0, 5.0, "moves looked ahead (8^depth sequences per step)", true}},
+                 {{"depth", 3.0, 1.0, 5.0, "moves looked ahead (8^depth sequences per step)", true},
+                  {"step", 1.0, 0.25, 2.0, "lattice spacing, in sweep widths"}},
                  false,
                  [](const ParamValues& v) -> std::unique_ptr<CoveragePattern> {
-                   return std::make_unique<Greedy>(static_cast<int>(v.at("depth")));
+                   return std::make_unique<Greedy>(static_cast<int>(v.at("depth")), v.at("step"));
                  }};
   e.needs_prior = true;
   return e;
