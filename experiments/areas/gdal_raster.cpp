@@ -47,6 +47,22 @@ RasterData read_with_gdal(const std::string& path) {
       srs->exportToWkt(&wkt);
       if (wkt) r.crs_wkt = wkt;
       CPLFree(wkt);
+      OGRSpatialReference source(*srs), wgs84;
+      source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      wgs84.importFromEPSG(4326);
+      wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      std::unique_ptr<OGRCoordinateTransformation> to_wgs84(OGRCreateCoordinateTransformation(&source, &wgs84));
+      if (!to_wgs84) throw std::runtime_error(path + ": cannot transform its CRS to WGS84");
+      const double cols = static_cast<double>(r.cols), rows = static_cast<double>(r.rows);
+      const double px[4] = {0, cols, cols, 0}, py[4] = {rows, rows, 0, 0};  // SW, SE, NE, NW (pixel/line)
+      for (int i = 0; i < 4; ++i) {
+        double x = g[0] + px[i] * g[1] + py[i] * g[2];
+        double y = g[3] + px[i] * g[4] + py[i] * g[5];
+        if (!to_wgs84->Transform(1, &x, &y)) throw std::runtime_error(path + ": cannot transform a corner to WGS84");
+        r.corners_lon_lat[2 * i] = x;
+        r.corners_lon_lat[2 * i + 1] = y;
+      }
+      r.has_wgs84_corners = true;
     }
   }
   return r;

@@ -21,6 +21,10 @@ struct RasterData {
   std::string crs_wkt;
   bool has_nodata = false;
   double nodata = 0.0;
+  // With a CRS: the raster's outer corners in WGS84 (south-west, south-east,
+  // north-east, north-west; the cell grid's corners, for a north-up raster).
+  bool has_wgs84_corners = false;
+  std::array<double, 8> corners_lon_lat{};  // lon, lat of each corner in turn
 };
 
 // Throws std::runtime_error naming what is wrong (the caller adds the

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/geo/local_frame.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/areas/raster_file.hpp"
 #include "experiments/scenario/param_axes.hpp"
@@ -38,9 +39,31 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
   g->cell_m = r.has("cell_m") ? r.at("cell_m").as_positive() : 30.0;
   g->rows = data.rows;
   g->cols = data.cols;
-  const Vec2 centre = r.has("centre") ? read_point(r.at("centre")) : Vec2{0.0, 0.0};
+  Vec2 centre = r.has("centre") ? read_point(r.at("centre")) : Vec2{0.0, 0.0};
   g->origin = {centre.x - 0.5 * g->cell_m * static_cast<double>(g->cols),
                centre.y - 0.5 * g->cell_m * static_cast<double>(g->rows)};
+  if (data.has_wgs84_corners && !r.has("centre")) {
+    // A georeferenced raster: placed through the scenario's origin, its
+    // cells as wide as its south-west to north-east diagonal says (north-up
+    // rasters in metres; square cells within 1 % in the local frame).
+    if (!geo.origin) f.fail("a georeferenced raster needs the scenario's \"origin\" (or give \"centre\" and \"cell_m\")");
+    const LocalFrame frame(*geo.origin);
+    const auto local = [&](int i) {
+      const Vec3 v = frame.to_local({data.corners_lon_lat[2 * i + 1], data.corners_lon_lat[2 * i], 0.0});
+      return Vec2{v.x, v.y};
+    };
+    const Vec2 sw = local(0), ne = local(2);
+    const double cw = (ne.x - sw.x) / static_cast<double>(data.cols), ch = (ne.y - sw.y) / static_cast<double>(data.rows);
+    if (!(cw > 0.0 && ch > 0.0) || std::abs(cw - ch) > 0.01 * std::max(cw, ch)) {
+      std::ostringstream s;
+      s << "raster " << f.as_string() << " is not north-up with square cells in the local frame (" << cw << " x " << ch
+        << " m): give \"centre\" and \"cell_m\"";
+      f.fail(s.str());
+    }
+    if (!r.has("cell_m")) g->cell_m = 0.5 * (cw + ch);
+    g->origin = sw;
+    centre = {sw.x + 0.5 * g->cell_m * static_cast<double>(g->cols), sw.y + 0.5 * g->cell_m * static_cast<double>(g->rows)};
+  }
   // SAREnv's .npy maps start with the southern row; GIS rasters (GeoTIFF,
   // ESRI ASCII grid) with the northern one.
   bool north_first = std::filesystem::path(path).extension() != ".npy";

@@ -373,3 +373,40 @@ TEST_CASE("GIS rasters through GDAL: an ESRI ASCII grid, northern row first", "[
   CHECK(*rows[0].number(Column::poa) == Approx(0.4));
   CHECK(*rows[0].number(Column::pos) >= 0.4 - 1e-12);
 }
+
+TEST_CASE("a georeferenced raster is placed through the scenario's origin", "[search][gdal]") {
+  // A transverse Mercator grid centred on the origin: projected metres are
+  // the local east and north to well under a metre here.
+  const std::string dir = (std::filesystem::temp_directory_path() / "sarbench_test_geo").string();
+  std::filesystem::create_directories(dir);
+  std::string grid = "ncols 30\nnrows 20\nxllcorner -150\nyllcorner -100\ncellsize 10\n";
+  for (int row = 0; row < 20; ++row) {  // the first line is the northern row
+    for (int col = 0; col < 30; ++col) grid += (row == 10 && col == 15) ? "1 " : "0 ";
+    grid += "\n";
+  }
+  std::ofstream(dir + "/prior.asc") << grid;
+  std::ofstream(dir + "/prior.prj")
+      << R"(PROJCS["local_tm",GEOGCS["GCS_WGS_1984",DATUM["D_WGS_1984",SPHEROID["WGS_1984",6378137.0,298.257223563]],)"
+         R"(PRIMEM["Greenwich",0.0],UNIT["Degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],)"
+         R"(PARAMETER["False_Easting",0.0],PARAMETER["False_Northing",0.0],PARAMETER["Central_Meridian",8.5456],)"
+         R"(PARAMETER["Scale_Factor",1.0],PARAMETER["Latitude_Of_Origin",47.3977],UNIT["Meter",1.0]])";
+  const RasterData r = read_raster_file(dir + "/prior.asc");
+  REQUIRE(r.has_wgs84_corners);
+  // The one nonzero cell: column 15, 10 rows below the top of 20, so its
+  // centre is at (-150 + 15.5 x 10, -100 + 9.5 x 10) = (5, -5).
+  const auto scenario = [&](const std::string& ring) {
+    return R"({"format_version": 1, "name": "s", "origin": {"lat_deg": 47.3977, "lon_deg": 8.5456},
+      "experiments": [{"name": "e", "kind": "coverage", "regions": [{"name": "r", "polygon": )" + ring + R"(}],
+      "sweep_width_m": 5, "altitude_m": 25, "speed_m_s": 8, "patterns": ["parallel_line"],
+      "target": {"prior": {"kind": "raster", "file": ")" + dir + R"(/prior.asc"}}}]})";
+  };
+  const auto rows = run_all(scenario("[[-1, -9], [11, -9], [11, -1], [-1, -1]]"));
+  REQUIRE(rows[0].text(Column::status) == "ok");
+  CHECK(*rows[0].number(Column::poa) == Approx(1.0));
+  // Without the scenario's origin it is refused.
+  const std::string no_origin = R"({"format_version": 1, "name": "s",
+      "experiments": [{"name": "e", "kind": "coverage", "regions": [{"name": "r", "length_m": 30, "breadth_m": 20}],
+      "sweep_width_m": 5, "altitude_m": 25, "speed_m_s": 8, "patterns": ["parallel_line"],
+      "target": {"prior": {"kind": "raster", "file": ")" + dir + R"(/prior.asc"}}}]})";
+  CHECK_THROWS_WITH(parse_scenario(no_origin, "x.json"), Catch::Contains("needs the scenario's \"origin\""));
+}
