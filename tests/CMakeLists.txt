@@ -51,6 +51,11 @@ add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME cli_determinism_reach
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/thesis_rrt.json)
 
+# The same with sampled targets over several seeds (plans shared between
+# the seeds of a pattern), a flight-time budget, ISRID and inverse cube.
+add_test(NAME cli_determinism_search
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/search_seeds.json)
+
 # The README's column table is generated from the column table.
 add_test(NAME readme_columns_match_code
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_columns.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/README.md)
