@@ -145,7 +145,10 @@ class CoverageSpec final : public KindSpec {
     MissionTiming timing;
     std::vector<Vec3> path;
     if (!r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
-    if (r.sweep_angle.best && r.pattern->directional) {
+    // "best" picks a direction by time, turns or length; a prior-aware
+    // pattern picks its own by the prior (it tries several directions).
+    if (r.sweep_angle.best && r.pattern->needs_prior) request.direction_deg.reset();
+    if (r.sweep_angle.best && r.pattern->directional && !r.pattern->needs_prior) {
       // Every candidate direction, the best by the objective (first on ties).
       double best = 0.0;
       bool found = false;
