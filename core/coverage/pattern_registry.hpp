@@ -28,6 +28,9 @@ struct PatternEntry {
   bool directional = false;
   // "" for a built-in pattern; "<plugin name>@<version>" for a plugin's.
   std::string plugin = {};
+  // True when the pattern plans from the target prior (CoverageRequest::
+  // prior): experiments without a `target` refuse it.
+  bool needs_prior = false;
 };
 
 // Built-ins first, then registrations; entries never move.
@@ -51,5 +54,8 @@ PatternEntry spiral_long_edge_first_entry();
 PatternEntry spiral_short_edge_first_entry();
 PatternEntry expanding_square_entry();
 PatternEntry sector_search_entry();
+// Prior-aware patterns (they need CoverageRequest::prior).
+PatternEntry density_strips_entry();
+PatternEntry greedy_lookahead_entry();
 
 }  // namespace sarbench
