@@ -19,8 +19,17 @@ const PatternEntry& pattern_at(benchmark::State& state) {
   return pattern_entries()[static_cast<std::size_t>(state.range(0))];
 }
 
+// Prior-aware patterns plan from a target prior, which these areas lack:
+// bench_search times them on SAREnv's maps.
+bool skip_prior_aware(benchmark::State& state, const PatternEntry& entry) {
+  if (!entry.needs_prior) return false;
+  state.SkipWithError((entry.name + " needs a target prior: see bench_search").c_str());
+  return true;
+}
+
 void run_pattern(benchmark::State& state, const Region& region, double sweep) {
   const PatternEntry& entry = pattern_at(state);
+  if (skip_prior_aware(state, entry)) return;
   const auto pattern = entry.make(with_defaults(entry.params, {}));
   const SearchArea area = SearchArea::plain(region);
   const VehicleProfile profile = *find_profile("px4_iris_sitl");
@@ -39,6 +48,7 @@ void run_pattern(benchmark::State& state, const Region& region, double sweep) {
 void BM_CoverageRatio(benchmark::State& state) {
   const Region region = Region::rectangle({300, 100});
   const PatternEntry& entry = pattern_at(state);
+  if (skip_prior_aware(state, entry)) return;
   const SearchArea area = SearchArea::plain(region);
   const Waypoints w = entry.make(with_defaults(entry.params, {}))->plan({area, 10, 25, std::nullopt, std::nullopt});
   for (auto _ : state) benchmark::DoNotOptimize(coverage_ratio(region, w, 10));

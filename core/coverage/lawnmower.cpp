@@ -33,6 +33,24 @@ class Lawnmower final : public CoveragePattern {
       const bool legs_along_x = legs_along_long_ == long_along_x;
       frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
     }
+    if (request.area.keep_out.empty()) {
+      if (const auto box = box_tracks(request.area.searchable, request.sweep_width, frame)) {
+        // The thesis case, straight to waypoints (the same as the route of
+        // its swaths below, without building them): tracks in order,
+        // alternating direction.
+        Waypoints out;
+        out.reserve(2 * box->positions.size());
+        bool forward = true;
+        for (double t : box->positions) {
+          const Vec2 a = frame.point(forward ? box->first : box->leg_end, box->lo + t);
+          const Vec2 b = frame.point(forward ? box->leg_end : box->first, box->lo + t);
+          append_waypoint(out, {a.x, a.y, request.altitude});
+          append_waypoint(out, {b.x, b.y, request.altitude});
+          forward = !forward;
+        }
+        return out;
+      }
+    }
     auto tracks = region_swaths(request.area.searchable, request.sweep_width, frame);
     if (!request.area.keep_out.empty()) {
       // Legs stretched to the band's reach stop at the no-fly zones.

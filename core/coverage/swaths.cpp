@@ -112,6 +112,23 @@ std::vector<std::vector<Swath>> region_swaths(const Region& region, double sw, c
   return region_swaths(std::vector<Region>{region}, sw, f);
 }
 
+std::optional<BoxTracks> box_tracks(const std::vector<Region>& parts, double sw, const TrackFrame& f) {
+  if (!(parts.size() == 1 && parts.front().as_rectangle() && (f.along.x == 0.0 || f.along.y == 0.0) &&
+        (f.across.x == 0.0 || f.across.y == 0.0) && f.along.x >= 0.0 && f.along.y >= 0.0 && f.across.x >= 0.0 &&
+        f.across.y >= 0.0))
+    return std::nullopt;
+  const Rectangle& rect = *parts.front().as_rectangle();
+  BoxTracks b;
+  const double extent = f.along.x > 0.0 ? rect.length_m : rect.breadth_m;
+  const double leg_start = sw / 2.0;
+  b.leg_end = extent - sw / 2.0 > leg_start ? extent - sw / 2.0 : extent / 2.0;
+  b.first = b.leg_end > leg_start ? leg_start : b.leg_end;
+  // The rectangle spans [0, side] across (its corner A at the origin).
+  b.lo = 0.0;
+  b.positions = track_positions(f.across.x > 0.0 ? rect.length_m : rect.breadth_m, sw);
+  return b;
+}
+
 std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, double sw, const TrackFrame& f) {
   double lo = dot(parts.front().outer().front(), f.across), hi = lo;
   for (const Region& part : parts)
@@ -123,18 +140,12 @@ std::vector<std::vector<Swath>> region_swaths(const std::vector<Region>& parts, 
   std::vector<double> u, extra;
   const bool straight_box = parts.size() == 1 && parts.front().as_rectangle() &&
                             ((f.along.x == 0.0 || f.along.y == 0.0) && (f.across.x == 0.0 || f.across.y == 0.0));
-  if (straight_box && f.along.x >= 0.0 && f.along.y >= 0.0 && f.across.x >= 0.0 && f.across.y >= 0.0) {
-    // An axis-aligned rectangle swept along a side (the thesis case): every
-    // track crosses the whole rectangle, [0, extent] along it. The same
-    // swaths as the general loop below, without its crossing search.
-    const Rectangle& rect = *parts.front().as_rectangle();
-    const double extent = f.along.x > 0.0 ? rect.length_m : rect.breadth_m;
-    const double leg_start = sw / 2.0;
-    const double leg_end = extent - sw / 2.0 > leg_start ? extent - sw / 2.0 : extent / 2.0;
-    const double first = leg_end > leg_start ? leg_start : leg_end;
-    const std::vector<double> positions = track_positions(hi - lo, sw);
-    tracks.reserve(positions.size());
-    for (double t : positions) tracks.push_back({Swath{f.point(first, lo + t), f.point(leg_end, lo + t)}});
+  if (const auto box = box_tracks(parts, sw, f)) {
+    // Every track crosses the whole rectangle: the same swaths as the
+    // general loop below, without its crossing search.
+    tracks.reserve(box->positions.size());
+    for (double t : box->positions)
+      tracks.push_back({Swath{f.point(box->first, box->lo + t), f.point(box->leg_end, box->lo + t)}});
     return tracks;
   }
   // Three sweeps: the track centre lines and the two edges of each track's

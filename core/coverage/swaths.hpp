@@ -3,6 +3,7 @@
 // straight tracks one sweep width apart across the region, each clipped to
 // the region. Legs run along `along`; tracks are stacked along `across`.
 // The frame is orthonormal and may be a reflection (swapped axes).
+#include <optional>
 #include <vector>
 
 #include "core/region/region.hpp"
@@ -30,6 +31,15 @@ struct Swath {
 // moved inward so it is half a sweep width from the far edge (the thesis's
 // shortened final cross leg). Always at least one track.
 std::vector<double> track_positions(double extent, double sweep_width);
+
+// An axis-aligned rectangle swept along a side (the thesis case): every
+// track crosses it whole, one swath from `first` to `leg_end` along the
+// legs, at `lo + positions[k]` across. Empty for any other area or frame.
+struct BoxTracks {
+  double first = 0.0, leg_end = 0.0, lo = 0.0;
+  std::vector<double> positions;
+};
+std::optional<BoxTracks> box_tracks(const std::vector<Region>& parts, double sweep_width, const TrackFrame& frame);
 
 // Per track (in order across the region), its swaths in order along it.
 // Holes split a track into several swaths.
