@@ -177,6 +177,18 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   return {once, twice};
 }
 
+// A slab holds a dozen events or so: insertion beats introsort there.
+template <class It, class Less>
+void insertion_sort(It first, It last, Less less) {
+  if (first == last) return;
+  for (It i = first + 1; i != last; ++i) {
+    auto v = std::move(*i);
+    It j = i;
+    for (; j != first && less(v, *(j - 1)); --j) *j = std::move(*(j - 1));
+    *j = std::move(v);
+  }
+}
+
 // Areas covered at least once and at least twice by convex footprints,
 // inside the rings (even-odd). Between consecutive event abscissae (every
 // vertex and every crossing of two edges) each footprint and ring meets a
@@ -311,15 +323,15 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
     advance(x, foot_spans, next_foot, feet_on);
     advance(x, ring_spans, next_ring, rings_on);
     // Where the searchable rings are at x (even-odd pairs).
+    if (feet_on.empty()) continue;
     cuts.clear();
     for (std::size_t r : rings_on) {
       const Edge& e = edges[ring_spans[r].index];
       if ((e.a.x < x) != (e.b.x < x)) cuts.push_back(e.a.y + (x - e.a.x) * (e.b.y - e.a.y) / (e.b.x - e.a.x));
     }
-    if (cuts.size() < 2 || feet_on.empty()) continue;
-    std::sort(cuts.begin(), cuts.end());
-    // Footprint intervals at x: +1 at the bottom, -1 at the top; the
-    // region's inside as a second count (+2, -2).
+    if (cuts.size() < 2) continue;
+    insertion_sort(cuts.begin(), cuts.end(), [](double a, double b) { return a < b; });
+    // Footprint intervals at x: +1 at the bottom, -1 at the top.
     events.clear();
     for (std::size_t fi : feet_on) {
       const Span& sp = foot_spans[fi];
@@ -343,21 +355,25 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
       }
     }
     if (events.empty()) continue;
-    for (std::size_t k = 0; k + 1 < cuts.size(); k += 2) {
-      events.emplace_back(cuts[k], +2);  // entering the searchable area
-      events.emplace_back(cuts[k + 1], -2);
-    }
     // By position only: events at the same y enclose nothing, in any order.
-    std::sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    insertion_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // The footprint events merged with the area's cuts (already in order;
+    // even ones enter the area, odd ones leave it).
     int feet_here = 0, inside = 0;
     double len1 = 0.0, len2 = 0.0;
-    for (std::size_t k = 0; k + 1 < events.size(); ++k) {
-      const int c = events[k].second;
-      if (c == 1 || c == -1) feet_here += c;
-      else inside += c / 2;
-      const double dy = events[k + 1].first - events[k].first;
-      if (inside > 0 && feet_here >= 1) len1 += dy;
-      if (inside > 0 && feet_here >= 2) len2 += dy;
+    std::size_t fe = 0, ce = 0;
+    double y_prev = 0.0;
+    bool started = false;
+    while (fe < events.size() || ce < cuts.size()) {
+      const bool take_cut = fe == events.size() || (ce < cuts.size() && cuts[ce] < events[fe].first);
+      const double y = take_cut ? cuts[ce] : events[fe].first;
+      if (started && inside > 0 && feet_here >= 1) {
+        len1 += y - y_prev;
+        if (feet_here >= 2) len2 += y - y_prev;
+      }
+      if (take_cut) inside += (ce++ % 2 == 0) ? 1 : -1;
+      else feet_here += events[fe++].second;
+      y_prev = y, started = true;
     }
     once += len1 * (xb - xa);
     twice += len2 * (xb - xa);

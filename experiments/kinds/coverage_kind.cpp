@@ -207,7 +207,7 @@ class CoverageSpec final : public KindSpec {
 
   // Trials that differ only in their seed fly the same plan: with several
   // seeds (sampled targets) it is made once and shared (the last few kept);
-  // a thread that needs a plan another is making waits for it.
+  // a thread that needs a plan another is still making makes its own.
   std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
     if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
     const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
@@ -219,7 +219,13 @@ class CoverageSpec final : public KindSpec {
         if (e.group == group && e.id == id) {
           const auto future = e.plan;
           lock.unlock();
-          return future.get();  // rethrows the planning error, as for the first seed
+          // Made already: shared. Still being made by another thread: made
+          // here too rather than waited for (the plan is a function of the
+          // recipe alone, so both are the same; waiting would serialise the
+          // workers on every group's first plan).
+          if (future.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
+            return future.get();  // rethrows the planning error, as for the first seed
+          return plan_trial(t, r);
         }
       cache_.push_back({group, id, promise.get_future().share()});
       if (cache_.size() > 16) cache_.pop_front();
