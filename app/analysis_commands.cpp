@@ -82,6 +82,7 @@ struct AnalysisCommands::State {
   std::string metric;
   std::string x_metric = "iterations";
   bool log_x = false;
+  bool footprint = false;
   PlotSize size;
 
   int run_report();
@@ -134,6 +135,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
       s.plot->add_subcommand("coverage", "A coverage trial's path over its region (run with --save-paths)");
   s.plot_coverage->add_option("results", s.results, "Results directory")->required();
   s.plot_coverage->add_option("--trial", s.trial, "Trial index (default 0)");
+  s.plot_coverage->add_flag("--footprint", s.footprint, "Shade the area the square sensor footprint sweeps");
   common(s.plot_coverage);
   s.plot_reach = s.plot->add_subcommand("reach", "A reach trial: obstacles, tree, path; top and side views");
   s.plot_reach->add_option("results", s.results, "Results directory")->required();
@@ -230,7 +232,7 @@ int AnalysisCommands::State::run_plot() {
   std::string svg;
   if (*plot_coverage) {
     const ResultsSet set = load_results(results);
-    svg = plot_coverage_svg(set, trial, coverage_scene(set, trial), size);
+    svg = plot_coverage_svg(set, trial, coverage_scene(set, trial), size, footprint);
   } else if (*plot_reach) {
     const ResultsSet set = load_results(results);
     svg = plot_reach_svg(set, trial, reach_scene(set, trial), size);

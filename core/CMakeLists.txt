@@ -15,6 +15,7 @@ add_library(sarbench_core SHARED
   geo/local_frame.cpp
   coverage/swaths.cpp
   coverage/route.cpp
+  coverage/zone_contours.cpp
   coverage/transit.cpp
   coverage/canonical_frame.cpp
   coverage/lawnmower.cpp

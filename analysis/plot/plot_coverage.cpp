@@ -20,6 +20,7 @@ const std::string kTurnColor = "#D55E00";
 const std::string kStartColor = "#009E73";
 const std::string kHomeColor = "#000000";
 const std::string kTransitColor = "#777777";
+const std::string kFootprintColor = "#9ad29a";
 
 // An arrowhead at (x, y) pointing along (dx, dy) (pixels).
 std::vector<Point2> arrow_head(double x, double y, double dx, double dy, double size) {
@@ -38,7 +39,8 @@ bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& t, PlotSize size) {
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& t, PlotSize size,
+                              bool footprint) {
   const std::size_t row = find_trial_row(set, trial);
   const std::vector<Vec3> path = read_trial_path(set, trial);
   const Box2 box = t.region.bounds();
@@ -63,6 +65,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
       {LegendEntry::Symbol::box, "region", "#eef3f8"}};
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
+  if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   const double legend_w = legend_width(legend);
   const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
   const double pad = 0.08 * std::max(L, B);
@@ -91,6 +94,27 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       for (const Vec2& p : z) zone.push_back({xs(p.x), ys(p.y)});
       svg.polygon(zone, R"svg(fill="url(#nofly)" fill-opacity="0.6" stroke="#CC0000" stroke-width="1.5")svg");
     }
+  }
+  if (footprint && !path.empty()) {
+    // The square of side sw along each leg, extended sw/2 past its ends
+    // (one square for a one-waypoint path), as coverage_ratio counts it.
+    const double half = t.sweep_width_m / 2.0;
+    std::string d;
+    auto add_leg = [&](Vec2 a, Vec2 b) {
+      Vec2 u = b - a;
+      const double len = norm(u);
+      u = len > 0.0 ? (1.0 / len) * u : Vec2{1.0, 0.0};
+      const Vec2 n{-u.y, u.x};
+      const Vec2 p = a - half * u, q = b + half * u;
+      const Vec2 c[4] = {p - half * n, q - half * n, q + half * n, p + half * n};
+      for (int k = 0; k < 4; ++k) d += (k ? " L" : " M") + fixed_number(xs(c[k].x), 1) + " " + fixed_number(ys(c[k].y), 1);
+      d += " Z";
+    };
+    if (path.size() == 1) add_leg(xy(path[0]), xy(path[0]));
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (!(xy(path[i - 1]) == xy(path[i]))) add_leg(xy(path[i - 1]), xy(path[i]));
+    // One path, non-zero fill: overlaps are shaded once.
+    svg.raw("<path d=\"" + d + "\" fill=\"" + kFootprintColor + "\" fill-opacity=\"0.55\" fill-rule=\"nonzero\"/>");
   }
   std::vector<Point2> px;
   for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});

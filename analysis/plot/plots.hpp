@@ -41,7 +41,10 @@ struct PlotSize {
 };
 
 // A coverage trial's path over its region (needs DIR/paths/<trial>.csv).
-std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& scene, PlotSize size);
+// `footprint`: also the area the square footprint sweeps along the path
+// (the coverage model of coverage_ratio), shaded.
+std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& scene, PlotSize size,
+                              bool footprint = false);
 // A reach trial: obstacles, tree (DIR/trees/<trial>.csv, optional) and path,
 // top (x-y) and side (x-z) views.
 std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const ReachScene& scene, PlotSize size);

@@ -16,6 +16,7 @@
 #include "core/coverage/route.hpp"
 #include "core/coverage/swaths.hpp"
 #include "core/coverage/transit.hpp"
+#include "core/coverage/zone_contours.hpp"
 
 #include <stdexcept>
 
@@ -90,6 +91,7 @@ Waypoints square_spiral(const CoverageRequest& request) {
     p = q;
   }
   if (out.empty()) throw std::invalid_argument("the expanding square does not reach the searchable area");
+  append_zone_contours(out, request.area, sw, request.altitude);
   return route_around(out, request.area.keep_out);
 }
 

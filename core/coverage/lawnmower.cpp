@@ -8,6 +8,7 @@
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
 #include "core/coverage/transit.hpp"
+#include "core/coverage/zone_contours.hpp"
 
 #include <stdexcept>
 
@@ -66,7 +67,8 @@ class Lawnmower final : public CoveragePattern {
     // One convex part: every track is one swath, one cell (the thesis case).
     const bool convex_box = request.area.searchable.size() == 1 && request.area.searchable.front().as_rectangle();
     if (convex_box && request.area.keep_out.empty()) return boustrophedon_route(tracks, request.altitude);
-    const Waypoints path = cell_route(boustrophedon_cells(tracks, frame), request.altitude);
+    Waypoints path = cell_route(boustrophedon_cells(tracks, frame), request.altitude);
+    append_zone_contours(path, request.area, request.sweep_width, request.altitude);
     return route_around(path, request.area.keep_out);
   }
 
