@@ -74,14 +74,10 @@ TextTable metrics_table(const ReportSection& rs) {
       row.push_back(column_label(m.metric));
       row.push_back(std::to_string(m.n));
       for (double v : {m.median, m.q1, m.q3}) row.push_back(d(v));
+      // Appended to an empty string: GCC 12's -Wrestrict misfires on a
+      // string made from a literal and then appended to (sanitizer builds).
       std::string ci;
-      if (m.n) {
-        ci = "[";
-        ci += d(m.ci95.low);
-        ci += ", ";
-        ci += d(m.ci95.high);
-        ci += "]";
-      }
+      if (m.n) ci.append(1, '[').append(d(m.ci95.low)).append(", ").append(d(m.ci95.high)).append(1, ']');
       row.push_back(ci);
       for (double v : {m.mean, m.sd, m.min, m.max}) row.push_back(d(v));
       t.rows.push_back(row);
