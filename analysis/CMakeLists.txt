@@ -20,6 +20,7 @@ add_library(sarbench_analysis STATIC
   compare/compare.cpp
   compare/compare_render.cpp
   export/ompl_benchmark_log.cpp
+  mission/mission_files.cpp
   svg/svg_document.cpp
   svg/axis_scale.cpp
   plot/plot_frame.cpp

@@ -11,10 +11,13 @@
 #include "analysis/columns.hpp"
 #include "analysis/compare/compare.hpp"
 #include "analysis/export/ompl_benchmark_log.hpp"
+#include "analysis/mission/mission_files.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/report/report.hpp"
 #include "app/trial_scenes.hpp"
 #include "experiments/scenario/input_error.hpp"
+#include "result_format/output_error.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace sarbench {
 
@@ -63,7 +66,8 @@ double parse_fraction(const std::string& text, const std::string& option) {
 
 struct AnalysisCommands::State {
   CLI::App* app = nullptr;
-  CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *plot = nullptr;
+  CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *export_mission = nullptr,
+           *plot = nullptr;
   CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr,
            *plot_pos = nullptr;
 
@@ -77,6 +81,7 @@ struct AnalysisCommands::State {
   std::string timing_threshold = "0.25";
   // export
   std::string results;
+  std::string mission_format;
   // plot
   std::uint64_t trial = 0;
   std::string metric;
@@ -88,6 +93,7 @@ struct AnalysisCommands::State {
   int run_report();
   int run_compare();
   int run_export();
+  int run_export_mission();
   int run_plot();
 };
 
@@ -123,6 +129,15 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
       s.export_cmd->add_subcommand("ompl", "OMPL benchmark log(s) for ompl_benchmark_statistics / Planner Arena");
   s.export_ompl->add_option("results", s.results, "Results directory or results.csv")->required();
   s.export_ompl->add_option("--out", s.output, "Output FILE.log (FILE-<experiment>.log when several)")->required();
+
+  s.export_mission = s.export_cmd->add_subcommand(
+      "mission", "A coverage trial as a mission file for QGroundControl / PX4 (run with --save-paths)");
+  s.export_mission->add_option("results", s.results, "Results directory")->required();
+  s.export_mission->add_option("--trial", s.trial, "Trial index")->required();
+  s.export_mission->add_option("--format", s.mission_format, "plan (QGroundControl) or wpl (QGC WPL 110)")
+      ->required()
+      ->check(CLI::IsMember({"plan", "wpl"}));
+  s.export_mission->add_option("--out", s.output, "Output FILE")->required();
 
   s.plot = app.add_subcommand("plot", "Write an SVG figure");
   s.plot->require_subcommand(1);
@@ -218,6 +233,7 @@ int AnalysisCommands::State::run_compare() {
 }
 
 int AnalysisCommands::State::run_export() {
+  if (*export_mission) return run_export_mission();
   const ResultsSet set = load_results(results);
   const std::vector<OmplLog> logs = ompl_benchmark_logs(set);
   for (const OmplLog& log : logs) {
@@ -225,6 +241,32 @@ int AnalysisCommands::State::run_export() {
     write_output(path, log.text);
     std::cerr << "sarbench: experiment " << log.experiment << ": OMPL benchmark log " << path << "\n";
   }
+  return 0;
+}
+
+int AnalysisCommands::State::run_export_mission() {
+  const ResultsSet set = load_results(results);
+  const TrialFlight flight = coverage_flight(set, trial);
+  GeoPoint origin = px4_sitl_default_home;
+  if (flight.origin)
+    origin = *flight.origin;
+  else
+    std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default home "
+                 "(47.397742 N, 8.545594 E, 488 m AMSL)\n";
+  Mission mission;
+  try {
+    mission = make_mission(flight.plan, origin);
+  } catch (const std::invalid_argument& e) {
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+  }
+  const std::string text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
+  try {
+    write_file_atomically(output, text);
+  } catch (const OutputError& e) {
+    throw OutputFailure(e.what());
+  }
+  std::cerr << "sarbench: trial " << trial << " (" << flight.algorithm << "): " << mission.items.size()
+            << " mission items written to " << output << "\n";
   return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
+#include "core/coverage/transit.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/reach_kind.hpp"
 #include "experiments/plugins/plugin_loader.hpp"
@@ -87,6 +88,32 @@ ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto& c = recipe_of<ReachRecipe>(set, r, "reach", "sarbench plot coverage");
   return {c.world, c.start, c.goal, c.goal_tolerance_m, r.trial.algorithm, r.trial.params, r.trial.seed_index};
+}
+
+TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial) {
+  const Rebuilt r = rebuild(set, trial);
+  const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
+  TrialFlight out;
+  FlownPlan& p = out.plan;
+  p.waypoints = read_trial_path(set, trial);
+  if (p.waypoints.empty())
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
+  p.home = c.region->home;
+  try {
+    const HomeLegs legs = home_legs(p.home, p.waypoints, c.region->area.keep_out);
+    p.outbound = legs.outbound;
+    p.inbound = legs.inbound;
+  } catch (const std::invalid_argument& e) {
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+  }
+  p.altitude_m = c.altitude_m;
+  p.speed_m_s = c.speed_m_s;
+  p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
+  p.area = c.region->area.region;
+  p.no_fly = c.region->area.no_fly;
+  out.origin = c.region->origin;
+  out.algorithm = r.trial.algorithm;
+  return out;
 }
 
 }  // namespace sarbench

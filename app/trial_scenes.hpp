@@ -3,9 +3,12 @@
 // trial from the manifest's scenario (expansion decodes it into its typed
 // recipe) and hands analysis/ the scene to draw.
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "analysis/plot/plots.hpp"
 #include "analysis/results_set.hpp"
+#include "core/mission/mission.hpp"
 
 namespace sarbench {
 
@@ -13,5 +16,17 @@ namespace sarbench {
 // manifest, is of another kind, or its seed differs (edited files).
 CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial);
 ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial);
+
+// A coverage trial's flown plan for a mission export: its saved path
+// (AnalysisInputError without --save-paths), home, detours round the no-fly
+// zones to and from home, speed, altitude, the profile's acceptance radius,
+// area and no-fly zones; `origin` is the region's geodetic origin, unset
+// for a scenario in plain local metres.
+struct TrialFlight {
+  FlownPlan plan;
+  std::optional<GeoPoint> origin;
+  std::string algorithm;
+};
+TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial);
 
 }  // namespace sarbench

@@ -13,6 +13,7 @@ add_library(sarbench_core SHARED
   region/region.cpp
   region/search_area.cpp
   geo/local_frame.cpp
+  mission/mission.cpp
   coverage/swaths.cpp
   coverage/route.cpp
   coverage/zone_contours.cpp

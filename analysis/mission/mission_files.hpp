@@ -1,0 +1,27 @@
+#pragma once
+// Mission files (issue 12): QGroundControl .plan (JSON) and MAVLink
+// "QGC WPL 110" text, written from and read into core's Mission. Text in,
+// text out; the CLI writes the files.
+#include <string>
+
+#include "core/mission/mission.hpp"
+
+namespace sarbench {
+
+// fileType "Plan", version 1, mission.version 2 with SimpleItems (doJumpId
+// 1..n), geoFence version 2 (the area as inclusion polygon, every no-fly
+// zone as exclusion polygon), rallyPoints version 2 (no points).
+std::string qgc_plan_text(const Mission& mission);
+
+// "QGC WPL 110", then row 0 = home (frame 0, AMSL), then one row per item;
+// 12 tab-separated fields: index current frame command p1 p2 p3 p4 lat lon
+// alt autocontinue. Unset parameters are written as "nan".
+std::string wpl_text(const Mission& mission);
+
+// Readers for the files above: SimpleItems only (no ComplexItems yet), the
+// fences of a .plan, the home of either. Throw AnalysisInputError with
+// `name` and the item index or line number on malformed input.
+Mission read_qgc_plan(const std::string& text, const std::string& name);
+Mission read_wpl(const std::string& text, const std::string& name);
+
+}  // namespace sarbench

@@ -1,0 +1,105 @@
+#include "core/mission/mission.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sarbench {
+
+namespace {
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+std::vector<GeoPoint> ring_to_geo(const LocalFrame& frame, const Ring& ring) {
+  std::vector<GeoPoint> out;
+  out.reserve(ring.size());
+  for (const Vec2& p : ring) {
+    GeoPoint g = frame.to_geodetic(Vec3{p.x, p.y, 0.0});
+    g.alt_m = frame.origin().alt_m;
+    out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace
+
+Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
+  if (plan.waypoints.empty()) throw std::invalid_argument("the plan has no waypoints");
+  if (!(plan.altitude_m > 0.0) || !std::isfinite(plan.altitude_m))
+    throw std::invalid_argument("the mission altitude must be positive");
+  if (!(plan.speed_m_s > 0.0) || !std::isfinite(plan.speed_m_s))
+    throw std::invalid_argument("the mission speed must be positive");
+  if (!finite(plan.home)) throw std::invalid_argument("the home is not finite");
+  const LocalFrame frame(origin);
+  Mission m;
+  {
+    const GeoPoint h = frame.to_geodetic(Vec3{plan.home.x, plan.home.y, 0.0});
+    m.home = {h.lat_deg, h.lon_deg, origin.alt_m};
+  }
+  m.altitude_m = plan.altitude_m;
+  m.cruise_speed_m_s = plan.speed_m_s;
+  m.hover_speed_m_s = plan.speed_m_s;
+
+  MissionItem takeoff;
+  takeoff.command = mav::cmd_nav_takeoff;
+  takeoff.frame = mav::frame_global_relative_alt;
+  takeoff.param = {0.0, 0.0, 0.0, mission_unset};  // pitch, -, -, yaw (unset: keep heading)
+  takeoff.lat_deg = m.home.lat_deg;
+  takeoff.lon_deg = m.home.lon_deg;
+  takeoff.alt_m = plan.altitude_m;
+  m.items.push_back(takeoff);
+
+  MissionItem speed;
+  speed.command = mav::cmd_do_change_speed;
+  speed.frame = mav::frame_mission;
+  speed.param = {1.0, plan.speed_m_s, -1.0, 0.0};  // ground speed, m/s, throttle unchanged
+  m.items.push_back(speed);
+
+  auto waypoint = [&](Vec3 p) {
+    if (!finite(Vec2{p.x, p.y}) || !std::isfinite(p.z)) throw std::invalid_argument("a waypoint is not finite");
+    const GeoPoint g = frame.to_geodetic(p);
+    MissionItem w;
+    w.command = mav::cmd_nav_waypoint;
+    w.frame = mav::frame_global_relative_alt;
+    // hold time, acceptance radius, pass radius, yaw (unset: autopilot's choice)
+    w.param = {0.0, plan.acceptance_radius_m, 0.0, mission_unset};
+    w.lat_deg = g.lat_deg;
+    w.lon_deg = g.lon_deg;
+    w.alt_m = p.z;  // the local z is the height above the (flat) ground at home
+    m.items.push_back(w);
+  };
+  for (const Vec2& c : plan.outbound) waypoint(Vec3{c.x, c.y, plan.waypoints.front().z});
+  for (const Vec3& p : plan.waypoints) waypoint(p);
+  for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, plan.waypoints.back().z});
+
+  MissionItem rtl;
+  rtl.command = mav::cmd_nav_return_to_launch;
+  rtl.frame = mav::frame_mission;
+  m.items.push_back(rtl);
+
+  m.fence_inclusion = ring_to_geo(frame, plan.area.outer());
+  for (const Ring& h : plan.area.holes()) m.area_holes.push_back(ring_to_geo(frame, h));
+  for (const Ring& z : plan.no_fly) m.fence_exclusion.push_back(ring_to_geo(frame, z));
+  return m;
+}
+
+std::vector<Vec3> mission_local_points(const Mission& mission, const GeoPoint& origin) {
+  const LocalFrame frame(origin);
+  std::vector<Vec3> out;
+  for (const MissionItem& it : mission.items) {
+    if (it.command != mav::cmd_nav_waypoint) continue;
+    double rel = 0.0;
+    if (it.frame == mav::frame_global_relative_alt)
+      rel = it.alt_m;
+    else if (it.frame == mav::frame_global)
+      rel = it.alt_m - mission.home.alt_m;
+    else
+      continue;
+    // The horizontal position from lat/lon at the height the exporter
+    // converted it at (z above the origin's tangent plane): exact inverse.
+    const Vec3 at_height = frame.to_local(GeoPoint{it.lat_deg, it.lon_deg, origin.alt_m + rel});
+    out.push_back(Vec3{at_height.x, at_height.y, rel});
+  }
+  return out;
+}
+
+}  // namespace sarbench
