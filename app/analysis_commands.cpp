@@ -82,6 +82,8 @@ struct AnalysisCommands::State {
   // export
   std::string results;
   std::string mission_format;
+  bool all = false, trial_given = false;
+  std::string out_dir;
   // plot
   std::uint64_t trial = 0;
   std::string metric;
@@ -133,11 +135,15 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.export_mission = s.export_cmd->add_subcommand(
       "mission", "A coverage trial as a mission file for QGroundControl / PX4 (run with --save-paths)");
   s.export_mission->add_option("results", s.results, "Results directory")->required();
-  s.export_mission->add_option("--trial", s.trial, "Trial index")->required();
+  s.export_mission->add_option("--trial", s.trial, "Trial index")->each([&s](const std::string&) {
+    s.trial_given = true;
+  });
+  s.export_mission->add_flag("--all", s.all, "Every ok coverage trial, as DIR/<trial>.plan or .waypoints");
   s.export_mission->add_option("--format", s.mission_format, "plan (QGroundControl) or wpl (QGC WPL 110)")
       ->required()
       ->check(CLI::IsMember({"plan", "wpl"}));
-  s.export_mission->add_option("--out", s.output, "Output FILE")->required();
+  s.export_mission->add_option("--out", s.output, "Output FILE (with --trial)");
+  s.export_mission->add_option("--out-dir", s.out_dir, "Output directory (with --all)");
 
   s.plot = app.add_subcommand("plot", "Write an SVG figure");
   s.plot->require_subcommand(1);
@@ -245,28 +251,59 @@ int AnalysisCommands::State::run_export() {
 }
 
 int AnalysisCommands::State::run_export_mission() {
+  const bool one_trial = !all && trial_given && !output.empty() && out_dir.empty();
+  const bool every_trial = all && !trial_given && output.empty() && !out_dir.empty();
+  if (!one_trial && !every_trial)
+    throw AnalysisInputError("export mission: give --trial N with --out FILE, or --all with --out-dir DIR");
   const ResultsSet set = load_results(results);
-  const TrialFlight flight = coverage_flight(set, trial);
-  GeoPoint origin = px4_sitl_default_home;
-  if (flight.origin)
-    origin = *flight.origin;
-  else
-    std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default home "
-                 "(47.397742 N, 8.545594 E, 488 m AMSL)\n";
-  Mission mission;
-  try {
-    mission = make_mission(flight.plan, origin);
-  } catch (const std::invalid_argument& e) {
-    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+  bool warned = false;
+  const auto one = [&](std::uint64_t n, const std::string& path) {
+    const TrialFlight flight = coverage_flight(set, n);
+    GeoPoint origin = px4_sitl_default_home;
+    if (flight.origin)
+      origin = *flight.origin;
+    else if (!warned) {
+      std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default "
+                   "home (47.397742 N, 8.545594 E, 488 m AMSL)\n";
+      warned = true;
+    }
+    Mission mission;
+    try {
+      mission = make_mission(flight.plan, origin);
+    } catch (const std::invalid_argument& e) {
+      throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
+    }
+    const std::string text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
+    try {
+      write_file_atomically(path, text);
+    } catch (const OutputError& e) {
+      throw OutputFailure(e.what());
+    }
+    std::cerr << "sarbench: trial " << n << " (" << flight.algorithm << "): " << mission.items.size()
+              << " mission items written to " << path << "\n";
+  };
+  if (one_trial) {
+    one(trial, output);
+    return 0;
   }
-  const std::string text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
-  try {
-    write_file_atomically(output, text);
-  } catch (const OutputError& e) {
-    throw OutputFailure(e.what());
+  // Every ok coverage trial; the others are named in one line.
+  std::vector<std::pair<std::uint64_t, std::string>> todo;
+  std::size_t skipped = 0;
+  for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
+    if (set.cell(row, "kind") != "coverage" || set.cell(row, "status") != "ok") {
+      ++skipped;
+      continue;
+    }
+    const std::string& t = set.cell(row, "trial");
+    todo.emplace_back(std::stoull(t), t);
   }
-  std::cerr << "sarbench: trial " << trial << " (" << flight.algorithm << "): " << mission.items.size()
-            << " mission items written to " << output << "\n";
+  if (todo.empty()) throw AnalysisInputError(set.name + ": no ok coverage trial to export");
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw OutputFailure(out_dir + ": cannot create: " + ec.message());
+  const std::string ext = mission_format == "plan" ? ".plan" : ".waypoints";
+  for (const auto& [n, label] : todo) one(n, (std::filesystem::path(out_dir) / (label + ext)).string());
+  if (skipped) std::cerr << "sarbench: " << skipped << " trial(s) skipped (not ok, or not coverage trials)\n";
   return 0;
 }
 

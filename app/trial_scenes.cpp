@@ -92,7 +92,12 @@ ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
 
 TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
-  const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
+  const auto* recipe = dynamic_cast<const CoverageRecipe*>(r.trial.recipe.get());
+  if (!recipe)
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + " is a " +
+                             std::string(r.trial.experiment->kind->name()) +
+                             " trial; only coverage trials export as missions");
+  const CoverageRecipe& c = *recipe;
   TrialFlight out;
   FlownPlan& p = out.plan;
   p.waypoints = read_trial_path(set, trial);

@@ -279,6 +279,20 @@ TEST_CASE("export mission: every pattern over the polygon areas of area_sweep.js
   check_exports("area_sweep.json", {0, 1, 2, 3, 4, 5, 36, 37, 38, 39, 40, 41}, true);
 }
 
+TEST_CASE("export mission --all: one file per ok coverage trial, the same as one by one", "[export]") {
+  const fs::path dir = temp_dir("all");
+  const fs::path results = run_saved("thesis_coverage.json", dir);
+  const std::string cmd = std::string(SARBENCH_BINARY) + " export mission " + results.string() +
+                          " --all --format plan --out-dir " + (dir / "plans").string() + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "plans")) files += e.path().extension() == ".plan";
+  CHECK(files == 4);
+  REQUIRE(export_cli(results, 2, "plan", dir / "2.plan") == 0);
+  CHECK(read_text(dir / "2.plan") == read_text(dir / "plans" / "2.plan"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("export mission: bad input exits 2 and writes nothing", "[export]") {
   const fs::path dir = temp_dir("bad");
   const fs::path results = run_saved("thesis_coverage.json", dir);
