@@ -46,6 +46,13 @@ file(GLOB SARENV_MAPS ${CMAKE_SOURCE_DIR}/../shared/data/sarenv/map_*.npy)
 add_test(NAME sarenv_equivalence
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/sarenv_equivalence.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy ${SARENV_MAPS})
+# Mission exports (issue 12): every .plan of area_sweep and the thesis
+# scenario validates against a JSON Schema of QGroundControl's format and
+# MAVSDK's import rules; WPL rows have 12 tab-separated fields.
+add_test(NAME mission_files_schema
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_mission_files.py $<TARGET_FILE:sarbench>
+          ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json
+          ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.
