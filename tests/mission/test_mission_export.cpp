@@ -20,7 +20,9 @@
 #include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/results_set.hpp"
 #include "core/coverage/transit.hpp"
+#include "core/kinematics/mission_timing.hpp"
 #include "core/mission/mission.hpp"
+#include "core/path/path_metrics.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "experiments/sweep/trial_space.hpp"
@@ -71,6 +73,26 @@ void check_points(const std::vector<Vec3>& got, const std::vector<Vec3>& want) {
   double worst = 0.0;
   for (std::size_t i = 0; i < got.size(); ++i) worst = std::max(worst, dist(got[i], want[i]));
   CHECK(worst < cm);
+}
+
+// Round trip of a whole mission: the same points (1 cm), path length and
+// flight time under the first profile (1e-6 relative).
+void check_round_trip(const std::vector<Vec3>& got, const std::vector<Vec3>& want, Vec2 home, double speed) {
+  check_points(got, want);
+  const double len = path_length(want);
+  CHECK(std::abs(path_length(got) - len) <= 1e-6 * len);
+  const VehicleProfile profile = *find_profile(profile_names().front());
+  const double t = time_mission(home, want, speed, profile).flight_time_s;
+  // A pattern that starts or ends right above home (sector search and
+  // expanding square from a datum at home) has a zero-length takeoff
+  // transit or return; after the round trip it is ~1e-9 m long, and the
+  // model gives it a direction and so a corner (a 1-3 ms change). That is
+  // the model's discontinuity at zero-length legs, not an export error:
+  // such points are timed at their exact position (they matched within 1 cm above).
+  std::vector<Vec3> timed = got;
+  for (std::size_t i = 0; i < timed.size(); ++i)
+    if (std::hypot(want[i].x - home.x, want[i].y - home.y) < 1e-6) timed[i] = want[i];
+  CHECK(std::abs(time_mission(home, timed, speed, profile).flight_time_s - t) <= 1e-6 * t);
 }
 
 // Checks the .plan text of `plan` structurally, with nlohmann-json only.
@@ -205,8 +227,10 @@ void check_exports(const std::string& scenario_file, const std::vector<std::uint
     const std::vector<Vec3> want = expected_points(t.plan);
     check_wpl_rows(wpl_text_, want.size() + 3);
     // sarbench's readers: the same waypoints back.
-    check_points(mission_local_points(read_qgc_plan(plan_text, plan_file.string()), t.origin), want);
-    check_points(mission_local_points(read_wpl(wpl_text_, wpl_file.string()), t.origin), want);
+    check_round_trip(mission_local_points(read_qgc_plan(plan_text, plan_file.string()), t.origin), want, t.plan.home,
+                     t.plan.speed_m_s);
+    check_round_trip(mission_local_points(read_wpl(wpl_text_, wpl_file.string()), t.origin), want, t.plan.home,
+                     t.plan.speed_m_s);
   }
   fs::remove_all(dir);
 }
@@ -244,8 +268,10 @@ TEST_CASE("make_mission: items, commands and coordinates", "[export]") {
   check_plan_json(qgc_plan_text(m), p, origin);
   check_wpl_rows(wpl_text(m), m.items.size());
   // Export -> import -> the same waypoints (1 cm), both formats.
-  check_points(mission_local_points(read_qgc_plan(qgc_plan_text(m), "m.plan"), origin), expected_points(p));
-  check_points(mission_local_points(read_wpl(wpl_text(m), "m.waypoints"), origin), expected_points(p));
+  check_round_trip(mission_local_points(read_qgc_plan(qgc_plan_text(m), "m.plan"), origin), expected_points(p), p.home,
+                   p.speed_m_s);
+  check_round_trip(mission_local_points(read_wpl(wpl_text(m), "m.waypoints"), origin), expected_points(p), p.home,
+                   p.speed_m_s);
   CHECK_THROWS_AS(make_mission(FlownPlan{}, origin), std::invalid_argument);
 }
 
