@@ -174,6 +174,7 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
     it.autocontinue = !ij.contains("autoContinue") || ij["autoContinue"] == true;
     m.items.push_back(it);
   }
+  if (m.items.empty()) bad(name, "mission", "empty mission (no items)");
   if (doc.contains("geoFence") && doc["geoFence"].is_object() && doc["geoFence"].contains("polygons") &&
       doc["geoFence"]["polygons"].is_array()) {
     for (const json& pj : doc["geoFence"]["polygons"]) {
@@ -242,6 +243,7 @@ Mission read_wpl(const std::string& text, const std::string& name) {
     m.items.push_back(it);
   }
   if (!have_home) bad(name, "", "no home row");
+  if (m.items.empty()) bad(name, "", "empty mission (only the home row)");
   return m;
 }
 

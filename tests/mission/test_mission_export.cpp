@@ -290,7 +290,18 @@ TEST_CASE("mission readers reject malformed files with the file and item or line
   doc = nlohmann::json::parse(qgc_plan_text(m));
   doc["mission"]["items"][2]["frame"] = 10;
   CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "x.plan"), Catch::Contains("frame 10"));
+  doc = nlohmann::json::parse(qgc_plan_text(m));
+  doc["mission"]["items"] = nlohmann::json::array();
+  CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "x.plan"), Catch::Contains("empty mission"));
+  doc = nlohmann::json::parse(qgc_plan_text(m));
+  doc["mission"]["version"] = 1;
+  CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "x.plan"), Catch::Contains("version is not 2"));
   CHECK_THROWS_WITH(read_wpl("QGC WPL 100\n", "x.waypoints"), Catch::Contains("line 1"));
+  const std::string home_only = wpl_text(m).substr(0, wpl_text(m).find('\n', wpl_text(m).find('\n') + 1) + 1);
+  CHECK_THROWS_WITH(read_wpl(home_only, "x.waypoints"), Catch::Contains("empty mission"));
+  std::string bad_number = wpl_text(m);
+  bad_number[bad_number.find("\t22\t") + 4] = 'x';  // line 3 (the takeoff), its first parameter
+  CHECK_THROWS_WITH(read_wpl(bad_number, "x.waypoints"), Catch::Contains("line 3") && Catch::Contains("not a number"));
   std::string w = wpl_text(m);
   w.insert(w.find('\n', w.find('\n') + 1), "\t7");  // line 2 gets a 13th field
   CHECK_THROWS_WITH(read_wpl(w, "x.waypoints"), Catch::Contains("line 2") && Catch::Contains("13"));
