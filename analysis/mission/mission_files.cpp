@@ -157,8 +157,14 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
       bad(name, where, "only SimpleItems are read (ComplexItems are not supported yet)");
     if (!ij.contains("command") || !ij["command"].is_number_integer()) bad(name, where, "command is not an integer");
     if (!ij.contains("frame") || !ij["frame"].is_number_integer()) bad(name, where, "frame is not an integer");
-    if (!ij.contains("params") || !ij["params"].is_array() || ij["params"].size() != 7)
-      bad(name, where, "params is not a list of 7");
+    // Two forms: params [p1..p4, lat, lon, alt] (what QGroundControl writes
+    // now), or params [p1..p4] with "coordinate": [lat, lon, alt] (older
+    // files, e.g. QGroundControl's own SectionTest.plan).
+    const bool old_form = ij.contains("coordinate");
+    if (!ij.contains("params") || !ij["params"].is_array() || ij["params"].size() != (old_form ? 4u : 7u))
+      bad(name, where, old_form ? "params is not a list of 4 (with coordinate)" : "params is not a list of 7");
+    if (old_form && (!ij["coordinate"].is_array() || ij["coordinate"].size() != 3))
+      bad(name, where, "coordinate is not [lat, lon, alt]");
     MissionItem it;
     it.command = ij["command"].get<int>();
     it.frame = ij["frame"].get<int>();
@@ -166,9 +172,11 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
     const json& p = ij["params"];
     for (std::size_t k = 0; k < 4; ++k) it.param[k] = item_number(p[k], name, where, "a parameter", true);
     if (has_coordinate(it)) {
-      it.lat_deg = item_number(p[4], name, where, "latitude", false);
-      it.lon_deg = item_number(p[5], name, where, "longitude", false);
-      it.alt_m = item_number(p[6], name, where, "altitude", false);
+      const json& c = old_form ? ij["coordinate"] : p;
+      const std::size_t at = old_form ? 0 : 4;
+      it.lat_deg = item_number(c[at], name, where, "latitude", false);
+      it.lon_deg = item_number(c[at + 1], name, where, "longitude", false);
+      it.alt_m = item_number(c[at + 2], name, where, "altitude", false);
       check_coordinate(it, name, where);
     }
     it.autocontinue = !ij.contains("autoContinue") || ij["autoContinue"] == true;

@@ -307,6 +307,43 @@ TEST_CASE("mission readers reject malformed files with the file and item or line
   CHECK_THROWS_WITH(read_wpl(w, "x.waypoints"), Catch::Contains("line 2") && Catch::Contains("13"));
 }
 
+TEST_CASE("mission readers: older .plan items (coordinate + 4 params), a geoFence version 1, 6-decimal WPL", "[export]") {
+  // Written for this test in the forms QGroundControl's own unit-test
+  // missions use (SectionTest.plan, MissionPlanner.waypoints); not copies.
+  const std::string plan = R"({"fileType": "Plan", "version": 1, "groundStation": "QGroundControl",
+    "geoFence": {"polygon": [], "version": 1}, "rallyPoints": {"points": [], "version": 1},
+    "mission": {"version": 2, "cruiseSpeed": 15, "hoverSpeed": 5, "firmwareType": 12, "vehicleType": 2,
+      "plannedHomePosition": [47.5, 8.5, 400],
+      "items": [
+        {"type": "SimpleItem", "command": 22, "frame": 3, "coordinate": [47.5, 8.5, 20], "params": [0, 0, 0, null],
+         "autoContinue": true, "doJumpId": 1},
+        {"type": "SimpleItem", "command": 16, "frame": 3, "coordinate": [47.501, 8.5, 20], "params": [0, 0, 0, null],
+         "autoContinue": true, "doJumpId": 2},
+        {"type": "SimpleItem", "command": 205, "frame": 2, "coordinate": [0, 0, 2], "params": [0, 0, 0, 0],
+         "autoContinue": true, "doJumpId": 3},
+        {"type": "SimpleItem", "command": 16, "frame": 0, "coordinate": [47.501, 8.501, 430], "params": [0, 0, 0, null],
+         "autoContinue": true, "doJumpId": 4}]}})";
+  const Mission m = read_qgc_plan(plan, "old.plan");
+  REQUIRE(m.items.size() == 4);
+  CHECK(m.items[2].command == 205);
+  const GeoPoint origin{47.5, 8.5, 400};
+  const std::vector<Vec3> pts = mission_local_points(m, origin);
+  REQUIRE(pts.size() == 2);  // the waypoints; takeoff and the mount command have no waypoint
+  CHECK(pts[0].x == Approx(0.0).margin(1e-6));
+  CHECK(pts[0].y == Approx(111.25).margin(0.1));  // 0.001 degrees of latitude at 47.5 N
+  CHECK(pts[0].z == 20.0);
+  CHECK(pts[1].z == Approx(30.0));  // frame 0: 430 m AMSL over a 400 m home
+  CHECK(pts[1].x == Approx(75.3).margin(0.2));  // 0.001 degrees of longitude at 47.5 N
+  const std::string wpl =
+      "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t47.500000\t8.500000\t400.000000\t1\n"
+      "1\t0\t3\t16\t0.000000\t0.000000\t0.000000\t0.000000\t47.501000\t8.500000\t100.000000\t1\n";
+  const Mission w = read_wpl(wpl, "mp.waypoints");
+  CHECK(w.home.alt_m == 400.0);
+  REQUIRE(mission_local_points(w, origin).size() == 1);
+  // Same lat/lon 80 m higher: the local frame's y grows by y * 80 m / R (1.4 mm).
+  CHECK(mission_local_points(w, origin)[0].y == Approx(pts[0].y).margin(0.005));
+}
+
 TEST_CASE("export mission: the thesis parallel line (no origin: PX4 SITL home)", "[export]") {
   check_exports("thesis_coverage.json", {0, 1, 2, 3}, false);
 }
