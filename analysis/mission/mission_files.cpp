@@ -149,12 +149,10 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
   if (mj.contains("hoverSpeed") && mj["hoverSpeed"].is_number()) m.hover_speed_m_s = mj["hoverSpeed"].get<double>();
   if (!mj.contains("items") || !mj["items"].is_array()) bad(name, "mission", "items is not a list");
   const json& items = mj["items"];
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string where = "item " + std::to_string(i);
-    const json& ij = items[i];
+  // One SimpleItem, also those a ComplexItem stores (its "type" may be absent there).
+  const auto simple_item = [&](const json& ij, const std::string& where, bool inner) {
     if (!ij.is_object()) bad(name, where, "not an object");
-    if (!ij.contains("type") || ij["type"] != "SimpleItem")
-      bad(name, where, "only SimpleItems are read (ComplexItems are not supported yet)");
+    if (!inner && (!ij.contains("type") || ij["type"] != "SimpleItem")) bad(name, where, "not a SimpleItem");
     if (!ij.contains("command") || !ij["command"].is_number_integer()) bad(name, where, "command is not an integer");
     if (!ij.contains("frame") || !ij["frame"].is_number_integer()) bad(name, where, "frame is not an integer");
     // Two forms: params [p1..p4, lat, lon, alt] (what QGroundControl writes
@@ -181,6 +179,29 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
     }
     it.autocontinue = !ij.contains("autoContinue") || ij["autoContinue"] == true;
     m.items.push_back(it);
+  };
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string where = "item " + std::to_string(i);
+    const json& ij = items[i];
+    if (ij.is_object() && ij.contains("type") && ij["type"] == "ComplexItem") {
+      // Survey and corridor scan: the SimpleItems QGroundControl expanded
+      // them into (TransectStyleComplexItem.Items). Others (structure scan)
+      // store no items and are refused.
+      const std::string kind = ij.contains("complexItemType") && ij["complexItemType"].is_string()
+                                   ? ij["complexItemType"].get<std::string>()
+                                   : std::string("?");
+      if (kind == "survey" && ij.contains("version") &&
+          (!ij["version"].is_number_integer() || ij["version"].get<int>() < 2 || ij["version"].get<int>() > 5))
+        bad(name, where, "survey version " + ij["version"].dump() + " (2 to 5 are read)");
+      if (!ij.contains("TransectStyleComplexItem") || !ij["TransectStyleComplexItem"].is_object() ||
+          !ij["TransectStyleComplexItem"].contains("Items") || !ij["TransectStyleComplexItem"]["Items"].is_array())
+        bad(name, where, "ComplexItem \"" + kind + "\" without TransectStyleComplexItem.Items is not supported");
+      const json& inner = ij["TransectStyleComplexItem"]["Items"];
+      for (std::size_t k = 0; k < inner.size(); ++k)
+        simple_item(inner[k], where + " (" + kind + ") item " + std::to_string(k), true);
+      continue;
+    }
+    simple_item(ij, where, false);
   }
   if (m.items.empty()) bad(name, "mission", "empty mission (no items)");
   if (doc.contains("geoFence") && doc["geoFence"].is_object() && doc["geoFence"].contains("polygons") &&

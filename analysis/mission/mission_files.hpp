@@ -18,8 +18,11 @@ std::string qgc_plan_text(const Mission& mission);
 // alt autocontinue. Unset parameters are written as "nan".
 std::string wpl_text(const Mission& mission);
 
-// Readers for the files above: SimpleItems only (no ComplexItems yet), the
-// fences of a .plan, the home of either. Throw AnalysisInputError with
+// Readers: the items of a .plan (SimpleItems in either QGroundControl form,
+// and the SimpleItems survey / corridor-scan ComplexItems store in
+// TransectStyleComplexItem.Items), its geoFence version 2 polygons, the
+// home; a WPL 110 file's rows. Frames 0, 2 and 3 only. Every command is kept
+// (the caller picks the navigation ones). Throw AnalysisInputError with
 // `name` and the item index or line number on malformed input.
 Mission read_qgc_plan(const std::string& text, const std::string& name);
 Mission read_wpl(const std::string& text, const std::string& name);

@@ -344,6 +344,40 @@ TEST_CASE("mission readers: older .plan items (coordinate + 4 params), a geoFenc
   CHECK(mission_local_points(w, origin)[0].y == Approx(pts[0].y).margin(0.005));
 }
 
+TEST_CASE("read_qgc_plan: a survey ComplexItem gives the SimpleItems stored in it", "[export]") {
+  const std::string plan = R"({"fileType": "Plan", "version": 1, "groundStation": "QGroundControl",
+    "geoFence": {"circles": [], "polygons": [], "version": 2}, "rallyPoints": {"points": [], "version": 2},
+    "mission": {"version": 2, "cruiseSpeed": 15, "hoverSpeed": 5, "firmwareType": 12, "vehicleType": 2,
+      "plannedHomePosition": [47.5, 8.5, 400],
+      "items": [
+        {"type": "SimpleItem", "command": 22, "frame": 3, "params": [0, 0, 0, null, 47.5, 8.5, 50],
+         "autoContinue": true, "doJumpId": 1},
+        {"type": "ComplexItem", "complexItemType": "survey", "version": 5, "angle": 0,
+         "polygon": [[47.5, 8.5], [47.501, 8.5], [47.501, 8.501]],
+         "TransectStyleComplexItem": {"CameraCalc": {"DistanceToSurface": 50}, "Items": [
+           {"type": "SimpleItem", "command": 16, "frame": 3, "params": [0, 0, 0, null, 47.5005, 8.5002, 50],
+            "autoContinue": true, "doJumpId": 2},
+           {"type": "SimpleItem", "command": 206, "frame": 2, "params": [25, 0, 1, 0, 0, 0, 0],
+            "autoContinue": true, "doJumpId": 3},
+           {"command": 16, "frame": 3, "params": [0, 0, 0, null, 47.5008, 8.5002, 50], "doJumpId": 4}]}},
+        {"type": "SimpleItem", "command": 20, "frame": 2, "params": [0, 0, 0, 0, 0, 0, 0],
+         "autoContinue": true, "doJumpId": 5}]}})";
+  const Mission m = read_qgc_plan(plan, "survey.plan");
+  REQUIRE(m.items.size() == 5);
+  CHECK(m.items[2].command == 206);
+  CHECK(mission_local_points(m, {47.5, 8.5, 400}).size() == 2);
+  nlohmann::json doc = nlohmann::json::parse(plan);
+  doc["mission"]["items"][1]["version"] = 6;
+  CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "s.plan"), Catch::Contains("item 1") && Catch::Contains("survey version"));
+  doc = nlohmann::json::parse(plan);
+  doc["mission"]["items"][1]["TransectStyleComplexItem"]["Items"][2]["params"][4] = -91;
+  CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "s.plan"),
+                    Catch::Contains("item 1 (survey) item 2") && Catch::Contains("latitude"));
+  doc = nlohmann::json::parse(plan);
+  doc["mission"]["items"][1] = {{"type", "ComplexItem"}, {"complexItemType", "StructureScan"}};
+  CHECK_THROWS_WITH(read_qgc_plan(doc.dump(), "s.plan"), Catch::Contains("StructureScan"));
+}
+
 TEST_CASE("export mission: the thesis parallel line (no origin: PX4 SITL home)", "[export]") {
   check_exports("thesis_coverage.json", {0, 1, 2, 3}, false);
 }
