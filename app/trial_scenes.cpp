@@ -24,7 +24,7 @@ struct Rebuilt {
 Rebuilt rebuild(const ResultsSet& set, std::uint64_t trial) {
   const std::size_t row = find_trial_row(set, trial);
   if (!set.manifest || !set.manifest->contains("scenario") || !(*set.manifest)["scenario"].contains("text"))
-    throw AnalysisInputError(set.name + ": needs a results directory with manifest.json (scenario text) to plot a trial");
+    throw AnalysisInputError(set.name + ": needs a results directory with manifest.json (scenario text) to rebuild a trial");
   const nlohmann::json& s = (*set.manifest)["scenario"];
   std::string text = s.contains("effective_text") && s["effective_text"].is_string()
                          ? s["effective_text"].get<std::string>()
