@@ -143,44 +143,6 @@ bool segment_enters(const Ring& zone, Vec2 a, Vec2 b) {
   return bg::relate(seg, poly, bg::de9im::mask("T********"));
 }
 
-std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance) {
-  // The outer ring shrunk and each hole grown, then the one minus the
-  // others: Boost.Geometry's negative buffer of a polygon with holes drops
-  // the holes once they have grown a little (Debian 12's Boost 1.74), so the
-  // rings are buffered one by one. Mitred corners: an inward offset keeps
-  // sharp corners sharp (the spiral flies into them).
-  namespace sb = bg::strategy::buffer;
-  std::vector<Region> out;
-  for (const Region& part : parts) {
-    const BgPolygon outer = clean_polygon(part.outer());
-    BgMulti shrunk;
-    bg::buffer(outer, shrunk, sb::distance_symmetric<double>(-distance), sb::side_straight(), sb::join_miter(1000.0),
-               sb::end_flat(), sb::point_square());
-    for (const Ring& h : part.holes()) {
-      if (shrunk.empty()) break;
-      const BgPolygon hole = clean_polygon(h);
-      BgMulti grown, rest;
-      bg::buffer(hole, grown, sb::distance_symmetric<double>(distance), sb::side_straight(), sb::join_miter(4.0),
-                 sb::end_flat(), sb::point_square());
-      bg::difference(shrunk, grown, rest);
-      shrunk = std::move(rest);
-    }
-    for (const BgPolygon& p : shrunk) {
-      const Ring ring = from_bg(p.outer());
-      if (ring.size() < 3 || !(bg::area(p) > 1e-9)) continue;
-      std::vector<Ring> holes;
-      for (const BgRing& h : p.inners())
-        if (h.size() >= 4 && std::abs(bg::area(h)) > 1e-9) holes.push_back(from_bg(h));
-      try {
-        out.emplace_back(ring, holes);
-      } catch (const std::invalid_argument&) {
-        // A sliver Boost left (fewer than three distinct vertices): nothing to fly.
-      }
-    }
-  }
-  return out;
-}
-
 namespace {
 
 BgMulti to_multi(const std::vector<Region>& parts) {
@@ -207,6 +169,34 @@ std::vector<Region> from_multi(const BgMulti& m, double min_area) {
 }
 
 }  // namespace
+
+std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance) {
+  // The outer ring shrunk and each hole grown, then the one minus the
+  // others: Boost.Geometry's negative buffer of a polygon with holes drops
+  // the holes once they have grown a little (Debian 12's Boost 1.74), so the
+  // rings are buffered one by one. Mitred corners: an inward offset keeps
+  // sharp corners sharp (the spiral flies into them).
+  namespace sb = bg::strategy::buffer;
+  std::vector<Region> out;
+  for (const Region& part : parts) {
+    const BgPolygon outer = clean_polygon(part.outer());
+    BgMulti shrunk;
+    bg::buffer(outer, shrunk, sb::distance_symmetric<double>(-distance), sb::side_straight(), sb::join_miter(1000.0),
+               sb::end_flat(), sb::point_square());
+    for (const Ring& h : part.holes()) {
+      if (shrunk.empty()) break;
+      const BgPolygon hole = clean_polygon(h);
+      BgMulti grown, rest;
+      bg::buffer(hole, grown, sb::distance_symmetric<double>(distance), sb::side_straight(), sb::join_miter(4.0),
+                 sb::end_flat(), sb::point_square());
+      bg::difference(shrunk, grown, rest);
+      shrunk = std::move(rest);
+    }
+    for (Region& r : from_multi(shrunk, 1e-9)) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 
 namespace {
 

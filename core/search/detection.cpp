@@ -38,6 +38,14 @@ Segment2 segment(const TimedPath& p, std::size_t i) {
   return s;
 }
 
+// Whether p lies within `reach` of the segment's rectangle (a cheap
+// rejection before the inverse-cube exposure).
+bool within_reach(const Segment2& s, Vec2 p, double reach) {
+  const Vec2 q = p - s.a;
+  const double u = dot(q, s.d), x = dot(q, s.n);
+  return !(std::fabs(x) > reach || u < -reach || u > s.length + reach);
+}
+
 // The along-segment interval [lo, hi] during which p is inside the sensor
 // (footprint or disc); false when it never is.
 bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double& lo, double& hi) {
@@ -186,9 +194,7 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path
         const Vec2 p = grid.centre(r, c);
         const std::size_t k = base + c;
         if (cube) {
-          const Vec2 q = p - s.a;
-          const double u = dot(q, s.d), x = dot(q, s.n);
-          if (std::fabs(x) > reach || u < -reach || u > s.length + reach) continue;
+          if (!within_reach(s, p, reach)) continue;
           const Exposure e = exposure_of(s, p, model);
           const double add = e.upto(s.length);
           if (!(add > 0.0)) continue;
@@ -197,7 +203,7 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path
           st.exposure[k] += add;
           const double dpos = m * (std::exp(-before) - std::exp(-st.exposure[k]));
           if (dpos > 0.0) {
-            const double along = std::clamp(u, 0.0, s.length);
+            const double along = std::clamp(dot(p - s.a, s.d), 0.0, s.length);
             events.push_back({path.time_at(i, along), path.s[i] + along, dpos});
           }
           continue;
@@ -295,9 +301,7 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const TimedPath& pa
           if (when[t] >= 0.0) continue;
           const Vec2 p = targets[t];
           if (cube) {
-            const Vec2 q = p - s.a;
-            const double u = dot(q, s.d), x = dot(q, s.n);
-            if (std::fabs(x) > reach || u < -reach || u > s.length + reach) continue;
+            if (!within_reach(s, p, reach)) continue;
             const Exposure e = exposure_of(s, p, model);
             const double add = e.upto(s.length);
             if (got[t] + add >= need[t]) {
