@@ -36,6 +36,7 @@ add_library(sarbench_core SHARED
   search/timed_path.cpp
   search/detection.cpp
   search/prior_planning.cpp
+  fleet/area_partition.cpp
 )
 sarbench_expose_headers(sarbench_core core)
 add_library(sarbench::core ALIAS sarbench_core)

@@ -384,45 +384,59 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
 }  // namespace
 
 CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, double sw) {
+  return coverage_figures(area, std::vector<Waypoints>{path}, sw);
+}
+
+CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypoints>& paths, double sw) {
   CoverageFigures f;
   f.area_m2 = area.searchable_area_m2;
-  if (path.empty() || !(sw > 0.0) || !(f.area_m2 > 0.0)) return f;
+  const bool any = std::any_of(paths.begin(), paths.end(), [](const Waypoints& p) { return !p.empty(); });
+  if (!any || !(sw > 0.0) || !(f.area_m2 > 0.0)) return f;
   const double half = sw / 2.0;
   double once = 0.0, twice = 0.0;
   // Axis-aligned footprints clipped to a rectangle (every pattern over an
   // axis-aligned rectangle): a union of rectangles, far cheaper than the
-  // general integration. Built straight from the path, stopping at the
+  // general integration. Built straight from the paths, stopping at the
   // first oblique leg.
   bool done = false;
   if (area.searchable.size() == 1 && area.searchable.front().as_rectangle()) {
     const Rectangle& box = *area.searchable.front().as_rectangle();
     std::vector<Rect> rects;
-    rects.reserve(path.size());
-    bool axis_parallel = true, moved = false;
+    bool axis_parallel = true;
     auto add = [&](Vec2 a, Vec2 b) {
       const Rect r{std::max(std::min(a.x, b.x) - half, 0.0), std::max(std::min(a.y, b.y) - half, 0.0),
                    std::min(std::max(a.x, b.x) + half, box.length_m), std::min(std::max(a.y, b.y) + half, box.breadth_m)};
       if (r.x1 > r.x0 && r.y1 > r.y0) rects.push_back(r);
     };
-    for (std::size_t i = 1; i < path.size() && axis_parallel; ++i) {
-      const Vec2 a = xy(path[i - 1]), b = xy(path[i]);
-      if (a == b) continue;
-      moved = true;
-      if (a.x != b.x && a.y != b.y) axis_parallel = false;
-      else add(a, b);
+    for (const Waypoints& path : paths) {
+      if (path.empty()) continue;
+      rects.reserve(rects.size() + path.size());
+      bool moved = false;
+      for (std::size_t i = 1; i < path.size() && axis_parallel; ++i) {
+        const Vec2 a = xy(path[i - 1]), b = xy(path[i]);
+        if (a == b) continue;
+        moved = true;
+        if (a.x != b.x && a.y != b.y) axis_parallel = false;
+        else add(a, b);
+      }
+      if (!axis_parallel) break;
+      if (!moved) add(xy(path[0]), xy(path[0]));
     }
     if (axis_parallel) {
-      if (!moved) add(xy(path[0]), xy(path[0]));
       std::tie(once, twice) = union_and_overlap_area(rects);
       done = true;
     }
   }
   if (!done) {
     std::vector<std::array<Vec2, 4>> feet;
-    feet.reserve(path.size());
-    for (std::size_t i = 1; i < path.size(); ++i)
-      if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(footprint(xy(path[i - 1]), xy(path[i]), half));
-    if (feet.empty()) feet.push_back(footprint(xy(path[0]), xy(path[0]), half));
+    for (const Waypoints& path : paths) {
+      if (path.empty()) continue;
+      feet.reserve(feet.size() + path.size());
+      const std::size_t before = feet.size();
+      for (std::size_t i = 1; i < path.size(); ++i)
+        if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(footprint(xy(path[i - 1]), xy(path[i]), half));
+      if (feet.size() == before) feet.push_back(footprint(xy(path[0]), xy(path[0]), half));
+    }
     std::vector<const Ring*> rings;
     for (const Region& r : area.searchable) {
       rings.push_back(&r.outer());

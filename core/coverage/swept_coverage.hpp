@@ -21,6 +21,10 @@ struct CoverageFigures {
 // the searchable area.
 CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, double sweep_width);
 
+// The footprints of several paths together (a fleet: each vehicle's path),
+// overlap counting footprints of different paths as well.
+CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypoints>& paths, double sweep_width);
+
 // coverage_figures(...).coverage_ratio for a region without no-fly zones.
 double coverage_ratio(const Region& region, const Waypoints& path, double sweep_width);
 

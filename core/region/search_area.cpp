@@ -268,6 +268,14 @@ Vec2 default_datum(const SearchArea& area) {
   return best;
 }
 
+std::vector<Region> clip_parts(const std::vector<Region>& parts, const Ring& clip) {
+  BgPolygon window;
+  window.outer() = to_bg_ring(clip);
+  BgMulti inside;
+  bg::intersection(to_multi(parts), window, inside);
+  return from_multi(inside, 1e-9);
+}
+
 bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol) {
   for (const Region& r : parts)
     if (r.contains(p, tol)) return true;

@@ -53,6 +53,10 @@ std::vector<Region> grown_outside(const std::vector<Region>& parts, double dista
 // largest searchable part.
 Vec2 default_datum(const SearchArea& area);
 
+// What of `parts` lies inside the simple polygon `clip` (a fleet vehicle's
+// strip): possibly several pieces, slivers under 1e-9 m^2 dropped.
+std::vector<Region> clip_parts(const std::vector<Region>& parts, const Ring& clip);
+
 // Whether p lies in one of the parts (within `tol` of a boundary counts).
 bool parts_contain(const std::vector<Region>& parts, Vec2 p, double tol = 1e-9);
 

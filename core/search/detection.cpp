@@ -166,73 +166,106 @@ State& scratch_state() {
   return s;
 }
 
+// A pass over a cell (footprint, disc) or an exposure to it (inverse
+// cube), found along one path; its share of POS follows once the passes of
+// all paths are in time order.
 struct Event {
-  double t, s, dpos;
+  double t, s, value;  // value: the exposure added (inverse cube), else unused, then the POS added
+  std::size_t cell;
 };
 
 }  // namespace
 
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
                               double poa, std::size_t curve_points) {
+  return evaluate_search(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points);
+}
+
+SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
+                              const DetectionModel& model, double poa, std::size_t curve_points) {
   SearchFigures out;
   State& st = scratch_state();
-  st.begin(grid.mass.size());
   thread_local std::vector<Event> events;
   events.clear();
   const double reach = model.reach_m();
   const bool cube = model.kind == DetectionModel::Kind::inverse_cube;
   const double miss = 1.0 - model.pd;
   const double gap = model.pass_gap_m();
-  for (std::size_t i = 0; i < path.segments(); ++i) {
-    const Segment2 s = segment(path, i);
-    for_each_candidate_row(s, reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
-                           [&](std::size_t r, std::size_t c0, std::size_t c1) {
-      const std::size_t base = r * grid.cols;
-      for (std::size_t c = c0; c <= c1; ++c) {
-        const double m = grid.mass[base + c];
-        if (!(m > 0.0)) continue;
-        const Vec2 p = grid.centre(r, c);
-        const std::size_t k = base + c;
-        if (cube) {
-          if (!within_reach(s, p, reach)) continue;
-          const Exposure e = exposure_of(s, p, model);
-          const double add = e.upto(s.length);
-          if (!(add > 0.0)) continue;
-          st.touch(k);
-          const double before = st.exposure[k];
-          st.exposure[k] += add;
-          const double dpos = m * (std::exp(-before) - std::exp(-st.exposure[k]));
-          if (dpos > 0.0) {
+  // Passes and exposures, path by path (a pass never continues from one
+  // vehicle's path onto another's).
+  for (const TimedPath* path_ptr : paths) {
+    const TimedPath& path = *path_ptr;
+    st.begin(grid.mass.size());
+    for (std::size_t i = 0; i < path.segments(); ++i) {
+      const Segment2 s = segment(path, i);
+      for_each_candidate_row(s, reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
+                             [&](std::size_t r, std::size_t c0, std::size_t c1) {
+        const std::size_t base = r * grid.cols;
+        for (std::size_t c = c0; c <= c1; ++c) {
+          const double m = grid.mass[base + c];
+          if (!(m > 0.0)) continue;
+          const Vec2 p = grid.centre(r, c);
+          const std::size_t k = base + c;
+          if (cube) {
+            if (!within_reach(s, p, reach)) continue;
+            const Exposure e = exposure_of(s, p, model);
+            const double add = e.upto(s.length);
+            if (!(add > 0.0)) continue;
             const double along = std::clamp(dot(p - s.a, s.d), 0.0, s.length);
-            events.push_back({path.time_at(i, along), path.s[i] + along, dpos});
+            events.push_back({path.time_at(i, along), path.s[i] + along, add, k});
+            continue;
           }
-          continue;
+          double lo, hi;
+          if (!inside_interval(s, p, model, lo, hi)) continue;
+          st.touch(k);
+          const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
+          if (g_lo <= st.last_exit[k] + gap) {  // the same pass (across a waypoint, a corner)
+            st.last_exit[k] = std::max(st.last_exit[k], g_hi);
+            continue;
+          }
+          st.last_exit[k] = g_hi;
+          // A certain detection: this path's later passes add nothing.
+          if (st.passes[k]++ > 0 && miss <= 0.0) continue;
+          events.push_back({path.time_at(i, lo), g_lo, 0.0, k});
         }
-        double lo, hi;
-        if (!inside_interval(s, p, model, lo, hi)) continue;
-        st.touch(k);
-        const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
-        if (g_lo <= st.last_exit[k] + gap) {  // the same pass (across a waypoint, a corner)
-          st.last_exit[k] = std::max(st.last_exit[k], g_hi);
-          continue;
-        }
-        st.last_exit[k] = g_hi;
-        const std::uint32_t n = st.passes[k]++;
-        const double dpos = m * model.pd * (n == 0 ? 1.0 : std::pow(miss, static_cast<double>(n)));
-        if (dpos > 0.0) events.push_back({path.time_at(i, lo), g_lo, dpos});
-      }
-    });
+      });
+    }
   }
+  // On the common clock (every vehicle takes off at time 0), each cell's
+  // n-th pass in time detects with pd (1 - pd)^n; exposures add up.
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  st.begin(grid.mass.size());
+  std::size_t kept = 0;
+  for (const Event& ev : events) {
+    const double m = grid.mass[ev.cell];
+    st.touch(ev.cell);
+    double dpos;
+    if (cube) {
+      const double before = st.exposure[ev.cell];
+      st.exposure[ev.cell] += ev.value;
+      dpos = m * (std::exp(-before) - std::exp(-st.exposure[ev.cell]));
+    } else {
+      const std::uint32_t n = st.passes[ev.cell]++;
+      dpos = m * model.pd * (n == 0 ? 1.0 : std::pow(miss, static_cast<double>(n)));
+    }
+    if (dpos > 0.0) events[kept++] = {ev.t, ev.s, dpos, ev.cell};
+  }
+  events.resize(kept);
+  double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;
+  for (const TimedPath* p : paths) {
+    if (p->t.empty()) continue;
+    start_time = std::min(start_time, p->t.front());
+    if (p->end_time() >= end_time) end_time = p->end_time(), end_length = p->length();
+  }
+  const bool timed = start_time < std::numeric_limits<double>::infinity();
+  const bool moves = std::any_of(paths.begin(), paths.end(), [](const TimedPath* p) { return p->segments() > 0; });
   double sum = 0.0, weighted = 0.0;
-  const double step = curve_points > 0 && path.segments() > 0
-                          ? (path.end_time() - path.t.front()) / static_cast<double>(curve_points)
-                          : 0.0;
-  if (curve_points > 0 && !path.t.empty()) out.curve.push_back({path.t.front(), 0.0, 0.0});
+  const double step = curve_points > 0 && moves ? (end_time - start_time) / static_cast<double>(curve_points) : 0.0;
+  if (curve_points > 0 && timed) out.curve.push_back({start_time, 0.0, 0.0});
   for (std::size_t j = 0; j < events.size(); ++j) {
     const Event& e = events[j];
-    sum += e.dpos;
-    weighted += e.t * e.dpos;
+    sum += e.value;
+    weighted += e.t * e.value;
     if (!out.t_pos50_s && sum >= 0.5 * poa * (1.0 - 1e-12)) out.t_pos50_s = e.t;
     if (!out.t_pos90_s && sum >= 0.9 * poa * (1.0 - 1e-12)) out.t_pos90_s = e.t;
     if (curve_points > 0) {
@@ -241,8 +274,8 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path
         out.curve.push_back({e.t, e.s, sum});
     }
   }
-  if (curve_points > 0 && !path.t.empty() && path.end_time() > out.curve.back().time_s)
-    out.curve.push_back({path.end_time(), path.length(), sum});
+  if (curve_points > 0 && timed && end_time > out.curve.back().time_s)
+    out.curve.push_back({end_time, end_length, sum});
   out.pos = sum;
   if (sum > 0.0) out.etd_s = weighted / sum;
   if (events.capacity() > (1u << 20)) std::vector<Event>().swap(events);

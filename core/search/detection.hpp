@@ -64,6 +64,14 @@ struct SearchFigures {
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
                               double poa, std::size_t curve_points = 0);
 
+// A fleet's merged detections: the paths flown together on one clock (all
+// take off at time 0). Passes never continue from one path onto another;
+// each cell's passes are counted in time order over all paths (the n-th
+// detects with pd (1 - pd)^n), inverse-cube exposures add up. One path
+// gives the same figures as the overload above.
+SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
+                              const DetectionModel& model, double poa, std::size_t curve_points = 0);
+
 struct TargetFigures {
   std::size_t found = 0, targets = 0;
   std::vector<double> times_s;  // detection times of the found targets, ascending
