@@ -37,6 +37,8 @@ class ResultRow {
   // Not written to the CSV: the flown path and the tree, for --save-paths
   // and --save-trees.
   std::vector<Vec3> path;
+  // A fleet of two or more: each vehicle's path (then `path` is empty).
+  std::vector<std::vector<Vec3>> vehicle_paths;
   std::vector<std::pair<Vec3, Vec3>> tree_edges;
   // --save-curves: POS against time, (time_s, distance_m, pos) a point.
   std::vector<std::array<double, 3>> curve;

@@ -3,6 +3,7 @@
 //   results.csv            the rows (results.csv.partial while running)
 //   manifest.json          provenance: version, scenario, command, status
 //   paths/<trial>.csv      --save-paths: the flown waypoints
+//   paths/<trial>-v<k>.csv --save-paths, a fleet of two or more: vehicle k's (from 1)
 //   trees/<trial>.csv      --save-trees: reach trees, one edge a line
 //   curves/<trial>.csv     --save-curves: POS against time (time_s,distance_m,pos)
 #include <cstdint>
@@ -18,6 +19,9 @@ struct ResultsLayout {
   std::filesystem::path partial_csv() const { return dir / "results.csv.partial"; }
   std::filesystem::path manifest() const { return dir / "manifest.json"; }
   std::filesystem::path paths_dir() const { return dir / "paths"; }
+  std::filesystem::path vehicle_path_file(std::uint64_t trial, std::size_t vehicle) const {
+    return paths_dir() / (std::to_string(trial) + "-v" + std::to_string(vehicle) + ".csv");
+  }
   std::filesystem::path trees_dir() const { return dir / "trees"; }
   std::filesystem::path path_file(std::uint64_t trial) const { return paths_dir() / (std::to_string(trial) + ".csv"); }
   std::filesystem::path tree_file(std::uint64_t trial) const { return trees_dir() / (std::to_string(trial) + ".csv"); }

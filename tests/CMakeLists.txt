@@ -19,11 +19,15 @@ add_executable(sarbench_tests
   test_plugins.cpp
   search/test_search.cpp
   mission/test_mission_export.cpp
+  fleet/test_fleet.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE
   SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SARBENCH_BINARY="$<TARGET_FILE:sarbench>")
+# The fleet tests check the partition with Boost.Geometry's own set operations.
+find_package(Boost REQUIRED)
+target_include_directories(sarbench_tests SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 catch_discover_tests(sarbench_tests)
 
 # Command-line tests: bad input gives one line and exit code 2.

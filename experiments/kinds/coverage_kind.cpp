@@ -16,6 +16,8 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/transit.hpp"
 #include "core/coverage/swaths.hpp"
+#include "core/fleet/area_partition.hpp"
+#include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
@@ -133,22 +135,22 @@ class CoverageSpec final : public KindSpec {
   }
 
   // What a trial flies, before the search figures: a pure function of the
-  // trial's parameters (not of its seed).
+  // trial's parameters (not of its seed). One flight per fleet vehicle.
   struct Planned {
-    std::vector<Vec3> path;
-    MissionTiming timing;
-    std::optional<double> angle;
+    std::vector<VehicleFlight> flights;
     double plan_ms = 0.0;
-    CoverageFigures cover;
+    CoverageFigures cover;  // of all the flights together
   };
 
-  std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
-    auto out = std::make_shared<Planned>();
-    const auto start = std::chrono::steady_clock::now();
+  // One vehicle flying the trial's pattern over `area` from `base`, timed.
+  VehicleFlight fly(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
+                    std::optional<Vec2> datum) const {
+    VehicleFlight out;
+    out.base = base;
     const auto pattern = r.pattern->make(r.pattern_params);
-    CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
+    CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
     if (r.target) request.prior = r.target->grid.get();
-    request.home = r.region->home;
+    request.home = base;
     if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
     std::vector<Vec3> path;
@@ -161,7 +163,7 @@ class CoverageSpec final : public KindSpec {
       double best = 0.0;
       bool found = false;
       std::string last_error;
-      for (double angle : candidate_angles(r.region->area)) {
+      for (double angle : candidate_angles(area)) {
         request.direction_deg = angle;
         std::vector<Vec3> p;
         try {
@@ -170,38 +172,65 @@ class CoverageSpec final : public KindSpec {
           last_error = e.what();
           continue;
         }
-        const MissionTiming m =
-            time_mission(r.region->home, p, r.speed_m_s, t.profile, home_legs(r.region->home, p, r.region->area.keep_out));
+        const MissionTiming m = time_mission(base, p, r.speed_m_s, t.profile, home_legs(base, p, area.keep_out));
         const double score = objective_ == Objective::turns         ? count_turns(p)
                              : objective_ == Objective::path_length ? path_length(p)
                                                                     : m.flight_time_s;
         if (!found || score < best) {
           found = true, best = score, path = std::move(p), timing = m;
-          out->angle = angle;
+          out.angle_deg = angle;
         }
       }
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = pattern->plan(request);
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
-      out->angle = request.direction_deg;
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
+      out.angle_deg = request.direction_deg;
     }
     // The budget: the search stops there (return and landing follow).
     if (r.budget && r.budget->path_length_m) {
-      path = cut_to_length(r.region->home, path, *r.budget->path_length_m);
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
+      path = cut_to_length(base, path, *r.budget->path_length_m);
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
     } else if (r.budget && r.budget->flight_time_s) {
-      path = cut_to_mission_time(r.region->home, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
+      path = cut_to_mission_time(base, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
       if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
+    }
+    out.path = std::move(path);
+    out.timing = timing;
+    return out;
+  }
+
+  std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
+    auto out = std::make_shared<Planned>();
+    const auto start = std::chrono::steady_clock::now();
+    const SearchArea& area = r.region->area;
+    // Every vehicle takes off from the experiment's home (one base for the
+    // fleet until scenarios name several).
+    const Vec2 home = r.region->home;
+    if (r.vehicles == 1) {
+      out->flights.push_back(fly(t, r, area, home, datum_));
+    } else {
+      // The parts run along the sweep direction: the given one, else the
+      // long side of the area (the parallel track's default).
+      const double direction = r.sweep_angle.degrees ? *r.sweep_angle.degrees : default_partition_direction(area);
+      auto datum_in = [&](const SearchArea& part) -> std::optional<Vec2> {
+        if (datum_ && parts_contain(part.searchable, *datum_)) return datum_;
+        return std::nullopt;  // the part's own default
+      };
+      const Partition split =
+          r.partition == PartitionMethod::strips
+              ? strips_partition(area, r.vehicles, direction)
+              : balanced_partition(area, r.vehicles, direction, [&](std::size_t, const SearchArea& part) {
+                  return fly(t, r, part, home, datum_in(part)).timing.flight_time_s;
+                });
+      for (const SearchArea& part : split.parts) out->flights.push_back(fly(t, r, part, home, datum_in(part)));
     }
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    out->cover = coverage_figures(r.region->area, path, r.sweep_width_m);
-    out->path = std::move(path);
-    out->timing = timing;
+    std::vector<Waypoints> paths;
+    for (const VehicleFlight& f : out->flights) paths.push_back(f.path);
+    out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path, r.sweep_width_m)
+                                           : coverage_figures(area, paths, r.sweep_width_m);
     return out;
   }
 
@@ -243,30 +272,52 @@ class CoverageSpec final : public KindSpec {
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const std::shared_ptr<const Planned> plan = planned(t, r);
-    const std::vector<Vec3>& path = plan->path;
-    const MissionTiming& timing = plan->timing;
-    if (plan->angle) row.set_real(Column::sweep_angle_deg, *plan->angle);
+    const std::vector<VehicleFlight>& flights = plan->flights;
+    const FleetTimes fleet = fleet_times(flights);
+    // A fleet's counts and lengths are totals; its times are those of the
+    // vehicle that lands last (one vehicle: its own).
+    const MissionTiming& timing = flights[fleet.last].timing;
+    if (flights.front().angle_deg) row.set_real(Column::sweep_angle_deg, *flights.front().angle_deg);
     row.set_real(Column::plan_time_ms, plan->plan_ms);
     row.set_text(Column::status, "ok");
-    row.set_integer(Column::waypoints, static_cast<std::int64_t>(path.size()));
-    const double length = path_length(path);
+    std::size_t waypoints = 0;
+    std::int64_t turns = 0, photos = 0;
+    double length = 0.0;
+    std::optional<CameraFootprint> foot;
+    if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
+    for (const VehicleFlight& f : flights) {
+      waypoints += f.path.size();
+      const double l = path_length(f.path);
+      length += l;
+      turns += count_turns(f.path);
+      if (foot) photos += static_cast<std::int64_t>(std::floor(l / foot->trigger_distance_m)) + 1;
+    }
+    row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
     row.set_real(Column::path_length_m, length);
-    row.set_integer(Column::turns, count_turns(path));
+    row.set_integer(Column::turns, turns);
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
+    // Set with a fleet only: a parameter column groups rows, and rows of
+    // experiments without one group as they did before fleets.
+    if (fleet_) row.set_integer(Column::vehicles, static_cast<std::int64_t>(flights.size()));
+    row.set_real(Column::makespan_s, fleet.makespan_s);
+    row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
     const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);
     row.set_real(Column::covered_area_m2, cover.covered_area_m2);
     row.set_real(Column::overlap_ratio, cover.overlap_ratio);
-    if (r.camera) {
-      const CameraFootprint f = camera_footprint(*r.camera, r.altitude_m);
-      row.set_real(Column::gsd_cm_px, f.gsd_m_px * 100.0);
-      row.set_integer(Column::photos, static_cast<std::int64_t>(std::floor(length / f.trigger_distance_m)) + 1);
+    if (foot) {
+      row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
+      row.set_integer(Column::photos, photos);
     }
-    if (r.target) fill_search_figures(t, r, path, flags, row);
-    if (flags.keep_path) row.path = path;
+    if (r.target) fill_search_figures(t, r, flights, flags, row);
+    if (flags.keep_path) {
+      if (flights.size() == 1) row.path = flights.front().path;
+      else
+        for (const VehicleFlight& f : flights) row.vehicle_paths.push_back(f.path);
+    }
   }
 
   // The length a prior-aware pattern may plan: the path-length budget, or
@@ -279,18 +330,24 @@ class CoverageSpec final : public KindSpec {
     return std::max(0.0, *r.budget->flight_time_s - takeoff) * std::min(r.speed_m_s, profile.max_speed_xy_m_s);
   }
 
-  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<Vec3>& path,
+  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
                                   const RunFlags& flags, ResultRow& row) {
     const RegionTarget& target = *r.target;
-    const TimedPath flown = time_search_path(r.region->home, path, r.speed_m_s, t.profile);
+    std::vector<TimedPath> timed;
+    for (const VehicleFlight& f : flights) timed.push_back(time_search_path(f.base, f.path, r.speed_m_s, t.profile));
+    std::vector<const TimedPath*> paths;
+    for (const TimedPath& p : timed) paths.push_back(&p);
+    const TimedPath& flown = timed.front();
     const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
-    const SearchFigures f = evaluate_search(*target.grid, flown, model, target.poa, flags.keep_curve ? 500 : 0);
+    const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
     row.set_real(Column::poa, target.poa);
     row.set_real(Column::pos, f.pos);
     if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
     if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
     if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
-    if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
+    // Sampled targets are found along one vehicle's path only (merging
+    // their per-target draws across a fleet is not done yet).
+    if (const std::size_t n = target.spec->targets_per_trial; n > 0 && timed.size() == 1) {
       Rng rng(t.seed);
       const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
       const TargetFigures found = find_targets(targets, flown, model, rng);
@@ -314,7 +371,8 @@ class CoverageSpec final : public KindSpec {
     std::vector<Column> c = {Column::waypoints,      Column::path_length_m, Column::turns,
                              Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
                              Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
-                             Column::overlap_ratio,  Column::sweep_angle_deg};
+                             Column::overlap_ratio,  Column::sweep_angle_deg, Column::vehicles,
+                             Column::makespan_s,     Column::sum_flight_time_s};
     if (target_) {
       c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
       if (target_->targets_per_trial > 0)
@@ -333,6 +391,10 @@ class CoverageSpec final : public KindSpec {
                     {Column::flight_time_s, 1},
                     {Column::coverage_ratio, 4}},
                    SummaryStyle::Aggregate::mean};
+    if (fleet_) {
+      s.group_by.push_back(Column::vehicles);
+      s.metrics.push_back({Column::makespan_s, 1});
+    }
     if (target_) {
       s.metrics.push_back({Column::pos, 4});
       s.metrics.push_back({Column::t_pos50_s, 1});
@@ -342,6 +404,7 @@ class CoverageSpec final : public KindSpec {
   }
 
  private:
+  void read_fleet(const JsonReader& f);
   std::uint64_t scenario_seed_;
   std::string experiment_;
   VehicleSpec vehicle_;
@@ -356,6 +419,9 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
+  bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
+  std::vector<std::int64_t> fleet_vehicles_ = {1};
+  std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};
   mutable std::mutex cache_mu_;
   struct CacheEntry {
     std::uint64_t group;
@@ -364,6 +430,36 @@ class CoverageSpec final : public KindSpec {
   };
   mutable std::deque<CacheEntry> cache_;
 };
+
+// "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
+// or a list of them}; both may be sweep axes.
+void CoverageSpec::read_fleet(const JsonReader& f) {
+  f.expect_object();
+  f.allow_keys({"vehicles", "partition"});
+  fleet_ = true;
+  const JsonReader v = f.at("vehicles");
+  const std::size_t nv = v.value().is_array() ? v.array_size() : 1;
+  if (nv == 0) v.fail("expected a positive integer or a non-empty list of them");
+  fleet_vehicles_.clear();
+  for (std::size_t i = 0; i < nv; ++i) {
+    const JsonReader item = v.value().is_array() ? v.at(i) : v;
+    if (!item.value().is_number()) item.fail("expected a positive integer, got " + item.type_name());
+    const std::int64_t n = item.as_integer();
+    if (n < 1) item.fail("a fleet needs at least 1 vehicle, got " + std::to_string(n));
+    if (n > 64) item.fail("at most 64 vehicles, got " + std::to_string(n));
+    fleet_vehicles_.push_back(n);
+  }
+  if (auto p = f.find("partition")) {
+    fleet_partitions_.clear();
+    const std::size_t np = p->value().is_array() ? p->array_size() : 1;
+    if (np == 0) p->fail("expected \"strips\", \"balanced\" or a non-empty list of them");
+    for (std::size_t i = 0; i < np; ++i) {
+      const JsonReader item = p->value().is_array() ? p->at(i) : *p;
+      const std::string m = read_known_name(item, {"strips", "balanced"}, "partition method");
+      fleet_partitions_.push_back(m == "strips" ? PartitionMethod::strips : PartitionMethod::balanced);
+    }
+  }
+}
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
     : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
@@ -428,6 +524,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
       if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
   if (auto b = e.find("budget")) budget_ = read_budget(*b);
+  if (auto f = e.find("fleet")) read_fleet(*f);
   if (auto tg = e.find("target")) {
     target_ = read_target(*tg, *context.geo);
     const JsonReader prior = tg->at("prior");
@@ -487,6 +584,19 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);
+  if (fleet_) {
+    axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.vehicles = static_cast<std::size_t>(fleet_vehicles_[i]);
+                       t.add_label("vehicles=" + std::to_string(fleet_vehicles_[i]));
+                     }});
+    axes_.push_back({{"fleet.partition", fleet_partitions_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.partition = fleet_partitions_[i];
+                       t.add_label(std::string("partition=") +
+                                   (r.partition == PartitionMethod::strips ? "strips" : "balanced"));
+                     }});
+  }
   axes_.push_back({{"patterns", configurations(patterns_), true}, [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
                      const AlgorithmConfig c = configuration(patterns_, i);
                      r.pattern = find_pattern(c.algorithm->name);
@@ -502,7 +612,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget"};
+            "target",          "budget",        "fleet"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

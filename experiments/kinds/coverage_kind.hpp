@@ -9,6 +9,7 @@
 
 #include "core/coverage/camera.hpp"
 #include "core/coverage/pattern_registry.hpp"
+#include "core/fleet/area_partition.hpp"
 #include "core/region/search_area.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
 #include "experiments/kinds/target_spec.hpp"
@@ -46,6 +47,8 @@ struct CoverageRecipe final : TrialRecipe {
   ParamValues pattern_params;  // complete, validated when the scenario was read
   std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
   const Budget* budget = nullptr;              // the experiment's budget, or none
+  std::size_t vehicles = 1;                    // the fleet's size (1: no partition)
+  PartitionMethod partition = PartitionMethod::strips;
 };
 
 }  // namespace sarbench

@@ -30,6 +30,9 @@ void ArtifactSink::begin() {
 void ArtifactSink::write_artifacts(const ResultRow& row) {
   const std::uint64_t trial = row.count(Column::trial);
   if (paths_ && !row.path.empty()) save(layout_.path_file(trial), path_csv(row.path));
+  if (paths_)
+    for (std::size_t k = 0; k < row.vehicle_paths.size(); ++k)
+      save(layout_.vehicle_path_file(trial, k + 1), path_csv(row.vehicle_paths[k]));
   if (trees_ && !row.tree_edges.empty()) save(layout_.tree_file(trial), tree_csv(row.tree_edges));
   if (curves_ && !row.curve.empty()) save(layout_.curve_file(trial), curve_csv(row.curve));
 }

@@ -1,0 +1,312 @@
+// Fleets (issue 13 item 3): the partition of an area among N vehicles and
+// the fleet's merged figures, on every shipped area and on a convex one.
+#include <catch2/catch.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#pragma GCC diagnostic pop
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/swept_coverage.hpp"
+#include "core/coverage/transit.hpp"
+#include "core/fleet/area_partition.hpp"
+#include "core/fleet/vehicle_flight.hpp"
+#include "core/kinematics/mission_timing.hpp"
+#include "core/search/detection.hpp"
+#include "core/search/timed_path.hpp"
+#include "experiments/kinds/coverage_kind.hpp"
+#include "experiments/scenario/scenario.hpp"
+#include "experiments/sweep/trial_space.hpp"
+
+using namespace sarbench;
+namespace bg = boost::geometry;
+
+namespace {
+
+using BgPoint = bg::model::d2::point_xy<double>;
+using BgPolygon = bg::model::polygon<BgPoint>;
+using BgMulti = bg::model::multi_polygon<BgPolygon>;
+
+BgMulti to_multi(const std::vector<Region>& parts) {
+  BgMulti m;
+  for (const Region& r : parts) {
+    BgPolygon p;
+    for (const Vec2& v : r.outer()) p.outer().emplace_back(v.x, v.y);
+    for (const Ring& h : r.holes()) {
+      p.inners().emplace_back();
+      for (const Vec2& v : h) p.inners().back().emplace_back(v.x, v.y);
+    }
+    bg::correct(p);
+    m.push_back(std::move(p));
+  }
+  return m;
+}
+
+double area_of(const BgMulti& m) { return bg::area(m); }
+
+BgMulti united(const std::vector<SearchArea>& parts) {
+  BgMulti all;
+  for (const SearchArea& p : parts) {
+    BgMulti next;
+    bg::union_(all, to_multi(p.searchable), next);
+    all = std::move(next);
+  }
+  return all;
+}
+
+struct ShippedArea {
+  std::string name;  // scenario / region
+  std::shared_ptr<const CoverageRegion> region;
+  double sweep_width_m;
+  double altitude_m;
+  double speed_m_s;
+  VehicleProfile profile;
+};
+
+// Every coverage region of every shipped scenario (first sweep width,
+// altitude and speed it is flown with).
+std::vector<ShippedArea> shipped_areas() {
+  std::vector<ShippedArea> out;
+  std::map<const CoverageRegion*, bool> seen;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SARBENCH_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".json" || entry.path().filename() == "schema.json") continue;
+    const Scenario scenario = load_scenario(entry.path().string());
+    const TrialSpace space(scenario);
+    for (std::uint64_t i = 0; i < space.size(); ++i) {
+      const Trial t = space.trial(i);
+      const auto* r = dynamic_cast<const CoverageRecipe*>(t.recipe.get());
+      if (r == nullptr || seen[r->region.get()]) continue;
+      seen[r->region.get()] = true;
+      out.push_back({entry.path().stem().string() + "/" + r->region->name, r->region, r->sweep_width_m, r->altitude_m,
+                     r->speed_m_s, t.profile});
+    }
+  }
+  return out;
+}
+
+// A parallel track over `part` from `home`, timed with the kinematic model.
+VehicleFlight parallel_track(const SearchArea& part, Vec2 home, const ShippedArea& a,
+                             std::optional<double> direction = std::nullopt) {
+  CoverageRequest request{part, a.sweep_width_m, a.altitude_m, direction, std::nullopt};
+  request.home = home;
+  VehicleFlight f;
+  f.base = home;
+  f.path = generate_pattern("parallel_line", request);
+  f.timing = time_mission(home, f.path, a.speed_m_s, a.profile, home_legs(home, f.path, part.keep_out));
+  return f;
+}
+
+// How many vehicles an area takes while each strip stays a few sweep
+// widths wide.
+std::size_t fleet_size_for(const ShippedArea& a, std::size_t wanted) {
+  const Box2 b = a.region->area.region.bounds();
+  const double across = std::min(b.width(), b.height());
+  return std::clamp<std::size_t>(static_cast<std::size_t>(across / (4.0 * a.sweep_width_m)), 1, wanted);
+}
+
+// A convex pentagon of about 4.6 km^2, home at its south-west corner.
+ShippedArea convex_area() {
+  ShippedArea a;
+  auto region = std::make_shared<CoverageRegion>();
+  region->name = "convex";
+  region->area = SearchArea::plain(Region({{0, 0}, {2600, -150}, {3000, 1500}, {1500, 2300}, {-100, 1700}}));
+  region->home = {0.0, 0.0};
+  a.region = region;
+  a.name = "convex";
+  a.sweep_width_m = 40.0;
+  a.altitude_m = 40.0;
+  a.speed_m_s = 10.0;
+  a.profile = *find_profile(kDefaultProfile);
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("strips: equal shares whose union is the area and which do not overlap", "[fleet]") {
+  const auto areas = shipped_areas();
+  REQUIRE(areas.size() >= 5);
+  for (const ShippedArea& a : areas) {
+    const SearchArea& area = a.region->area;
+    const BgMulti whole = to_multi(area.searchable);
+    for (std::size_t n : {2, 3, 4}) {
+      for (double dir : {default_partition_direction(area), 30.0}) {
+        INFO(a.name << " n=" << n << " direction " << dir);
+        const Partition p = strips_partition(area, n, dir);
+        REQUIRE(p.parts.size() == n);
+        REQUIRE(p.cuts.size() == n - 1);
+        CHECK(std::is_sorted(p.cuts.begin(), p.cuts.end()));
+        const BgMulti all = united(p.parts);
+        BgMulti missing, extra;
+        bg::difference(whole, all, missing);
+        bg::difference(all, whole, extra);
+        CHECK(area_of(missing) + area_of(extra) <= 1e-6 * area.searchable_area_m2);
+        for (std::size_t i = 0; i < n; ++i) {
+          CHECK(std::abs(p.parts[i].searchable_area_m2 - area.searchable_area_m2 / n) <= 1e-6 * area.searchable_area_m2);
+          CHECK(p.parts[i].keep_out.size() == area.keep_out.size());
+          for (std::size_t j = i + 1; j < n; ++j) {
+            BgMulti both;
+            bg::intersection(to_multi(p.parts[i].searchable), to_multi(p.parts[j].searchable), both);
+            CHECK(area_of(both) <= 1e-6 * area.searchable_area_m2);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("across-area profile: exact area below a cut, holes subtracted", "[fleet]") {
+  // A 100 x 50 rectangle with a 20 x 10 hole from y = 20 to 30.
+  const Region r({{0, 0}, {100, 0}, {100, 50}, {0, 50}}, {{{40, 20}, {60, 20}, {60, 30}, {40, 30}}});
+  const AcrossAreaProfile prof({r}, 0.0);
+  CHECK(prof.total() == Approx(4800.0));
+  CHECK(prof.area_below(10.0) == Approx(1000.0));
+  CHECK(prof.area_below(25.0) == Approx(2500.0 - 100.0));
+  CHECK(prof.area_below(60.0) == Approx(4800.0));
+  CHECK(prof.cut_for_area(2400.0) == Approx(20.0 + 400.0 / 80.0).epsilon(1e-9));
+  // Legs along y: cuts run north-south, the across axis points west.
+  const AcrossAreaProfile north({r}, 90.0);
+  CHECK(north.total() == Approx(4800.0));
+  CHECK(north.area_below(-50.0) == Approx(2400.0));
+}
+
+TEST_CASE("balanced: makespan never above the strips one on every shipped area", "[fleet]") {
+  for (const ShippedArea& a : shipped_areas()) {
+    const SearchArea& area = a.region->area;
+    const std::size_t n = fleet_size_for(a, 4);
+    if (n < 2) continue;
+    INFO(a.name << " n=" << n);
+    const Vec2 home = a.region->home;
+    const double dir = default_partition_direction(area);
+    const PartTimer timer = [&](std::size_t, const SearchArea& part) {
+      return parallel_track(part, home, a).timing.flight_time_s;
+    };
+    const Partition strips = strips_partition(area, n, dir);
+    double strips_makespan = 0.0;
+    for (const SearchArea& part : strips.parts) strips_makespan = std::max(strips_makespan, timer(0, part));
+    const Partition balanced = balanced_partition(area, n, dir, timer);
+    CHECK(balanced.makespan_s() <= strips_makespan);
+    CHECK(balanced.timer_calls >= n);
+    // The balanced parts still tile the area.
+    BgMulti missing;
+    bg::difference(to_multi(area.searchable), united(balanced.parts), missing);
+    CHECK(area_of(missing) <= 1e-6 * area.searchable_area_m2);
+    WARN(a.name << ": n=" << n << " strips " << strips_makespan << " s, balanced " << balanced.makespan_s() << " s");
+  }
+}
+
+TEST_CASE("fleet on a convex area: makespan within 1.3 x single time / N, merged coverage, overlap", "[fleet]") {
+  const ShippedArea a = convex_area();
+  const SearchArea& area = a.region->area;
+  const Vec2 home = a.region->home;
+  const double single = parallel_track(area, home, a).timing.flight_time_s;
+  const double dir = default_partition_direction(area);
+  for (std::size_t n : {2, 3, 4}) {
+    for (PartitionMethod m : {PartitionMethod::strips, PartitionMethod::balanced}) {
+      INFO("n=" << n << (m == PartitionMethod::strips ? " strips" : " balanced"));
+      const PartTimer timer = [&](std::size_t, const SearchArea& part) {
+        return parallel_track(part, home, a).timing.flight_time_s;
+      };
+      const Partition p = m == PartitionMethod::strips ? strips_partition(area, n, dir)
+                                                       : balanced_partition(area, n, dir, timer);
+      std::vector<VehicleFlight> flights;
+      std::vector<Waypoints> paths;
+      for (const SearchArea& part : p.parts) {
+        flights.push_back(parallel_track(part, home, a));
+        paths.push_back(flights.back().path);
+      }
+      const FleetTimes times = fleet_times(flights);
+      CHECK(times.makespan_s <= 1.3 * single / static_cast<double>(n));
+      CHECK(times.sum_flight_time_s >= times.makespan_s);
+      const CoverageFigures merged = coverage_figures(area, paths, a.sweep_width_m);
+      CHECK(merged.coverage_ratio >= 0.995);
+      // Neighbours' footprints overlap at most one sweep width along their
+      // common cut (they meet there, they do not cover each other's part).
+      const Box2 b = area.region.bounds();
+      const double cut_length = std::hypot(b.width(), b.height());
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j) {
+          const double ci = coverage_figures(area, paths[i], a.sweep_width_m).covered_area_m2;
+          const double cj = coverage_figures(area, paths[j], a.sweep_width_m).covered_area_m2;
+          const double cij = coverage_figures(area, std::vector<Waypoints>{paths[i], paths[j]}, a.sweep_width_m).covered_area_m2;
+          CHECK(ci + cj - cij <= a.sweep_width_m * cut_length);
+        }
+      WARN("convex n=" << n << ": makespan " << times.makespan_s << " s, single / n " << single / n << " s, ratio "
+                       << times.makespan_s / (single / n) << ", merged coverage " << merged.coverage_ratio);
+    }
+  }
+}
+
+TEST_CASE("merged coverage of every shipped area split in strips", "[fleet]") {
+  for (const ShippedArea& a : shipped_areas()) {
+    const std::size_t n = fleet_size_for(a, 3);
+    if (n < 2) continue;
+    INFO(a.name << " n=" << n);
+    const SearchArea& area = a.region->area;
+    const double single = coverage_figures(area, parallel_track(area, a.region->home, a).path, a.sweep_width_m).coverage_ratio;
+    const Partition p = strips_partition(area, n, default_partition_direction(area));
+    std::vector<Waypoints> paths;
+    for (const SearchArea& part : p.parts) paths.push_back(parallel_track(part, a.region->home, a).path);
+    const double merged = coverage_figures(area, paths, a.sweep_width_m).coverage_ratio;
+    CHECK(merged >= std::min(0.995, single));
+  }
+}
+
+TEST_CASE("merged detections: passes of all vehicles in time order on one clock", "[fleet]") {
+  // A uniform prior on a 200 x 100 field, 1 m cells.
+  ProbabilityGrid grid;
+  grid.origin = {0.0, 0.0};
+  grid.cell_m = 1.0;
+  grid.cols = 200;
+  grid.rows = 100;
+  grid.mass.assign(grid.cols * grid.rows, 1.0 / (200.0 * 100.0));
+  const VehicleProfile profile = *find_profile(kDefaultProfile);
+  const SearchArea area = SearchArea::plain(Region::rectangle({200.0, 100.0}));
+  const Waypoints whole = generate_pattern("parallel_line", area.region, 10.0, 25.0);
+  const TimedPath one = time_search_path({0, 0}, whole, 10.0, profile);
+  DetectionModel model;
+  model.width_m = 10.0;
+  SECTION("one path gives the single-path figures") {
+    const SearchFigures a = evaluate_search(grid, one, model, 1.0);
+    const SearchFigures b = evaluate_search(grid, std::vector<const TimedPath*>{&one}, model, 1.0);
+    CHECK(a.pos == b.pos);
+    CHECK(a.t_pos50_s == b.t_pos50_s);
+    CHECK(a.etd_s == b.etd_s);
+  }
+  SECTION("two vehicles over two halves find as much, sooner") {
+    const Partition p = strips_partition(area, 2, 0.0);
+    std::vector<TimedPath> timed;
+    for (const SearchArea& part : p.parts) {
+      CoverageRequest request{part, 10.0, 25.0, std::nullopt, std::nullopt};
+      request.home = Vec2{0, 0};
+      timed.push_back(time_search_path({0, 0}, generate_pattern("parallel_line", request), 10.0, profile));
+    }
+    const SearchFigures single = evaluate_search(grid, one, model, 1.0);
+    const SearchFigures fleet = evaluate_search(grid, {&timed[0], &timed[1]}, model, 1.0);
+    CHECK(fleet.pos == Approx(single.pos).margin(1e-3));
+    REQUIRE(fleet.t_pos50_s);
+    REQUIRE(single.t_pos50_s);
+    CHECK(*fleet.t_pos50_s < 0.75 * *single.t_pos50_s);
+  }
+  SECTION("pd < 1: two vehicles on the same path detect with 1 - (1 - pd)^2") {
+    model.pd = 0.5;
+    const SearchFigures single = evaluate_search(grid, one, model, 1.0);
+    const SearchFigures twice = evaluate_search(grid, {&one, &one}, model, 1.0);
+    // Cell by cell the fleet detects 1 - (1 - p)^2 of what one vehicle's p
+    // does (its passes come twice); summed, at most 1 - (1 - single)^2
+    // (concavity), and at least 0.75 where one pass each covers the field.
+    CHECK(twice.pos > single.pos);
+    CHECK(twice.pos <= 1.0 - (1.0 - single.pos) * (1.0 - single.pos) + 1e-9);
+    CHECK(twice.pos >= 0.74);
+  }
+}
