@@ -4,6 +4,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
+#include "core/fleet/area_partition.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/rng.hpp"
@@ -123,3 +124,42 @@ void BM_CoverageFigures10k(benchmark::State& state) {
 
 BENCHMARK(BM_BestDirection)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageFigures10k)->Unit(benchmark::kMillisecond);
+
+namespace {
+
+// A 100-vertex search area of about 8 km^2 (r 1.4-1.8 km, a smoothly
+// winding, non-convex boundary).
+SearchArea hundred_vertex_area() {
+  Ring outer;
+  for (int i = 0; i < 100; ++i) {
+    const double a = 2.0 * 3.141592653589793 * i / 100.0;
+    const double r = 1600.0 + 200.0 * std::sin(3.0 * a) + 80.0 * std::cos(5.0 * a + 1.0);
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return SearchArea::plain(Region(outer));
+}
+
+// Issue target: the balanced partition for N = 8 on a 100-vertex area,
+// each part's parallel track timed from a common home, < 100 ms.
+void BM_BalancedPartition(benchmark::State& state) {
+  const SearchArea area = hundred_vertex_area();
+  const auto pattern = find_pattern("parallel_line")->make({});
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
+  const Vec2 home{-1800.0, 0.0};
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::size_t calls = 0;
+  for (auto _ : state) {
+    const Partition p = balanced_partition(area, n, 0.0, [&](std::size_t, const SearchArea& part) {
+      CoverageRequest request{part, 40.0, 40.0, std::nullopt, std::nullopt};
+      request.home = home;
+      return time_mission(home, pattern->plan(request), 10.0, profile).flight_time_s;
+    });
+    benchmark::DoNotOptimize(p.makespan_s());
+    calls = p.timer_calls;
+  }
+  state.counters["timed_flights"] = static_cast<double>(calls);
+}
+
+}  // namespace
+
+BENCHMARK(BM_BalancedPartition)->Arg(8)->Unit(benchmark::kMillisecond);
