@@ -1,6 +1,7 @@
 #include "core/fleet/area_partition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -216,13 +217,30 @@ Partition balanced_partition(const SearchArea& area, std::size_t n, double direc
   if (n < 1) throw std::invalid_argument("a fleet needs at least one vehicle");
   const double total = area.searchable_area_m2;
   std::size_t calls = 0;
-  auto evaluate = [&](const std::vector<double>& shares) {
-    Partition p = partition_by_shares(area, direction_deg, shares);
-    for (std::size_t k = 0; k < p.parts.size(); ++k) p.times_s.push_back(timer(k, p.parts[k]));
+  // A candidate the pattern cannot fly (a part too narrow, a waypoint no
+  // transit reaches) counts as infinitely slow; the strips start must fly.
+  auto evaluate = [&](const std::vector<double>& shares, bool start) {
+    Partition p;
+    try {
+      p = partition_by_shares(area, direction_deg, shares);
+    } catch (const std::invalid_argument&) {
+      if (start) throw;
+      p.shares_m2 = shares;
+      p.times_s.assign(shares.size(), std::numeric_limits<double>::infinity());
+      return p;
+    }
+    for (std::size_t k = 0; k < p.parts.size(); ++k) {
+      try {
+        p.times_s.push_back(timer(k, p.parts[k]));
+      } catch (const std::invalid_argument&) {
+        if (start) throw;
+        p.times_s.push_back(std::numeric_limits<double>::infinity());
+      }
+    }
     calls += p.parts.size();
     return p;
   };
-  Partition best = evaluate(std::vector<double>(n, total / static_cast<double>(n)));
+  Partition best = evaluate(std::vector<double>(n, total / static_cast<double>(n)), true);
   Partition current = best;
   // Seconds per square metre of share: first the fleet's mean rate (an
   // overestimate of the marginal rate, since takeoff, transits and return
@@ -242,9 +260,9 @@ Partition balanced_partition(const SearchArea& area, std::size_t n, double direc
       sum += shares[k];
     }
     for (double& s : shares) s *= total / sum;
-    Partition next = evaluate(shares);
+    Partition next = evaluate(shares, false);
     double num = 0.0, den = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < n && std::isfinite(next.makespan_s()); ++k) {
       const double ds = next.shares_m2[k] - current.shares_m2[k];
       num += (next.times_s[k] - current.times_s[k]) * ds;
       den += ds * ds;

@@ -51,7 +51,8 @@ struct Partition {
 };
 
 // A vehicle's timed flight over a part: vehicle index (0-based) and the
-// part; a throw propagates out of balanced_partition.
+// part. std::invalid_argument (the pattern cannot fly the part) marks a
+// candidate infeasible; for the strips start it propagates.
 using PartTimer = std::function<double(std::size_t vehicle, const SearchArea& part)>;
 
 // The parts for given searchable-area shares (they must sum to the area's

@@ -201,8 +201,25 @@ TEST_CASE("balanced: makespan never above the strips one on every shipped area",
     BgMulti missing;
     bg::difference(to_multi(area.searchable), united(balanced.parts), missing);
     CHECK(area_of(missing) <= 1e-6 * area.searchable_area_m2);
-    WARN(a.name << ": n=" << n << " strips " << strips_makespan << " s, balanced " << balanced.makespan_s() << " s");
   }
+}
+
+TEST_CASE("balanced: candidates the pattern cannot fly are skipped, the strips start must fly", "[fleet]") {
+  const SearchArea area = SearchArea::plain(Region::rectangle({1000.0, 600.0}));
+  int calls = 0;
+  // Only parts of exactly a third of the area fly; slower the farther north.
+  const PartTimer picky = [&](std::size_t, const SearchArea& part) {
+    ++calls;
+    if (std::abs(part.searchable_area_m2 - 200000.0) > 1.0) throw std::invalid_argument("cannot fly this part");
+    return 1000.0 + part.region.centroid().y;
+  };
+  const Partition p = balanced_partition(area, 3, 0.0, picky);
+  REQUIRE(p.times_s.size() == 3);
+  CHECK(p.makespan_s() == Approx(1000.0 + 500.0));
+  CHECK(calls > 3);  // it did try other shares
+  for (double share : p.shares_m2) CHECK(share == Approx(200000.0));
+  const PartTimer never = [](std::size_t, const SearchArea&) -> double { throw std::invalid_argument("no"); };
+  CHECK_THROWS_AS(balanced_partition(area, 3, 0.0, never), std::invalid_argument);
 }
 
 TEST_CASE("fleet on a convex area: makespan within 1.3 x single time / N, merged coverage, overlap", "[fleet]") {
