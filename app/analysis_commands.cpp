@@ -257,30 +257,45 @@ int AnalysisCommands::State::run_export_mission() {
     throw AnalysisInputError("export mission: give --trial N with --out FILE, or --all with --out-dir DIR");
   const ResultsSet set = load_results(results);
   bool warned = false;
-  const auto one = [&](std::uint64_t n, const std::string& path) {
-    const TrialFlight flight = coverage_flight(set, n);
-    GeoPoint origin = px4_sitl_default_home;
-    if (flight.origin)
-      origin = *flight.origin;
-    else if (!warned) {
-      std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default "
-                   "home (47.397742 N, 8.545594 E, 488 m AMSL)\n";
-      warned = true;
+  const auto one = [&](std::uint64_t n, const std::string& file) {
+    const std::vector<TrialFlight> flights = coverage_flights(set, n);
+    // A fleet: one file per vehicle, <name>-v<k>.<ext>; all made before
+    // any is written.
+    std::vector<std::pair<std::string, std::string>> files;
+    std::vector<std::size_t> items;
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      const TrialFlight& flight = flights[k];
+      std::string path = file;
+      if (flights.size() > 1) {
+        const std::filesystem::path f(file);
+        path = (f.parent_path() / (f.stem().string() + "-v" + std::to_string(k + 1) + f.extension().string())).string();
+      }
+      GeoPoint origin = px4_sitl_default_home;
+      if (flight.origin)
+        origin = *flight.origin;
+      else if (!warned) {
+        std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default "
+                     "home (47.397742 N, 8.545594 E, 488 m AMSL)\n";
+        warned = true;
+      }
+      Mission mission;
+      try {
+        mission = make_mission(flight.plan, origin);
+      } catch (const std::invalid_argument& e) {
+        throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
+      }
+      files.emplace_back(path, mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission));
+      items.push_back(mission.items.size());
     }
-    Mission mission;
-    try {
-      mission = make_mission(flight.plan, origin);
-    } catch (const std::invalid_argument& e) {
-      throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      try {
+        write_file_atomically(files[k].first, files[k].second);
+      } catch (const OutputError& e) {
+        throw OutputFailure(e.what());
+      }
+      std::cerr << "sarbench: trial " << n << " (" << flights[k].algorithm << "): " << items[k]
+                << " mission items written to " << files[k].first << "\n";
     }
-    const std::string text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
-    try {
-      write_file_atomically(path, text);
-    } catch (const OutputError& e) {
-      throw OutputFailure(e.what());
-    }
-    std::cerr << "sarbench: trial " << n << " (" << flight.algorithm << "): " << mission.items.size()
-              << " mission items written to " << path << "\n";
   };
   if (one_trial) {
     one(trial, output);

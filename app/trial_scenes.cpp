@@ -90,7 +90,7 @@ ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
   return {c.world, c.start, c.goal, c.goal_tolerance_m, r.trial.algorithm, r.trial.params, r.trial.seed_index};
 }
 
-TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial) {
+std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto* recipe = dynamic_cast<const CoverageRecipe*>(r.trial.recipe.get());
   if (!recipe)
@@ -98,27 +98,31 @@ TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial) {
                              std::string(r.trial.experiment->kind->name()) +
                              " trial; only coverage trials export as missions");
   const CoverageRecipe& c = *recipe;
-  TrialFlight out;
-  FlownPlan& p = out.plan;
-  p.waypoints = read_trial_path(set, trial);
-  if (p.waypoints.empty())
-    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
-  p.home = c.region->home;
-  try {
-    const HomeLegs legs = home_legs(p.home, p.waypoints, c.region->area.keep_out);
-    p.outbound = legs.outbound;
-    p.inbound = legs.inbound;
-  } catch (const std::invalid_argument& e) {
-    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+  std::vector<TrialFlight> flights;
+  for (std::vector<Vec3>& waypoints : read_trial_paths(set, trial)) {
+    TrialFlight out;
+    FlownPlan& p = out.plan;
+    p.waypoints = std::move(waypoints);
+    if (p.waypoints.empty())
+      throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
+    p.home = c.region->home;  // every vehicle's base (one base per fleet for now)
+    try {
+      const HomeLegs legs = home_legs(p.home, p.waypoints, c.region->area.keep_out);
+      p.outbound = legs.outbound;
+      p.inbound = legs.inbound;
+    } catch (const std::invalid_argument& e) {
+      throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+    }
+    p.altitude_m = c.altitude_m;
+    p.speed_m_s = c.speed_m_s;
+    p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
+    p.area = c.region->area.region;
+    p.no_fly = c.region->area.no_fly;
+    out.origin = c.region->origin;
+    out.algorithm = r.trial.algorithm;
+    flights.push_back(std::move(out));
   }
-  p.altitude_m = c.altitude_m;
-  p.speed_m_s = c.speed_m_s;
-  p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
-  p.area = c.region->area.region;
-  p.no_fly = c.region->area.no_fly;
-  out.origin = c.region->origin;
-  out.algorithm = r.trial.algorithm;
-  return out;
+  return flights;
 }
 
 }  // namespace sarbench

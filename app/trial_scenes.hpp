@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/plot/plots.hpp"
 #include "analysis/results_set.hpp"
@@ -27,6 +28,7 @@ struct TrialFlight {
   std::optional<GeoPoint> origin;
   std::string algorithm;
 };
-TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial);
+// One per vehicle (a fleet's saved paths/<trial>-v<k>.csv, in order).
+std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t trial);
 
 }  // namespace sarbench

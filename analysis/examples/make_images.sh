@@ -1,7 +1,7 @@
 #!/bin/bash
 # Regenerates the README figures in this directory with the current build:
 # the four thesis coverage patterns, the sector search and one RRT tree in
-# the thesis world.
+# the thesis world, a geographic area and a fleet of four vehicles.
 # Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -38,3 +38,9 @@ echo "$here/reach_rrt_tree.svg"
 echo "$here/reach_success.svg"
 "$sarbench" plot box "$tmp/rrt" --metric path_length_m --out "$here/reach_path_length_box.svg"
 echo "$here/reach_path_length_box.svg"
+# A fleet: four vehicles over the valley of fleet_sweep.json, the area
+# balanced by their timed flights, each vehicle in its own colour.
+"$sarbench" run "$root/scenarios/fleet_sweep.json" --out "$tmp/fleet" --force --save-paths --quiet >/dev/null 2>&1
+trial=$(awk -F, '$5 == "parallel_line" && $25 == "vehicles=4;partition=balanced" { print $2; exit }' "$tmp/fleet/results.csv")
+"$sarbench" plot coverage "$tmp/fleet" --trial "$trial" --out "$here/coverage_fleet_balanced.svg"
+echo "$here/coverage_fleet_balanced.svg"

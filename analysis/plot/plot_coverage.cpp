@@ -1,5 +1,6 @@
 // Coverage figure: the region, the pattern's path with direction arrows,
-// its turns, the start waypoint and home, a scale bar.
+// its turns, the start waypoint and home, a scale bar. A fleet's vehicles
+// each in their own colour.
 #include <algorithm>
 #include <cmath>
 
@@ -31,6 +32,11 @@ std::vector<Point2> arrow_head(double x, double y, double dx, double dy, double 
           {x - ux * size * 0.6 + uy * size * 0.6, y - uy * size * 0.6 - ux * size * 0.6}};
 }
 
+// A fleet's vehicles (Paul Tol's muted scheme, then the path blue): none
+// is the turn, start or transit colour.
+const std::vector<std::string> kVehicleColors = {"#0072B2", "#CC6677", "#117733", "#AA4499", "#DDAA33",
+                                                 "#44AA99", "#882255", "#999933"};
+
 bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
   const double x1 = b.x - a.x, y1 = b.y - a.y, x2 = c.x - b.x, y2 = c.y - b.y;
   const double cross = x1 * y2 - y1 * x2, dot = x1 * x2 + y1 * y2;
@@ -42,7 +48,9 @@ bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
 std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& t, PlotSize size,
                               bool footprint) {
   const std::size_t row = find_trial_row(set, trial);
-  const std::vector<Vec3> path = read_trial_path(set, trial);
+  const std::vector<std::vector<Vec3>> paths = read_trial_paths(set, trial);
+  const bool fleet = paths.size() > 1;
+  auto color_of = [&](std::size_t k) { return fleet ? kVehicleColors[k % kVehicleColors.size()] : kPathColor; };
   const Box2 box = t.region.bounds();
   const double L = box.width(), B = box.height();
 
@@ -55,15 +63,23 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   SvgDocument svg(size.width, size.height, title);
   draw_title(svg, title);
   std::size_t turns = 0;
-  for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
-  std::vector<LegendEntry> legend = {
-      {LegendEntry::Symbol::line, "path (" + std::to_string(path.size()) + " waypoints)", kPathColor},
-      {LegendEntry::Symbol::arrow, "direction", kPathColor},
+  for (const std::vector<Vec3>& path : paths)
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
+  std::vector<LegendEntry> legend;
+  if (fleet)
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      legend.push_back({LegendEntry::Symbol::line,
+                        "vehicle " + std::to_string(k + 1) + " (" + std::to_string(paths[k].size()) + " waypoints)",
+                        color_of(k)});
+  else
+    legend.push_back({LegendEntry::Symbol::line, "path (" + std::to_string(paths[0].size()) + " waypoints)", kPathColor});
+  legend.insert(legend.end(), {
+      {LegendEntry::Symbol::arrow, "direction", color_of(0)},
       {LegendEntry::Symbol::dot, "turn (" + std::to_string(turns) + ")", kTurnColor},
       {LegendEntry::Symbol::dot, "start", kStartColor},
       {LegendEntry::Symbol::box, "home " + set.cell(row, "home"), kHomeColor},
       {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
-      {LegendEntry::Symbol::box, "region", "#eef3f8"}};
+      {LegendEntry::Symbol::box, "region", "#eef3f8"}});
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   const double legend_w = legend_width(legend);
@@ -95,59 +111,65 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       svg.polygon(zone, R"svg(fill="url(#nofly)" fill-opacity="0.6" stroke="#CC0000" stroke-width="1.5")svg");
     }
   }
-  if (footprint && !path.empty()) {
-    // The square of side sw along each leg, extended sw/2 past its ends
-    // (one square for a one-waypoint path), as coverage_ratio counts it.
-    const double half = t.sweep_width_m / 2.0;
-    std::string d;
-    auto add_leg = [&](Vec2 a, Vec2 b) {
-      Vec2 u = b - a;
-      const double len = norm(u);
-      u = len > 0.0 ? (1.0 / len) * u : Vec2{1.0, 0.0};
-      const Vec2 n{-u.y, u.x};
-      const Vec2 p = a - half * u, q = b + half * u;
-      const Vec2 c[4] = {p - half * n, q - half * n, q + half * n, p + half * n};
-      for (int k = 0; k < 4; ++k) d += (k ? " L" : " M") + fixed_number(xs(c[k].x), 1) + " " + fixed_number(ys(c[k].y), 1);
-      d += " Z";
-    };
-    if (path.size() == 1) add_leg(xy(path[0]), xy(path[0]));
-    for (std::size_t i = 1; i < path.size(); ++i)
-      if (!(xy(path[i - 1]) == xy(path[i]))) add_leg(xy(path[i - 1]), xy(path[i]));
-    // One path, non-zero fill: overlaps are shaded once.
-    svg.raw("<path d=\"" + d + "\" fill=\"" + kFootprintColor + "\" fill-opacity=\"0.55\" fill-rule=\"nonzero\"/>");
-  }
-  std::vector<Point2> px;
-  for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
-  if (!px.empty()) {
-    // Takeoff from home to the first waypoint and return from the last.
-    const std::string transit =
-        "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
-    // Round the no-fly zones as the mission flies them.
-    const HomeLegs legs = home_legs(t.home, path, t.keep_out);
-    std::vector<Point2> out_leg = {{xs(t.home.x), ys(t.home.y)}}, back_leg = {px.back()};
-    for (const Vec2& c : legs.outbound) out_leg.push_back({xs(c.x), ys(c.y)});
-    out_leg.push_back(px.front());
-    for (const Vec2& c : legs.inbound) back_leg.push_back({xs(c.x), ys(c.y)});
-    back_leg.push_back({xs(t.home.x), ys(t.home.y)});
-    svg.polyline(out_leg, transit);
-    svg.polyline(back_leg, transit);
-    svg.polyline(px, "fill=\"none\" stroke=\"" + kPathColor + R"(" stroke-width="2.5" stroke-linejoin="round")");
-  }
-  // One arrow per leg long enough to hold it; at most about 40.
-  const std::size_t legs = px.size() > 1 ? px.size() - 1 : 0;
-  const std::size_t every = std::max<std::size_t>(1, (legs + 39) / 40);
-  for (std::size_t i = 0; i < legs; i += every) {
-    const double dx = px[i + 1].first - px[i].first, dy = px[i + 1].second - px[i].second;
-    if (std::hypot(dx, dy) < 24) continue;
-    svg.polygon(arrow_head((px[i].first + px[i + 1].first) / 2, (px[i].second + px[i + 1].second) / 2, dx, dy, 7),
-                "fill=\"" + kPathColor + "\"");
-  }
-  for (std::size_t i = 1; i + 1 < path.size(); ++i)
-    if (is_turn(path[i - 1], path[i], path[i + 1])) {
-      svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
+  // Footprints first (under every path), then each vehicle's path.
+  for (const std::vector<Vec3>& path : paths) {
+    if (footprint && !path.empty()) {
+      // The square of side sw along each leg, extended sw/2 past its ends
+      // (one square for a one-waypoint path), as coverage_ratio counts it.
+      const double half = t.sweep_width_m / 2.0;
+      std::string d;
+      auto add_leg = [&](Vec2 a, Vec2 b) {
+        Vec2 u = b - a;
+        const double len = norm(u);
+        u = len > 0.0 ? (1.0 / len) * u : Vec2{1.0, 0.0};
+        const Vec2 n{-u.y, u.x};
+        const Vec2 p = a - half * u, q = b + half * u;
+        const Vec2 c[4] = {p - half * n, q - half * n, q + half * n, p + half * n};
+        for (int k = 0; k < 4; ++k) d += (k ? " L" : " M") + fixed_number(xs(c[k].x), 1) + " " + fixed_number(ys(c[k].y), 1);
+        d += " Z";
+      };
+      if (path.size() == 1) add_leg(xy(path[0]), xy(path[0]));
+      for (std::size_t i = 1; i < path.size(); ++i)
+        if (!(xy(path[i - 1]) == xy(path[i]))) add_leg(xy(path[i - 1]), xy(path[i]));
+      // One path, non-zero fill: overlaps are shaded once.
+      svg.raw("<path d=\"" + d + "\" fill=\"" + kFootprintColor + "\" fill-opacity=\"0.55\" fill-rule=\"nonzero\"/>");
     }
-  if (!px.empty())
-    svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
+  }
+  for (std::size_t v = 0; v < paths.size(); ++v) {
+    const std::vector<Vec3>& path = paths[v];
+    std::vector<Point2> px;
+    for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
+    if (!px.empty()) {
+      // Takeoff from home to the first waypoint and return from the last.
+      const std::string transit =
+          "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
+      // Round the no-fly zones as the mission flies them.
+      const HomeLegs legs = home_legs(t.home, path, t.keep_out);
+      std::vector<Point2> out_leg = {{xs(t.home.x), ys(t.home.y)}}, back_leg = {px.back()};
+      for (const Vec2& c : legs.outbound) out_leg.push_back({xs(c.x), ys(c.y)});
+      out_leg.push_back(px.front());
+      for (const Vec2& c : legs.inbound) back_leg.push_back({xs(c.x), ys(c.y)});
+      back_leg.push_back({xs(t.home.x), ys(t.home.y)});
+      svg.polyline(out_leg, transit);
+      svg.polyline(back_leg, transit);
+      svg.polyline(px, "fill=\"none\" stroke=\"" + color_of(v) + R"(" stroke-width="2.5" stroke-linejoin="round")");
+    }
+    // One arrow per leg long enough to hold it; at most about 40.
+    const std::size_t legs = px.size() > 1 ? px.size() - 1 : 0;
+    const std::size_t every = std::max<std::size_t>(1, (legs + 39) / 40);
+    for (std::size_t i = 0; i < legs; i += every) {
+      const double dx = px[i + 1].first - px[i].first, dy = px[i + 1].second - px[i].second;
+      if (std::hypot(dx, dy) < 24) continue;
+      svg.polygon(arrow_head((px[i].first + px[i + 1].first) / 2, (px[i].second + px[i + 1].second) / 2, dx, dy, 7),
+                  "fill=\"" + color_of(v) + "\"");
+    }
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+      if (is_turn(path[i - 1], path[i], path[i + 1])) {
+        svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
+      }
+    if (!px.empty())
+      svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
+  }
   svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
   draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
   draw_legend(svg, size.width - 10, area.top, legend);
@@ -158,6 +180,12 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       "mission " + display_number(set.number(row, "mission_time_s").value_or(NAN), "mission_time_s") + " s",
       "return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s"};
   std::vector<std::string> extra = stats;
+  if (fleet) {
+    extra[0] = "paths " + display_number(set.number(row, "path_length_m").value_or(NAN), "path_length_m") + " m in all";
+    extra[1] = std::to_string(paths.size()) + " vehicles, makespan " +
+               display_number(set.number(row, "makespan_s").value_or(NAN), "makespan_s") + " s";
+    extra[2] = "last return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s";
+  }
   if (!t.origin.empty()) extra.push_back(t.origin);
   if (const auto c = set.number(row, "coverage_ratio")) extra.push_back("coverage " + fixed_number(*c * 100.0, 2) + " %");
   for (std::size_t i = 0; i < extra.size(); ++i)

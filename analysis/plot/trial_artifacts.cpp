@@ -56,6 +56,18 @@ std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
   return parse_artifact(path, parse_path_csv);
 }
 
+std::vector<std::vector<Vec3>> read_trial_paths(const ResultsSet& set, std::uint64_t trial) {
+  const ResultsLayout layout = layout_of(set);
+  std::error_code ec;
+  if (fs::exists(layout.path_file(trial), ec)) return {read_trial_path(set, trial)};
+  std::vector<std::vector<Vec3>> out;
+  for (std::size_t k = 1; fs::exists(layout.vehicle_path_file(trial, k), ec); ++k)
+    out.push_back(parse_artifact(layout.vehicle_path_file(trial, k), parse_path_csv));
+  if (out.empty())
+    throw AnalysisInputError(layout.path_file(trial).string() + ": missing (run the scenario with --save-paths)");
+  return out;
+}
+
 std::vector<std::array<double, 3>> read_trial_curve(const ResultsSet& set, std::uint64_t trial) {
   const fs::path path = layout_of(set).curve_file(trial);
   std::error_code ec;
