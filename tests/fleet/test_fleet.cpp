@@ -11,7 +11,12 @@
 #pragma GCC diagnostic pop
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <map>
 #include <numbers>
 #include <string>
@@ -326,4 +331,81 @@ TEST_CASE("merged detections: passes of all vehicles in time order on one clock"
     CHECK(twice.pos <= 1.0 - (1.0 - single.pos) * (1.0 - single.pos) + 1e-9);
     CHECK(twice.pos >= 0.74);
   }
+}
+
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run_cli(const std::string& args) {
+  const std::string cmd = std::string(SARBENCH_BINARY) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("fleet through the CLI: one path file, plot colour and mission file per vehicle", "[fleet][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sarbench_fleet_cli_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "fleet.json";
+  std::ofstream(scenario) << R"({ "format_version": 1, "name": "fleet", "seed": 1, "experiments": [
+    {"name": "f", "kind": "coverage", "regions": [{"name": "r", "length_m": 1200, "breadth_m": 800}],
+     "sweep_width_m": 20, "altitude_m": 30, "speed_m_s": 10,
+     "fleet": {"vehicles": [1, 3], "partition": "balanced"}, "patterns": ["parallel_line"],
+     "target": {"prior": "uniform"}}]})";
+  const fs::path out = dir / "results";
+  REQUIRE(run_cli("run " + scenario.string() + " --save-paths -q --out " + out.string()) == 0);
+  // Trial 0: one vehicle, the single-file layout; trial 1: three vehicles.
+  CHECK(fs::exists(out / "paths" / "0.csv"));
+  CHECK_FALSE(fs::exists(out / "paths" / "0-v1.csv"));
+  CHECK_FALSE(fs::exists(out / "paths" / "1.csv"));
+  for (int k = 1; k <= 3; ++k) CHECK(fs::exists(out / "paths" / ("1-v" + std::to_string(k) + ".csv")));
+  CHECK_FALSE(fs::exists(out / "paths" / "1-v4.csv"));
+  const std::string csv = slurp(out / "results.csv");
+  CHECK(csv.find("vehicles=3;partition=balanced") != std::string::npos);
+  // The rows' figures: one vehicle's fleet times are its flight time; three
+  // vehicles finish sooner, cover the area and find the prior's mass sooner.
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(csv);
+  for (std::string line; std::getline(lines, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  REQUIRE(rows.size() == 3);
+  auto value = [&](std::size_t row, const std::string& column) {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), column);
+    REQUIRE(it != rows[0].end());
+    return std::stod(rows[row].at(static_cast<std::size_t>(it - rows[0].begin())));
+  };
+  CHECK(value(1, "vehicles") == 1);
+  CHECK(value(1, "makespan_s") == value(1, "flight_time_s"));
+  CHECK(value(1, "sum_flight_time_s") == value(1, "flight_time_s"));
+  CHECK(value(2, "vehicles") == 3);
+  CHECK(value(2, "makespan_s") < 0.5 * value(1, "makespan_s"));
+  CHECK(value(2, "sum_flight_time_s") > value(2, "makespan_s"));
+  CHECK(value(2, "coverage_ratio") >= 0.995);
+  CHECK(value(2, "pos") == Approx(value(1, "pos")).margin(0.01));
+  CHECK(value(2, "t_pos50_s") < 0.5 * value(1, "t_pos50_s"));
+
+  REQUIRE(run_cli("plot coverage " + out.string() + " --trial 1 --out " + (dir / "fleet.svg").string()) == 0);
+  const std::string svg = slurp(dir / "fleet.svg");
+  for (const char* colour : {"#0072B2", "#CC6677", "#117733"}) CHECK(svg.find(colour) != std::string::npos);
+  CHECK(svg.find("vehicle 3 (") != std::string::npos);
+  CHECK(svg.find("vehicle 4 (") == std::string::npos);
+
+  REQUIRE(run_cli("export mission " + out.string() + " --trial 1 --format plan --out " + (dir / "m.plan").string()) == 0);
+  CHECK_FALSE(fs::exists(dir / "m.plan"));
+  for (int k = 1; k <= 3; ++k) CHECK(fs::exists(dir / ("m-v" + std::to_string(k) + ".plan")));
+  REQUIRE(run_cli("export mission " + out.string() + " --trial 0 --format wpl --out " + (dir / "one.waypoints").string()) == 0);
+  CHECK(fs::exists(dir / "one.waypoints"));
+  fs::remove_all(dir);
 }
