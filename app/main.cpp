@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", run_opts.quiet, "No progress on stderr");
   run->add_option("--out", run_opts.out_dir, "Output directory (default: results/<scenario name>)");
   run->add_option("--jobs,-j", run_opts.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1u, 4096u));
-  run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial");
+  run->add_flag("--save-paths", run_opts.save_paths, "Write DIR/paths/<trial>.csv for every trial (a fleet: <trial>-v<k>.csv per vehicle)");
   run->add_flag("--save-trees", run_opts.save_trees, "Write DIR/trees/<trial>.csv (tree edges) for reach trials");
   run->add_flag("--save-curves", run_opts.save_curves,
                 "Write DIR/curves/<trial>.csv (time_s,distance_m,pos) for coverage trials with a target");
