@@ -284,6 +284,11 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
 
 TargetFigures find_targets(const std::vector<Vec2>& targets, const TimedPath& path, const DetectionModel& model,
                            Rng& rng) {
+  return find_targets(targets, std::vector<const TimedPath*>{&path}, model, rng);
+}
+
+TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<const TimedPath*>& paths,
+                           const DetectionModel& model, Rng& rng) {
   TargetFigures out;
   out.targets = targets.size();
   const std::size_t n = targets.size();
@@ -324,39 +329,65 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const TimedPath& pa
   // A bucket's centre within reach + half its diagonal may hold a target in reach.
   const double bucket_reach = reach + bucket * std::numbers::sqrt2 * 0.5;
   const double gap = model.pass_gap_m();
-  for (std::size_t i = 0; i < path.segments(); ++i) {
-    const Segment2 s = segment(path, i);
-    for_each_candidate_row(s, bucket_reach, b.min, bucket, rows, cols, [&](std::size_t r, std::size_t c0, std::size_t c1) {
-      for (std::size_t c = c0; c <= c1; ++c) {
-        const std::size_t k = r * cols + c;
-        for (std::uint32_t j = start[k]; j < start[k + 1]; ++j) {
-          const std::uint32_t t = order[j];
-          if (when[t] >= 0.0) continue;
-          const Vec2 p = targets[t];
-          if (cube) {
-            if (!within_reach(s, p, reach)) continue;
-            const Exposure e = exposure_of(s, p, model);
-            const double add = e.upto(s.length);
-            if (got[t] + add >= need[t]) {
-              const double along = std::clamp(e.along_at(need[t] - got[t]), 0.0, s.length);
-              when[t] = path.time_at(i, along);
+  // Several paths (a fleet): each target's passes or exposures are
+  // collected from every path, then taken in time order on the common clock.
+  const bool merge = paths.size() > 1;
+  struct Hit {
+    double t, add;
+    std::uint32_t target;
+  };
+  std::vector<Hit> hits;
+  for (const TimedPath* path_ptr : paths) {
+    const TimedPath& path = *path_ptr;
+    if (merge) std::fill(last_exit.begin(), last_exit.end(), -std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < path.segments(); ++i) {
+      const Segment2 s = segment(path, i);
+      for_each_candidate_row(s, bucket_reach, b.min, bucket, rows, cols, [&](std::size_t r, std::size_t c0, std::size_t c1) {
+        for (std::size_t c = c0; c <= c1; ++c) {
+          const std::size_t k = r * cols + c;
+          for (std::uint32_t j = start[k]; j < start[k + 1]; ++j) {
+            const std::uint32_t t = order[j];
+            if (when[t] >= 0.0) continue;
+            const Vec2 p = targets[t];
+            if (cube) {
+              if (!within_reach(s, p, reach)) continue;
+              const Exposure e = exposure_of(s, p, model);
+              const double add = e.upto(s.length);
+              if (merge) {  // at the closest approach within the segment
+                hits.push_back({path.time_at(i, std::clamp(dot(p - s.a, s.d), 0.0, s.length)), add, t});
+                continue;
+              }
+              if (got[t] + add >= need[t]) {
+                const double along = std::clamp(e.along_at(need[t] - got[t]), 0.0, s.length);
+                when[t] = path.time_at(i, along);
+              }
+              got[t] += add;
+              continue;
             }
-            got[t] += add;
-            continue;
+            double lo, hi;
+            if (!inside_interval(s, p, model, lo, hi)) continue;
+            const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
+            if (g_lo <= last_exit[t] + gap) {
+              last_exit[t] = std::max(last_exit[t], g_hi);
+              continue;
+            }
+            last_exit[t] = g_hi;
+            if (merge) {
+              hits.push_back({path.time_at(i, lo), 1.0, t});
+              continue;
+            }
+            got[t] += 1.0;
+            if (got[t] >= need[t]) when[t] = path.time_at(i, lo);
           }
-          double lo, hi;
-          if (!inside_interval(s, p, model, lo, hi)) continue;
-          const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
-          if (g_lo <= last_exit[t] + gap) {
-            last_exit[t] = std::max(last_exit[t], g_hi);
-            continue;
-          }
-          last_exit[t] = g_hi;
-          got[t] += 1.0;
-          if (got[t] >= need[t]) when[t] = path.time_at(i, lo);
         }
-      }
-    });
+      });
+    }
+  }
+  std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+  for (const Hit& h : hits) {
+    if (when[h.target] >= 0.0) continue;
+    got[h.target] += h.add;
+    if (got[h.target] >= need[h.target]) when[h.target] = h.t;
   }
   for (std::size_t i = 0; i < n; ++i)
     if (when[i] >= 0.0) out.times_s.push_back(when[i]);

@@ -81,5 +81,11 @@ struct TargetFigures {
 // inverse-cube threshold) come from `rng`, in target order.
 TargetFigures find_targets(const std::vector<Vec2>& targets, const TimedPath& path, const DetectionModel& model,
                            Rng& rng);
+// A fleet's paths on one clock: the same draws; each target's passes
+// (exposures) from all paths counted in time order. Inverse cube: a
+// segment's exposure counts at its closest approach (one path: the exact
+// crossing time, as above).
+TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<const TimedPath*>& paths,
+                           const DetectionModel& model, Rng& rng);
 
 }  // namespace sarbench

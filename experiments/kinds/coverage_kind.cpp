@@ -337,7 +337,6 @@ class CoverageSpec final : public KindSpec {
     for (const VehicleFlight& f : flights) timed.push_back(time_search_path(f.base, f.path, r.speed_m_s, t.profile));
     std::vector<const TimedPath*> paths;
     for (const TimedPath& p : timed) paths.push_back(&p);
-    const TimedPath& flown = timed.front();
     const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
     const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
     row.set_real(Column::poa, target.poa);
@@ -345,12 +344,10 @@ class CoverageSpec final : public KindSpec {
     if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
     if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
     if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
-    // Sampled targets are found along one vehicle's path only (merging
-    // their per-target draws across a fleet is not done yet).
-    if (const std::size_t n = target.spec->targets_per_trial; n > 0 && timed.size() == 1) {
+    if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
       Rng rng(t.seed);
       const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
-      const TargetFigures found = find_targets(targets, flown, model, rng);
+      const TargetFigures found = find_targets(targets, paths, model, rng);
       row.set_real(Column::found_pct, 100.0 * static_cast<double>(found.found) / static_cast<double>(n));
       if (found.found > 0) {
         double sum = 0.0;

@@ -320,6 +320,29 @@ TEST_CASE("merged detections: passes of all vehicles in time order on one clock"
     REQUIRE(single.t_pos50_s);
     CHECK(*fleet.t_pos50_s < 0.75 * *single.t_pos50_s);
   }
+  SECTION("sampled targets: one path as the single-path search, two paths in time order") {
+    std::vector<Vec2> targets;
+    for (int i = 0; i < 50; ++i) targets.push_back({4.0 * i + 2.0, 1.5 * i + 10.0});
+    Rng a(7), b(7);
+    const TargetFigures single = find_targets(targets, one, model, a);
+    const TargetFigures wrapped = find_targets(targets, std::vector<const TimedPath*>{&one}, model, b);
+    CHECK(single.times_s == wrapped.times_s);
+    // The same path flown twice at once: every target found at the same time.
+    Rng c(7);
+    const TargetFigures twice = find_targets(targets, {&one, &one}, model, c);
+    CHECK(twice.times_s == single.times_s);
+    // pd = 0.5: a target needing its second pass gets it from the other vehicle at once.
+    model.pd = 0.5;
+    Rng d(7), e(7);
+    const TargetFigures one_pd = find_targets(targets, one, model, d);
+    const TargetFigures two_pd = find_targets(targets, {&one, &one}, model, e);
+    // Each target one vehicle finds, two find no later (its n-th pass comes
+    // no later), so the k-th earliest detection is no later either; and
+    // some need the second vehicle's pass.
+    REQUIRE(two_pd.found >= one_pd.found);
+    for (std::size_t k = 0; k < one_pd.found; ++k) CHECK(two_pd.times_s[k] <= one_pd.times_s[k]);
+    CHECK(two_pd.found > one_pd.found);
+  }
   SECTION("pd < 1: two vehicles on the same path detect with 1 - (1 - pd)^2") {
     model.pd = 0.5;
     const SearchFigures single = evaluate_search(grid, one, model, 1.0);
@@ -360,7 +383,7 @@ TEST_CASE("fleet through the CLI: one path file, plot colour and mission file pe
     {"name": "f", "kind": "coverage", "regions": [{"name": "r", "length_m": 1200, "breadth_m": 800}],
      "sweep_width_m": 20, "altitude_m": 30, "speed_m_s": 10,
      "fleet": {"vehicles": [1, 3], "partition": "balanced"}, "patterns": ["parallel_line"],
-     "target": {"prior": "uniform"}}]})";
+     "target": {"prior": "uniform", "targets_per_trial": 400}}]})";
   const fs::path out = dir / "results";
   REQUIRE(run_cli("run " + scenario.string() + " --save-paths -q --out " + out.string()) == 0);
   // Trial 0: one vehicle, the single-file layout; trial 1: three vehicles.
@@ -395,6 +418,10 @@ TEST_CASE("fleet through the CLI: one path file, plot colour and mission file pe
   CHECK(value(2, "coverage_ratio") >= 0.995);
   CHECK(value(2, "pos") == Approx(value(1, "pos")).margin(0.01));
   CHECK(value(2, "t_pos50_s") < 0.5 * value(1, "t_pos50_s"));
+  // The same 400 targets (same draws), found by the fleet as by one vehicle, sooner.
+  CHECK(value(1, "found_pct") >= 99.0);
+  CHECK(value(2, "found_pct") == Approx(value(1, "found_pct")).margin(1.0));
+  CHECK(value(2, "mean_time_to_find_s") < 0.5 * value(1, "mean_time_to_find_s"));
 
   REQUIRE(run_cli("plot coverage " + out.string() + " --trial 1 --out " + (dir / "fleet.svg").string()) == 0);
   const std::string svg = slurp(dir / "fleet.svg");
