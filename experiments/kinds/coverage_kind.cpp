@@ -389,7 +389,9 @@ class CoverageSpec final : public KindSpec {
                     {Column::coverage_ratio, 4}},
                    SummaryStyle::Aggregate::mean};
     if (fleet_) {
-      s.group_by.push_back(Column::vehicles);
+      // Grouped by the trial's params ("vehicles=N;partition=..."): the
+      // summary groups by text cells.
+      s.group_by.push_back(Column::params);
       s.metrics.push_back({Column::makespan_s, 1});
     }
     if (target_) {
