@@ -1,9 +1,11 @@
 // The runner end to end: files written, determinism across thread counts,
 // refusing to overwrite, saved paths.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -102,4 +104,55 @@ TEST_CASE("save_paths writes one x_m,y_m,z_m file per trial", "[runner]") {
     CHECK((p.rows.size() == 20 || p.rows.size() == 21 || p.rows.size() == 60));
   }
   fs::remove_all(dir);
+}
+
+// Plans are shared between trials that differ only in speed, vehicle
+// profile or seed (experiments/kinds/shared_plans.hpp): the first trial of
+// a plan makes it, the others reuse its waypoints and coverage and time it
+// for themselves. With every list reversed other trials make the plans;
+// each trial (matched by its seed, which comes from its identity) must come
+// out the same.
+TEST_CASE("trials sharing a plan across speeds and profiles do not depend on which made it", "[runner][determinism]") {
+  const std::string swept = R"({"format_version": 1, "name": "share", "seed": 5,
+    "vehicle": {"profile": ["px4_iris_sitl", "ideal_point_mass"], "overrides": {"max_speed_xy_m_s": [6, 12]}},
+    "experiments": [{"name": "e", "kind": "coverage", "seeds": 2,
+      "regions": [{"name": "r", "polygon": [[0,0],[400,0],[450,300],[50,250]], "home": {"x_m": 0, "y_m": 0}}],
+      "sweep_width_m": 25, "sweep_angle_deg": ["best", 30], "altitude_m": 30, "speed_m_s": [5, 10],
+      "patterns": ["parallel_line", "spiral_long_edge_first", "expanding_square"],
+      "target": {"prior": {"kind": "gaussian", "centre": [200, 150], "sigma_m": 80},
+                 "detection": {"kind": "disc", "radius_m": 10}, "targets_per_trial": 20}}]})";
+  std::string reversed = swept;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = reversed.find(from);
+    REQUIRE(at != std::string::npos);
+    reversed.replace(at, from.size(), to);
+  };
+  replace(R"(["px4_iris_sitl", "ideal_point_mass"])", R"(["ideal_point_mass", "px4_iris_sitl"])");
+  replace("[6, 12]", "[12, 6]");
+  replace("[5, 10]", "[10, 5]");
+  replace(R"(["best", 30])", R"([30, "best"])");
+  const fs::path d1 = fresh_dir("share_fwd"), d2 = fresh_dir("share_rev");
+  run(parse_scenario(swept, "share.json"), d1, 2);
+  run(parse_scenario(reversed, "share.json"), d2, 1);
+  const ResultsTable a = read_results_csv((d1 / "results.csv").string());
+  const ResultsTable b = read_results_csv((d2 / "results.csv").string());
+  REQUIRE(a.rows.size() == 2 * 2 * 2 * 2 * 3 * 2);
+  REQUIRE(b.rows.size() == a.rows.size());
+  std::set<std::string> flight_times;
+  for (const auto& row : a.rows) {
+    const auto it = std::find_if(b.rows.begin(), b.rows.end(),
+                                 [&](const auto& w) { return w[b.column("seed")] == row[a.column("seed")]; });
+    REQUIRE(it != b.rows.end());
+    for (std::size_t c = 0; c < a.columns.size(); ++c) {
+      const auto col = find_column(a.columns[c]);
+      if (!col || column_info(*col).role == ColumnRole::timing || a.columns[c] == "trial") continue;
+      INFO(a.columns[c] << " of " << row[a.column("algorithm")] << " " << row[a.column("params")]);
+      CHECK((*it)[b.column(a.columns[c])] == row[c]);
+    }
+    flight_times.insert(row[a.column("flight_time_s")]);
+  }
+  // The speeds and profiles do change the flight: a shared timing would show here.
+  CHECK(flight_times.size() >= a.rows.size() / 4);
+  fs::remove_all(d1);
+  fs::remove_all(d2);
 }

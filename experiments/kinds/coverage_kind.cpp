@@ -7,9 +7,6 @@
 #include <numbers>
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <deque>
-#include <future>
-#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -23,6 +20,7 @@
 #include "core/search/detection.hpp"
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
+#include "experiments/kinds/shared_plans.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -117,6 +115,20 @@ class CoverageSpec final : public KindSpec {
     // nothing, so their seeds are unchanged).
     if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
+    // The plan key leaves out the speed and vehicle digits unless the plan
+    // reads them: a flight-time budget, or "best" by flight time.
+    const bool timed_plan = (recipe->budget && recipe->budget->flight_time_s) ||
+                            (recipe->sweep_angle.best && objective_ == Objective::flight_time &&
+                             recipe->pattern->directional && !recipe->pattern->needs_prior);
+    std::uint64_t plan_key = 0, config_key = 0;
+    for (std::size_t i = 0; i < axes_.size(); ++i) {
+      const std::uint64_t size = axes_[i].info.size;
+      config_key = config_key * size + digits[i];
+      const bool flight_only = i >= speed_axis_ && i < patterns_axis_;
+      plan_key = plan_key * size + (flight_only && !timed_plan ? 0 : digits[i]);
+    }
+    recipe->plan_key = plan_key;
+    recipe->config_key = config_key;
     t.recipe = std::move(recipe);
   }
 
@@ -136,14 +148,18 @@ class CoverageSpec final : public KindSpec {
   // trial's parameters (not of its seed).
   struct Planned {
     std::vector<Vec3> path;
-    MissionTiming timing;
+    MissionTiming timing;  // for the speed and profile of config_key
+    std::uint64_t config_key = 0;
     std::optional<double> angle;
     double plan_ms = 0.0;
     CoverageFigures cover;
+    double length_m = 0.0;
+    std::int64_t turns = 0;
   };
 
   std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
     auto out = std::make_shared<Planned>();
+    out->config_key = r.config_key;
     const auto start = std::chrono::steady_clock::now();
     const auto pattern = r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
@@ -200,58 +216,38 @@ class CoverageSpec final : public KindSpec {
     }
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     out->cover = coverage_figures(r.region->area, path, r.sweep_width_m);
+    out->length_m = path_length(path);
+    out->turns = count_turns(path);
     out->path = std::move(path);
     out->timing = timing;
     return out;
   }
 
-  // Trials that differ only in their seed fly the same plan: with several
-  // seeds (sampled targets) it is made once and shared (the last few kept);
-  // a thread that needs a plan another is still making makes its own.
+  // Trials that differ only in their seed, speed or vehicle fly one plan
+  // (experiments/kinds/shared_plans.hpp); a sweep without repeats skips the
+  // cache.
   std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
-    if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
-    const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
-    const std::string id = t.algorithm + "|" + t.params;
-    std::promise<std::shared_ptr<const Planned>> promise;
-    {
-      std::unique_lock<std::mutex> lock(cache_mu_);
-      for (const CacheEntry& e : cache_)
-        if (e.group == group && e.id == id) {
-          const auto future = e.plan;
-          lock.unlock();
-          // Made already: shared. Still being made by another thread: made
-          // here too rather than waited for (the plan is a function of the
-          // recipe alone, so both are the same; waiting would serialise the
-          // workers on every group's first plan).
-          if (future.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-            return future.get();  // rethrows the planning error, as for the first seed
-          return plan_trial(t, r);
-        }
-      cache_.push_back({group, id, promise.get_future().share()});
-      if (cache_.size() > 16) cache_.pop_front();
-    }
-    try {
-      auto plan = plan_trial(t, r);
-      promise.set_value(plan);
-      return plan;
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-      throw;
-    }
+    if (!plans_repeat_ && (t.experiment == nullptr || t.experiment->seeds < 2)) return plan_trial(t, r);
+    return plans_.get(r.plan_key, [&] { return plan_trial(t, r); });
   }
 
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const std::shared_ptr<const Planned> plan = planned(t, r);
     const std::vector<Vec3>& path = plan->path;
-    const MissionTiming& timing = plan->timing;
+    // A plan shared across speeds or profiles is timed for this trial's.
+    const MissionTiming timing =
+        plan->config_key == r.config_key
+            ? plan->timing
+            : time_mission(r.region->home, path, r.speed_m_s, t.profile,
+                           home_legs(r.region->home, path, r.region->area.keep_out));
     if (plan->angle) row.set_real(Column::sweep_angle_deg, *plan->angle);
     row.set_real(Column::plan_time_ms, plan->plan_ms);
     row.set_text(Column::status, "ok");
     row.set_integer(Column::waypoints, static_cast<std::int64_t>(path.size()));
-    const double length = path_length(path);
+    const double length = plan->length_m;
     row.set_real(Column::path_length_m, length);
-    row.set_integer(Column::turns, count_turns(path));
+    row.set_integer(Column::turns, plan->turns);
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
@@ -356,13 +352,9 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
-  mutable std::mutex cache_mu_;
-  struct CacheEntry {
-    std::uint64_t group;
-    std::string id;
-    std::shared_future<std::shared_ptr<const Planned>> plan;
-  };
-  mutable std::deque<CacheEntry> cache_;
+  std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
+  bool plans_repeat_ = false;                        // those axes hold more than one trial
+  SharedPlans<Planned> plans_;
 };
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
@@ -485,8 +477,16 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
                    [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
+  speed_axis_ = axes_.size();
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);
+  patterns_axis_ = axes_.size();
+  std::uint64_t flight_trials = 1;
+  for (std::size_t i = speed_axis_; i < patterns_axis_; ++i) flight_trials *= axes_[i].info.size;
+  plans_repeat_ = flight_trials > 1;
+  // Between two trials of one plan lie the other pattern configurations
+  // (and the seeds): room for a few rounds of them.
+  plans_.set_capacity(std::clamp<std::size_t>(4 * configurations(patterns_), 16, 1024));
   axes_.push_back({{"patterns", configurations(patterns_), true}, [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
                      const AlgorithmConfig c = configuration(patterns_, i);
                      r.pattern = find_pattern(c.algorithm->name);

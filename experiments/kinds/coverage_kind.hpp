@@ -46,6 +46,10 @@ struct CoverageRecipe final : TrialRecipe {
   ParamValues pattern_params;  // complete, validated when the scenario was read
   std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
   const Budget* budget = nullptr;              // the experiment's budget, or none
+  // Which trials fly the same plan: equal plan keys share the waypoints and
+  // coverage figures; equal config keys (all but the seed) the timing too.
+  std::uint64_t plan_key = 0;
+  std::uint64_t config_key = 0;
 };
 
 }  // namespace sarbench

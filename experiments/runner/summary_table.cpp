@@ -40,25 +40,37 @@ void SummaryTable::add(const ResultRow& row) {
     const auto it = by_kind_.find(kind);
     if (it == by_kind_.end()) return;  // a row of another scenario (never from the runner)
     last_section_ = &sections_[it->second];
-    last_group_ = nullptr;
+    recent_.clear();
+    recent_next_ = 0;
   }
   Section& s = *last_section_;
-  // Rows of a group usually come in runs: skip the map lookup while the
-  // group stays the same.
-  bool same = last_group_ != nullptr;
-  for (std::size_t i = 0; same && i < s.style.group_by.size(); ++i) same = row.text(s.style.group_by[i]) == last_key_[i];
-  if (!same) {
-    last_key_.clear();
-    for (Column c : s.style.group_by) last_key_.push_back(row.text(c));
-    auto [it, inserted] = s.groups.try_emplace(last_key_);
+  Group* group = nullptr;
+  for (const Recent& r : recent_) {
+    bool same = true;
+    for (std::size_t i = 0; same && i < s.style.group_by.size(); ++i) same = row.text(s.style.group_by[i]) == r.key[i];
+    if (same) {
+      group = r.group;
+      break;
+    }
+  }
+  if (group == nullptr) {
+    std::vector<std::string> key;
+    for (Column c : s.style.group_by) key.push_back(row.text(c));
+    auto [it, inserted] = s.groups.try_emplace(key);
     if (inserted) {
       it->second.order = s.groups.size();
       it->second.metrics.resize(s.style.metrics.size());
       if (s.order == 0) s.order = 1;
     }
-    last_group_ = &it->second;
+    group = &it->second;
+    if (recent_.size() < kRecent) {
+      recent_.push_back({std::move(key), group});
+    } else {
+      recent_[recent_next_] = {std::move(key), group};
+      recent_next_ = (recent_next_ + 1) % kRecent;
+    }
   }
-  Group& g = *last_group_;
+  Group& g = *group;
   ++g.trials;
   if (row.text(Column::status) != "ok") return;
   ++g.ok;

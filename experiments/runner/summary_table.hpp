@@ -46,8 +46,15 @@ class SummaryTable {
   std::vector<Section> sections_;       // one per kind present in the scenario
   std::map<std::string, std::size_t> by_kind_;
   Section* last_section_ = nullptr;
-  Group* last_group_ = nullptr;
-  std::vector<std::string> last_key_;
+  // The groups met last (a sweep cycles through a few, e.g. one per
+  // pattern): matched before the map is searched.
+  struct Recent {
+    std::vector<std::string> key;
+    Group* group;
+  };
+  std::vector<Recent> recent_;
+  std::size_t recent_next_ = 0;  // the slot the next miss replaces
+  static constexpr std::size_t kRecent = 16;
   void print_section(const Section& s, std::ostream& out) const;
 };
 
