@@ -1,8 +1,13 @@
 // Loading result sets: schema checks and one-line errors for bad input.
+#include <bit>
 #include <catch2/catch.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/results_set.hpp"
+#include "result_format/csv_text.hpp"
 #include "result_format/results_table.hpp"
 #include "synthetic_results.hpp"
 
@@ -106,4 +111,33 @@ TEST_CASE("unknown columns are named with the known ones") {
   const ResultsSet s = load_results(write_results("load_cols", {row(0)}));
   CHECK_NOTHROW(require_columns(s, {"algorithm", "turns"}, "--by"));
   CHECK_THROWS_WITH(require_columns(s, {"algoritm"}, "--by"), Catch::StartsWith("--by: unknown column \"algoritm\""));
+}
+
+// append_number writes whole numbers through the integer conversion: the
+// text must be exactly the shortest round-trip form of the double.
+TEST_CASE("CSV numbers are the shortest round-trip form of the double", "[results]") {
+  auto shortest = [](double v) {
+    char buf[64];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  };
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-7, 99999.0, -99999.0, 100000.0, -100000.0,
+                                120000.0, 1e15, 1e16, 123456789.0, 0.1, 2.5e-300, 1.7976931348623157e308};
+  for (int i = -120000; i <= 120000; i += 7) values.push_back(i);
+  for (int i = 0; i <= 16; ++i) values.push_back(std::pow(10.0, i));
+  std::uint64_t x = 88172645463325252ull;
+  for (int i = 0; i < 20000; ++i) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    values.push_back(std::bit_cast<double>(x));
+    values.push_back(static_cast<double>(static_cast<std::int64_t>(x % 400000) - 200000) / (i % 3 == 0 ? 1.0 : 4.0));
+  }
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    std::string line;
+    append_number(line, v);
+    INFO(shortest(v));
+    CHECK(line == shortest(v));
+    double back = 1.0;
+    std::from_chars(line.data(), line.data() + line.size(), back);
+    CHECK(std::bit_cast<std::uint64_t>(back) == std::bit_cast<std::uint64_t>(v));
+  }
 }
