@@ -14,8 +14,10 @@ struct Rect {
   double x0, y0, x1, y1;
 };
 
-// Up to this many rectangles the banded pass beats the segment tree.
+// Up to this many rectangles the banded pass beats the segment tree, and
+// beyond them while bands x rectangles stays below kBandedWork.
 constexpr std::size_t kBandedMax = 96;
+constexpr std::size_t kBandedWork = 96 * 192;
 
 // The footprint of segment a-b as its four corners (counter-clockwise).
 std::array<Vec2, 4> footprint(Vec2 a, Vec2 b, double half) {
@@ -82,18 +84,15 @@ class CoverTree {
 // the segment tree. A point is covered twice when a later-starting interval
 // begins before the furthest end seen so far, so both lengths come from the
 // same pass.
-std::pair<double, double> banded_areas(std::vector<Rect>& rects) {
+std::pair<double, double> banded_areas(std::vector<Rect>& rects, const double* ys, std::size_t m) {
   // By start, then x0: each band's newcomers arrive already in x0 order.
   std::sort(rects.begin(), rects.end(),
             [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
   const std::size_t n = rects.size();
-  double ys[2 * kBandedMax];
-  std::size_t m = 0;
-  for (const Rect& r : rects) ys[m++] = r.y0, ys[m++] = r.y1;
-  std::sort(ys, ys + m);
-  m = static_cast<std::size_t>(std::unique(ys, ys + m) - ys);
-  const Rect* active[kBandedMax];
-  const Rect* staged[kBandedMax];
+  const Rect* on_stack[2 * kBandedMax];
+  std::vector<const Rect*> on_heap(n > kBandedMax ? 2 * n : 0);
+  const Rect** active = n > kBandedMax ? on_heap.data() : on_stack;
+  const Rect** staged = active + n;
   std::size_t n_active = 0, next = 0;
   double once = 0.0, twice = 0.0;
   for (std::size_t j = 0; j + 1 < m; ++j) {
@@ -112,7 +111,7 @@ std::pair<double, double> banded_areas(std::vector<Rect>& rects) {
         staged[merged++] = active[a++];
       }
     }
-    std::copy(staged, staged + merged, active);
+    std::swap(active, staged);
     n_active = merged;
     double end1 = -1e300, run1_start = 0.0, len1 = 0.0;  // the union, merged in x0 order
     double end2 = -1e300, run2_start = 0.0, len2 = 0.0;  // the twice-covered part, the same way
@@ -144,9 +143,19 @@ std::pair<double, double> banded_areas(std::vector<Rect>& rects) {
 
 std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   if (rects.empty()) return {0.0, 0.0};
-  if (rects.size() <= kBandedMax) return banded_areas(rects);
-  std::vector<double> ys;
-  ys.reserve(rects.size() * 2);
+  const std::size_t n = rects.size();
+  double on_stack[2 * kBandedMax];
+  std::vector<double> on_heap(n > kBandedMax ? 2 * n : 0);
+  double* ys = n > kBandedMax ? on_heap.data() : on_stack;
+  std::size_t m = 0;
+  for (const Rect& r : rects) ys[m++] = r.y0, ys[m++] = r.y1;
+  std::sort(ys, ys + m);
+  m = static_cast<std::size_t>(std::unique(ys, ys + m) - ys);
+  if (m < 2) return {0.0, 0.0};
+  // Bands cost at most bands x rectangles: few rectangles, or few distinct
+  // edges (a creeping line's tall tracks all span the same three bands,
+  // however many there are), and they beat the segment tree.
+  if (n <= kBandedMax || m * n <= kBandedWork) return banded_areas(rects, ys, m);
   struct Event {
     double x;
     int delta;
@@ -155,16 +164,11 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   std::vector<Event> events;
   events.reserve(rects.size() * 2);
   for (const Rect& r : rects) {
-    ys.push_back(r.y0);
-    ys.push_back(r.y1);
     events.push_back({r.x0, +1, r.y0, r.y1});
     events.push_back({r.x1, -1, r.y0, r.y1});
   }
-  std::sort(ys.begin(), ys.end());
-  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
-  if (ys.size() < 2) return {0.0, 0.0};
   std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.x < b.x; });
-  CoverTree tree(std::move(ys));
+  CoverTree tree(std::vector<double>(ys, ys + m));
   double once = 0.0, twice = 0.0;
   for (std::size_t i = 0; i < events.size(); ++i) {
     if (i > 0) {
