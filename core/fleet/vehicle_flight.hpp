@@ -25,14 +25,21 @@ struct FleetTimes {
   std::size_t last = 0;              // the vehicle that lands last (first on ties)
 };
 
-inline FleetTimes fleet_times(const std::vector<VehicleFlight>& flights) {
+// Over each vehicle's timing, in vehicle order.
+inline FleetTimes fleet_times(const std::vector<MissionTiming>& timings) {
   FleetTimes f;
-  for (std::size_t k = 0; k < flights.size(); ++k) {
-    const double t = flights[k].timing.flight_time_s;
+  for (std::size_t k = 0; k < timings.size(); ++k) {
+    const double t = timings[k].flight_time_s;
     f.sum_flight_time_s += t;
     if (k == 0 || t > f.makespan_s) f.makespan_s = t, f.last = k;
   }
   return f;
+}
+
+inline FleetTimes fleet_times(const std::vector<VehicleFlight>& flights) {
+  std::vector<MissionTiming> timings;
+  for (const VehicleFlight& v : flights) timings.push_back(v.timing);
+  return fleet_times(timings);
 }
 
 }  // namespace sarbench

@@ -7,9 +7,6 @@
 #include <numbers>
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <deque>
-#include <future>
-#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -25,6 +22,7 @@
 #include "core/search/detection.hpp"
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
+#include "experiments/kinds/shared_plans.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -119,6 +117,22 @@ class CoverageSpec final : public KindSpec {
     // nothing, so their seeds are unchanged).
     if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
+    // The plan key leaves out the speed and vehicle digits unless the plan
+    // reads them: a flight-time budget, "best" by flight time, or a fleet
+    // balanced by its timed flights.
+    const bool timed_plan = (recipe->budget && recipe->budget->flight_time_s) ||
+                            (recipe->sweep_angle.best && objective_ == Objective::flight_time &&
+                             recipe->pattern->directional && !recipe->pattern->needs_prior) ||
+                            (recipe->vehicles > 1 && recipe->partition == PartitionMethod::balanced);
+    std::uint64_t plan_key = 0, config_key = 0;
+    for (std::size_t i = 0; i < axes_.size(); ++i) {
+      const std::uint64_t size = axes_[i].info.size;
+      config_key = config_key * size + digits[i];
+      const bool flight_only = i >= speed_axis_ && i < patterns_axis_;
+      plan_key = plan_key * size + (flight_only && !timed_plan ? 0 : digits[i]);
+    }
+    recipe->plan_key = plan_key;
+    recipe->config_key = config_key;
     t.recipe = std::move(recipe);
   }
 
@@ -137,9 +151,13 @@ class CoverageSpec final : public KindSpec {
   // What a trial flies, before the search figures: a pure function of the
   // trial's parameters (not of its seed). One flight per fleet vehicle.
   struct Planned {
-    std::vector<VehicleFlight> flights;
+    std::vector<VehicleFlight> flights;  // timed for the speed and profile of config_key
+    std::uint64_t config_key = 0;
     double plan_ms = 0.0;
     CoverageFigures cover;  // of all the flights together
+    std::vector<double> lengths_m;      // per vehicle
+    double length_m = 0.0;              // the fleet's total
+    std::int64_t turns = 0;             // the fleet's total
   };
 
   // One vehicle flying the trial's pattern over `area` from `base`, timed.
@@ -203,6 +221,7 @@ class CoverageSpec final : public KindSpec {
 
   std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
     auto out = std::make_shared<Planned>();
+    out->config_key = r.config_key;
     const auto start = std::chrono::steady_clock::now();
     const SearchArea& area = r.region->area;
     // Every vehicle takes off from the experiment's home (one base for the
@@ -228,73 +247,56 @@ class CoverageSpec final : public KindSpec {
     }
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::vector<Waypoints> paths;
-    for (const VehicleFlight& f : out->flights) paths.push_back(f.path);
+    if (out->flights.size() > 1)
+      for (const VehicleFlight& f : out->flights) paths.push_back(f.path);
     out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path, r.sweep_width_m)
                                            : coverage_figures(area, paths, r.sweep_width_m);
+    for (const VehicleFlight& f : out->flights) {
+      out->lengths_m.push_back(path_length(f.path));
+      out->length_m += out->lengths_m.back();
+      out->turns += count_turns(f.path);
+    }
     return out;
   }
 
-  // Trials that differ only in their seed fly the same plan: with several
-  // seeds (sampled targets) it is made once and shared (the last few kept);
-  // a thread that needs a plan another is still making makes its own.
+  // Trials that differ only in their seed, speed or vehicle fly one plan
+  // (experiments/kinds/shared_plans.hpp); a sweep without repeats skips the
+  // cache.
   std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
-    if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
-    const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
-    const std::string id = t.algorithm + "|" + t.params;
-    std::promise<std::shared_ptr<const Planned>> promise;
-    {
-      std::unique_lock<std::mutex> lock(cache_mu_);
-      for (const CacheEntry& e : cache_)
-        if (e.group == group && e.id == id) {
-          const auto future = e.plan;
-          lock.unlock();
-          // Made already: shared. Still being made by another thread: made
-          // here too rather than waited for (the plan is a function of the
-          // recipe alone, so both are the same; waiting would serialise the
-          // workers on every group's first plan).
-          if (future.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-            return future.get();  // rethrows the planning error, as for the first seed
-          return plan_trial(t, r);
-        }
-      cache_.push_back({group, id, promise.get_future().share()});
-      if (cache_.size() > 16) cache_.pop_front();
-    }
-    try {
-      auto plan = plan_trial(t, r);
-      promise.set_value(plan);
-      return plan;
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-      throw;
-    }
+    if (!plans_repeat_ && (t.experiment == nullptr || t.experiment->seeds < 2)) return plan_trial(t, r);
+    return plans_.get(r.plan_key, [&] { return plan_trial(t, r); });
   }
 
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const std::shared_ptr<const Planned> plan = planned(t, r);
     const std::vector<VehicleFlight>& flights = plan->flights;
-    const FleetTimes fleet = fleet_times(flights);
+    // A plan shared across speeds or profiles is timed for this trial's.
+    std::vector<MissionTiming> timings;
+    timings.reserve(flights.size());
+    for (const VehicleFlight& f : flights)
+      timings.push_back(plan->config_key == r.config_key
+                            ? f.timing
+                            : time_mission(f.base, f.path, r.speed_m_s, t.profile,
+                                           home_legs(f.base, f.path, r.region->area.keep_out)));
+    const FleetTimes fleet = fleet_times(timings);
     // A fleet's counts and lengths are totals; its times are those of the
     // vehicle that lands last (one vehicle: its own).
-    const MissionTiming& timing = flights[fleet.last].timing;
+    const MissionTiming& timing = timings[fleet.last];
     if (flights.front().angle_deg) row.set_real(Column::sweep_angle_deg, *flights.front().angle_deg);
     row.set_real(Column::plan_time_ms, plan->plan_ms);
     row.set_text(Column::status, "ok");
     std::size_t waypoints = 0;
-    std::int64_t turns = 0, photos = 0;
-    double length = 0.0;
+    std::int64_t photos = 0;
     std::optional<CameraFootprint> foot;
     if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
-    for (const VehicleFlight& f : flights) {
-      waypoints += f.path.size();
-      const double l = path_length(f.path);
-      length += l;
-      turns += count_turns(f.path);
-      if (foot) photos += static_cast<std::int64_t>(std::floor(l / foot->trigger_distance_m)) + 1;
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      waypoints += flights[k].path.size();
+      if (foot) photos += static_cast<std::int64_t>(std::floor(plan->lengths_m[k] / foot->trigger_distance_m)) + 1;
     }
     row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
-    row.set_real(Column::path_length_m, length);
-    row.set_integer(Column::turns, turns);
+    row.set_real(Column::path_length_m, plan->length_m);
+    row.set_integer(Column::turns, plan->turns);
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
@@ -421,13 +423,9 @@ class CoverageSpec final : public KindSpec {
   bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
   std::vector<std::int64_t> fleet_vehicles_ = {1};
   std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};
-  mutable std::mutex cache_mu_;
-  struct CacheEntry {
-    std::uint64_t group;
-    std::string id;
-    std::shared_future<std::shared_ptr<const Planned>> plan;
-  };
-  mutable std::deque<CacheEntry> cache_;
+  std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
+  bool plans_repeat_ = false;                        // those axes hold more than one trial
+  SharedPlans<Planned> plans_;
 };
 
 // "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
@@ -581,8 +579,17 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
                    [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
+  speed_axis_ = axes_.size();
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);
+  patterns_axis_ = axes_.size();
+  std::uint64_t flight_trials = 1;
+  for (std::size_t i = speed_axis_; i < patterns_axis_; ++i) flight_trials *= axes_[i].info.size;
+  plans_repeat_ = flight_trials > 1;
+  // Between two trials of one plan lie the other pattern configurations
+  // (and the seeds): room for a few rounds of them.
+  plans_.set_capacity(std::clamp<std::size_t>(4 * configurations(patterns_), 16, 1024));
+  // The fleet's axes change the waypoints: outside [speed, patterns_axis_).
   if (fleet_) {
     axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
                      [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {

@@ -49,6 +49,10 @@ struct CoverageRecipe final : TrialRecipe {
   const Budget* budget = nullptr;              // the experiment's budget, or none
   std::size_t vehicles = 1;                    // the fleet's size (1: no partition)
   PartitionMethod partition = PartitionMethod::strips;
+  // Which trials fly the same plan: equal plan keys share the waypoints and
+  // coverage figures; equal config keys (all but the seed) the timing too.
+  std::uint64_t plan_key = 0;
+  std::uint64_t config_key = 0;
 };
 
 }  // namespace sarbench
