@@ -21,6 +21,7 @@ add_library(sarbench_analysis STATIC
   compare/compare_render.cpp
   export/ompl_benchmark_log.cpp
   mission/mission_files.cpp
+  mission/mission_gis.cpp
   svg/svg_document.cpp
   svg/axis_scale.cpp
   plot/plot_frame.cpp
@@ -33,4 +34,14 @@ add_library(sarbench_analysis STATIC
   plot/plot_pos.cpp
 )
 sarbench_expose_headers(sarbench_analysis analysis)
-target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json)
+target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
+                                         ${CMAKE_DL_LIBS})
+# GeoJSON and KML mission exports through GDAL/OGR, in a module of their
+# own opened on the first such export (mission/mission_gis.cpp), as the
+# areas reader's libsarbench_gis.so is: no other command loads GDAL.
+find_package(GDAL CONFIG REQUIRED)
+add_library(sarbench_gis_export MODULE mission/ogr_mission_writer.cpp)
+target_link_libraries(sarbench_gis_export PRIVATE GDAL::GDAL sarbench_warnings)
+target_include_directories(sarbench_gis_export PRIVATE ${CMAKE_SOURCE_DIR})
+set_target_properties(sarbench_gis_export PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} PREFIX "lib")
+add_dependencies(sarbench_analysis sarbench_gis_export)

@@ -12,6 +12,7 @@
 #include "analysis/compare/compare.hpp"
 #include "analysis/export/ompl_benchmark_log.hpp"
 #include "analysis/mission/mission_files.hpp"
+#include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/report/report.hpp"
 #include "app/trial_scenes.hpp"
@@ -138,10 +139,13 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.export_mission->add_option("--trial", s.trial, "Trial index")->each([&s](const std::string&) {
     s.trial_given = true;
   });
-  s.export_mission->add_flag("--all", s.all, "Every ok coverage trial, as DIR/<trial>.plan or .waypoints");
-  s.export_mission->add_option("--format", s.mission_format, "plan (QGroundControl) or wpl (QGC WPL 110)")
+  s.export_mission->add_flag("--all", s.all,
+                             "Every ok coverage trial, as DIR/<trial>.plan, .waypoints, .geojson or .kml");
+  s.export_mission
+      ->add_option("--format", s.mission_format,
+                   "plan (QGroundControl), wpl (QGC WPL 110), geojson (RFC 7946) or kml (Google Earth)")
       ->required()
-      ->check(CLI::IsMember({"plan", "wpl"}));
+      ->check(CLI::IsMember({"plan", "wpl", "geojson", "kml"}));
   s.export_mission->add_option("--out", s.output, "Output FILE (with --trial)");
   s.export_mission->add_option("--out-dir", s.out_dir, "Output directory (with --all)");
 
@@ -273,9 +277,13 @@ int AnalysisCommands::State::run_export_mission() {
     } catch (const std::invalid_argument& e) {
       throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
     }
-    const std::string text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
     try {
-      write_file_atomically(path, text);
+      if (mission_format == "geojson" || mission_format == "kml") {
+        const MissionGis gis = mission_gis(mission, origin, waypoint_arrival_times(flight.plan, flight.profile));
+        write_mission_gis(gis, mission_format == "kml" ? GisFormat::kml : GisFormat::geojson, path);
+      } else {
+        write_file_atomically(path, mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission));
+      }
     } catch (const OutputError& e) {
       throw OutputFailure(e.what());
     }
@@ -301,7 +309,9 @@ int AnalysisCommands::State::run_export_mission() {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw OutputFailure(out_dir + ": cannot create: " + ec.message());
-  const std::string ext = mission_format == "plan" ? ".plan" : ".waypoints";
+  const std::string ext = mission_format == "plan"  ? ".plan"
+                          : mission_format == "wpl" ? ".waypoints"
+                                                    : "." + mission_format;
   for (const auto& [n, label] : todo) one(n, (std::filesystem::path(out_dir) / (label + ext)).string());
   if (skipped) std::cerr << "sarbench: " << skipped << " trial(s) skipped (not ok, or not coverage trials)\n";
   return 0;

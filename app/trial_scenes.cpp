@@ -118,6 +118,7 @@ TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial) {
   p.no_fly = c.region->area.no_fly;
   out.origin = c.region->origin;
   out.algorithm = r.trial.algorithm;
+  out.profile = r.trial.profile;
   return out;
 }
 

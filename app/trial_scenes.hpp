@@ -26,6 +26,7 @@ struct TrialFlight {
   FlownPlan plan;
   std::optional<GeoPoint> origin;
   std::string algorithm;
+  VehicleProfile profile;  // the trial's, for planned arrival times
 };
 TrialFlight coverage_flight(const ResultsSet& set, std::uint64_t trial);
 

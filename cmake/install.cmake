@@ -14,7 +14,7 @@ include(CMakePackageConfigHelpers)
 set(SARBENCH_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sarbench)
 
 install(TARGETS sarbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS sarbench_gis LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sarbench_gis sarbench_gis_export LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sarbench_core EXPORT sarbenchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every core header: none of them includes FCL, OMPL or Boost (a test

@@ -53,6 +53,11 @@ add_test(NAME mission_files_schema
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_mission_files.py $<TARGET_FILE:sarbench>
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json
           ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
+# GeoJSON and KML exports of the same trials read back by ogrinfo and
+# geopandas: counts, types, the local frame within 1 cm, arrival times.
+add_test(NAME mission_gis_readers
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_gis_exports.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/kinematics/mission_timing.hpp"
+#include "core/kinematics/speed_profile.hpp"
+
 namespace sarbench {
 
 namespace {
@@ -98,6 +101,32 @@ std::vector<Vec3> mission_local_points(const Mission& mission, const GeoPoint& o
     // converted it at (z above the origin's tangent plane): exact inverse.
     const Vec3 at_height = frame.to_local(GeoPoint{it.lat_deg, it.lon_deg, origin.alt_m + rel});
     out.push_back(Vec3{at_height.x, at_height.y, rel});
+  }
+  return out;
+}
+
+std::vector<double> waypoint_arrival_times(const FlownPlan& plan, const VehicleProfile& profile) {
+  if (plan.waypoints.empty()) return {};
+  const double altitude = plan.waypoints.front().z;
+  std::vector<Vec3> flown = {{plan.home.x, plan.home.y, altitude}};
+  for (const Vec2& c : plan.outbound) flown.push_back({c.x, c.y, altitude});
+  flown.insert(flown.end(), plan.waypoints.begin(), plan.waypoints.end());
+  for (const Vec2& c : plan.inbound) flown.push_back({c.x, c.y, plan.waypoints.back().z});
+  const TraverseProfile timed = traverse_profile(flown, path_limits(profile, plan.speed_m_s));
+  // traverse_profile drops zero-length segments: a repeated point is
+  // reached when the one before it is.
+  std::vector<double> out;
+  out.reserve(flown.size() - 1);
+  double t = vertical_move_time(altitude, profile.takeoff_speed_m_s, profile.accel_up_m_s2, profile.jerk_m_s3);
+  std::size_t v = 0;
+  for (std::size_t k = 1; k < flown.size(); ++k) {
+    const Vec3& p = flown[k];
+    if (v + 1 < timed.vertices.size() && p.x == timed.vertices[v + 1].x && p.y == timed.vertices[v + 1].y &&
+        p.z == timed.vertices[v + 1].z) {
+      t += timed.segments[v].time_s;
+      ++v;
+    }
+    out.push_back(t);
   }
   return out;
 }

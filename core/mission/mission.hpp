@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/geo/local_frame.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
 #include "core/region/region.hpp"
 
 namespace sarbench {
@@ -75,5 +76,12 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin);
 // with a coordinate (frame 3: z = relative altitude; frame 0: z = alt - home
 // altitude), in order. Used by the round-trip tests and the importer.
 std::vector<Vec3> mission_local_points(const Mission& mission, const GeoPoint& origin);
+
+// Planned arrival time at each NAV_WAYPOINT of make_mission(plan), in
+// order (outbound corners, waypoints, inbound corners), in seconds since
+// takeoff on the ground: the takeoff, then the kinematic model flying them
+// at the plan's speed from above home (the inbound corners too: the
+// exported mission flies them before its RTL). The GIS exports carry them.
+std::vector<double> waypoint_arrival_times(const FlownPlan& plan, const VehicleProfile& profile);
 
 }  // namespace sarbench

@@ -17,6 +17,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/mission/mission_files.hpp"
+#include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/results_set.hpp"
 #include "core/coverage/transit.hpp"
@@ -413,4 +414,51 @@ TEST_CASE("export mission: bad input exits 2 and writes nothing", "[export]") {
   CHECK(!fs::exists(dir / "x.plan"));
   CHECK(export_cli(dir / "nothing_here", 0, "plan", dir / "x.plan") == 2);
   fs::remove_all(dir);
+}
+
+TEST_CASE("export mission geojson / kml: unwritable path exits 1 and leaves nothing, bad trial exits 2", "[export]") {
+  const fs::path dir = temp_dir("gis_bad");
+  const fs::path results = run_saved("thesis_coverage.json", dir);
+  for (const std::string format : {"geojson", "kml"}) {
+    INFO(format);
+    const fs::path out = dir / ("x." + format);
+    CHECK(export_cli(results, 99, format, out) == 2);
+    CHECK(export_cli(results, 0, format, dir / "no_such_dir" / ("x." + format)) == 1);
+    CHECK(!fs::exists(dir / "no_such_dir"));
+    CHECK(!fs::exists(out));
+    REQUIRE(export_cli(results, 0, format, out) == 0);
+    std::size_t left = 0;  // no temporary file beside the result
+    for (const auto& e : fs::directory_iterator(dir)) left += e.path().string().find(".tmp") != std::string::npos;
+    CHECK(left == 0);
+  }
+  fs::remove_all(results / "paths");
+  CHECK(export_cli(results, 0, "geojson", dir / "y.geojson") == 2);
+  CHECK(!fs::exists(dir / "y.geojson"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("waypoint_arrival_times: increasing, the last one the mission time when nothing follows", "[export]") {
+  FlownPlan p = square_plan();
+  const VehicleProfile profile = *find_profile(profile_names().front());
+  p.inbound.clear();
+  std::vector<double> t = waypoint_arrival_times(p, profile);
+  REQUIRE(t.size() == p.outbound.size() + p.waypoints.size());
+  const double takeoff =
+      vertical_move_time(p.altitude_m, profile.takeoff_speed_m_s, profile.accel_up_m_s2, profile.jerk_m_s3);
+  CHECK(t.front() > takeoff);
+  for (std::size_t i = 1; i < t.size(); ++i) CHECK(t[i] > t[i - 1]);
+  const MissionTiming m = time_mission(p.home, p.waypoints, p.speed_m_s, profile, HomeLegs{p.outbound, {}});
+  CHECK(t.back() == Approx(m.mission_time_s).epsilon(1e-9));
+  // A repeated waypoint is reached when the one before it is.
+  p.waypoints.insert(p.waypoints.begin() + 2, p.waypoints[1]);
+  t = waypoint_arrival_times(p, profile);
+  REQUIRE(t.size() == p.outbound.size() + p.waypoints.size());
+  CHECK(t[p.outbound.size() + 2] == t[p.outbound.size() + 1]);
+  // mission_gis pairs them with the NAV_WAYPOINTs, and refuses a mismatch.
+  const MissionGis g = mission_gis(make_mission(p, px4_sitl_default_home), px4_sitl_default_home, t);
+  REQUIRE(g.waypoints.size() == t.size());
+  CHECK(g.waypoints.back().arrival_s == t.back());
+  CHECK(g.path.size() == t.size() + 3);  // home, takeoff top, waypoints, home
+  t.pop_back();
+  CHECK_THROWS_AS(mission_gis(make_mission(p, px4_sitl_default_home), px4_sitl_default_home, t), std::invalid_argument);
 }

@@ -1,0 +1,101 @@
+#include "analysis/mission/mission_gis.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+
+#include "result_format/output_error.hpp"
+
+namespace sarbench {
+
+namespace {
+
+using WriteFn = int (*)(const MissionGis*, const char* driver, const char* path, std::string* error);
+
+// libsarbench_gis_export.so beside the executable (build tree) or in
+// ../lib (installed); SARBENCH_GIS_EXPORT_MODULE overrides.
+WriteFn gis_writer() {
+  static std::once_flag once;
+  static WriteFn fn = nullptr;
+  static std::string failure;
+  std::call_once(once, [] {
+    std::vector<std::string> candidates;
+    if (const char* env = std::getenv("SARBENCH_GIS_EXPORT_MODULE")) candidates.push_back(env);
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      candidates.push_back((exe.parent_path() / "libsarbench_gis_export.so").string());
+      candidates.push_back((exe.parent_path().parent_path() / "lib" / "libsarbench_gis_export.so").string());
+    }
+    candidates.push_back("libsarbench_gis_export.so");
+    for (const std::string& c : candidates) {
+      void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!h) {
+        failure = ::dlerror();
+        continue;
+      }
+      if (void* sym = ::dlsym(h, "sarbench_gis_write_mission")) {
+        fn = reinterpret_cast<WriteFn>(sym);
+        return;
+      }
+      failure = c + " has no sarbench_gis_write_mission";
+    }
+  });
+  if (!fn) throw OutputError("cannot load the GIS writer (libsarbench_gis_export.so): " + failure);
+  return fn;
+}
+
+}  // namespace
+
+MissionGis mission_gis(const Mission& mission, const GeoPoint& origin, const std::vector<double>& arrival_s) {
+  MissionGis g;
+  g.origin = origin;
+  g.area.push_back(mission.fence_inclusion);
+  g.area.insert(g.area.end(), mission.area_holes.begin(), mission.area_holes.end());
+  g.no_fly = mission.fence_exclusion;
+  const double home_alt = mission.home.alt_m;
+  g.path.push_back(mission.home);
+  g.path.push_back({mission.home.lat_deg, mission.home.lon_deg, home_alt + mission.altitude_m});
+  for (std::size_t i = 0; i < mission.items.size(); ++i) {
+    const MissionItem& it = mission.items[i];
+    if (it.command != mav::cmd_nav_waypoint) continue;
+    if (g.waypoints.size() >= arrival_s.size())
+      throw std::invalid_argument("fewer arrival times than waypoints");
+    const double alt = it.frame == mav::frame_global ? it.alt_m : home_alt + it.alt_m;
+    MissionGis::Waypoint w;
+    w.index = static_cast<int>(g.waypoints.size()) + 1;
+    w.item = static_cast<int>(i) + 1;
+    w.at = {it.lat_deg, it.lon_deg, alt};
+    w.arrival_s = arrival_s[g.waypoints.size()];
+    g.waypoints.push_back(w);
+    g.path.push_back(w.at);
+  }
+  if (g.waypoints.size() != arrival_s.size()) throw std::invalid_argument("more arrival times than waypoints");
+  g.path.push_back(mission.home);
+  return g;
+}
+
+void write_mission_gis(const MissionGis& gis, GisFormat format, const std::string& path) {
+  const WriteFn write = gis_writer();
+  // The drivers choose by extension (LIBKML makes a directory of a name
+  // without .kml): the temporary file keeps the format's.
+  const std::string tmp = path + (format == GisFormat::geojson ? ".tmp.geojson" : ".tmp.kml");
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  std::string error;
+  if (write(&gis, format == GisFormat::geojson ? "GeoJSON" : "KML", tmp.c_str(), &error) != 0) {
+    std::filesystem::remove(tmp, ec);
+    throw OutputError("cannot write " + path + ": " + error);
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  }
+}
+
+}  // namespace sarbench
