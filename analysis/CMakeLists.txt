@@ -20,7 +20,6 @@ add_library(sarbench_analysis STATIC
   compare/compare.cpp
   compare/compare_render.cpp
   export/ompl_benchmark_log.cpp
-  mission/mission_files.cpp
   mission/mission_gis.cpp
   svg/svg_document.cpp
   svg/axis_scale.cpp

@@ -11,7 +11,7 @@
 #include "analysis/columns.hpp"
 #include "analysis/compare/compare.hpp"
 #include "analysis/export/ompl_benchmark_log.hpp"
-#include "analysis/mission/mission_files.hpp"
+#include "core/mission/mission_files.hpp"
 #include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/report/report.hpp"
@@ -298,7 +298,8 @@ int AnalysisCommands::State::run_export_mission() {
   std::vector<std::pair<std::uint64_t, std::string>> todo;
   std::size_t skipped = 0;
   for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
-    if (set.cell(row, "kind") != "coverage" || set.cell(row, "status") != "ok") {
+    const std::string& kind = set.cell(row, "kind");
+    if ((kind != "coverage" && kind != "mission") || set.cell(row, "status") != "ok") {
       ++skipped;
       continue;
     }

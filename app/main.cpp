@@ -26,11 +26,16 @@
 
 namespace {
 
+void print_warnings(const sarbench::Scenario& s) {
+  for (const std::string& w : s.warnings) std::cerr << "sarbench: warning: " << w << "\n";
+}
+
 int cmd_validate(const std::vector<std::string>& files) {
   int rc = 0;
   for (const std::string& f : files) {
     try {
       const sarbench::Scenario s = sarbench::load_scenario(f);
+      print_warnings(s);
       const sarbench::TrialSpace space(s);
       if (space.size() > sarbench::kMaxTrialsWithoutForce)
         throw sarbench::InputError(f, "/experiments",
@@ -167,7 +172,9 @@ int main(int argc, char** argv) {
     }
     if (*validate) return cmd_validate(validate_files);
     if (*plan) {
-      sarbench::print_plan(sarbench::load_scenario(scenario_path, overrides), std::cout);
+      const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
+      print_warnings(s);
+      sarbench::print_plan(s, std::cout);
       return 0;
     }
     if (*merge) {
@@ -198,6 +205,7 @@ int main(int argc, char** argv) {
       }
       if (!shard_text.empty()) run_opts.shard = sarbench::parse_shard(shard_text);
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
+      print_warnings(s);
       const sarbench::RunStats stats = sarbench::run_scenario(s, run_opts, std::cout);
       if (stats.already_complete) {
         std::cerr << "sarbench: the run in " << std::filesystem::path(stats.results_csv).parent_path().string()

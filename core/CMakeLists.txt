@@ -14,6 +14,7 @@ add_library(sarbench_core SHARED
   region/search_area.cpp
   geo/local_frame.cpp
   mission/mission.cpp
+  mission/mission_files.cpp
   coverage/swaths.cpp
   coverage/route.cpp
   coverage/zone_contours.cpp
@@ -64,6 +65,9 @@ find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 target_include_directories(sarbench_core SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(sarbench_core PRIVATE ${GEOGRAPHICLIB_LIBRARY})
+# nlohmann-json (header-only) parses and writes QGroundControl .plan text
+# (mission/mission_files.cpp).
+target_link_libraries(sarbench_core PRIVATE nlohmann_json::nlohmann_json)
 
 # Reach planning (worlds, FCL, planners, OMPL adapters) lives in its own
 # file so that the coverage part builds without the heavy dependencies.

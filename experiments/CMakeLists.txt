@@ -11,6 +11,7 @@ add_library(sarbench_experiments STATIC
   kinds/coverage_kind.cpp
   kinds/target_spec.cpp
   kinds/reach_kind.cpp
+  kinds/mission_kind.cpp
   sweep/trial_space.cpp
   runner/run_trial.cpp
   runner/runner.cpp

@@ -89,9 +89,11 @@ std::vector<double> candidate_angles(const SearchArea& area) {
 
 class CoverageSpec final : public KindSpec {
  public:
-  CoverageSpec(const JsonReader& e, const KindContext& context);
+  // `routes`: the fixed routes (imported missions) each region flies too.
+  CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind = coverage_kind(),
+               const RoutesForRegion* routes = nullptr);
 
-  const ExperimentKind& kind() const override { return coverage_kind(); }
+  const ExperimentKind& kind() const override { return *kind_; }
   std::vector<SweepAxisInfo> axes() const override { return axis_infos(axes_); }
 
   void decode(const std::vector<std::uint64_t>& digits, Trial& t) const override {
@@ -113,13 +115,14 @@ class CoverageSpec final : public KindSpec {
     else if (recipe->sweep_angle.degrees) h = hash_combine(h, std::bit_cast<std::uint64_t>(*recipe->sweep_angle.degrees));
     // A plugin's pattern: its plugin's name and version too (built-ins add
     // nothing, so their seeds are unchanged).
-    if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
+    if (recipe->pattern && !recipe->pattern->plugin.empty())
+      h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
     // The plan key leaves out the speed and vehicle digits unless the plan
     // reads them: a flight-time budget, or "best" by flight time.
     const bool timed_plan = (recipe->budget && recipe->budget->flight_time_s) ||
                             (recipe->sweep_angle.best && objective_ == Objective::flight_time &&
-                             recipe->pattern->directional && !recipe->pattern->needs_prior);
+                             recipe->pattern && recipe->pattern->directional && !recipe->pattern->needs_prior);
     std::uint64_t plan_key = 0, config_key = 0;
     for (std::size_t i = 0; i < axes_.size(); ++i) {
       const std::uint64_t size = axes_[i].info.size;
@@ -161,18 +164,19 @@ class CoverageSpec final : public KindSpec {
     auto out = std::make_shared<Planned>();
     out->config_key = r.config_key;
     const auto start = std::chrono::steady_clock::now();
-    const auto pattern = r.pattern->make(r.pattern_params);
+    const auto pattern = r.route ? nullptr : r.pattern->make(r.pattern_params);
     CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
     if (r.target) request.prior = r.target->grid.get();
     request.home = r.region->home;
     if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
     std::vector<Vec3> path;
-    if (!r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
+    // A route (an imported mission) is flown as given, in no direction.
+    if (r.route || !r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
     // "best" picks a direction by time, turns or length; a prior-aware
     // pattern picks its own by the prior (it tries several directions).
-    if (r.sweep_angle.best && r.pattern->needs_prior) request.direction_deg.reset();
-    if (r.sweep_angle.best && r.pattern->directional && !r.pattern->needs_prior) {
+    if (r.sweep_angle.best && r.pattern && r.pattern->needs_prior) request.direction_deg.reset();
+    if (r.sweep_angle.best && r.pattern && r.pattern->directional && !r.pattern->needs_prior) {
       // Every candidate direction, the best by the objective (first on ties).
       double best = 0.0;
       bool found = false;
@@ -198,7 +202,7 @@ class CoverageSpec final : public KindSpec {
       }
       if (!found) throw std::invalid_argument(last_error);
     } else {
-      path = pattern->plan(request);
+      path = r.route ? r.route->waypoints : pattern->plan(request);
       timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
                             home_legs(r.region->home, path, r.region->area.keep_out));
       out->angle = request.direction_deg;
@@ -338,6 +342,7 @@ class CoverageSpec final : public KindSpec {
   }
 
  private:
+  const ExperimentKind* kind_;
   std::uint64_t scenario_seed_;
   std::string experiment_;
   VehicleSpec vehicle_;
@@ -348,6 +353,10 @@ class CoverageSpec final : public KindSpec {
   enum class Objective { flight_time, turns, path_length } objective_ = Objective::flight_time;
   std::optional<Vec2> datum_;
   std::vector<AlgorithmSpec> patterns_;
+  // Per region: its fixed routes, and the region as each route sees it
+  // (the route's home; the area, origin and target are the region's).
+  std::vector<std::vector<std::shared_ptr<const FixedRoute>>> routes_;
+  std::vector<std::vector<std::shared_ptr<const CoverageRegion>>> route_regions_;
   std::vector<Axis<CoverageRecipe>> axes_;
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
@@ -357,8 +366,9 @@ class CoverageSpec final : public KindSpec {
   SharedPlans<Planned> plans_;
 };
 
-CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
-    : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
+CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
+                           const RoutesForRegion* routes)
+    : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
   double margin = 0.0;
   if (auto m = e.find("no_fly_margin_m")) {
     margin = m->as_number();
@@ -375,6 +385,18 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
       regions_.push_back(std::move(region));
     }
     if (!names.insert(regions_.back()->name).second) r.at("name").fail("duplicate region name \"" + regions_.back()->name + "\"");
+  }
+  if (routes) {
+    for (const auto& region : regions_) {
+      routes_.push_back((*routes)(*region));
+      route_regions_.emplace_back();
+      for (const auto& route : routes_.back()) {
+        auto seen = std::make_shared<CoverageRegion>(*region);
+        seen->home = route->home;
+        seen->home_label = "mission";
+        route_regions_.back().push_back(std::move(seen));
+      }
+    }
   }
   double min_short_side = 1e300;
   for (const auto& r : regions_) min_short_side = std::min({min_short_side, r->length_m, r->breadth_m});
@@ -445,12 +467,23 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
       region_targets_.push_back(std::move(rt));
     }
   }
-  altitude_m_ = e.at("altitude_m").as_positive_list();
-  speed_m_s_ = e.at("speed_m_s").as_positive_list();
-  const JsonReader pats = e.at("patterns");
-  if (!pats.value().is_string() && !pats.value().is_array()) pats.fail("expected an array of pattern names, got " + pats.type_name());
-  const std::size_t np = pats.value().is_array() ? pats.array_size() : 1;
-  if (np == 0) pats.fail("expected at least one pattern");
+  // With routes, patterns are optional; their altitude and speed come with
+  // them, one value each (a route flies its own, so a list would repeat it).
+  const bool with_patterns = !routes || e.has("patterns");
+  if (routes) {
+    for (const char* key : {"altitude_m", "speed_m_s", "sweep_angle_deg"})
+      if (auto v = e.find(key); v && v->value().is_array() && v->array_size() != 1)
+        v->fail("a mission experiment takes one value (its missions fly their own)");
+    if (with_patterns)
+      for (const char* key : {"altitude_m", "speed_m_s"})
+        if (!e.has(key)) e.fail(std::string("missing required key \"") + key + "\" (the patterns need it)");
+  }
+  altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
+  speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
+  const JsonReader pats = with_patterns ? e.at("patterns") : e;
+  if (with_patterns && !pats.value().is_string() && !pats.value().is_array()) pats.fail("expected an array of pattern names, got " + pats.type_name());
+  const std::size_t np = !with_patterns ? 0 : pats.value().is_array() ? pats.array_size() : 1;
+  if (with_patterns && np == 0) pats.fail("expected at least one pattern");
   for (std::size_t i = 0; i < np; ++i) {
     const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
     patterns_.push_back(read_pattern(item));
@@ -484,10 +517,24 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   std::uint64_t flight_trials = 1;
   for (std::size_t i = speed_axis_; i < patterns_axis_; ++i) flight_trials *= axes_[i].info.size;
   plans_repeat_ = flight_trials > 1;
+  const std::uint64_t n_patterns = patterns_.empty() ? 0 : configurations(patterns_);
+  const std::uint64_t n_routes = routes_.empty() ? 0 : routes_.front().size();
   // Between two trials of one plan lie the other pattern configurations
   // (and the seeds): room for a few rounds of them.
-  plans_.set_capacity(std::clamp<std::size_t>(4 * configurations(patterns_), 16, 1024));
-  axes_.push_back({{"patterns", configurations(patterns_), true}, [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+  plans_.set_capacity(std::clamp<std::size_t>(4 * (n_patterns + n_routes), 16, 1024));
+  axes_.push_back({{routes ? "patterns + missions" : "patterns", n_patterns + n_routes, true},
+                   [this, n_patterns](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                     if (i >= n_patterns) {
+                       // A route of the region the region axis chose: flown at its own height and speed.
+                       std::size_t k = 0;
+                       while (regions_[k] != r.region) ++k;
+                       r.route = routes_[k][i - n_patterns];
+                       r.region = route_regions_[k][i - n_patterns];
+                       r.altitude_m = r.route->waypoints.front().z;
+                       r.speed_m_s = r.route->speed_m_s;
+                       t.algorithm = r.route->name;
+                       return;
+                     }
                      const AlgorithmConfig c = configuration(patterns_, i);
                      r.pattern = find_pattern(c.algorithm->name);
                      r.pattern_params = with_defaults(r.pattern->params, c.params);
@@ -495,6 +542,15 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
                      t.add_label(c.label);
                    }});
 }
+
+}  // namespace
+
+std::shared_ptr<const KindSpec> parse_coverage_with_routes(const JsonReader& e, const KindContext& context,
+                                                           const ExperimentKind& kind, const RoutesForRegion& routes) {
+  return std::make_shared<const CoverageSpec>(e, context, kind, &routes);
+}
+
+namespace {
 
 class CoverageKind final : public ExperimentKind {
  public:

@@ -2,6 +2,7 @@
 // Coverage experiments: regions x sweep widths x altitudes x speeds x
 // vehicle x pattern configurations x seeds. A trial generates its pattern,
 // times it with the kinematic model and measures the swept coverage.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,15 @@ struct SweepAngle {
   bool best = false;
 };
 
+// A route flown as given in place of a planned pattern: an imported
+// mission (experiments/kinds/mission_kind.cpp) in one region's local frame.
+struct FixedRoute {
+  std::string name;             // the trial's algorithm: the mission's file name
+  Vec2 home;                    // where it takes off and returns to (the mission's home)
+  std::vector<Vec3> waypoints;  // navigation points, z above home
+  double speed_m_s = 0.0;       // the speed it flies at
+};
+
 struct CoverageRecipe final : TrialRecipe {
   std::shared_ptr<const CoverageRegion> region;
   SweepAngle sweep_angle;
@@ -42,8 +52,9 @@ struct CoverageRecipe final : TrialRecipe {
   double sweep_width_m = 0.0;
   double altitude_m = 0.0;
   double speed_m_s = 0.0;
-  const PatternEntry* pattern = nullptr;
+  const PatternEntry* pattern = nullptr;  // null when `route` is flown
   ParamValues pattern_params;  // complete, validated when the scenario was read
+  std::shared_ptr<const FixedRoute> route;  // an imported mission (its region's home is the mission's)
   std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
   const Budget* budget = nullptr;              // the experiment's budget, or none
   // Which trials fly the same plan: equal plan keys share the waypoints and
@@ -51,5 +62,17 @@ struct CoverageRecipe final : TrialRecipe {
   std::uint64_t plan_key = 0;
   std::uint64_t config_key = 0;
 };
+
+// The routes an experiment flies in a region beside its patterns (the
+// mission kind's imported missions in that region's local frame); fails
+// through the reader.
+using RoutesForRegion = std::function<std::vector<std::shared_ptr<const FixedRoute>>(const CoverageRegion&)>;
+
+// A coverage experiment whose trials also fly fixed routes: `patterns`,
+// `altitude_m` and `speed_m_s` become optional (required together), one
+// value each, and every route of a region is one more value of the
+// patterns axis. The spec reports `kind` as its kind.
+std::shared_ptr<const KindSpec> parse_coverage_with_routes(const JsonReader& e, const KindContext& context,
+                                                           const ExperimentKind& kind, const RoutesForRegion& routes);
 
 }  // namespace sarbench

@@ -103,6 +103,7 @@ struct KindContext {
   std::string experiment;  // name
   const VehicleSpec* vehicle = nullptr;
   GeoContext* geo = nullptr;  // the scenario file, its geodetic origin (experiments/areas)
+  std::vector<std::string>* warnings = nullptr;  // one line each, printed by the CLI (Scenario::warnings)
 };
 
 class ExperimentKind {
@@ -124,5 +125,6 @@ std::vector<std::string> experiment_kind_names();
 // The kinds each kind file defines.
 const ExperimentKind& coverage_kind();
 const ExperimentKind& reach_kind();
+const ExperimentKind& mission_kind();
 
 }  // namespace sarbench

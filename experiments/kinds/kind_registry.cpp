@@ -5,7 +5,7 @@
 namespace sarbench {
 
 const std::vector<const ExperimentKind*>& experiment_kinds() {
-  static const std::vector<const ExperimentKind*> kinds = {&coverage_kind(), &reach_kind()};
+  static const std::vector<const ExperimentKind*> kinds = {&coverage_kind(), &reach_kind(), &mission_kind()};
   return kinds;
 }
 

@@ -234,7 +234,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
       x.seeds = static_cast<std::uint64_t>(k);
     }
     x.vehicle = e.has("vehicle") ? read_vehicle(e.at("vehicle")) : vehicle;
-    x.spec = x.kind->parse(e, KindContext{s.seed, x.name, &x.vehicle, &geo});
+    x.spec = x.kind->parse(e, KindContext{s.seed, x.name, &x.vehicle, &geo, &s.warnings});
     if (auto ref = e.find("reference")) x.references = read_references(*ref);
     s.experiments.push_back(std::move(x));
   }

@@ -76,6 +76,7 @@ struct Scenario {
   std::vector<std::pair<std::string, GeoPoint>> area_origins;  // region name -> the origin of its local frame
   std::vector<std::string> plugins;  // "plugins" paths, resolved against the scenario's folder (loaded when parsed)
   std::vector<ExperimentSpec> experiments;
+  std::vector<std::string> warnings;  // from parsing (e.g. mission items skipped); the CLI prints them
 };
 
 // Parses and validates; throws InputError naming the file and JSON pointer.

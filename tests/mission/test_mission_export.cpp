@@ -16,7 +16,7 @@
 #include <unistd.h>
 
 #include "analysis/analysis_error.hpp"
-#include "analysis/mission/mission_files.hpp"
+#include "core/mission/mission_files.hpp"
 #include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/results_set.hpp"

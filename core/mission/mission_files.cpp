@@ -1,12 +1,11 @@
-#include "analysis/mission/mission_files.hpp"
+#include "core/mission/mission_files.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
-
-#include "analysis/analysis_error.hpp"
 
 namespace sarbench {
 
@@ -31,7 +30,7 @@ std::string number_text(double v) {
 }
 
 [[noreturn]] void bad(const std::string& name, const std::string& where, const std::string& what) {
-  throw AnalysisInputError(name + ": " + where + (where.empty() ? "" : ": ") + what);
+  throw std::invalid_argument(name + ": " + where + (where.empty() ? "" : ": ") + what);
 }
 
 double item_number(const json& v, const std::string& name, const std::string& where, const char* field,

@@ -1,7 +1,8 @@
 #pragma once
 // Mission files (issue 12): QGroundControl .plan (JSON) and MAVLink
-// "QGC WPL 110" text, written from and read into core's Mission. Text in,
-// text out; the CLI writes the files.
+// "QGC WPL 110" text, written from and read into a Mission. Text in, text
+// out (no file I/O): the CLI writes exports, the mission experiment kind
+// reads imports.
 #include <string>
 
 #include "core/mission/mission.hpp"
@@ -22,7 +23,7 @@ std::string wpl_text(const Mission& mission);
 // and the SimpleItems survey / corridor-scan ComplexItems store in
 // TransectStyleComplexItem.Items), its geoFence version 2 polygons, the
 // home; a WPL 110 file's rows. Frames 0, 2 and 3 only. Every command is kept
-// (the caller picks the navigation ones). Throw AnalysisInputError with
+// (the caller picks the navigation ones). Throw std::invalid_argument with
 // `name` and the item index or line number on malformed input.
 Mission read_qgc_plan(const std::string& text, const std::string& name);
 Mission read_wpl(const std::string& text, const std::string& name);
