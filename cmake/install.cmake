@@ -37,6 +37,9 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/sarbenchConfig.cmake ${CMAKE_BINARY_DIR}
 # Everything under scenarios/: the scenarios, schema.json, and any data
 # files (maps and their licences) they reference by relative path.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/scenarios)
+# QGroundControl's test missions (with their licence note), which
+# scenarios/qgc_missions.json reads as ../tests/data/qgc/.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/tests/data/qgc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/tests/data/qgc)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/examples
   PATTERN "build*" EXCLUDE)
 configure_file(${CMAKE_SOURCE_DIR}/app/sarbench.1.in ${CMAKE_BINARY_DIR}/sarbench.1 @ONLY)

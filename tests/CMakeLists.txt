@@ -20,8 +20,12 @@ add_executable(sarbench_tests
   search/test_search.cpp
   mission/test_mission_export.cpp
   mission/test_mission_kind.cpp
+  mission/test_qgc_missions.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
+# GeographicLib's geodesics check imported missions' path lengths independently.
+target_include_directories(sarbench_tests SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(sarbench_tests PRIVATE ${GEOGRAPHICLIB_LIBRARY})
 target_compile_definitions(sarbench_tests PRIVATE
   SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SARBENCH_BINARY="$<TARGET_FILE:sarbench>")
