@@ -392,8 +392,10 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       route_regions_.emplace_back();
       for (const auto& route : routes_.back()) {
         auto seen = std::make_shared<CoverageRegion>(*region);
+        // Labelled apart only when it takes off elsewhere (a report then
+        // groups by home); the same home keeps missions beside the patterns.
+        if (std::hypot(route->home.x - region->home.x, route->home.y - region->home.y) > 0.5) seen->home_label = "mission";
         seen->home = route->home;
-        seen->home_label = "mission";
         route_regions_.back().push_back(std::move(seen));
       }
     }

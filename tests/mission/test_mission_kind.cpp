@@ -155,7 +155,7 @@ TEST_CASE("mission kind: warnings for skipped items, search metrics with a targe
   const ResultsSet set = load_results((dir / "r").string());
   REQUIRE(set.table.rows.size() == 1);
   CHECK(set.cell(0, "algorithm") == "survey.waypoints");
-  CHECK(set.cell(0, "home") == "mission");
+  CHECK(set.cell(0, "home") == "A");  // the mission's home is the region's corner A (PX4 SITL home)
   CHECK(*set.number(0, "speed_m_s") == 8.0);  // no DO_CHANGE_SPEED: the experiment's
   CHECK(*set.number(0, "waypoints") == 4.0);
   const double pos = *set.number(0, "pos");
