@@ -35,7 +35,7 @@ fiona.drvsupport.supported_drivers["LIBKML"] = "r"  # fiona reads KML through GD
 CM = 0.01
 TO_ECEF = pyproj.Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True)
 problems = []
-worst = {"points": 0.0}  # largest waypoint / path distance seen back in the local frame
+largest = {"points": 0.0}  # largest waypoint / path distance seen back in the local frame
 
 
 def fail(where, what):
@@ -77,7 +77,7 @@ def run_of(got, want):
             best, at = worst, k
     if best == math.inf:
         return math.inf, -1
-    worst["points"] = max(worst["points"], best)
+    largest["points"] = max(largest["points"], best)
     return best, at
 
 
@@ -231,7 +231,7 @@ def main():
                             out / "kml" / f"{row['trial']}.kml", saved)
                 checked += 1
     print(f"{checked} trials: GeoJSON and KML read back by ogrinfo and geopandas, largest waypoint error "
-          f"{worst['points'] * 1000:.3f} mm, {len(problems)} problems")
+          f"{largest['points'] * 1000:.4f} mm, {len(problems)} problems")
     return 0 if checked > 0 and not problems else 1
 
 
