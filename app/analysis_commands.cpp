@@ -268,7 +268,7 @@ int AnalysisCommands::State::run_export_mission() {
       origin = *flight.origin;
     else if (!warned) {
       std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default "
-                   "home (47.397742 N, 8.545594 E, 488 m AMSL)\n";
+                   "home (47.397742 N, 8.545594 E, 488 m AMSL; the manifest's mission_origin)\n";
       warned = true;
     }
     Mission mission;

@@ -6,6 +6,7 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 
+#include "core/mission/mission.hpp"
 #include "experiments/plugins/plugin_loader.hpp"
 #include "result_format/columns.hpp"
 
@@ -62,6 +63,9 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   if (scenario.origin)
     m["origin"] = {{"lat_deg", scenario.origin->lat_deg}, {"lon_deg", scenario.origin->lon_deg},
                    {"alt_m", scenario.origin->alt_m}, {"source", scenario.origin_source}};
+  else  // plain local metres: mission files (export mission, the mission kind) place the frame at PX4 SITL's home
+    m["mission_origin"] = {{"lat_deg", px4_sitl_default_home.lat_deg}, {"lon_deg", px4_sitl_default_home.lon_deg},
+                           {"alt_m", px4_sitl_default_home.alt_m}, {"source", "PX4 SITL default home"}};
   if (!scenario.area_origins.empty()) {
     // The local frame of each geographic region (ENU about this point).
     nlohmann::ordered_json origins = nlohmann::ordered_json::object();

@@ -419,6 +419,13 @@ TEST_CASE("export mission: bad input exits 2 and writes nothing", "[export]") {
 TEST_CASE("export mission geojson / kml: unwritable path exits 1 and leaves nothing, bad trial exits 2", "[export]") {
   const fs::path dir = temp_dir("gis_bad");
   const fs::path results = run_saved("thesis_coverage.json", dir);
+  {
+    // A scenario in local metres: the manifest states the frame mission files use.
+    const ResultsSet set = load_results(results.string());
+    REQUIRE(set.manifest);
+    CHECK((*set.manifest)["mission_origin"]["source"] == "PX4 SITL default home");
+    CHECK((*set.manifest)["mission_origin"]["lat_deg"].get<double>() == px4_sitl_default_home.lat_deg);
+  }
   for (const std::string format : {"geojson", "kml"}) {
     INFO(format);
     const fs::path out = dir / ("x." + format);
