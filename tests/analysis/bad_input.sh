@@ -57,4 +57,20 @@ expect_bad "plot: no paths saved" "--save-paths" plot coverage "$tmp/nopaths" --
 expect_bad "plot: width out of range" "--width" plot coverage "$good" --trial 0 --out "$tmp/out.any" --width 10
 expect_bad "plot: reach on coverage" "sarbench plot coverage" plot reach "$good" --trial 0 --out "$tmp/out.any"
 expect_bad "plot: box unknown metric" 'unknown column "speed"' plot box "$good" --metric speed --out "$tmp/out.any"
+for fmt in plan wpl geojson kml; do
+  expect_bad "export mission $fmt: unknown trial" "no trial 99" export mission "$good" --trial 99 --format "$fmt" --out "$tmp/out.any"
+  expect_bad "export mission $fmt: no paths saved" "--save-paths" export mission "$tmp/nopaths" --trial 0 --format "$fmt" --out "$tmp/out.any"
+done
+expect_bad "export mission: unknown format" "--format" export mission "$good" --trial 0 --format shp --out "$tmp/out.any"
+# An unwritable path: exit 1, one line, nothing left behind.
+for fmt in plan geojson kml; do
+  "$sarbench" export mission "$good" --trial 0 --format "$fmt" --out "$tmp/no_dir/x.$fmt" >"$tmp/stdout" 2>"$tmp/stderr"
+  rc=$?
+  if [ $rc -ne 1 ] || [ -e "$tmp/no_dir" ] || ! grep -q '^sarbench: error: ' "$tmp/stderr"; then
+    echo "FAIL: export mission $fmt to an unwritable path: exit $rc: $(cat "$tmp/stderr")"
+    fail=1
+  else
+    echo "ok: export mission $fmt unwritable: $(grep error "$tmp/stderr")"
+  fi
+done
 exit $fail
