@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/columns.hpp"
 #include "analysis/compare/compare.hpp"
 #include "analysis/export/ompl_benchmark_log.hpp"
-#include "analysis/mission/mission_files.hpp"
+#include "core/mission/mission_files.hpp"
+#include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/report/report.hpp"
 #include "app/trial_scenes.hpp"
@@ -138,10 +140,13 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.export_mission->add_option("--trial", s.trial, "Trial index")->each([&s](const std::string&) {
     s.trial_given = true;
   });
-  s.export_mission->add_flag("--all", s.all, "Every ok coverage trial, as DIR/<trial>.plan or .waypoints");
-  s.export_mission->add_option("--format", s.mission_format, "plan (QGroundControl) or wpl (QGC WPL 110)")
+  s.export_mission->add_flag("--all", s.all,
+                             "Every ok coverage trial, as DIR/<trial>.plan, .waypoints, .geojson or .kml");
+  s.export_mission
+      ->add_option("--format", s.mission_format,
+                   "plan (QGroundControl), wpl (QGC WPL 110), geojson (RFC 7946) or kml (Google Earth)")
       ->required()
-      ->check(CLI::IsMember({"plan", "wpl"}));
+      ->check(CLI::IsMember({"plan", "wpl", "geojson", "kml"}));
   s.export_mission->add_option("--out", s.output, "Output FILE (with --trial)");
   s.export_mission->add_option("--out-dir", s.out_dir, "Output directory (with --all)");
 
@@ -261,21 +266,27 @@ int AnalysisCommands::State::run_export_mission() {
     const std::vector<TrialFlight> flights = coverage_flights(set, n);
     // A fleet: one file per vehicle, <name>-v<k>.<ext>; all made before
     // any is written.
-    std::vector<std::pair<std::string, std::string>> files;
-    std::vector<std::size_t> items;
+    struct Output {
+      std::string path;
+      std::size_t items = 0;
+      std::string text;               // .plan or WPL
+      std::optional<MissionGis> gis;  // GeoJSON or KML
+    };
+    std::vector<Output> outputs;
     for (std::size_t k = 0; k < flights.size(); ++k) {
       const TrialFlight& flight = flights[k];
-      std::string path = file;
+      Output out;
+      out.path = file;
       if (flights.size() > 1) {
         const std::filesystem::path f(file);
-        path = (f.parent_path() / (f.stem().string() + "-v" + std::to_string(k + 1) + f.extension().string())).string();
+        out.path = (f.parent_path() / (f.stem().string() + "-v" + std::to_string(k + 1) + f.extension().string())).string();
       }
       GeoPoint origin = px4_sitl_default_home;
       if (flight.origin)
         origin = *flight.origin;
       else if (!warned) {
         std::cerr << "sarbench: warning: the scenario has no geodetic origin; the mission uses PX4 SITL's default "
-                     "home (47.397742 N, 8.545594 E, 488 m AMSL)\n";
+                     "home (47.397742 N, 8.545594 E, 488 m AMSL; the manifest's mission_origin)\n";
         warned = true;
       }
       Mission mission;
@@ -284,17 +295,25 @@ int AnalysisCommands::State::run_export_mission() {
       } catch (const std::invalid_argument& e) {
         throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
       }
-      files.emplace_back(path, mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission));
-      items.push_back(mission.items.size());
+      out.items = mission.items.size();
+      if (mission_format == "geojson" || mission_format == "kml")
+        out.gis = mission_gis(mission, origin, waypoint_arrival_times(flight.plan, flight.profile));
+      else
+        out.text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
+      outputs.push_back(std::move(out));
     }
-    for (std::size_t k = 0; k < files.size(); ++k) {
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      const Output& out = outputs[k];
       try {
-        write_file_atomically(files[k].first, files[k].second);
+        if (out.gis)
+          write_mission_gis(*out.gis, mission_format == "kml" ? GisFormat::kml : GisFormat::geojson, out.path);
+        else
+          write_file_atomically(out.path, out.text);
       } catch (const OutputError& e) {
         throw OutputFailure(e.what());
       }
-      std::cerr << "sarbench: trial " << n << " (" << flights[k].algorithm << "): " << items[k]
-                << " mission items written to " << files[k].first << "\n";
+      std::cerr << "sarbench: trial " << n << " (" << flights[k].algorithm << "): " << out.items
+                << " mission items written to " << out.path << "\n";
     }
   };
   if (one_trial) {
@@ -305,7 +324,8 @@ int AnalysisCommands::State::run_export_mission() {
   std::vector<std::pair<std::uint64_t, std::string>> todo;
   std::size_t skipped = 0;
   for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
-    if (set.cell(row, "kind") != "coverage" || set.cell(row, "status") != "ok") {
+    const std::string& kind = set.cell(row, "kind");
+    if ((kind != "coverage" && kind != "mission") || set.cell(row, "status") != "ok") {
       ++skipped;
       continue;
     }
@@ -316,7 +336,9 @@ int AnalysisCommands::State::run_export_mission() {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw OutputFailure(out_dir + ": cannot create: " + ec.message());
-  const std::string ext = mission_format == "plan" ? ".plan" : ".waypoints";
+  const std::string ext = mission_format == "plan"  ? ".plan"
+                          : mission_format == "wpl" ? ".waypoints"
+                                                    : "." + mission_format;
   for (const auto& [n, label] : todo) one(n, (std::filesystem::path(out_dir) / (label + ext)).string());
   if (skipped) std::cerr << "sarbench: " << skipped << " trial(s) skipped (not ok, or not coverage trials)\n";
   return 0;

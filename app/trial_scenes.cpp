@@ -120,6 +120,7 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     p.no_fly = c.region->area.no_fly;
     out.origin = c.region->origin;
     out.algorithm = r.trial.algorithm;
+    out.profile = r.trial.profile;
     flights.push_back(std::move(out));
   }
   return flights;

@@ -27,6 +27,7 @@ struct TrialFlight {
   FlownPlan plan;
   std::optional<GeoPoint> origin;
   std::string algorithm;
+  VehicleProfile profile;  // the trial's, for planned arrival times
 };
 // One per vehicle (a fleet's saved paths/<trial>-v<k>.csv, in order).
 std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t trial);

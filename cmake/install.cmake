@@ -14,7 +14,7 @@ include(CMakePackageConfigHelpers)
 set(SARBENCH_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sarbench)
 
 install(TARGETS sarbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS sarbench_gis LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS sarbench_gis sarbench_gis_export LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sarbench_core EXPORT sarbenchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every core header: none of them includes FCL, OMPL or Boost (a test
@@ -37,6 +37,9 @@ install(FILES ${CMAKE_BINARY_DIR}/cmake/sarbenchConfig.cmake ${CMAKE_BINARY_DIR}
 # Everything under scenarios/: the scenarios, schema.json, and any data
 # files (maps and their licences) they reference by relative path.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/scenarios)
+# QGroundControl's test missions (with their licence note), which
+# scenarios/qgc_missions.json reads as ../tests/data/qgc/.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/tests/data/qgc/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/tests/data/qgc)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sarbench/examples
   PATTERN "build*" EXCLUDE)
 configure_file(${CMAKE_SOURCE_DIR}/app/sarbench.1.in ${CMAKE_BINARY_DIR}/sarbench.1 @ONLY)

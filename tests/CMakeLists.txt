@@ -20,8 +20,13 @@ add_executable(sarbench_tests
   search/test_search.cpp
   mission/test_mission_export.cpp
   fleet/test_fleet.cpp
+  mission/test_mission_kind.cpp
+  mission/test_qgc_missions.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
+# GeographicLib's geodesics check imported missions' path lengths independently.
+target_include_directories(sarbench_tests SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
+target_link_libraries(sarbench_tests PRIVATE ${GEOGRAPHICLIB_LIBRARY})
 target_compile_definitions(sarbench_tests PRIVATE
   SARBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SARBENCH_BINARY="$<TARGET_FILE:sarbench>")
@@ -56,6 +61,11 @@ add_test(NAME sarenv_equivalence
 add_test(NAME mission_files_schema
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_mission_files.py $<TARGET_FILE:sarbench>
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json
+          ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
+# GeoJSON and KML exports of the same trials read back by ogrinfo and
+# geopandas: counts, types, the local frame within 1 cm, arrival times.
+add_test(NAME mission_gis_readers
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_gis_exports.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
 
