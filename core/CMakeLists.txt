@@ -32,6 +32,9 @@ add_library(sarbench_core SHARED
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
   kinematics/mission_timing.cpp
+  energy/power_model.cpp
+  energy/flight_energy.cpp
+  energy/sorties.cpp
   search/probability_grid.cpp
   search/timed_path.cpp
   search/detection.cpp

@@ -19,6 +19,7 @@ add_executable(sarbench_tests
   test_plugins.cpp
   search/test_search.cpp
   mission/test_mission_export.cpp
+  energy/test_energy.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 target_compile_definitions(sarbench_tests PRIVATE

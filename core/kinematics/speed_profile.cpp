@@ -252,9 +252,10 @@ void trim(std::vector<T>& buffer) {
   if (buffer.capacity() > kKeepCapacity) std::vector<T>().swap(buffer);
 }
 
-// The time along `path`; v receives the speed at each distinct vertex.
-double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
-             std::vector<double>& v, std::vector<Segment>& seg) {
+// The speeds along `path`: seg receives its segments, v the speed at each
+// distinct vertex; returns the number of distinct vertices.
+std::size_t solve_speeds(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
+                         std::vector<double>& v, std::vector<Segment>& seg) {
   seg.clear();
   // Zero-length segments are dropped: a vertex joins two real segments.
   std::size_t distinct = 0;
@@ -270,7 +271,7 @@ double solve(std::span<const Vec3> path, const PathLimits& limits, double v_star
   }
   if (distinct < 2) {
     v.assign(distinct, 0.0);
-    return 0.0;
+    return distinct;
   }
   const std::size_t n = distinct;
   v.resize(n);
@@ -286,6 +287,13 @@ double solve(std::span<const Vec3> path, const PathLimits& limits, double v_star
     const Segment& s = seg[i];
     v[i] = std::min(v[i], reachable_speed(v[i + 1], s.length, s.cap, s.accel, limits.jerk));
   }
+  return n;
+}
+
+// The time along `path`; v receives the speed at each distinct vertex.
+double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
+             std::vector<double>& v, std::vector<Segment>& seg) {
+  const std::size_t n = solve_speeds(path, limits, v_start, v_end, v, seg);
   double time = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i)
     time += segment_time(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk);
@@ -380,6 +388,23 @@ TraverseProfile traverse_profile(std::span<const Vec3> path, const PathLimits& l
       break;
     }
   return out;
+}
+
+double traverse_time(std::span<const Vec3> path, const PathLimits& limits, SegmentVisitor& visitor, double v_start,
+                     double v_end) {
+  Scratch& s = scratch();
+  const std::size_t n = solve_speeds(path, limits, v_start, v_end, s.v, s.seg);
+  double time = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Segment& g = s.seg[i];
+    const FlownSegment flown{segment_timing(g.length, s.v[i], s.v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
+                             limits.jerk};
+    time += flown.timing.time_s;
+    visitor.visit(flown);
+  }
+  trim(s.seg);
+  trim(s.v);
+  return time;
 }
 
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits) {

@@ -75,6 +75,29 @@ struct TraverseProfile {
   std::vector<Vec3> vertices;
   std::vector<SegmentTiming> segments;  // vertices.size() - 1 of them
 };
+// The profile of one segment: what traverse_profile stores for it.
+SegmentTiming segment_timing(double length, double v_in, double v_out, double cap, double accel, double jerk);
+
+// One segment as traverse flies it, handed to a visitor in path order (to
+// integrate along the trajectory without storing it).
+struct FlownSegment {
+  SegmentTiming timing;
+  Vec3 dir;            // unit direction
+  double accel = 0.0;  // the ramps' acceleration limit along the segment
+  double jerk = 0.0;
+};
+class SegmentVisitor {
+ public:
+  virtual void visit(const FlownSegment& segment) = 0;
+
+ protected:
+  ~SegmentVisitor() = default;
+};
+// traverse's time (the same value, to the last bit) with every segment
+// visited.
+double traverse_time(std::span<const Vec3> path, const PathLimits& limits, SegmentVisitor& visitor,
+                     double v_start = 0.0, double v_end = 0.0);
+
 TraverseProfile traverse_profile(std::span<const Vec3> path, const PathLimits& limits, double v_start = 0.0,
                                  double v_end = 0.0);
 

@@ -1,6 +1,7 @@
 #include "core/kinematics/vehicle_profile.hpp"
 
 #include <array>
+#include <sstream>
 
 namespace sarbench {
 
@@ -10,10 +11,19 @@ namespace {
 // with the Iris model and default parameters) plus the thesis's RTL altitude.
 // Only landing_time_s is calibrated: it is the one figure PX4's parameters do
 // not give, set so the return overhead matches the ~43 s of Table 6.4.
-const std::array<ProfileParameter, 16> kParameters = {{
+//
+// The energy figures are for an Iris-class quadrotor. The mass is the PX4
+// SITL Iris's; hover power is Di Franco & Buttazzo's measured 221 W for the
+// Iris, which fixes the motor/ESC efficiency given the figure of merit; the
+// drag area is the least-squares fit of the model to their measured power
+// polynomial over 0-15 m/s (the fit stays within 7 W of it; climb at
+// 2.09 m/s then costs 249 W as they measured).
+constexpr ParameterRange kAtLeastZero{0.0, true};
+constexpr ParameterRange kFraction{0.0, false, 1.0, true};
+const std::array<ProfileParameter, 26> kParameters = {{
     {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s},
     {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2},
-    {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3},
+    {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero},
     {"corner_accel_m_s2", "m/s^2", "MPC_XY_TRAJ_P x MPC_ACC_HOR (0.5 x 3); acceptance_radius model",
      &VehicleProfile::corner_accel_m_s2},
     {"acceptance_radius_m", "m", "NAV_ACC_RAD (2); acceptance_radius model", &VehicleProfile::acceptance_radius_m},
@@ -23,13 +33,29 @@ const std::array<ProfileParameter, 16> kParameters = {{
     {"accel_up_m_s2", "m/s^2", "MPC_ACC_UP_MAX (4)", &VehicleProfile::accel_up_m_s2},
     {"accel_down_m_s2", "m/s^2", "MPC_ACC_DOWN_MAX (3)", &VehicleProfile::accel_down_m_s2},
     {"land_speed_m_s", "m/s", "MPC_LAND_SPEED (0.7)", &VehicleProfile::land_speed_m_s},
-    {"land_slowdown_alt_high_m", "m", "MPC_LAND_ALT1 (10)", &VehicleProfile::land_slowdown_alt_high_m},
-    {"land_slowdown_alt_low_m", "m", "MPC_LAND_ALT2 (5)", &VehicleProfile::land_slowdown_alt_low_m},
+    {"land_slowdown_alt_high_m", "m", "MPC_LAND_ALT1 (10)", &VehicleProfile::land_slowdown_alt_high_m, kAtLeastZero},
+    {"land_slowdown_alt_low_m", "m", "MPC_LAND_ALT2 (5)", &VehicleProfile::land_slowdown_alt_low_m, kAtLeastZero},
     {"landing_time_s", "s",
      "land detector (LNDMC_TRIG_TIME) and auto-disarm (COM_DISARM_LAND); calibrated to 5 s from Table 6.4",
-     &VehicleProfile::landing_time_s},
+     &VehicleProfile::landing_time_s, kAtLeastZero},
     {"rtl_speed_m_s", "m/s", "MPC_XY_CRUISE (5): PX4 returns at cruise speed", &VehicleProfile::rtl_speed_m_s},
     {"rtl_altitude_m", "m", "RTL_RETURN_ALT (30 in the thesis's runs)", &VehicleProfile::rtl_altitude_m},
+    {"mass_kg", "kg", "PX4 SITL Iris model (1.5 kg; a 3DR Iris+ with battery is about 1.28 kg)", &VehicleProfile::mass_kg},
+    {"rotor_disc_area_m2", "m^2", "4 x 10-inch propellers: 4 x pi x 0.127^2 (about 0.051 m^2 each)",
+     &VehicleProfile::rotor_disc_area_m2},
+    {"air_density_kg_m3", "kg/m^3", "ISA sea level", &VehicleProfile::air_density_kg_m3},
+    {"figure_of_merit", "", "assumed for small propellers (ideal / actual hover power, 0.5-0.7); splits hover power into induced and profile",
+     &VehicleProfile::figure_of_merit, kFraction},
+    {"motor_esc_efficiency", "", "calibrated: momentum-theory hover power / figure of merit = 221.3 W, Di Franco & Buttazzo's measured Iris hover",
+     &VehicleProfile::motor_esc_efficiency, kFraction},
+    {"blade_tip_speed_m_s", "m/s", "10-inch propeller at about 6000 rpm in hover", &VehicleProfile::blade_tip_speed_m_s},
+    {"drag_area_m2", "m^2", "fitted to Di Franco & Buttazzo's Iris power polynomial, 0-15 m/s (least squares)",
+     &VehicleProfile::drag_area_m2, kAtLeastZero},
+    {"battery_wh", "Wh", "3S 5100 mAh LiPo x 11.1 V nominal (Iris+)", &VehicleProfile::battery_wh},
+    {"reserve_pct", "%", "PX4 BAT_LOW_THR (0.15): land before the low-battery warning", &VehicleProfile::reserve_pct,
+     {0.0, true, 100.0, false}},
+    {"swap_time_s", "s", "assumed: land, change the battery, arm and take off again", &VehicleProfile::swap_time_s,
+     kAtLeastZero},
 }};
 
 VehicleProfile px4_iris_sitl() {
@@ -62,6 +88,18 @@ VehicleProfile px4_iris_rounded_corners() {
 }  // namespace
 
 std::span<const ProfileParameter> profile_parameters() { return kParameters; }
+
+std::string profile_parameter_problem(const ProfileParameter& p, double value) {
+  const ParameterRange& r = p.range;
+  const bool low = r.min_inclusive ? value >= r.min : value > r.min;
+  const bool high = r.max_inclusive ? value <= r.max : value < r.max;
+  if (low && high) return "";
+  std::ostringstream s;
+  if (r.max >= 1e300) s << "must be " << (r.min_inclusive ? "at least " : "greater than ") << r.min;
+  else s << "must be in " << (r.min_inclusive ? "[" : "(") << r.min << ", " << r.max << (r.max_inclusive ? "]" : ")");
+  s << ", got " << value;
+  return s.str();
+}
 
 const ProfileParameter* find_profile_parameter(std::string_view name) {
   for (const ProfileParameter& p : profile_parameters())

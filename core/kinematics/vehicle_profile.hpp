@@ -43,6 +43,27 @@ struct VehicleProfile {
   // Return to launch.
   double rtl_speed_m_s = 5.0;
   double rtl_altitude_m = 30.0;            // climbs to this if lower
+  // Power (core/energy/power_model.hpp): momentum theory for the rotors plus
+  // blade-profile and parasitic drag terms.
+  double mass_kg = 1.5;
+  double rotor_disc_area_m2 = 0.2027;  // all rotors together
+  double air_density_kg_m3 = 1.225;
+  double figure_of_merit = 0.6;        // ideal hover power / rotor shaft power
+  double motor_esc_efficiency = 0.603; // electrical -> shaft power
+  double blade_tip_speed_m_s = 80.0;   // profile power grows by 3 v^2 / tip speed^2
+  double drag_area_m2 = 0.05;          // fuselage drag coefficient x frontal area
+  // Battery and sorties (core/energy/sorties.hpp).
+  double battery_wh = 56.6;
+  double reserve_pct = 15.0;           // kept in the battery at every landing
+  double swap_time_s = 120.0;          // landed until airborne again with a fresh battery
+};
+
+// The values a profile parameter accepts.
+struct ParameterRange {
+  double min = 0.0;
+  bool min_inclusive = false;
+  double max = 1e300;
+  bool max_inclusive = true;
 };
 
 // One documented, overridable parameter of a profile.
@@ -51,7 +72,12 @@ struct ProfileParameter {
   std::string_view unit;
   std::string_view source;  // the PX4 parameter it mirrors, or how it was set
   double VehicleProfile::*field;
+  ParameterRange range = {};  // default: greater than 0
 };
+
+// Empty when `value` is in the parameter's range, else what is wrong
+// ("must be greater than 0, got -1").
+std::string profile_parameter_problem(const ProfileParameter& p, double value);
 
 std::span<const ProfileParameter> profile_parameters();
 const ProfileParameter* find_profile_parameter(std::string_view name);

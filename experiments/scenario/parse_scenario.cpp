@@ -93,19 +93,12 @@ VehicleSpec read_vehicle(const JsonReader& r) {
       const JsonReader item = o->at(it.key());
       if (it.key() == "corner_model") continue;  // handled above
       const ProfileParameter* param = find_profile_parameter(it.key());
-      // Jerk 0 switches the jerk limit off and landing time may be 0;
-      // everything else is a speed, acceleration or altitude and must be positive.
-      const bool zero_ok = it.key() == "jerk_m_s3" || it.key() == "landing_time_s" ||
-                           it.key() == "land_slowdown_alt_low_m" || it.key() == "land_slowdown_alt_high_m";
+      // Each parameter's range is declared with it (jerk 0 switches the
+      // jerk limit off, reserve_pct lies in [0, 100), ...).
       std::vector<double> values = item.as_number_list();
-      for (std::size_t i = 0; i < values.size(); ++i) {
-        const bool ok = zero_ok ? values[i] >= 0.0 : values[i] > 0.0;
-        if (!ok) {
-          std::ostringstream s;
-          s << "must be " << (zero_ok ? "at least 0" : "greater than 0") << ", got " << values[i];
-          (item.value().is_array() ? item.at(i) : item).fail(s.str());
-        }
-      }
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (const std::string problem = profile_parameter_problem(*param, values[i]); !problem.empty())
+          (item.value().is_array() ? item.at(i) : item).fail(problem);
       v.overrides.push_back({param, std::move(values)});
     }
   }

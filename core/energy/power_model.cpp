@@ -1,0 +1,65 @@
+#include "core/energy/power_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sarbench {
+
+namespace {
+constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
+}
+
+PowerModel::PowerModel(const VehicleProfile& p)
+    : mass_kg_(p.mass_kg),
+      weight_n_(p.mass_kg * kGravity),
+      two_rho_a_(2.0 * p.air_density_kg_m3 * p.rotor_disc_area_m2),
+      profile0_w_(0.0),
+      tip_term_(3.0 / (p.blade_tip_speed_m_s * p.blade_tip_speed_m_s)),
+      half_rho_cda_(0.5 * p.air_density_kg_m3 * p.drag_area_m2),
+      inv_efficiency_(1.0 / p.motor_esc_efficiency),
+      ideal_hover_w_(std::pow(weight_n_, 1.5) / std::sqrt(two_rho_a_)),
+      usable_j_(p.battery_wh * 3600.0 * (1.0 - p.reserve_pct / 100.0)) {
+  // The figure of merit is ideal over shaft power in hover: the rest is
+  // blade-profile drag (non-ideal induced losses lumped with it).
+  profile0_w_ = ideal_hover_w_ * (1.0 / p.figure_of_merit - 1.0);
+}
+
+double PowerModel::power_w(const FlightState& s) const {
+  const double v2 = s.v_h * s.v_h + s.v_z * s.v_z;
+  const double v = std::sqrt(v2);
+  const double drag = half_rho_cda_ * v2;  // N, along the velocity
+  const double dh = v > 0.0 ? drag * s.v_h / v : 0.0, dz = v > 0.0 ? drag * s.v_z / v : 0.0;
+  const double th = mass_kg_ * s.a_h + dh, tz = weight_n_ + mass_kg_ * s.a_z + dz;
+  const double thrust = std::sqrt(th * th + tz * tz);
+  const double v0_sq = thrust / two_rho_a_;
+  // Induced velocity: closed forms for level flight and axial motion, else
+  // Newton on f(w) = w^2 (v_h^2 + (v_z + w)^2) - v0^4 from the level value.
+  double w;
+  if (s.v_z == 0.0) {
+    const double vh2 = s.v_h * s.v_h;
+    w = std::sqrt(0.5 * (std::sqrt(vh2 * vh2 + 4.0 * v0_sq * v0_sq) - vh2));
+  } else if (s.v_h == 0.0) {
+    w = -0.5 * s.v_z + std::sqrt(0.25 * s.v_z * s.v_z + v0_sq);
+  } else {
+    const double vh2 = s.v_h * s.v_h;
+    w = std::sqrt(0.5 * (std::sqrt(vh2 * vh2 + 4.0 * v0_sq * v0_sq) - vh2));
+    for (int i = 0; i < 8; ++i) {
+      const double u = s.v_z + w;
+      const double f = w * w * (vh2 + u * u) - v0_sq * v0_sq;
+      const double df = 2.0 * w * (vh2 + u * u) + 2.0 * w * w * u;
+      if (!(df > 0.0)) break;
+      const double next = std::max(0.5 * w, w - f / df);
+      if (std::fabs(next - w) <= 1e-12 * (1.0 + w)) {
+        w = next;
+        break;
+      }
+      w = next;
+    }
+  }
+  const double kinetic = mass_kg_ * (s.a_h * s.v_h + s.a_z * s.v_z);
+  const double shaft = thrust * w + profile0_w_ * (1.0 + tip_term_ * s.v_h * s.v_h) + weight_n_ * s.v_z + drag * v +
+                       std::max(0.0, kinetic);
+  return std::max(0.0, shaft) * inv_efficiency_;
+}
+
+}  // namespace sarbench
