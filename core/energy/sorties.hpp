@@ -1,0 +1,60 @@
+#pragma once
+// Battery sorties: a mission that would land with less than the reserve is
+// split. The vehicle flies the pattern while it can still reach its nearest
+// base with the reserve left, leaves it at the last such point, lands there,
+// swaps the battery, flies back to where it stopped and continues. Transits
+// fly round the no-fly zones (core/coverage/transit.hpp).
+#include <vector>
+
+#include "core/energy/flight_energy.hpp"
+#include "core/region/region.hpp"
+
+namespace sarbench {
+
+struct Sortie {
+  Vec2 takeoff, landing;         // ground points: home or a base, then a base
+  std::vector<Vec3> waypoints;   // its piece of the pattern, from the resume point to the stop point
+  HomeLegs legs;                 // corners takeoff -> first waypoint, last waypoint -> landing
+  double pattern_from_m = 0.0, pattern_to_m = 0.0;  // the piece, as distances along the pattern
+  FlightFigures flight;          // its time and energy (fly_mission)
+};
+
+struct SortiePlan {
+  std::vector<Sortie> sorties;
+  double total_time_s = 0.0;  // every flight plus a swap between consecutive ones
+  double flight_time_s = 0.0; // the flights alone
+  double transit_m = 0.0;     // the legs between ground points and the pattern
+  double energy_j = 0.0;
+  double energy_wh() const { return energy_j / 3600.0; }
+  double mean_power_w() const { return flight_time_s > 0.0 ? energy_j / flight_time_s : 0.0; }
+};
+
+// What to split: the pattern (`waypoints` at mission altitude, flown at
+// `mission_speed`) from `home`, landing at the nearest of `bases` (by the
+// route round the zones; empty: home only).
+struct SortieRequest {
+  Vec2 home;
+  const std::vector<Vec3>* waypoints = nullptr;
+  double mission_speed = 0.0;
+  const VehicleProfile* profile = nullptr;
+  std::vector<Vec2> bases;
+  const std::vector<Ring>* keep_out = nullptr;  // none when null
+};
+
+// The base nearest to `p` by the route round the zones, and that route's corners.
+struct BaseRoute {
+  Vec2 base;
+  std::vector<Vec2> corners;
+  double length_m = 0.0;
+};
+BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector<Ring>& keep_out);
+
+// Splits the mission into sorties; one sortie (the whole mission, landing
+// at the nearest base) when the battery suffices. `single`, when given, is
+// that whole flight already flown (fly_mission from home to the nearest
+// base): it is not flown again. Throws std::invalid_argument when a sortie
+// cannot make progress: the battery cannot reach the pattern's next point
+// from the base and return with the reserve.
+SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* single = nullptr);
+
+}  // namespace sarbench
