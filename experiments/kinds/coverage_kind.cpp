@@ -16,6 +16,7 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/transit.hpp"
 #include "core/coverage/swaths.hpp"
+#include "core/energy/sorties.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
@@ -23,6 +24,7 @@
 #include "core/search/detection.hpp"
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
+#include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -140,6 +142,7 @@ class CoverageSpec final : public KindSpec {
     std::optional<double> angle;
     double plan_ms = 0.0;
     CoverageFigures cover;
+    SortiePlan sorties;  // the battery sorties, with the energy
   };
 
   std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
@@ -183,21 +186,33 @@ class CoverageSpec final : public KindSpec {
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = pattern->plan(request);
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
       out->angle = request.direction_deg;
     }
     // The budget: the search stops there (return and landing follow).
     if (r.budget && r.budget->path_length_m) {
       path = cut_to_length(r.region->home, path, *r.budget->path_length_m);
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
     } else if (r.budget && r.budget->flight_time_s) {
       path = cut_to_mission_time(r.region->home, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
       if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile,
-                            home_legs(r.region->home, path, r.region->area.keep_out));
     }
+    // One pass times the final path and integrates its energy (the same
+    // times as time_mission); the sorties reuse it when one battery suffices.
+    const std::vector<Ring>& zones = r.region->area.keep_out;
+    const HomeLegs legs = home_legs(r.region->home, path, zones);
+    const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
+    FlightFigures single;
+    if (bases.empty()) {
+      single = fly_mission(r.region->home, path, r.region->home, r.speed_m_s, t.profile, legs);
+      timing = single.timing;
+    } else {
+      // flight_time_s keeps its meaning (back home); the sorties land at the nearest base.
+      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile, legs);
+      if (!path.empty()) {
+        const BaseRoute land = nearest_base(xy(path.back()), bases, zones);
+        single = fly_mission(r.region->home, path, land.base, r.speed_m_s, t.profile, {legs.outbound, land.corners});
+      }
+    }
+    out->sorties = plan_sorties({r.region->home, &path, r.speed_m_s, &t.profile, bases, &zones}, &single);
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     out->cover = coverage_figures(r.region->area, path, r.sweep_width_m);
     out->path = std::move(path);
@@ -260,6 +275,12 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::area_m2, cover.area_m2);
     row.set_real(Column::covered_area_m2, cover.covered_area_m2);
     row.set_real(Column::overlap_ratio, cover.overlap_ratio);
+    const SortiePlan& sorties = plan->sorties;
+    row.set_real(Column::energy_wh, sorties.energy_wh());
+    row.set_real(Column::mean_power_w, sorties.mean_power_w());
+    row.set_integer(Column::sorties, static_cast<std::int64_t>(sorties.sorties.size()));
+    row.set_real(Column::total_time_s, sorties.total_time_s);
+    row.set_real(Column::transit_m, sorties.transit_m);
     if (r.camera) {
       const CameraFootprint f = camera_footprint(*r.camera, r.altitude_m);
       row.set_real(Column::gsd_cm_px, f.gsd_m_px * 100.0);
@@ -314,7 +335,9 @@ class CoverageSpec final : public KindSpec {
     std::vector<Column> c = {Column::waypoints,      Column::path_length_m, Column::turns,
                              Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
                              Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
-                             Column::overlap_ratio,  Column::sweep_angle_deg};
+                             Column::overlap_ratio,  Column::sweep_angle_deg, Column::energy_wh,
+                             Column::mean_power_w,   Column::sorties,       Column::total_time_s,
+                             Column::transit_m};
     if (target_) {
       c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
       if (target_->targets_per_trial > 0)
@@ -356,6 +379,7 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
+  std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
   mutable std::mutex cache_mu_;
   struct CacheEntry {
     std::uint64_t group;
@@ -455,6 +479,10 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   }
   altitude_m_ = e.at("altitude_m").as_positive_list();
   speed_m_s_ = e.at("speed_m_s").as_positive_list();
+  if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
+  check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), vehicle_, regions_,
+                      bases_.empty() ? std::vector<std::vector<Vec2>>(regions_.size()) : bases_, altitude_m_,
+                      speed_m_s_);
   const JsonReader pats = e.at("patterns");
   if (!pats.value().is_string() && !pats.value().is_array()) pats.fail("expected an array of pattern names, got " + pats.type_name());
   const std::size_t np = pats.value().is_array() ? pats.array_size() : 1;
@@ -477,6 +505,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
                      r.region = regions_[i];
                      if (!region_targets_.empty()) r.target = region_targets_[i];
                      if (budget_) r.budget = &*budget_;
+                     if (!bases_.empty()) r.bases = &bases_[i];
                    }});
   if (camera_)
     axes_.push_back({{"camera", 1, true}, [this](std::uint64_t, CoverageRecipe& r, Trial&) { r.camera = camera_; }});
@@ -502,7 +531,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget"};
+            "target",          "budget",        "bases"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -46,6 +46,7 @@ struct CoverageRecipe final : TrialRecipe {
   ParamValues pattern_params;  // complete, validated when the scenario was read
   std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
   const Budget* budget = nullptr;              // the experiment's budget, or none
+  const std::vector<Vec2>* bases = nullptr;    // the experiment's bases on this region; none: home
 };
 
 }  // namespace sarbench

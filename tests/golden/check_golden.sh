@@ -12,6 +12,8 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 # Every metric but the timing column: these depend only on scenario and seed.
 metrics=iterations,waypoints,path_length_m,turns,mission_time_s,rtl_time_s,flight_time_s,tree_nodes,collision_checks,walk_length_m,min_clearance_m,coverage_ratio
+# The energy and sortie columns (CSV schema 4), where the golden file has them.
+energy=energy_wh,mean_power_w,sorties,total_time_s,transit_m
 pass=0
 fail=0
 for scenario in "$root"/scenarios/thesis_*.json; do
@@ -33,7 +35,9 @@ PY
     echo "updated $golden"
     continue
   fi
-  if "$sarbench" compare "$golden" "$work/$name" --metrics "$metrics" >"$work/$name.md" 2>&1; then
+  m="$metrics"
+  head -1 "$golden/results.csv" | grep -q energy_wh && m="$metrics,$energy"
+  if "$sarbench" compare "$golden" "$work/$name" --metrics "$m" >"$work/$name.md" 2>&1; then
     echo "golden $name: unchanged"
     pass=$((pass + 1))
   else

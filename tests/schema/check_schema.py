@@ -33,7 +33,9 @@ semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", 
                  # target priors: what the raster files hold, where the prior lies
                  "target_raster_missing.json", "target_npy_header.json", "target_npy_dtype.json",
                  "target_npy_size.json", "target_raster_negative.json", "target_raster_nan.json",
-                 "target_raster_zeros.json", "target_prior_outside.json"}
+                 "target_raster_zeros.json", "target_prior_outside.json",
+                 # bases and batteries: where a base lies, what a battery can reach
+                 "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:
