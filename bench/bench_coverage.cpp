@@ -4,6 +4,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
+#include "core/energy/sorties.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/rng.hpp"
@@ -56,6 +57,27 @@ void BM_CoverageRatio(benchmark::State& state) {
 }
 
 void BM_ThesisRegion(benchmark::State& state) { run_pattern(state, Region::rectangle({300, 100}), 10); }
+
+// The same trial as a coverage run now makes it: the pattern, one pass
+// that times it and integrates its energy, and the battery-sortie check
+// (one battery suffices: the split reuses that pass).
+void BM_ThesisRegionEnergy(benchmark::State& state) {
+  const PatternEntry& entry = pattern_at(state);
+  if (skip_prior_aware(state, entry)) return;
+  const auto pattern = entry.make(with_defaults(entry.params, {}));
+  const SearchArea area = SearchArea::plain(Region::rectangle({300, 100}));
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
+  std::size_t sorties = 0;
+  for (auto _ : state) {
+    const Waypoints w = pattern->plan({area, 10, 25, std::nullopt, std::nullopt});
+    const FlightFigures f = fly_mission({0, 0}, w, {0, 0}, 10, profile);
+    const SortiePlan plan = plan_sorties({{0, 0}, &w, 10, &profile, {}, nullptr}, &f);
+    benchmark::DoNotOptimize(plan.total_time_s);
+    sorties = plan.sorties.size();
+  }
+  state.SetLabel(entry.name);
+  state.counters["sorties"] = static_cast<double>(sorties);
+}
 void BM_TenKmRegion(benchmark::State& state) { run_pattern(state, Region::rectangle({10000, 10000}), 5); }
 
 const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
@@ -63,6 +85,7 @@ const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
 }  // namespace
 
 BENCHMARK(BM_ThesisRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ThesisRegionEnergy)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 

@@ -1,7 +1,10 @@
 #include "core/energy/flight_energy.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace sarbench {
 
@@ -11,6 +14,60 @@ namespace {
 // kinetic term of a jerk phase is a cubic), and smooth power is close.
 constexpr double kNodes[3] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
 constexpr double kWeights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+
+// A memo of the pure functions below, keyed on the power model's
+// fingerprint and the arguments' bits: a sweep flies the same speed changes
+// (up to mission speed and down, the takeoff, the return, the descent) in
+// trial after trial. Two-way set associative, per thread; the whole key is
+// compared, so a hit returns what computing would (unless two models'
+// 64-bit fingerprints collide).
+class Memo {
+ public:
+  struct Value;
+  using Key = std::array<std::uint64_t, 11>;
+  static Key key(const PowerModel& m, std::uint64_t tag, std::initializer_list<double> args) {
+    Key k{};
+    k[0] = m.fingerprint();
+    k[1] = tag;
+    std::size_t i = 2;
+    for (double a : args) k[i++] = std::bit_cast<std::uint64_t>(a);
+    return k;
+  }
+  template <class F>
+  auto get(const Key& k, F&& compute) {
+    // Round numbers have all-zero low mantissa bits: mix every bit into
+    // the top ones, which pick the set.
+    std::uint64_t h = 0;
+    for (std::uint64_t x : k) {
+      h = (h ^ x) * 0x9E3779B97F4A7C15ULL;
+      h ^= h >> 32;
+    }
+    Entry* set = &table_[((h * 0x9E3779B97F4A7C15ULL) >> 55) & ~std::uint64_t{1}];
+    for (int w = 0; w < 2; ++w)
+      if (set[w].used && set[w].key == k) return set[w].value;
+    const Value v = compute();
+    Entry& e = set[set[0].used ? (set[1].used ? (h >> 20) & 1 : 1) : 0];
+    e = {k, v, true};
+    return v;
+  }
+
+  struct Value {
+    double a = 0.0, b = 0.0;
+  };
+
+ private:
+  struct Entry {
+    Key key{};
+    Value value;
+    bool used = false;
+  };
+  std::array<Entry, 512> table_{};  // 256 sets of 2
+};
+
+Memo& memo() {
+  thread_local Memo m;
+  return m;
+}
 
 // The state at speed v and acceleration a along the unit direction `dir`.
 FlightState state_along(Vec3 dir, double v, double a) {
@@ -36,14 +93,22 @@ double phase_energy(const PowerModel& m, Vec3 dir, double duration, double v, do
   return sum * h;
 }
 
-// Energy of an axial (vertical) constant-speed stretch: speed > 0 climbs.
+// Energy of a constant-speed stretch along `dir`.
 double steady_energy(const PowerModel& m, Vec3 dir, double speed, double duration) {
   return duration > 0.0 ? m.power_w(state_along(dir, speed, 0.0)) * duration : 0.0;
 }
 
+double speed_change_energy(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir);
+
 }  // namespace
 
 double speed_change_energy_j(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir) {
+  return speed_change_energy(m, v0, v1, accel, jerk, dir);
+}
+
+namespace {
+
+double speed_change_energy(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir) {
   const double dv = std::fabs(v1 - v0);
   if (dv == 0.0) return 0.0;
   const double sign = v1 > v0 ? 1.0 : -1.0;
@@ -61,48 +126,67 @@ double speed_change_energy_j(const PowerModel& m, double v0, double v1, double a
   return phase_energy(m, dir, tp, v0, 0.0, sign * jerk) + phase_energy(m, dir, tp, v_mid, sign * jerk * tp, -sign * jerk);
 }
 
-double segment_energy_j(const PowerModel& m, const FlownSegment& s) {
+}  // namespace
+
+namespace {
+
+// The ramps' energy and the cruise power of a segment depend on its speeds,
+// not on its length.
+struct SegmentPowers {
+  double v_in, peak, v_out, accel, jerk, h2, dz;
+  bool operator==(const SegmentPowers&) const = default;
+};
+Memo::Value segment_powers(const PowerModel& m, const SegmentPowers& k, Vec3 dir) {
+  return memo().get(Memo::key(m, 1, {k.v_in, k.peak, k.v_out, k.accel, k.jerk, k.h2, k.dz}), [&] {
+    return Memo::Value{speed_change_energy(m, k.v_in, k.peak, k.accel, k.jerk, dir) +
+                           speed_change_energy(m, k.peak, k.v_out, k.accel, k.jerk, dir),
+                       m.power_w(state_along(dir, k.peak, 0.0))};
+  });
+}
+SegmentPowers powers_key(const FlownSegment& s) {
   const SegmentTiming& g = s.timing;
-  if (!(g.time_s > 0.0)) return 0.0;
-  const double t_up = speed_change_time(g.v_in, g.peak, s.accel, s.jerk);
-  const double t_down = speed_change_time(g.peak, g.v_out, s.accel, s.jerk);
-  const double cruise = std::max(0.0, g.time_s - t_up - t_down);
-  return speed_change_energy_j(m, g.v_in, g.peak, s.accel, s.jerk, s.dir) + steady_energy(m, s.dir, g.peak, cruise) +
-         speed_change_energy_j(m, g.peak, g.v_out, s.accel, s.jerk, s.dir);
+  return {g.v_in, g.peak, g.v_out, s.accel, s.jerk, s.dir.x * s.dir.x + s.dir.y * s.dir.y, s.dir.z};
+}
+double energy_from(const Memo::Value& p, const SegmentTiming& g) {
+  return p.a + p.b * std::max(0.0, g.time_s - g.t_up - g.t_down);
+}
+
+}  // namespace
+
+double segment_energy_j(const PowerModel& m, const FlownSegment& s) {
+  if (!(s.timing.time_s > 0.0)) return 0.0;
+  return energy_from(segment_powers(m, powers_key(s), s.dir), s.timing);
 }
 
 namespace {
 
-// Sums the segments' energy. Patterns repeat the same few segments (legs
-// between stops, turns): the last distinct ones are remembered.
+// Sums the segments' energy. A pattern flies a few speed profiles again
+// and again (long legs and short turns between stops): the last few
+// lookups are kept.
 class EnergySum final : public SegmentVisitor {
  public:
   explicit EnergySum(const PowerModel& m) : model_(m) {}
   void visit(const FlownSegment& s) override {
-    const SegmentTiming& g = s.timing;
-    for (const Entry& e : cache_)
-      if (e.used && e.length == g.length && e.v_in == g.v_in && e.v_out == g.v_out && e.peak == g.peak &&
-          e.time == g.time_s && e.accel == s.accel && e.dir_h == horizontal(s.dir) && e.dir_z == s.dir.z) {
-        energy_j += e.energy;
+    if (!(s.timing.time_s > 0.0)) return;
+    const SegmentPowers k = powers_key(s);
+    for (int i = 0; i < used_; ++i)
+      if (keys_[i] == k) {
+        energy_j += energy_from(values_[i], s.timing);
         return;
       }
-    const double e = segment_energy_j(model_, s);
-    cache_[next_] = {true, g.length, g.v_in, g.v_out, g.peak, g.time_s, s.accel, horizontal(s.dir), s.dir.z, e};
-    next_ = (next_ + 1) % kEntries;
-    energy_j += e;
+    const int slot = used_ < kKept ? used_++ : (next_++ % kKept);
+    keys_[slot] = k;
+    values_[slot] = segment_powers(model_, k, s.dir);
+    energy_j += energy_from(values_[slot], s.timing);
   }
   double energy_j = 0.0;
 
  private:
-  static double horizontal(Vec3 d) { return d.x * d.x + d.y * d.y; }
-  struct Entry {
-    bool used = false;
-    double length, v_in, v_out, peak, time, accel, dir_h, dir_z, energy;
-  };
-  static constexpr int kEntries = 6;
+  static constexpr int kKept = 4;
   const PowerModel& model_;
-  Entry cache_[kEntries] = {};
-  int next_ = 0;
+  int used_ = 0, next_ = 0;
+  SegmentPowers keys_[kKept];
+  Memo::Value values_[kKept];
 };
 
 // A vertical move of `height` (up or down) from rest to rest.
@@ -116,7 +200,16 @@ double vertical_energy(const PowerModel& m, double height, double speed, double 
 // the first descent speed, the descent speed above the slowdown band, the
 // linear blend through it (dt = dh / v(h), 3-point Gauss-Legendre in h), the
 // land speed below it, then landing_time_s at hover power.
+double descent_energy_uncached(const PowerModel& m, double altitude, const VehicleProfile& p);
 double descent_energy(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  return memo()
+      .get(Memo::key(m, 2,
+                     {altitude, p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m, p.descent_speed_m_s,
+                      p.land_speed_m_s, p.accel_down_m_s2, p.jerk_m_s3, p.landing_time_s}),
+           [&] { return Memo::Value{descent_energy_uncached(m, altitude, p), 0.0}; })
+      .a;
+}
+double descent_energy_uncached(const PowerModel& m, double altitude, const VehicleProfile& p) {
   const Vec3 down{0.0, 0.0, -1.0};
   double e = m.hover_w() * p.landing_time_s;
   if (altitude <= 0.0) return e;

@@ -1,6 +1,7 @@
 #include "core/energy/power_model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace sarbench {
@@ -22,6 +23,12 @@ PowerModel::PowerModel(const VehicleProfile& p)
   // The figure of merit is ideal over shaft power in hover: the rest is
   // blade-profile drag (non-ideal induced losses lumped with it).
   profile0_w_ = ideal_hover_w_ * (1.0 / p.figure_of_merit - 1.0);
+  std::uint64_t h = 0x243F6A8885A308D3ULL;
+  for (double c : {mass_kg_, weight_n_, two_rho_a_, profile0_w_, tip_term_, half_rho_cda_, inv_efficiency_}) {
+    h = (h ^ std::bit_cast<std::uint64_t>(c)) * 0x9E3779B97F4A7C15ULL;
+    h ^= h >> 31;
+  }
+  fingerprint_ = h;
 }
 
 double PowerModel::power_w(const FlightState& s) const {

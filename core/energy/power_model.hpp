@@ -13,6 +13,8 @@
 //   shaft = T v_i + profile_0 (1 + 3 v_h^2 / tip^2) + m g v_z + D . V
 //           + max(0, m a . V)    (kinetic energy is not recovered braking)
 //   electrical = shaft / efficiency, profile_0 = ideal hover (1/FM - 1)
+#include <cstdint>
+
 #include "core/kinematics/vehicle_profile.hpp"
 
 namespace sarbench {
@@ -37,10 +39,14 @@ class PowerModel {
   double level_w(double speed) const { return power_w({speed, 0.0, 0.0, 0.0}); }
   // Usable battery energy above the reserve, J.
   double usable_j() const { return usable_j_; }
+  // A 64-bit hash of every coefficient power_w depends on: models with
+  // equal coefficients share it (the energy memo keys on it).
+  std::uint64_t fingerprint() const { return fingerprint_; }
 
  private:
   double mass_kg_, weight_n_, two_rho_a_, profile0_w_, tip_term_, half_rho_cda_, inv_efficiency_;
   double ideal_hover_w_, usable_j_;
+  std::uint64_t fingerprint_ = 0;
 };
 
 }  // namespace sarbench

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/coverage/transit.hpp"
+#include "core/path/path_metrics.hpp"
 
 namespace sarbench {
 
@@ -214,6 +215,30 @@ class Splitter {
 }  // namespace
 
 SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* single) {
+  const VehicleProfile& p = *request.profile;
+  // The common case, cheaply: the whole flight, already flown, fits.
+  if (single && !request.waypoints->empty() &&
+      single->energy_j() <= p.battery_wh * 3600.0 * (1.0 - p.reserve_pct / 100.0)) {
+    SortiePlan plan;
+    Sortie s;
+    s.takeoff = request.home;
+    s.landing = request.bases.size() <= 1 ? (request.bases.empty() ? request.home : request.bases.front())
+                                          : nearest_base(xy(request.waypoints->back()), request.bases,
+                                                         request.keep_out ? *request.keep_out : std::vector<Ring>{})
+                                                .base;
+    const std::vector<Ring> none;
+    const std::vector<Ring>& zones = request.keep_out ? *request.keep_out : none;
+    s.legs = home_legs(request.home, *request.waypoints, zones);
+    if (s.landing != request.home && !zones.empty()) s.legs.inbound = detour(xy(request.waypoints->back()), s.landing, zones);
+    s.waypoints = *request.waypoints;
+    s.pattern_to_m = path_length(*request.waypoints);
+    s.flight = *single;
+    plan.flight_time_s = plan.total_time_s = single->timing.flight_time_s;
+    plan.transit_m = single->transit_m;
+    plan.energy_j = single->energy_j();
+    plan.sorties.push_back(std::move(s));
+    return plan;
+  }
   return Splitter(request).run(single);
 }
 

@@ -137,7 +137,12 @@ double peak_speed(double length, double v_in, double v_out, double cap, double a
 
 }  // namespace
 
-double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+namespace {
+
+// segment_time, with the peak speed it settles on.
+double segment_time_peak(double length, double v_in, double v_out, double cap, double accel, double jerk,
+                         double& peak_out) {
+  peak_out = 0.0;
   if (length <= 0.0) return 0.0;
   double peak = cap;
   double t_up = speed_change_time(v_in, cap, accel, jerk), t_down = speed_change_time(cap, v_out, accel, jerk);
@@ -156,10 +161,18 @@ double segment_time(double length, double v_in, double v_out, double cap, double
     t_down = speed_change_time(peak, v_out, accel, jerk);
     ramps = 0.5 * (v_in + peak) * t_up + 0.5 * (peak + v_out) * t_down;
   }
+  peak_out = peak;
   const double cruise = std::max(0.0, length - ramps);
   double t = t_up + t_down;
   if (cruise > 0.0) t += peak > 0.0 ? cruise / peak : std::numeric_limits<double>::infinity();
   return t;
+}
+
+}  // namespace
+
+double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+  double peak;
+  return segment_time_peak(length, v_in, v_out, cap, accel, jerk, peak);
 }
 
 PathLimits path_limits(const VehicleProfile& p, double speed_xy) {
@@ -315,24 +328,12 @@ SegmentTiming segment_timing(double length, double v_in, double v_out, double ca
   g.length = length;
   g.v_in = v_in;
   g.v_out = v_out;
-  g.time_s = segment_time(length, v_in, v_out, cap, accel, jerk);
+  g.time_s = segment_time_peak(length, v_in, v_out, cap, accel, jerk, g.peak);
   if (length <= 0.0) return g;
-  // The peak speed segment_time settles on, recovered from its total: with
-  // ramps to `cap` fitting, the peak is cap; otherwise peak_speed's value.
-  double peak = cap;
-  if (ramp_distance(cap, v_in, v_out, accel, jerk) > length) {
-    peak = peak_speed(length, v_in, v_out, cap, accel, jerk);
-    const double lo = std::max(v_in, v_out);
-    for (double step = 0.0; peak > lo && ramp_distance(peak, v_in, v_out, accel, jerk) > length;) {
-      step = step == 0.0 ? std::nextafter(peak, 0.0) - peak : 2.0 * step;
-      peak = std::max(lo, peak + step);
-    }
-  }
-  g.peak = peak;
-  g.t_up = speed_change_time(v_in, peak, accel, jerk);
-  g.d_up = 0.5 * (v_in + peak) * g.t_up;
-  g.t_down = speed_change_time(peak, v_out, accel, jerk);
-  g.d_down = 0.5 * (peak + v_out) * g.t_down;
+  g.t_up = speed_change_time(v_in, g.peak, accel, jerk);
+  g.d_up = 0.5 * (v_in + g.peak) * g.t_up;
+  g.t_down = speed_change_time(g.peak, v_out, accel, jerk);
+  g.d_down = 0.5 * (g.peak + v_out) * g.t_down;
   if (g.d_up + g.d_down > length) {  // rounding: scale the ramps into the segment
     const double k = length / (g.d_up + g.d_down);
     g.d_up *= k;
