@@ -31,6 +31,7 @@ add_library(sarbench_analysis STATIC
   plot/plot_box.cpp
   plot/plot_success.cpp
   plot/plot_pos.cpp
+  plot/plot_energy.cpp
 )
 sarbench_expose_headers(sarbench_analysis analysis)
 target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json)

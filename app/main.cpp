@@ -1,7 +1,9 @@
 // The sarbench command line. Exit codes: 0 success, 1 runtime or output
 // failure, 2 bad input (usage, scenario, refusing to overwrite).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <csignal>
+#include <fstream>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +14,8 @@
 #include "app/analysis_commands.hpp"
 #include "result_format/columns.hpp"
 #include "app/registry_listing.hpp"
+#include "analysis/plot/plots.hpp"
+#include "core/energy/speed_curve.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
@@ -44,6 +48,43 @@ int cmd_validate(const std::vector<std::string>& files) {
     }
   }
   return rc;
+}
+
+// The energy model of each profile: hover power, endurance, and the
+// optimum-speed curve (energy per metre against speed, one minimum).
+int cmd_profiles_energy(const std::string& svg_file) {
+  for (const std::string& name : sarbench::profile_names()) {
+    const sarbench::VehicleProfile p = *sarbench::find_profile(name);
+    const sarbench::PowerModel m(p);
+    const double max_speed = 20.0;
+    const sarbench::SpeedPoint best = sarbench::best_range_speed(m, max_speed);
+    std::printf("%s%s\n", name.c_str(), name == sarbench::kDefaultProfile ? " (default)" : "");
+    std::printf("  hover: %.1f W electrical (momentum theory ideal %.1f W / figure of merit %.2f / efficiency %.3f)\n",
+                m.hover_w(), m.ideal_hover_w(), p.figure_of_merit, p.motor_esc_efficiency);
+    const sarbench::SpeedPoint longest = sarbench::best_endurance_speed(m, max_speed);
+    std::printf("  battery %.1f Wh: %.1f min hovering, %.1f min at the best-endurance speed %.1f m/s (%.1f W), to empty; "
+                "%.1f Wh usable above the %.0f %% reserve\n",
+                p.battery_wh, p.battery_wh * 60.0 / m.hover_w(), p.battery_wh * 60.0 / longest.power_w,
+                longest.speed_m_s, longest.power_w, m.usable_j() / 3600.0, p.reserve_pct);
+    std::printf("  best-range speed %.2f m/s: %.1f W, %.2f J/m (%.1f km per battery to empty)%s\n", best.speed_m_s,
+                best.power_w, best.j_per_m, p.battery_wh * 3.6 / best.j_per_m,
+                best.speed_m_s > p.max_speed_xy_m_s ? "; above max_speed_xy_m_s" : "");
+    std::printf("  %8s %9s %8s %12s\n", "speed", "power", "J/m", "measured J/m");
+    for (const sarbench::SpeedPoint& s : sarbench::energy_per_metre(m, max_speed, 1.0))
+      std::printf("  %6.1f m/s %7.1f W %8.2f %12.2f%s\n", s.speed_m_s, s.power_w, s.j_per_m,
+                  sarbench::di_franco_iris_power_w(s.speed_m_s) / s.speed_m_s,
+                  std::fabs(s.speed_m_s - std::round(best.speed_m_s)) < 0.5 ? "  <- minimum" : "");
+  }
+  std::printf("measured J/m: Di Franco & Buttazzo's Iris polynomial over speed, for comparison\n");
+  if (!svg_file.empty()) {
+    std::ofstream out(svg_file);
+    out << sarbench::plot_energy_curve_svg(*sarbench::find_profile(sarbench::kDefaultProfile), 20.0, {800, 500});
+    if (!out) {
+      std::cerr << "sarbench: error: cannot write " << svg_file << "\n";
+      return 1;
+    }
+  }
+  return 0;
 }
 
 int cmd_profiles() {
@@ -128,6 +169,11 @@ int main(int argc, char** argv) {
   add_plugin_option(validate);
 
   CLI::App* profiles = app.add_subcommand("profiles", "List vehicle profiles and their parameters");
+  bool profiles_energy = false;
+  std::string profiles_svg;
+  profiles->add_flag("--energy", profiles_energy,
+                     "Print each profile's power model: hover power, endurance, energy per metre against speed");
+  profiles->add_option("--svg", profiles_svg, "With --energy: also plot the default profile's curve into FILE (SVG)");
   CLI::App* columns = app.add_subcommand("columns", "Print the results.csv column table (Markdown)");
   CLI::App* planners = app.add_subcommand("planners", "List the planners (built in and from plugins) and their parameters");
   CLI::App* patterns = app.add_subcommand("patterns", "List the coverage patterns and their parameters");
@@ -177,7 +223,7 @@ int main(int argc, char** argv) {
                 << stats.results_csv << "\n";
       return 0;
     }
-    if (*profiles) return cmd_profiles();
+    if (*profiles) return profiles_energy ? cmd_profiles_energy(profiles_svg) : cmd_profiles();
     if (*columns) {
       std::cout << sarbench::columns_markdown();
       return 0;

@@ -35,6 +35,7 @@ add_library(sarbench_core SHARED
   energy/power_model.cpp
   energy/flight_energy.cpp
   energy/sorties.cpp
+  energy/speed_curve.cpp
   search/probability_grid.cpp
   search/timed_path.cpp
   search/detection.cpp

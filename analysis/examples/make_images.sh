@@ -38,3 +38,5 @@ echo "$here/reach_rrt_tree.svg"
 echo "$here/reach_success.svg"
 "$sarbench" plot box "$tmp/rrt" --metric path_length_m --out "$here/reach_path_length_box.svg"
 echo "$here/reach_path_length_box.svg"
+"$sarbench" profiles --energy --svg "$here/energy_per_metre.svg" >/dev/null
+echo "$here/energy_per_metre.svg"

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/results_set.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
 #include "core/region/region.hpp"
 #include "core/region/search_area.hpp"
 #include "core/world/world.hpp"
@@ -63,4 +64,8 @@ namespace sarbench {
 // its trials of each trial's POS curve (DIR/curves/<trial>.csv, from
 // `run --save-curves`), on a common time grid.
 std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size);
+
+// A vehicle profile's energy per metre against speed (0 - max_speed) with
+// its minimum and Di Franco & Buttazzo's measured Iris curve.
+std::string plot_energy_curve_svg(const VehicleProfile& profile, double max_speed, PlotSize size);
 }  // namespace sarbench
