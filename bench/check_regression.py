@@ -36,7 +36,7 @@ DEFAULT_THRESHOLD = 0.30
 # working set exceeds the caches a neighbouring process shares), one per
 # concern. Each program also runs BM_Calibration. Program -> filter regex.
 SELECTION = {
-    "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k)$",
+    "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_ThesisRegionEnergy/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k)$",
     "bench_reach": r"^(BM_Calibration|BM_MotionValid/0|BM_NearestNeighbor/100000/0|BM_TreeIterations/0/0|BM_Solve/0/3)$",
 }
 REPETITIONS = 9

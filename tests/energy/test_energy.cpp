@@ -9,6 +9,7 @@
 #include "core/coverage/transit.hpp"
 #include "core/energy/flight_energy.hpp"
 #include "core/energy/sorties.hpp"
+#include "core/energy/speed_curve.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/region/search_area.hpp"
 
@@ -76,6 +77,12 @@ TEST_CASE("energy per metre against speed has exactly one minimum", "[energy]") 
     }
     INFO(name);
     CHECK(direction_changes == 1);  // down, then up
+    // The golden-section minimum is the sampled one's, and the lowest point.
+    const SpeedPoint best = best_range_speed(m, 25.0);
+    for (const SpeedPoint& p : energy_per_metre(m, 25.0, 0.05)) CHECK(p.j_per_m >= best.j_per_m - 1e-9);
+    const SpeedPoint longest = best_endurance_speed(m, 25.0);
+    CHECK(longest.speed_m_s < best.speed_m_s);  // least power comes before least energy per metre
+    CHECK(longest.power_w < m.hover_w());
   }
 }
 
