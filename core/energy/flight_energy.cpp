@@ -35,13 +35,15 @@ class Memo {
   }
   template <class F>
   auto get(const Key& k, F&& compute) {
-    // Round numbers have all-zero low mantissa bits: mix every bit into
-    // the top ones, which pick the set.
-    std::uint64_t h = 0;
+    // Round numbers have all-zero low mantissa bits: each word times its own
+    // odd constant (independent multiplies), folded into the top bits,
+    // which pick the set.
+    std::uint64_t h = 0, c = 0x9E3779B97F4A7C15ULL;
     for (std::uint64_t x : k) {
-      h = (h ^ x) * 0x9E3779B97F4A7C15ULL;
-      h ^= h >> 32;
+      h += (x ^ (x >> 29)) * c;
+      c += 0x632BE59BD9B4E019ULL;
     }
+    h ^= h >> 32;
     Entry* set = &table_[((h * 0x9E3779B97F4A7C15ULL) >> 55) & ~std::uint64_t{1}];
     for (int w = 0; w < 2; ++w)
       if (set[w].used && set[w].key == k) return set[w].value;

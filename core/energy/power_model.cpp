@@ -18,7 +18,7 @@ PowerModel::PowerModel(const VehicleProfile& p)
       tip_term_(3.0 / (p.blade_tip_speed_m_s * p.blade_tip_speed_m_s)),
       half_rho_cda_(0.5 * p.air_density_kg_m3 * p.drag_area_m2),
       inv_efficiency_(1.0 / p.motor_esc_efficiency),
-      ideal_hover_w_(std::pow(weight_n_, 1.5) / std::sqrt(two_rho_a_)),
+      ideal_hover_w_(weight_n_ * std::sqrt(weight_n_ / two_rho_a_)),
       usable_j_(p.battery_wh * 3600.0 * (1.0 - p.reserve_pct / 100.0)) {
   // The figure of merit is ideal over shaft power in hover: the rest is
   // blade-profile drag (non-ideal induced losses lumped with it).
