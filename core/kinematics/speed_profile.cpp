@@ -139,9 +139,9 @@ double peak_speed(double length, double v_in, double v_out, double cap, double a
 
 namespace {
 
-// segment_time, with the peak speed it settles on.
+// segment_time, with the peak speed it settles on and the ramps' times.
 double segment_time_peak(double length, double v_in, double v_out, double cap, double accel, double jerk,
-                         double& peak_out) {
+                         double& peak_out, double* t_up_out = nullptr, double* t_down_out = nullptr) {
   peak_out = 0.0;
   if (length <= 0.0) return 0.0;
   double peak = cap;
@@ -162,6 +162,7 @@ double segment_time_peak(double length, double v_in, double v_out, double cap, d
     ramps = 0.5 * (v_in + peak) * t_up + 0.5 * (peak + v_out) * t_down;
   }
   peak_out = peak;
+  if (t_up_out) *t_up_out = t_up, *t_down_out = t_down;
   const double cruise = std::max(0.0, length - ramps);
   double t = t_up + t_down;
   if (cruise > 0.0) t += peak > 0.0 ? cruise / peak : std::numeric_limits<double>::infinity();
@@ -328,11 +329,9 @@ SegmentTiming segment_timing(double length, double v_in, double v_out, double ca
   g.length = length;
   g.v_in = v_in;
   g.v_out = v_out;
-  g.time_s = segment_time_peak(length, v_in, v_out, cap, accel, jerk, g.peak);
+  g.time_s = segment_time_peak(length, v_in, v_out, cap, accel, jerk, g.peak, &g.t_up, &g.t_down);
   if (length <= 0.0) return g;
-  g.t_up = speed_change_time(v_in, g.peak, accel, jerk);
   g.d_up = 0.5 * (v_in + g.peak) * g.t_up;
-  g.t_down = speed_change_time(g.peak, v_out, accel, jerk);
   g.d_down = 0.5 * (g.peak + v_out) * g.t_down;
   if (g.d_up + g.d_down > length) {  // rounding: scale the ramps into the segment
     const double k = length / (g.d_up + g.d_down);
