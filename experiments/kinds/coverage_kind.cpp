@@ -7,9 +7,6 @@
 #include <numbers>
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <deque>
-#include <future>
-#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -17,6 +14,8 @@
 #include "core/coverage/transit.hpp"
 #include "core/coverage/swaths.hpp"
 #include "core/energy/sorties.hpp"
+#include "core/fleet/area_partition.hpp"
+#include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/path/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
@@ -25,6 +24,7 @@
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/bases.hpp"
+#include "experiments/kinds/shared_plans.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -119,6 +119,22 @@ class CoverageSpec final : public KindSpec {
     // nothing, so their seeds are unchanged).
     if (!recipe->pattern->plugin.empty()) h = hash_combine(h, fnv1a("plugin:" + recipe->pattern->plugin));
     t.seed = hash_combine(h, t.seed_index);
+    // The plan key leaves out the speed and vehicle digits unless the plan
+    // reads them: a flight-time budget, "best" by flight time, or a fleet
+    // balanced by its timed flights.
+    const bool timed_plan = (recipe->budget && recipe->budget->flight_time_s) ||
+                            (recipe->sweep_angle.best && objective_ == Objective::flight_time &&
+                             recipe->pattern->directional && !recipe->pattern->needs_prior) ||
+                            (recipe->vehicles > 1 && recipe->partition == PartitionMethod::balanced);
+    std::uint64_t plan_key = 0, config_key = 0;
+    for (std::size_t i = 0; i < axes_.size(); ++i) {
+      const std::uint64_t size = axes_[i].info.size;
+      config_key = config_key * size + digits[i];
+      const bool flight_only = i >= speed_axis_ && i < patterns_axis_;
+      plan_key = plan_key * size + (flight_only && !timed_plan ? 0 : digits[i]);
+    }
+    recipe->plan_key = plan_key;
+    recipe->config_key = config_key;
     t.recipe = std::move(recipe);
   }
 
@@ -135,23 +151,44 @@ class CoverageSpec final : public KindSpec {
   }
 
   // What a trial flies, before the search figures: a pure function of the
-  // trial's parameters (not of its seed).
+  // trial's parameters (not of its seed). One flight per fleet vehicle.
   struct Planned {
-    std::vector<Vec3> path;
-    MissionTiming timing;
-    std::optional<double> angle;
+    std::vector<VehicleFlight> flights;  // timed for the speed and profile of config_key
+    std::uint64_t config_key = 0;
     double plan_ms = 0.0;
-    CoverageFigures cover;
-    SortiePlan sorties;  // the battery sorties, with the energy
+    CoverageFigures cover;  // of all the flights together
+    std::vector<double> lengths_m;      // per vehicle
+    double length_m = 0.0;              // the fleet's total
+    std::int64_t turns = 0;             // the fleet's total
+    std::vector<SortiePlan> sorties;    // per vehicle, for config_key's speed and profile
   };
 
-  std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
-    auto out = std::make_shared<Planned>();
-    const auto start = std::chrono::steady_clock::now();
+  // A vehicle's battery sorties: one pass that times its flight and
+  // integrates its energy (landing at the nearest base), then the split
+  // when one battery does not suffice.
+  SortiePlan sorties_of(const Trial& t, const CoverageRecipe& r, const VehicleFlight& f) const {
+    const std::vector<Ring>& zones = r.region->area.keep_out;
+    const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
+    const HomeLegs legs = home_legs(f.base, f.path, zones);
+    FlightFigures single;
+    if (bases.empty()) {
+      single = fly_mission(f.base, f.path, f.base, r.speed_m_s, t.profile, legs);
+    } else if (!f.path.empty()) {
+      const BaseRoute land = nearest_base(xy(f.path.back()), bases, zones);
+      single = fly_mission(f.base, f.path, land.base, r.speed_m_s, t.profile, {legs.outbound, land.corners});
+    }
+    return plan_sorties({f.base, &f.path, r.speed_m_s, &t.profile, bases, &zones}, &single);
+  }
+
+  // One vehicle flying the trial's pattern over `area` from `base`, timed.
+  VehicleFlight fly(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
+                    std::optional<Vec2> datum) const {
+    VehicleFlight out;
+    out.base = base;
     const auto pattern = r.pattern->make(r.pattern_params);
-    CoverageRequest request{r.region->area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum_};
+    CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
     if (r.target) request.prior = r.target->grid.get();
-    request.home = r.region->home;
+    request.home = base;
     if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
     std::vector<Vec3> path;
@@ -164,7 +201,7 @@ class CoverageSpec final : public KindSpec {
       double best = 0.0;
       bool found = false;
       std::string last_error;
-      for (double angle : candidate_angles(r.region->area)) {
+      for (double angle : candidate_angles(area)) {
         request.direction_deg = angle;
         std::vector<Vec3> p;
         try {
@@ -173,121 +210,152 @@ class CoverageSpec final : public KindSpec {
           last_error = e.what();
           continue;
         }
-        const MissionTiming m =
-            time_mission(r.region->home, p, r.speed_m_s, t.profile, home_legs(r.region->home, p, r.region->area.keep_out));
+        const MissionTiming m = time_mission(base, p, r.speed_m_s, t.profile, home_legs(base, p, area.keep_out));
         const double score = objective_ == Objective::turns         ? count_turns(p)
                              : objective_ == Objective::path_length ? path_length(p)
                                                                     : m.flight_time_s;
         if (!found || score < best) {
           found = true, best = score, path = std::move(p), timing = m;
-          out->angle = angle;
+          out.angle_deg = angle;
         }
       }
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = pattern->plan(request);
-      out->angle = request.direction_deg;
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
+      out.angle_deg = request.direction_deg;
     }
     // The budget: the search stops there (return and landing follow).
     if (r.budget && r.budget->path_length_m) {
-      path = cut_to_length(r.region->home, path, *r.budget->path_length_m);
+      path = cut_to_length(base, path, *r.budget->path_length_m);
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
     } else if (r.budget && r.budget->flight_time_s) {
-      path = cut_to_mission_time(r.region->home, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
+      path = cut_to_mission_time(base, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
       if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
+      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
     }
-    // One pass times the final path and integrates its energy (the same
-    // times as time_mission); the sorties reuse it when one battery suffices.
-    const std::vector<Ring>& zones = r.region->area.keep_out;
-    const HomeLegs legs = home_legs(r.region->home, path, zones);
-    const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
-    FlightFigures single;
-    if (bases.empty()) {
-      single = fly_mission(r.region->home, path, r.region->home, r.speed_m_s, t.profile, legs);
-      timing = single.timing;
-    } else {
-      // flight_time_s keeps its meaning (back home); the sorties land at the nearest base.
-      timing = time_mission(r.region->home, path, r.speed_m_s, t.profile, legs);
-      if (!path.empty()) {
-        const BaseRoute land = nearest_base(xy(path.back()), bases, zones);
-        single = fly_mission(r.region->home, path, land.base, r.speed_m_s, t.profile, {legs.outbound, land.corners});
-      }
-    }
-    out->sorties = plan_sorties({r.region->home, &path, r.speed_m_s, &t.profile, bases, &zones}, &single);
-    out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    out->cover = coverage_figures(r.region->area, path, r.sweep_width_m);
-    out->path = std::move(path);
-    out->timing = timing;
+    out.path = std::move(path);
+    out.timing = timing;
     return out;
   }
 
-  // Trials that differ only in their seed fly the same plan: with several
-  // seeds (sampled targets) it is made once and shared (the last few kept);
-  // a thread that needs a plan another is still making makes its own.
+  std::shared_ptr<const Planned> plan_trial(const Trial& t, const CoverageRecipe& r) const {
+    auto out = std::make_shared<Planned>();
+    out->config_key = r.config_key;
+    const auto start = std::chrono::steady_clock::now();
+    const SearchArea& area = r.region->area;
+    // Every vehicle takes off from the experiment's home (one base for the
+    // fleet until scenarios name several).
+    const Vec2 home = r.region->home;
+    if (r.vehicles == 1) {
+      out->flights.push_back(fly(t, r, area, home, datum_));
+    } else {
+      // The parts run along the sweep direction: the given one, else the
+      // long side of the area (the parallel track's default).
+      const double direction = r.sweep_angle.degrees ? *r.sweep_angle.degrees : default_partition_direction(area);
+      auto datum_in = [&](const SearchArea& part) -> std::optional<Vec2> {
+        if (datum_ && parts_contain(part.searchable, *datum_)) return datum_;
+        return std::nullopt;  // the part's own default
+      };
+      const Partition split =
+          r.partition == PartitionMethod::strips
+              ? strips_partition(area, r.vehicles, direction)
+              : balanced_partition(area, r.vehicles, direction, [&](std::size_t, const SearchArea& part) {
+                  return fly(t, r, part, home, datum_in(part)).timing.flight_time_s;
+                });
+      for (const SearchArea& part : split.parts) out->flights.push_back(fly(t, r, part, home, datum_in(part)));
+    }
+    out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::vector<Waypoints> paths;
+    if (out->flights.size() > 1)
+      for (const VehicleFlight& f : out->flights) paths.push_back(f.path);
+    out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path, r.sweep_width_m)
+                                           : coverage_figures(area, paths, r.sweep_width_m);
+    for (const VehicleFlight& f : out->flights) {
+      out->lengths_m.push_back(path_length(f.path));
+      out->length_m += out->lengths_m.back();
+      out->turns += count_turns(f.path);
+      out->sorties.push_back(sorties_of(t, r, f));
+    }
+    return out;
+  }
+
+  // Trials that differ only in their seed, speed or vehicle fly one plan
+  // (experiments/kinds/shared_plans.hpp); a sweep without repeats skips the
+  // cache.
   std::shared_ptr<const Planned> planned(const Trial& t, const CoverageRecipe& r) const {
-    if (t.experiment == nullptr || t.experiment->seeds < 2) return plan_trial(t, r);
-    const std::uint64_t group = t.index - t.seed_index;  // the seeds axis is the innermost
-    const std::string id = t.algorithm + "|" + t.params;
-    std::promise<std::shared_ptr<const Planned>> promise;
-    {
-      std::unique_lock<std::mutex> lock(cache_mu_);
-      for (const CacheEntry& e : cache_)
-        if (e.group == group && e.id == id) {
-          const auto future = e.plan;
-          lock.unlock();
-          // Made already: shared. Still being made by another thread: made
-          // here too rather than waited for (the plan is a function of the
-          // recipe alone, so both are the same; waiting would serialise the
-          // workers on every group's first plan).
-          if (future.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-            return future.get();  // rethrows the planning error, as for the first seed
-          return plan_trial(t, r);
-        }
-      cache_.push_back({group, id, promise.get_future().share()});
-      if (cache_.size() > 16) cache_.pop_front();
-    }
-    try {
-      auto plan = plan_trial(t, r);
-      promise.set_value(plan);
-      return plan;
-    } catch (...) {
-      promise.set_exception(std::current_exception());
-      throw;
-    }
+    if (!plans_repeat_ && (t.experiment == nullptr || t.experiment->seeds < 2)) return plan_trial(t, r);
+    return plans_.get(r.plan_key, [&] { return plan_trial(t, r); });
   }
 
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const std::shared_ptr<const Planned> plan = planned(t, r);
-    const std::vector<Vec3>& path = plan->path;
-    const MissionTiming& timing = plan->timing;
-    if (plan->angle) row.set_real(Column::sweep_angle_deg, *plan->angle);
+    const std::vector<VehicleFlight>& flights = plan->flights;
+    // A plan shared across speeds or profiles is timed for this trial's.
+    std::vector<MissionTiming> timings;
+    timings.reserve(flights.size());
+    for (const VehicleFlight& f : flights)
+      timings.push_back(plan->config_key == r.config_key
+                            ? f.timing
+                            : time_mission(f.base, f.path, r.speed_m_s, t.profile,
+                                           home_legs(f.base, f.path, r.region->area.keep_out)));
+    const FleetTimes fleet = fleet_times(timings);
+    // A fleet's counts and lengths are totals; its times are those of the
+    // vehicle that lands last (one vehicle: its own).
+    const MissionTiming& timing = timings[fleet.last];
+    if (flights.front().angle_deg) row.set_real(Column::sweep_angle_deg, *flights.front().angle_deg);
     row.set_real(Column::plan_time_ms, plan->plan_ms);
     row.set_text(Column::status, "ok");
-    row.set_integer(Column::waypoints, static_cast<std::int64_t>(path.size()));
-    const double length = path_length(path);
-    row.set_real(Column::path_length_m, length);
-    row.set_integer(Column::turns, count_turns(path));
+    std::size_t waypoints = 0;
+    std::int64_t photos = 0;
+    std::optional<CameraFootprint> foot;
+    if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      waypoints += flights[k].path.size();
+      if (foot) photos += static_cast<std::int64_t>(std::floor(plan->lengths_m[k] / foot->trigger_distance_m)) + 1;
+    }
+    row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
+    row.set_real(Column::path_length_m, plan->length_m);
+    row.set_integer(Column::turns, plan->turns);
     row.set_real(Column::mission_time_s, timing.mission_time_s);
     row.set_real(Column::rtl_time_s, timing.rtl_time_s);
     row.set_real(Column::flight_time_s, timing.flight_time_s);
+    // Set with a fleet only: a parameter column groups rows, and rows of
+    // experiments without one group as they did before fleets.
+    if (fleet_) row.set_integer(Column::vehicles, static_cast<std::int64_t>(flights.size()));
+    row.set_real(Column::makespan_s, fleet.makespan_s);
+    row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
+    // Sorties: counts, energy and transits of the fleet added up; its total
+    // time that of the vehicle that is done last.
+    double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
+    std::int64_t sortie_count = 0;
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      const SortiePlan s = plan->config_key == r.config_key ? plan->sorties[k] : sorties_of(t, r, flights[k]);
+      energy_j += s.energy_j, air_s += s.flight_time_s, transit_m += s.transit_m;
+      total_s = std::max(total_s, s.total_time_s);
+      sortie_count += static_cast<std::int64_t>(s.sorties.size());
+    }
+    row.set_real(Column::energy_wh, energy_j / 3600.0);
+    row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
+    row.set_integer(Column::sorties, sortie_count);
+    row.set_real(Column::total_time_s, total_s);
+    row.set_real(Column::transit_m, transit_m);
     const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);
     row.set_real(Column::covered_area_m2, cover.covered_area_m2);
     row.set_real(Column::overlap_ratio, cover.overlap_ratio);
-    const SortiePlan& sorties = plan->sorties;
-    row.set_real(Column::energy_wh, sorties.energy_wh());
-    row.set_real(Column::mean_power_w, sorties.mean_power_w());
-    row.set_integer(Column::sorties, static_cast<std::int64_t>(sorties.sorties.size()));
-    row.set_real(Column::total_time_s, sorties.total_time_s);
-    row.set_real(Column::transit_m, sorties.transit_m);
-    if (r.camera) {
-      const CameraFootprint f = camera_footprint(*r.camera, r.altitude_m);
-      row.set_real(Column::gsd_cm_px, f.gsd_m_px * 100.0);
-      row.set_integer(Column::photos, static_cast<std::int64_t>(std::floor(length / f.trigger_distance_m)) + 1);
+    if (foot) {
+      row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
+      row.set_integer(Column::photos, photos);
     }
-    if (r.target) fill_search_figures(t, r, path, flags, row);
-    if (flags.keep_path) row.path = path;
+    if (r.target) fill_search_figures(t, r, flights, flags, row);
+    if (flags.keep_path) {
+      if (flights.size() == 1) row.path = flights.front().path;
+      else
+        for (const VehicleFlight& f : flights) row.vehicle_paths.push_back(f.path);
+    }
   }
 
   // The length a prior-aware pattern may plan: the path-length budget, or
@@ -300,12 +368,15 @@ class CoverageSpec final : public KindSpec {
     return std::max(0.0, *r.budget->flight_time_s - takeoff) * std::min(r.speed_m_s, profile.max_speed_xy_m_s);
   }
 
-  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<Vec3>& path,
+  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
                                   const RunFlags& flags, ResultRow& row) {
     const RegionTarget& target = *r.target;
-    const TimedPath flown = time_search_path(r.region->home, path, r.speed_m_s, t.profile);
+    std::vector<TimedPath> timed;
+    for (const VehicleFlight& f : flights) timed.push_back(time_search_path(f.base, f.path, r.speed_m_s, t.profile));
+    std::vector<const TimedPath*> paths;
+    for (const TimedPath& p : timed) paths.push_back(&p);
     const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
-    const SearchFigures f = evaluate_search(*target.grid, flown, model, target.poa, flags.keep_curve ? 500 : 0);
+    const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
     row.set_real(Column::poa, target.poa);
     row.set_real(Column::pos, f.pos);
     if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
@@ -314,7 +385,7 @@ class CoverageSpec final : public KindSpec {
     if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
       Rng rng(t.seed);
       const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
-      const TargetFigures found = find_targets(targets, flown, model, rng);
+      const TargetFigures found = find_targets(targets, paths, model, rng);
       row.set_real(Column::found_pct, 100.0 * static_cast<double>(found.found) / static_cast<double>(n));
       if (found.found > 0) {
         double sum = 0.0;
@@ -335,8 +406,9 @@ class CoverageSpec final : public KindSpec {
     std::vector<Column> c = {Column::waypoints,      Column::path_length_m, Column::turns,
                              Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
                              Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
-                             Column::overlap_ratio,  Column::sweep_angle_deg, Column::energy_wh,
-                             Column::mean_power_w,   Column::sorties,       Column::total_time_s,
+                             Column::overlap_ratio,  Column::sweep_angle_deg, Column::vehicles,
+                             Column::makespan_s,     Column::sum_flight_time_s, Column::energy_wh,
+                             Column::mean_power_w,   Column::sorties,           Column::total_time_s,
                              Column::transit_m};
     if (target_) {
       c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
@@ -356,6 +428,12 @@ class CoverageSpec final : public KindSpec {
                     {Column::flight_time_s, 1},
                     {Column::coverage_ratio, 4}},
                    SummaryStyle::Aggregate::mean};
+    if (fleet_) {
+      // Grouped by the trial's params ("vehicles=N;partition=..."): the
+      // summary groups by text cells.
+      s.group_by.push_back(Column::params);
+      s.metrics.push_back({Column::makespan_s, 1});
+    }
     if (target_) {
       s.metrics.push_back({Column::pos, 4});
       s.metrics.push_back({Column::t_pos50_s, 1});
@@ -365,6 +443,7 @@ class CoverageSpec final : public KindSpec {
   }
 
  private:
+  void read_fleet(const JsonReader& f);
   std::uint64_t scenario_seed_;
   std::string experiment_;
   VehicleSpec vehicle_;
@@ -379,15 +458,44 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
+  bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
+  std::vector<std::int64_t> fleet_vehicles_ = {1};
+  std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};
+  std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
+  bool plans_repeat_ = false;                        // those axes hold more than one trial
+  SharedPlans<Planned> plans_;
   std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
-  mutable std::mutex cache_mu_;
-  struct CacheEntry {
-    std::uint64_t group;
-    std::string id;
-    std::shared_future<std::shared_ptr<const Planned>> plan;
-  };
-  mutable std::deque<CacheEntry> cache_;
 };
+
+// "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
+// or a list of them}; both may be sweep axes.
+void CoverageSpec::read_fleet(const JsonReader& f) {
+  f.expect_object();
+  f.allow_keys({"vehicles", "partition"});
+  fleet_ = true;
+  const JsonReader v = f.at("vehicles");
+  const std::size_t nv = v.value().is_array() ? v.array_size() : 1;
+  if (nv == 0) v.fail("expected a positive integer or a non-empty list of them");
+  fleet_vehicles_.clear();
+  for (std::size_t i = 0; i < nv; ++i) {
+    const JsonReader item = v.value().is_array() ? v.at(i) : v;
+    if (!item.value().is_number()) item.fail("expected a positive integer, got " + item.type_name());
+    const std::int64_t n = item.as_integer();
+    if (n < 1) item.fail("a fleet needs at least 1 vehicle, got " + std::to_string(n));
+    if (n > 64) item.fail("at most 64 vehicles, got " + std::to_string(n));
+    fleet_vehicles_.push_back(n);
+  }
+  if (auto p = f.find("partition")) {
+    fleet_partitions_.clear();
+    const std::size_t np = p->value().is_array() ? p->array_size() : 1;
+    if (np == 0) p->fail("expected \"strips\", \"balanced\" or a non-empty list of them");
+    for (std::size_t i = 0; i < np; ++i) {
+      const JsonReader item = p->value().is_array() ? p->at(i) : *p;
+      const std::string m = read_known_name(item, {"strips", "balanced"}, "partition method");
+      fleet_partitions_.push_back(m == "strips" ? PartitionMethod::strips : PartitionMethod::balanced);
+    }
+  }
+}
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
     : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
@@ -452,6 +560,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
       if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
   if (auto b = e.find("budget")) budget_ = read_budget(*b);
+  if (auto f = e.find("fleet")) read_fleet(*f);
   if (auto tg = e.find("target")) {
     target_ = read_target(*tg, *context.geo);
     const JsonReader prior = tg->at("prior");
@@ -514,8 +623,30 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context)
   axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
                    [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
+  speed_axis_ = axes_.size();
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);
+  patterns_axis_ = axes_.size();
+  std::uint64_t flight_trials = 1;
+  for (std::size_t i = speed_axis_; i < patterns_axis_; ++i) flight_trials *= axes_[i].info.size;
+  plans_repeat_ = flight_trials > 1;
+  // Between two trials of one plan lie the other pattern configurations
+  // (and the seeds): room for a few rounds of them.
+  plans_.set_capacity(std::clamp<std::size_t>(4 * configurations(patterns_), 16, 1024));
+  // The fleet's axes change the waypoints: outside [speed, patterns_axis_).
+  if (fleet_) {
+    axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.vehicles = static_cast<std::size_t>(fleet_vehicles_[i]);
+                       t.add_label("vehicles=" + std::to_string(fleet_vehicles_[i]));
+                     }});
+    axes_.push_back({{"fleet.partition", fleet_partitions_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.partition = fleet_partitions_[i];
+                       t.add_label(std::string("partition=") +
+                                   (r.partition == PartitionMethod::strips ? "strips" : "balanced"));
+                     }});
+  }
   axes_.push_back({{"patterns", configurations(patterns_), true}, [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
                      const AlgorithmConfig c = configuration(patterns_, i);
                      r.pattern = find_pattern(c.algorithm->name);
@@ -531,7 +662,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget",        "bases"};
+            "target",          "budget",        "fleet",  "bases"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);
