@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include "core/coverage/transit.hpp"
 #include "core/path/path_metrics.hpp"
@@ -67,6 +66,7 @@ class Splitter {
     for (bool first = true;; first = false) {
       std::vector<Vec3> piece = piece_from(s0, along_.back());
       Sortie whole = fly(from, piece, s0, along_.back(), first ? single : nullptr);
+      if (first) plan.whole_energy_j = whole.flight.energy_j(), plan.whole_flight_time_s = whole.flight.timing.flight_time_s;
       if (whole.flight.energy_j() <= model_.usable_j()) {
         add(plan, std::move(whole));
         break;
@@ -78,13 +78,16 @@ class Splitter {
         msg << "battery too small: " << p_.battery_wh << " Wh with a " << p_.reserve_pct
             << " % reserve cannot fly from (" << from.x << ", " << from.y << ") to the pattern point (" << q.x << ", "
             << q.y << ") and return to a base";
-        throw std::invalid_argument(msg.str());
+        plan.complete = false;
+        plan.problem = msg.str();
+        break;
       }
       add(plan, fly(from, piece_from(s0, s1), s0, s1, nullptr));
       from = plan.sorties.back().landing;
       s0 = s1;
     }
-    plan.total_time_s = plan.flight_time_s + p_.swap_time_s * static_cast<double>(plan.sorties.size() - 1);
+    if (!plan.sorties.empty())
+      plan.total_time_s = plan.flight_time_s + p_.swap_time_s * static_cast<double>(plan.sorties.size() - 1);
     return plan;
   }
 
@@ -235,7 +238,8 @@ SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* singl
     s.flight = *single;
     plan.flight_time_s = plan.total_time_s = single->timing.flight_time_s;
     plan.transit_m = single->transit_m;
-    plan.energy_j = single->energy_j();
+    plan.energy_j = plan.whole_energy_j = single->energy_j();
+    plan.whole_flight_time_s = single->timing.flight_time_s;
     plan.sorties.push_back(std::move(s));
     return plan;
   }

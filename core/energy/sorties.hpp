@@ -4,6 +4,7 @@
 // base with the reserve left, leaves it at the last such point, lands there,
 // swaps the battery, flies back to where it stopped and continues. Transits
 // fly round the no-fly zones (core/coverage/transit.hpp).
+#include <string>
 #include <vector>
 
 #include "core/energy/flight_energy.hpp"
@@ -20,6 +21,13 @@ struct Sortie {
 };
 
 struct SortiePlan {
+  // False when a sortie could not make progress (the battery cannot reach
+  // the pattern's next point from the base and return with the reserve):
+  // `sorties` then holds those flown before, `problem` says where.
+  bool complete = true;
+  std::string problem;
+  // The whole mission as one flight (home to the nearest base), whatever the battery.
+  double whole_energy_j = 0.0, whole_flight_time_s = 0.0;
   std::vector<Sortie> sorties;
   double total_time_s = 0.0;  // every flight plus a swap between consecutive ones
   double flight_time_s = 0.0; // the flights alone
@@ -52,9 +60,8 @@ BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector
 // Splits the mission into sorties; one sortie (the whole mission, landing
 // at the nearest base) when the battery suffices. `single`, when given, is
 // that whole flight already flown (fly_mission from home to the nearest
-// base): it is not flown again. Throws std::invalid_argument when a sortie
-// cannot make progress: the battery cannot reach the pattern's next point
-// from the base and return with the reserve.
+// base): it is not flown again. A sortie that cannot make progress ends the
+// plan incomplete (SortiePlan::complete).
 SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* single = nullptr);
 
 }  // namespace sarbench

@@ -328,19 +328,28 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
     // Sorties: counts, energy and transits of the fleet added up; its total
     // time that of the vehicle that is done last.
+    // A vehicle whose battery cannot split its flight (a pattern point
+    // beyond a round trip from every base) leaves the sortie cells empty;
+    // the energy is then that of its whole flight in one go.
     double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
     std::int64_t sortie_count = 0;
+    bool complete = true;
     for (std::size_t k = 0; k < flights.size(); ++k) {
       const SortiePlan s = plan->config_key == r.config_key ? plan->sorties[k] : sorties_of(t, r, flights[k]);
-      energy_j += s.energy_j, air_s += s.flight_time_s, transit_m += s.transit_m;
+      complete = complete && s.complete;
+      energy_j += s.complete ? s.energy_j : s.whole_energy_j;
+      air_s += s.complete ? s.flight_time_s : s.whole_flight_time_s;
+      transit_m += s.transit_m;
       total_s = std::max(total_s, s.total_time_s);
       sortie_count += static_cast<std::int64_t>(s.sorties.size());
     }
     row.set_real(Column::energy_wh, energy_j / 3600.0);
     row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
-    row.set_integer(Column::sorties, sortie_count);
-    row.set_real(Column::total_time_s, total_s);
-    row.set_real(Column::transit_m, transit_m);
+    if (complete) {
+      row.set_integer(Column::sorties, sortie_count);
+      row.set_real(Column::total_time_s, total_s);
+      row.set_real(Column::transit_m, transit_m);
+    }
     const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);

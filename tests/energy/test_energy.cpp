@@ -248,10 +248,22 @@ TEST_CASE("a small battery splits the mission; every sortie keeps the reserve", 
   CHECK(coverage_figures(area, flown, 20).coverage_ratio >= single - 1e-12);
 }
 
-TEST_CASE("a battery that cannot reach the pattern and return is refused", "[energy][sorties]") {
+TEST_CASE("a battery that cannot reach the pattern and return leaves the plan incomplete", "[energy][sorties]") {
   VehicleProfile p = iris();
   p.battery_wh = 1.0;
   const SearchArea area = SearchArea::plain(Region::rectangle({300, 100}));
   const Waypoints w = plan(area, "parallel_line", 10);
-  CHECK_THROWS_WITH(plan_sorties({{0, 0}, &w, 10, &p, {}, nullptr}), Catch::Contains("battery too small"));
+  const SortiePlan none = plan_sorties({{0, 0}, &w, 10, &p, {}, nullptr});
+  CHECK_FALSE(none.complete);
+  CHECK(none.sorties.empty());
+  CHECK_THAT(none.problem, Catch::Contains("battery too small"));
+  // A field whose far end lies beyond a battery's round trip: the sorties
+  // that could be flown, then incomplete; each of them kept the reserve.
+  p.battery_wh = 12.0;
+  const Waypoints far = plan(SearchArea::plain(Region::rectangle({3000, 200})), "parallel_line", 20);
+  const SortiePlan part = plan_sorties({{0, 0}, &far, 10, &p, {}, nullptr});
+  CHECK_FALSE(part.complete);
+  REQUIRE_FALSE(part.sorties.empty());
+  for (const Sortie& s : part.sorties) CHECK(s.flight.energy_j() <= PowerModel(p).usable_j());
+  CHECK(part.sorties.back().pattern_to_m < level_length(far));
 }
