@@ -19,6 +19,7 @@ add_executable(sarbench_tests
   test_plugins.cpp
   search/test_search.cpp
   mission/test_mission_export.cpp
+  energy/test_energy.cpp
   fleet/test_fleet.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp

@@ -44,3 +44,5 @@ echo "$here/reach_path_length_box.svg"
 trial=$(awk -F, '$5 == "parallel_line" && $25 == "vehicles=4;partition=balanced" { print $2; exit }' "$tmp/fleet/results.csv")
 "$sarbench" plot coverage "$tmp/fleet" --trial "$trial" --out "$here/coverage_fleet_balanced.svg"
 echo "$here/coverage_fleet_balanced.svg"
+"$sarbench" profiles --energy --svg "$here/energy_per_metre.svg" >/dev/null
+echo "$here/energy_per_metre.svg"

@@ -137,7 +137,12 @@ double peak_speed(double length, double v_in, double v_out, double cap, double a
 
 }  // namespace
 
-double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+namespace {
+
+// segment_time, with the peak speed it settles on and the ramps' times.
+double segment_time_peak(double length, double v_in, double v_out, double cap, double accel, double jerk,
+                         double& peak_out, double* t_up_out = nullptr, double* t_down_out = nullptr) {
+  peak_out = 0.0;
   if (length <= 0.0) return 0.0;
   double peak = cap;
   double t_up = speed_change_time(v_in, cap, accel, jerk), t_down = speed_change_time(cap, v_out, accel, jerk);
@@ -156,10 +161,19 @@ double segment_time(double length, double v_in, double v_out, double cap, double
     t_down = speed_change_time(peak, v_out, accel, jerk);
     ramps = 0.5 * (v_in + peak) * t_up + 0.5 * (peak + v_out) * t_down;
   }
+  peak_out = peak;
+  if (t_up_out) *t_up_out = t_up, *t_down_out = t_down;
   const double cruise = std::max(0.0, length - ramps);
   double t = t_up + t_down;
   if (cruise > 0.0) t += peak > 0.0 ? cruise / peak : std::numeric_limits<double>::infinity();
   return t;
+}
+
+}  // namespace
+
+double segment_time(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+  double peak;
+  return segment_time_peak(length, v_in, v_out, cap, accel, jerk, peak);
 }
 
 PathLimits path_limits(const VehicleProfile& p, double speed_xy) {
@@ -252,9 +266,10 @@ void trim(std::vector<T>& buffer) {
   if (buffer.capacity() > kKeepCapacity) std::vector<T>().swap(buffer);
 }
 
-// The time along `path`; v receives the speed at each distinct vertex.
-double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
-             std::vector<double>& v, std::vector<Segment>& seg) {
+// The speeds along `path`: seg receives its segments, v the speed at each
+// distinct vertex; returns the number of distinct vertices.
+std::size_t solve_speeds(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
+                         std::vector<double>& v, std::vector<Segment>& seg) {
   seg.clear();
   // Zero-length segments are dropped: a vertex joins two real segments.
   std::size_t distinct = 0;
@@ -270,7 +285,7 @@ double solve(std::span<const Vec3> path, const PathLimits& limits, double v_star
   }
   if (distinct < 2) {
     v.assign(distinct, 0.0);
-    return 0.0;
+    return distinct;
   }
   const std::size_t n = distinct;
   v.resize(n);
@@ -286,6 +301,13 @@ double solve(std::span<const Vec3> path, const PathLimits& limits, double v_star
     const Segment& s = seg[i];
     v[i] = std::min(v[i], reachable_speed(v[i + 1], s.length, s.cap, s.accel, limits.jerk));
   }
+  return n;
+}
+
+// The time along `path`; v receives the speed at each distinct vertex.
+double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
+             std::vector<double>& v, std::vector<Segment>& seg) {
+  const std::size_t n = solve_speeds(path, limits, v_start, v_end, v, seg);
   double time = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i)
     time += segment_time(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk);
@@ -307,24 +329,10 @@ SegmentTiming segment_timing(double length, double v_in, double v_out, double ca
   g.length = length;
   g.v_in = v_in;
   g.v_out = v_out;
-  g.time_s = segment_time(length, v_in, v_out, cap, accel, jerk);
+  g.time_s = segment_time_peak(length, v_in, v_out, cap, accel, jerk, g.peak, &g.t_up, &g.t_down);
   if (length <= 0.0) return g;
-  // The peak speed segment_time settles on, recovered from its total: with
-  // ramps to `cap` fitting, the peak is cap; otherwise peak_speed's value.
-  double peak = cap;
-  if (ramp_distance(cap, v_in, v_out, accel, jerk) > length) {
-    peak = peak_speed(length, v_in, v_out, cap, accel, jerk);
-    const double lo = std::max(v_in, v_out);
-    for (double step = 0.0; peak > lo && ramp_distance(peak, v_in, v_out, accel, jerk) > length;) {
-      step = step == 0.0 ? std::nextafter(peak, 0.0) - peak : 2.0 * step;
-      peak = std::max(lo, peak + step);
-    }
-  }
-  g.peak = peak;
-  g.t_up = speed_change_time(v_in, peak, accel, jerk);
-  g.d_up = 0.5 * (v_in + peak) * g.t_up;
-  g.t_down = speed_change_time(peak, v_out, accel, jerk);
-  g.d_down = 0.5 * (peak + v_out) * g.t_down;
+  g.d_up = 0.5 * (v_in + g.peak) * g.t_up;
+  g.d_down = 0.5 * (g.peak + v_out) * g.t_down;
   if (g.d_up + g.d_down > length) {  // rounding: scale the ramps into the segment
     const double k = length / (g.d_up + g.d_down);
     g.d_up *= k;
@@ -380,6 +388,23 @@ TraverseProfile traverse_profile(std::span<const Vec3> path, const PathLimits& l
       break;
     }
   return out;
+}
+
+double traverse_time(std::span<const Vec3> path, const PathLimits& limits, SegmentVisitor& visitor, double v_start,
+                     double v_end) {
+  Scratch& s = scratch();
+  const std::size_t n = solve_speeds(path, limits, v_start, v_end, s.v, s.seg);
+  double time = 0.0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Segment& g = s.seg[i];
+    const FlownSegment flown{segment_timing(g.length, s.v[i], s.v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
+                             limits.jerk};
+    time += flown.timing.time_s;
+    visitor.visit(flown);
+  }
+  trim(s.seg);
+  trim(s.v);
+  return time;
 }
 
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits) {

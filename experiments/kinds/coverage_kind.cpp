@@ -13,6 +13,7 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/transit.hpp"
 #include "core/coverage/swaths.hpp"
+#include "core/energy/sorties.hpp"
 #include "core/fleet/area_partition.hpp"
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
@@ -22,6 +23,7 @@
 #include "core/search/detection.hpp"
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
+#include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/shared_plans.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
@@ -161,7 +163,25 @@ class CoverageSpec final : public KindSpec {
     std::vector<double> lengths_m;      // per vehicle
     double length_m = 0.0;              // the fleet's total
     std::int64_t turns = 0;             // the fleet's total
+    std::vector<SortiePlan> sorties;    // per vehicle, for config_key's speed and profile
   };
+
+  // A vehicle's battery sorties: one pass that times its flight and
+  // integrates its energy (landing at the nearest base), then the split
+  // when one battery does not suffice.
+  SortiePlan sorties_of(const Trial& t, const CoverageRecipe& r, const VehicleFlight& f) const {
+    const std::vector<Ring>& zones = r.region->area.keep_out;
+    const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
+    const HomeLegs legs = home_legs(f.base, f.path, zones);
+    FlightFigures single;
+    if (bases.empty()) {
+      single = fly_mission(f.base, f.path, f.base, r.speed_m_s, t.profile, legs);
+    } else if (!f.path.empty()) {
+      const BaseRoute land = nearest_base(xy(f.path.back()), bases, zones);
+      single = fly_mission(f.base, f.path, land.base, r.speed_m_s, t.profile, {legs.outbound, land.corners});
+    }
+    return plan_sorties({f.base, &f.path, r.speed_m_s, &t.profile, bases, &zones}, &single);
+  }
 
   // One vehicle flying the trial's pattern (or route) over `area` from
   // `base`, timed.
@@ -260,6 +280,7 @@ class CoverageSpec final : public KindSpec {
       out->lengths_m.push_back(path_length(f.path));
       out->length_m += out->lengths_m.back();
       out->turns += count_turns(f.path);
+      out->sorties.push_back(sorties_of(t, r, f));
     }
     return out;
   }
@@ -310,6 +331,33 @@ class CoverageSpec final : public KindSpec {
     if (fleet_) row.set_integer(Column::vehicles, static_cast<std::int64_t>(flights.size()));
     row.set_real(Column::makespan_s, fleet.makespan_s);
     row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
+    // Sorties: counts, energy and transits of the fleet added up; its total
+    // time that of the vehicle that is done last.
+    // A vehicle whose battery cannot split its flight (a pattern point
+    // beyond a round trip from every base) leaves the sortie cells empty;
+    // the energy is then that of its whole flight in one go.
+    double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
+    std::int64_t sortie_count = 0;
+    bool complete = true;
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      SortiePlan own;  // for another speed or profile than the plan's
+      const bool shared = plan->config_key == r.config_key;
+      if (!shared) own = sorties_of(t, r, flights[k]);
+      const SortiePlan& s = shared ? plan->sorties[k] : own;
+      complete = complete && s.complete;
+      energy_j += s.complete ? s.energy_j : s.whole_energy_j;
+      air_s += s.complete ? s.flight_time_s : s.whole_flight_time_s;
+      transit_m += s.transit_m;
+      total_s = std::max(total_s, s.total_time_s);
+      sortie_count += static_cast<std::int64_t>(s.sorties.size());
+    }
+    row.set_real(Column::energy_wh, energy_j / 3600.0);
+    row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
+    if (complete) {
+      row.set_integer(Column::sorties, sortie_count);
+      row.set_real(Column::total_time_s, total_s);
+      row.set_real(Column::transit_m, transit_m);
+    }
     const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);
@@ -376,7 +424,9 @@ class CoverageSpec final : public KindSpec {
                              Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
                              Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
                              Column::overlap_ratio,  Column::sweep_angle_deg, Column::vehicles,
-                             Column::makespan_s,     Column::sum_flight_time_s};
+                             Column::makespan_s,     Column::sum_flight_time_s, Column::energy_wh,
+                             Column::mean_power_w,   Column::sorties,           Column::total_time_s,
+                             Column::transit_m};
     if (target_) {
       c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
       if (target_->targets_per_trial > 0)
@@ -436,6 +486,7 @@ class CoverageSpec final : public KindSpec {
   std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
   bool plans_repeat_ = false;                        // those axes hold more than one trial
   SharedPlans<Planned> plans_;
+  std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
 };
 
 // "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
@@ -585,6 +636,13 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   }
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
+  if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
+  // The patterns' reach at their altitudes and speeds (a mission's own is
+  // checked when it is flown: an unreachable point leaves its split empty).
+  if (with_patterns)
+    check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), vehicle_, regions_,
+                        bases_.empty() ? std::vector<std::vector<Vec2>>(regions_.size()) : bases_, altitude_m_,
+                        speed_m_s_);
   const JsonReader pats = with_patterns ? e.at("patterns") : e;
   if (with_patterns && !pats.value().is_string() && !pats.value().is_array()) pats.fail("expected an array of pattern names, got " + pats.type_name());
   const std::size_t np = !with_patterns ? 0 : pats.value().is_array() ? pats.array_size() : 1;
@@ -607,6 +665,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
                      r.region = regions_[i];
                      if (!region_targets_.empty()) r.target = region_targets_[i];
                      if (budget_) r.budget = &*budget_;
+                     if (!bases_.empty()) r.bases = &bases_[i];
                    }});
   if (camera_)
     axes_.push_back({{"camera", 1, true}, [this](std::uint64_t, CoverageRecipe& r, Trial&) { r.camera = camera_; }});
@@ -678,7 +737,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget",        "fleet"};
+            "target",          "budget",        "fleet",  "bases"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

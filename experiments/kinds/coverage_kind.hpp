@@ -64,6 +64,7 @@ struct CoverageRecipe final : TrialRecipe {
   // coverage figures; equal config keys (all but the seed) the timing too.
   std::uint64_t plan_key = 0;
   std::uint64_t config_key = 0;
+  const std::vector<Vec2>* bases = nullptr;    // the experiment's bases on this region; none: home
 };
 
 // The routes an experiment flies in a region beside its patterns (the

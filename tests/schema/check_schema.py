@@ -38,7 +38,9 @@ semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", 
                  "mission_not_json.json", "mission_wrong_filetype.json", "mission_wrong_version.json",
                  "mission_missing_coordinate.json", "mission_non_numeric.json", "mission_latitude.json",
                  "mission_frame.json", "mission_empty.json", "mission_no_navigation.json", "mission_wpl_header.json",
-                 "mission_wpl_fields.json", "mission_missing_file.json"}
+                 "mission_wpl_fields.json", "mission_missing_file.json",
+                 # bases and batteries: where a base lies, what a battery can reach
+                 "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:

@@ -1,0 +1,319 @@
+#include "core/energy/flight_energy.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+namespace sarbench {
+
+namespace {
+
+// 3-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5 (the
+// kinetic term of a jerk phase is a cubic), and smooth power is close.
+constexpr double kNodes[3] = {0.5 - 0.3872983346207417, 0.5, 0.5 + 0.3872983346207417};
+constexpr double kWeights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+
+// A memo of the pure functions below, keyed on the power model's
+// fingerprint and the arguments' bits: a sweep flies the same speed changes
+// (up to mission speed and down, the takeoff, the return, the descent) in
+// trial after trial. Two-way set associative, per thread; the whole key is
+// compared, so a hit returns what computing would (unless two models'
+// 64-bit fingerprints collide).
+class Memo {
+ public:
+  struct Value;
+  using Key = std::array<std::uint64_t, 11>;
+  static Key key(const PowerModel& m, std::uint64_t tag, std::initializer_list<double> args) {
+    Key k{};
+    k[0] = m.fingerprint();
+    k[1] = tag;
+    std::size_t i = 2;
+    for (double a : args) k[i++] = std::bit_cast<std::uint64_t>(a);
+    return k;
+  }
+  template <class F>
+  auto get(const Key& k, F&& compute) {
+    // Round numbers have all-zero low mantissa bits: each word times its own
+    // odd constant (independent multiplies), folded into the top bits,
+    // which pick the set.
+    std::uint64_t h = 0, c = 0x9E3779B97F4A7C15ULL;
+    for (std::uint64_t x : k) {
+      h += (x ^ (x >> 29)) * c;
+      c += 0x632BE59BD9B4E019ULL;
+    }
+    h ^= h >> 32;
+    Entry* set = &table_[((h * 0x9E3779B97F4A7C15ULL) >> 55) & ~std::uint64_t{1}];
+    for (int w = 0; w < 2; ++w)
+      if (set[w].used && set[w].key == k) return set[w].value;
+    const Value v = compute();
+    Entry& e = set[set[0].used ? (set[1].used ? (h >> 20) & 1 : 1) : 0];
+    e = {k, v, true};
+    return v;
+  }
+
+  struct Value {
+    double a = 0.0, b = 0.0;
+  };
+
+ private:
+  struct Entry {
+    Key key{};
+    Value value;
+    bool used = false;
+  };
+  std::array<Entry, 512> table_{};  // 256 sets of 2
+};
+
+Memo& memo() {
+  thread_local Memo m;
+  return m;
+}
+
+// The state at speed v and acceleration a along the unit direction `dir`.
+FlightState state_along(Vec3 dir, double v, double a) {
+  const double h = std::sqrt(dir.x * dir.x + dir.y * dir.y);
+  return {v * h, v * dir.z, a * h, a * dir.z};
+}
+
+// One phase of a speed change: duration, speed and acceleration at its start
+// and the jerk through it (v(t) = v + a t + j t^2 / 2). Split into pieces
+// of at most kPieceDv of speed change, each integrated with the rule.
+constexpr double kPieceDv = 1.0;  // m/s
+double phase_energy(const PowerModel& m, Vec3 dir, double duration, double v, double a, double jerk) {
+  if (!(duration > 0.0)) return 0.0;
+  const double dv = std::fabs(a * duration + 0.5 * jerk * duration * duration);
+  const int pieces = std::max(1, static_cast<int>(std::ceil(dv / kPieceDv)));
+  const double h = duration / pieces;
+  double sum = 0.0;
+  for (int p = 0; p < pieces; ++p)
+    for (int k = 0; k < 3; ++k) {
+      const double t = (p + kNodes[k]) * h;
+      sum += kWeights[k] * m.power_w(state_along(dir, v + a * t + 0.5 * jerk * t * t, a + jerk * t));
+    }
+  return sum * h;
+}
+
+// Energy of a constant-speed stretch along `dir`.
+double steady_energy(const PowerModel& m, Vec3 dir, double speed, double duration) {
+  return duration > 0.0 ? m.power_w(state_along(dir, speed, 0.0)) * duration : 0.0;
+}
+
+double speed_change_energy(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir);
+
+}  // namespace
+
+double speed_change_energy_j(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir) {
+  return speed_change_energy(m, v0, v1, accel, jerk, dir);
+}
+
+namespace {
+
+double speed_change_energy(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir) {
+  const double dv = std::fabs(v1 - v0);
+  if (dv == 0.0) return 0.0;
+  const double sign = v1 > v0 ? 1.0 : -1.0;
+  if (jerk <= 0.0) return phase_energy(m, dir, dv / accel, v0, sign * accel, 0.0);
+  if (dv >= accel * accel / jerk) {
+    // Jerk up to the acceleration limit, hold it, jerk down to zero.
+    const double tj = accel / jerk, tc = dv / accel - tj;
+    const double v_a = v0 + sign * 0.5 * accel * tj, v_b = v_a + sign * accel * tc;
+    return phase_energy(m, dir, tj, v0, 0.0, sign * jerk) + phase_energy(m, dir, tc, v_a, sign * accel, 0.0) +
+           phase_energy(m, dir, tj, v_b, sign * accel, -sign * jerk);
+  }
+  // Below the limit: jerk up for half the rise, down for the other half.
+  const double tp = std::sqrt(dv / jerk);
+  const double v_mid = 0.5 * (v0 + v1);
+  return phase_energy(m, dir, tp, v0, 0.0, sign * jerk) + phase_energy(m, dir, tp, v_mid, sign * jerk * tp, -sign * jerk);
+}
+
+}  // namespace
+
+namespace {
+
+// The ramps' energy and the cruise power of a segment depend on its speeds,
+// not on its length.
+struct SegmentPowers {
+  double v_in, peak, v_out, accel, jerk, h2, dz;
+  bool operator==(const SegmentPowers&) const = default;
+};
+Memo::Value segment_powers(const PowerModel& m, const SegmentPowers& k, Vec3 dir) {
+  return memo().get(Memo::key(m, 1, {k.v_in, k.peak, k.v_out, k.accel, k.jerk, k.h2, k.dz}), [&] {
+    return Memo::Value{speed_change_energy(m, k.v_in, k.peak, k.accel, k.jerk, dir) +
+                           speed_change_energy(m, k.peak, k.v_out, k.accel, k.jerk, dir),
+                       m.power_w(state_along(dir, k.peak, 0.0))};
+  });
+}
+SegmentPowers powers_key(const FlownSegment& s) {
+  const SegmentTiming& g = s.timing;
+  return {g.v_in, g.peak, g.v_out, s.accel, s.jerk, s.dir.x * s.dir.x + s.dir.y * s.dir.y, s.dir.z};
+}
+double energy_from(const Memo::Value& p, const SegmentTiming& g) {
+  return p.a + p.b * std::max(0.0, g.time_s - g.t_up - g.t_down);
+}
+
+}  // namespace
+
+double segment_energy_j(const PowerModel& m, const FlownSegment& s) {
+  if (!(s.timing.time_s > 0.0)) return 0.0;
+  return energy_from(segment_powers(m, powers_key(s), s.dir), s.timing);
+}
+
+namespace {
+
+// Sums the segments' energy. A pattern flies a few speed profiles again
+// and again (long legs and short turns between stops): the last few
+// lookups are kept.
+class EnergySum final : public SegmentVisitor {
+ public:
+  explicit EnergySum(const PowerModel& m) : model_(m) {}
+  void visit(const FlownSegment& s) override {
+    if (!(s.timing.time_s > 0.0)) return;
+    const SegmentPowers k = powers_key(s);
+    for (int i = 0; i < used_; ++i)
+      if (keys_[i] == k) {
+        energy_j += energy_from(values_[i], s.timing);
+        return;
+      }
+    const int slot = used_ < kKept ? used_++ : (next_++ % kKept);
+    keys_[slot] = k;
+    values_[slot] = segment_powers(model_, k, s.dir);
+    energy_j += energy_from(values_[slot], s.timing);
+  }
+  double energy_j = 0.0;
+
+ private:
+  static constexpr int kKept = 4;
+  const PowerModel& model_;
+  int used_ = 0, next_ = 0;
+  SegmentPowers keys_[kKept];
+  Memo::Value values_[kKept];
+};
+
+// A vertical move of `height` (up or down) from rest to rest.
+double vertical_energy(const PowerModel& m, double height, double speed, double accel, double jerk, bool up) {
+  if (height <= 0.0) return 0.0;
+  const FlownSegment s{segment_timing(height, 0.0, 0.0, speed, accel, jerk), {0.0, 0.0, up ? 1.0 : -1.0}, accel, jerk};
+  return segment_energy_j(m, s);
+}
+
+// descent_and_landing_time's descent with its energy: the ramp from hover to
+// the first descent speed, the descent speed above the slowdown band, the
+// linear blend through it (dt = dh / v(h), 3-point Gauss-Legendre in h), the
+// land speed below it, then landing_time_s at hover power.
+double descent_energy_uncached(const PowerModel& m, double altitude, const VehicleProfile& p);
+double descent_energy(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  return memo()
+      .get(Memo::key(m, 2,
+                     {altitude, p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m, p.descent_speed_m_s,
+                      p.land_speed_m_s, p.accel_down_m_s2, p.jerk_m_s3, p.landing_time_s}),
+           [&] { return Memo::Value{descent_energy_uncached(m, altitude, p), 0.0}; })
+      .a;
+}
+double descent_energy_uncached(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  const Vec3 down{0.0, 0.0, -1.0};
+  double e = m.hover_w() * p.landing_time_s;
+  if (altitude <= 0.0) return e;
+  const double hi = std::max(p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m);
+  const double lo = std::max(0.0, p.land_slowdown_alt_low_m);
+  const double v_dn = p.descent_speed_m_s, v_land = p.land_speed_m_s;
+  auto speed_at = [&](double h) {
+    if (h >= hi) return v_dn;
+    if (h <= lo) return v_land;
+    return v_land + (v_dn - v_land) * (h - lo) / (hi - lo);
+  };
+  if (altitude > hi) e += steady_energy(m, down, v_dn, (altitude - hi) / v_dn);
+  const double top = std::min(altitude, hi), bottom = lo;
+  if (top > bottom) {
+    double sum = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double h = bottom + kNodes[k] * (top - bottom), v = speed_at(h);
+      sum += kWeights[k] * m.power_w({0.0, -v, 0.0, 0.0}) / v;
+    }
+    e += sum * (top - bottom);
+  }
+  e += steady_energy(m, down, v_land, std::min(altitude, lo) / v_land);
+  // The ramp from hover replaces ramp_d of the first descent stretch.
+  const double v0 = speed_at(altitude);
+  const double ramp_d = speed_change_distance(0.0, v0, p.accel_down_m_s2, p.jerk_m_s3);
+  e += speed_change_energy_j(m, 0.0, v0, p.accel_down_m_s2, p.jerk_m_s3, down) -
+       steady_energy(m, down, v0, ramp_d / v0);
+  return e;
+}
+
+double horizontal_length(Vec2 from, const std::vector<Vec2>& corners, Vec2 to) {
+  double len = 0.0;
+  Vec2 last = from;
+  for (const Vec2& c : corners) len += norm(c - last), last = c;
+  return len + norm(to - last);
+}
+
+}  // namespace
+
+double traverse_energy_j(const PowerModel& m, std::span<const Vec3> path, const PathLimits& limits, double* time_s,
+                         double v_start, double v_end) {
+  EnergySum sum(m);
+  const double t = traverse_time(path, limits, sum, v_start, v_end);
+  if (time_s) *time_s = t;
+  return sum.energy_j;
+}
+
+double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  return vertical_energy(m, altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
+}
+
+double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
+                       const VehicleProfile& p, MissionTiming* timing) {
+  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
+  double e = vertical_energy(m, rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
+  thread_local std::vector<Vec3> leg;
+  leg.clear();
+  leg.push_back({last.x, last.y, rtl_alt});
+  for (const Vec2& c : corners) leg.push_back({c.x, c.y, rtl_alt});
+  leg.push_back({landing.x, landing.y, rtl_alt});
+  double cruise_t = 0.0;
+  e += traverse_energy_j(m, leg, path_limits(p, p.rtl_speed_m_s), &cruise_t);
+  e += descent_energy(m, rtl_alt, p);
+  if (timing) {
+    timing->rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+    timing->rtl_cruise_s = cruise_t;
+    timing->rtl_descent_s = descent_and_landing_time(rtl_alt, p);
+    timing->rtl_time_s = timing->rtl_climb_s + timing->rtl_cruise_s + timing->rtl_descent_s;
+  }
+  return e;
+}
+
+FlightFigures fly_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
+                          const VehicleProfile& p, const HomeLegs& legs) {
+  return fly_mission(PowerModel(p), takeoff, waypoints, landing, mission_speed, p, legs);
+}
+
+FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing,
+                          double mission_speed, const VehicleProfile& p, const HomeLegs& legs) {
+  // The same pieces, in the same order, as time_mission.
+  FlightFigures f;
+  MissionTiming& m = f.timing;
+  if (waypoints.empty()) return f;
+  const double altitude = waypoints.front().z;
+  m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  f.takeoff_j = takeoff_energy_j(model, altitude, p);
+
+  thread_local std::vector<Vec3> flown;
+  flown.clear();
+  flown.push_back({takeoff.x, takeoff.y, altitude});
+  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
+  flown.insert(flown.end(), waypoints.begin(), waypoints.end());
+  f.pattern_j = traverse_energy_j(model, flown, path_limits(p, mission_speed), &m.pattern_s);
+  if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);
+  m.mission_time_s = m.takeoff_s + m.pattern_s;
+
+  const Vec3 last = waypoints.back();
+  f.rtl_j = return_energy_j(model, last, legs.inbound, landing, p, &m);
+  m.flight_time_s = m.mission_time_s + m.rtl_time_s;
+  f.transit_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front())) +
+                horizontal_length(xy(last), legs.inbound, landing);
+  return f;
+}
+
+}  // namespace sarbench
