@@ -11,6 +11,17 @@ sarbench=$(cd "$build" && pwd)/sarbench
 [ -x "$sarbench" ] || { echo "make_images.sh: no sarbench in $build (build it first)" >&2; exit 2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The first trial of a results.csv whose cells match every COLUMN=VALUE.
+first_trial() {
+  /usr/bin/python3 - "$@" <<'PY'
+import csv, sys
+want = dict(a.split("=", 1) for a in sys.argv[2:])
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    if all(row.get(k) == v for k, v in want.items()):
+        print(row["trial"])
+        break
+PY
+}
 
 "$sarbench" run "$root/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1
 "$sarbench" run "$root/scenarios/thesis_rrt.json" --out "$tmp/rrt" --force --save-paths --save-trees >/dev/null 2>&1
@@ -31,7 +42,7 @@ echo "$here/coverage_sector_search.svg"
 "$sarbench" plot coverage "$tmp/area" --trial 48 --out "$here/coverage_zurich_best.svg"
 echo "$here/coverage_zurich_best.svg"
 # The first successful trial of our RRT (goal bias 0.05): a tree worth looking at.
-trial=$(awk -F, '$5 == "rrt" && $12 == "ok" { print $2; exit }' "$tmp/rrt/results.csv")
+trial=$(first_trial "$tmp/rrt/results.csv" algorithm=rrt status=ok)
 "$sarbench" plot reach "$tmp/rrt" --trial "$trial" --out "$here/reach_rrt_tree.svg"
 echo "$here/reach_rrt_tree.svg"
 "$sarbench" plot success "$tmp/rrt" --log-x --out "$here/reach_success.svg"
@@ -41,7 +52,9 @@ echo "$here/reach_path_length_box.svg"
 # A fleet: four vehicles over the valley of fleet_sweep.json, the area
 # balanced by their timed flights, each vehicle in its own colour.
 "$sarbench" run "$root/scenarios/fleet_sweep.json" --out "$tmp/fleet" --force --save-paths --quiet >/dev/null 2>&1
-trial=$(awk -F, '$5 == "parallel_line" && $25 == "vehicles=4;partition=balanced" { print $2; exit }' "$tmp/fleet/results.csv")
+# Columns by name (later schema versions move them; quoted cells hold commas).
+trial=$(first_trial "$tmp/fleet/results.csv" algorithm=parallel_line params='vehicles=4;partition=balanced')
+[ -n "$trial" ] || { echo "make_images.sh: no four-vehicle balanced parallel_line trial in fleet_sweep" >&2; exit 1; }
 "$sarbench" plot coverage "$tmp/fleet" --trial "$trial" --out "$here/coverage_fleet_balanced.svg"
 echo "$here/coverage_fleet_balanced.svg"
 "$sarbench" profiles --energy --svg "$here/energy_per_metre.svg" >/dev/null
