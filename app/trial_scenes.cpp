@@ -1,5 +1,7 @@
 #include "app/trial_scenes.hpp"
 
+#include "core/fleet/area_partition.hpp"
+
 #include <cstdio>
 
 #include "analysis/analysis_error.hpp"
@@ -71,6 +73,15 @@ const Recipe& recipe_of(const ResultsSet& set, const Rebuilt& r, const char* wan
 
 }  // namespace
 
+namespace {
+// A fleet's takeoff points, shared out as the runner did (core/fleet:
+// vehicle_bases).
+std::vector<Vec2> fleet_bases(const CoverageRecipe& c, std::size_t n) {
+  const double direction = c.sweep_angle.degrees ? *c.sweep_angle.degrees : default_partition_direction(c.region->area);
+  return vehicle_bases(c.bases ? *c.bases : std::vector<Vec2>{}, n, direction, c.region->home);
+}
+}  // namespace
+
 CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
@@ -80,8 +91,10 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
     std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", c.region->origin->lat_deg, c.region->origin->lon_deg);
     origin = buf;
   }
-  return {c.region->shape(),   c.region->area.no_fly, c.region->area.keep_out, c.region->name,
-          c.region->home,      c.sweep_width_m,       r.trial.algorithm,        origin};
+  CoverageScene scene{c.region->shape(),   c.region->area.no_fly, c.region->area.keep_out, c.region->name,
+                      c.region->home,      c.sweep_width_m,       r.trial.algorithm,        origin, {}};
+  if (c.vehicles > 1) scene.vehicle_bases = fleet_bases(c, c.vehicles);
+  return scene;
 }
 
 ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
@@ -99,13 +112,18 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
                              " trial; only coverage trials export as missions");
   const CoverageRecipe& c = *recipe;
   std::vector<TrialFlight> flights;
-  for (std::vector<Vec3>& waypoints : read_trial_paths(set, trial)) {
+  std::vector<std::vector<Vec3>> paths = read_trial_paths(set, trial);
+  // A fleet's vehicles take off at their bases, shared out as the runner
+  // did (core/fleet: vehicle_bases); one vehicle at home.
+  const std::vector<Vec2> bases =
+      paths.size() > 1 ? fleet_bases(c, paths.size()) : std::vector<Vec2>(paths.size(), c.region->home);
+  for (std::size_t k = 0; k < paths.size(); ++k) {
     TrialFlight out;
     FlownPlan& p = out.plan;
-    p.waypoints = std::move(waypoints);
+    p.waypoints = std::move(paths[k]);
     if (p.waypoints.empty())
       throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
-    p.home = c.region->home;  // every vehicle's base (one base per fleet for now)
+    p.home = bases[k];
     try {
       const HomeLegs legs = home_legs(p.home, p.waypoints, c.region->area.keep_out);
       p.outbound = legs.outbound;

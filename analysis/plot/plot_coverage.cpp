@@ -144,12 +144,13 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       const std::string transit =
           "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
       // Round the no-fly zones as the mission flies them.
-      const HomeLegs legs = home_legs(t.home, path, t.keep_out);
-      std::vector<Point2> out_leg = {{xs(t.home.x), ys(t.home.y)}}, back_leg = {px.back()};
+      const Vec2 home = v < t.vehicle_bases.size() ? t.vehicle_bases[v] : t.home;
+      const HomeLegs legs = home_legs(home, path, t.keep_out);
+      std::vector<Point2> out_leg = {{xs(home.x), ys(home.y)}}, back_leg = {px.back()};
       for (const Vec2& c : legs.outbound) out_leg.push_back({xs(c.x), ys(c.y)});
       out_leg.push_back(px.front());
       for (const Vec2& c : legs.inbound) back_leg.push_back({xs(c.x), ys(c.y)});
-      back_leg.push_back({xs(t.home.x), ys(t.home.y)});
+      back_leg.push_back({xs(home.x), ys(home.y)});
       svg.polyline(out_leg, transit);
       svg.polyline(back_leg, transit);
       svg.polyline(px, "fill=\"none\" stroke=\"" + color_of(v) + R"(" stroke-width="2.5" stroke-linejoin="round")");
@@ -171,6 +172,8 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
   }
   svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
+  for (const Vec2& b : t.vehicle_bases)
+    if (!(b == t.home)) svg.rect(xs(b.x) - 6, ys(b.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
   draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
   draw_legend(svg, size.width - 10, area.top, legend);
 

@@ -26,6 +26,7 @@ struct CoverageScene {
   double sweep_width_m = 0.0;
   std::string algorithm;
   std::string origin;  // "47.39774 N, 8.54559 E" for geographic areas, else empty
+  std::vector<Vec2> vehicle_bases;  // a fleet's: where each vehicle takes off (empty: home)
 };
 struct ReachScene {
   WorldSpec world;

@@ -1,6 +1,7 @@
 #include "core/fleet/area_partition.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -285,6 +286,18 @@ Partition balanced_partition(const SearchArea& area, std::size_t n, double direc
 double default_partition_direction(const SearchArea& area) {
   const Box2 b = area.region.bounds();
   return b.width() >= b.height() ? 0.0 : 90.0;
+}
+
+std::vector<Vec2> vehicle_bases(const std::vector<Vec2>& bases, std::size_t n, double direction_deg, Vec2 home) {
+  if (bases.empty()) return std::vector<Vec2>(n, home);
+  const double a = direction_deg * std::numbers::pi / 180.0;
+  const Vec2 across{-std::sin(a), std::cos(a)};
+  std::vector<Vec2> sorted = bases;
+  std::stable_sort(sorted.begin(), sorted.end(), [&](Vec2 p, Vec2 q) { return dot(p, across) < dot(q, across); });
+  std::vector<Vec2> out;
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) out.push_back(sorted[k * sorted.size() / n]);
+  return out;
 }
 
 }  // namespace sarbench

@@ -73,6 +73,12 @@ struct BalanceOptions {
 Partition balanced_partition(const SearchArea& area, std::size_t n, double direction_deg, const PartTimer& timer,
                              const BalanceOptions& options = {});
 
+// Each of n vehicles' bases: the bases ordered across `direction_deg` (by
+// the left normal, as the parts are), shared out in that order (vehicle k
+// takes base floor(k * B / n)), so that neighbouring parts fly from
+// neighbouring bases. No bases: every vehicle at `home`.
+std::vector<Vec2> vehicle_bases(const std::vector<Vec2>& bases, std::size_t n, double direction_deg, Vec2 home);
+
 // The sweep direction a fleet splits along when the experiment gives none:
 // the long side of the region's bounding box (0 or 90 degrees), as a
 // parallel track's default legs.

@@ -249,8 +249,8 @@ class CoverageSpec final : public KindSpec {
     out->config_key = r.config_key;
     const auto start = std::chrono::steady_clock::now();
     const SearchArea& area = r.region->area;
-    // Every vehicle takes off from the experiment's home (one base for the
-    // fleet until scenarios name several).
+    // One vehicle takes off at home; a fleet's vehicles at the experiment's
+    // bases, shared out across the parts (core/fleet: vehicle_bases).
     const Vec2 home = r.region->home;
     if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
       out->flights.push_back(fly(t, r, area, home, datum_));
@@ -262,13 +262,16 @@ class CoverageSpec final : public KindSpec {
         if (datum_ && parts_contain(part.searchable, *datum_)) return datum_;
         return std::nullopt;  // the part's own default
       };
+      const std::vector<Vec2> base =
+          vehicle_bases(r.bases ? *r.bases : std::vector<Vec2>{}, r.vehicles, direction, home);
       const Partition split =
           r.partition == PartitionMethod::strips
               ? strips_partition(area, r.vehicles, direction)
-              : balanced_partition(area, r.vehicles, direction, [&](std::size_t, const SearchArea& part) {
-                  return fly(t, r, part, home, datum_in(part)).timing.flight_time_s;
+              : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
+                  return fly(t, r, part, base[k], datum_in(part)).timing.flight_time_s;
                 });
-      for (const SearchArea& part : split.parts) out->flights.push_back(fly(t, r, part, home, datum_in(part)));
+      for (std::size_t k = 0; k < split.parts.size(); ++k)
+        out->flights.push_back(fly(t, r, split.parts[k], base[k], datum_in(split.parts[k])));
     }
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::vector<Waypoints> paths;

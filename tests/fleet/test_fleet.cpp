@@ -26,6 +26,7 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/transit.hpp"
 #include "core/fleet/area_partition.hpp"
+#include "result_format/results_table.hpp"
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/search/detection.hpp"
@@ -434,5 +435,72 @@ TEST_CASE("fleet through the CLI: one path file, plot colour and mission file pe
   for (int k = 1; k <= 3; ++k) CHECK(fs::exists(dir / ("m-v" + std::to_string(k) + ".plan")));
   REQUIRE(run_cli("export mission " + out.string() + " --trial 0 --format wpl --out " + (dir / "one.waypoints").string()) == 0);
   CHECK(fs::exists(dir / "one.waypoints"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("vehicle bases: ordered across the sweep direction like the parts, shared out in order", "[fleet]") {
+  const std::vector<Vec2> bases = {{0, 10}, {5, -10}, {-3, 0}};
+  // Legs along x: parts go south to north, so do the bases.
+  const std::vector<Vec2> two = vehicle_bases(bases, 2, 0.0, {99, 99});
+  REQUIRE(two.size() == 2);
+  CHECK(two[0] == Vec2{5, -10});
+  CHECK(two[1] == Vec2{-3, 0});
+  const std::vector<Vec2> six = vehicle_bases(bases, 6, 0.0, {99, 99});
+  CHECK(six == std::vector<Vec2>{{5, -10}, {5, -10}, {-3, 0}, {-3, 0}, {0, 10}, {0, 10}});
+  // Legs along y (90 degrees): across is -x, so east comes first.
+  CHECK(vehicle_bases(bases, 3, 90.0, {99, 99}) == std::vector<Vec2>{{5, -10}, {0, 10}, {-3, 0}});
+  CHECK(vehicle_bases({}, 3, 0.0, {7, 8}) == std::vector<Vec2>(3, Vec2{7, 8}));
+}
+
+TEST_CASE("fleet with bases: each vehicle takes off at the base beside its part", "[fleet][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("sarbench_fleet_bases_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto scenario = [&](const std::string& name, const std::string& bases) {
+    const fs::path p = dir / (name + ".json");
+    std::ofstream(p) << R"({ "format_version": 1, "name": "fb", "seed": 1,
+      "vehicle": {"overrides": {"battery_wh": 100000}}, "experiments": [
+      {"name": "f", "kind": "coverage", "regions": [{"name": "r", "length_m": 800, "breadth_m": 800,
+       "home": {"x_m": 0, "y_m": 0}}], "sweep_width_m": 20, "altitude_m": 30, "speed_m_s": 10,
+       "fleet": {"vehicles": 2, "partition": "strips"}, "patterns": ["parallel_line"])"
+                     << bases << "}]}";
+    return p;
+  };
+  const fs::path with = scenario("with", R"(, "bases": [{"x_m": 400, "y_m": 790}, {"x_m": 400, "y_m": 10}])");
+  const fs::path without = scenario("without", "");
+  REQUIRE(run_cli("run " + with.string() + " --save-paths -q --out " + (dir / "a").string()) == 0);
+  REQUIRE(run_cli("run " + without.string() + " --save-paths -q --out " + (dir / "b").string()) == 0);
+  auto column = [&](const fs::path& csv, const std::string& name) {
+    const ResultsTable t = read_results_csv(csv.string());  // quoted cells hold commas
+    REQUIRE(t.rows.size() == 1);
+    return std::stod(t.rows[0][t.column(name)]);
+  };
+  // From bases beside their parts the northern vehicle no longer crosses the
+  // area from the home corner and back.
+  const double makespan_with = column(dir / "a" / "results.csv", "makespan_s");
+  const double makespan_without = column(dir / "b" / "results.csv", "makespan_s");
+  INFO("with bases " << makespan_with << " s, from home " << makespan_without << " s");
+  CHECK(makespan_with < makespan_without - 30.0);
+  // The exported missions start at those bases: the southern vehicle's plan
+  // at (400, 10), the northern one's at (400, 790), 780 m apart.
+  REQUIRE(run_cli("export mission " + (dir / "a").string() + " --trial 0 --format wpl --out " +
+                  (dir / "m.waypoints").string()) == 0);
+  auto home_row = [&](const fs::path& f) {
+    std::istringstream lines(slurp(f));
+    std::string line;
+    std::getline(lines, line);  // header
+    std::getline(lines, line);  // row 0: home
+    std::vector<std::string> cells;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, '\t');) cells.push_back(c);
+    REQUIRE(cells.size() == 12);
+    return std::pair<double, double>{std::stod(cells[8]), std::stod(cells[9])};
+  };
+  const auto h1 = home_row(dir / "m-v1.waypoints"), h2 = home_row(dir / "m-v2.waypoints");
+  CHECK(h2.first > h1.first);  // the northern base is the second vehicle's
+  // 780 m of latitude at PX4 SITL's default home: about 0.00701 degrees.
+  CHECK(h2.first - h1.first == Approx(780.0 / 111200.0).epsilon(0.01));
+  CHECK(h2.second == Approx(h1.second).margin(1e-9));
   fs::remove_all(dir);
 }
