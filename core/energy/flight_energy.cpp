@@ -215,14 +215,9 @@ double descent_energy_uncached(const PowerModel& m, double altitude, const Vehic
   const Vec3 down{0.0, 0.0, -1.0};
   double e = m.hover_w() * p.landing_time_s;
   if (altitude <= 0.0) return e;
-  const double hi = std::max(p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m);
-  const double lo = std::max(0.0, p.land_slowdown_alt_low_m);
-  const double v_dn = p.descent_speed_m_s, v_land = p.land_speed_m_s;
-  auto speed_at = [&](double h) {
-    if (h >= hi) return v_dn;
-    if (h <= lo) return v_land;
-    return v_land + (v_dn - v_land) * (h - lo) / (hi - lo);
-  };
+  const DescentSchedule d(p);  // the same speeds as the flight-time model
+  const double hi = d.hi, lo = d.lo, v_dn = d.v_dn, v_land = d.v_land;
+  auto speed_at = [&](double h) { return d.speed_at(h); };
   if (altitude > hi) e += steady_energy(m, down, v_dn, (altitude - hi) / v_dn);
   const double top = std::min(altitude, hi), bottom = lo;
   if (top > bottom) {

@@ -10,17 +10,17 @@ double vertical_move_time(double height, double speed, double accel, double jerk
   return segment_time(height, 0.0, 0.0, speed, accel, jerk);
 }
 
+DescentSchedule::DescentSchedule(const VehicleProfile& p)
+    : hi(std::max(p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m)),
+      lo(std::max(0.0, p.land_slowdown_alt_low_m)),
+      v_dn(p.descent_speed_m_s),
+      v_land(p.land_speed_m_s) {}
+
 double descent_and_landing_time(double altitude, const VehicleProfile& p) {
   if (altitude <= 0.0) return p.landing_time_s;
-  const double hi = std::max(p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m);
-  const double lo = std::max(0.0, p.land_slowdown_alt_low_m);
-  const double v_dn = p.descent_speed_m_s, v_land = p.land_speed_m_s;
-  // Speed as a function of height: v_dn above hi, v_land below lo, linear between.
-  auto speed_at = [&](double h) {
-    if (h >= hi) return v_dn;
-    if (h <= lo) return v_land;
-    return v_land + (v_dn - v_land) * (h - lo) / (hi - lo);
-  };
+  const DescentSchedule d(p);
+  const double hi = d.hi, lo = d.lo, v_dn = d.v_dn, v_land = d.v_land;
+  auto speed_at = [&](double h) { return d.speed_at(h); };
   double t = 0.0;
   if (altitude > hi) t += (altitude - hi) / v_dn;
   // Blend zone: dt = dh / v(h) with v linear in h integrates to a logarithm.

@@ -25,6 +25,20 @@ struct MissionTiming {
 // Vertical move of `height` metres at `speed`, from rest to rest.
 double vertical_move_time(double height, double speed, double accel, double jerk);
 
+// The landing descent's speed against height, as PX4 flies it: the descent
+// speed above the upper slow-down altitude, the land speed below the lower
+// one, linear between (the flight-time and energy models share it).
+struct DescentSchedule {
+  double hi, lo;       // the slow-down band's top and bottom (m)
+  double v_dn, v_land;  // speed above and below it (m/s)
+  explicit DescentSchedule(const VehicleProfile& p);
+  double speed_at(double h) const {
+    if (h >= hi) return v_dn;
+    if (h <= lo) return v_land;
+    return v_land + (v_dn - v_land) * (h - lo) / (hi - lo);
+  }
+};
+
 // Descent from `altitude` to touchdown with PX4's landing slowdown, plus the
 // profile's landing time.
 double descent_and_landing_time(double altitude, const VehicleProfile& profile);

@@ -25,6 +25,8 @@ import subprocess
 import sys
 import tempfile
 
+from mission_exports import run_and_export
+
 import fiona
 import geopandas
 import numpy as np
@@ -215,12 +217,7 @@ def main():
     checked = 0
     with tempfile.TemporaryDirectory() as tmp:
         for scenario in scenarios:
-            out = pathlib.Path(tmp) / pathlib.Path(scenario).stem
-            subprocess.run([sarbench, "run", scenario, "--save-paths", "-q", "-j2", "--force", "--out", str(out / "r")],
-                           check=True, stdout=subprocess.DEVNULL)
-            for fmt in ("geojson", "kml"):
-                subprocess.run([sarbench, "export", "mission", str(out / "r"), "--all", "--format", fmt,
-                                "--out-dir", str(out / fmt)], check=True, stderr=subprocess.DEVNULL)
+            out = run_and_export(sarbench, scenario, tmp, ("geojson", "kml"))
             manifest = json.loads((out / "r" / "manifest.json").read_text())
             with open(out / "r" / "results.csv") as f:
                 rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]

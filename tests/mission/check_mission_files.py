@@ -8,9 +8,10 @@ usage: check_mission_files.py SARBENCH SCHEMA SCENARIO...
 """
 import json
 import pathlib
-import subprocess
 import sys
 import tempfile
+
+from mission_exports import run_and_export
 
 import jsonschema
 
@@ -50,12 +51,7 @@ def main():
     plans = wpls = 0
     with tempfile.TemporaryDirectory() as tmp:
         for scenario in scenarios:
-            out = pathlib.Path(tmp) / pathlib.Path(scenario).stem
-            subprocess.run([sarbench, "run", scenario, "--save-paths", "-q", "-j2", "--force", "--out", str(out / "r")],
-                           check=True, stdout=subprocess.DEVNULL)
-            for fmt in ("plan", "wpl"):
-                subprocess.run([sarbench, "export", "mission", str(out / "r"), "--all", "--format", fmt,
-                                "--out-dir", str(out / fmt)], check=True, stderr=subprocess.DEVNULL)
+            out = run_and_export(sarbench, scenario, tmp, ("plan", "wpl"))
             for p in sorted((out / "plan").glob("*.plan")):
                 ok &= check_plan(p, validator)
                 plans += 1
