@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace sarbench {
 
@@ -56,6 +57,19 @@ class Memo {
   struct Value {
     double a = 0.0, b = 0.0;
   };
+
+  // In front of the table: the segment powers looked up last (a pattern's
+  // few speed profiles, trial after trial), compared word by word without
+  // hashing, all for one power model and jerk (`context`; another one
+  // empties them).
+  static constexpr int kRecent = 8;
+  struct Recent {
+    std::array<std::uint64_t, 6> key{};  // peak, v_in, v_out, accel, h2, dz (bits)
+    Value value;
+  };
+  std::array<Recent, kRecent> recent{};
+  std::array<std::uint64_t, 2> context{};  // fingerprint, jerk (bits)
+  int recent_used = 0, recent_oldest = 0;
 
  private:
   struct Entry {
@@ -162,33 +176,44 @@ double segment_energy_j(const PowerModel& m, const FlownSegment& s) {
 
 namespace {
 
-// Sums the segments' energy. A pattern flies a few speed profiles again
-// and again (long legs and short turns between stops): the last few
-// lookups are kept.
+// Sums the segments' energy, looking each segment's powers up in the
+// thread's memo (fetched once: a thread_local in a shared library costs a
+// call each time it is reached).
 class EnergySum final : public SegmentVisitor {
  public:
-  explicit EnergySum(const PowerModel& m) : model_(m) {}
+  explicit EnergySum(const PowerModel& m) : model_(m), memo_(memo()), fingerprint_(m.fingerprint()) {}
   void visit(const FlownSegment& s) override {
-    if (!(s.timing.time_s > 0.0)) return;
-    const SegmentPowers k = powers_key(s);
-    for (int i = 0; i < used_; ++i)
-      if (keys_[i] == k) {
-        energy_j += energy_from(values_[i], s.timing);
+    const SegmentTiming& g = s.timing;
+    length_m += g.length;
+    if (!(g.time_s > 0.0)) return;
+    Memo& m = memo_;
+    if (const std::array<std::uint64_t, 2> c{fingerprint_, bits(s.jerk)}; c != m.context)
+      m.context = c, m.recent_used = 0, m.recent_oldest = 0;
+    const double h2 = s.dir.x * s.dir.x + s.dir.y * s.dir.y;
+    const std::array<std::uint64_t, 6> k{bits(g.peak), bits(g.v_in), bits(g.v_out),
+                                         bits(s.accel), bits(h2), bits(s.dir.z)};
+    for (int i = 0; i < m.recent_used; ++i)
+      if (same(m.recent[i].key, k)) {
+        energy_j += energy_from(m.recent[i].value, g);
         return;
       }
-    const int slot = used_ < kKept ? used_++ : (next_++ % kKept);
-    keys_[slot] = k;
-    values_[slot] = segment_powers(model_, k, s.dir);
-    energy_j += energy_from(values_[slot], s.timing);
+    const Memo::Value v = segment_powers(model_, {g.v_in, g.peak, g.v_out, s.accel, s.jerk, h2, s.dir.z}, s.dir);
+    m.recent[m.recent_used < Memo::kRecent ? m.recent_used++ : (m.recent_oldest++ % Memo::kRecent)] = {k, v};
+    energy_j += energy_from(v, g);
   }
-  double energy_j = 0.0;
+  double energy_j = 0.0, length_m = 0.0;
 
  private:
-  static constexpr int kKept = 4;
+  static std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+  // Word by word, leaving at the first difference (mostly the first word).
+  static bool same(const std::array<std::uint64_t, 6>& a, const std::array<std::uint64_t, 6>& b) {
+    for (std::size_t i = 0; i < 6; ++i)
+      if (a[i] != b[i]) return false;
+    return true;
+  }
   const PowerModel& model_;
-  int used_ = 0, next_ = 0;
-  SegmentPowers keys_[kKept];
-  Memo::Value values_[kKept];
+  Memo& memo_;
+  std::uint64_t fingerprint_;
 };
 
 // A vertical move of `height` (up or down) from rest to rest.
@@ -246,11 +271,51 @@ double horizontal_length(Vec2 from, const std::vector<Vec2>& corners, Vec2 to) {
 
 }  // namespace
 
+namespace {
+
+// The vertical parts of a flight (takeoff, the return's climb, descent and
+// landing): their times and energies depend on the altitudes and the
+// profile only, the same in trial after trial of a sweep. The last one is
+// kept per thread; the whole key is compared.
+struct VerticalParts {
+  double takeoff_s, takeoff_j, climb_s, climb_j, descent_s, descent_j;
+};
+VerticalParts vertical_parts(const PowerModel& m, double altitude, double last_z, double rtl_alt,
+                                    const VehicleProfile& p) {
+  using Key = std::array<double, 15>;
+  const Key key{std::bit_cast<double>(m.fingerprint()), altitude, last_z, rtl_alt, p.takeoff_speed_m_s,
+                p.climb_speed_m_s, p.accel_up_m_s2, p.accel_down_m_s2, p.jerk_m_s3, p.descent_speed_m_s,
+                p.land_speed_m_s, p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m, p.landing_time_s,
+                p.rtl_altitude_m};
+  struct Kept {
+    Key key{};
+    VerticalParts parts{};
+    bool used = false;
+  };
+  thread_local Kept kept;
+  Kept& k = kept;
+  // Bitwise, so that a NaN or -0 key is never confused with another.
+  if (k.used && std::memcmp(k.key.data(), key.data(), sizeof(Key)) == 0) return k.parts;
+  VerticalParts& parts = k.parts;
+  parts.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  parts.takeoff_j = takeoff_energy_j(m, altitude, p);
+  parts.climb_s = vertical_move_time(rtl_alt - last_z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  parts.climb_j = vertical_energy(m, rtl_alt - last_z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
+  parts.descent_s = descent_and_landing_time(rtl_alt, p);
+  parts.descent_j = descent_energy(m, rtl_alt, p);
+  k.key = key;
+  k.used = true;
+  return parts;
+}
+
+}  // namespace
+
 double traverse_energy_j(const PowerModel& m, std::span<const Vec3> path, const PathLimits& limits, double* time_s,
-                         double v_start, double v_end) {
+                         double v_start, double v_end, double* length_m) {
   EnergySum sum(m);
   const double t = traverse_time(path, limits, sum, v_start, v_end);
   if (time_s) *time_s = t;
+  if (length_m) *length_m = sum.length_m;
   return sum.energy_j;
 }
 
@@ -259,9 +324,10 @@ double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfi
 }
 
 double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& p, MissionTiming* timing) {
+                       const VehicleProfile& p, MissionTiming* timing, std::optional<double> takeoff_altitude) {
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
-  double e = vertical_energy(m, rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
+  const VerticalParts vertical = vertical_parts(m, takeoff_altitude.value_or(last.z), last.z, rtl_alt, p);
+  double e = vertical.climb_j;
   thread_local std::vector<Vec3> leg;
   leg.clear();
   leg.push_back({last.x, last.y, rtl_alt});
@@ -269,11 +335,11 @@ double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& 
   leg.push_back({landing.x, landing.y, rtl_alt});
   double cruise_t = 0.0;
   e += traverse_energy_j(m, leg, path_limits(p, p.rtl_speed_m_s), &cruise_t);
-  e += descent_energy(m, rtl_alt, p);
+  e += vertical.descent_j;
   if (timing) {
-    timing->rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+    timing->rtl_climb_s = vertical.climb_s;
     timing->rtl_cruise_s = cruise_t;
-    timing->rtl_descent_s = descent_and_landing_time(rtl_alt, p);
+    timing->rtl_descent_s = vertical.descent_s;
     timing->rtl_time_s = timing->rtl_climb_s + timing->rtl_cruise_s + timing->rtl_descent_s;
   }
   return e;
@@ -291,23 +357,27 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   MissionTiming& m = f.timing;
   if (waypoints.empty()) return f;
   const double altitude = waypoints.front().z;
-  m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
-  f.takeoff_j = takeoff_energy_j(model, altitude, p);
+  const Vec3 last = waypoints.back();
+  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
+  const VerticalParts vertical = vertical_parts(model, altitude, last.z, rtl_alt, p);
+  m.takeoff_s = vertical.takeoff_s;
+  f.takeoff_j = vertical.takeoff_j;
 
   thread_local std::vector<Vec3> flown;
   flown.clear();
   flown.push_back({takeoff.x, takeoff.y, altitude});
   for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
-  f.pattern_j = traverse_energy_j(model, flown, path_limits(p, mission_speed), &m.pattern_s);
+  double flown_m = 0.0;
+  f.pattern_j = traverse_energy_j(model, flown, path_limits(p, mission_speed), &m.pattern_s, 0.0, 0.0, &flown_m);
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
-  const Vec3 last = waypoints.back();
-  f.rtl_j = return_energy_j(model, last, legs.inbound, landing, p, &m);
+  f.rtl_j = return_energy_j(model, last, legs.inbound, landing, p, &m, altitude);
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
-  f.transit_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front())) +
-                horizontal_length(xy(last), legs.inbound, landing);
+  const double outbound_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front()));
+  f.transit_m = outbound_m + horizontal_length(xy(last), legs.inbound, landing);
+  f.pattern_m = std::max(0.0, flown_m - outbound_m);
   return f;
 }
 

@@ -8,6 +8,7 @@
 // change, with 3-point Gauss-Legendre: within 1e-5 of a 10 us fine-step
 // simulation of the same speed change (tested).
 // Landing_time_s (touchdown to disarmed) is counted at hover power.
+#include <optional>
 #include <vector>
 
 #include "core/energy/power_model.hpp"
@@ -24,9 +25,10 @@ double segment_energy_j(const PowerModel& model, const FlownSegment& segment);
 double speed_change_energy_j(const PowerModel& model, double v0, double v1, double accel, double jerk, Vec3 dir);
 
 // Energy along `path` as traverse flies it (entered at v_start, left at
-// v_end); `time_s` receives its time.
+// v_end); `time_s` receives its time, `length_m` its length.
 double traverse_energy_j(const PowerModel& model, std::span<const Vec3> path, const PathLimits& limits,
-                         double* time_s = nullptr, double v_start = 0.0, double v_end = 0.0);
+                         double* time_s = nullptr, double v_start = 0.0, double v_end = 0.0,
+                         double* length_m = nullptr);
 
 // The takeoff to `altitude` (time_mission's takeoff_s), J.
 double takeoff_energy_j(const PowerModel& model, double altitude, const VehicleProfile& profile);
@@ -37,6 +39,7 @@ struct FlightFigures {
   MissionTiming timing;
   double takeoff_j = 0.0, pattern_j = 0.0, rtl_j = 0.0;
   double transit_m = 0.0;  // horizontal length of the legs between the ground points and the pattern
+  double pattern_m = 0.0;  // the waypoints' own path length (path_length), as the traverse summed it
   double energy_j() const { return takeoff_j + pattern_j + rtl_j; }
   double energy_wh() const { return energy_j() / 3600.0; }
   double mean_power_w() const { return timing.flight_time_s > 0.0 ? energy_j() / timing.flight_time_s : 0.0; }
@@ -53,9 +56,12 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
 
 // The return alone: from `from` at `altitude` (the last waypoint) to landed
 // at `landing` through `corners`. `timing`, when given, receives the rtl_*
-// times (as time_mission computes them).
+// times (as time_mission computes them). `takeoff_altitude` (default: the
+// return's own) only helps a per-thread cache of the vertical parts that
+// fly_mission shares.
 double return_energy_j(const PowerModel& model, Vec3 from, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& profile, MissionTiming* timing = nullptr);
+                       const VehicleProfile& profile, MissionTiming* timing = nullptr,
+                       std::optional<double> takeoff_altitude = std::nullopt);
 
 // Energy of hovering for `seconds` (the check of the model: seconds x hover power).
 inline double hover_energy_j(const PowerModel& model, double seconds) { return model.hover_w() * seconds; }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 #include <sstream>
 
 #include "core/coverage/transit.hpp"
@@ -28,6 +30,10 @@ namespace {
 class Recorder final : public SegmentVisitor {
  public:
   explicit Recorder(const PowerModel& m) : model_(m) {}
+  void clear() {
+    energy.clear(), speed.clear();
+    top_speed = 0.0, min_accel = 1e300, jerk = 0.0;
+  }
   void visit(const FlownSegment& s) override {
     if (energy.empty()) energy.push_back(0.0), speed.push_back(s.timing.v_in);
     energy.push_back(energy.back() + segment_energy_j(model_, s));
@@ -56,23 +62,35 @@ class Splitter {
     for (const Vec3& w : *r.waypoints) append_distinct(pattern_, w);
     along_.push_back(0.0);
     for (std::size_t i = 1; i < pattern_.size(); ++i) along_.push_back(along_.back() + distance(pattern_[i - 1], pattern_[i]));
+    // A stop changes the speeds only within braking distance before it: no
+    // speed on any segment exceeds this one's, nor brakes harder than this.
+    const double v_top = std::hypot(limits_.speed_xy, std::max(limits_.climb_speed, limits_.descent_speed));
+    const double a_min = std::min({limits_.accel_xy, limits_.accel_up, limits_.accel_down});
+    brake_m_ = speed_change_distance(0.0, v_top, a_min, limits_.jerk) + 1e-6;
+    // The level cruise's energy per metre: the first guess of how far a battery goes.
+    const double v = std::min(r.mission_speed, p_.max_speed_xy_m_s);
+    j_per_m_ = v > 0.0 ? model_.level_w(v) / v : 0.0;
   }
 
   SortiePlan run(const FlightFigures* single) {
     SortiePlan plan;
-    Vec2 from = r_.home;
-    double s0 = 0.0;
     if (pattern_.empty()) return plan;
-    for (bool first = true;; first = false) {
-      std::vector<Vec3> piece = piece_from(s0, along_.back());
-      Sortie whole = fly(from, piece, s0, along_.back(), first ? single : nullptr);
-      if (first) plan.whole_energy_j = whole.flight.energy_j(), plan.whole_flight_time_s = whole.flight.timing.flight_time_s;
+    if (single) {
+      plan.whole_energy_j = single->energy_j(), plan.whole_flight_time_s = single->timing.flight_time_s;
+    } else {
+      Sortie whole = fly(r_.home, pattern_, 0.0, along_.back());
+      plan.whole_energy_j = whole.flight.energy_j(), plan.whole_flight_time_s = whole.flight.timing.flight_time_s;
       if (whole.flight.energy_j() <= model_.usable_j()) {
         add(plan, std::move(whole));
-        break;
+        plan.total_time_s = plan.flight_time_s;
+        return plan;
       }
-      const double s1 = cut(from, s0);
-      if (!(s1 > s0 + 1e-3)) {
+    }
+    Vec2 from = r_.home;
+    double s0 = 0.0;
+    for (;;) {
+      std::optional<Sortie> next = longest_sortie(from, s0);
+      if (!next) {
         const Vec3 q = point_at(s0);
         std::ostringstream msg;
         msg << "battery too small: " << p_.battery_wh << " Wh with a " << p_.reserve_pct
@@ -82,9 +100,11 @@ class Splitter {
         plan.problem = msg.str();
         break;
       }
-      add(plan, fly(from, piece_from(s0, s1), s0, s1, nullptr));
+      const bool done = next->pattern_to_m >= along_.back();
+      add(plan, std::move(*next));
+      if (done) break;
       from = plan.sorties.back().landing;
-      s0 = s1;
+      s0 = plan.sorties.back().pattern_to_m;
     }
     if (!plan.sorties.empty())
       plan.total_time_s = plan.flight_time_s + p_.swap_time_s * static_cast<double>(plan.sorties.size() - 1);
@@ -99,10 +119,15 @@ class Splitter {
     plan.sorties.push_back(std::move(s));
   }
 
+  // Index of the last pattern vertex at or before distance s.
+  std::size_t vertex_before(double s) const {
+    return static_cast<std::size_t>(std::upper_bound(along_.begin(), along_.end(), s) - along_.begin()) - 1;
+  }
+
   Vec3 point_at(double s) const {
     if (s <= 0.0 || pattern_.size() < 2) return pattern_.front();
     if (s >= along_.back()) return pattern_.back();
-    const std::size_t i = static_cast<std::size_t>(std::upper_bound(along_.begin(), along_.end(), s) - along_.begin()) - 1;
+    const std::size_t i = vertex_before(s);
     const double len = along_[i + 1] - along_[i];
     return pattern_[i] + ((s - along_[i]) / len) * (pattern_[i + 1] - pattern_[i]);
   }
@@ -111,20 +136,21 @@ class Splitter {
   std::vector<Vec3> piece_from(double a, double b) const {
     std::vector<Vec3> out;
     append_distinct(out, point_at(a));
-    for (std::size_t i = 0; i < pattern_.size(); ++i)
-      if (along_[i] > a && along_[i] < b) append_distinct(out, pattern_[i]);
+    const std::size_t first = a < 0.0 ? 0 : vertex_before(a) + 1;
+    for (std::size_t i = first; i < pattern_.size() && along_[i] < b; ++i)
+      if (along_[i] > a) append_distinct(out, pattern_[i]);
     append_distinct(out, point_at(b));
     return out;
   }
 
-  Sortie fly(Vec2 from, std::vector<Vec3> piece, double a, double b, const FlightFigures* known) const {
+  Sortie fly(Vec2 from, std::vector<Vec3> piece, double a, double b) const {
     Sortie s;
     s.takeoff = from;
     const BaseRoute land = nearest_base(xy(piece.back()), bases_, zones_);
     s.landing = land.base;
     if (!zones_.empty()) s.legs.outbound = detour(from, xy(piece.front()), zones_);
     s.legs.inbound = land.corners;
-    s.flight = known ? *known : fly_mission(model_, from, piece, s.landing, r_.mission_speed, p_, s.legs);
+    s.flight = fly_mission(model_, from, piece, s.landing, r_.mission_speed, p_, s.legs);
     s.waypoints = std::move(piece);
     s.pattern_from_m = a;
     s.pattern_to_m = b;
@@ -136,73 +162,127 @@ class Splitter {
     return return_energy_j(model_, q, land.corners, land.base, p_);
   }
 
-  // Where a sortie that resumes at s0 (flying from `from`) must leave the
-  // pattern: the last point before the first at which the energy flown so
-  // far (stopping there) plus the return would eat into the reserve.
-  double cut(Vec2 from, double s0) const {
+  // The longest sortie that resumes the pattern at s0 (flying from `from`)
+  // and lands with the reserve: it leaves the pattern where the energy
+  // flown so far (stopping there) plus the return reaches the usable
+  // energy. That sum grows along the pattern (the return from a point is
+  // about the way on plus the return from further on), so the point is
+  // found by bisection: over the vertices, then within a segment to 1 mm;
+  // the sortie found is then flown in full and checked.
+  // The through-flight's energies are integrated over a prefix only, as
+  // long as a battery could go (doubled until it is long enough). None
+  // when not even the resume point can be reached and left.
+  std::optional<Sortie> longest_sortie(Vec2 from, double s0) const {
     const double altitude = pattern_.front().z;
+    // What the sortie flies: takeoff point, the way round the zones, the
+    // resume point, then the pattern's vertices, appended as far as needed.
     std::vector<Vec3> flown;
     append_distinct(flown, {from.x, from.y, altitude});
     if (!zones_.empty())
       for (const Vec2& c : detour(from, xy(point_at(s0)), zones_)) append_distinct(flown, {c.x, c.y, altitude});
-    std::vector<double> pattern_s;           // the pattern distance of each flown vertex from `first` on
     append_distinct(flown, point_at(s0));
     const std::size_t k0 = flown.size() - 1;
-    pattern_s.assign(flown.size(), s0);
-    for (std::size_t i = 0; i < pattern_.size(); ++i)
-      if (along_[i] > s0) {
-        const std::size_t before = flown.size();
-        append_distinct(flown, pattern_[i]);
-        if (flown.size() > before) pattern_s.push_back(along_[i]);
-      }
-    Recorder rec(model_);
-    traverse_time(flown, limits_, rec);
-    if (rec.energy.empty()) rec.energy.assign(flown.size(), 0.0), rec.speed.assign(flown.size(), 0.0);
+    std::vector<double> pattern_s(flown.size(), s0);  // the pattern distance of each flown vertex from k0 on
     std::vector<double> dist(flown.size(), 0.0);
     for (std::size_t i = 1; i < flown.size(); ++i) dist[i] = dist[i - 1] + distance(flown[i - 1], flown[i]);
-    // A stop at a vertex changes the speeds only within braking distance
-    // of it: up to there the through-flight's energy holds.
-    const double brake = rec.min_accel < 1e300
-                             ? speed_change_distance(0.0, rec.top_speed, rec.min_accel, rec.jerk) + 1e-6
-                             : 0.0;
+    std::size_t next = vertex_before(std::max(s0, 0.0)) + 1;  // the next pattern vertex to append
+    auto grow_to = [&](double d) {  // appends vertices until the flown path is d long (or the pattern ends)
+      for (; next < pattern_.size() && dist.back() < d; ++next) {
+        const std::size_t before = flown.size();
+        append_distinct(flown, pattern_[next]);
+        if (flown.size() > before) {
+          pattern_s.push_back(along_[next]);
+          dist.push_back(dist.back() + distance(flown[before - 1], flown[before]));
+        }
+      }
+    };
+    auto at_end = [&](std::size_t m) { return next == pattern_.size() && m + 1 == flown.size(); };
+
     const double takeoff = takeoff_energy_j(model_, altitude, p_);
-    // Energy of stopping at q, reached along flown[0..i] then q (q == flown[i] allowed).
+    const double usable = model_.usable_j();
+    Recorder rec(model_);
+    std::size_t exact = 0;  // the last vertex whose through-flight energy and speed are the whole remainder's
+    // Integrates flown[0..m]: exact up to braking distance before m (all of it at the pattern's end).
+    auto integrate = [&](std::size_t m) {
+      rec.clear();
+      traverse_time(std::span<const Vec3>(flown.data(), m + 1), limits_, rec);
+      if (rec.energy.empty()) rec.energy.assign(m + 1, 0.0), rec.speed.assign(m + 1, 0.0);
+      if (at_end(m)) {
+        exact = m;
+      } else {
+        const auto end = std::upper_bound(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(m) + 1, dist[m] - brake_m_);
+        exact = static_cast<std::size_t>(end - dist.begin());
+        exact = exact == 0 ? 0 : exact - 1;
+      }
+    };
+    // Energy of stopping at q, reached along flown[0..i] then q (q == flown[i] allowed); i <= exact.
+    std::vector<Vec3> tail;
     auto stop_at = [&](std::size_t i, Vec3 q) {
       const double d_q = dist[i] + distance(flown[i], q);
       std::size_t j = i;
-      while (j > 0 && d_q - dist[j] < brake) --j;
-      std::vector<Vec3> tail(flown.begin() + static_cast<std::ptrdiff_t>(j), flown.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+      while (j > 0 && d_q - dist[j] < brake_m_) --j;
+      tail.assign(flown.begin() + static_cast<std::ptrdiff_t>(j), flown.begin() + static_cast<std::ptrdiff_t>(i) + 1);
       append_distinct(tail, q);
       return takeoff + rec.energy[j] + traverse_energy_j(model_, tail, limits_, nullptr, rec.speed[j], 0.0) + return_j(q);
     };
-    const double usable = model_.usable_j();
-    std::size_t bad = flown.size();
-    for (std::size_t i = k0; i < flown.size(); ++i)
-      if (stop_at(i, flown[i]) > usable) {
-        bad = i;
-        break;
-      }
-    if (bad == k0) return s0;
-    if (bad == flown.size()) return along_.back();  // rounding: the whole piece fits
-    // Bisection along the segment into the first vertex that fails.
-    const Vec3 a = flown[bad - 1], b = flown[bad];
-    double lo = 0.0, hi = 1.0;
-    const double len = distance(a, b);
-    while ((hi - lo) * len > 1e-3) {
-      const double mid = 0.5 * (lo + hi);
-      if (stop_at(bad - 1, a + mid * (b - a)) <= usable) lo = mid;
+    // Integrate as far as a battery could go, further while it is not far enough.
+    double reach_m = j_per_m_ > 0.0 ? 1.25 * usable / j_per_m_ : 1e300;
+    double e_exact = 0.0;  // stop_at(exact)
+    for (;;) {
+      grow_to(dist[k0] + reach_m + 2.0 * brake_m_);
+      integrate(flown.size() - 1);
+      if (exact >= k0 && ((e_exact = stop_at(exact, flown[exact])) > usable || at_end(exact))) break;
+      reach_m *= 2.0;
+    }
+    const double e_k0 = exact == k0 ? e_exact : stop_at(k0, flown[k0]);
+    if (e_k0 > usable) return std::nullopt;
+    std::size_t lo = k0, hi = exact;
+    if (e_exact <= usable) {  // the pattern's end
+      Sortie rest = fly(from, piece_from(s0, along_.back()), s0, along_.back());
+      if (rest.flight.energy_j() <= usable) return rest;
+      if (exact == k0) return std::nullopt;
+      lo = exact - 1;  // rounding: the whole rest does not fit after all; cut in its last segment
+    }
+    // Over the vertices: stop_at(lo) fits, stop_at(hi) does not.
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (stop_at(mid, flown[mid]) <= usable) lo = mid;
       else hi = mid;
     }
-    // The exact sortie must fit; step back if rounding says otherwise.
-    const double s_a = pattern_s[bad - 1];
-    for (int tries = 0; tries < 30; ++tries) {
-      const double s = s_a + lo * len;
-      const std::vector<Vec3> piece = piece_from(s0, s);
-      if (fly(from, piece, s0, s, nullptr).flight.energy_j() <= usable) return s;
-      lo *= 0.5;
-      if (lo * len < 1e-3) break;
+    // Along the segment lo -> hi, by false position (the Illinois variant):
+    // the energy is nearly linear in the distance along a segment.
+    const Vec3 a = flown[lo], b = flown[hi];
+    const double len = distance(a, b);
+    double f_lo = 0.0, f_hi = 1.0;
+    double g_lo = stop_at(lo, a) - usable, g_hi = stop_at(lo, b) - usable;  // <= 0 and > 0
+    int side = 0;
+    for (int it = 0; it < 100 && (f_hi - f_lo) * len > 1e-3; ++it) {
+      double f = g_hi > g_lo ? f_lo + (f_hi - f_lo) * (-g_lo) / (g_hi - g_lo) : 0.5 * (f_lo + f_hi);
+      // Keep the step inside and at least a tenth of a millimetre from either end.
+      const double guard = std::min(0.5 * (f_hi - f_lo), 1e-4 / len);
+      f = std::clamp(f, f_lo + guard, f_hi - guard);
+      const double g = stop_at(lo, a + f * (b - a)) - usable;
+      if (g <= 0.0) {
+        f_lo = f, g_lo = g;
+        if (side == -1) g_hi *= 0.5;
+        side = -1;
+      } else {
+        f_hi = f, g_hi = g;
+        if (side == 1) g_lo *= 0.5;
+        side = 1;
+      }
     }
-    return s_a;
+    // The exact sortie must fit; step back if rounding says otherwise.
+    const double s_a = pattern_s[lo];
+    for (int tries = 0; tries < 30 && f_lo * len >= 1e-3; ++tries, f_lo *= 0.5) {
+      const double s = s_a + f_lo * len;
+      Sortie sortie = fly(from, piece_from(s0, s), s0, s);
+      if (sortie.flight.energy_j() <= usable) return sortie;
+    }
+    if (!(s_a > s0 + 1e-3)) return std::nullopt;
+    Sortie sortie = fly(from, piece_from(s0, s_a), s0, s_a);
+    if (sortie.flight.energy_j() <= usable) return sortie;
+    return std::nullopt;
   }
 
   const SortieRequest& r_;
@@ -213,6 +293,7 @@ class Splitter {
   std::vector<Ring> zones_;
   std::vector<Vec3> pattern_;
   std::vector<double> along_;
+  double brake_m_ = 0.0, j_per_m_ = 0.0;
 };
 
 }  // namespace
@@ -220,8 +301,7 @@ class Splitter {
 SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* single) {
   const VehicleProfile& p = *request.profile;
   // The common case, cheaply: the whole flight, already flown, fits.
-  if (single && !request.waypoints->empty() &&
-      single->energy_j() <= p.battery_wh * 3600.0 * (1.0 - p.reserve_pct / 100.0)) {
+  if (single && !request.waypoints->empty() && fits_one_battery(*single, p)) {
     SortiePlan plan;
     Sortie s;
     s.takeoff = request.home;
@@ -234,7 +314,7 @@ SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* singl
     s.legs = home_legs(request.home, *request.waypoints, zones);
     if (s.landing != request.home && !zones.empty()) s.legs.inbound = detour(xy(request.waypoints->back()), s.landing, zones);
     s.waypoints = *request.waypoints;
-    s.pattern_to_m = path_length(*request.waypoints);
+    s.pattern_to_m = single->pattern_m;
     s.flight = *single;
     plan.flight_time_s = plan.total_time_s = single->timing.flight_time_s;
     plan.transit_m = single->transit_m;

@@ -64,4 +64,11 @@ BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector
 // plan incomplete (SortiePlan::complete).
 SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* single = nullptr);
 
+// Whether `flight` (one whole flight) lands with the reserve left: then it
+// is the plan's one sortie, and a caller that has its figures need not
+// build the plan.
+inline bool fits_one_battery(const FlightFigures& flight, const VehicleProfile& profile) {
+  return flight.energy_j() <= profile.battery_wh * 3600.0 * (1.0 - profile.reserve_pct / 100.0);
+}
+
 }  // namespace sarbench
