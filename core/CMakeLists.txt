@@ -39,6 +39,7 @@ add_library(sarbench_core SHARED
   energy/speed_curve.cpp
   search/probability_grid.cpp
   search/timed_path.cpp
+  search/sortie_timeline.cpp
   search/detection.cpp
   search/prior_planning.cpp
   fleet/area_partition.cpp

@@ -21,6 +21,7 @@
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/detection.hpp"
+#include "core/search/sortie_timeline.hpp"
 #include "core/search/timed_path.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/bases.hpp"
@@ -342,12 +343,15 @@ class CoverageSpec final : public KindSpec {
     double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
     std::int64_t sortie_count = 0;
     bool complete = true;
+    const bool shared = plan->config_key == r.config_key;
+    std::vector<SortiePlan> own;  // for another speed or profile than the plan's
+    if (!shared) own.reserve(flights.size());
+    std::vector<const SortiePlan*> sorties;  // complete ones: the search's timeline
     for (std::size_t k = 0; k < flights.size(); ++k) {
-      SortiePlan own;  // for another speed or profile than the plan's
-      const bool shared = plan->config_key == r.config_key;
-      if (!shared) own = sorties_of(t, r, flights[k]);
-      const SortiePlan& s = shared ? plan->sorties[k] : own;
+      if (!shared) own.push_back(sorties_of(t, r, flights[k]));
+      const SortiePlan& s = shared ? plan->sorties[k] : own.back();
       complete = complete && s.complete;
+      sorties.push_back(s.complete ? &s : nullptr);
       energy_j += s.complete ? s.energy_j : s.whole_energy_j;
       air_s += s.complete ? s.flight_time_s : s.whole_flight_time_s;
       transit_m += s.transit_m;
@@ -370,7 +374,7 @@ class CoverageSpec final : public KindSpec {
       row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
       row.set_integer(Column::photos, photos);
     }
-    if (r.target) fill_search_figures(t, r, flights, flags, row);
+    if (r.target) fill_search_figures(t, r, flights, sorties, flags, row);
     if (flags.keep_path) {
       if (flights.size() == 1) row.path = flights.front().path;
       else
@@ -388,11 +392,22 @@ class CoverageSpec final : public KindSpec {
     return std::max(0.0, *r.budget->flight_time_s - takeoff) * std::min(r.speed_m_s, profile.max_speed_xy_m_s);
   }
 
+  // POS, its times and the detections on the mission clock: a vehicle
+  // searches what its single flight searches (the leg from its base and the
+  // pattern), each piece timed as the sortie that flies it, the returns,
+  // swaps and transits back between them (core/search/sortie_timeline.hpp).
+  // One sortie: the single flight as timed. A fleet merges every vehicle's.
   static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
-                                  const RunFlags& flags, ResultRow& row) {
+                                  const std::vector<const SortiePlan*>& sorties, const RunFlags& flags,
+                                  ResultRow& row) {
     const RegionTarget& target = *r.target;
     std::vector<TimedPath> timed;
-    for (const VehicleFlight& f : flights) timed.push_back(time_search_path(f.base, f.path, r.speed_m_s, t.profile));
+    for (std::size_t k = 0; k < flights.size(); ++k) {
+      const VehicleFlight& f = flights[k];
+      timed.push_back(k < sorties.size() && sorties[k]
+                          ? time_sortie_search(f.base, f.path, *sorties[k], r.speed_m_s, t.profile)
+                          : time_search_path(f.base, f.path, r.speed_m_s, t.profile));
+    }
     std::vector<const TimedPath*> paths;
     for (const TimedPath& p : timed) paths.push_back(&p);
     const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);

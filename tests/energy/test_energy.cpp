@@ -1,6 +1,7 @@
 // The energy model and the battery sorties: closed forms (hover), the
 // quadrature against a fine-step integral, monotonicity, the optimum-speed
-// curve, and the sortie split walked sortie by sortie.
+// curve, the sortie split walked sortie by sortie, and the search figures
+// on the sorties' timeline.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -12,6 +13,9 @@
 #include "core/energy/speed_curve.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/region/search_area.hpp"
+#include "core/search/detection.hpp"
+#include "core/search/sortie_timeline.hpp"
+#include "core/search/timed_path.hpp"
 
 using namespace sarbench;
 
@@ -266,4 +270,120 @@ TEST_CASE("a battery that cannot reach the pattern and return leaves the plan in
   REQUIRE_FALSE(part.sorties.empty());
   for (const Sortie& s : part.sorties) CHECK(s.flight.energy_j() <= PowerModel(p).usable_j());
   CHECK(part.sorties.back().pattern_to_m < level_length(far));
+}
+
+namespace {
+
+// A uniform prior on 10 m cells over a w x h field.
+ProbabilityGrid uniform_grid(double w, double h) {
+  ProbabilityGrid g;
+  g.origin = {0, 0};
+  g.cell_m = 10;
+  g.cols = static_cast<std::size_t>(w / 10);
+  g.rows = static_cast<std::size_t>(h / 10);
+  g.mass.assign(g.cols * g.rows, 1.0 / static_cast<double>(g.cols * g.rows));
+  return g;
+}
+
+// The sortie flying at mission-clock time t (the last to take off by then).
+std::size_t sortie_at(const SortiePlan& plan, double t, double swap) {
+  std::size_t k = 0;
+  while (k + 1 < plan.sorties.size() && sortie_start_s(plan, k + 1, swap) <= t) ++k;
+  return k;
+}
+
+}  // namespace
+
+TEST_CASE("search on the sortie timeline: each sortie's swaps delay its detections, the cells searched stay",
+          "[energy][sorties][search]") {
+  VehicleProfile p = iris();
+  p.battery_wh = 25.0;
+  const SearchArea area = SearchArea::plain(Region::rectangle({600, 600}));
+  const Waypoints w = plan(area, "parallel_line", 20);
+  const Vec2 home{0, 0};
+  const SortiePlan sp = plan_sorties({home, &w, 10, &p, {}, nullptr});
+  REQUIRE(sp.complete);
+  REQUIRE(sp.sorties.size() >= 3);
+  const TimedPath single = time_search_path(home, w, 10, p);
+  const TimedPath timeline = time_sortie_search(home, w, sp, 10, p);
+  // The single flight's trajectory (a vertex more at each cut), timed by the
+  // sorties: it ends when the last sortie reaches its last waypoint.
+  CHECK(timeline.length() == Approx(single.length()).epsilon(1e-12));
+  CHECK(timeline.segments() >= single.segments());
+  const Sortie& last = sp.sorties.back();
+  CHECK(timeline.end_time() ==
+        Approx(sortie_start_s(sp, sp.sorties.size() - 1, p.swap_time_s) + last.flight.timing.mission_time_s));
+  CHECK(timeline.end_time() >= single.end_time() + p.swap_time_s * static_cast<double>(sp.sorties.size() - 1));
+  for (std::size_t i = 1; i < timeline.t.size(); ++i) CHECK(timeline.t[i] >= timeline.t[i - 1]);
+
+  const ProbabilityGrid grid = uniform_grid(600, 600);
+  for (double pd : {1.0, 0.6}) {
+    INFO("pd " << pd);
+    DetectionModel model;
+    model.width_m = 20;
+    model.pd = pd;
+    const SearchFigures a = evaluate_search(grid, single, model, 1.0, 50);
+    const SearchFigures b = evaluate_search(grid, timeline, model, 1.0, 50);
+    // The same cells, the same passes (a pass across a cut is one pass):
+    // the same final POS; later times.
+    CHECK(b.pos == Approx(a.pos).epsilon(1e-12));
+    REQUIRE(a.t_pos50_s);
+    REQUIRE(b.t_pos50_s);
+    CHECK(*b.t_pos50_s >= *a.t_pos50_s + p.swap_time_s * static_cast<double>(sortie_at(sp, *b.t_pos50_s, p.swap_time_s)));
+    CHECK(*b.t_pos50_s > *a.t_pos50_s);  // half the field lies beyond the first battery
+    if (a.t_pos90_s) {
+      REQUIRE(b.t_pos90_s);
+      CHECK(*b.t_pos90_s >= *a.t_pos90_s + p.swap_time_s * static_cast<double>(sortie_at(sp, *b.t_pos90_s, p.swap_time_s)));
+    }
+    CHECK(*b.etd_s > *a.etd_s);
+    // The curve follows the timeline up to its end, at the same POS.
+    REQUIRE(b.curve.size() >= 2);
+    CHECK(b.curve.back().time_s == Approx(timeline.end_time()));
+    CHECK(b.curve.back().pos == Approx(a.pos).epsilon(1e-12));
+    for (std::size_t i = 1; i < b.curve.size(); ++i) CHECK(b.curve[i].time_s >= b.curve[i - 1].time_s);
+  }
+  // Each target, alone: found at the same point of the pattern, so at least
+  // k swaps later in sortie k (and the flights before it).
+  DetectionModel model;
+  model.width_m = 20;
+  std::size_t latest = 0, found = 0;
+  for (double x = 15; x < 600; x += 47)
+    for (double y = 12; y < 600; y += 53) {
+      Rng ra(7), rb(7);
+      const TargetFigures fa = find_targets({{x, y}}, single, model, ra);
+      const TargetFigures fb = find_targets({{x, y}}, timeline, model, rb);
+      INFO("target " << x << ", " << y);
+      REQUIRE(fa.found == fb.found);
+      if (fa.found == 0) continue;
+      ++found;
+      const std::size_t k = sortie_at(sp, fb.times_s[0], p.swap_time_s);
+      latest = std::max(latest, k);
+      CHECK(fb.times_s[0] >= fa.times_s[0] + p.swap_time_s * static_cast<double>(k));
+      if (k == 0) CHECK(fb.times_s[0] == Approx(fa.times_s[0]).epsilon(1e-9));
+    }
+  CHECK(found > 100);
+  CHECK(latest + 1 == sp.sorties.size());
+}
+
+TEST_CASE("search with a battery that suffices: the single flight's figures exactly", "[energy][sorties][search]") {
+  VehicleProfile p = iris();
+  p.battery_wh = 1e6;
+  const SearchArea area = SearchArea::plain(Region::rectangle({600, 600}));
+  const Waypoints w = plan(area, "parallel_line", 20);
+  const SortiePlan sp = plan_sorties({{0, 0}, &w, 10, &p, {}, nullptr});
+  REQUIRE(sp.sorties.size() == 1);
+  const TimedPath single = time_search_path({0, 0}, w, 10, p);
+  const TimedPath timeline = time_sortie_search({0, 0}, w, sp, 10, p);
+  CHECK(timeline.t == single.t);
+  CHECK(timeline.s == single.s);
+  const ProbabilityGrid grid = uniform_grid(600, 600);
+  DetectionModel model;
+  model.width_m = 20;
+  model.pd = 0.7;
+  const SearchFigures a = evaluate_search(grid, single, model, 1.0);
+  const SearchFigures b = evaluate_search(grid, timeline, model, 1.0);
+  CHECK(b.pos == a.pos);
+  CHECK(b.t_pos50_s == a.t_pos50_s);
+  CHECK(b.t_pos90_s == a.t_pos90_s);
+  CHECK(b.etd_s == a.etd_s);
 }

@@ -410,3 +410,60 @@ TEST_CASE("a georeferenced raster is placed through the scenario's origin", "[se
       "target": {"prior": {"kind": "raster", "file": ")" + dir + R"(/prior.asc"}}}]})";
   CHECK_THROWS_WITH(parse_scenario(no_origin, "x.json"), Catch::Contains("needs the scenario's \"origin\""));
 }
+
+TEST_CASE("battery sorties: POS, its times and the found targets' times follow the sorties' timeline", "[search][sorties]") {
+  // A 600 x 600 m field from a corner: one sortie with a large battery,
+  // several with a small one (home is the only base). Then a fleet of two.
+  const std::string region = R"({"name": "field", "length_m": 600, "breadth_m": 600, "home": {"x_m": 0, "y_m": 0}})";
+  const std::string target = R"({"prior": "uniform", "targets_per_trial": 300})";
+  for (const std::string& fleet : {std::string(), std::string(R"(, "fleet": {"vehicles": 2})")}) {
+    INFO("fleet: " << fleet);
+    std::string text = coverage_scenario(region, target, R"(["parallel_line"])", fleet);
+    text.insert(text.find("\"experiments\""), R"("vehicle": {"overrides": {"battery_wh": [1e6, 25]}}, )");
+    const auto rows = run_all(text);
+    REQUIRE(rows.size() == 2);
+    for (const ResultRow& row : rows) {
+      INFO(row.text(Column::error));
+      REQUIRE(row.text(Column::status) == "ok");
+    }
+    const bool first_large = *rows[0].number(Column::sorties) < *rows[1].number(Column::sorties);
+    const ResultRow& large = rows[first_large ? 0 : 1];
+    const ResultRow& small = rows[first_large ? 1 : 0];
+    const double vehicles = fleet.empty() ? 1.0 : 2.0;
+    REQUIRE(*large.number(Column::sorties) == vehicles);
+    const double sorties = *small.number(Column::sorties);
+    REQUIRE(sorties >= 3 * vehicles);
+    // The same cells searched: the same POS; every time later.
+    CHECK(*small.number(Column::pos) == Approx(*large.number(Column::pos)).epsilon(1e-12));
+    CHECK(*small.number(Column::found_pct) == *large.number(Column::found_pct));
+    for (Column c : {Column::t_pos50_s, Column::t_pos90_s, Column::etd_s, Column::mean_time_to_find_s,
+                     Column::median_time_to_find_s}) {
+      INFO("column " << static_cast<int>(c));
+      REQUIRE(large.number(c));
+      REQUIRE(small.number(c));
+      CHECK(*small.number(c) > *large.number(c));
+    }
+    // Half the POS comes well into the split: at least one swap later.
+    CHECK(*small.number(Column::t_pos50_s) >= *large.number(Column::t_pos50_s) + 120.0);
+  }
+}
+
+TEST_CASE("battery sorties: the single flight's figures when one battery suffices", "[search][sorties]") {
+  // The thesis region: one sortie with the default battery and with a large
+  // one; the POS figures are the single flight's. (The sampled targets'
+  // figures are not compared: the override is part of the trial's seed.)
+  const std::string target = R"({"prior": {"kind": "gaussian", "centre": [150, 50], "sigma_m": 60},
+    "detection": {"kind": "footprint", "pd": 0.8}})";
+  std::string text = coverage_scenario(kThesis, target, kAllFixed);
+  const auto base = run_all(text);
+  text.insert(text.find("\"experiments\""), R"("vehicle": {"overrides": {"battery_wh": 1e6}}, )");
+  const auto large = run_all(text);
+  REQUIRE(base.size() == large.size());
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    INFO(base[i].text(Column::algorithm));
+    REQUIRE(*base[i].number(Column::sorties) == 1);
+    REQUIRE(*large[i].number(Column::sorties) == 1);
+    for (Column c : {Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s})
+      CHECK(base[i].number(c) == large[i].number(c));
+  }
+}

@@ -1,0 +1,76 @@
+#include "core/search/sortie_timeline.hpp"
+
+#include <stdexcept>
+
+namespace sarbench {
+
+double sortie_start_s(const SortiePlan& plan, std::size_t k, double swap_time_s) {
+  double start = 0.0;
+  for (std::size_t j = 0; j < k && j < plan.sorties.size(); ++j)
+    start += plan.sorties[j].flight.timing.flight_time_s + swap_time_s;
+  return start;
+}
+
+namespace {
+
+// Appends segments [from, end) of `p` (and their end vertices) to `out`,
+// their times shifted by `shift`.
+void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) {
+  for (std::size_t i = from; i < p.segments(); ++i) {
+    if (out.xy.empty()) {
+      out.xy.push_back(p.xy[i]);
+      out.s.push_back(0.0);
+      out.t.push_back(p.t[i] + shift);
+    } else {
+      // This segment's start is the last vertex: its time is this sortie's.
+      out.t.back() = p.t[i] + shift;
+    }
+    out.seg.push_back(p.seg[i]);
+    out.xy.push_back(p.xy[i + 1]);
+    out.s.push_back(out.s.back() + p.seg[i].length);
+    out.t.push_back(p.t[i + 1] + shift);
+  }
+}
+
+}  // namespace
+
+TimedPath time_sortie_search(Vec2 home, const std::vector<Vec3>& path, const SortiePlan& plan, double mission_speed,
+                             const VehicleProfile& profile) {
+  if (plan.sorties.size() <= 1) return time_search_path(home, path, mission_speed, profile);
+  TimedPath out;
+  double start = 0.0;
+  std::vector<Vec3> flown;
+  for (std::size_t k = 0; k < plan.sorties.size(); ++k) {
+    const Sortie& s = plan.sorties[k];
+    if (!s.waypoints.empty()) {
+      if (k == 0) {
+        // From home as the single flight flies it (its straight home leg searches).
+        const TimedPath p = time_search_path(home, s.waypoints, mission_speed, profile);
+        append(out, p, 0, start);
+        out.takeoff_s = p.takeoff_s;
+      } else {
+        // Out from the base round the zones (not searching), then the piece.
+        const double altitude = s.waypoints.front().z;
+        flown.clear();
+        for (const Vec2& c : s.legs.outbound) flown.push_back({c.x, c.y, altitude});
+        flown.insert(flown.end(), s.waypoints.begin(), s.waypoints.end());
+        const TimedPath p = time_search_path(s.takeoff, flown, mission_speed, profile);
+        // The piece starts at the first vertex at its resume point.
+        const Vec2 resume = xy(s.waypoints.front());
+        std::size_t j = 0;
+        while (j < p.xy.size() && norm(p.xy[j] - resume) > 1e-6) ++j;
+        if (j == p.xy.size()) throw std::logic_error("time_sortie_search: a sortie's path misses its resume point");
+        if (out.xy.empty() && j < p.segments()) {
+          out.xy.push_back(p.xy[j]);
+          out.s.push_back(0.0);
+          out.t.push_back(p.t[j] + start);
+        }
+        append(out, p, j, start);
+      }
+    }
+    start += s.flight.timing.flight_time_s + profile.swap_time_s;
+  }
+  return out;
+}
+
+}  // namespace sarbench
