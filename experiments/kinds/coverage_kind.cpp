@@ -336,35 +336,34 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::makespan_s, fleet.makespan_s);
     row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
     // Sorties: counts, energy and transits of the fleet added up; its total
-    // time that of the vehicle that is done last.
-    // A vehicle whose battery cannot split its flight (a pattern point
-    // beyond a round trip from every base) leaves the sortie cells empty;
-    // the energy is then that of its whole flight in one go.
+    // time that of the vehicle that is done last. A vehicle whose battery
+    // cannot split its flight (a pattern point beyond a round trip from
+    // every base) fails the trial with the split's problem.
     double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
     std::int64_t sortie_count = 0;
-    bool complete = true;
     const bool shared = plan->config_key == r.config_key;
     std::vector<SortiePlan> own;  // for another speed or profile than the plan's
     if (!shared) own.reserve(flights.size());
-    std::vector<const SortiePlan*> sorties;  // complete ones: the search's timeline
+    std::vector<const SortiePlan*> sorties;  // the search's timeline
     for (std::size_t k = 0; k < flights.size(); ++k) {
       if (!shared) own.push_back(sorties_of(t, r, flights[k]));
       const SortiePlan& s = shared ? plan->sorties[k] : own.back();
-      complete = complete && s.complete;
-      sorties.push_back(s.complete ? &s : nullptr);
-      energy_j += s.complete ? s.energy_j : s.whole_energy_j;
-      air_s += s.complete ? s.flight_time_s : s.whole_flight_time_s;
+      if (!s.complete)
+        throw std::invalid_argument(flights.size() == 1 ? s.problem
+                                                        : "vehicle " + std::to_string(k + 1) + " of " +
+                                                              std::to_string(flights.size()) + ": " + s.problem);
+      sorties.push_back(&s);
+      energy_j += s.energy_j;
+      air_s += s.flight_time_s;
       transit_m += s.transit_m;
       total_s = std::max(total_s, s.total_time_s);
       sortie_count += static_cast<std::int64_t>(s.sorties.size());
     }
     row.set_real(Column::energy_wh, energy_j / 3600.0);
     row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
-    if (complete) {
-      row.set_integer(Column::sorties, sortie_count);
-      row.set_real(Column::total_time_s, total_s);
-      row.set_real(Column::transit_m, transit_m);
-    }
+    row.set_integer(Column::sorties, sortie_count);
+    row.set_real(Column::total_time_s, total_s);
+    row.set_real(Column::transit_m, transit_m);
     const CoverageFigures& cover = plan->cover;
     row.set_real(Column::coverage_ratio, cover.coverage_ratio);
     row.set_real(Column::area_m2, cover.area_m2);
@@ -404,9 +403,8 @@ class CoverageSpec final : public KindSpec {
     std::vector<TimedPath> timed;
     for (std::size_t k = 0; k < flights.size(); ++k) {
       const VehicleFlight& f = flights[k];
-      timed.push_back(k < sorties.size() && sorties[k]
-                          ? time_sortie_search(f.base, f.path, *sorties[k], r.speed_m_s, t.profile)
-                          : time_search_path(f.base, f.path, r.speed_m_s, t.profile));
+      timed.push_back(k < sorties.size() ? time_sortie_search(f.base, f.path, *sorties[k], r.speed_m_s, t.profile)
+                                         : time_search_path(f.base, f.path, r.speed_m_s, t.profile));
     }
     std::vector<const TimedPath*> paths;
     for (const TimedPath& p : timed) paths.push_back(&p);
@@ -656,7 +654,8 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
   // The patterns' reach at their altitudes and speeds (a mission's own is
-  // checked when it is flown: an unreachable point leaves its split empty).
+  // checked when it is flown). A battery that reaches the region but not
+  // every point of its pattern fails the trial when it is flown (run()).
   if (with_patterns)
     check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), vehicle_, regions_,
                         bases_.empty() ? std::vector<std::vector<Vec2>>(regions_.size()) : bases_, altitude_m_,

@@ -467,3 +467,37 @@ TEST_CASE("battery sorties: the single flight's figures when one battery suffice
       CHECK(base[i].number(c) == large[i].number(c));
   }
 }
+
+TEST_CASE("battery sorties: a pattern point beyond a round trip fails the trial with the split's problem",
+          "[search][sorties]") {
+  // A long thin field from one end: the battery reaches its near part (the
+  // scenario is accepted) but not its far end and back.
+  const std::string region = R"({"name": "strip", "length_m": 3000, "breadth_m": 200, "home": {"x_m": 0, "y_m": 0}})";
+  for (const std::string& fleet : {std::string(), std::string(R"(, "fleet": {"vehicles": 2})")}) {
+    INFO("fleet: " << fleet);
+    std::string text = R"({"format_version": 1, "name": "s", "seed": 3,
+      "vehicle": {"overrides": {"battery_wh": [12, 1e6]}},
+      "experiments": [{"name": "e", "kind": "coverage", "regions": [)" + region + R"(], "sweep_width_m": 20,
+      "altitude_m": 25, "speed_m_s": 10, "patterns": ["parallel_line"], "target": {"prior": "uniform"})" + fleet + "}]}";
+    const auto rows = run_all(text);
+    REQUIRE(rows.size() == 2);
+    const bool small_first = rows[0].text(Column::status) == "error";
+    const ResultRow& small = rows[small_first ? 0 : 1];
+    const ResultRow& large = rows[small_first ? 1 : 0];
+    INFO(small.text(Column::error));
+    CHECK(large.text(Column::status) == "ok");
+    REQUIRE(small.text(Column::status) == "error");
+    // The split's problem (SortiePlan::problem), a fleet's naming its vehicle.
+    const std::string expected = "battery too small: 12 Wh with a 15 % reserve cannot fly from (0, 0) to the pattern point (";
+    if (fleet.empty()) {
+      CHECK_THAT(small.text(Column::error), Catch::StartsWith(expected));
+    } else {
+      CHECK_THAT(small.text(Column::error), Catch::StartsWith("vehicle "));
+      CHECK_THAT(small.text(Column::error), Catch::Contains(" of 2: " + expected));
+    }
+    CHECK_THAT(small.text(Column::error), Catch::EndsWith(") and return to a base"));
+    CHECK_FALSE(small.number(Column::sorties));
+    CHECK_FALSE(small.number(Column::energy_wh));
+    CHECK_FALSE(small.number(Column::pos));
+  }
+}
