@@ -375,9 +375,19 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
 
   f.rtl_j = return_energy_j(model, last, legs.inbound, landing, p, &m, altitude);
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
-  const double outbound_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front()));
-  f.transit_m = outbound_m + horizontal_length(xy(last), legs.inbound, landing);
-  f.pattern_m = std::max(0.0, flown_m - outbound_m);
+  f.outbound_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front()));
+  f.transit_m = f.outbound_m + horizontal_length(xy(last), legs.inbound, landing);
+  f.pattern_m = std::max(0.0, flown_m - f.outbound_m);
+  return f;
+}
+
+FlightFigures land_elsewhere(const PowerModel& model, const FlightFigures& flight, Vec3 last,
+                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& p) {
+  FlightFigures f = flight;
+  MissionTiming& m = f.timing;
+  f.rtl_j = return_energy_j(model, last, corners, landing, p, &m);
+  m.flight_time_s = m.mission_time_s + m.rtl_time_s;
+  f.transit_m = f.outbound_m + horizontal_length(xy(last), corners, landing);
   return f;
 }
 

@@ -39,6 +39,7 @@ struct FlightFigures {
   MissionTiming timing;
   double takeoff_j = 0.0, pattern_j = 0.0, rtl_j = 0.0;
   double transit_m = 0.0;  // horizontal length of the legs between the ground points and the pattern
+  double outbound_m = 0.0; // the part of it from the takeoff point to the first waypoint
   double pattern_m = 0.0;  // the waypoints' own path length (path_length), as the traverse summed it
   double energy_j() const { return takeoff_j + pattern_j + rtl_j; }
   double energy_wh() const { return energy_j() / 3600.0; }
@@ -53,6 +54,12 @@ FlightFigures fly_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2
                           const VehicleProfile& profile, const HomeLegs& legs = {});
 FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing,
                           double mission_speed, const VehicleProfile& profile, const HomeLegs& legs = {});
+
+// The same flight (`flight`, of waypoints, the last being `last`) landing at
+// `landing` through `corners` instead: the takeoff and pattern as flown, the
+// return flown anew.
+FlightFigures land_elsewhere(const PowerModel& model, const FlightFigures& flight, Vec3 last,
+                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& profile);
 
 // The return alone: from `from` at `altitude` (the last waypoint) to landed
 // at `landing` through `corners`. `timing`, when given, receives the rtl_*

@@ -154,40 +154,67 @@ class CoverageSpec final : public KindSpec {
     row.set_real(Column::speed_m_s, r.speed_m_s);
   }
 
+  // A vehicle's figures for one speed and profile: the flight home (the
+  // time columns), the whole flight in one go landing at the nearest base
+  // (energy), and its battery sorties when one battery does not suffice.
+  struct VehicleFigures {
+    MissionTiming timing;
+    FlightFigures single;
+    bool fits = true;   // single lands with the reserve: one sortie
+    SortiePlan split;   // the sorties when it does not (empty when it fits)
+    double energy_j() const { return fits ? single.energy_j() : split.energy_j; }
+    double air_s() const { return fits ? single.timing.flight_time_s : split.flight_time_s; }
+    double total_s() const { return fits ? single.timing.flight_time_s : split.total_time_s; }
+    double transit_m() const { return fits ? single.transit_m : split.transit_m; }
+    std::size_t sorties() const { return fits ? 1 : split.sorties.size(); }
+  };
+  using FleetFigures = std::vector<VehicleFigures>;
+
   // What a trial flies, before the search figures: a pure function of the
   // trial's parameters (not of its seed). One flight per fleet vehicle.
   struct Planned {
-    std::vector<VehicleFlight> flights;  // timed for the speed and profile of config_key
+    std::vector<VehicleFlight> flights;
     std::uint64_t config_key = 0;
     double plan_ms = 0.0;
     CoverageFigures cover;  // of all the flights together
     std::vector<double> lengths_m;      // per vehicle
     double length_m = 0.0;              // the fleet's total
     std::int64_t turns = 0;             // the fleet's total
-    std::vector<SortiePlan> sorties;    // per vehicle, for config_key's speed and profile
+    FleetFigures figures;               // per vehicle, for config_key's speed and profile
   };
 
-  // A vehicle's battery sorties: one pass that times its flight and
-  // integrates its energy (landing at the nearest base), then the split
-  // when one battery does not suffice.
-  SortiePlan sorties_of(const Trial& t, const CoverageRecipe& r, const VehicleFlight& f) const {
+  // A vehicle's figures from its flight home (`home`: fly_mission, one pass
+  // that times it and integrates its energy): with bases, the same flight
+  // landing at the nearest one; the split when one battery does not suffice.
+  VehicleFigures figures_of(const Trial& t, const CoverageRecipe& r, const VehicleFlight& f,
+                            const FlightFigures& home) const {
     const std::vector<Ring>& zones = r.region->area.keep_out;
-    const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
-    const HomeLegs legs = home_legs(f.base, f.path, zones);
-    FlightFigures single;
-    if (bases.empty()) {
-      single = fly_mission(f.base, f.path, f.base, r.speed_m_s, t.profile, legs);
-    } else if (!f.path.empty()) {
-      const BaseRoute land = nearest_base(xy(f.path.back()), bases, zones);
-      single = fly_mission(f.base, f.path, land.base, r.speed_m_s, t.profile, {legs.outbound, land.corners});
+    VehicleFigures out;
+    out.timing = home.timing;
+    out.single = home;
+    if (r.bases && !f.path.empty()) {
+      const BaseRoute land = nearest_base(xy(f.path.back()), *r.bases, zones);
+      out.single = land_elsewhere(PowerModel(t.profile), home, f.path.back(), land.corners, land.base, t.profile);
     }
-    return plan_sorties({f.base, &f.path, r.speed_m_s, &t.profile, bases, &zones}, &single);
+    out.fits = f.path.empty() || fits_one_battery(out.single, t.profile);
+    if (!out.fits) {
+      const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
+      out.split = plan_sorties({f.base, &f.path, r.speed_m_s, &t.profile, bases, &zones}, &out.single);
+    }
+    return out;
+  }
+  // The same for a flight not yet flown at this trial's speed and profile.
+  VehicleFigures figures_of(const Trial& t, const CoverageRecipe& r, const VehicleFlight& f) const {
+    const HomeLegs legs = home_legs(f.base, f.path, r.region->area.keep_out);
+    return figures_of(t, r, f, fly_mission(f.base, f.path, f.base, r.speed_m_s, t.profile, legs));
   }
 
   // One vehicle flying the trial's pattern (or route) over `area` from
   // `base`, timed.
+  // With `home`, the final path's flight home is flown with its energy in
+  // the same pass (fly_mission: the same timing as time_mission).
   VehicleFlight fly(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
-                    std::optional<Vec2> datum) const {
+                    std::optional<Vec2> datum, FlightFigures* home = nullptr) const {
     VehicleFlight out;
     out.base = base;
     const auto pattern = r.route ? nullptr : r.pattern->make(r.pattern_params);
@@ -196,6 +223,7 @@ class CoverageSpec final : public KindSpec {
     request.home = base;
     if (r.budget) request.budget_m = planning_budget_m(r, t.profile);
     MissionTiming timing;
+    bool timed = false;  // `timing` is the final path's
     std::vector<Vec3> path;
     // A route (an imported mission) is flown as given, in no direction.
     if (r.route || !r.pattern->directional) request.direction_deg.reset();  // it would be ignored: not reported either
@@ -221,23 +249,28 @@ class CoverageSpec final : public KindSpec {
                              : objective_ == Objective::path_length ? path_length(p)
                                                                     : m.flight_time_s;
         if (!found || score < best) {
-          found = true, best = score, path = std::move(p), timing = m;
+          found = true, best = score, path = std::move(p), timing = m, timed = true;
           out.angle_deg = angle;
         }
       }
       if (!found) throw std::invalid_argument(last_error);
     } else {
       path = r.route ? r.route->waypoints : pattern->plan(request);
-      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
       out.angle_deg = request.direction_deg;
     }
     // The budget: the search stops there (return and landing follow).
     if (r.budget && r.budget->path_length_m) {
       path = cut_to_length(base, path, *r.budget->path_length_m);
-      timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
+      timed = false;
     } else if (r.budget && r.budget->flight_time_s) {
       path = cut_to_mission_time(base, path, r.speed_m_s, t.profile, *r.budget->flight_time_s);
       if (path.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
+      timed = false;
+    }
+    if (home) {
+      *home = fly_mission(base, path, base, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
+      timing = home->timing;
+    } else if (!timed) {
       timing = time_mission(base, path, r.speed_m_s, t.profile, home_legs(base, path, area.keep_out));
     }
     out.path = std::move(path);
@@ -253,8 +286,9 @@ class CoverageSpec final : public KindSpec {
     // One vehicle takes off at home; a fleet's vehicles at the experiment's
     // bases, shared out across the parts (core/fleet: vehicle_bases).
     const Vec2 home = r.region->home;
+    std::vector<FlightFigures> homes(1);
     if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
-      out->flights.push_back(fly(t, r, area, home, datum_));
+      out->flights.push_back(fly(t, r, area, home, datum_, &homes[0]));
     } else {
       // The parts run along the sweep direction: the given one, else the
       // long side of the area (the parallel track's default).
@@ -271,8 +305,9 @@ class CoverageSpec final : public KindSpec {
               : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
                   return fly(t, r, part, base[k], datum_in(part)).timing.flight_time_s;
                 });
+      homes.resize(split.parts.size());
       for (std::size_t k = 0; k < split.parts.size(); ++k)
-        out->flights.push_back(fly(t, r, split.parts[k], base[k], datum_in(split.parts[k])));
+        out->flights.push_back(fly(t, r, split.parts[k], base[k], datum_in(split.parts[k]), &homes[k]));
     }
     out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::vector<Waypoints> paths;
@@ -280,13 +315,25 @@ class CoverageSpec final : public KindSpec {
       for (const VehicleFlight& f : out->flights) paths.push_back(f.path);
     out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path, r.sweep_width_m)
                                            : coverage_figures(area, paths, r.sweep_width_m);
-    for (const VehicleFlight& f : out->flights) {
+    for (std::size_t k = 0; k < out->flights.size(); ++k) {
+      const VehicleFlight& f = out->flights[k];
       out->lengths_m.push_back(path_length(f.path));
       out->length_m += out->lengths_m.back();
       out->turns += count_turns(f.path);
-      out->sorties.push_back(sorties_of(t, r, f));
+      out->figures.push_back(figures_of(t, r, f, homes[k]));
     }
     return out;
+  }
+
+  // The figures of a plan flown at another speed or by another vehicle than
+  // the one it was made for: made once per configuration and shared by its
+  // seeds (flown_, keyed by the configuration).
+  std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r, const Planned& plan) const {
+    return flown_.get(r.config_key, [&] {
+      auto out = std::make_shared<FleetFigures>();
+      for (const VehicleFlight& f : plan.flights) out->push_back(figures_of(t, r, f));
+      return std::shared_ptr<const FleetFigures>(std::move(out));
+    });
   }
 
   // Trials that differ only in their seed, speed or vehicle fly one plan
@@ -301,14 +348,13 @@ class CoverageSpec final : public KindSpec {
     const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
     const std::shared_ptr<const Planned> plan = planned(t, r);
     const std::vector<VehicleFlight>& flights = plan->flights;
-    // A plan shared across speeds or profiles is timed for this trial's.
+    // A plan shared across speeds or profiles is flown at this trial's.
+    std::shared_ptr<const FleetFigures> other;
+    if (plan->config_key != r.config_key) other = figures_for(t, r, *plan);
+    const FleetFigures& figures = other ? *other : plan->figures;
     std::vector<MissionTiming> timings;
     timings.reserve(flights.size());
-    for (const VehicleFlight& f : flights)
-      timings.push_back(plan->config_key == r.config_key
-                            ? f.timing
-                            : time_mission(f.base, f.path, r.speed_m_s, t.profile,
-                                           home_legs(f.base, f.path, r.region->area.keep_out)));
+    for (const VehicleFigures& v : figures) timings.push_back(v.timing);
     const FleetTimes fleet = fleet_times(timings);
     // A fleet's counts and lengths are totals; its times are those of the
     // vehicle that lands last (one vehicle: its own).
@@ -341,23 +387,20 @@ class CoverageSpec final : public KindSpec {
     // every base) fails the trial with the split's problem.
     double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
     std::int64_t sortie_count = 0;
-    const bool shared = plan->config_key == r.config_key;
-    std::vector<SortiePlan> own;  // for another speed or profile than the plan's
-    if (!shared) own.reserve(flights.size());
+    const SortiePlan one;  // a vehicle that needs one battery: its single flight
     std::vector<const SortiePlan*> sorties;  // the search's timeline
     for (std::size_t k = 0; k < flights.size(); ++k) {
-      if (!shared) own.push_back(sorties_of(t, r, flights[k]));
-      const SortiePlan& s = shared ? plan->sorties[k] : own.back();
-      if (!s.complete)
-        throw std::invalid_argument(flights.size() == 1 ? s.problem
+      const VehicleFigures& v = figures[k];
+      if (!v.fits && !v.split.complete)
+        throw std::invalid_argument(flights.size() == 1 ? v.split.problem
                                                         : "vehicle " + std::to_string(k + 1) + " of " +
-                                                              std::to_string(flights.size()) + ": " + s.problem);
-      sorties.push_back(&s);
-      energy_j += s.energy_j;
-      air_s += s.flight_time_s;
-      transit_m += s.transit_m;
-      total_s = std::max(total_s, s.total_time_s);
-      sortie_count += static_cast<std::int64_t>(s.sorties.size());
+                                                              std::to_string(flights.size()) + ": " + v.split.problem);
+      sorties.push_back(v.fits ? &one : &v.split);
+      energy_j += v.energy_j();
+      air_s += v.air_s();
+      transit_m += v.transit_m();
+      total_s = std::max(total_s, v.total_s());
+      sortie_count += static_cast<std::int64_t>(v.sorties());
     }
     row.set_real(Column::energy_wh, energy_j / 3600.0);
     row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
@@ -502,6 +545,7 @@ class CoverageSpec final : public KindSpec {
   std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
   bool plans_repeat_ = false;                        // those axes hold more than one trial
   SharedPlans<Planned> plans_;
+  SharedPlans<FleetFigures> flown_;  // a shared plan's figures at other speeds and profiles
   std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
 };
 
@@ -703,6 +747,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   // Between two trials of one plan lie the other pattern configurations
   // (and the seeds): room for a few rounds of them.
   plans_.set_capacity(std::clamp<std::size_t>(4 * (n_patterns + n_routes), 16, 1024));
+  flown_.set_capacity(std::clamp<std::size_t>(4 * (n_patterns + n_routes), 16, 1024));
   // The fleet's axes change the waypoints: outside [speed, patterns_axis_).
   if (fleet_) {
     axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
