@@ -75,21 +75,38 @@ class Splitter {
   SortiePlan run(const FlightFigures* single) {
     SortiePlan plan;
     if (pattern_.empty()) return plan;
+    FlightFigures whole_flight;
     if (single) {
-      plan.whole_energy_j = single->energy_j(), plan.whole_flight_time_s = single->timing.flight_time_s;
+      whole_flight = *single;
     } else {
       Sortie whole = fly(r_.home, pattern_, 0.0, along_.back());
-      plan.whole_energy_j = whole.flight.energy_j(), plan.whole_flight_time_s = whole.flight.timing.flight_time_s;
+      whole_flight = whole.flight;
       if (whole.flight.energy_j() <= model_.usable_j()) {
+        plan.whole_energy_j = whole_flight.energy_j(), plan.whole_flight_time_s = whole_flight.timing.flight_time_s;
         add(plan, std::move(whole));
         plan.total_time_s = plan.flight_time_s;
         return plan;
       }
     }
+    plan.whole_energy_j = whole_flight.energy_j(), plan.whole_flight_time_s = whole_flight.timing.flight_time_s;
+    // The last sortie flies the rest of the pattern and the whole flight's
+    // return: when the whole flight's energy per metre says it will fit, it
+    // is flown (and checked) before any search for a cut.
+    const double flown_m = whole_flight.outbound_m + whole_flight.pattern_m;
+    const double j_per_m = flown_m > 0.0 ? whole_flight.pattern_j / flown_m : 0.0;
+    auto rest_likely_fits = [&](Vec2 from, double s0) {
+      const double way = norm(xy(point_at(s0)) - from) + (along_.back() - s0);
+      return whole_flight.takeoff_j + j_per_m * way + whole_flight.rtl_j <= 0.98 * model_.usable_j();
+    };
     Vec2 from = r_.home;
     double s0 = 0.0;
     for (;;) {
-      std::optional<Sortie> next = longest_sortie(from, s0);
+      std::optional<Sortie> next;
+      if (s0 > 0.0 && rest_likely_fits(from, s0)) {
+        Sortie rest = fly(from, piece_from(s0, along_.back()), s0, along_.back());
+        if (rest.flight.energy_j() <= model_.usable_j()) next = std::move(rest);
+      }
+      if (!next) next = longest_sortie(from, s0);
       if (!next) {
         const Vec3 q = point_at(s0);
         std::ostringstream msg;
@@ -163,15 +180,13 @@ class Splitter {
   }
 
   // The longest sortie that resumes the pattern at s0 (flying from `from`)
-  // and lands with the reserve: it leaves the pattern where the energy
-  // flown so far (stopping there) plus the return reaches the usable
-  // energy. That sum grows along the pattern (the return from a point is
-  // about the way on plus the return from further on), so the point is
-  // found by bisection: over the vertices, then within a segment to 1 mm;
-  // the sortie found is then flown in full and checked.
-  // The through-flight's energies are integrated over a prefix only, as
-  // long as a battery could go (doubled until it is long enough). None
-  // when not even the resume point can be reached and left.
+  // and lands with the reserve: it leaves the pattern at the furthest point
+  // from which the energy flown so far (stopping there) plus the return
+  // stays within the usable energy: the last such vertex, then within the
+  // segment after it to 1 mm (false position); the sortie found is then
+  // flown in full and checked. The through-flight's energies are
+  // integrated over a prefix only, as far as a lower bound of that sum
+  // allows. None when not even the resume point can be reached and left.
   std::optional<Sortie> longest_sortie(Vec2 from, double s0) const {
     const double altitude = pattern_.front().z;
     // What the sortie flies: takeoff point, the way round the zones, the
@@ -225,36 +240,59 @@ class Splitter {
       append_distinct(tail, q);
       return takeoff + rec.energy[j] + traverse_energy_j(model_, tail, limits_, nullptr, rec.speed[j], 0.0) + return_j(q);
     };
-    // Integrate as far as a battery could go, further while it is not far enough.
-    double reach_m = j_per_m_ > 0.0 ? 1.25 * usable / j_per_m_ : 1e300;
-    double e_exact = 0.0;  // stop_at(exact)
+    // A lower bound of stop_at(i) that grows along the path: the takeoff,
+    // the through-flight up to where a stop at i starts to change it, and
+    // the cheapest return (its climb and descent, no cruise).
+    const Vec2 b0 = bases_.front();
+    const double r_min = return_energy_j(model_, {b0.x, b0.y, altitude}, {}, b0, p_);
+    auto lower = [&](std::size_t i) {
+      std::size_t j = i;
+      while (j > 0 && dist[i] - dist[j] < brake_m_) --j;
+      return takeoff + rec.energy[j] + r_min;
+    };
+    // Integrate as far as a battery could go, further until the bound says no further.
+    double reach_m = j_per_m_ > 0.0 ? usable / j_per_m_ : 1e300;
     for (;;) {
       grow_to(dist[k0] + reach_m + 2.0 * brake_m_);
       integrate(flown.size() - 1);
-      if (exact >= k0 && ((e_exact = stop_at(exact, flown[exact])) > usable || at_end(exact))) break;
+      if (exact >= k0 && (at_end(exact) || lower(exact) > usable)) break;
       reach_m *= 2.0;
     }
-    const double e_k0 = exact == k0 ? e_exact : stop_at(k0, flown[k0]);
-    if (e_k0 > usable) return std::nullopt;
-    std::size_t lo = k0, hi = exact;
-    if (e_exact <= usable) {  // the pattern's end
+    if (lower(k0) > usable) return std::nullopt;
+    // The last vertex the bound allows (it grows: bisection)...
+    std::size_t last = exact;
+    if (lower(exact) > usable) {
+      std::size_t ok = k0, bad = exact;
+      while (bad - ok > 1) {
+        const std::size_t mid = ok + (bad - ok) / 2;
+        (lower(mid) <= usable ? ok : bad) = mid;
+      }
+      last = ok;
+    }
+    // ...and from there back, the last from which the return fits: the
+    // furthest point of the pattern the sortie can leave it at (the sum
+    // need not grow everywhere: a leg towards the base lowers the return).
+    std::size_t lo = last + 1;
+    for (std::size_t i = last + 1; i-- > k0;)
+      if (stop_at(i, flown[i]) <= usable) {
+        lo = i;
+        break;
+      }
+    if (lo > last) return std::nullopt;
+    if (at_end(lo)) {  // the rest of the pattern
       Sortie rest = fly(from, piece_from(s0, along_.back()), s0, along_.back());
       if (rest.flight.energy_j() <= usable) return rest;
-      if (exact == k0) return std::nullopt;
-      lo = exact - 1;  // rounding: the whole rest does not fit after all; cut in its last segment
+      if (lo == k0) return std::nullopt;
+      --lo;  // rounding: the whole rest does not fit after all; cut in its last segment
     }
-    // Over the vertices: stop_at(lo) fits, stop_at(hi) does not.
-    while (hi - lo > 1) {
-      const std::size_t mid = lo + (hi - lo) / 2;
-      if (stop_at(mid, flown[mid]) <= usable) lo = mid;
-      else hi = mid;
-    }
+    const std::size_t hi = lo + 1;
     // Along the segment lo -> hi, by false position (the Illinois variant):
     // the energy is nearly linear in the distance along a segment.
     const Vec3 a = flown[lo], b = flown[hi];
     const double len = distance(a, b);
     double f_lo = 0.0, f_hi = 1.0;
     double g_lo = stop_at(lo, a) - usable, g_hi = stop_at(lo, b) - usable;  // <= 0 and > 0
+    if (g_hi <= 0.0) f_lo = f_hi;  // rounding: b fits after all
     int side = 0;
     for (int it = 0; it < 100 && (f_hi - f_lo) * len > 1e-3; ++it) {
       double f = g_hi > g_lo ? f_lo + (f_hi - f_lo) * (-g_lo) / (g_hi - g_lo) : 0.5 * (f_lo + f_hi);

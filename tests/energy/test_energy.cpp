@@ -181,6 +181,30 @@ TEST_CASE("the Iris's estimated endurance lies in the published 16-22 minutes' n
   CHECK(cruise_min < 22.0);
 }
 
+// The pattern between the distances a and b along it, cut points included
+// (to its end when b lies beyond it).
+static Waypoints pattern_piece(const Waypoints& w, double a, double b) {
+  Waypoints out;
+  auto add = [&](Vec3 q) {
+    if (out.empty() || distance(out.back(), q) > 1e-12) out.push_back(q);
+  };
+  double along = 0.0;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const double len = distance(w[i], w[i + 1]), next = along + len;
+    if (len > 0.0) {
+      if (along > a && along < b) add(w[i]);
+      if (a >= along && a < next) add(w[i] + ((a - along) / len) * (w[i + 1] - w[i]));
+      if (b > along && b <= next) {
+        add(w[i] + ((b - along) / len) * (w[i + 1] - w[i]));
+        return out;
+      }
+    }
+    along = next;
+  }
+  if (!w.empty()) add(w.back());
+  return out;
+}
+
 TEST_CASE("a large battery flies one sortie with today's times", "[energy][sorties]") {
   VehicleProfile p = iris();
   p.battery_wh = 1e6;
@@ -227,6 +251,16 @@ TEST_CASE("a small battery splits the mission; every sortie keeps the reserve", 
     CHECK(level_length(s.waypoints) == Approx(s.pattern_to_m - s.pattern_from_m).margin(1e-6));
     // A sortie that is not the last used most of its battery: it left at the last point it could.
     if (k + 1 < sp.sorties.size()) CHECK(f.energy_j() > 0.97 * usable);
+    // Leaving the pattern anywhere further along (1 cm on, or up to 300 m
+    // on) and returning to the nearest base would eat into the reserve.
+    if (k + 1 < sp.sorties.size())
+      for (double on : {0.01, 1.0, 10.0, 30.0, 100.0, 300.0}) {
+        const Waypoints longer = pattern_piece(w, s.pattern_from_m, s.pattern_to_m + on);
+        const BaseRoute land = nearest_base(xy(longer.back()), bases, area.keep_out);
+        HomeLegs legs_out{s.legs.outbound, land.corners};
+        INFO("leaving " << on << " m further along");
+        CHECK(fly_mission(s.takeoff, longer, land.base, 10, p, legs_out).energy_j() > usable);
+      }
     // No leg enters a no-fly zone: the transits out and back, and its piece.
     std::vector<Vec2> legs = {s.takeoff};
     legs.insert(legs.end(), s.legs.outbound.begin(), s.legs.outbound.end());
