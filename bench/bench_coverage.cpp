@@ -59,9 +59,10 @@ void BM_CoverageRatio(benchmark::State& state) {
 
 void BM_ThesisRegion(benchmark::State& state) { run_pattern(state, Region::rectangle({300, 100}), 10); }
 
-// The same trial as a coverage run now makes it: the pattern, one pass
-// that times it and integrates its energy, and the battery-sortie check
-// (one battery suffices: the split reuses that pass).
+// The same trial as a coverage run now makes it (CoverageSpec::fly and
+// figures_of): the pattern, one pass that times it and integrates its
+// energy (replacing time_mission's pass), and the battery check; the split
+// only when one battery does not suffice (here it does).
 void BM_ThesisRegionEnergy(benchmark::State& state) {
   const PatternEntry& entry = pattern_at(state);
   if (skip_prior_aware(state, entry)) return;
@@ -72,9 +73,14 @@ void BM_ThesisRegionEnergy(benchmark::State& state) {
   for (auto _ : state) {
     const Waypoints w = pattern->plan({area, 10, 25, std::nullopt, std::nullopt});
     const FlightFigures f = fly_mission({0, 0}, w, {0, 0}, 10, profile);
-    const SortiePlan plan = plan_sorties({{0, 0}, &w, 10, &profile, {}, nullptr}, &f);
-    benchmark::DoNotOptimize(plan.total_time_s);
-    sorties = plan.sorties.size();
+    if (fits_one_battery(f, profile)) {
+      benchmark::DoNotOptimize(f.timing.flight_time_s);
+      sorties = 1;
+    } else {
+      const SortiePlan plan = plan_sorties({{0, 0}, &w, 10, &profile, {}, nullptr}, &f);
+      benchmark::DoNotOptimize(plan.total_time_s);
+      sorties = plan.sorties.size();
+    }
   }
   state.SetLabel(entry.name);
   state.counters["sorties"] = static_cast<double>(sorties);

@@ -59,17 +59,25 @@ class Memo {
   };
 
   // In front of the table: the segment powers looked up last (a pattern's
-  // few speed profiles, trial after trial), compared word by word without
-  // hashing, all for one power model and jerk (`context`; another one
-  // empties them).
-  static constexpr int kRecent = 8;
+  // few speed profiles, trial after trial), without the table's hashing of
+  // every word: direct-mapped by the three speeds, the whole key compared;
+  // all for one power model and jerk (`context`; another one empties them).
+  static constexpr int kRecentBits = 7;
   struct Recent {
     std::array<std::uint64_t, 6> key{};  // peak, v_in, v_out, accel, h2, dz (bits)
     Value value;
+    bool used = false;
   };
-  std::array<Recent, kRecent> recent{};
+  std::array<Recent, 1 << kRecentBits> recent{};
   std::array<std::uint64_t, 2> context{};  // fingerprint, jerk (bits)
-  int recent_used = 0, recent_oldest = 0;
+  static std::size_t recent_slot(std::uint64_t peak, std::uint64_t v_in, std::uint64_t v_out) {
+    return static_cast<std::size_t>(((peak ^ (v_in * 0x9E3779B97F4A7C15ULL) ^ (v_out * 0xC2B2AE3D27D4EB4FULL)) *
+                                     0x632BE59BD9B4E019ULL) >>
+                                    (64 - kRecentBits));
+  }
+  void clear_recent() {
+    for (Recent& r : recent) r.used = false;
+  }
 
  private:
   struct Entry {
@@ -80,10 +88,26 @@ class Memo {
   std::array<Entry, 512> table_{};  // 256 sets of 2
 };
 
-Memo& memo() {
-  thread_local Memo m;
-  return m;
+// Everything a thread keeps, in one thread_local: in a shared library each
+// thread_local reached costs a call (__tls_get_addr), so a flight fetches
+// this once and hands it down.
+struct VerticalParts {
+  double takeoff_s, takeoff_j, climb_s, climb_j, descent_s, descent_j;
+};
+struct PerThread {
+  Memo memo;
+  struct {
+    std::array<double, 15> key{};
+    VerticalParts parts{};
+    bool used = false;
+  } vertical;
+  std::vector<Vec3> flown, leg;
+};
+PerThread& per_thread() {
+  thread_local PerThread t;
+  return t;
 }
+Memo& memo() { return per_thread().memo; }
 
 // The state at speed v and acceleration a along the unit direction `dir`.
 FlightState state_along(Vec3 dir, double v, double a) {
@@ -181,39 +205,41 @@ namespace {
 // call each time it is reached).
 class EnergySum final : public SegmentVisitor {
  public:
-  explicit EnergySum(const PowerModel& m) : model_(m), memo_(memo()), fingerprint_(m.fingerprint()) {}
+  // `jerk`: the traverse's (every segment's) jerk limit.
+  EnergySum(const PowerModel& m, double jerk, Memo& memo) : model_(m), memo_(memo) {
+    if (const std::array<std::uint64_t, 2> c{m.fingerprint(), bits(jerk)}; c != memo_.context)
+      memo_.context = c, memo_.clear_recent();
+  }
   void visit(const FlownSegment& s) override {
     const SegmentTiming& g = s.timing;
     length_m += g.length;
     if (!(g.time_s > 0.0)) return;
-    Memo& m = memo_;
-    if (const std::array<std::uint64_t, 2> c{fingerprint_, bits(s.jerk)}; c != m.context)
-      m.context = c, m.recent_used = 0, m.recent_oldest = 0;
     const double h2 = s.dir.x * s.dir.x + s.dir.y * s.dir.y;
-    const std::array<std::uint64_t, 6> k{bits(g.peak), bits(g.v_in), bits(g.v_out),
-                                         bits(s.accel), bits(h2), bits(s.dir.z)};
-    for (int i = 0; i < m.recent_used; ++i)
-      if (same(m.recent[i].key, k)) {
-        energy_j += energy_from(m.recent[i].value, g);
-        return;
-      }
-    const Memo::Value v = segment_powers(model_, {g.v_in, g.peak, g.v_out, s.accel, s.jerk, h2, s.dir.z}, s.dir);
-    m.recent[m.recent_used < Memo::kRecent ? m.recent_used++ : (m.recent_oldest++ % Memo::kRecent)] = {k, v};
-    energy_j += energy_from(v, g);
+    const std::uint64_t peak = bits(g.peak), v_in = bits(g.v_in), v_out = bits(g.v_out);
+    const Memo::Recent& r = memo_.recent[Memo::recent_slot(peak, v_in, v_out)];
+    const std::array<std::uint64_t, 6>& k = r.key;
+    if (r.used && k[0] == peak && k[1] == v_in && k[2] == v_out && k[3] == bits(s.accel) && k[4] == bits(h2) &&
+        k[5] == bits(s.dir.z)) {
+      energy_j += energy_from(r.value, g);
+      return;
+    }
+    energy_j += energy_from(miss(s, h2), g);
   }
   double energy_j = 0.0, length_m = 0.0;
 
  private:
   static std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-  // Word by word, leaving at the first difference (mostly the first word).
-  static bool same(const std::array<std::uint64_t, 6>& a, const std::array<std::uint64_t, 6>& b) {
-    for (std::size_t i = 0; i < 6; ++i)
-      if (a[i] != b[i]) return false;
-    return true;
+  // Out of line: the hit path above stays a small leaf.
+  [[gnu::noinline]] Memo::Value miss(const FlownSegment& s, double h2) {
+    const SegmentTiming& g = s.timing;
+    const Memo::Value v = segment_powers(model_, {g.v_in, g.peak, g.v_out, s.accel, s.jerk, h2, s.dir.z}, s.dir);
+    const std::uint64_t peak = bits(g.peak), v_in = bits(g.v_in), v_out = bits(g.v_out);
+    memo_.recent[Memo::recent_slot(peak, v_in, v_out)] = {
+        {peak, v_in, v_out, bits(s.accel), bits(h2), bits(s.dir.z)}, v, true};
+    return v;
   }
   const PowerModel& model_;
   Memo& memo_;
-  std::uint64_t fingerprint_;
 };
 
 // A vertical move of `height` (up or down) from rest to rest.
@@ -274,28 +300,19 @@ double horizontal_length(Vec2 from, const std::vector<Vec2>& corners, Vec2 to) {
 namespace {
 
 // The vertical parts of a flight (takeoff, the return's climb, descent and
+// The vertical parts of a flight (takeoff, the return's climb, descent and
 // landing): their times and energies depend on the altitudes and the
 // profile only, the same in trial after trial of a sweep. The last one is
 // kept per thread; the whole key is compared.
-struct VerticalParts {
-  double takeoff_s, takeoff_j, climb_s, climb_j, descent_s, descent_j;
-};
-VerticalParts vertical_parts(const PowerModel& m, double altitude, double last_z, double rtl_alt,
-                                    const VehicleProfile& p) {
-  using Key = std::array<double, 15>;
-  const Key key{std::bit_cast<double>(m.fingerprint()), altitude, last_z, rtl_alt, p.takeoff_speed_m_s,
-                p.climb_speed_m_s, p.accel_up_m_s2, p.accel_down_m_s2, p.jerk_m_s3, p.descent_speed_m_s,
-                p.land_speed_m_s, p.land_slowdown_alt_high_m, p.land_slowdown_alt_low_m, p.landing_time_s,
-                p.rtl_altitude_m};
-  struct Kept {
-    Key key{};
-    VerticalParts parts{};
-    bool used = false;
-  };
-  thread_local Kept kept;
-  Kept& k = kept;
+VerticalParts vertical_parts(PerThread& t, const PowerModel& m, double altitude, double last_z, double rtl_alt,
+                             const VehicleProfile& p) {
+  const std::array<double, 15> key{std::bit_cast<double>(m.fingerprint()), altitude, last_z, rtl_alt,
+                                   p.takeoff_speed_m_s, p.climb_speed_m_s, p.accel_up_m_s2, p.accel_down_m_s2,
+                                   p.jerk_m_s3, p.descent_speed_m_s, p.land_speed_m_s, p.land_slowdown_alt_high_m,
+                                   p.land_slowdown_alt_low_m, p.landing_time_s, p.rtl_altitude_m};
+  auto& k = t.vertical;
   // Bitwise, so that a NaN or -0 key is never confused with another.
-  if (k.used && std::memcmp(k.key.data(), key.data(), sizeof(Key)) == 0) return k.parts;
+  if (k.used && std::memcmp(k.key.data(), key.data(), sizeof(key)) == 0) return k.parts;
   VerticalParts& parts = k.parts;
   parts.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   parts.takeoff_j = takeoff_energy_j(m, altitude, p);
@@ -308,33 +325,33 @@ VerticalParts vertical_parts(const PowerModel& m, double altitude, double last_z
   return parts;
 }
 
-}  // namespace
-
-double traverse_energy_j(const PowerModel& m, std::span<const Vec3> path, const PathLimits& limits, double* time_s,
-                         double v_start, double v_end, double* length_m) {
-  EnergySum sum(m);
-  const double t = traverse_time(path, limits, sum, v_start, v_end);
-  if (time_s) *time_s = t;
+double traverse_energy(PerThread& t, const PowerModel& m, std::span<const Vec3> path, const PathLimits& limits,
+                       double* time_s, double v_start, double v_end, double* length_m) {
+  EnergySum sum(m, limits.jerk, t.memo);
+  const double time = traverse_time(path, limits, sum, v_start, v_end);
+  if (time_s) *time_s = time;
   if (length_m) *length_m = sum.length_m;
   return sum.energy_j;
 }
 
-double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfile& p) {
-  return vertical_energy(m, altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
-}
-
-double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& p, MissionTiming* timing, std::optional<double> takeoff_altitude) {
+double return_energy(PerThread& t, const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
+                     const VehicleProfile& p, MissionTiming* timing, double takeoff_altitude) {
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
-  const VerticalParts vertical = vertical_parts(m, takeoff_altitude.value_or(last.z), last.z, rtl_alt, p);
+  const VerticalParts vertical = vertical_parts(t, m, takeoff_altitude, last.z, rtl_alt, p);
   double e = vertical.climb_j;
-  thread_local std::vector<Vec3> leg;
-  leg.clear();
-  leg.push_back({last.x, last.y, rtl_alt});
-  for (const Vec2& c : corners) leg.push_back({c.x, c.y, rtl_alt});
-  leg.push_back({landing.x, landing.y, rtl_alt});
   double cruise_t = 0.0;
-  e += traverse_energy_j(m, leg, path_limits(p, p.rtl_speed_m_s), &cruise_t);
+  const PathLimits limits = path_limits(p, p.rtl_speed_m_s);
+  if (corners.empty()) {
+    const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {landing.x, landing.y, rtl_alt}};
+    e += traverse_energy(t, m, leg, limits, &cruise_t, 0.0, 0.0, nullptr);
+  } else {
+    std::vector<Vec3>& leg = t.leg;
+    leg.clear();
+    leg.push_back({last.x, last.y, rtl_alt});
+    for (const Vec2& c : corners) leg.push_back({c.x, c.y, rtl_alt});
+    leg.push_back({landing.x, landing.y, rtl_alt});
+    e += traverse_energy(t, m, leg, limits, &cruise_t, 0.0, 0.0, nullptr);
+  }
   e += vertical.descent_j;
   if (timing) {
     timing->rtl_climb_s = vertical.climb_s;
@@ -343,6 +360,22 @@ double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& 
     timing->rtl_time_s = timing->rtl_climb_s + timing->rtl_cruise_s + timing->rtl_descent_s;
   }
   return e;
+}
+
+}  // namespace
+
+double traverse_energy_j(const PowerModel& m, std::span<const Vec3> path, const PathLimits& limits, double* time_s,
+                         double v_start, double v_end, double* length_m) {
+  return traverse_energy(per_thread(), m, path, limits, time_s, v_start, v_end, length_m);
+}
+
+double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  return vertical_energy(m, altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
+}
+
+double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
+                       const VehicleProfile& p, MissionTiming* timing, std::optional<double> takeoff_altitude) {
+  return return_energy(per_thread(), m, last, corners, landing, p, timing, takeoff_altitude.value_or(last.z));
 }
 
 FlightFigures fly_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
@@ -359,21 +392,22 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   const double altitude = waypoints.front().z;
   const Vec3 last = waypoints.back();
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
-  const VerticalParts vertical = vertical_parts(model, altitude, last.z, rtl_alt, p);
+  PerThread& scratch = per_thread();
+  const VerticalParts vertical = vertical_parts(scratch, model, altitude, last.z, rtl_alt, p);
   m.takeoff_s = vertical.takeoff_s;
   f.takeoff_j = vertical.takeoff_j;
 
-  thread_local std::vector<Vec3> flown;
+  std::vector<Vec3>& flown = scratch.flown;
   flown.clear();
   flown.push_back({takeoff.x, takeoff.y, altitude});
   for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   double flown_m = 0.0;
-  f.pattern_j = traverse_energy_j(model, flown, path_limits(p, mission_speed), &m.pattern_s, 0.0, 0.0, &flown_m);
+  f.pattern_j = traverse_energy(scratch, model, flown, path_limits(p, mission_speed), &m.pattern_s, 0.0, 0.0, &flown_m);
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
-  f.rtl_j = return_energy_j(model, last, legs.inbound, landing, p, &m, altitude);
+  f.rtl_j = return_energy(scratch, model, last, legs.inbound, landing, p, &m, altitude);
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
   f.outbound_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front()));
   f.transit_m = f.outbound_m + horizontal_length(xy(last), legs.inbound, landing);

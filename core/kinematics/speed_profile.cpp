@@ -394,10 +394,15 @@ double traverse_time(std::span<const Vec3> path, const PathLimits& limits, Segme
                      double v_end) {
   Scratch& s = scratch();
   const std::size_t n = solve_speeds(path, limits, v_start, v_end, s.v, s.seg);
+  // Plain pointers: through the thread_local the compiler would look its
+  // address up again after every visit (a __tls_get_addr call a segment).
+  // A visitor does not traverse, so the buffers stay put.
+  const Segment* seg = s.seg.data();
+  const double* v = s.v.data();
   double time = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const Segment& g = s.seg[i];
-    const FlownSegment flown{segment_timing(g.length, s.v[i], s.v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
+    const Segment& g = seg[i];
+    const FlownSegment flown{segment_timing(g.length, v[i], v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
                              limits.jerk};
     time += flown.timing.time_s;
     visitor.visit(flown);

@@ -94,7 +94,8 @@ class SegmentVisitor {
   ~SegmentVisitor() = default;
 };
 // traverse's time (the same value, to the last bit) with every segment
-// visited.
+// visited. A visitor must not traverse (the traverse's buffers are the
+// thread's).
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits, SegmentVisitor& visitor,
                      double v_start = 0.0, double v_end = 0.0);
 
