@@ -2,24 +2,45 @@
 // Rows finish out of order; the writer takes them in trial order. Workers
 // may run at most `window` trials ahead of the writer, which bounds memory
 // whatever the number of trials.
+//
+// Rows travel in boxes (RowBox): a row is about 2 kB of cells, and moving
+// it in and out of a slot under the lock held the other workers up (the
+// writer moved thousands at a time). The writer hands emptied boxes back
+// (recycle) and workers refill them, so no row is allocated in one thread
+// and freed in another either.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <memory>
 #include <mutex>
-#include <optional>
 #include <vector>
 
 #include "result_format/result_row.hpp"
 
 namespace sarbench {
 
+using RowBox = std::unique_ptr<ResultRow>;
+
 class OrderedRows {
  public:
   OrderedRows(std::uint64_t first, std::uint64_t window) : slots_(window), next_(first) {}
 
+  // A box for a row: one the writer has handed back, else a new one.
+  RowBox box() {
+    {
+      std::lock_guard lock(mu_);
+      if (!spare_.empty()) {
+        RowBox b = std::move(spare_.back());
+        spare_.pop_back();
+        return b;
+      }
+    }
+    return std::make_unique<ResultRow>();
+  }
+
   // Blocks while `index` is too far ahead of the writer; false after abort.
-  bool put(std::uint64_t index, ResultRow row) {
+  bool put(std::uint64_t index, RowBox row) {
     std::unique_lock lock(mu_);
     space_.wait(lock, [&] { return index < next_ + slots_.size() || aborted_; });
     if (aborted_) return false;
@@ -33,10 +54,10 @@ class OrderedRows {
   // Every row ready in order, waiting at most `timeout` for the first and
   // then at most `linger` for a batch of `batch` rows to complete; the
   // writer takes them in one lock instead of one lock a row.
-  std::size_t take_ready(std::vector<ResultRow>& out, std::chrono::milliseconds timeout, std::size_t max_rows,
+  std::size_t take_ready(std::vector<RowBox>& out, std::chrono::milliseconds timeout, std::size_t max_rows,
                          std::size_t batch = 256, std::chrono::milliseconds linger = std::chrono::milliseconds(2)) {
     std::unique_lock lock(mu_);
-    auto filled = [&](std::uint64_t i) { return slots_[i % slots_.size()].has_value(); };
+    auto filled = [&](std::uint64_t i) { return slots_[i % slots_.size()] != nullptr; };
     wanted_ = next_;
     const bool head = ready_.wait_for(lock, timeout, [&] { return filled(next_) || aborted_; });
     if (head && !aborted_ && batch > 1) {
@@ -49,12 +70,22 @@ class OrderedRows {
     for (; n < max_rows; ++n) {
       auto& slot = slots_[next_ % slots_.size()];
       if (!slot) break;
-      out.push_back(std::move(*slot));
-      slot.reset();
+      out.push_back(std::move(slot));
       ++next_;
     }
     if (n) space_.notify_all();
     return n;
+  }
+
+  // The writer is done with these rows: their boxes go back to the
+  // workers (as many as there are slots; `rows` is left empty).
+  void recycle(std::vector<RowBox>& rows) {
+    {
+      std::lock_guard lock(mu_);
+      for (RowBox& b : rows)
+        if (spare_.size() < slots_.size()) spare_.push_back(std::move(b));
+    }
+    rows.clear();  // any beyond that are freed here, outside the lock
   }
 
   // Wakes and releases every blocked worker.
@@ -68,7 +99,8 @@ class OrderedRows {
  private:
   std::mutex mu_;
   std::condition_variable space_, ready_;
-  std::vector<std::optional<ResultRow>> slots_;
+  std::vector<RowBox> slots_;  // null: not there yet
+  std::vector<RowBox> spare_;  // emptied boxes for the workers
   std::uint64_t next_;
   static constexpr std::uint64_t kNobody = ~std::uint64_t{0};
   std::uint64_t wanted_ = kNobody;  // the slot whose row wakes the writer

@@ -198,11 +198,13 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
               in_worker.push_back(j);
               return Pull::job;
             }
-            ResultRow row = run_trial(trial, flags);
-            sinks.write_artifacts(row);
-            row.path = {};
-            row.tree_edges = {};
-            row.csv_line = csv_row_line(row);
+            RowBox row = rows.box();
+            *row = run_trial(trial, flags);
+            sinks.write_artifacts(*row);
+            row->path = {};
+            row->vehicle_paths = {};
+            row->tree_edges = {};
+            row->csv_line = csv_row_line(*row);
             if (!rows.put(j, std::move(row))) aborted = true;
           }
           return Pull::done;
@@ -214,7 +216,9 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
           WorkerClient client(launch);  // started on the first trial that wants it
           client.run(next_job, [&](const WorkerJob& job, ResultRow row) {
             in_worker.pop_front();
-            return rows.put(job.slot, std::move(row));
+            RowBox box = rows.box();
+            *box = std::move(row);
+            return rows.put(job.slot, std::move(box));
           });
         }
       } catch (const std::exception& e) {
@@ -231,7 +235,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   std::uint64_t failures = stats.trials - stats.ok;
   auto last_flush = std::chrono::steady_clock::now();
   bool interrupted = false, abandoned = false;
-  std::vector<ResultRow> batch;
+  std::vector<RowBox> batch;
   try {
     while (done < total) {
       if (InterruptGuard::signals_received() >= 1 && !stop) {
@@ -247,13 +251,15 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         // Workers are gone: whatever is not in the slots now never will be.
         if (!rows.take_ready(batch, std::chrono::milliseconds(0), 4096)) break;
       }
-      for (const ResultRow& row : batch) {
+      for (const RowBox& box : batch) {
+        const ResultRow& row = *box;
         sinks.write(row);
         summary.add(row);
         tally(stats, row);
         if (row.text(Column::status) != "ok") ++failures;
         ++done;
       }
+      rows.recycle(batch);
       const auto now = std::chrono::steady_clock::now();
       if (now - last_flush > std::chrono::milliseconds(500)) {
         sinks.flush();
