@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "result_format/result_row.hpp"
@@ -37,6 +38,32 @@ class OrderedRows {
       }
     }
     return std::make_unique<ResultRow>();
+  }
+
+  // Several rows (in ascending order) under one lock, each waiting for room
+  // as put does; `spares` is then refilled with up to `want` emptied boxes.
+  // A worker batches its rows so that workers and writer do not meet on
+  // the lock at every row. False after abort.
+  bool put_all(std::vector<std::pair<std::uint64_t, RowBox>>& rows, std::vector<RowBox>& spares, std::size_t want) {
+    std::unique_lock lock(mu_);
+    bool wake = false;
+    for (auto& [index, row] : rows) {
+      if (!(index < next_ + slots_.size())) {
+        if (wake) ready_.notify_one(), wake = false;  // the writer may need what is in already
+        const std::uint64_t i = index;
+        space_.wait(lock, [&] { return i < next_ + slots_.size() || aborted_; });
+      }
+      if (aborted_) return false;
+      slots_[index % slots_.size()] = std::move(row);
+      wake = wake || index == wanted_;
+    }
+    rows.clear();
+    while (spares.size() < want && !spare_.empty()) {
+      spares.push_back(std::move(spare_.back()));
+      spare_.pop_back();
+    }
+    if (wake) ready_.notify_one();
+    return true;
   }
 
   // Blocks while `index` is too far ahead of the writer; false after abort.

@@ -181,32 +181,49 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
         // but never window/2 past the oldest row still in the worker, so
         // that OrderedRows never waits on a row this thread holds.
         std::deque<std::uint64_t> in_worker;  // slots handed to the worker, in order
+        // Rows made here go to the writer a few at a time (put_all), and
+        // always before this thread waits for anything else.
+        constexpr std::size_t kBatch = 16;
+        std::vector<std::pair<std::uint64_t, RowBox>> made;
+        std::vector<RowBox> boxes;  // emptied boxes to fill
+        auto hand_over = [&] {
+          if (!made.empty() && !rows.put_all(made, boxes, kBatch)) aborted = true;
+        };
         auto next_job = [&](WorkerJob& job) {
           using Pull = WorkerClient::Pull;
           while (!stop && !aborted) {
             if (!range || next_j >= range->end) {
+              hand_over();
               range = queue.next(w);
               if (!range) return Pull::done;
               next_j = range->begin;
             }
-            if (!in_worker.empty() && next_j >= in_worker.front() + window / 2) return Pull::later;
+            if (!in_worker.empty() && next_j >= in_worker.front() + window / 2) {
+              hand_over();
+              return Pull::later;
+            }
             const std::uint64_t j = next_j++;
             Trial trial = space.trial(shard.global(j));
             const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
             if (isolation.process && !launch.argv.empty()) {
+              hand_over();
               job = WorkerJob{j, std::move(trial), isolation};
               in_worker.push_back(j);
               return Pull::job;
             }
-            RowBox row = rows.box();
+            RowBox row;
+            if (!boxes.empty()) row = std::move(boxes.back()), boxes.pop_back();
+            else row = std::make_unique<ResultRow>();
             *row = run_trial(trial, flags);
             sinks.write_artifacts(*row);
             row->path = {};
             row->vehicle_paths = {};
             row->tree_edges = {};
             row->csv_line = csv_row_line(*row);
-            if (!rows.put(j, std::move(row))) aborted = true;
+            made.emplace_back(j, std::move(row));
+            if (made.size() >= kBatch) hand_over();
           }
+          hand_over();
           return Pull::done;
         };
         if (launch.argv.empty()) {
