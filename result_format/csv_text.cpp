@@ -8,7 +8,15 @@
 namespace sarbench {
 
 void append_csv_field(std::string& out, const std::string& field) {
-  if (field.find_first_of(",\"\r\n") == std::string::npos) {
+  // One pass over the characters (find_first_of searches the set once a
+  // character: a memchr call each).
+  bool plain = true;
+  for (const char c : field)
+    if (c == ',' || c == '"' || c == '\r' || c == '\n') {
+      plain = false;
+      break;
+    }
+  if (plain) {
     out += field;
     return;
   }
@@ -51,7 +59,7 @@ std::string csv_header_line() {
 
 std::string csv_row_line(const ResultRow& row) {
   std::string line;
-  line.reserve(256);
+  line.reserve(512);
   row.append_csv(line);
   return line;
 }

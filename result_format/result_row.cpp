@@ -1,6 +1,9 @@
 #include "result_format/result_row.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <charconv>
+#include <cstdint>
 #include <stdexcept>
 
 #include "result_format/csv_text.hpp"
@@ -70,6 +73,17 @@ std::optional<double> ResultRow::number(Column c) const {
 }
 
 void ResultRow::append_csv(std::string& line) const {
+  // A row repeats some reals (one vehicle on one battery: flight_time_s,
+  // makespan_s, sum_flight_time_s and total_time_s are one value): the
+  // last few formatted are copied, not formatted again (the same bits, the
+  // same text).
+  struct Formatted {
+    std::uint64_t bits;
+    std::size_t size;
+    char text[32];
+  };
+  Formatted recent[4];
+  int used = 0, next = 0;
   for (const ColumnInfo& info : columns()) {
     const std::size_t i = index(info.id);
     if (i > 0) line += ',';
@@ -79,7 +93,22 @@ void ResultRow::append_csv(std::string& line) const {
       case ColumnType::text: append_csv_field(line, texts_[text_slot(static_cast<Column>(i))]); break;
       case ColumnType::integer: append_number(line, cell.integer); break;
       case ColumnType::count: append_number(line, cell.count); break;
-      case ColumnType::real: append_number(line, cell.real); break;
+      case ColumnType::real: {
+        const std::uint64_t bits = std::bit_cast<std::uint64_t>(cell.real);
+        int k = 0;
+        while (k < used && recent[k].bits != bits) ++k;
+        if (k < used) {
+          line.append(recent[k].text, recent[k].size);
+          break;
+        }
+        const std::size_t at = line.size();
+        append_number(line, cell.real);
+        Formatted& f = recent[used < 4 ? used++ : (next++ % 4)];
+        f.bits = bits;
+        f.size = std::min(sizeof f.text, line.size() - at);
+        line.copy(f.text, f.size, at);
+        break;
+      }
     }
   }
   line += '\n';
