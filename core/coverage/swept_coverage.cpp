@@ -1,6 +1,7 @@
 #include "core/coverage/swept_coverage.hpp"
 
 #include <algorithm>
+#include <span>
 #include <array>
 #include <tuple>
 #include <cmath>
@@ -387,14 +388,13 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
 
 }  // namespace
 
-CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, double sw) {
-  return coverage_figures(area, std::vector<Waypoints>{path}, sw);
-}
+namespace {
 
-CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypoints>& paths, double sw) {
+// The paths by pointer: one path is not copied into a list of one.
+CoverageFigures figures_of(const SearchArea& area, std::span<const Waypoints* const> paths, double sw) {
   CoverageFigures f;
   f.area_m2 = area.searchable_area_m2;
-  const bool any = std::any_of(paths.begin(), paths.end(), [](const Waypoints& p) { return !p.empty(); });
+  const bool any = std::any_of(paths.begin(), paths.end(), [](const Waypoints* p) { return !p->empty(); });
   if (!any || !(sw > 0.0) || !(f.area_m2 > 0.0)) return f;
   const double half = sw / 2.0;
   double once = 0.0, twice = 0.0;
@@ -412,7 +412,8 @@ CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypo
                    std::min(std::max(a.x, b.x) + half, box.length_m), std::min(std::max(a.y, b.y) + half, box.breadth_m)};
       if (r.x1 > r.x0 && r.y1 > r.y0) rects.push_back(r);
     };
-    for (const Waypoints& path : paths) {
+    for (const Waypoints* each : paths) {
+      const Waypoints& path = *each;
       if (path.empty()) continue;
       rects.reserve(rects.size() + path.size());
       bool moved = false;
@@ -433,7 +434,8 @@ CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypo
   }
   if (!done) {
     std::vector<std::array<Vec2, 4>> feet;
-    for (const Waypoints& path : paths) {
+    for (const Waypoints* each : paths) {
+      const Waypoints& path = *each;
       if (path.empty()) continue;
       feet.reserve(feet.size() + path.size());
       const std::size_t before = feet.size();
@@ -452,6 +454,20 @@ CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypo
   f.coverage_ratio = std::clamp(once / f.area_m2, 0.0, 1.0);
   f.overlap_ratio = std::clamp(twice / f.area_m2, 0.0, 1.0);
   return f;
+}
+
+}  // namespace
+
+CoverageFigures coverage_figures(const SearchArea& area, const Waypoints& path, double sw) {
+  const Waypoints* one[1] = {&path};
+  return figures_of(area, one, sw);
+}
+
+CoverageFigures coverage_figures(const SearchArea& area, const std::vector<Waypoints>& paths, double sw) {
+  std::vector<const Waypoints*> list;
+  list.reserve(paths.size());
+  for (const Waypoints& p : paths) list.push_back(&p);
+  return figures_of(area, list, sw);
 }
 
 double coverage_ratio(const Region& region, const Waypoints& path, double sw) {
