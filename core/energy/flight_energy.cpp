@@ -245,7 +245,8 @@ class EnergySum final : public SegmentVisitor {
 // A vertical move of `height` (up or down) from rest to rest.
 double vertical_energy(const PowerModel& m, double height, double speed, double accel, double jerk, bool up) {
   if (height <= 0.0) return 0.0;
-  const FlownSegment s{segment_timing(height, 0.0, 0.0, speed, accel, jerk), {0.0, 0.0, up ? 1.0 : -1.0}, accel, jerk};
+  const FlownSegment s{segment_timing(height, 0.0, 0.0, speed, accel, jerk), {0.0, 0.0, up ? 1.0 : -1.0}, accel, jerk,
+                      speed};
   return segment_energy_j(m, s);
 }
 

@@ -26,24 +26,24 @@ BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector
 
 namespace {
 
-// Records, per vertex of a traversed path, the energy so far and the speed.
+// Records, per vertex of a traversed path, the energy so far and the speed,
+// and per segment what braking along it needs (length, cap, acceleration).
 class Recorder final : public SegmentVisitor {
  public:
   explicit Recorder(const PowerModel& m) : model_(m) {}
-  void clear() {
-    energy.clear(), speed.clear();
-    top_speed = 0.0, min_accel = 1e300, jerk = 0.0;
-  }
+  void clear() { energy.clear(), speed.clear(), length.clear(), cap.clear(), accel.clear(); }
   void visit(const FlownSegment& s) override {
     if (energy.empty()) energy.push_back(0.0), speed.push_back(s.timing.v_in);
     energy.push_back(energy.back() + segment_energy_j(model_, s));
     speed.push_back(s.timing.v_out);
-    top_speed = std::max(top_speed, s.timing.peak);
-    min_accel = std::min(min_accel, s.accel);
+    length.push_back(s.timing.length);
+    cap.push_back(s.cap);
+    accel.push_back(s.accel);
     jerk = s.jerk;
   }
-  std::vector<double> energy, speed;
-  double top_speed = 0.0, min_accel = 1e300, jerk = 0.0;
+  std::vector<double> energy, speed;         // per vertex
+  std::vector<double> length, cap, accel;    // per segment (vertex k to k + 1)
+  double jerk = 0.0;
 
  private:
   const PowerModel& model_;
@@ -62,11 +62,12 @@ class Splitter {
     for (const Vec3& w : *r.waypoints) append_distinct(pattern_, w);
     along_.push_back(0.0);
     for (std::size_t i = 1; i < pattern_.size(); ++i) along_.push_back(along_.back() + distance(pattern_[i - 1], pattern_[i]));
-    // A stop changes the speeds only within braking distance before it: no
-    // speed on any segment exceeds this one's, nor brakes harder than this.
+    // Braking from the top speed in one go: how far past a battery's reach
+    // the integration goes at first (where a stop there stops mattering is
+    // then found segment by segment: integrate()).
     const double v_top = std::hypot(limits_.speed_xy, std::max(limits_.climb_speed, limits_.descent_speed));
-    const double a_min = std::min({limits_.accel_xy, limits_.accel_up, limits_.accel_down});
-    brake_m_ = speed_change_distance(0.0, v_top, a_min, limits_.jerk) + 1e-6;
+    brake_m_ = speed_change_distance(0.0, v_top, std::min({limits_.accel_xy, limits_.accel_up, limits_.accel_down}),
+                                     limits_.jerk);
     // The level cruise's energy per metre: the first guess of how far a battery goes.
     const double v = std::min(r.mission_speed, p_.max_speed_xy_m_s);
     j_per_m_ = v > 0.0 ? model_.level_w(v) / v : 0.0;
@@ -218,24 +219,46 @@ class Splitter {
     Recorder rec(model_);
     std::size_t exact = 0;  // the last vertex whose through-flight energy and speed are the whole remainder's
     // Integrates flown[0..m]: exact up to braking distance before m (all of it at the pattern's end).
+    // The prefix ends in a stop, which only lowers speeds (the through
+    // flight's are at least these). Walking back from its end, at the first
+    // vertex whose backward limit (reachable from the next vertex's speed
+    // here) is its segment's cap, nothing from the end binds: the speed is
+    // the forward one, the through flight's too, and so is everything before.
     auto integrate = [&](std::size_t m) {
       rec.clear();
       traverse_time(std::span<const Vec3>(flown.data(), m + 1), limits_, rec);
-      if (rec.energy.empty()) rec.energy.assign(m + 1, 0.0), rec.speed.assign(m + 1, 0.0);
-      if (at_end(m)) {
-        exact = m;
-      } else {
-        const auto end = std::upper_bound(dist.begin(), dist.begin() + static_cast<std::ptrdiff_t>(m) + 1, dist[m] - brake_m_);
-        exact = static_cast<std::size_t>(end - dist.begin());
-        exact = exact == 0 ? 0 : exact - 1;
+      if (rec.energy.empty()) {
+        rec.energy.assign(m + 1, 0.0), rec.speed.assign(m + 1, 0.0);
+        rec.length.assign(m, 0.0), rec.cap.assign(m, 0.0), rec.accel.assign(m, 1.0);
+      }
+      exact = m;
+      if (at_end(m)) return;
+      while (exact > 0) {
+        --exact;
+        if (reachable_speed(rec.speed[exact + 1], rec.length[exact], rec.cap[exact], rec.accel[exact], rec.jerk) >=
+            rec.cap[exact])
+          break;
       }
     };
-    // Energy of stopping at q, reached along flown[0..i] then q (q == flown[i] allowed); i <= exact.
+    // Where a stop at q (on the segment from flown[i], or flown[i] itself)
+    // stops lowering the through-flight's speeds: walking back from q, the
+    // stopping flight's speed is min(the through speed, reachable from the
+    // next one); from the first vertex where that is the through speed, back
+    // to the start, both flights are the same (i <= exact).
+    auto window_start = [&](std::size_t i, Vec3 q) {
+      const double d = distance(flown[i], q);
+      double v = d > 0.0 ? std::min(rec.speed[i], reachable_speed(0.0, d, rec.cap[i], rec.accel[i], rec.jerk)) : 0.0;
+      std::size_t j = i;
+      while (j > 0 && v < rec.speed[j]) {
+        --j;
+        v = std::min(rec.speed[j], reachable_speed(v, rec.length[j], rec.cap[j], rec.accel[j], rec.jerk));
+      }
+      return j;
+    };
+    // Energy of stopping at q, reached along flown[0..i] then q; i <= exact.
     std::vector<Vec3> tail;
     auto stop_at = [&](std::size_t i, Vec3 q) {
-      const double d_q = dist[i] + distance(flown[i], q);
-      std::size_t j = i;
-      while (j > 0 && d_q - dist[j] < brake_m_) --j;
+      const std::size_t j = window_start(i, q);
       tail.assign(flown.begin() + static_cast<std::ptrdiff_t>(j), flown.begin() + static_cast<std::ptrdiff_t>(i) + 1);
       append_distinct(tail, q);
       return takeoff + rec.energy[j] + traverse_energy_j(model_, tail, limits_, nullptr, rec.speed[j], 0.0) + return_j(q);
@@ -245,11 +268,7 @@ class Splitter {
     // the cheapest return (its climb and descent, no cruise).
     const Vec2 b0 = bases_.front();
     const double r_min = return_energy_j(model_, {b0.x, b0.y, altitude}, {}, b0, p_);
-    auto lower = [&](std::size_t i) {
-      std::size_t j = i;
-      while (j > 0 && dist[i] - dist[j] < brake_m_) --j;
-      return takeoff + rec.energy[j] + r_min;
-    };
+    auto lower = [&](std::size_t i) { return takeoff + rec.energy[window_start(i, flown[i])] + r_min; };
     // Integrate as far as a battery could go, further until the bound says no further.
     double reach_m = j_per_m_ > 0.0 ? usable / j_per_m_ : 1e300;
     for (;;) {

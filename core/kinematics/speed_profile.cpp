@@ -403,7 +403,7 @@ double traverse_time(std::span<const Vec3> path, const PathLimits& limits, Segme
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Segment& g = seg[i];
     const FlownSegment flown{segment_timing(g.length, v[i], v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
-                             limits.jerk};
+                             limits.jerk, g.cap};
     time += flown.timing.time_s;
     visitor.visit(flown);
   }

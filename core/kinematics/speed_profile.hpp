@@ -85,6 +85,7 @@ struct FlownSegment {
   Vec3 dir;            // unit direction
   double accel = 0.0;  // the ramps' acceleration limit along the segment
   double jerk = 0.0;
+  double cap = 0.0;    // its speed limit (reachable_speed's cap)
 };
 class SegmentVisitor {
  public:

@@ -286,6 +286,44 @@ TEST_CASE("a small battery splits the mission; every sortie keeps the reserve", 
   CHECK(coverage_figures(area, flown, 20).coverage_ratio >= single - 1e-12);
 }
 
+TEST_CASE("a dense pattern (545 waypoints of a spiral over a polygon) splits with every sortie cut where it must be",
+          "[energy][sorties]") {
+  // Short segments brake less than their total length would (each ramp
+  // starts from zero acceleration): a stop lowers speeds further back than
+  // braking distance, which a fixed window missed (a sortie 43 J over the
+  // reserve, so no sortie at all).
+  const VehicleProfile p = iris();
+  const Ring outer = {{206.751, 0.0},     {248.728, 96.358},   {132.442, 120.737},  {101.251, 203.339},
+                      {20.1, 216.918},    {-51.437, 180.781},  {-166.228, 220.122}, {-164.163, 101.645},
+                      {-174.578, 32.634}, {-195.976, -36.634}, {-156.113, -96.661}, {-113.981, -150.936},
+                      {-48.835, -171.636}, {25.649, -276.798}, {78.122, -156.89},   {181.486, -165.447},
+                      {228.143, -88.383}};
+  const Ring hole = {{-111.531, -27.883}, {-111.531, 27.883}, {-55.765, 27.883}, {-55.765, -27.883}};
+  const Ring zone = {{75.283, -22.306}, {119.896, -22.306}, {119.896, 22.306}, {75.283, 22.306}};
+  const SearchArea area = make_search_area(Region(outer, {hole}), {zone}, 0.0);
+  const Waypoints w = route_around(plan(area, "spiral_long_edge_first", 30, 30), area.keep_out);
+  REQUIRE(w.size() > 400);
+  const Vec2 home{206.751, 0.0};
+  const SortiePlan sp = plan_sorties({home, &w, 8, &p, {}, &area.keep_out});
+  INFO(sp.problem);
+  REQUIRE(sp.complete);
+  REQUIRE(sp.sorties.size() >= 3);
+  const double usable = p.battery_wh * 3600.0 * (1.0 - p.reserve_pct / 100.0);
+  for (std::size_t k = 0; k < sp.sorties.size(); ++k) {
+    const Sortie& s = sp.sorties[k];
+    INFO("sortie " << k);
+    CHECK(fly_mission(s.takeoff, s.waypoints, s.landing, 8, p, s.legs).energy_j() <= usable);
+    if (k + 1 < sp.sorties.size())
+      for (double on : {0.01, 1.0, 10.0, 100.0}) {
+        const Waypoints longer = pattern_piece(w, s.pattern_from_m, s.pattern_to_m + on);
+        const BaseRoute land = nearest_base(xy(longer.back()), {home}, area.keep_out);
+        INFO("leaving " << on << " m further along");
+        CHECK(fly_mission(s.takeoff, longer, land.base, 8, p, {s.legs.outbound, land.corners}).energy_j() > usable);
+      }
+  }
+  CHECK(sp.sorties.back().pattern_to_m == Approx(level_length(w)));
+}
+
 TEST_CASE("a battery that cannot reach the pattern and return leaves the plan incomplete", "[energy][sorties]") {
   VehicleProfile p = iris();
   p.battery_wh = 1.0;
