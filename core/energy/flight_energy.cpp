@@ -118,7 +118,7 @@ FlightState state_along(Vec3 dir, double v, double a) {
 // One phase of a speed change: duration, speed and acceleration at its start
 // and the jerk through it (v(t) = v + a t + j t^2 / 2). Split into pieces
 // of at most kPieceDv of speed change, each integrated with the rule.
-constexpr double kPieceDv = 4.0;  // m/s
+constexpr double kPieceDv = 1.0;  // m/s
 double phase_energy(const PowerModel& m, Vec3 dir, double duration, double v, double a, double jerk) {
   if (!(duration > 0.0)) return 0.0;
   const double dv = std::fabs(a * duration + 0.5 * jerk * duration * duration);

@@ -4,8 +4,8 @@
 // landing that time_mission times, with the power model integrated over
 // each piece. Cruise parts are exact (constant power); every speed change
 // (an S-curve of up to three phases: jerk up, constant acceleration, jerk
-// down) is integrated phase by phase, in pieces of at most 4 m/s of speed
-// change, with 3-point Gauss-Legendre: within 1e-6 (tested to 1e-5) of a 10 us fine-step
+// down) is integrated phase by phase, in pieces of at most 1 m/s of speed
+// change, with 3-point Gauss-Legendre: within 1e-7 (tested to 1e-5) of a 10 us fine-step
 // simulation of the same speed change (tested).
 // Landing_time_s (touchdown to disarmed) is counted at hover power.
 #include <optional>
