@@ -301,7 +301,6 @@ double horizontal_length(Vec2 from, const std::vector<Vec2>& corners, Vec2 to) {
 namespace {
 
 // The vertical parts of a flight (takeoff, the return's climb, descent and
-// The vertical parts of a flight (takeoff, the return's climb, descent and
 // landing): their times and energies depend on the altitudes and the
 // profile only, the same in trial after trial of a sweep. The last one is
 // kept per thread; the whole key is compared.
@@ -375,8 +374,8 @@ double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfi
 }
 
 double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& p, MissionTiming* timing, std::optional<double> takeoff_altitude) {
-  return return_energy(per_thread(), m, last, corners, landing, p, timing, takeoff_altitude.value_or(last.z));
+                       const VehicleProfile& p, MissionTiming* timing) {
+  return return_energy(per_thread(), m, last, corners, landing, p, timing, last.z);
 }
 
 FlightFigures fly_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,

@@ -8,7 +8,6 @@
 // change, with 3-point Gauss-Legendre: within 1e-7 (tested to 1e-5) of a 10 us fine-step
 // simulation of the same speed change (tested).
 // Landing_time_s (touchdown to disarmed) is counted at hover power.
-#include <optional>
 #include <vector>
 
 #include "core/energy/power_model.hpp"
@@ -63,12 +62,9 @@ FlightFigures land_elsewhere(const PowerModel& model, const FlightFigures& fligh
 
 // The return alone: from `from` at `altitude` (the last waypoint) to landed
 // at `landing` through `corners`. `timing`, when given, receives the rtl_*
-// times (as time_mission computes them). `takeoff_altitude` (default: the
-// return's own) only helps a per-thread cache of the vertical parts that
-// fly_mission shares.
+// times (as time_mission computes them).
 double return_energy_j(const PowerModel& model, Vec3 from, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& profile, MissionTiming* timing = nullptr,
-                       std::optional<double> takeoff_altitude = std::nullopt);
+                       const VehicleProfile& profile, MissionTiming* timing = nullptr);
 
 // Energy of hovering for `seconds` (the check of the model: seconds x hover power).
 inline double hover_energy_j(const PowerModel& model, double seconds) { return model.hover_w() * seconds; }

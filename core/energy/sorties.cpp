@@ -218,8 +218,8 @@ class Splitter {
     const double usable = model_.usable_j();
     Recorder rec(model_);
     std::size_t exact = 0;  // the last vertex whose through-flight energy and speed are the whole remainder's
-    // Integrates flown[0..m]: exact up to braking distance before m (all of it at the pattern's end).
-    // The prefix ends in a stop, which only lowers speeds (the through
+    // Integrates flown[0..m] (all of it exact at the pattern's end). Else
+    // the prefix ends in a stop, which only lowers speeds (the through
     // flight's are at least these). Walking back from its end, at the first
     // vertex whose backward limit (reachable from the next vertex's speed
     // here) is its segment's cap, nothing from the end binds: the speed is

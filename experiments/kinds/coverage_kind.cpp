@@ -161,7 +161,7 @@ class CoverageSpec final : public KindSpec {
     MissionTiming timing;
     FlightFigures single;
     bool fits = true;   // single lands with the reserve: one sortie
-    SortiePlan split;   // the sorties when it does not (empty when it fits)
+    SortiePlan split;   // the sorties when it does not (empty when it fits or nothing is flown)
     double energy_j() const { return fits ? single.energy_j() : split.energy_j; }
     double air_s() const { return fits ? single.timing.flight_time_s : split.flight_time_s; }
     double total_s() const { return fits ? single.timing.flight_time_s : split.total_time_s; }
@@ -196,8 +196,9 @@ class CoverageSpec final : public KindSpec {
       const BaseRoute land = nearest_base(xy(f.path.back()), *r.bases, zones);
       out.single = land_elsewhere(PowerModel(t.profile), home, f.path.back(), land.corners, land.base, t.profile);
     }
-    out.fits = f.path.empty() || fits_one_battery(out.single, t.profile);
-    if (!out.fits) {
+    // No waypoints: no sortie (split stays the empty plan).
+    out.fits = !f.path.empty() && fits_one_battery(out.single, t.profile);
+    if (!out.fits && !f.path.empty()) {
       const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
       out.split = plan_sorties({f.base, &f.path, r.speed_m_s, &t.profile, bases, &zones}, &out.single);
     }
@@ -210,9 +211,8 @@ class CoverageSpec final : public KindSpec {
   }
 
   // One vehicle flying the trial's pattern (or route) over `area` from
-  // `base`, timed.
-  // With `home`, the final path's flight home is flown with its energy in
-  // the same pass (fly_mission: the same timing as time_mission).
+  // `base`, timed. With `home`, the final path's flight home is flown with
+  // its energy in the same pass (fly_mission: time_mission's timing).
   VehicleFlight fly(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
                     std::optional<Vec2> datum, FlightFigures* home = nullptr) const {
     VehicleFlight out;
