@@ -1,6 +1,7 @@
 # The results format: the column table, result rows, CSV text and tables,
 # artifact files, the results-directory layout and atomic writes. Below
-# both experiments/ (which writes results) and analysis/ (which reads them).
+# both experiments/ (which writes results) and analysis/ (which reads them);
+# also the loader of the optional GIS modules both of them open.
 add_library(sarbench_result_format STATIC
   columns.cpp
   result_row.cpp
@@ -8,6 +9,7 @@ add_library(sarbench_result_format STATIC
   results_table.cpp
   artifact_csv.cpp
   results_layout.cpp
+  optional_module.cpp
 )
 sarbench_expose_headers(sarbench_result_format result_format)
-target_link_libraries(sarbench_result_format PUBLIC sarbench_core)
+target_link_libraries(sarbench_result_format PUBLIC sarbench_core PRIVATE ${CMAKE_DL_LIBS})

@@ -2,11 +2,11 @@
 
 #include <dlfcn.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
 
+#include "result_format/optional_module.hpp"
 #include "result_format/output_error.hpp"
 
 namespace sarbench {
@@ -15,34 +15,16 @@ namespace {
 
 using WriteFn = int (*)(const MissionGis*, const char* driver, const char* path, std::string* error);
 
-// libsarbench_gis_export.so beside the executable (build tree) or in
-// ../lib (installed); SARBENCH_GIS_EXPORT_MODULE overrides.
+// libsarbench_gis_export.so (result_format/optional_module.hpp);
+// SARBENCH_GIS_EXPORT_MODULE overrides.
 WriteFn gis_writer() {
   static std::once_flag once;
   static WriteFn fn = nullptr;
   static std::string failure;
   std::call_once(once, [] {
-    std::vector<std::string> candidates;
-    if (const char* env = std::getenv("SARBENCH_GIS_EXPORT_MODULE")) candidates.push_back(env);
-    std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-      candidates.push_back((exe.parent_path() / "libsarbench_gis_export.so").string());
-      candidates.push_back((exe.parent_path().parent_path() / "lib" / "libsarbench_gis_export.so").string());
-    }
-    candidates.push_back("libsarbench_gis_export.so");
-    for (const std::string& c : candidates) {
-      void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-      if (!h) {
-        failure = ::dlerror();
-        continue;
-      }
-      if (void* sym = ::dlsym(h, "sarbench_gis_write_mission")) {
-        fn = reinterpret_cast<WriteFn>(sym);
-        return;
-      }
-      failure = c + " has no sarbench_gis_write_mission";
-    }
+    if (void* h = open_optional_module("libsarbench_gis_export.so", "SARBENCH_GIS_EXPORT_MODULE",
+                                       "sarbench_gis_write_mission", failure))
+      fn = reinterpret_cast<WriteFn>(::dlsym(h, "sarbench_gis_write_mission"));
   });
   if (!fn) throw OutputError("cannot load the GIS writer (libsarbench_gis_export.so): " + failure);
   return fn;
