@@ -37,15 +37,17 @@ inline constexpr std::size_t kTextColumnCount = 0
 #undef SARBENCH_COLUMN
     ;
 namespace detail {
-inline constexpr std::array<std::size_t, kColumnCount> kTextSlots = [] {
-  constexpr ColumnType types[] = {
+// Each column's type by index, for the row's hot paths (no table lookup).
+inline constexpr std::array<ColumnType, kColumnCount> kColumnTypes = {
 #define SARBENCH_COLUMN(name, type, unit, role, since, ompl, meaning) ColumnType::type,
 #include "result_format/columns.def"
 #undef SARBENCH_COLUMN
-  };
+};
+inline constexpr std::array<std::size_t, kColumnCount> kTextSlots = [] {
   std::array<std::size_t, kColumnCount> slots{};
   std::size_t next = 0;
-  for (std::size_t i = 0; i < kColumnCount; ++i) slots[i] = types[i] == ColumnType::text ? next++ : kColumnCount;
+  for (std::size_t i = 0; i < kColumnCount; ++i)
+    slots[i] = kColumnTypes[i] == ColumnType::text ? next++ : kColumnCount;
   return slots;
 }();
 }  // namespace detail

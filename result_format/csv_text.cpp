@@ -1,5 +1,6 @@
 #include "result_format/csv_text.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "result_format/columns.hpp"
@@ -7,7 +8,7 @@
 
 namespace sarbench {
 
-void append_csv_field(std::string& out, const std::string& field) {
+char* write_csv_field(char* at, const std::string& field) {
   // One pass over the characters (find_first_of searches the set once a
   // character: a memchr call each).
   bool plain = true;
@@ -16,16 +17,21 @@ void append_csv_field(std::string& out, const std::string& field) {
       plain = false;
       break;
     }
-  if (plain) {
-    out += field;
-    return;
+  if (plain) return std::copy(field.begin(), field.end(), at);
+  *at++ = '"';
+  for (const char c : field) {
+    if (c == '"') *at++ = '"';
+    *at++ = c;
   }
-  out += '"';
-  for (char c : field) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
+  *at++ = '"';
+  return at;
+}
+
+void append_csv_field(std::string& out, const std::string& field) {
+  const std::size_t start = out.size();
+  out.resize(start + 2 * field.size() + 2);
+  char* const first = out.data() + start;
+  out.resize(start + static_cast<std::size_t>(write_csv_field(first, field) - first));
 }
 
 std::string csv_escape(const std::string& field) {
@@ -58,8 +64,7 @@ std::string csv_header_line() {
 }
 
 std::string csv_row_line(const ResultRow& row) {
-  std::string line;
-  line.reserve(512);
+  std::string line;  // append_csv sizes it once
   row.append_csv(line);
   return line;
 }

@@ -2,6 +2,7 @@
 // RFC 4180 CSV text. Numbers use the shortest decimal form that reads back
 // to the same double, so files are exact and deterministic.
 #include <charconv>
+#include <cstddef>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -10,30 +11,36 @@ namespace sarbench {
 
 // Appends the field, quoted only when it must be (rows are built in place).
 void append_csv_field(std::string& out, const std::string& field);
+// The same at `at`, which has room for 2 x size + 2; returns its end.
+char* write_csv_field(char* at, const std::string& field);
 std::string csv_escape(const std::string& field);
 std::string format_double(double v);  // shortest round trip; "nan", "inf", "-inf"
 double parse_special(const std::string& s);  // "nan", "inf", "-inf"
 
-// Numbers go straight into the line through to_chars: no temporary strings.
+// Writes the number at `at` (room for kMaxNumberChars) and returns its end.
+inline constexpr std::size_t kMaxNumberChars = 32;
 template <class T>
-void append_number(std::string& line, T v) {
-  char buf[32];
+char* write_number(char* at, T v) {
   if constexpr (std::is_floating_point_v<T>) {
     if (!std::isfinite(v)) {
-      line += format_double(v);
-      return;
+      const char* s = std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
+      while (*s) *at++ = *s++;
+      return at;
     }
     // Whole numbers below 10^5 in magnitude: the shortest form is their
     // digits (scientific is never shorter there), which the integer
     // conversion writes at a fraction of the cost. -0.0 keeps its sign.
-    if (v > -1e5 && v < 1e5 && v == static_cast<double>(static_cast<long>(v)) && !(v == 0.0 && std::signbit(v))) {
-      const auto res = std::to_chars(buf, buf + sizeof buf, static_cast<long>(v));
-      line.append(buf, res.ptr);
-      return;
-    }
+    if (v > -1e5 && v < 1e5 && v == static_cast<double>(static_cast<long>(v)) && !(v == 0.0 && std::signbit(v)))
+      return std::to_chars(at, at + kMaxNumberChars, static_cast<long>(v)).ptr;
   }
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  line.append(buf, res.ptr);
+  return std::to_chars(at, at + kMaxNumberChars, v).ptr;
+}
+
+// Numbers go straight into the line: no temporary strings.
+template <class T>
+void append_number(std::string& line, T v) {
+  char buf[kMaxNumberChars];
+  line.append(buf, write_number(buf, v));
 }
 
 // The header line of this build's results.csv (with its newline).

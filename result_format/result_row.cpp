@@ -10,43 +10,26 @@
 
 namespace sarbench {
 
-namespace {
-void expect_type(Column c, ColumnType want) {
+void ResultRow::wrong_type(Column c, ColumnType want) {
   const ColumnInfo& info = column_info(c);
-  if (info.type != want)
-    throw std::logic_error("column " + std::string(info.name) + " is " + std::string(column_type_name(info.type)) +
-                           ", set as " + std::string(column_type_name(want)));
+  throw std::logic_error("column " + std::string(info.name) + " is " + std::string(column_type_name(info.type)) +
+                         ", set as " + std::string(column_type_name(want)));
 }
-}  // namespace
 
-void ResultRow::set_text(Column c, std::string value) {
-  expect_type(c, ColumnType::text);
-  cells_[index(c)].set = true;
-  texts_[text_slot(c)] = std::move(value);
+void ResultRow::reset() {
+  for (Cell& c : cells_) c.set = false;
+  for (std::string& t : texts_) t.clear();
+  path.clear();
+  vehicle_paths.clear();
+  tree_edges.clear();
+  curve.clear();
+  csv_line.clear();
 }
 
 const std::string& ResultRow::text(Column c) const {
   static const std::string empty;
   const std::size_t slot = text_slot(c);
   return slot < kTextColumnCount ? texts_[slot] : empty;
-}
-
-void ResultRow::set_integer(Column c, std::int64_t value) {
-  expect_type(c, ColumnType::integer);
-  cells_[index(c)].set = true;
-  cells_[index(c)].integer = value;
-}
-
-void ResultRow::set_count(Column c, std::uint64_t value) {
-  expect_type(c, ColumnType::count);
-  cells_[index(c)].set = true;
-  cells_[index(c)].count = value;
-}
-
-void ResultRow::set_real(Column c, double value) {
-  expect_type(c, ColumnType::real);
-  cells_[index(c)].set = true;
-  cells_[index(c)].real = value;
 }
 
 std::optional<std::int64_t> ResultRow::integer(Column c) const {
@@ -73,45 +56,53 @@ std::optional<double> ResultRow::number(Column c) const {
 }
 
 void ResultRow::append_csv(std::string& line) const {
+  // Written through a pointer into room reserved once for the longest the
+  // row can be (a number at most kMaxNumberChars, a text cell quoted with
+  // every character doubled): no capacity check per character.
+  std::size_t room = kColumnCount + 1;
+  for (std::size_t i = 0; i < kColumnCount; ++i)
+    if (cells_[i].set) room += kMaxNumberChars;
+  for (const std::string& t : texts_) room += 2 * t.size() + 2;
+  const std::size_t start = line.size();
+  line.resize(start + room);
+  char* const first = line.data() + start;
+  char* at = first;
   // A row repeats some reals (one vehicle on one battery: flight_time_s,
   // makespan_s, sum_flight_time_s and total_time_s are one value): the
   // last few formatted are copied, not formatted again (the same bits, the
   // same text).
   struct Formatted {
     std::uint64_t bits;
+    const char* text;  // in this line, already written
     std::size_t size;
-    char text[32];
   };
   Formatted recent[4];
   int used = 0, next = 0;
-  for (const ColumnInfo& info : columns()) {
-    const std::size_t i = index(info.id);
-    if (i > 0) line += ',';
+  for (std::size_t i = 0; i < kColumnCount; ++i) {
+    if (i > 0) *at++ = ',';
     const Cell& cell = cells_[i];
     if (!cell.set) continue;
-    switch (info.type) {
-      case ColumnType::text: append_csv_field(line, texts_[text_slot(static_cast<Column>(i))]); break;
-      case ColumnType::integer: append_number(line, cell.integer); break;
-      case ColumnType::count: append_number(line, cell.count); break;
+    switch (detail::kColumnTypes[i]) {
+      case ColumnType::text: at = write_csv_field(at, texts_[detail::kTextSlots[i]]); break;
+      case ColumnType::integer: at = write_number(at, cell.integer); break;
+      case ColumnType::count: at = write_number(at, cell.count); break;
       case ColumnType::real: {
         const std::uint64_t bits = std::bit_cast<std::uint64_t>(cell.real);
         int k = 0;
         while (k < used && recent[k].bits != bits) ++k;
         if (k < used) {
-          line.append(recent[k].text, recent[k].size);
+          at = std::copy(recent[k].text, recent[k].text + recent[k].size, at);
           break;
         }
-        const std::size_t at = line.size();
-        append_number(line, cell.real);
-        Formatted& f = recent[used < 4 ? used++ : (next++ % 4)];
-        f.bits = bits;
-        f.size = std::min(sizeof f.text, line.size() - at);
-        line.copy(f.text, f.size, at);
+        char* const from = at;
+        at = write_number(at, cell.real);
+        recent[used < 4 ? used++ : (next++ % 4)] = {bits, from, static_cast<std::size_t>(at - from)};
         break;
       }
     }
   }
-  line += '\n';
+  *at++ = '\n';
+  line.resize(start + static_cast<std::size_t>(at - first));
 }
 
 namespace {

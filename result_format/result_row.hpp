@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,11 +18,32 @@ namespace sarbench {
 class ResultRow {
  public:
   // Each setter checks the column's declared type (std::logic_error).
-  void set_text(Column c, std::string value);
-  void set_integer(Column c, std::int64_t value);
-  void set_count(Column c, std::uint64_t value);
-  void set_real(Column c, double value);
+  // Inline: a trial sets some twenty cells.
+  // Copied into the cell's string: a recycled row keeps its capacity.
+  void set_text(Column c, std::string_view value) {
+    expect(c, ColumnType::text);
+    cells_[index(c)].set = true;
+    texts_[text_slot(c)].assign(value);
+  }
+  void set_integer(Column c, std::int64_t value) {
+    expect(c, ColumnType::integer);
+    cells_[index(c)].set = true;
+    cells_[index(c)].integer = value;
+  }
+  void set_count(Column c, std::uint64_t value) {
+    expect(c, ColumnType::count);
+    cells_[index(c)].set = true;
+    cells_[index(c)].count = value;
+  }
+  void set_real(Column c, double value) {
+    expect(c, ColumnType::real);
+    cells_[index(c)].set = true;
+    cells_[index(c)].real = value;
+  }
   void clear(Column c) { cells_[index(c)].set = false; }
+  // Every cell unset, the artifacts and the CSV line emptied; the strings
+  // keep their capacity, so that a reused row allocates nothing for them.
+  void reset();
 
   bool has(Column c) const { return cells_[index(c)].set; }
   // Empty string when unset.
@@ -48,6 +70,11 @@ class ResultRow {
 
  private:
   static std::size_t index(Column c) { return static_cast<std::size_t>(c); }
+  static void expect(Column c, ColumnType want) {
+    if (detail::kColumnTypes[index(c)] != want) [[unlikely]]
+      wrong_type(c, want);
+  }
+  [[noreturn]] static void wrong_type(Column c, ColumnType want);
   struct Cell {
     bool set = false;
     union {

@@ -41,6 +41,7 @@ Waypoints expanding_square(const Rectangle& region, double sw, double altitude) 
   const long rings = std::max(0L, static_cast<long>(std::ceil((S - sw) / (2.0 * sw) - 1e-9)));
 
   Waypoints out;
+  out.reserve(static_cast<std::size_t>(4 * rings + 4));
   append_waypoint(out, frame.to_region(cx, cy, altitude));
   long i = 0, j = 0;
   append_waypoint(out, frame.to_region(X(i), Y(j), altitude));

@@ -45,9 +45,12 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   const std::array<Side, 4>& order = long_edge_first ? ccw : cw;
 
   Waypoints out;
+  const int max_legs = 4 * static_cast<int>(std::ceil(L / sw) + std::ceil(S / sw)) + 8;
+  // About two legs per track across the short side: one allocation.
+  if (const double n = 2 * std::ceil(S / sw) + 2 * std::ceil(L / sw); n > 0.0 && n < 1e6)
+    out.reserve(static_cast<std::size_t>(n) + 2);
   double x = track[kLeft], y = track[kBottom];
   append_waypoint(out, frame.to_region(x, y, altitude));
-  const int max_legs = 4 * static_cast<int>(std::ceil(L / sw) + std::ceil(S / sw)) + 8;
   for (int leg = 0; leg < max_legs; ++leg) {
     if (hi_x - lo_x <= eps || hi_y - lo_y <= eps) break;  // nothing left to cover
     const Side side = order[leg % 4];

@@ -18,6 +18,7 @@ std::vector<double> track_positions(double extent, double sweep_width) {
   }
   // Relative tolerance so that 100 / 10 gives exactly ten tracks despite rounding.
   const double eps = 1e-9 * std::max(1.0, extent);
+  if (const double n = (last - first) / sweep_width; n > 0.0 && n < 1e6) tracks.reserve(static_cast<std::size_t>(n) + 2);
   for (double p = first; p < last - eps; p += sweep_width) tracks.push_back(p);
   tracks.push_back(last);
   return tracks;

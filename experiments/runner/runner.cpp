@@ -214,12 +214,12 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
             RowBox row;
             if (!boxes.empty()) row = std::move(boxes.back()), boxes.pop_back();
             else row = std::make_unique<ResultRow>();
-            *row = run_trial(trial, flags);
+            run_trial(trial, flags, *row);  // in place: the box's strings keep their capacity
             sinks.write_artifacts(*row);
             row->path = {};
             row->vehicle_paths = {};
             row->tree_edges = {};
-            row->csv_line = csv_row_line(*row);
+            row->append_csv(row->csv_line);
             made.emplace_back(j, std::move(row));
             if (made.size() >= kBatch) hand_over();
           }
