@@ -25,8 +25,23 @@ const char* kSweep = R"({
     "patterns": ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first", "expanding_square"]
   } ] })";
 
-void BM_RunnerCoverage(benchmark::State& state) {
-  const Scenario scenario = parse_scenario(kSweep, "bench_runner.json");
+// Distinct configurations, one seed each, so that no trial shares a plan
+// with another (the hard case for the runner: every trial plans, flies and
+// measures its own path), every mission on one battery (what a release
+// without sorties flies too): 20 lengths x 10 breadths x 5 sweep widths x
+// 5 patterns = 5000 trials, a tenth of bench/sweeps/distinct_5e4_one_battery.
+const char* kDistinct = R"({
+  "format_version": 1, "name": "bench_runner_distinct", "seed": 1,
+  "experiments": [ { "name": "sweep", "kind": "coverage", "seeds": 1,
+    "regions": [ { "name": "r",
+      "length_m": [280, 285, 290, 295, 300, 305, 310, 315, 320, 325, 330, 335, 340, 345, 350, 355, 360, 365, 370, 375],
+      "breadth_m": [90, 95, 100, 105, 110, 115, 120, 125, 130, 135] } ],
+    "sweep_width_m": [13, 15, 17, 19, 21], "altitude_m": 25, "speed_m_s": 10,
+    "patterns": ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first", "expanding_square"]
+  } ] })";
+
+void run_sweep(benchmark::State& state, const char* sweep, const char* name) {
+  const Scenario scenario = parse_scenario(sweep, name);
   const auto jobs = static_cast<unsigned>(state.range(0));
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("sarbench_bench_runner_" + std::to_string(::getpid()));
@@ -46,7 +61,15 @@ void BM_RunnerCoverage(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(rows) / jobs, benchmark::Counter::kIsRate);
   state.SetLabel("jobs " + std::to_string(jobs));
 }
+
+void BM_RunnerCoverage(benchmark::State& state) { run_sweep(state, kSweep, "bench_runner.json"); }
+void BM_RunnerDistinct(benchmark::State& state) { run_sweep(state, kDistinct, "bench_runner_distinct.json"); }
 // Wall time: the workers run on their own threads.
 BENCHMARK(BM_RunnerCoverage)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RunnerDistinct)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+// The CPU time a sweep costs, every thread of the process counted (the
+// regression check's runner figure: unlike wall time it does not depend on
+// how many cores a neighbouring process leaves free).
+BENCHMARK(BM_RunnerDistinct)->Name("BM_RunnerDistinctCpu")->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

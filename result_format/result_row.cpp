@@ -17,7 +17,7 @@ void ResultRow::wrong_type(Column c, ColumnType want) {
 }
 
 void ResultRow::reset() {
-  for (Cell& c : cells_) c.set = false;
+  set_.fill(0);
   for (std::string& t : texts_) t.clear();
   path.clear();
   vehicle_paths.clear();
@@ -33,20 +33,18 @@ const std::string& ResultRow::text(Column c) const {
 }
 
 std::optional<std::int64_t> ResultRow::integer(Column c) const {
-  const Cell& cell = cells_[index(c)];
-  if (!cell.set || column_info(c).type != ColumnType::integer) return std::nullopt;
-  return cell.integer;
+  if (!has(c) || detail::kColumnTypes[index(c)] != ColumnType::integer) return std::nullopt;
+  return cells_[index(c)].integer;
 }
 
 std::uint64_t ResultRow::count(Column c) const {
-  const Cell& cell = cells_[index(c)];
-  return cell.set && column_info(c).type == ColumnType::count ? cell.count : 0;
+  return has(c) && detail::kColumnTypes[index(c)] == ColumnType::count ? cells_[index(c)].count : 0;
 }
 
 std::optional<double> ResultRow::number(Column c) const {
+  if (!has(c)) return std::nullopt;
   const Cell& cell = cells_[index(c)];
-  if (!cell.set) return std::nullopt;
-  switch (column_info(c).type) {
+  switch (detail::kColumnTypes[index(c)]) {
     case ColumnType::real: return cell.real;
     case ColumnType::integer: return static_cast<double>(cell.integer);
     case ColumnType::count: return static_cast<double>(cell.count);
@@ -60,8 +58,7 @@ void ResultRow::append_csv(std::string& line) const {
   // row can be (a number at most kMaxNumberChars, a text cell quoted with
   // every character doubled): no capacity check per character.
   std::size_t room = kColumnCount + 1;
-  for (std::size_t i = 0; i < kColumnCount; ++i)
-    if (cells_[i].set) room += kMaxNumberChars;
+  for (const std::uint64_t word : set_) room += kMaxNumberChars * static_cast<std::size_t>(std::popcount(word));
   for (const std::string& t : texts_) room += 2 * t.size() + 2;
   const std::size_t start = line.size();
   line.resize(start + room);
@@ -78,29 +75,35 @@ void ResultRow::append_csv(std::string& line) const {
   };
   Formatted recent[4];
   int used = 0, next = 0;
-  for (std::size_t i = 0; i < kColumnCount; ++i) {
-    if (i > 0) *at++ = ',';
-    const Cell& cell = cells_[i];
-    if (!cell.set) continue;
-    switch (detail::kColumnTypes[i]) {
-      case ColumnType::text: at = write_csv_field(at, texts_[detail::kTextSlots[i]]); break;
-      case ColumnType::integer: at = write_number(at, cell.integer); break;
-      case ColumnType::count: at = write_number(at, cell.count); break;
-      case ColumnType::real: {
-        const std::uint64_t bits = std::bit_cast<std::uint64_t>(cell.real);
-        int k = 0;
-        while (k < used && recent[k].bits != bits) ++k;
-        if (k < used) {
-          at = std::copy(recent[k].text, recent[k].text + recent[k].size, at);
+  // The set cells in column order, from the set bits. Field i follows
+  // exactly i commas: the unset columns before it are just their commas.
+  std::size_t commas = 0;
+  for (std::size_t w = 0; w < kSetWords; ++w)
+    for (std::uint64_t word = set_[w]; word != 0; word &= word - 1) {
+      const std::size_t i = 64 * w + static_cast<std::size_t>(std::countr_zero(word));
+      at = std::fill_n(at, i - commas, ',');
+      commas = i;
+      const Cell& cell = cells_[i];
+      switch (detail::kColumnTypes[i]) {
+        case ColumnType::text: at = write_csv_field(at, texts_[detail::kTextSlots[i]]); break;
+        case ColumnType::integer: at = write_number(at, cell.integer); break;
+        case ColumnType::count: at = write_number(at, cell.count); break;
+        case ColumnType::real: {
+          const std::uint64_t bits = std::bit_cast<std::uint64_t>(cell.real);
+          int k = 0;
+          while (k < used && recent[k].bits != bits) ++k;
+          if (k < used) {
+            at = std::copy(recent[k].text, recent[k].text + recent[k].size, at);
+            break;
+          }
+          char* const from = at;
+          at = write_number(at, cell.real);
+          recent[used < 4 ? used++ : (next++ % 4)] = {bits, from, static_cast<std::size_t>(at - from)};
           break;
         }
-        char* const from = at;
-        at = write_number(at, cell.real);
-        recent[used < 4 ? used++ : (next++ % 4)] = {bits, from, static_cast<std::size_t>(at - from)};
-        break;
       }
     }
-  }
+  at = std::fill_n(at, kColumnCount - 1 - commas, ',');
   *at++ = '\n';
   line.resize(start + static_cast<std::size_t>(at - first));
 }

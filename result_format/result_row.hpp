@@ -22,30 +22,30 @@ class ResultRow {
   // Copied into the cell's string: a recycled row keeps its capacity.
   void set_text(Column c, std::string_view value) {
     expect(c, ColumnType::text);
-    cells_[index(c)].set = true;
+    mark(c);
     texts_[text_slot(c)].assign(value);
   }
   void set_integer(Column c, std::int64_t value) {
     expect(c, ColumnType::integer);
-    cells_[index(c)].set = true;
+    mark(c);
     cells_[index(c)].integer = value;
   }
   void set_count(Column c, std::uint64_t value) {
     expect(c, ColumnType::count);
-    cells_[index(c)].set = true;
+    mark(c);
     cells_[index(c)].count = value;
   }
   void set_real(Column c, double value) {
     expect(c, ColumnType::real);
-    cells_[index(c)].set = true;
+    mark(c);
     cells_[index(c)].real = value;
   }
-  void clear(Column c) { cells_[index(c)].set = false; }
+  void clear(Column c) { set_[index(c) / 64] &= ~bit(c); }
   // Every cell unset, the artifacts and the CSV line emptied; the strings
   // keep their capacity, so that a reused row allocates nothing for them.
   void reset();
 
-  bool has(Column c) const { return cells_[index(c)].set; }
+  bool has(Column c) const { return (set_[index(c) / 64] & bit(c)) != 0; }
   // Empty string when unset.
   const std::string& text(Column c) const;
   std::optional<std::int64_t> integer(Column c) const;
@@ -75,15 +75,18 @@ class ResultRow {
       wrong_type(c, want);
   }
   [[noreturn]] static void wrong_type(Column c, ColumnType want);
-  struct Cell {
-    bool set = false;
-    union {
-      double real;
-      std::int64_t integer;
-      std::uint64_t count;
-    };
+  static std::uint64_t bit(Column c) { return std::uint64_t{1} << (index(c) % 64); }
+  void mark(Column c) { set_[index(c) / 64] |= bit(c); }
+  // Which cells are set, a bit each: a reset is a few stores, and the CSV
+  // writer skips unset runs of columns without looking at their cells.
+  static constexpr std::size_t kSetWords = (kColumnCount + 63) / 64;
+  union Cell {
+    double real;
+    std::int64_t integer;
+    std::uint64_t count;
     Cell() : real(0.0) {}
   };
+  std::array<std::uint64_t, kSetWords> set_{};
   std::array<Cell, kColumnCount> cells_{};
   std::array<std::string, kTextColumnCount> texts_{};
 };

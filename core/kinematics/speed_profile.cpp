@@ -1,6 +1,9 @@
 #include "core/kinematics/speed_profile.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -246,14 +249,46 @@ double vertex_limit(const Segment& in, const Segment& out, Vec3 out_end, const P
   return corner_speed(turn_angle(in.from, out.from, out_end), cap, l);
 }
 
+// The timings of recent segments, by the exact bits of their arguments: a
+// pattern flies many legs alike (a lawnmower's tracks, its connectors), and
+// segment_timing is a pure function, so a hit returns what computing would.
+class TimingMemo {
+ public:
+  SegmentTiming get(double length, double v_in, double v_out, double cap, double accel, double jerk) {
+    const std::uint64_t k[6] = {bits(length), bits(v_in), bits(v_out), bits(cap), bits(accel), bits(jerk)};
+    // The speeds and length tell legs apart; one multiply mixes them.
+    const std::uint64_t h = (k[0] ^ (k[1] >> 7) ^ (k[2] >> 13) ^ (k[3] >> 19)) * 0x9e3779b97f4a7c15ULL;
+    Slot& slot = slots_[h >> 58];
+    if (slot.used && std::equal(k, k + 6, slot.key)) return slot.value;
+    slot.used = true;
+    std::copy(k, k + 6, slot.key);
+    slot.value = segment_timing(length, v_in, v_out, cap, accel, jerk);
+    return slot.value;
+  }
+
+ private:
+  static std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+  static constexpr std::size_t kSlots = 64;
+  struct Slot {
+    bool used = false;
+    std::uint64_t key[6];
+    SegmentTiming value;
+  };
+  std::array<Slot, kSlots> slots_{};
+};
+
 // Per-thread buffers: a coverage sweep times millions of paths, and fresh
 // vectors for each would cost more than the arithmetic on short ones.
 struct Scratch {
   std::vector<Segment> seg;
   std::vector<double> v;
+  TimingMemo timings;
 };
 
-Scratch& scratch() {
+// Not inlined: callers hold a plain reference, which GCC would otherwise
+// rebuild from the thread_local after every call they make (in a shared
+// library a __tls_get_addr call each time).
+[[gnu::noinline]] Scratch& scratch() {
   thread_local Scratch s;
   return s;
 }
@@ -399,10 +434,11 @@ double traverse_time(std::span<const Vec3> path, const PathLimits& limits, Segme
   // A visitor does not traverse, so the buffers stay put.
   const Segment* seg = s.seg.data();
   const double* v = s.v.data();
+  TimingMemo& timings = s.timings;
   double time = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Segment& g = seg[i];
-    const FlownSegment flown{segment_timing(g.length, v[i], v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
+    const FlownSegment flown{timings.get(g.length, v[i], v[i + 1], g.cap, g.accel, limits.jerk), g.dir, g.accel,
                              limits.jerk, g.cap};
     time += flown.timing.time_s;
     visitor.visit(flown);
