@@ -85,10 +85,14 @@ class CoverTree {
 // the segment tree. A point is covered twice when a later-starting interval
 // begins before the furthest end seen so far, so both lengths come from the
 // same pass.
-std::pair<double, double> banded_areas(std::vector<Rect>& rects, const double* ys, std::size_t m) {
-  // By start, then x0: each band's newcomers arrive already in x0 order.
+// By start, then x0: each band's newcomers arrive already in x0 order.
+void sort_by_start(std::vector<Rect>& rects) {
   std::sort(rects.begin(), rects.end(),
             [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
+}
+
+// `rects` sorted by sort_by_start, `ys` their distinct edges in order.
+std::pair<double, double> banded_areas(const std::vector<Rect>& rects, const double* ys, std::size_t m) {
   const std::size_t n = rects.size();
   const Rect* on_stack[2 * kBandedMax];
   std::vector<const Rect*> on_heap(n > kBandedMax ? 2 * n : 0);
@@ -145,6 +149,17 @@ std::pair<double, double> banded_areas(std::vector<Rect>& rects, const double* y
 std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   if (rects.empty()) return {0.0, 0.0};
   const std::size_t n = rects.size();
+  if (n <= kBandedMax) {
+    // Sorted by start, the starts are the lower edges in order: only the
+    // upper ones need sorting, then the two lists merge (half the sorting).
+    sort_by_start(rects);
+    double lower[kBandedMax], upper[kBandedMax], ys[2 * kBandedMax];
+    for (std::size_t i = 0; i < n; ++i) lower[i] = rects[i].y0, upper[i] = rects[i].y1;
+    std::sort(upper, upper + n);
+    const std::size_t m = static_cast<std::size_t>(std::unique(ys, std::merge(lower, lower + n, upper, upper + n, ys)) - ys);
+    if (m < 2) return {0.0, 0.0};
+    return banded_areas(rects, ys, m);
+  }
   double on_stack[2 * kBandedMax];
   std::vector<double> on_heap(n > kBandedMax ? 2 * n : 0);
   double* ys = n > kBandedMax ? on_heap.data() : on_stack;
@@ -156,7 +171,10 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   // Bands cost at most bands x rectangles: few rectangles, or few distinct
   // edges (a creeping line's tall tracks all span the same three bands,
   // however many there are), and they beat the segment tree.
-  if (n <= kBandedMax || m * n <= kBandedWork) return banded_areas(rects, ys, m);
+  if (m * n <= kBandedWork) {
+    sort_by_start(rects);
+    return banded_areas(rects, ys, m);
+  }
   struct Event {
     double x;
     int delta;
