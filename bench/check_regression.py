@@ -31,13 +31,17 @@ CALIBRATION = "BM_Calibration"
 BASELINE_FORMAT = "sarbench-bench-baseline"
 DEFAULT_THRESHOLD = 0.30
 
-# The CI selection: short, single-threaded, CPU-bound benchmarks of our own
-# code (no file I/O, no thread hand-offs, no OMPL internals, nothing whose
-# working set exceeds the caches a neighbouring process shares), one per
-# concern. Each program also runs BM_Calibration. Program -> filter regex.
+# The CI selection: short, CPU-bound benchmarks of our own code (no OMPL
+# internals, nothing whose working set exceeds the caches a neighbouring
+# process shares), one per concern, single-threaded but for the runner's:
+# a whole sweep of distinct configurations run into a temporary directory
+# at --jobs 1 and 2, measured in process CPU time (every thread's), which
+# does not depend on how many cores are free. Each program also runs
+# BM_Calibration. Program -> filter regex.
 SELECTION = {
     "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_ThesisRegionEnergy/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k|BM_BalancedPartition/8)$",
     "bench_reach": r"^(BM_Calibration|BM_MotionValid/0|BM_NearestNeighbor/100000/0|BM_TreeIterations/0/0|BM_Solve/0/3)$",
+    "bench_runner": r"^(BM_Calibration|BM_RunnerDistinctCpu/[12]/process_time)$",
 }
 REPETITIONS = 9
 MIN_TIME_S = 0.05

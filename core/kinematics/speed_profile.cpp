@@ -343,9 +343,10 @@ std::size_t solve_speeds(std::span<const Vec3> path, const PathLimits& limits, d
 double solve(std::span<const Vec3> path, const PathLimits& limits, double v_start, double v_end,
              std::vector<double>& v, std::vector<Segment>& seg) {
   const std::size_t n = solve_speeds(path, limits, v_start, v_end, v, seg);
+  TimingMemo& timings = scratch().timings;
   double time = 0.0;
   for (std::size_t i = 0; i + 1 < n; ++i)
-    time += segment_time(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk);
+    time += timings.get(seg[i].length, v[i], v[i + 1], seg[i].cap, seg[i].accel, limits.jerk).time_s;
   return time;
 }
 
