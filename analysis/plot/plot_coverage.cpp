@@ -20,6 +20,7 @@ const std::string kPathColor = "#0072B2";
 const std::string kTurnColor = "#D55E00";
 const std::string kStartColor = "#009E73";
 const std::string kHomeColor = "#000000";
+const std::string kBaseColor = "#E69F00";  // a fleet's other bases (home is black)
 const std::string kTransitColor = "#777777";
 const std::string kFootprintColor = "#9ad29a";
 
@@ -80,6 +81,15 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       {LegendEntry::Symbol::box, "home " + set.cell(row, "home"), kHomeColor},
       {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
       {LegendEntry::Symbol::box, "region", "#eef3f8"}});
+  // A fleet's other bases (its vehicles take off there), in their own colour.
+  std::vector<Vec2> other_bases;
+  for (const Vec2& b : t.vehicle_bases)
+    if (!(b == t.home) && std::find(other_bases.begin(), other_bases.end(), b) == other_bases.end())
+      other_bases.push_back(b);
+  if (!other_bases.empty())
+    legend.push_back({LegendEntry::Symbol::box,
+                      other_bases.size() == 1 ? "other base" : "other bases (" + std::to_string(other_bases.size()) + ")",
+                      kBaseColor});
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   const double legend_w = legend_width(legend);
@@ -172,8 +182,8 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
   }
   svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
-  for (const Vec2& b : t.vehicle_bases)
-    if (!(b == t.home)) svg.rect(xs(b.x) - 6, ys(b.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
+  for (const Vec2& b : other_bases)
+    svg.rect(xs(b.x) - 6, ys(b.y) - 6, 12, 12, "fill=\"" + kBaseColor + "\" stroke=\"" + kHomeColor + "\" stroke-width=\"2\"");
   draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
   draw_legend(svg, size.width - 10, area.top, legend);
 

@@ -502,5 +502,19 @@ TEST_CASE("fleet with bases: each vehicle takes off at the base beside its part"
   // 780 m of latitude at PX4 SITL's default home: about 0.00701 degrees.
   CHECK(h2.first - h1.first == Approx(780.0 / 111200.0).epsilon(0.01));
   CHECK(h2.second == Approx(h1.second).margin(1e-9));
+  // The figure draws both bases (neither is home) and names them in the
+  // legend; from home alone there is no such entry.
+  REQUIRE(run_cli("plot coverage " + (dir / "a").string() + " --trial 0 --out " + (dir / "a.svg").string()) == 0);
+  REQUIRE(run_cli("plot coverage " + (dir / "b").string() + " --trial 0 --out " + (dir / "b.svg").string()) == 0);
+  const std::string with_svg = slurp(dir / "a.svg"), without_svg = slurp(dir / "b.svg");
+  CHECK(with_svg.find("other bases (2)") != std::string::npos);
+  auto count = [](const std::string& s, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count(with_svg, "fill=\"#E69F00\" stroke=\"#000000\"") == 2);  // the two base squares
+  CHECK(without_svg.find("other base") == std::string::npos);
+  CHECK(count(without_svg, "#E69F00") == 0);
   fs::remove_all(dir);
 }
