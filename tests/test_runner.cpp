@@ -11,7 +11,9 @@
 
 #include "result_format/columns.hpp"
 #include "result_format/results_table.hpp"
+#include "experiments/runner/run_trial.hpp"
 #include "experiments/runner/runner.hpp"
+#include "experiments/sweep/trial_space.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "experiments/scenario/scenario.hpp"
 
@@ -155,4 +157,35 @@ TEST_CASE("trials sharing a plan across speeds and profiles do not depend on whi
   CHECK(flight_times.size() >= a.rows.size() / 4);
   fs::remove_all(d1);
   fs::remove_all(d2);
+}
+
+// The runner fills recycled rows in place: a row that held one trial (here
+// a reach trial with its tree columns and an error cell) must come out of
+// the next (a coverage trial) exactly as a fresh row would, CSV line too.
+TEST_CASE("a reused row keeps nothing of the trial before", "[runner]") {
+  const Scenario cover = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_coverage.json");
+  const Scenario reach = load_scenario(SARBENCH_SOURCE_DIR "/scenarios/thesis_rrt.json");
+  const TrialSpace cover_space(cover), reach_space(reach);
+  ResultRow reused;
+  run_trial(reach_space.trial(0), RunFlags{false, true, false}, reused);
+  REQUIRE(reused.has(Column::tree_nodes));
+  reused.set_text(Column::error, "left over, with \"quotes\", and commas");
+  reused.csv_line = "left over\n";
+  for (std::uint64_t i = 0; i < cover_space.size(); ++i) {
+    const Trial t = cover_space.trial(i);
+    run_trial(t, RunFlags{}, reused);
+    const ResultRow fresh = run_trial(t, RunFlags{});
+    CHECK_FALSE(reused.has(Column::tree_nodes));
+    CHECK_FALSE(reused.has(Column::error));
+    CHECK(reused.tree_edges.empty());
+    CHECK(reused.csv_line.empty());
+    // Every cell but the timing column as a fresh row has it.
+    ResultRow a = reused, b = fresh;
+    a.set_real(Column::plan_time_ms, 0.0);
+    b.set_real(Column::plan_time_ms, 0.0);
+    std::string line_a, line_b;
+    a.append_csv(line_a);
+    b.append_csv(line_b);
+    CHECK(line_a == line_b);
+  }
 }
