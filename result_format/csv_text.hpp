@@ -14,7 +14,6 @@ void append_csv_field(std::string& out, const std::string& field);
 // The same at `at`, which has room for 2 x size + 2; returns its end.
 char* write_csv_field(char* at, const std::string& field);
 std::string csv_escape(const std::string& field);
-std::string format_double(double v);  // shortest round trip; "nan", "inf", "-inf"
 double parse_special(const std::string& s);  // "nan", "inf", "-inf"
 
 // Writes the number at `at` (room for kMaxNumberChars) and returns its end.

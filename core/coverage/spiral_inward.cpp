@@ -46,7 +46,7 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
 
   Waypoints out;
   const int max_legs = 4 * static_cast<int>(std::ceil(L / sw) + std::ceil(S / sw)) + 8;
-  // About two legs per track across the short side: one allocation.
+  // About the legs flown (two per track across either side): usually one allocation.
   if (const double n = 2 * std::ceil(S / sw) + 2 * std::ceil(L / sw); n > 0.0 && n < 1e6)
     out.reserve(static_cast<std::size_t>(n) + 2);
   double x = track[kLeft], y = track[kBottom];

@@ -160,9 +160,9 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
     if (m < 2) return {0.0, 0.0};
     return banded_areas(rects, ys, m);
   }
-  double on_stack[2 * kBandedMax];
-  std::vector<double> on_heap(n > kBandedMax ? 2 * n : 0);
-  double* ys = n > kBandedMax ? on_heap.data() : on_stack;
+  // More than kBandedMax: the edges on the heap.
+  std::vector<double> edges(2 * n);
+  double* ys = edges.data();
   std::size_t m = 0;
   for (const Rect& r : rects) ys[m++] = r.y0, ys[m++] = r.y1;
   std::sort(ys, ys + m);

@@ -3,11 +3,11 @@
 // may run at most `window` trials ahead of the writer, which bounds memory
 // whatever the number of trials.
 //
-// Rows travel in boxes (RowBox): a row is about 2 kB of cells, and moving
-// it in and out of a slot under the lock held the other workers up (the
-// writer moved thousands at a time). The writer hands emptied boxes back
-// (recycle) and workers refill them, so no row is allocated in one thread
-// and freed in another either.
+// Rows travel in boxes (RowBox): a row is about 1 kB of cells and strings,
+// and moving it in and out of a slot under the lock held the other workers
+// up (the writer moved thousands at a time). The writer hands emptied boxes
+// back (recycle) and workers refill them in place, so a row's strings and
+// CSV line keep their capacity from trial to trial.
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
