@@ -6,10 +6,13 @@ add_library(sarbench_result_format STATIC
   columns.cpp
   result_row.cpp
   csv_text.cpp
+  shortest_double.cpp
   results_table.cpp
   artifact_csv.cpp
   results_layout.cpp
   optional_module.cpp
 )
 sarbench_expose_headers(sarbench_result_format result_format)
-target_link_libraries(sarbench_result_format PUBLIC sarbench_core PRIVATE ${CMAKE_DL_LIBS})
+# Dragonbox's shortest digits for the CSV reals (Debian's libfmt-dev).
+find_package(fmt REQUIRED)
+target_link_libraries(sarbench_result_format PUBLIC sarbench_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})

@@ -7,6 +7,8 @@
 #include <string>
 #include <type_traits>
 
+#include "result_format/shortest_double.hpp"
+
 namespace sarbench {
 
 // Appends the field, quoted only when it must be (rows are built in place).
@@ -17,7 +19,7 @@ std::string csv_escape(const std::string& field);
 double parse_special(const std::string& s);  // "nan", "inf", "-inf"
 
 // Writes the number at `at` (room for kMaxNumberChars) and returns its end.
-inline constexpr std::size_t kMaxNumberChars = 32;
+inline constexpr std::size_t kMaxNumberChars = static_cast<std::size_t>(kShortestRoom);
 template <class T>
 char* write_number(char* at, T v) {
   if constexpr (std::is_floating_point_v<T>) {
@@ -31,8 +33,11 @@ char* write_number(char* at, T v) {
     // conversion writes at a fraction of the cost. -0.0 keeps its sign.
     if (v > -1e5 && v < 1e5 && v == static_cast<double>(static_cast<long>(v)) && !(v == 0.0 && std::signbit(v)))
       return std::to_chars(at, at + kMaxNumberChars, static_cast<long>(v)).ptr;
+    if constexpr (std::is_same_v<T, double>) return write_shortest(at, v);
+    else return std::to_chars(at, at + kMaxNumberChars, v).ptr;
+  } else {
+    return std::to_chars(at, at + kMaxNumberChars, v).ptr;
   }
-  return std::to_chars(at, at + kMaxNumberChars, v).ptr;
 }
 
 // Numbers go straight into the line: no temporary strings.

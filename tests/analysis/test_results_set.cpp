@@ -4,10 +4,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <string_view>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/results_set.hpp"
 #include "result_format/csv_text.hpp"
+#include "result_format/shortest_double.hpp"
 #include "result_format/results_table.hpp"
 #include "synthetic_results.hpp"
 
@@ -140,4 +143,53 @@ TEST_CASE("CSV numbers are the shortest round-trip form of the double", "[result
     std::from_chars(line.data(), line.data() + line.size(), back);
     CHECK(std::bit_cast<std::uint64_t>(back) == std::bit_cast<std::uint64_t>(v));
   }
+}
+
+// write_shortest lays out Dragonbox's digits itself; it must give
+// std::to_chars's characters wherever the layout changes: the choice of
+// fixed against scientific (0.0001 is "1e-04", 0.001 "0.001"), the point
+// inside the digits or before leading zeros, one- and three-digit
+// exponents, subnormals, the irregular spacing at powers of two, 2^53 and
+// beyond (handed to the standard library), and negative values.
+TEST_CASE("the fast shortest-double writer matches std::to_chars", "[results]") {
+  std::vector<double> values;
+  for (int e = -1074; e <= 1023; ++e) {
+    const double p = std::ldexp(1.0, e);
+    values.insert(values.end(), {p, std::nextafter(p, 0.0), std::nextafter(p, 1e308), 3 * p, p * 1.1});
+  }
+  for (int e = -323; e <= 308; ++e) {
+    const double p = std::pow(10.0, e);
+    values.insert(values.end(), {p, std::nextafter(p, 0.0), std::nextafter(p, 1e308), 1.5 * p, 1.25 * p, 9.99 * p});
+  }
+  values.insert(values.end(), {9007199254740991.0, 9007199254740992.0, 9007199254740993.0, 4503599627370495.5,
+                               std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                               std::numeric_limits<double>::max(), 0.1, 0.2, 0.3, 1.0 / 3.0, 2.0 / 3.0});
+  std::uint64_t x = 0x9E3779B97F4A7C15ull;
+  auto next = [&] {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    return x;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    values.push_back(std::bit_cast<double>(next()));
+    // k significant digits at a decimal exponent from -12 to 20: what
+    // results hold (times, lengths, ratios, energies), fixed and scientific.
+    const int k = 1 + static_cast<int>(next() % 17);
+    const double digits = static_cast<double>(next() % static_cast<std::uint64_t>(std::pow(10.0, k)));
+    values.push_back(digits * std::pow(10.0, static_cast<int>(next() % 33) - 12 - k));
+    values.push_back(static_cast<double>(next() >> 11) * 0x1p-53 * 1000.0);
+  }
+  std::size_t checked = 0, wrong = 0;
+  std::string first_wrong;
+  for (double v : values)
+    for (double s : {v, -v}) {
+      if (!std::isfinite(s)) continue;
+      char want[64], got[64];
+      const std::string_view w(want, static_cast<std::size_t>(std::to_chars(want, want + sizeof want, s).ptr - want));
+      const std::string_view g(got, static_cast<std::size_t>(write_shortest(got, s) - got));
+      ++checked;
+      if (w != g && wrong++ == 0) first_wrong = std::string(w) + " written as " + std::string(g);
+    }
+  INFO(first_wrong);
+  CHECK(checked > 600000);
+  CHECK(wrong == 0);
 }
