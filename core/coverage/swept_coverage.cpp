@@ -82,14 +82,42 @@ class CoverTree {
 // rectangles active in it (started below, not yet ended), kept in x0 order
 // by insertion so that a band is one linear merge. A lawnmower has two or
 // three rectangles active per band, so this is far cheaper than building
-// the segment tree. A point is covered twice when a later-starting interval
-// begins before the furthest end seen so far, so both lengths come from the
-// same pass.
+// the segment tree.
 // By start, then x0: each band's newcomers arrive already in x0 order.
 void sort_by_start(std::vector<Rect>& rects) {
   std::sort(rects.begin(), rects.end(),
             [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
 }
+
+// The lengths of one band covered at least once and at least twice, from
+// its rectangles' x intervals fed in x0 order (equal x0 in any order).
+// A point is covered twice when a later-starting interval begins before
+// the furthest end seen so far, so both lengths come from the same pass.
+struct BandLengths {
+  double end1 = -1e300, run1_start = 0.0, len1 = 0.0;  // the union, merged in x0 order
+  double end2 = -1e300, run2_start = 0.0, len2 = 0.0;  // the twice-covered part, the same way
+  void add(double s, double e) {
+    const double te = std::min(e, end1);  // covered by this one and an earlier one
+    if (te > s) {
+      if (s > end2) {
+        if (end2 > run2_start) len2 += end2 - run2_start;
+        run2_start = s, end2 = te;
+      } else if (te > end2) {
+        end2 = te;
+      }
+    }
+    if (s > end1) {
+      if (end1 > run1_start) len1 += end1 - run1_start;
+      run1_start = s, end1 = e;
+    } else if (e > end1) {
+      end1 = e;
+    }
+  }
+  void finish() {
+    if (end1 > run1_start) len1 += end1 - run1_start;
+    if (end2 > run2_start) len2 += end2 - run2_start;
+  }
+};
 
 // `rects` sorted by sort_by_start, `ys` their distinct edges in order.
 std::pair<double, double> banded_areas(const std::vector<Rect>& rects, const double* ys, std::size_t m) {
@@ -118,30 +146,52 @@ std::pair<double, double> banded_areas(const std::vector<Rect>& rects, const dou
     }
     std::swap(active, staged);
     n_active = merged;
-    double end1 = -1e300, run1_start = 0.0, len1 = 0.0;  // the union, merged in x0 order
-    double end2 = -1e300, run2_start = 0.0, len2 = 0.0;  // the twice-covered part, the same way
-    for (std::size_t k = 0; k < n_active; ++k) {
-      const double s = active[k]->x0, e = active[k]->x1;
-      const double te = std::min(e, end1);  // covered by this one and an earlier one
-      if (te > s) {
-        if (s > end2) {
-          if (end2 > run2_start) len2 += end2 - run2_start;
-          run2_start = s, end2 = te;
-        } else if (te > end2) {
-          end2 = te;
-        }
-      }
-      if (s > end1) {
-        if (end1 > run1_start) len1 += end1 - run1_start;
-        run1_start = s, end1 = e;
-      } else if (e > end1) {
-        end1 = e;
-      }
-    }
-    if (end1 > run1_start) len1 += end1 - run1_start;
-    if (end2 > run2_start) len2 += end2 - run2_start;
-    once += len1 * (hi - lo);
-    twice += len2 * (hi - lo);
+    BandLengths band;
+    for (std::size_t k = 0; k < n_active; ++k) band.add(active[k]->x0, active[k]->x1);
+    band.finish();
+    once += band.len1 * (hi - lo);
+    twice += band.len2 * (hi - lo);
+  }
+  return {once, twice};
+}
+
+// Few distinct edges (a creeping line's tall tracks and short steps have
+// four): bands are few, so each band simply scans every rectangle in x0
+// order, and the x0 order is often the path's own (a creeping line advances
+// along x). No sort by start, no sorted edge lists: the edges are collected
+// as distinct values. The same BandLengths in the same order as
+// banded_areas, so the same sums to the bit.
+constexpr std::size_t kFewEdges = 16;
+
+// The distinct edges in order (their count), or 0 when there are more than
+// kFewEdges.
+std::size_t few_edges(const std::vector<Rect>& rects, double (&ys)[kFewEdges]) {
+  std::size_t m = 0;
+  auto note = [&](double y) {
+    for (std::size_t i = 0; i < m; ++i)
+      if (ys[i] == y) return true;
+    if (m == kFewEdges || std::isnan(y)) return false;
+    ys[m++] = y;
+    return true;
+  };
+  for (const Rect& r : rects)
+    if (!note(r.y0) || !note(r.y1)) return 0;
+  std::sort(ys, ys + m);
+  return m;
+}
+
+std::pair<double, double> few_band_areas(std::vector<Rect>& rects, const double* ys, std::size_t m) {
+  const auto by_x0 = [](const Rect& a, const Rect& b) { return a.x0 < b.x0; };
+  if (!std::is_sorted(rects.begin(), rects.end(), by_x0)) std::sort(rects.begin(), rects.end(), by_x0);
+  double once = 0.0, twice = 0.0;
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const double lo = ys[j], hi = ys[j + 1];
+    BandLengths band;
+    for (const Rect& r : rects)
+      if (r.y0 <= lo && r.y1 > lo) band.add(r.x0, r.x1);  // spans the band (every edge is a band edge)
+    band.finish();
+    once += band.len1 * (hi - lo);
+    twice += band.len2 * (hi - lo);
   }
   return {once, twice};
 }
@@ -150,6 +200,8 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
   if (rects.empty()) return {0.0, 0.0};
   const std::size_t n = rects.size();
   if (n <= kBandedMax) {
+    double few[kFewEdges];
+    if (const std::size_t m = few_edges(rects, few)) return m < 2 ? std::pair{0.0, 0.0} : few_band_areas(rects, few, m);
     // Sorted by start, the starts are the lower edges in order: only the
     // upper ones need sorting, then the two lists merge (half the sorting).
     sort_by_start(rects);

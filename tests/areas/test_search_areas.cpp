@@ -252,6 +252,24 @@ TEST_CASE("coverage figures: the rectangle fast paths agree with the general int
       CHECK(a.coverage_ratio > 0.0);
     }
   }
+  // Few distinct heights (tracks at three levels, visited in random x
+  // order, like a creeping line's tall tracks and short steps): the few-band
+  // pass, over rectangles not in x0 order.
+  for (int n : {3, 10, 40, 90}) {
+    Waypoints w{{rng.below(21) * 10.0, 20, 5}};
+    for (int k = 0; k < n; ++k) {
+      Vec3 p = w.back();
+      if (rng.below(2) == 0) p.x = rng.below(21) * 10.0;
+      else p.y = 20.0 + 40.0 * static_cast<double>(rng.below(3));
+      w.push_back(p);
+    }
+    for (double sw : {10.0, 15.0, 44.0}) {
+      INFO(n << " legs at three heights, sweep " << sw);
+      const CoverageFigures a = coverage_figures(rect, w, sw), b = coverage_figures(poly, w, sw);
+      CHECK(a.covered_area_m2 == Approx(b.covered_area_m2).epsilon(1e-9));
+      CHECK(a.overlap_ratio == Approx(b.overlap_ratio).epsilon(1e-9).margin(1e-12));
+    }
+  }
 }
 
 TEST_CASE("the Fields2Cover field loads with its geodesic area", "[areas][gis]") {
