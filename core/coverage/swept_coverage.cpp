@@ -84,9 +84,11 @@ class CoverTree {
 // three rectangles active per band, so this is far cheaper than building
 // the segment tree.
 // By start, then x0: each band's newcomers arrive already in x0 order.
+// A parallel line's rectangles come in that order already (it climbs track
+// by track): checked first, which costs one pass.
 void sort_by_start(std::vector<Rect>& rects) {
-  std::sort(rects.begin(), rects.end(),
-            [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); });
+  const auto by_start = [](const Rect& a, const Rect& b) { return a.y0 < b.y0 || (a.y0 == b.y0 && a.x0 < b.x0); };
+  if (!std::is_sorted(rects.begin(), rects.end(), by_start)) std::sort(rects.begin(), rects.end(), by_start);
 }
 
 // The lengths of one band covered at least once and at least twice, from
@@ -207,7 +209,7 @@ std::pair<double, double> union_and_overlap_area(std::vector<Rect>& rects) {
     sort_by_start(rects);
     double lower[kBandedMax], upper[kBandedMax], ys[2 * kBandedMax];
     for (std::size_t i = 0; i < n; ++i) lower[i] = rects[i].y0, upper[i] = rects[i].y1;
-    std::sort(upper, upper + n);
+    if (!std::is_sorted(upper, upper + n)) std::sort(upper, upper + n);
     const std::size_t m = static_cast<std::size_t>(std::unique(ys, std::merge(lower, lower + n, upper, upper + n, ys)) - ys);
     if (m < 2) return {0.0, 0.0};
     return banded_areas(rects, ys, m);
