@@ -3,6 +3,7 @@
 #   cmake --install build --prefix P   installs
 #     P/bin/sarbench                          the CLI (RUNPATH $ORIGIN/../lib)
 #     P/lib/libsarbench_core.so*              the core library (planners, patterns, worlds, registries)
+#     P/lib/libsarbench_reach_backend.so      its FCL and OMPL code, loaded on first use
 #     P/include/sarbench/core/...             its public headers (#include "core/planners/planner.hpp")
 #     P/lib/cmake/sarbench/                   find_package(sarbench CONFIG) -> sarbench::core
 #     P/share/sarbench/scenarios/             shipped scenarios, schema.json and any data beside them
@@ -17,6 +18,8 @@ install(TARGETS sarbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sarbench_gis sarbench_gis_export LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sarbench_core EXPORT sarbenchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# FCL and OMPL, loaded by libsarbench_core.so from beside itself on first use.
+install(TARGETS sarbench_reach_backend LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every core header: none of them includes FCL, OMPL or Boost (a test
 # checks the installed tree), so a plugin needs only sarbench::core.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sarbench/core

@@ -34,6 +34,10 @@ add_library(sarbench_experiments STATIC
 sarbench_expose_headers(sarbench_experiments experiments)
 target_link_libraries(sarbench_experiments PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
                                                   Threads::Threads ${CMAKE_DL_LIBS})
+# Reach trials load the FCL/OMPL module on first use: build it beside core.
+if(COMMAND sarbench_needs_reach_backend)
+  sarbench_needs_reach_backend(sarbench_experiments)
+endif()
 # GDAL/OGR reads GIS files (areas, no-fly zones) in a module of its own,
 # opened on the first file read (areas/vector_file.cpp): GDAL's hundred
 # libraries are not loaded by runs that read none, nor by worker processes.

@@ -102,6 +102,10 @@ add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
 include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)
 
+# FCL and OMPL load only in processes that plan reach trials.
+add_test(NAME cli_lazy_reach_backend
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lazy_reach_backend.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+
 # Idempotent reruns: --resume on a complete run and merge --force exit 0.
 add_test(NAME cli_rerun
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rerun.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)

@@ -12,4 +12,7 @@ add_executable(sarbench_reach_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_planner_limits.cpp
 )
 target_link_libraries(sarbench_reach_tests PRIVATE sarbench_core Catch2::Catch2WithMain Threads::Threads)
+if(COMMAND sarbench_needs_reach_backend)
+  sarbench_needs_reach_backend(sarbench_reach_tests)
+endif()
 catch_discover_tests(sarbench_reach_tests)

@@ -1,0 +1,184 @@
+// The FCL side of CollisionChecker (core/world/collision_checker.hpp), in
+// libsarbench_reach_backend.so: one broadphase manager over the obstacles
+// and reused query objects.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cone.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "core/backend/module_parts.hpp"
+
+namespace sarbench::backend {
+
+namespace {
+
+// Radius of the probe used for clearance queries; FCL has no point or
+// segment shape, so a vanishing sphere/capsule stands in and its radius is
+// added back to the distance.
+constexpr double kProbeRadius = 1e-6;
+
+// FCL primitives are centred on their local origin; ground-based solids are
+// lifted by half their height.
+std::unique_ptr<fcl::CollisionObjectd> make_fcl_object(const Obstacle& o) {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  switch (o.kind) {
+    case ObstacleKind::cylinder:
+      geometry = std::make_shared<fcl::Cylinderd>(o.radius, o.height);
+      tf.translation() = fcl::Vector3d(o.position.x, o.position.y, o.position.z + 0.5 * o.height);
+      break;
+    case ObstacleKind::cone:
+      // FCL's cone has its base at local z = -h/2 and its apex at +h/2.
+      geometry = std::make_shared<fcl::Coned>(o.radius, o.height);
+      tf.translation() = fcl::Vector3d(o.position.x, o.position.y, o.position.z + 0.5 * o.height);
+      break;
+    case ObstacleKind::sphere:
+      geometry = std::make_shared<fcl::Sphered>(o.radius);
+      tf.translation() = fcl::Vector3d(o.position.x, o.position.y, o.position.z);
+      break;
+    case ObstacleKind::box: {
+      geometry = std::make_shared<fcl::Boxd>(o.size.x, o.size.y, o.size.z);
+      const double yaw = o.yaw_deg * std::numbers::pi / 180.0;
+      tf.linear() = fcl::AngleAxisd(yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
+      tf.translation() = fcl::Vector3d(o.position.x, o.position.y, o.position.z);
+      break;
+    }
+  }
+  auto object = std::make_unique<fcl::CollisionObjectd>(geometry, tf);
+  object->computeAABB();
+  return object;
+}
+
+struct CollideData {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  bool hit = false;
+};
+
+// Stops the broadphase traversal at the first contact: validity needs no more.
+bool first_contact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* raw) {
+  auto* data = static_cast<CollideData*>(raw);
+  if (data->hit) return true;
+  data->result.clear();
+  fcl::collide(a, b, data->request, data->result);
+  data->hit = data->result.isCollision();
+  return data->hit;
+}
+
+fcl::Vector3d to_fcl(Vec3 v) { return {v.x, v.y, v.z}; }
+
+struct FclWorld {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+
+  // Reused query objects; their geometry is resized in place.
+  fcl::Capsuled* capsule = nullptr;
+  std::unique_ptr<fcl::CollisionObjectd> sphere_query;
+  std::unique_ptr<fcl::CollisionObjectd> capsule_query;
+  fcl::Capsuled* probe_capsule = nullptr;
+  std::unique_ptr<fcl::CollisionObjectd> probe_sphere_query;
+  std::unique_ptr<fcl::CollisionObjectd> probe_capsule_query;
+
+  bool collides(fcl::CollisionObjectd& query) {
+    if (obstacles.empty()) return false;
+    CollideData data;
+    manager.collide(&query, &data, first_contact);
+    return data.hit;
+  }
+
+  double distance(fcl::CollisionObjectd& query) {
+    if (obstacles.empty()) return std::numeric_limits<double>::infinity();
+    fcl::DefaultDistanceData<double> data;
+    // FCL's own GJK: libccd's distance for capsules against cylinders and
+    // cones is off by millimetres, the built-in solver by ~1e-6 m.
+    data.request.gjk_solver_type = fcl::GST_INDEP;
+    manager.distance(&query, &data, fcl::DefaultDistanceFunction<double>);
+    return data.result.min_distance;
+  }
+
+  static void place_point(fcl::CollisionObjectd& query, Vec3 p) {
+    query.setTransform(fcl::Transform3d(Eigen::Translation3d(to_fcl(p))));
+    query.computeAABB();  // the broadphase reads the cached world AABB
+  }
+
+  // FCL capsules lie along local z, centred on the origin.
+  static void place_segment(fcl::CollisionObjectd& query, fcl::Capsuled& shape, Vec3 a, Vec3 b) {
+    const Vec3 d = b - a;
+    const double length = norm(d);
+    shape.lz = length;
+    shape.computeLocalAABB();
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.linear() = Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), to_fcl(d)).toRotationMatrix();
+    tf.translation() = to_fcl(a + 0.5 * d);
+    query.setTransform(tf);
+    query.computeAABB();
+  }
+};
+
+}  // namespace
+
+void* make_fcl_world(const WorldSpec& world, double uav_radius) {
+  auto w = std::make_unique<FclWorld>();
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (const Obstacle& o : world.obstacles) {
+    w->obstacles.push_back(make_fcl_object(o));
+    raw.push_back(w->obstacles.back().get());
+  }
+  if (!raw.empty()) {
+    w->manager.registerObjects(raw);
+    w->manager.setup();
+  }
+  // A zero UAV radius still needs a proper shape for FCL: use the probe size.
+  const double r = std::max(uav_radius, kProbeRadius);
+  w->sphere_query = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(r));
+  auto capsule = std::make_shared<fcl::Capsuled>(r, 1.0);
+  w->capsule = capsule.get();
+  w->capsule_query = std::make_unique<fcl::CollisionObjectd>(capsule);
+  w->probe_sphere_query = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(kProbeRadius));
+  auto probe = std::make_shared<fcl::Capsuled>(kProbeRadius, 1.0);
+  w->probe_capsule = probe.get();
+  w->probe_capsule_query = std::make_unique<fcl::CollisionObjectd>(probe);
+  return w.release();
+}
+
+void free_fcl_world(void* world) { delete static_cast<FclWorld*>(world); }
+
+bool sphere_free(void* world, Vec3 p) {
+  FclWorld& w = *static_cast<FclWorld*>(world);
+  FclWorld::place_point(*w.sphere_query, p);
+  return !w.collides(*w.sphere_query);
+}
+
+bool capsule_free(void* world, Vec3 a, Vec3 b) {
+  FclWorld& w = *static_cast<FclWorld*>(world);
+  FclWorld::place_segment(*w.capsule_query, *w.capsule, a, b);
+  return !w.collides(*w.capsule_query);
+}
+
+double point_clearance(void* world, Vec3 p) {
+  FclWorld& w = *static_cast<FclWorld*>(world);
+  FclWorld::place_point(*w.probe_sphere_query, p);
+  const double d = w.distance(*w.probe_sphere_query);
+  return d <= 0.0 ? 0.0 : d + kProbeRadius;
+}
+
+double segment_clearance(void* world, Vec3 a, Vec3 b) {
+  FclWorld& w = *static_cast<FclWorld*>(world);
+  FclWorld::place_segment(*w.probe_capsule_query, *w.probe_capsule, a, b);
+  const double d = w.distance(*w.probe_capsule_query);
+  return d <= 0.0 ? 0.0 : d + kProbeRadius;
+}
+
+}  // namespace sarbench::backend
