@@ -25,7 +25,7 @@ for d in libompl16 libfcl0.7 libstdc++6 libc6; do
 done
 grep -q "sarbench" <<<"$depends" && fail "Depends names sarbench itself"
 contents="$(dpkg-deb -c "$deb")"
-for f in usr/bin/sarbench usr/lib/libsarbench_core.so.0.1 usr/share/man/man1/sarbench.1 \
+for f in usr/bin/sarbench usr/lib/libsarbench_core.so.0.1 usr/lib/libsarbench_reach_backend.so usr/share/man/man1/sarbench.1 \
          usr/share/sarbench/scenarios/thesis_rrt.json usr/lib/cmake/sarbench/sarbenchConfig.cmake; do
   grep -q " \./$f\( \|$\)" <<<"$contents" || fail "no $f in the package"
 done
@@ -42,5 +42,9 @@ mkdir "$tmp/empty" && cd "$tmp/empty"
 rows=$(($(wc -l <results/thesis_coverage/results.csv) - 1))
 [ "$rows" -ge 4 ] || fail "thesis_coverage: $rows rows"
 "$S" report results/thesis_coverage | grep parallel_line >/dev/null || fail "report"
+# Reach trials load FCL and OMPL from beside the packaged core library.
+"$S" run "$root/usr/share/sarbench/scenarios/thesis_rrt.json" --seeds 1 --quiet >/dev/null || fail "thesis_rrt"
+rows=$(($(wc -l <results/thesis_rrt/results.csv) - 1))
+[ "$rows" -ge 8 ] || fail "thesis_rrt: $rows rows"
 "$S" planners | grep '^ompl_rrt: ' >/dev/null || fail "planners"
 echo "-- ok: $rows rows from the unpacked package"

@@ -22,7 +22,7 @@ P="$tmp/prefix"
 step "install into $P"
 cmake --install "$build" --prefix "$P" >/dev/null
 S="$P/bin/sarbench"
-for f in bin/sarbench lib/libsarbench_core.so include/sarbench/core/plugin/plugin.hpp \
+for f in bin/sarbench lib/libsarbench_core.so lib/libsarbench_reach_backend.so include/sarbench/core/plugin/plugin.hpp \
          include/sarbench/core/plugin/version.hpp include/sarbench/core/planners/planner.hpp \
          lib/cmake/sarbench/sarbenchConfig.cmake lib/cmake/sarbench/sarbenchConfigVersion.cmake \
          lib/cmake/sarbench/sarbenchTargets.cmake share/sarbench/scenarios/schema.json \
