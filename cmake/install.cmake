@@ -18,7 +18,7 @@ install(TARGETS sarbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS sarbench_gis sarbench_gis_export LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS sarbench_core EXPORT sarbenchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# FCL and OMPL, loaded by libsarbench_core.so from beside itself on first use.
+# FCL and OMPL, opened by libsarbench_core.so on first use (core/backend/).
 install(TARGETS sarbench_reach_backend LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # Every core header: none of them includes FCL, OMPL or Boost (a test
 # checks the installed tree), so a plugin needs only sarbench::core.

@@ -1,14 +1,17 @@
 # The core library: geometry, regions, coverage patterns, kinematics, metrics,
 # and (from reach.cmake) 3D worlds, collision checking and planners.
 # No file I/O, no CLI; the only global state is the registries, which
-# plugins append to.
+# plugins append to, and the optional modules opened on first use
+# (backend/: GDAL's readers and writers, the FCL/OMPL reach backend).
 find_package(Boost REQUIRED)  # Boost.Geometry (header-only) for exact coverage
 
 # SHARED: the executable and every plugin (a MODULE linked to
 # sarbench::core) must see one instance of the registries, so core is one
-# libsarbench_core.so that both load. FCL, OMPL and Boost stay PRIVATE to it.
+# libsarbench_core.so that both load. Boost stays PRIVATE to it; FCL and
+# OMPL are in its module libsarbench_reach_backend.so (reach.cmake).
 add_library(sarbench_core SHARED
   plugin/plugin.cpp
+  backend/optional_module.cpp
   params/param_info.cpp
   region/region.cpp
   region/search_area.cpp
@@ -74,6 +77,8 @@ target_link_libraries(sarbench_core PRIVATE ${GEOGRAPHICLIB_LIBRARY})
 # nlohmann-json (header-only) parses and writes QGroundControl .plan text
 # (mission/mission_files.cpp).
 target_link_libraries(sarbench_core PRIVATE nlohmann_json::nlohmann_json)
+# dlopen: the optional modules (GIS, FCL/OMPL) open on first use.
+target_link_libraries(sarbench_core PRIVATE ${CMAKE_DL_LIBS})
 
 # Reach planning (worlds, FCL, planners, OMPL adapters) lives in its own
 # file so that the coverage part builds without the heavy dependencies.

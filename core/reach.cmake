@@ -19,7 +19,6 @@ target_sources(sarbench_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planners/planner_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backend/reach_backend.cpp
 )
-target_link_libraries(sarbench_core PRIVATE ${CMAKE_DL_LIBS})
 
 # FCL and OMPL themselves are in a module beside libsarbench_core.so,
 # loaded by reach_backend() on the first collision checker or OMPL solve:

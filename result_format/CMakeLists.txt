@@ -1,7 +1,6 @@
 # The results format: the column table, result rows, CSV text and tables,
 # artifact files, the results-directory layout and atomic writes. Below
-# both experiments/ (which writes results) and analysis/ (which reads them);
-# also the loader of the optional GIS modules both of them open.
+# both experiments/ (which writes results) and analysis/ (which reads them).
 add_library(sarbench_result_format STATIC
   columns.cpp
   result_row.cpp
@@ -10,9 +9,8 @@ add_library(sarbench_result_format STATIC
   results_table.cpp
   artifact_csv.cpp
   results_layout.cpp
-  optional_module.cpp
 )
 sarbench_expose_headers(sarbench_result_format result_format)
 # Dragonbox's shortest digits for the CSV reals (Debian's libfmt-dev).
 find_package(fmt REQUIRED)
-target_link_libraries(sarbench_result_format PUBLIC sarbench_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
+target_link_libraries(sarbench_result_format PUBLIC sarbench_core PRIVATE fmt::fmt)

@@ -6,7 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "result_format/optional_module.hpp"
+#include "core/backend/optional_module.hpp"
 #include "result_format/output_error.hpp"
 
 namespace sarbench {
@@ -15,7 +15,7 @@ namespace {
 
 using WriteFn = int (*)(const MissionGis*, const char* driver, const char* path, std::string* error);
 
-// libsarbench_gis_export.so (result_format/optional_module.hpp);
+// libsarbench_gis_export.so (core/backend/optional_module.hpp);
 // SARBENCH_GIS_EXPORT_MODULE overrides.
 WriteFn gis_writer() {
   static std::once_flag once;

@@ -33,13 +33,12 @@ struct ReachBackend {
                            CollisionChecker& checker);
 };
 
-// The module's table, loaded once (thread-safe) from beside
-// libsarbench_core.so. Throws std::runtime_error naming the file when it
-// cannot be loaded or was built as another version.
+// The module's table, loaded once (thread-safe) where the optional modules
+// are looked for (core/backend/optional_module.hpp: beside the executable,
+// in ../lib, beside libsarbench_core.so; SARBENCH_REACH_BACKEND overrides).
+// Throws std::runtime_error saying why when it cannot be loaded or was
+// built as another version.
 const ReachBackend& reach_backend();
-
-// Whether it has been loaded in this process (for tests and diagnostics).
-bool reach_backend_loaded();
 
 }  // namespace sarbench
 

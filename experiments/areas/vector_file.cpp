@@ -6,7 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "result_format/optional_module.hpp"
+#include "core/backend/optional_module.hpp"
 
 namespace sarbench {
 
@@ -16,7 +16,7 @@ using ReadFn = int (*)(const char*, std::vector<VectorFeature>*, std::string*);
 
 }  // namespace
 
-// libsarbench_gis.so (result_format/optional_module.hpp); SARBENCH_GIS_MODULE overrides.
+// libsarbench_gis.so (core/backend/optional_module.hpp); SARBENCH_GIS_MODULE overrides.
 void* gis_module_symbol(const char* name) {
   static std::once_flag once;
   static void* handle = nullptr;

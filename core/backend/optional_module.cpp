@@ -1,4 +1,4 @@
-#include "result_format/optional_module.hpp"
+#include "core/backend/optional_module.hpp"
 
 #include <dlfcn.h>
 
@@ -19,6 +19,9 @@ void* open_optional_module(const std::string& file, const char* override_env, co
     candidates.push_back((exe.parent_path() / file).string());
     candidates.push_back((exe.parent_path().parent_path() / "lib" / file).string());
   }
+  Dl_info self{};
+  if (::dladdr(reinterpret_cast<const void*>(&open_optional_module), &self) != 0 && self.dli_fname != nullptr)
+    candidates.push_back((std::filesystem::path(self.dli_fname).parent_path() / file).string());
   candidates.push_back(file);  // the loader's search path
   for (const std::string& c : candidates) {
     void* h = ::dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
