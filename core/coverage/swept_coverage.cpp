@@ -77,12 +77,6 @@ class CoverTree {
   std::vector<Node> node_;
 };
 
-// The same two areas for a few rectangles (a pattern over a rectangle has
-// tens): bands between consecutive distinct y edges, each crossed by the
-// rectangles active in it (started below, not yet ended), kept in x0 order
-// by insertion so that a band is one linear merge. A lawnmower has two or
-// three rectangles active per band, so this is far cheaper than building
-// the segment tree.
 // By start, then x0: each band's newcomers arrive already in x0 order.
 // A parallel line's rectangles come in that order already (it climbs track
 // by track): checked first, which costs one pass.
@@ -121,6 +115,12 @@ struct BandLengths {
   }
 };
 
+// The same two areas for a few rectangles (a pattern over a rectangle has
+// tens): bands between consecutive distinct y edges, each crossed by the
+// rectangles active in it (started below, not yet ended), kept in x0 order
+// by insertion so that a band is one linear merge. A lawnmower has two or
+// three rectangles active per band, so this is far cheaper than building
+// the segment tree.
 // `rects` sorted by sort_by_start, `ys` their distinct edges in order.
 std::pair<double, double> banded_areas(const std::vector<Rect>& rects, const double* ys, std::size_t m) {
   const std::size_t n = rects.size();

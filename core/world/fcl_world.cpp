@@ -1,6 +1,7 @@
 // The FCL side of CollisionChecker (core/world/collision_checker.hpp), in
 // libsarbench_reach_backend.so: one broadphase manager over the obstacles
 // and reused query objects.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
