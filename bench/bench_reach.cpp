@@ -100,7 +100,7 @@ void BM_NearestNeighbor(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(index.nearest(queries[i++ & 4095]));
   state.SetLabel(state.range(1) == 0 ? "uniform" : "random walk");
 }
-BENCHMARK(BM_NearestNeighbor)->Args({1000, 0})->Args({1024, 0})->Args({100000, 0})->Args({131072, 0})->Args({100000, 1});
+BENCHMARK(BM_NearestNeighbor)->Args({1000, 0})->Args({1024, 0})->Args({16384, 0})->Args({100000, 0})->Args({131072, 0})->Args({100000, 1});
 
 void BM_NearestNeighborInsert(benchmark::State& state) {
   Rng rng(4);

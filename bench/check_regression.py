@@ -33,14 +33,17 @@ DEFAULT_THRESHOLD = 0.30
 
 # The CI selection: short, CPU-bound benchmarks of our own code (no OMPL
 # internals, nothing whose working set exceeds the caches a neighbouring
-# process shares), one per concern, single-threaded but for the runner's:
+# process shares: with more runnable processes than cores, the 10^5-point
+# nearest-neighbour index, 3.2 MB, is refetched after every time slice and
+# read +50-58 % while the 16384-point one moved +4-7 %), one per concern,
+# single-threaded but for the runner's:
 # a whole sweep of distinct configurations run into a temporary directory
 # at --jobs 1 and 2, measured in process CPU time (every thread's), which
 # does not depend on how many cores are free. Each program also runs
 # BM_Calibration. Program -> filter regex.
 SELECTION = {
     "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_ThesisRegionEnergy/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k|BM_BalancedPartition/8)$",
-    "bench_reach": r"^(BM_Calibration|BM_MotionValid/0|BM_NearestNeighbor/100000/0|BM_TreeIterations/0/0|BM_Solve/0/3)$",
+    "bench_reach": r"^(BM_Calibration|BM_MotionValid/0|BM_NearestNeighbor/16384/0|BM_TreeIterations/0/0|BM_Solve/0/3)$",
     "bench_runner": r"^(BM_Calibration|BM_RunnerDistinctCpu/[12]/process_time)$",
 }
 REPETITIONS = 9

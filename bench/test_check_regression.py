@@ -103,5 +103,28 @@ class CompareTest(unittest.TestCase):
         self.assertAlmostEqual(cr.normalise(doc, "x")["BM_X"], 0.5)
 
 
+class CommittedBaselineTest(unittest.TestCase):
+    """The committed baseline and the selection `run` measures agree, so that
+    a benchmark swapped in the selection cannot fail CI as MISSING or go
+    unchecked."""
+
+    def test_baseline_covers_exactly_the_selection(self):
+        import re
+        with open(os.path.join(HERE, "baseline.json"), encoding="utf-8") as f:
+            doc = json.load(f)
+        self.assertEqual(doc["selection"], cr.SELECTION)
+        patterns = [re.compile(r) for r in cr.SELECTION.values()]
+        for name in doc["benchmarks"]:
+            self.assertTrue(any(p.match(name) for p in patterns), f"{name} is in no selection filter")
+        # Every alternative of every filter (but the calibration) has a figure.
+        for regex in cr.SELECTION.values():
+            for alternative in regex[2:-2].split("|"):
+                if alternative == cr.CALIBRATION:
+                    continue
+                alt = re.compile(alternative + "$")
+                self.assertTrue(any(alt.match(n) for n in doc["benchmarks"]),
+                                f"selection entry {alternative} has no baseline figure")
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
