@@ -10,6 +10,9 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #pragma GCC diagnostic pop
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sarbench {
@@ -44,7 +47,7 @@ BgPolygon to_bg(const Ring& outer, const std::vector<Ring>& holes) {
 // buffer intersects the offset lines of consecutive edges and asserts they
 // cross; with parallel neighbours (a vertex on a straight edge) it computes
 // garbage in a release build, which drops parts of the result.
-BgPolygon clean_polygon(const Ring& ring) {
+Ring cleaned_ring(const Ring& ring) {
   Ring r;
   for (const Vec2& p : ring)
     if (r.empty() || norm(p - r.back()) > 1e-9) r.push_back(p);
@@ -65,10 +68,42 @@ BgPolygon clean_polygon(const Ring& ring) {
     }
     r = std::move(kept);
   }
+  return r;
+}
+
+BgPolygon clean_polygon(const Ring& ring) {
   BgPolygon poly;
-  for (const Vec2& p : r) poly.outer().emplace_back(p.x, p.y);
+  for (const Vec2& p : cleaned_ring(ring)) poly.outer().emplace_back(p.x, p.y);
   bg::correct(poly);
   return poly;
+}
+
+// The ring with every edge moved outward (distance > 0) or inward, each
+// vertex where its two edges' moved lines meet: the exact mitred offset
+// while the distance stays far below the shortest edge.
+Ring offset_edges(const Ring& r, double distance) {
+  const std::size_t n = r.size();
+  const double side = signed_area(r) > 0.0 ? 1.0 : -1.0;  // outward: right of a counter-clockwise edge
+  auto normal = [&](std::size_t i) {
+    const Vec2 e = r[(i + 1) % n] - r[i];
+    const double len = norm(e);
+    return Vec2{side * e.y / len, -side * e.x / len};
+  };
+  Ring out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 n1 = normal((i + n - 1) % n), n2 = normal(i);
+    // At `distance` from both moved lines: v + distance (n1 + n2) / (1 + n1.n2).
+    const double c = 1.0 + dot(n1, n2);
+    out.push_back(c < 1e-6 ? r[i] + distance * n2 : r[i] + (distance / c) * (n1 + n2));
+  }
+  return out;
+}
+
+double shortest_edge(const Ring& r) {
+  double s = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < r.size(); ++i) s = std::min(s, norm(r[(i + 1) % r.size()] - r[i]));
+  return s;
 }
 
 Ring from_bg(const BgRing& r) {
@@ -89,6 +124,13 @@ SearchArea SearchArea::plain(Region region) {
 
 Ring inflate_ring(const Ring& ring, double distance) {
   if (distance == 0.0) return ring;
+  // Boost.Geometry's buffer (Debian 12's 1.74) returns nothing for some
+  // offsets near 1e-7 of the ring's size (a 24 x 1588 m corridor shrunk by
+  // 7.9e-5 m), which left the ring as it was: the transit router's "a hair
+  // smaller" zones were not, and legs ending on a zone's edge found no way
+  // round it. So small offsets are computed edge by edge.
+  const Ring clean = cleaned_ring(ring);
+  if (clean.size() >= 3 && std::abs(distance) <= 1e-3 * shortest_edge(clean)) return offset_edges(clean, distance);
   const BgPolygon poly = clean_polygon(ring);
   BgMulti grown;
   bg::buffer(poly, grown, bg::strategy::buffer::distance_symmetric<double>(distance),

@@ -192,6 +192,38 @@ TEST_CASE("every pattern on random polygons with holes and no-fly zones", "[area
   WARN("lowest coverage ratio " << worst);
 }
 
+TEST_CASE("legs that end on a long corridor's edge get their transits", "[areas]") {
+  // A 20 x 1584 m corridor (margin 2 m) splits the area. The legs end on
+  // its inflated edge; the router treats that edge as outside by shrinking
+  // the zone a hair (7.9e-5 m here), which Boost's buffer returned nothing
+  // for, so the zone stayed whole and "no transit" was thrown.
+  const Ring outer = {{395.41866303108867, 21.225208103290193},  {357.69977416659015, 169.8743656161578},
+                      {-385.9641738192891, 88.532960304709363},  {-189.57455941109816, -347.66063187598576},
+                      {369.87394711295877, -141.42026650873561}, {395.33790747402975, -22.679670332197091}};
+  const double h = 39.59879146291231;
+  const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
+  const std::vector<Ring> zones = {
+      {{106.91673694986322, -31.679033170329845}, {170.27480329052293, -31.679033170329845},
+       {170.27480329052293, 31.679033170329845}, {106.91673694986322, 31.679033170329845}},
+      {{217.7933530460177, -791.97582925824611}, {237.59274877747382, -791.97582925824611},
+       {237.59274877747382, 791.97582925824611}, {217.7933530460177, 791.97582925824611}}};
+  // The offset itself: a 24 x 1588 m rectangle moved by +-7.9e-5 m and
+  // +-1e-4 m has the offset rectangle's area (Boost returned nothing).
+  const Ring thin = {{0, 0}, {24, 0}, {24, 1588}, {0, 1588}};
+  for (double d : {-7.9e-5, -1e-4, 7.9e-5, 1e-4}) {
+    INFO("offset " << d);
+    CHECK(std::abs(signed_area(inflate_ring(thin, d))) == Approx((24 + 2 * d) * (1588 + 2 * d)).epsilon(1e-12));
+  }
+  const SearchArea area = make_search_area(Region(outer, {hole}), zones, 2.0);
+  REQUIRE(area.searchable.size() == 2);
+  Waypoints w;
+  REQUIRE_NOTHROW(w = generate_pattern("parallel_line", CoverageRequest{area, 29.965076279431329, 30, std::nullopt,
+                                                                         std::nullopt}));
+  for (std::size_t k = 1; k < w.size(); ++k)
+    for (const Ring& z : area.keep_out) CHECK_FALSE(segment_enters(inflate_ring(z, -1e-4), xy(w[k - 1]), xy(w[k])));
+  CHECK(coverage_figures(area, w, 29.965076279431329).coverage_ratio >= 0.995);
+}
+
 TEST_CASE("the legs home fly round a no-fly zone between home and the pattern", "[areas]") {
   // A corridor zone between home (west) and a 200 x 200 m area (east).
   const SearchArea area = make_search_area(Region(Ring{{100, -100}, {300, -100}, {300, 100}, {100, 100}}),
