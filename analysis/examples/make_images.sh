@@ -1,7 +1,8 @@
 #!/bin/bash
 # Regenerates the README figures in this directory with the current build:
 # the four thesis coverage patterns, the sector search and one RRT tree in
-# the thesis world, a geographic area and a fleet of four vehicles.
+# the thesis world, a geographic area (parallel track and inward spiral)
+# and a fleet of four vehicles.
 # Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -41,6 +42,10 @@ echo "$here/coverage_sector_search.svg"
 "$sarbench" run "$root/scenarios/area_sweep.json" --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1
 "$sarbench" plot coverage "$tmp/area" --trial 48 --out "$here/coverage_zurich_best.svg"
 echo "$here/coverage_zurich_best.svg"
+# The inward spiral, long edge first, over the same area (sweep 20 m).
+trial=$(first_trial "$tmp/area/results.csv" region=zurich algorithm=spiral_long_edge_first sweep_width_m=20)
+"$sarbench" plot coverage "$tmp/area" --trial "$trial" --out "$here/coverage_zurich_spiral.svg"
+echo "$here/coverage_zurich_spiral.svg"
 # The first successful trial of our RRT (goal bias 0.05): a tree worth looking at.
 trial=$(first_trial "$tmp/rrt/results.csv" algorithm=rrt status=ok)
 "$sarbench" plot reach "$tmp/rrt" --trial "$trial" --out "$here/reach_rrt_tree.svg"

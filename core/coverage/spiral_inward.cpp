@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
@@ -72,6 +73,17 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   return out;
 }
 
+// The ground a square footprint of side sw sees flying from a to b: the
+// leg's rectangle, extended by half a sweep past either end.
+Ring swept_square(Vec2 a, Vec2 b, double sw) {
+  const double len = norm(b - a);
+  const Vec2 u = len > 0.0 ? (1.0 / len) * (b - a) : Vec2{1.0, 0.0};
+  const Vec2 n{-u.y, u.x};
+  const double h = sw / 2.0;
+  const Vec2 p = a - h * u, q = b + h * u;
+  return {p - h * n, q - h * n, q + h * n, p + h * n};
+}
+
 // Into a sharp corner: a ring's vertex where the region's interior angle is
 // under 90 degrees lies further from the corner (or from the previous
 // ring's vertex) than its legs' footprints reach. Flying out along the
@@ -113,63 +125,190 @@ void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, co
   }
 }
 
+// The ring without the vertices that lie within `tol` of the ring that is
+// left. Boost's offsets leave clusters of vertices millimetres apart where
+// a corner's mitre was cut, and jitter on nearly straight edges; a turn
+// measured across such an edge is noise (a 3 mm edge reads as a right
+// angle) and would send an excursion across the area. One pass: a vertex
+// is dropped when it and every vertex dropped since the last one kept lie
+// within `tol` of the chord from that vertex to the next, so no dropped
+// vertex ends farther than `tol` from the ring flown (repeated passes
+// would flatten a gentle curve by more). An offset ring lies half a sweep
+// or more inside the area, so moving it by `tol` (0.1 % of a sweep) keeps
+// it inside; the outermost ring's footprint then falls short of the
+// boundary by at most that (1 % of a sweep lost 0.09 % of the
+// Fields2Cover field's coverage, 0.1 % loses 0.003 %).
+Ring without_jitter(const Ring& r, double tol) {
+  if (r.size() <= 3) return r;
+  auto off_chord = [](Vec2 p, Vec2 a, Vec2 c) {
+    const Vec2 ac = c - a;
+    const double len2 = dot(ac, ac);
+    const double t = len2 > 0.0 ? std::clamp(dot(p - a, ac) / len2, 0.0, 1.0) : 0.0;
+    return norm(p - (a + t * ac));
+  };
+  Ring kept = {r.front()};
+  std::vector<Vec2> dropped;
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    const Vec2 b = r[i], c = r[(i + 1) % r.size()];
+    bool drop = off_chord(b, kept.back(), c) <= tol;
+    for (std::size_t j = 0; drop && j < dropped.size(); ++j) drop = off_chord(dropped[j], kept.back(), c) <= tol;
+    if (drop) {
+      dropped.push_back(b);
+    } else {
+      kept.push_back(b);
+      dropped.clear();
+    }
+  }
+  return kept.size() >= 3 ? kept : r;
+}
+
 // Any other area: successive inward offsets of the searchable area, half a
 // sweep width inside its boundary and then one sweep width apart, each ring
 // flown once round, with an excursion into every corner sharper than a
-// right angle, and a loop round every piece the rings' bands miss. The
-// first ring starts at its longest (or shortest) edge; every later one at
-// its vertex nearest to where the last one ended.
+// right angle, and a loop round every piece the rings' bands miss.
+//
+// The offsets form a tree: each connected piece of a level lies inside one
+// piece of the level above (a part split by a no-fly corridor, or a neck
+// closing, gives a piece several children). The tree is flown depth first,
+// nearest child first, so that each part is searched to its centre before
+// the next is begun instead of crossing between the parts at every level.
+// The first ring starts at its longest (or shortest) edge; every later loop
+// at its vertex nearest to where the last one ended.
+struct Loop {
+  Ring ring;
+  bool is_hole = false;
+  std::vector<std::vector<Vec2>> excursions;  // per vertex: out to the tip and back
+};
+struct OffsetPiece {
+  std::vector<Loop> loops;  // outer ring, then holes
+  Region region;
+  std::vector<std::size_t> children;
+};
+
 Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   const double sw = request.sweep_width;
-  Waypoints out;
-  bool first = true;
-  std::vector<std::vector<Vec2>> excursions;
-  auto fly_loops = [&](const std::vector<Region>& rings, double gap) {
-    std::vector<std::pair<Ring, bool>> loops;  // (ring, is a hole)
-    for (const Region& r : rings) {
-      loops.emplace_back(r.outer(), false);
-      for (const Ring& h : r.holes()) loops.emplace_back(h, true);
-    }
-    for (const auto& [loop, is_hole] : loops) {
-      std::size_t start = 0;
-      if (first) {
-        for (std::size_t i = 1; i < loop.size(); ++i) {
-          const double li = norm(loop[(i + 1) % loop.size()] - loop[i]);
-          const double ls = norm(loop[(start + 1) % loop.size()] - loop[start]);
-          if (long_edge_first ? li > ls : li < ls) start = i;
-        }
-        first = false;
-      } else {
-        const Vec2 here = xy(out.back());
-        for (std::size_t i = 1; i < loop.size(); ++i)
-          if (norm(loop[i] - here) < norm(loop[start] - here)) start = i;
-      }
-      corner_excursions(loop, is_hole, gap, sw, request.area.searchable, request.area.keep_out, excursions);
-      for (std::size_t i = 0; i <= loop.size(); ++i) {
-        const std::size_t at = (start + i) % loop.size();
-        const Vec2 p = loop[at];
-        append_waypoint(out, {p.x, p.y, request.altitude});
-        if (i < loop.size())
-          for (const Vec2& q : excursions[at]) append_waypoint(out, {q.x, q.y, request.altitude});
-      }
-    }
-  };
+  const double tol = 0.001 * sw;
   // Rings at sw/2 + k sw. What a ring's band misses where the offsets
   // change shape (a neck between a hole and the boundary closing, a part
   // narrower than a sweep, the last core) is the set of points of the
-  // previous level's interior beyond half a sweep of this level's area:
-  // pieces narrower than a sweep, each flown round its own boundary (the
-  // footprint then reaches across it).
+  // previous level's interior beyond half a sweep of this level's area
+  // and outside the excursions' footprints: pieces narrower than a sweep,
+  // each flown round its own boundary (the footprint then reaches across
+  // it, and the boundary passes through its corners, so it needs no
+  // excursion: one from a sliver's cusp would cross the area).
   const double sliver = 0.05 * sw * sw;  // smaller pieces are rounding, not area
+  std::vector<OffsetPiece> pieces(1);      // pieces[0]: the root, flown through its children
+  std::vector<std::size_t> level_above;   // the previous level's ring pieces
+  // The piece of the level above that holds p (the root at the top level).
+  auto parent_of = [&](Vec2 p) -> std::size_t {
+    std::size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t id : level_above) {
+      if (pieces[id].region.contains(p)) return id;
+      const double d = pieces[id].region.boundary_distance(p);
+      if (d < best_d) best_d = d, best = id;
+    }
+    return best;
+  };
+  auto add_piece = [&](OffsetPiece piece) {
+    const std::size_t parent = parent_of(piece.loops.front().ring.front());
+    pieces[parent].children.push_back(pieces.size());
+    pieces.push_back(std::move(piece));
+    return pieces.size() - 1;
+  };
   std::vector<Region> inside = request.area.searchable;  // the points deeper than k sw
   for (int k = 0; k < 100000; ++k) {
     const std::vector<Region> rings = offset_inward(request.area.searchable, sw / 2.0 + k * sw);
-    const std::vector<Region> missed = beyond_reach(inside, rings, sw / 2.0, sliver);
-    if (rings.empty() && missed.empty()) break;
-    if (!rings.empty()) fly_loops(rings, k == 0 ? sw / 2.0 : sw);
-    if (!missed.empty()) fly_loops(missed, sw / 2.0);
+    // Offset rings are flown without their jitter, with their excursions;
+    // what the excursions see is not missed.
+    const double gap = k == 0 ? sw / 2.0 : sw;
+    std::vector<Ring> excursions_seen;
+    std::vector<std::size_t> level;
+    for (const Region& r : rings) {
+      OffsetPiece piece{{}, r, {}};
+      piece.loops.push_back({without_jitter(r.outer(), tol), false, {}});
+      for (const Ring& h : r.holes()) piece.loops.push_back({without_jitter(h, tol), true, {}});
+      for (Loop& loop : piece.loops) {
+        corner_excursions(loop.ring, loop.is_hole, gap, sw, request.area.searchable, request.area.keep_out,
+                          loop.excursions);
+        for (std::size_t i = 0; i < loop.ring.size(); ++i)
+          if (!loop.excursions[i].empty())
+            excursions_seen.push_back(swept_square(loop.ring[i], loop.excursions[i].front(), sw));
+      }
+      level.push_back(add_piece(std::move(piece)));
+    }
+    const std::vector<Region> missed = beyond_reach(inside, rings, sw / 2.0, sliver, excursions_seen);
+    for (const Region& m : missed) {
+      OffsetPiece piece{{}, m, {}};
+      piece.loops.push_back({m.outer(), false, std::vector<std::vector<Vec2>>(m.outer().size())});
+      for (const Ring& h : m.holes()) piece.loops.push_back({h, true, std::vector<std::vector<Vec2>>(h.size())});
+      add_piece(std::move(piece));
+    }
     if (rings.empty()) break;
+    level_above = std::move(level);
     inside = offset_inward(request.area.searchable, (k + 1) * sw);
+  }
+
+  Waypoints out;
+  auto distance_to = [&](const Ring& ring) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : ring) d = std::min(d, norm(p - xy(out.back())));
+    return d;
+  };
+  auto fly = [&](const Loop& loop) {
+    const Ring& ring = loop.ring;
+    std::size_t start = 0;
+    if (out.empty()) {
+      for (std::size_t i = 1; i < ring.size(); ++i) {
+        const double li = norm(ring[(i + 1) % ring.size()] - ring[i]);
+        const double ls = norm(ring[(start + 1) % ring.size()] - ring[start]);
+        if (long_edge_first ? li > ls : li < ls) start = i;
+      }
+    } else {
+      const Vec2 here = xy(out.back());
+      for (std::size_t i = 1; i < ring.size(); ++i)
+        if (norm(ring[i] - here) < norm(ring[start] - here)) start = i;
+    }
+    for (std::size_t i = 0; i <= ring.size(); ++i) {
+      const std::size_t at = (start + i) % ring.size();
+      append_waypoint(out, {ring[at].x, ring[at].y, request.altitude});
+      if (i < ring.size())
+        for (const Vec2& q : loop.excursions[at]) append_waypoint(out, {q.x, q.y, request.altitude});
+    }
+  };
+  auto fly_piece = [&](const OffsetPiece& piece) {
+    std::vector<const Loop*> left;
+    for (const Loop& l : piece.loops) left.push_back(&l);
+    while (!left.empty()) {
+      std::size_t pick = 0;
+      if (!out.empty())
+        for (std::size_t i = 1; i < left.size(); ++i)
+          if (distance_to(left[i]->ring) < distance_to(left[pick]->ring)) pick = i;
+      fly(*left[pick]);
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+  };
+  // Depth first without recursion (a 10 km area has hundreds of levels).
+  struct Visit {
+    std::size_t piece;
+    std::vector<std::size_t> left;  // children not yet flown
+  };
+  std::vector<Visit> stack{{0, pieces[0].children}};
+  while (!stack.empty()) {
+    if (stack.back().left.empty()) {
+      stack.pop_back();
+      continue;
+    }
+    std::vector<std::size_t>& left = stack.back().left;
+    std::size_t pick = 0;
+    if (!out.empty())
+      for (std::size_t i = 1; i < left.size(); ++i)
+        if (distance_to(pieces[left[i]].loops.front().ring) < distance_to(pieces[left[pick]].loops.front().ring))
+          pick = i;
+    const std::size_t id = left[pick];
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
+    fly_piece(pieces[id]);
+    stack.push_back({id, pieces[id].children});
   }
   if (out.empty()) {  // narrower than a sweep: one pass through the middle
     const Vec2 c = request.area.searchable.front().centroid();

@@ -268,9 +268,17 @@ BgMulti grow(const std::vector<Region>& parts, double distance) {
 }  // namespace
 
 std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::vector<Region>& cores, double distance,
-                                 double min_area) {
+                                 double min_area, const std::vector<Ring>& also_seen) {
   BgMulti rest;
   bg::difference(to_multi(parts), grow(cores, distance), rest);
+  for (const Ring& seen : also_seen) {
+    if (rest.empty()) break;
+    BgPolygon p;
+    p.outer() = to_bg_ring(seen);
+    BgMulti less;
+    bg::difference(rest, p, less);
+    rest = std::move(less);
+  }
   return from_multi(rest, min_area);
 }
 

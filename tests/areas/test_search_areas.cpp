@@ -192,6 +192,46 @@ TEST_CASE("every pattern on random polygons with holes and no-fly zones", "[area
   WARN("lowest coverage ratio " << worst);
 }
 
+TEST_CASE("inward spirals over polygons fly about as far as a parallel track", "[areas][property]") {
+  // A spiral of inward offsets covers each point about once, like a
+  // lawnmower: its length stays near the area over the sweep width. The
+  // offsets' jitter once read as sharp corners (excursions across the
+  // area), corners the excursions had reached were flown round again, and
+  // the parts of an area split by a zone were crossed between at every
+  // level: 2-3x the parallel track's length. Convex and star-shaped areas,
+  // each with a hole and a no-fly square, and an area split in two by a
+  // no-fly corridor.
+  Rng rng(7);
+  double worst_ratio = 0.0, worst_overlap = 0.0;
+  for (int n = 0; n < 25; ++n) {
+    const double r0 = rng.uniform(200.0, 600.0);
+    const bool convex = n % 2 == 0;
+    const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
+                              : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
+    const double h = r0 * 0.1;
+    const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
+    const double z = r0 * 0.08, zx = r0 * 0.35;
+    std::vector<Ring> zones = {{{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}}};
+    if (n % 5 == 4) zones.push_back({{0.55 * r0, -2 * r0}, {0.6 * r0, -2 * r0}, {0.6 * r0, 2 * r0}, {0.55 * r0, 2 * r0}});
+    const SearchArea area = make_search_area(Region(outer, {hole}), zones, 2.0);
+    const double sw = r0 * rng.uniform(0.03, 0.08);
+    INFO("case " << n << ", sweep " << sw << " m, " << zones.size() << " zones");
+    const double parallel =
+        path_length(generate_pattern("parallel_line", CoverageRequest{area, sw, 30, std::nullopt, std::nullopt}));
+    for (const char* spiral : {"spiral_long_edge_first", "spiral_short_edge_first"}) {
+      const Waypoints w = generate_pattern(spiral, CoverageRequest{area, sw, 30, std::nullopt, std::nullopt});
+      const CoverageFigures f = coverage_figures(area, w, sw);
+      INFO(spiral << (convex ? " (convex)" : " (star)"));
+      CHECK(f.coverage_ratio >= 0.995);
+      CHECK(path_length(w) <= 1.5 * parallel);
+      CHECK(f.overlap_ratio <= 0.6);
+      worst_ratio = std::max(worst_ratio, path_length(w) / parallel);
+      worst_overlap = std::max(worst_overlap, f.overlap_ratio);
+    }
+  }
+  WARN("longest spiral / parallel track " << worst_ratio << ", largest overlap " << worst_overlap);
+}
+
 TEST_CASE("legs that end on a long corridor's edge get their transits", "[areas]") {
   // A 20 x 1584 m corridor (margin 2 m) splits the area. The legs end on
   // its inflated edge; the router treats that edge as outside by shrinking

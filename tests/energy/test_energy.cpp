@@ -28,6 +28,19 @@ Waypoints plan(const SearchArea& area, const char* pattern, double sweep, double
   return e->make(with_defaults(e->params, {}))->plan({area, sweep, altitude, std::nullopt, std::nullopt});
 }
 
+// The path with every leg cut into equal pieces of at most `piece` metres.
+Waypoints cut_into_pieces(const Waypoints& w, double piece) {
+  Waypoints out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (i > 0) {
+      const int n = static_cast<int>(std::ceil(distance(w[i - 1], w[i]) / piece));
+      for (int k = 1; k < n; ++k) out.push_back(w[i - 1] + (static_cast<double>(k) / n) * (w[i] - w[i - 1]));
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
+
 double level_length(const std::vector<Vec3>& p) {
   double len = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) len += distance(p[i - 1], p[i]);
@@ -286,12 +299,13 @@ TEST_CASE("a small battery splits the mission; every sortie keeps the reserve", 
   CHECK(coverage_figures(area, flown, 20).coverage_ratio >= single - 1e-12);
 }
 
-TEST_CASE("a dense pattern (545 waypoints of a spiral over a polygon) splits with every sortie cut where it must be",
+TEST_CASE("a dense pattern (a spiral over a polygon in pieces of at most 5 m) splits with every sortie cut where it must be",
           "[energy][sorties]") {
   // Short segments brake less than their total length would (each ramp
   // starts from zero acceleration): a stop lowers speeds further back than
   // braking distance, which a fixed window missed (a sortie 43 J over the
-  // reserve, so no sortie at all).
+  // reserve, so no sortie at all). The spiral's legs are cut into short
+  // pieces (its offsets no longer carry the jitter that made it dense).
   const VehicleProfile p = iris();
   const Ring outer = {{206.751, 0.0},     {248.728, 96.358},   {132.442, 120.737},  {101.251, 203.339},
                       {20.1, 216.918},    {-51.437, 180.781},  {-166.228, 220.122}, {-164.163, 101.645},
@@ -301,7 +315,7 @@ TEST_CASE("a dense pattern (545 waypoints of a spiral over a polygon) splits wit
   const Ring hole = {{-111.531, -27.883}, {-111.531, 27.883}, {-55.765, 27.883}, {-55.765, -27.883}};
   const Ring zone = {{75.283, -22.306}, {119.896, -22.306}, {119.896, 22.306}, {75.283, 22.306}};
   const SearchArea area = make_search_area(Region(outer, {hole}), {zone}, 0.0);
-  const Waypoints w = route_around(plan(area, "spiral_long_edge_first", 30, 30), area.keep_out);
+  const Waypoints w = cut_into_pieces(route_around(plan(area, "spiral_long_edge_first", 20, 30), area.keep_out), 5.0);
   REQUIRE(w.size() > 400);
   const Vec2 home{206.751, 0.0};
   const SortiePlan sp = plan_sorties({home, &w, 8, &p, {}, &area.keep_out});
