@@ -75,6 +75,25 @@ Ring convex_polygon(Rng& rng, int n, double r0) {
   return ring;
 }
 
+// A random area of radius about r0 around (0, 0), convex or star-shaped,
+// with a square hole near the centre and a no-fly square off-centre
+// (margin 2 m); `corridor` adds a no-fly corridor that splits it in two.
+struct RandomArea {
+  SearchArea area;
+  double r0;
+};
+RandomArea random_area(Rng& rng, bool convex, bool corridor) {
+  const double r0 = rng.uniform(200.0, 600.0);
+  const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
+                            : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
+  const double h = r0 * 0.1;
+  const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
+  const double z = r0 * 0.08, zx = r0 * 0.35;
+  std::vector<Ring> zones = {{{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}}};
+  if (corridor) zones.push_back({{0.55 * r0, -2 * r0}, {0.6 * r0, -2 * r0}, {0.6 * r0, 2 * r0}, {0.55 * r0, 2 * r0}});
+  return {make_search_area(Region(outer, {hole}), zones, 2.0), r0};
+}
+
 TEST_CASE("\"best\" on a rotated rectangle flies like on the axis-aligned one (through the runner)", "[areas]") {
   // One scenario: the thesis rectangle and copies rotated about corner A,
   // home at the rotated corner A, parallel line with "best" directions.
@@ -136,15 +155,8 @@ TEST_CASE("every pattern on random polygons with holes and no-fly zones", "[area
   int cases = 0;
   double worst = 1.0;
   for (int n = 0; n < 40; ++n) {
-    const double r0 = rng.uniform(200.0, 600.0);
     const bool convex = n % 2 == 0;
-    const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
-                              : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
-    const double h = r0 * 0.1;
-    const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
-    const double z = r0 * 0.08, zx = r0 * 0.35;
-    const Ring zone = {{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}};
-    const SearchArea area = make_search_area(Region(outer, {hole}), {zone}, 2.0);
+    const auto [area, r0] = random_area(rng, convex, false);
     const double sw = r0 * rng.uniform(0.03, 0.08);
     const Vec2 home = {-0.5 * r0 * 0.6, 0.0};
     const Box2 box = area.region.bounds();
@@ -204,18 +216,10 @@ TEST_CASE("inward spirals over polygons fly about as far as a parallel track", "
   Rng rng(7);
   double worst_ratio = 0.0, worst_overlap = 0.0;
   for (int n = 0; n < 25; ++n) {
-    const double r0 = rng.uniform(200.0, 600.0);
     const bool convex = n % 2 == 0;
-    const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
-                              : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
-    const double h = r0 * 0.1;
-    const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
-    const double z = r0 * 0.08, zx = r0 * 0.35;
-    std::vector<Ring> zones = {{{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}}};
-    if (n % 5 == 4) zones.push_back({{0.55 * r0, -2 * r0}, {0.6 * r0, -2 * r0}, {0.6 * r0, 2 * r0}, {0.55 * r0, 2 * r0}});
-    const SearchArea area = make_search_area(Region(outer, {hole}), zones, 2.0);
+    const auto [area, r0] = random_area(rng, convex, n % 5 == 4);
     const double sw = r0 * rng.uniform(0.03, 0.08);
-    INFO("case " << n << ", sweep " << sw << " m, " << zones.size() << " zones");
+    INFO("case " << n << ", sweep " << sw << " m, " << area.keep_out.size() << " zones");
     const double parallel =
         path_length(generate_pattern("parallel_line", CoverageRequest{area, sw, 30, std::nullopt, std::nullopt}));
     for (const char* spiral : {"spiral_long_edge_first", "spiral_short_edge_first"}) {
