@@ -3,6 +3,7 @@
 #include "core/fleet/area_partition.hpp"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
@@ -44,9 +45,15 @@ Rebuilt rebuild(const ResultsSet& set, std::uint64_t trial) {
       doc.erase("plugins");
       text = doc.dump();
     }
-    // Under the original file name: area files are relative to it.
-    const std::string file = s.contains("file") && s["file"].is_string() ? s["file"].get<std::string>()
-                                                                           : set.name + "/manifest.json#scenario";
+    // Under the original file name: area files are relative to it. Its
+    // absolute path when that file is still there (the command may run
+    // from another directory than the run did).
+    std::string file = s.contains("file") && s["file"].is_string() ? s["file"].get<std::string>()
+                                                                     : set.name + "/manifest.json#scenario";
+    std::error_code ec;
+    if (s.contains("path") && s["path"].is_string() && !s["path"].get<std::string>().empty() &&
+        std::filesystem::is_regular_file(s["path"].get<std::string>(), ec))
+      file = s["path"].get<std::string>();
     out.scenario = parse_scenario(text, file);
   } catch (const InputError& e) {
     throw AnalysisInputError(e.what());

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <ctime>
 #include <nlohmann/json.hpp>
 
@@ -47,6 +48,15 @@ std::string utc_now_iso8601() {
   return buf;
 }
 
+// The absolute path of an existing file, or "" (a scenario read from
+// standard input or rebuilt from a manifest).
+static std::string absolute_path_of(const std::string& file) {
+  std::error_code ec;
+  if (file.empty() || !std::filesystem::is_regular_file(file, ec)) return "";
+  const std::filesystem::path p = std::filesystem::absolute(file, ec);
+  return ec ? "" : p.lexically_normal().string();
+}
+
 std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   nlohmann::ordered_json m;
   m["sarbench_version"] = sarbench_version();
@@ -55,6 +65,9 @@ std::string manifest_json(const Scenario& scenario, const RunInfo& run) {
   m["csv_columns"] = column_names();
   m["scenario"] = {{"name", scenario.name},
                    {"file", scenario.source_file},
+                   // Where the file was (its area files are relative to it),
+                   // so that plot commands run from elsewhere find them.
+                   {"path", absolute_path_of(scenario.source_file)},
                    {"hash_fnv1a64", scenario.hash},
                    {"text", scenario.source_text},
                    {"set", scenario.overrides.sets},

@@ -38,6 +38,18 @@ plot success_iterations success "$tmp/rrt" --log-x
 plot success_time success "$tmp/rrt" --x plan_time_ms
 plot small_coverage coverage "$tmp/cov" --trial 1 --width 400 --height 300
 plot pos pos "$tmp/sarenv"
+# A scenario with area files, run from the source tree by a relative path
+# and plotted from elsewhere: the manifest's absolute path finds the files.
+(cd "$src" && "$sarbench" run scenarios/area_sweep.json --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1)
+spiral=$(/usr/bin/python3 - "$tmp/area/results.csv" <<'PY'
+import csv, sys
+print(next(r["trial"] for r in csv.DictReader(open(sys.argv[1], newline="")) if r["algorithm"] == "spiral_long_edge_first" and r["region"] == "zurich"))
+PY
+)
+(cd "$tmp" && "$sarbench" plot coverage area --trial "$spiral" --out "$tmp/area_spiral.svg") ||
+  { echo "FAIL: plot coverage from another directory than the run's"; exit 1; }
+svgs+=("$tmp/area_spiral.svg")
+grep -q "no-fly zone" "$tmp/area_spiral.svg" || { echo "FAIL: the area's no-fly zone is not drawn"; exit 1; }
 
 xmllint --noout "${svgs[@]}"
 for f in "${svgs[@]}"; do grep -q '<svg xmlns="http://www.w3.org/2000/svg"' "$f"; done
