@@ -12,6 +12,7 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/swaths.hpp"
 #include "core/coverage/transit.hpp"
 
@@ -71,17 +72,6 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
     }
   }
   return out;
-}
-
-// The ground a square footprint of side sw sees flying from a to b: the
-// leg's rectangle, extended by half a sweep past either end.
-Ring swept_square(Vec2 a, Vec2 b, double sw) {
-  const double len = norm(b - a);
-  const Vec2 u = len > 0.0 ? (1.0 / len) * (b - a) : Vec2{1.0, 0.0};
-  const Vec2 n{-u.y, u.x};
-  const double h = sw / 2.0;
-  const Vec2 p = a - h * u, q = b + h * u;
-  return {p - h * n, q - h * n, q + h * n, p + h * n};
 }
 
 // Into a sharp corner: a ring's vertex where the region's interior angle is
@@ -232,8 +222,10 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
         corner_excursions(loop.ring, loop.is_hole, gap, sw, request.area.searchable, request.area.keep_out,
                           loop.excursions);
         for (std::size_t i = 0; i < loop.ring.size(); ++i)
-          if (!loop.excursions[i].empty())
-            excursions_seen.push_back(swept_square(loop.ring[i], loop.excursions[i].front(), sw));
+          if (!loop.excursions[i].empty()) {
+            const auto seen = leg_footprint(loop.ring[i], loop.excursions[i].front(), sw / 2.0);
+            excursions_seen.emplace_back(seen.begin(), seen.end());
+          }
       }
       level.push_back(add_piece(std::move(piece)));
     }
@@ -250,10 +242,15 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   }
 
   Waypoints out;
-  auto distance_to = [&](const Ring& ring) {
-    double d = std::numeric_limits<double>::infinity();
-    for (const Vec2& p : ring) d = std::min(d, norm(p - xy(out.back())));
-    return d;
+  // Of n candidates (ring_of(i) each), the one with the vertex nearest to
+  // where the flight is; the first before anything is flown.
+  auto nearest = [&](std::size_t n, auto ring_of) {
+    std::size_t pick = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n && !out.empty(); ++i)
+      for (const Vec2& p : ring_of(i))
+        if (const double d = norm(p - xy(out.back())); d < best) best = d, pick = i;
+    return pick;
   };
   auto fly = [&](const Loop& loop) {
     const Ring& ring = loop.ring;
@@ -280,10 +277,7 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
     std::vector<const Loop*> left;
     for (const Loop& l : piece.loops) left.push_back(&l);
     while (!left.empty()) {
-      std::size_t pick = 0;
-      if (!out.empty())
-        for (std::size_t i = 1; i < left.size(); ++i)
-          if (distance_to(left[i]->ring) < distance_to(left[pick]->ring)) pick = i;
+      const std::size_t pick = nearest(left.size(), [&](std::size_t i) -> const Ring& { return left[i]->ring; });
       fly(*left[pick]);
       left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
     }
@@ -300,11 +294,8 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
       continue;
     }
     std::vector<std::size_t>& left = stack.back().left;
-    std::size_t pick = 0;
-    if (!out.empty())
-      for (std::size_t i = 1; i < left.size(); ++i)
-        if (distance_to(pieces[left[i]].loops.front().ring) < distance_to(pieces[left[pick]].loops.front().ring))
-          pick = i;
+    const std::size_t pick =
+        nearest(left.size(), [&](std::size_t i) -> const Ring& { return pieces[left[i]].loops.front().ring; });
     const std::size_t id = left[pick];
     left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
     fly_piece(pieces[id]);

@@ -20,16 +20,6 @@ struct Rect {
 constexpr std::size_t kBandedMax = 96;
 constexpr std::size_t kBandedWork = 96 * 192;
 
-// The footprint of segment a-b as its four corners (counter-clockwise).
-std::array<Vec2, 4> footprint(Vec2 a, Vec2 b, double half) {
-  Vec2 d = b - a;
-  const double len = norm(d);
-  d = len > 0.0 ? (1.0 / len) * d : Vec2{1.0, 0.0};
-  const Vec2 n{-d.y, d.x};
-  const Vec2 p = a - half * d, q = b + half * d;
-  return {p - half * n, q - half * n, q + half * n, p + half * n};
-}
-
 // Areas covered at least once and at least twice by axis-aligned
 // rectangles: a sweep along x over the rectangles' edges with a segment
 // tree over the (compressed) y coordinates that keeps, per node, how many
@@ -512,8 +502,8 @@ CoverageFigures figures_of(const SearchArea& area, std::span<const Waypoints* co
       feet.reserve(feet.size() + path.size());
       const std::size_t before = feet.size();
       for (std::size_t i = 1; i < path.size(); ++i)
-        if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(footprint(xy(path[i - 1]), xy(path[i]), half));
-      if (feet.size() == before) feet.push_back(footprint(xy(path[0]), xy(path[0]), half));
+        if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(leg_footprint(xy(path[i - 1]), xy(path[i]), half));
+      if (feet.size() == before) feet.push_back(leg_footprint(xy(path[0]), xy(path[0]), half));
     }
     std::vector<const Ring*> rings;
     for (const Region& r : area.searchable) {

@@ -6,9 +6,23 @@
 // end); a one-waypoint path covers one square. Yawing on the spot at a
 // corner is not counted. Computed exactly with polygon operations, not by
 // sampling.
+#include <array>
+
 #include "core/coverage/coverage_pattern.hpp"
 
 namespace sarbench {
+
+// The ground the footprint sees flying segment a-b, as its four corners
+// (counter-clockwise): the rectangle of width 2 half along the segment,
+// extended by `half` past either end.
+inline std::array<Vec2, 4> leg_footprint(Vec2 a, Vec2 b, double half) {
+  Vec2 d = b - a;
+  const double len = norm(d);
+  d = len > 0.0 ? (1.0 / len) * d : Vec2{1.0, 0.0};
+  const Vec2 n{-d.y, d.x};
+  const Vec2 p = a - half * d, q = b + half * d;
+  return {p - half * n, q - half * n, q + half * n, p + half * n};
+}
 
 struct CoverageFigures {
   double area_m2 = 0.0;          // searchable: region minus holes minus no-fly zones
