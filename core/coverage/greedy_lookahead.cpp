@@ -142,11 +142,29 @@ class Greedy final : public CoveragePattern {
     };
 
     Waypoints out;
-    int at = static_cast<int>(std::lround((start.y - y0) / w)) * nx + static_cast<int>(std::lround((start.x - x0) / w));
+    // The first node: the start's own when it lies on the lattice in the
+    // region; else (a base outside the area or its part) the searchable
+    // node nearest to it, which the takeoff leg reaches first.
+    int at = -1;
+    const long si = std::lround((start.x - x0) / w), sj = std::lround((start.y - y0) / w);
+    if (si >= 0 && sj >= 0 && si < nx && sj < ny && inside[static_cast<std::size_t>(sj * nx + si)]) {
+      at = static_cast<int>(sj * nx + si);
+    } else {
+      double nearest = 0.0;
+      for (int q = 0; q < nx * ny; ++q)
+        if (searchable[q] && (at < 0 || norm(point(q) - start) < nearest)) at = q, nearest = norm(point(q) - start);
+      if (at < 0)
+        throw std::invalid_argument("greedy_lookahead: no lattice point lies in the searchable area (a sweep width "
+                                    "or step too large for it?)");
+    }
     double used = 0.0;
-    mark(start, start);
-    if (!inside[at]) throw std::invalid_argument("greedy_lookahead: the start lies outside the region");
     double found = 0.0;  // mass detected so far (for the mean rate)
+    if (norm(point(at) - start) > 1e-9) {
+      found += gain(start, point(at));
+      used += norm(point(at) - start);
+      append_waypoint(out, {point(at).x, point(at).y, req.altitude});
+    }
+    mark(start, point(at));
     while (used < budget && remaining > 1e-15) {
       ++step;
       trail.assign({at});
