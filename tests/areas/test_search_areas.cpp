@@ -21,8 +21,11 @@
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "result_format/results_table.hpp"
+#include "support/random_areas.hpp"
 
 using namespace sarbench;
+using sarbench::test::random_area;
+using sarbench::test::star_polygon;
 
 namespace {
 
@@ -32,17 +35,6 @@ Ring rotated_rectangle(double l, double b, double deg, Vec2 at) {
   for (const Vec2& p : {Vec2{0, 0}, Vec2{l, 0}, Vec2{l, b}, Vec2{0, b}})
     r.push_back({at.x + c * p.x - s * p.y, at.y + s * p.x + c * p.y});
   return r;
-}
-
-// A random star-shaped (generally non-convex) polygon around (0, 0).
-Ring star_polygon(Rng& rng, int n, double r0) {
-  Ring ring;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / n;
-    const double r = r0 * rng.uniform(0.6, 1.0);
-    ring.push_back({r * std::cos(a), r * std::sin(a)});
-  }
-  return ring;
 }
 
 }  // namespace
@@ -63,35 +55,6 @@ TEST_CASE("a rotated rectangle with the best direction flies like the axis-align
     CHECK(t.mission_time_s == Approx(t0.mission_time_s).epsilon(1e-6));
     CHECK(coverage_figures(area, w, 10).coverage_ratio == Approx(1.0).epsilon(1e-6));
   }
-}
-
-// A random convex polygon around (0, 0): the hull of points on a circle.
-Ring convex_polygon(Rng& rng, int n, double r0) {
-  std::vector<double> angles;
-  for (int i = 0; i < n; ++i) angles.push_back(rng.uniform(0.0, 2.0 * std::numbers::pi));
-  std::sort(angles.begin(), angles.end());
-  Ring ring;
-  for (double a : angles) ring.push_back({r0 * std::cos(a), r0 * std::sin(a)});
-  return ring;
-}
-
-// A random area of radius about r0 around (0, 0), convex or star-shaped,
-// with a square hole near the centre and a no-fly square off-centre
-// (margin 2 m); `corridor` adds a no-fly corridor that splits it in two.
-struct RandomArea {
-  SearchArea area;
-  double r0;
-};
-RandomArea random_area(Rng& rng, bool convex, bool corridor) {
-  const double r0 = rng.uniform(200.0, 600.0);
-  const Ring outer = convex ? convex_polygon(rng, 5 + static_cast<int>(rng.below(12)), r0)
-                            : star_polygon(rng, 5 + static_cast<int>(rng.below(20)), r0);
-  const double h = r0 * 0.1;
-  const Ring hole = {{-h, -h}, {-h, h}, {h, h}, {h, -h}};
-  const double z = r0 * 0.08, zx = r0 * 0.35;
-  std::vector<Ring> zones = {{{zx - z, -z}, {zx + z, -z}, {zx + z, z}, {zx - z, z}}};
-  if (corridor) zones.push_back({{0.55 * r0, -2 * r0}, {0.6 * r0, -2 * r0}, {0.6 * r0, 2 * r0}, {0.55 * r0, 2 * r0}});
-  return {make_search_area(Region(outer, {hole}), zones, 2.0), r0};
 }
 
 TEST_CASE("\"best\" on a rotated rectangle flies like on the axis-aligned one (through the runner)", "[areas]") {
