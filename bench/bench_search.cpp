@@ -13,7 +13,7 @@
 #include "core/path/path_metrics.hpp"
 #include "core/search/detection.hpp"
 #include "core/search/probability_grid.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 
 namespace {
 

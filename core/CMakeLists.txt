@@ -32,6 +32,8 @@ add_library(sarbench_core SHARED
   coverage/pattern_registry.cpp
   coverage/swept_coverage.cpp
   coverage/camera.cpp
+  coverage/direction_objective.cpp
+  coverage/direction_objectives.cpp
   path/path_metrics.cpp
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
@@ -41,11 +43,13 @@ add_library(sarbench_core SHARED
   energy/sorties.cpp
   energy/speed_curve.cpp
   search/probability_grid.cpp
-  search/timed_path.cpp
+  flight/timed_path.cpp
+  flight/flight.cpp
   search/sortie_timeline.cpp
   search/detection.cpp
   search/prior_planning.cpp
   fleet/area_partition.cpp
+  fleet/vehicle_flight.cpp
 )
 sarbench_expose_headers(sarbench_core core)
 add_library(sarbench::core ALIAS sarbench_core)

@@ -9,6 +9,8 @@ add_library(sarbench_experiments STATIC
   areas/area_reader.cpp
   kinds/kind_registry.cpp
   kinds/coverage_kind.cpp
+  kinds/coverage_reader.cpp
+  kinds/coverage_row.cpp
   kinds/bases.cpp
   kinds/target_spec.cpp
   kinds/reach_kind.cpp

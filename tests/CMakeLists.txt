@@ -21,10 +21,13 @@ add_executable(sarbench_tests
   mission/test_mission_export.cpp
   energy/test_energy.cpp
   fleet/test_fleet.cpp
+  flight/test_flight.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
+# Shared test helpers (support/).
+target_include_directories(sarbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GeographicLib's geodesics check imported missions' path lengths independently.
 target_include_directories(sarbench_tests SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 target_link_libraries(sarbench_tests PRIVATE ${GEOGRAPHICLIB_LIBRARY})

@@ -368,7 +368,7 @@ SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* singl
                                                 .base;
     const std::vector<Ring> none;
     const std::vector<Ring>& zones = request.keep_out ? *request.keep_out : none;
-    s.legs = home_legs(request.home, *request.waypoints, zones);
+    s.legs = request.home_legs ? *request.home_legs : home_legs(request.home, *request.waypoints, zones);
     if (s.landing != request.home && !zones.empty()) s.legs.inbound = detour(xy(request.waypoints->back()), s.landing, zones);
     s.waypoints = *request.waypoints;
     s.pattern_to_m = single->pattern_m;

@@ -1,23 +1,79 @@
 #pragma once
-// One fleet vehicle's flight, timed with the kinematic model: where it
-// takes off and lands, what it flies, and the timing. A fleet is a list of
-// them on a common clock (all take off at time 0). Battery sorties can
-// later replace `timing` by the split flight of the same path.
+// One vehicle's flight in a coverage trial, planned from its pattern: the
+// pattern planned (in every candidate direction when the best is asked
+// for, scored by an objective), cut to the budget, flown from the vehicle's
+// base (core/flight). A fleet plans one per part of its partition, all on
+// a common clock (all take off at time 0). Its figures then follow for any
+// speed and vehicle: the energy, the landing at the nearest base and the
+// battery sorties.
 #include <cstddef>
 #include <optional>
 #include <vector>
 
+#include "core/coverage/coverage_pattern.hpp"
+#include "core/coverage/direction_objective.hpp"
+#include "core/energy/sorties.hpp"
+#include "core/flight/flight.hpp"
 #include "core/geometry/vec.hpp"
 #include "core/kinematics/mission_timing.hpp"
 
 namespace sarbench {
 
 struct VehicleFlight {
-  Vec2 base;                         // takeoff and landing point
-  std::vector<Vec3> path;            // waypoints at mission altitude
-  MissionTiming timing;
+  Flight flight;                     // from its base, back to it
   std::optional<double> angle_deg;   // the direction its pattern flew (directional patterns)
+  Vec2 base() const { return flight.takeoff; }
+  const std::vector<Vec3>& path() const { return flight.waypoints; }
 };
+
+// Where the search must stop (either or both; none when both unset): the
+// flown path's length from the takeoff point at altitude, or the mission
+// time (takeoff to the stop); the return and landing follow.
+struct FlightBudget {
+  std::optional<double> path_length_m, flight_time_s;
+};
+
+// How one vehicle's waypoints are made: a pattern (`pattern`, planned for
+// `request`), or a route flown as given.
+struct VehiclePlanRequest {
+  const CoveragePattern* pattern = nullptr;  // null: fly `route`
+  const std::vector<Vec3>* route = nullptr;
+  // Every candidate direction of the area, the best by this objective
+  // (directional patterns only; null: request.direction_deg as given).
+  const DirectionObjective* best = nullptr;
+  FlightBudget budget;
+};
+
+// Plans and flies one vehicle's flight from `base` (request.home is set
+// to it). Throws std::invalid_argument when the pattern cannot be flown in
+// any direction tried, or the time budget does not even cover the takeoff.
+VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageRequest request, Vec2 base,
+                                  const FlightConditions& conditions);
+
+// The directions "best" tries: every edge direction of the area, its holes
+// and keep-out zones (legs parallel to a boundary), then every whole
+// degree, each in [0, 360), the first occurrence kept; both senses.
+std::vector<double> candidate_directions(const SearchArea& area);
+
+// A vehicle's figures at one speed and vehicle: the flight home (the time
+// columns), the whole flight in one go landing at the nearest base
+// (energy), and its battery sorties when one battery does not suffice.
+struct VehicleFigures {
+  Flight home;         // the flight as timed at these conditions
+  FlightFigures single;
+  bool fits = true;    // single lands with the reserve: one sortie
+  SortiePlan split;    // the sorties when it does not (empty when it fits or nothing is flown)
+  double energy_j() const { return fits ? single.energy_j() : split.energy_j; }
+  double air_s() const { return fits ? single.timing.flight_time_s : split.flight_time_s; }
+  double total_s() const { return fits ? single.timing.flight_time_s : split.total_time_s; }
+  double transit_m() const { return fits ? single.transit_m : split.transit_m; }
+  std::size_t sorties() const { return fits ? 1 : split.sorties.size(); }
+};
+
+// `bases`: where it may land (empty: its own base only). `flight` is the
+// vehicle's flight at `conditions` (as planned, or reflown).
+VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& bases,
+                               const FlightConditions& conditions);
 
 struct FleetTimes {
   double makespan_s = 0.0;           // until the last vehicle has landed
@@ -26,20 +82,6 @@ struct FleetTimes {
 };
 
 // Over each vehicle's timing, in vehicle order.
-inline FleetTimes fleet_times(const std::vector<MissionTiming>& timings) {
-  FleetTimes f;
-  for (std::size_t k = 0; k < timings.size(); ++k) {
-    const double t = timings[k].flight_time_s;
-    f.sum_flight_time_s += t;
-    if (k == 0 || t > f.makespan_s) f.makespan_s = t, f.last = k;
-  }
-  return f;
-}
-
-inline FleetTimes fleet_times(const std::vector<VehicleFlight>& flights) {
-  std::vector<MissionTiming> timings;
-  for (const VehicleFlight& v : flights) timings.push_back(v.timing);
-  return fleet_times(timings);
-}
+FleetTimes fleet_times(const std::vector<MissionTiming>& timings);
 
 }  // namespace sarbench

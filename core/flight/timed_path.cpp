@@ -1,4 +1,4 @@
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 
 #include <algorithm>
 
@@ -15,14 +15,15 @@ double TimedPath::time_at_distance(double d) const {
 }
 
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& p) {
+                           const VehicleProfile& p, const std::vector<Vec2>& outbound) {
   TimedPath out;
   if (waypoints.empty()) return out;
   const double altitude = waypoints.front().z;
   out.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   std::vector<Vec3> flown;
-  flown.reserve(waypoints.size() + 1);
+  flown.reserve(waypoints.size() + outbound.size() + 1);
   flown.push_back({home.x, home.y, altitude});
+  for (const Vec2& c : outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   TraverseProfile prof = traverse_profile(flown, path_limits(p, mission_speed));
   out.seg = std::move(prof.segments);
@@ -42,12 +43,13 @@ TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double
   return out;
 }
 
-std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, double max_length_m) {
-  if (waypoints.empty()) return waypoints;
+std::vector<Vec3> cut_polyline(Vec3 start, std::span<const Vec3> points, double max_length_m, std::size_t* whole) {
   std::vector<Vec3> out;
-  Vec3 last{home.x, home.y, waypoints.front().z};
+  Vec3 last = start;
   double used = 0.0;
-  for (const Vec3& w : waypoints) {
+  if (whole) *whole = points.size();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& w = points[i];
     const double len = distance(last, w);
     if (used + len <= max_length_m) {
       out.push_back(w);
@@ -55,6 +57,7 @@ std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, d
       last = w;
       continue;
     }
+    if (whole) *whole = i;
     const double k = len > 0.0 ? (max_length_m - used) / len : 0.0;
     const Vec3 cut = last + k * (w - last);
     if (out.empty() || distance(out.back(), cut) > 1e-9) out.push_back(cut);
@@ -63,25 +66,9 @@ std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, d
   return out;
 }
 
-std::vector<Vec3> cut_to_mission_time(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                                      const VehicleProfile& profile, double max_time_s) {
+std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, double max_length_m) {
   if (waypoints.empty()) return waypoints;
-  auto mission_time = [&](const std::vector<Vec3>& w) {
-    return time_mission(home, w, mission_speed, profile).mission_time_s;
-  };
-  if (mission_time(waypoints) <= max_time_s) return waypoints;
-  // The mission time of a prefix grows with its length: bisection on it.
-  double total = 0.0;
-  Vec3 last{home.x, home.y, waypoints.front().z};
-  for (const Vec3& w : waypoints) total += distance(last, w), last = w;
-  double lo = 0.0, hi = total;
-  if (mission_time(cut_to_length(home, waypoints, 0.0)) > max_time_s) return {};
-  while (hi - lo > 1e-3) {
-    const double mid = 0.5 * (lo + hi);
-    if (mission_time(cut_to_length(home, waypoints, mid)) <= max_time_s) lo = mid;
-    else hi = mid;
-  }
-  return cut_to_length(home, waypoints, lo);
+  return cut_polyline({home.x, home.y, waypoints.front().z}, waypoints, max_length_m);
 }
 
 }  // namespace sarbench

@@ -3,9 +3,10 @@
 // mission altitude (reached after the takeoff), the transit to the first
 // waypoint, then the pattern. Times count from takeoff on the ground, so a
 // target is detected at the moment the trajectory first detects it, not at
-// distance / speed. Also the budget: cutting a pattern where the search must
-// stop (return and landing follow, as for any pattern).
+// distance / speed. Also a length budget's cut of a planned path (a
+// flight's cuts: core/flight/flight.hpp).
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -29,20 +30,21 @@ struct TimedPath {
   double time_at_distance(double d) const;
 };
 
-// `waypoints` at mission altitude (their z), `home` on the ground; the same
-// trajectory time_mission times (its end time equals mission_time_s).
+// `waypoints` at mission altitude (their z), `home` on the ground, through
+// the `outbound` corners to the first waypoint; the same trajectory
+// time_mission times (its end time equals mission_time_s).
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& profile);
+                           const VehicleProfile& profile, const std::vector<Vec2>& outbound = {});
+
+// The points of a polyline from `start` through `points` up to where it is
+// `max_length_m` long, the cut point last (start itself not included);
+// `whole` receives how many of `points` are kept whole.
+std::vector<Vec3> cut_polyline(Vec3 start, std::span<const Vec3> points, double max_length_m,
+                               std::size_t* whole = nullptr);
 
 // What a budget leaves of a pattern: the waypoints up to the point where the
 // flown path (the transit from home included) reaches `max_length_m`, the
 // cut point being the new last waypoint. Unchanged when it fits.
 std::vector<Vec3> cut_to_length(Vec2 home, const std::vector<Vec3>& waypoints, double max_length_m);
-
-// The longest prefix (cut as above) whose mission time (takeoff, transit,
-// pattern to a stop at the cut point) is at most `max_time_s`, to 1 mm.
-// Empty when even the takeoff does not fit.
-std::vector<Vec3> cut_to_mission_time(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                                      const VehicleProfile& profile, double max_time_s);
 
 }  // namespace sarbench

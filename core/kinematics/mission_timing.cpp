@@ -41,6 +41,11 @@ double descent_and_landing_time(double altitude, const VehicleProfile& p) {
 
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
                            const VehicleProfile& p, const HomeLegs& legs) {
+  return time_mission(home, waypoints, home, mission_speed, p, legs);
+}
+
+MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
+                           const VehicleProfile& p, const HomeLegs& legs) {
   MissionTiming m;
   if (waypoints.empty()) return m;
   const double altitude = waypoints.front().z;
@@ -60,12 +65,12 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
   m.rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   if (legs.inbound.empty()) {
-    const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {home.x, home.y, rtl_alt}};
+    const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {landing.x, landing.y, rtl_alt}};
     m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
   } else {
     std::vector<Vec3> leg = {{last.x, last.y, rtl_alt}};
     for (const Vec2& c : legs.inbound) leg.push_back({c.x, c.y, rtl_alt});
-    leg.push_back({home.x, home.y, rtl_alt});
+    leg.push_back({landing.x, landing.y, rtl_alt});
     m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
   }
   m.rtl_descent_s = descent_and_landing_time(rtl_alt, p);

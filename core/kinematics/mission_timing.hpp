@@ -53,5 +53,8 @@ struct HomeLegs {
 // `waypoints` are at mission altitude (their z), `home` on the ground (z = 0).
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
                            const VehicleProfile& profile, const HomeLegs& legs = {});
+// The same, returning to `landing` instead of the takeoff point.
+MissionTiming time_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
+                           const VehicleProfile& profile, const HomeLegs& legs = {});
 
 }  // namespace sarbench

@@ -31,7 +31,7 @@
 #include "core/geometry/vec.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/probability_grid.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 
 namespace sarbench {
 

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "core/coverage/transit.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 
 namespace sarbench {
 

@@ -34,9 +34,10 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
 
 }  // namespace
 
-TimedPath time_sortie_search(Vec2 home, const std::vector<Vec3>& path, const SortiePlan& plan, double mission_speed,
-                             const VehicleProfile& profile) {
-  if (plan.sorties.size() <= 1) return time_search_path(home, path, mission_speed, profile);
+TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const FlightConditions& conditions) {
+  if (plan.sorties.size() <= 1) return search_path(single, conditions);
+  const double mission_speed = conditions.speed_m_s;
+  const VehicleProfile& profile = *conditions.profile;
   TimedPath out;
   double start = 0.0;
   std::vector<Vec3> flown;
@@ -44,8 +45,8 @@ TimedPath time_sortie_search(Vec2 home, const std::vector<Vec3>& path, const Sor
     const Sortie& s = plan.sorties[k];
     if (!s.waypoints.empty()) {
       if (k == 0) {
-        // From home as the single flight flies it (its straight home leg searches).
-        const TimedPath p = time_search_path(home, s.waypoints, mission_speed, profile);
+        // From home as the single flight flies it (its home leg searches).
+        const TimedPath p = time_search_path(single.takeoff, s.waypoints, mission_speed, profile, s.legs.outbound);
         append(out, p, 0, start);
         out.takeoff_s = p.takeoff_s;
       } else {

@@ -15,7 +15,7 @@
 #include "core/region/search_area.hpp"
 #include "core/search/detection.hpp"
 #include "core/search/sortie_timeline.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 
 using namespace sarbench;
 
@@ -391,7 +391,8 @@ TEST_CASE("search on the sortie timeline: each sortie's swaps delay its detectio
   REQUIRE(sp.complete);
   REQUIRE(sp.sorties.size() >= 3);
   const TimedPath single = time_search_path(home, w, 10, p);
-  const TimedPath timeline = time_sortie_search(home, w, sp, 10, p);
+  const FlightConditions at{10, &p, nullptr};
+  const TimedPath timeline = time_sortie_search(fly(home, w, home, at), sp, at);
   // The single flight's trajectory (a vertex more at each cut), timed by the
   // sorties: it ends when the last sortie reaches its last waypoint.
   CHECK(timeline.length() == Approx(single.length()).epsilon(1e-12));
@@ -459,7 +460,8 @@ TEST_CASE("search with a battery that suffices: the single flight's figures exac
   const SortiePlan sp = plan_sorties({{0, 0}, &w, 10, &p, {}, nullptr});
   REQUIRE(sp.sorties.size() == 1);
   const TimedPath single = time_search_path({0, 0}, w, 10, p);
-  const TimedPath timeline = time_sortie_search({0, 0}, w, sp, 10, p);
+  const FlightConditions at{10, &p, nullptr};
+  const TimedPath timeline = time_sortie_search(fly({0, 0}, w, {0, 0}, at), sp, at);
   CHECK(timeline.t == single.t);
   CHECK(timeline.s == single.s);
   const ProbabilityGrid grid = uniform_grid(600, 600);

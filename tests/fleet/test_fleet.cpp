@@ -30,7 +30,7 @@
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/search/detection.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/timed_path.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/scenario/scenario.hpp"
 #include "experiments/sweep/trial_space.hpp"
@@ -107,9 +107,7 @@ VehicleFlight parallel_track(const SearchArea& part, Vec2 home, const ShippedAre
   CoverageRequest request{part, a.sweep_width_m, a.altitude_m, direction, std::nullopt};
   request.home = home;
   VehicleFlight f;
-  f.base = home;
-  f.path = generate_pattern("parallel_line", request);
-  f.timing = time_mission(home, f.path, a.speed_m_s, a.profile, home_legs(home, f.path, part.keep_out));
+  f.flight = fly(home, generate_pattern("parallel_line", request), home, {a.speed_m_s, &a.profile, &part.keep_out});
   return f;
 }
 
@@ -195,7 +193,7 @@ TEST_CASE("balanced: makespan never above the strips one on every shipped area",
     const Vec2 home = a.region->home;
     const double dir = default_partition_direction(area);
     const PartTimer timer = [&](std::size_t, const SearchArea& part) {
-      return parallel_track(part, home, a).timing.flight_time_s;
+      return parallel_track(part, home, a).flight.timing.flight_time_s;
     };
     const Partition strips = strips_partition(area, n, dir);
     double strips_makespan = 0.0;
@@ -232,13 +230,13 @@ TEST_CASE("fleet on a convex area: makespan within 1.3 x single time / N, merged
   const ShippedArea a = convex_area();
   const SearchArea& area = a.region->area;
   const Vec2 home = a.region->home;
-  const double single = parallel_track(area, home, a).timing.flight_time_s;
+  const double single = parallel_track(area, home, a).flight.timing.flight_time_s;
   const double dir = default_partition_direction(area);
   for (std::size_t n : {2, 3, 4}) {
     for (PartitionMethod m : {PartitionMethod::strips, PartitionMethod::balanced}) {
       INFO("n=" << n << (m == PartitionMethod::strips ? " strips" : " balanced"));
       const PartTimer timer = [&](std::size_t, const SearchArea& part) {
-        return parallel_track(part, home, a).timing.flight_time_s;
+        return parallel_track(part, home, a).flight.timing.flight_time_s;
       };
       const Partition p = m == PartitionMethod::strips ? strips_partition(area, n, dir)
                                                        : balanced_partition(area, n, dir, timer);
@@ -246,9 +244,11 @@ TEST_CASE("fleet on a convex area: makespan within 1.3 x single time / N, merged
       std::vector<Waypoints> paths;
       for (const SearchArea& part : p.parts) {
         flights.push_back(parallel_track(part, home, a));
-        paths.push_back(flights.back().path);
+        paths.push_back(flights.back().path());
       }
-      const FleetTimes times = fleet_times(flights);
+      std::vector<MissionTiming> timings;
+      for (const VehicleFlight& f : flights) timings.push_back(f.flight.timing);
+      const FleetTimes times = fleet_times(timings);
       CHECK(times.makespan_s <= 1.3 * single / static_cast<double>(n));
       CHECK(times.sum_flight_time_s >= times.makespan_s);
       const CoverageFigures merged = coverage_figures(area, paths, a.sweep_width_m);
@@ -276,10 +276,10 @@ TEST_CASE("merged coverage of every shipped area split in strips", "[fleet]") {
     if (n < 2) continue;
     INFO(a.name << " n=" << n);
     const SearchArea& area = a.region->area;
-    const double single = coverage_figures(area, parallel_track(area, a.region->home, a).path, a.sweep_width_m).coverage_ratio;
+    const double single = coverage_figures(area, parallel_track(area, a.region->home, a).path(), a.sweep_width_m).coverage_ratio;
     const Partition p = strips_partition(area, n, default_partition_direction(area));
     std::vector<Waypoints> paths;
-    for (const SearchArea& part : p.parts) paths.push_back(parallel_track(part, a.region->home, a).path);
+    for (const SearchArea& part : p.parts) paths.push_back(parallel_track(part, a.region->home, a).path());
     const double merged = coverage_figures(area, paths, a.sweep_width_m).coverage_ratio;
     CHECK(merged >= std::min(0.995, single));
   }

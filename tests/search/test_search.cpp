@@ -13,7 +13,8 @@
 #include "core/path/path_metrics.hpp"
 #include "core/search/detection.hpp"
 #include "core/search/probability_grid.hpp"
-#include "core/search/timed_path.hpp"
+#include "core/flight/flight.hpp"
+#include "core/flight/timed_path.hpp"
 #include "experiments/areas/raster_file.hpp"
 #include "experiments/runner/run_trial.hpp"
 #include "experiments/scenario/scenario.hpp"
@@ -74,8 +75,10 @@ TEST_CASE("budgets cut the pattern where the search stops", "[search]") {
   CHECK(cut_to_length({0, 0}, w, 1e9).size() == 3);
   const VehicleProfile p = iris();
   const double budget = 25.0;
-  const std::vector<Vec3> t = cut_to_mission_time({0, 0}, w, 10, p, budget);
-  const double got = time_mission({0, 0}, t, 10, p).mission_time_s;
+  const FlightConditions at{10, &p, nullptr};
+  const Flight cut = cut_to_mission_time(fly({0, 0}, w, {0, 0}, at), budget, at);
+  const double got = time_mission({0, 0}, cut.waypoints, 10, p).mission_time_s;
+  CHECK(cut.timing.mission_time_s == got);
   CHECK(got <= budget);
   CHECK(got > budget - 0.05);
 }

@@ -1,0 +1,115 @@
+#include "core/fleet/vehicle_flight.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace sarbench {
+
+std::vector<double> candidate_directions(const SearchArea& area) {
+  std::vector<double> out;
+  auto add = [&](double deg) {
+    deg = std::fmod(deg, 360.0);
+    if (deg < 0.0) deg += 360.0;
+    if (deg >= 360.0 - 1e-12) deg = 0.0;
+    for (double d : out)
+      if (std::abs(d - deg) < 1e-9) return;
+    out.push_back(deg);
+  };
+  auto edges = [&](const Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 d = ring[(i + 1) % ring.size()] - ring[i];
+      if (norm(d) > 0.0) {
+        const double deg = std::atan2(d.y, d.x) * 180.0 / std::numbers::pi;
+        add(deg);
+        add(deg + 180.0);
+      }
+    }
+  };
+  edges(area.region.outer());
+  for (const Ring& h : area.region.holes()) edges(h);
+  for (const Ring& z : area.keep_out) edges(z);
+  for (int deg = 0; deg < 360; ++deg) add(deg);
+  return out;
+}
+
+VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageRequest request, Vec2 base,
+                                  const FlightConditions& conditions) {
+  VehicleFlight out;
+  request.home = base;
+  std::vector<Vec3> path;
+  std::optional<Flight> flown;  // the flight of `path`, when the objective flew it
+  if (plan.best && plan.pattern) {
+    double best = 0.0;
+    bool found = false;
+    std::string last_error;
+    for (double angle : candidate_directions(request.area)) {
+      request.direction_deg = angle;
+      std::vector<Vec3> p;
+      try {
+        p = plan.pattern->plan(request);
+      } catch (const std::invalid_argument& e) {
+        last_error = e.what();
+        continue;
+      }
+      const DirectionCandidate candidate(p, base, conditions);
+      const double score = plan.best->score(candidate);
+      if (!found || score < best) {
+        found = true, best = score, out.angle_deg = angle;
+        if (candidate.flown()) flown = candidate.flight();
+        else flown.reset();
+        path = std::move(p);
+      }
+    }
+    if (!found) throw std::invalid_argument(last_error);
+  } else {
+    path = plan.pattern ? plan.pattern->plan(request) : *plan.route;
+    out.angle_deg = request.direction_deg;
+  }
+  Flight f = flown ? std::move(*flown) : fly(base, std::move(path), base, conditions);
+  // The budget: the search stops there (return and landing follow).
+  if (plan.budget.path_length_m) {
+    f = cut_to_length(f, *plan.budget.path_length_m, conditions);
+  } else if (plan.budget.flight_time_s) {
+    f = cut_to_mission_time(f, *plan.budget.flight_time_s, conditions);
+    if (f.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
+  }
+  out.flight = std::move(f);
+  return out;
+}
+
+VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& bases,
+                               const FlightConditions& conditions) {
+  VehicleFigures out;
+  out.home = flight;
+  const VehicleProfile& profile = *conditions.profile;
+  const PowerModel model(profile);
+  const FlightFigures home = flight_figures(flight, model, conditions);
+  out.single = home;
+  static const std::vector<Ring> no_zones;
+  const std::vector<Ring>& zones = conditions.zones ? *conditions.zones : no_zones;
+  if (!bases.empty() && !flight.empty()) {
+    const BaseRoute land = nearest_base(xy(flight.waypoints.back()), bases, zones);
+    out.single = land_elsewhere(model, home, flight.waypoints.back(), land.corners, land.base, profile);
+  }
+  // No waypoints: no sortie (split stays the empty plan).
+  out.fits = !flight.empty() && fits_one_battery(out.single, profile);
+  if (!out.fits && !flight.empty())
+    out.split = plan_sorties(
+        {flight.takeoff, &flight.waypoints, conditions.speed_m_s, &profile, bases, &zones, &flight.legs},
+        &out.single);
+  return out;
+}
+
+FleetTimes fleet_times(const std::vector<MissionTiming>& timings) {
+  FleetTimes f;
+  for (std::size_t k = 0; k < timings.size(); ++k) {
+    const double t = timings[k].flight_time_s;
+    f.sum_flight_time_s += t;
+    if (k == 0 || t > f.makespan_s) f.makespan_s = t, f.last = k;
+  }
+  return f;
+}
+
+}  // namespace sarbench

@@ -1,0 +1,137 @@
+#include "core/flight/flight.hpp"
+
+#include <algorithm>
+
+#include "core/coverage/transit.hpp"
+
+namespace sarbench {
+
+namespace {
+
+const std::vector<Ring>& zones_of(const FlightConditions& c) {
+  static const std::vector<Ring> none;
+  return c.zones ? *c.zones : none;
+}
+
+void time_flight(Flight& f, const FlightConditions& c) {
+  f.timing = time_mission(f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+}
+
+// A flight whose outbound leg and waypoints are the first points of its
+// flown path: `kept` of them (the cut point last), of which the first
+// `corners` were outbound corners. The return is found anew from the new
+// last point.
+Flight from_prefix(const Flight& f, const std::vector<Vec3>& kept, std::size_t whole, const FlightConditions& c) {
+  Flight out;
+  out.takeoff = f.takeoff;
+  out.landing = f.landing;
+  const std::size_t corners = f.legs.outbound.size();
+  if (kept.empty()) return out;
+  // The pattern starts at the first kept point past the corners, or, when
+  // the cut falls on the outbound leg, at the cut point itself.
+  const std::size_t first = std::min(std::min(whole, corners), kept.size() - 1);
+  out.legs.outbound.assign(f.legs.outbound.begin(), f.legs.outbound.begin() + static_cast<std::ptrdiff_t>(first));
+  out.waypoints.assign(kept.begin() + static_cast<std::ptrdiff_t>(first), kept.end());
+  if (c.zones && !c.zones->empty()) out.legs.inbound = detour(xy(out.waypoints.back()), out.landing, *c.zones);
+  time_flight(out, c);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Vec3> Flight::outbound_and_pattern() const {
+  std::vector<Vec3> flown;
+  if (waypoints.empty()) return flown;
+  const double altitude = waypoints.front().z;
+  flown.reserve(waypoints.size() + legs.outbound.size() + 1);
+  flown.push_back({takeoff.x, takeoff.y, altitude});
+  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
+  flown.insert(flown.end(), waypoints.begin(), waypoints.end());
+  return flown;
+}
+
+std::vector<Vec3> Flight::trajectory(const VehicleProfile& profile) const {
+  std::vector<Vec3> out;
+  if (waypoints.empty()) return out;
+  out.push_back({takeoff.x, takeoff.y, 0.0});
+  for (const Vec3& p : outbound_and_pattern()) out.push_back(p);
+  const Vec3 last = waypoints.back();
+  const double rtl_alt = std::max(profile.rtl_altitude_m, last.z);
+  if (rtl_alt > last.z) out.push_back({last.x, last.y, rtl_alt});
+  for (const Vec2& c : legs.inbound) out.push_back({c.x, c.y, rtl_alt});
+  out.push_back({landing.x, landing.y, rtl_alt});
+  out.push_back({landing.x, landing.y, 0.0});
+  return out;
+}
+
+Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& c) {
+  Flight f;
+  f.takeoff = takeoff;
+  f.landing = landing;
+  f.waypoints = std::move(waypoints);
+  const std::vector<Ring>& zones = zones_of(c);
+  if (!zones.empty() && !f.waypoints.empty()) {
+    f.legs.outbound = detour(takeoff, xy(f.waypoints.front()), zones);
+    f.legs.inbound = detour(xy(f.waypoints.back()), landing, zones);
+  }
+  time_flight(f, c);
+  return f;
+}
+
+Flight refly(const Flight& flight, const FlightConditions& c) {
+  Flight f = flight;
+  time_flight(f, c);
+  return f;
+}
+
+FlightFigures flight_figures(const Flight& f, const PowerModel& model, const FlightConditions& c) {
+  return fly_mission(model, f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+}
+
+Flight cut_to_length(const Flight& f, double max_length_m, const FlightConditions& c) {
+  if (f.empty()) return f;
+  const std::vector<Vec3> flown = f.outbound_and_pattern();
+  std::size_t whole = 0;
+  const std::vector<Vec3> kept =
+      cut_polyline(flown.front(), std::span<const Vec3>(flown).subspan(1), max_length_m, &whole);
+  if (whole == flown.size() - 1) return f;
+  return from_prefix(f, kept, whole, c);
+}
+
+Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightConditions& c) {
+  if (f.empty() || f.timing.mission_time_s <= max_time_s) return f;
+  const std::vector<Vec3> flown = f.outbound_and_pattern();
+  const std::span<const Vec3> rest = std::span<const Vec3>(flown).subspan(1);
+  const PathLimits limits = path_limits(*c.profile, c.speed_m_s);
+  std::vector<Vec3> prefix;
+  // The mission time of the flown path cut at `length`: the takeoff, then
+  // the path from the takeoff point at altitude to a stop at the cut.
+  auto mission_time = [&](double length) {
+    prefix.assign(1, flown.front());
+    for (const Vec3& p : cut_polyline(flown.front(), rest, length)) prefix.push_back(p);
+    return f.timing.takeoff_s + traverse_time(prefix, limits);
+  };
+  if (mission_time(0.0) > max_time_s) {
+    Flight none;
+    none.takeoff = f.takeoff, none.landing = f.landing;
+    return none;
+  }
+  // The mission time of a prefix grows with its length: bisection on it.
+  double total = 0.0;
+  for (std::size_t i = 1; i < flown.size(); ++i) total += distance(flown[i - 1], flown[i]);
+  double lo = 0.0, hi = total;
+  while (hi - lo > 1e-3) {
+    const double mid = 0.5 * (lo + hi);
+    if (mission_time(mid) <= max_time_s) lo = mid;
+    else hi = mid;
+  }
+  std::size_t whole = 0;
+  const std::vector<Vec3> kept = cut_polyline(flown.front(), rest, lo, &whole);
+  return from_prefix(f, kept, whole, c);
+}
+
+TimedPath search_path(const Flight& f, const FlightConditions& c) {
+  return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs.outbound);
+}
+
+}  // namespace sarbench

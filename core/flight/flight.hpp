@@ -1,0 +1,70 @@
+#pragma once
+// One vehicle's flight, built once and read by everything that needs it:
+// the takeoff to the pattern's altitude, the leg to the first waypoint
+// round the no-fly zones, the pattern, the return round the zones at the
+// RTL altitude, the descent and the landing, timed by the kinematic model.
+// Its times, its energy, a budget's cut, the sortie split, the search
+// timeline and the drawn paths all read this object, so a detour on a home
+// leg counts in each of them alike. A new vehicle type or ground changes
+// how a Flight is flown, not its readers.
+#include <vector>
+
+#include "core/energy/flight_energy.hpp"
+#include "core/energy/power_model.hpp"
+#include "core/flight/timed_path.hpp"
+#include "core/geometry/vec.hpp"
+#include "core/kinematics/mission_timing.hpp"
+#include "core/kinematics/vehicle_profile.hpp"
+#include "core/region/region.hpp"
+
+namespace sarbench {
+
+// What a flight is flown in: the pattern's speed, the vehicle, the zones
+// its home legs keep out of (none when null). Not stored in a Flight: a
+// plan flown at other speeds or by another vehicle is the same Flight
+// flown again (refly).
+struct FlightConditions {
+  double speed_m_s = 0.0;
+  const VehicleProfile* profile = nullptr;
+  const std::vector<Ring>* zones = nullptr;
+};
+
+struct Flight {
+  Vec2 takeoff{}, landing{};     // ground points
+  std::vector<Vec3> waypoints;   // the pattern, at mission altitude (their z)
+  HomeLegs legs;                 // corners takeoff -> first waypoint, last waypoint -> landing
+  MissionTiming timing;          // rtl_* and flight_time_s: the return to `landing`
+  bool empty() const { return waypoints.empty(); }
+  // What the mission time times: the takeoff point at altitude, the
+  // outbound corners, the waypoints.
+  std::vector<Vec3> outbound_and_pattern() const;
+  // The whole flown path in 3D, ground to ground (for drawings and exports).
+  std::vector<Vec3> trajectory(const VehicleProfile& profile) const;
+};
+
+// Flies `waypoints` from `takeoff`, returning to `landing`; the home legs
+// are found once, here.
+Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& conditions);
+
+// The same path and legs flown at another speed or by another vehicle.
+Flight refly(const Flight& flight, const FlightConditions& conditions);
+
+// Its energy: the same pieces the timing flies, each integrated with the
+// power model (timing equal to flight.timing to the last bit).
+FlightFigures flight_figures(const Flight& flight, const PowerModel& model, const FlightConditions& conditions);
+
+// A budget's cut of the flight: it flies on until the flown path from the
+// takeoff point at altitude (outbound detour included) is `max_length_m`
+// long, or until its mission time (takeoff, outbound, pattern to a stop at
+// the cut) is `max_time_s` (to 1 mm of path); the return then flies from
+// the cut point. Unchanged when it fits. A time cut that does not leave
+// even the takeoff is an empty flight.
+Flight cut_to_length(const Flight& flight, double max_length_m, const FlightConditions& conditions);
+Flight cut_to_mission_time(const Flight& flight, double max_time_s, const FlightConditions& conditions);
+
+// The part of the flight that searches, on the mission clock: from the
+// takeoff point at altitude along the outbound leg (round the zones) and
+// the pattern; times count from the takeoff on the ground.
+TimedPath search_path(const Flight& flight, const FlightConditions& conditions);
+
+}  // namespace sarbench

@@ -1,0 +1,282 @@
+// Reading a coverage experiment (JSON) into its spec: regions, sweep axes,
+// patterns, target, budget, fleet and bases, each checked where it is read.
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "experiments/areas/area_reader.hpp"
+#include "experiments/kinds/bases.hpp"
+#include "experiments/kinds/coverage_spec.hpp"
+
+namespace sarbench {
+
+namespace {
+
+AlgorithmSpec read_pattern(const JsonReader& r) {
+  AlgorithmSpec p;
+  if (r.value().is_string()) {
+    p.name = read_known_name(r, pattern_names(), "pattern");
+    return p;
+  }
+  r.allow_keys({"name", "params"});
+  p.name = read_known_name(r.at("name"), pattern_names(), "pattern");
+  if (auto params = r.find("params"))
+    p.params = read_param_axes(*params, find_pattern(p.name)->params, "pattern " + p.name);
+  return p;
+}
+
+CameraSpec read_camera(const JsonReader& c) {
+  c.allow_keys({"sensor_width_mm", "sensor_height_mm", "focal_length_mm", "image_width_px", "side_overlap_pct",
+                "front_overlap_pct"});
+  CameraSpec cam;
+  cam.sensor_width_mm = c.at("sensor_width_mm").as_number();
+  cam.sensor_height_mm = c.at("sensor_height_mm").as_number();
+  cam.focal_length_mm = c.at("focal_length_mm").as_number();
+  cam.image_width_px = c.at("image_width_px").as_number();
+  cam.side_overlap_pct = c.has("side_overlap_pct") ? c.at("side_overlap_pct").as_number() : 0.0;
+  cam.front_overlap_pct = c.has("front_overlap_pct") ? c.at("front_overlap_pct").as_number() : 0.0;
+  if (const std::string p = camera_problem(cam); !p.empty()) c.fail("impossible camera: " + p);
+  return cam;
+}
+
+}  // namespace
+
+// "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
+// or a list of them}; both may be sweep axes.
+void CoverageSpec::read_fleet(const JsonReader& f) {
+  f.expect_object();
+  f.allow_keys({"vehicles", "partition"});
+  fleet_ = true;
+  const JsonReader v = f.at("vehicles");
+  const std::size_t nv = v.value().is_array() ? v.array_size() : 1;
+  if (nv == 0) v.fail("expected a positive integer or a non-empty list of them");
+  fleet_vehicles_.clear();
+  for (std::size_t i = 0; i < nv; ++i) {
+    const JsonReader item = v.value().is_array() ? v.at(i) : v;
+    if (!item.value().is_number()) item.fail("expected a positive integer, got " + item.type_name());
+    const std::int64_t n = item.as_integer();
+    if (n < 1) item.fail("a fleet needs at least 1 vehicle, got " + std::to_string(n));
+    if (n > 64) item.fail("at most 64 vehicles, got " + std::to_string(n));
+    fleet_vehicles_.push_back(n);
+  }
+  if (auto p = f.find("partition")) {
+    fleet_partitions_.clear();
+    const std::size_t np = p->value().is_array() ? p->array_size() : 1;
+    if (np == 0) p->fail("expected \"strips\", \"balanced\" or a non-empty list of them");
+    for (std::size_t i = 0; i < np; ++i) {
+      const JsonReader item = p->value().is_array() ? p->at(i) : *p;
+      const std::string m = read_known_name(item, {"strips", "balanced"}, "partition method");
+      fleet_partitions_.push_back(m == "strips" ? PartitionMethod::strips : PartitionMethod::balanced);
+    }
+  }
+}
+
+CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
+                           const RoutesForRegion* routes)
+    : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
+  double margin = 0.0;
+  if (auto m = e.find("no_fly_margin_m")) {
+    margin = m->as_number();
+    if (margin < 0.0) m->fail("must be at least 0");
+  }
+  const JsonReader regions = e.at("regions");
+  const std::size_t n = regions.array_size();
+  if (n == 0) regions.fail("expected at least one region");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const JsonReader r = regions.at(i);
+    for (auto& region : read_region(r, i, margin, *context.geo)) {
+      if (region == nullptr) continue;
+      regions_.push_back(std::move(region));
+    }
+    if (!names.insert(regions_.back()->name).second) r.at("name").fail("duplicate region name \"" + regions_.back()->name + "\"");
+  }
+  if (routes) {
+    for (const auto& region : regions_) {
+      routes_.push_back((*routes)(*region));
+      route_regions_.emplace_back();
+      for (const auto& route : routes_.back()) {
+        auto seen = std::make_shared<CoverageRegion>(*region);
+        // Labelled apart only when it takes off elsewhere (a report then
+        // groups by home); the same home keeps missions beside the patterns.
+        if (std::hypot(route->home.x - region->home.x, route->home.y - region->home.y) > 0.5) seen->home_label = "mission";
+        seen->home = route->home;
+        route_regions_.back().push_back(std::move(seen));
+      }
+    }
+  }
+  double min_short_side = 1e300;
+  for (const auto& r : regions_) min_short_side = std::min({min_short_side, r->length_m, r->breadth_m});
+  if (e.has("sweep_width_m") == e.has("camera"))
+    e.fail(e.has("camera") ? "give sweep_width_m or camera, not both" : "missing required key \"sweep_width_m\" (or a \"camera\")");
+  if (auto c = e.find("camera")) {
+    camera_ = read_camera(*c);
+  } else {
+    const JsonReader sw = e.at("sweep_width_m");
+    sweep_width_m_ = sw.as_positive_list();
+    for (std::size_t i = 0; i < sweep_width_m_.size(); ++i) {
+      if (sweep_width_m_[i] > min_short_side * (1.0 + 1e-12)) {
+        std::ostringstream s;
+        s << "sweep width " << sweep_width_m_[i] << " m is larger than the short side of a region (" << min_short_side
+          << " m)";
+        (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
+      }
+    }
+  }
+  sweep_angles_ = {SweepAngle{}};
+  if (auto a = e.find("sweep_angle_deg")) {
+    sweep_angles_.clear();
+    const std::size_t k = a->value().is_array() ? a->array_size() : 1;
+    if (k == 0) a->fail("expected a number, \"best\" or a non-empty list of them");
+    for (std::size_t i = 0; i < k; ++i) {
+      const JsonReader item = a->value().is_array() ? a->at(i) : *a;
+      if (item.value().is_string()) {
+        if (item.as_string() != "best") item.fail("expected a number of degrees or \"best\"");
+        sweep_angles_.push_back({std::nullopt, true});
+      } else {
+        sweep_angles_.push_back({item.as_number(), false});
+      }
+    }
+  }
+  objective_ = find_direction_objective("flight_time");
+  if (auto o = e.find("best_angle_objective"))
+    objective_ = find_direction_objective(read_known_name(*o, direction_objective_names(), "objective"));
+  if (auto d = e.find("datum")) {
+    if (d->array_size() != 2) d->fail("expected [x, y], an array of 2 numbers");
+    datum_ = Vec2{d->at(std::size_t{0}).as_number(), d->at(std::size_t{1}).as_number()};
+    for (const auto& r : regions_)
+      if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
+  }
+  if (auto b = e.find("budget")) budget_ = read_budget(*b);
+  if (auto f = e.find("fleet")) read_fleet(*f);
+  if (auto tg = e.find("target")) {
+    target_ = read_target(*tg, *context.geo);
+    const JsonReader prior = tg->at("prior");
+    for (const auto& region : regions_) {
+      auto rt = std::make_shared<RegionTarget>();
+      rt->spec = &*target_;
+      TargetPrior p = target_->prior;
+      if (p.grid_m <= 0.0) {
+        // The default grid for continuous priors: 1 m, or 1/500 of the
+        // region's longer side when that is coarser.
+        const Box2 b = region->shape().bounds();
+        p.grid_m = std::max(1.0, std::max(b.width(), b.height()) / 500.0);
+      }
+      try {
+        rt->grid = p.grid_for(region->area);
+      } catch (const std::invalid_argument& ex) {
+        prior.fail(std::string(ex.what()) + " (region \"" + region->name + "\")");
+      }
+      rt->poa = probability_of_area(*rt->grid, region->area);
+      if (!(rt->poa > 0.0))
+        prior.fail("the prior puts no mass in the searchable area of region \"" + region->name +
+                   "\" (poa = 0): it lies entirely outside");
+      region_targets_.push_back(std::move(rt));
+    }
+  }
+  // With routes, patterns are optional; their altitude and speed come with
+  // them, one value each (a route flies its own, so a list would repeat it).
+  const bool with_patterns = !routes || e.has("patterns");
+  if (routes) {
+    for (const char* key : {"altitude_m", "speed_m_s", "sweep_angle_deg"})
+      if (auto v = e.find(key); v && v->value().is_array() && v->array_size() != 1)
+        v->fail("a mission experiment takes one value (its missions fly their own)");
+    if (with_patterns)
+      for (const char* key : {"altitude_m", "speed_m_s"})
+        if (!e.has(key)) e.fail(std::string("missing required key \"") + key + "\" (the patterns need it)");
+  }
+  altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
+  speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
+  if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
+  // The patterns' reach at their altitudes and speeds (a mission's own is
+  // checked when it is flown). A battery that reaches the region but not
+  // every point of its pattern fails the trial when it is flown (run()).
+  if (with_patterns)
+    check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), vehicle_, regions_,
+                        bases_.empty() ? std::vector<std::vector<Vec2>>(regions_.size()) : bases_, altitude_m_,
+                        speed_m_s_);
+  const JsonReader pats = with_patterns ? e.at("patterns") : e;
+  if (with_patterns && !pats.value().is_string() && !pats.value().is_array()) pats.fail("expected an array of pattern names, got " + pats.type_name());
+  const std::size_t np = !with_patterns ? 0 : pats.value().is_array() ? pats.array_size() : 1;
+  if (with_patterns && np == 0) pats.fail("expected at least one pattern");
+  for (std::size_t i = 0; i < np; ++i) {
+    const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
+    patterns_.push_back(read_pattern(item));
+    if (find_pattern(patterns_.back().name)->needs_prior && !e.has("target"))
+      (item.value().is_string() ? item : item.at("name"))
+          .fail("pattern \"" + patterns_.back().name + "\" plans from the target prior: the experiment needs a \"target\"");
+    for (std::size_t j = 0; j < i; ++j)
+      if (pats.value().is_array() && pats.at(j).value() == item.value())
+        item.fail("pattern \"" + patterns_.back().name + "\" is listed twice");
+  }
+  build_axes(routes != nullptr);
+}
+
+void CoverageSpec::build_axes(bool with_routes) {
+  // Axes, outermost first: region (x length x breadth), sweep width,
+  // altitude, speed, vehicle, pattern configuration.
+  axes_.push_back({{"region x length x breadth", regions_.size(), true},
+                   [this](std::uint64_t i, CoverageRecipe& r, Trial&) {
+                     r.region = regions_[i];
+                     if (!region_targets_.empty()) r.target = region_targets_[i];
+                     if (budget_) r.budget = &*budget_;
+                     if (!bases_.empty()) r.bases = &bases_[i];
+                   }});
+  if (camera_)
+    axes_.push_back({{"camera", 1, true}, [this](std::uint64_t, CoverageRecipe& r, Trial&) { r.camera = camera_; }});
+  else
+    axes_.push_back(number_axis("sweep_width_m", sweep_width_m_, &CoverageRecipe::sweep_width_m));
+  axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
+                   [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
+  axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
+  speed_axis_ = axes_.size();
+  axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
+  add_vehicle_axes(axes_, vehicle_);
+  patterns_axis_ = axes_.size();
+  std::uint64_t flight_trials = 1;
+  for (std::size_t i = speed_axis_; i < patterns_axis_; ++i) flight_trials *= axes_[i].info.size;
+  plans_repeat_ = flight_trials > 1;
+  const std::uint64_t n_patterns = patterns_.empty() ? 0 : configurations(patterns_);
+  const std::uint64_t n_routes = routes_.empty() ? 0 : routes_.front().size();
+  // Between two trials of one plan lie the other pattern configurations
+  // (and the seeds): room for a few rounds of them.
+  plans_.set_capacity(std::clamp<std::size_t>(4 * (n_patterns + n_routes), 16, 1024));
+  flown_.set_capacity(std::clamp<std::size_t>(4 * (n_patterns + n_routes), 16, 1024));
+  // The fleet's axes change the waypoints: outside [speed, patterns_axis_).
+  if (fleet_) {
+    axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.vehicles = static_cast<std::size_t>(fleet_vehicles_[i]);
+                       t.add_label("vehicles=" + std::to_string(fleet_vehicles_[i]));
+                     }});
+    axes_.push_back({{"fleet.partition", fleet_partitions_.size(), true},
+                     [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                       r.partition = fleet_partitions_[i];
+                       t.add_label(std::string("partition=") +
+                                   (r.partition == PartitionMethod::strips ? "strips" : "balanced"));
+                     }});
+  }
+  axes_.push_back({{with_routes ? "patterns + missions" : "patterns", n_patterns + n_routes, true},
+                   [this, n_patterns](std::uint64_t i, CoverageRecipe& r, Trial& t) {
+                     if (i >= n_patterns) {
+                       // A route of the region the region axis chose: flown at its own height and speed.
+                       std::size_t k = 0;
+                       while (regions_[k] != r.region) ++k;
+                       r.route = routes_[k][i - n_patterns];
+                       r.region = route_regions_[k][i - n_patterns];
+                       r.altitude_m = r.route->waypoints.front().z;
+                       r.speed_m_s = r.route->speed_m_s;
+                       t.algorithm = r.route->name;
+                       return;
+                     }
+                     const AlgorithmConfig c = configuration(patterns_, i);
+                     r.pattern = find_pattern(c.algorithm->name);
+                     r.pattern_params = with_defaults(r.pattern->params, c.params);
+                     t.algorithm = c.algorithm->name;
+                     t.add_label(c.label);
+                   }});
+}
+
+}  // namespace sarbench

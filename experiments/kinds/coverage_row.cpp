@@ -1,0 +1,175 @@
+// A coverage trial's row: its identity, the flight, energy, sortie and
+// coverage columns, and the search figures, each from the plan and flights
+// core/ made (coverage_kind.cpp).
+#include <cmath>
+
+#include "core/random/rng.hpp"
+#include "core/search/detection.hpp"
+#include "core/search/sortie_timeline.hpp"
+#include "experiments/kinds/coverage_spec.hpp"
+
+namespace sarbench {
+
+void CoverageSpec::fill_identity(const Trial& t, ResultRow& row) const {
+  const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
+  if (r.camera) row.set_real(Column::gsd_cm_px, camera_footprint(*r.camera, r.altitude_m).gsd_m_px * 100.0);
+  row.set_text(Column::region, r.region->name);
+  row.set_text(Column::home, r.region->home_label);
+  row.set_real(Column::length_m, r.region->length_m);
+  row.set_real(Column::breadth_m, r.region->breadth_m);
+  row.set_real(Column::sweep_width_m, r.sweep_width_m);
+  row.set_real(Column::altitude_m, r.altitude_m);
+  row.set_real(Column::speed_m_s, r.speed_m_s);
+}
+
+// The flight, energy, sortie and coverage columns. A fleet's counts and
+// lengths are totals; its times are those of the vehicle that lands last
+// (one vehicle: its own).
+void CoverageSpec::fill_flight_columns(const CoverageRecipe& r, const CoveragePlan& plan, const FleetFigures& figures,
+                                       ResultRow& row) const {
+  const std::vector<VehicleFlight>& flights = plan.flights;
+  std::vector<MissionTiming> timings;
+  timings.reserve(flights.size());
+  for (const VehicleFigures& v : figures) timings.push_back(v.home.timing);
+  const FleetTimes fleet = fleet_times(timings);
+  const MissionTiming& timing = timings[fleet.last];
+  if (flights.front().angle_deg) row.set_real(Column::sweep_angle_deg, *flights.front().angle_deg);
+  row.set_real(Column::plan_time_ms, plan.plan_ms);
+  row.set_text(Column::status, "ok");
+  std::size_t waypoints = 0;
+  std::int64_t photos = 0;
+  std::optional<CameraFootprint> foot;
+  if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    waypoints += flights[k].path().size();
+    if (foot) photos += static_cast<std::int64_t>(std::floor(plan.lengths_m[k] / foot->trigger_distance_m)) + 1;
+  }
+  row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
+  row.set_real(Column::path_length_m, plan.length_m);
+  row.set_integer(Column::turns, plan.turns);
+  row.set_real(Column::mission_time_s, timing.mission_time_s);
+  row.set_real(Column::rtl_time_s, timing.rtl_time_s);
+  row.set_real(Column::flight_time_s, timing.flight_time_s);
+  // Set with a fleet only: a parameter column groups rows, and rows of
+  // experiments without one group as they did before fleets.
+  if (fleet_) row.set_integer(Column::vehicles, static_cast<std::int64_t>(flights.size()));
+  row.set_real(Column::makespan_s, fleet.makespan_s);
+  row.set_real(Column::sum_flight_time_s, fleet.sum_flight_time_s);
+  // Sorties: counts, energy and transits of the fleet added up; its total
+  // time that of the vehicle that is done last. A vehicle whose battery
+  // cannot split its flight (a pattern point beyond a round trip from
+  // every base) fails the trial with the split's problem.
+  double energy_j = 0.0, air_s = 0.0, total_s = 0.0, transit_m = 0.0;
+  std::int64_t sortie_count = 0;
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    const VehicleFigures& v = figures[k];
+    if (!v.fits && !v.split.complete)
+      throw std::invalid_argument(flights.size() == 1 ? v.split.problem
+                                                      : "vehicle " + std::to_string(k + 1) + " of " +
+                                                            std::to_string(flights.size()) + ": " + v.split.problem);
+    energy_j += v.energy_j();
+    air_s += v.air_s();
+    transit_m += v.transit_m();
+    total_s = std::max(total_s, v.total_s());
+    sortie_count += static_cast<std::int64_t>(v.sorties());
+  }
+  row.set_real(Column::energy_wh, energy_j / 3600.0);
+  row.set_real(Column::mean_power_w, air_s > 0.0 ? energy_j / air_s : 0.0);
+  row.set_integer(Column::sorties, sortie_count);
+  row.set_real(Column::total_time_s, total_s);
+  row.set_real(Column::transit_m, transit_m);
+  const CoverageFigures& cover = plan.cover;
+  row.set_real(Column::coverage_ratio, cover.coverage_ratio);
+  row.set_real(Column::area_m2, cover.area_m2);
+  row.set_real(Column::covered_area_m2, cover.covered_area_m2);
+  row.set_real(Column::overlap_ratio, cover.overlap_ratio);
+  if (foot) {
+    row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
+    row.set_integer(Column::photos, photos);
+  }
+}
+
+// POS, its times and the detections on the mission clock: a vehicle
+// searches what its single flight searches (the leg from its base and the
+// pattern), each piece timed as the sortie that flies it, the returns,
+// swaps and transits back between them (core/search/sortie_timeline.hpp).
+// One sortie: the single flight as timed. A fleet merges every vehicle's.
+void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
+                                       const std::vector<VehicleFlight>& flights, const FleetFigures& figures,
+                                       const RunFlags& flags, ResultRow& row) {
+  const RegionTarget& target = *r.target;
+  std::vector<TimedPath> timed;
+  const FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
+  const SortiePlan one;  // a vehicle that needs one battery: its single flight
+  timed.reserve(flights.size());
+  for (const VehicleFigures& v : figures) timed.push_back(time_sortie_search(v.home, v.fits ? one : v.split, c));
+  std::vector<const TimedPath*> paths;
+  for (const TimedPath& p : timed) paths.push_back(&p);
+  const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
+  const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
+  row.set_real(Column::poa, target.poa);
+  row.set_real(Column::pos, f.pos);
+  if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
+  if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
+  if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
+  if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
+    Rng rng(t.seed);
+    const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
+    const TargetFigures found = find_targets(targets, paths, model, rng);
+    row.set_real(Column::found_pct, 100.0 * static_cast<double>(found.found) / static_cast<double>(n));
+    if (found.found > 0) {
+      double sum = 0.0;
+      for (double v : found.times_s) sum += v;
+      row.set_real(Column::mean_time_to_find_s, sum / static_cast<double>(found.found));
+      const std::size_t k = found.found;
+      row.set_real(Column::median_time_to_find_s,
+                   k % 2 == 1 ? found.times_s[k / 2] : 0.5 * (found.times_s[k / 2 - 1] + found.times_s[k / 2]));
+    }
+  }
+  if (flags.keep_curve) {
+    row.curve.reserve(f.curve.size());
+    for (const CurvePoint& c : f.curve) row.curve.push_back({c.time_s, c.distance_m, c.pos});
+  }
+}
+
+std::vector<Column> CoverageSpec::metric_columns() const {
+  std::vector<Column> c = {Column::waypoints,      Column::path_length_m, Column::turns,
+                           Column::mission_time_s, Column::rtl_time_s,    Column::flight_time_s,
+                           Column::coverage_ratio, Column::area_m2,       Column::covered_area_m2,
+                           Column::overlap_ratio,  Column::sweep_angle_deg, Column::vehicles,
+                           Column::makespan_s,     Column::sum_flight_time_s, Column::energy_wh,
+                           Column::mean_power_w,   Column::sorties,           Column::total_time_s,
+                           Column::transit_m};
+  if (target_) {
+    c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
+    if (target_->targets_per_trial > 0)
+      c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
+  }
+  return c;
+}
+
+SummaryStyle CoverageSpec::summary() const {
+  SummaryStyle s{{Column::experiment, Column::algorithm, Column::region},
+                 {{Column::waypoints, 1},
+                  {Column::turns, 1},
+                  {Column::path_length_m, 1},
+                  {Column::mission_time_s, 1},
+                  {Column::rtl_time_s, 1},
+                  {Column::flight_time_s, 1},
+                  {Column::coverage_ratio, 4}},
+                 SummaryStyle::Aggregate::mean};
+  if (fleet_) {
+    // Grouped by the trial's params ("vehicles=N;partition=..."): the
+    // summary groups by text cells.
+    s.group_by.push_back(Column::params);
+    s.metrics.push_back({Column::makespan_s, 1});
+  }
+  if (target_) {
+    s.metrics.push_back({Column::pos, 4});
+    s.metrics.push_back({Column::t_pos50_s, 1});
+    if (target_->targets_per_trial > 0) s.metrics.push_back({Column::found_pct, 1});
+  }
+  return s;
+}
+
+}  // namespace sarbench

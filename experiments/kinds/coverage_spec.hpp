@@ -1,0 +1,97 @@
+#pragma once
+// The coverage kind's spec, split by job: reading the experiment into typed
+// recipes (coverage_reader.cpp), planning and flying a trial through core/
+// (coverage_kind.cpp: it only orchestrates), and writing its row
+// (coverage_row.cpp).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/coverage/direction_objective.hpp"
+#include "core/coverage/swept_coverage.hpp"
+#include "core/fleet/vehicle_flight.hpp"
+#include "experiments/kinds/coverage_kind.hpp"
+#include "experiments/kinds/shared_plans.hpp"
+#include "experiments/kinds/sweep_axes.hpp"
+
+namespace sarbench {
+
+// What a trial flies, before the search figures: a pure function of the
+// trial's parameters (not of its seed). One flight per fleet vehicle.
+struct CoveragePlan {
+  std::vector<VehicleFlight> flights;
+  std::uint64_t config_key = 0;
+  double plan_ms = 0.0;
+  CoverageFigures cover;               // of all the flights together
+  std::vector<double> lengths_m;       // per vehicle
+  double length_m = 0.0;               // the fleet's total
+  std::int64_t turns = 0;              // the fleet's total
+  std::vector<VehicleFigures> figures;  // per vehicle, for config_key's speed and profile
+};
+
+using FleetFigures = std::vector<VehicleFigures>;
+
+class CoverageSpec final : public KindSpec {
+ public:
+  // `routes`: the fixed routes (imported missions) each region flies too.
+  CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind = coverage_kind(),
+               const RoutesForRegion* routes = nullptr);
+
+  const ExperimentKind& kind() const override { return *kind_; }
+  std::vector<SweepAxisInfo> axes() const override { return axis_infos(axes_); }
+  void decode(const std::vector<std::uint64_t>& digits, Trial& t) const override;
+  void fill_identity(const Trial& t, ResultRow& row) const override;
+  void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override;
+  std::vector<Column> metric_columns() const override;
+  SummaryStyle summary() const override;
+
+ private:
+  // coverage_reader.cpp
+  void read_fleet(const JsonReader& f);
+  void build_axes(bool with_routes);
+  // coverage_kind.cpp
+  FlightConditions conditions(const Trial& t, const CoverageRecipe& r) const;
+  VehicleFlight plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
+                            std::optional<Vec2> datum) const;
+  std::shared_ptr<const CoveragePlan> plan_trial(const Trial& t, const CoverageRecipe& r) const;
+  std::shared_ptr<const CoveragePlan> planned(const Trial& t, const CoverageRecipe& r) const;
+  std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r,
+                                                  const CoveragePlan& plan) const;
+  // coverage_row.cpp
+  void fill_flight_columns(const CoverageRecipe& r, const CoveragePlan& plan, const FleetFigures& figures,
+                           ResultRow& row) const;
+  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
+                                  const FleetFigures& figures, const RunFlags& flags, ResultRow& row);
+
+  const ExperimentKind* kind_;
+  std::uint64_t scenario_seed_;
+  std::string experiment_;
+  VehicleSpec vehicle_;
+  std::vector<std::shared_ptr<const CoverageRegion>> regions_;
+  std::vector<double> sweep_width_m_, altitude_m_, speed_m_s_;
+  std::optional<CameraSpec> camera_;  // instead of sweep_width_m
+  std::vector<SweepAngle> sweep_angles_;
+  const DirectionObjective* objective_ = nullptr;  // "best"'s (flight_time unless given)
+  std::optional<Vec2> datum_;
+  std::vector<AlgorithmSpec> patterns_;
+  // Per region: its fixed routes, and the region as each route sees it
+  // (the route's home; the area, origin and target are the region's).
+  std::vector<std::vector<std::shared_ptr<const FixedRoute>>> routes_;
+  std::vector<std::vector<std::shared_ptr<const CoverageRegion>>> route_regions_;
+  std::vector<Axis<CoverageRecipe>> axes_;
+  std::optional<TargetSpec> target_;
+  std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
+  std::optional<Budget> budget_;
+  bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
+  std::vector<std::int64_t> fleet_vehicles_ = {1};
+  std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};
+  std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
+  bool plans_repeat_ = false;                        // those axes hold more than one trial
+  SharedPlans<CoveragePlan> plans_;
+  SharedPlans<FleetFigures> flown_;  // a shared plan's figures at other speeds and profiles
+  std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
+};
+
+}  // namespace sarbench
