@@ -7,7 +7,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/reach_kind.hpp"
 #include "experiments/plugins/plugin_loader.hpp"

@@ -7,7 +7,7 @@
 #include "core/energy/sorties.hpp"
 #include "core/fleet/area_partition.hpp"
 #include "core/kinematics/mission_timing.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
 
 #include <algorithm>

@@ -10,7 +10,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/search/detection.hpp"
 #include "core/search/probability_grid.hpp"
 #include "core/search/timed_path.hpp"

@@ -13,6 +13,7 @@ add_library(sarbench_core SHARED
   plugin/plugin.cpp
   backend/optional_module.cpp
   params/param_info.cpp
+  params/registration.cpp
   region/region.cpp
   region/search_area.cpp
   geo/local_frame.cpp
@@ -21,7 +22,6 @@ add_library(sarbench_core SHARED
   coverage/swaths.cpp
   coverage/route.cpp
   coverage/zone_contours.cpp
-  coverage/transit.cpp
   coverage/canonical_frame.cpp
   coverage/lawnmower.cpp
   coverage/spiral_inward.cpp
@@ -32,7 +32,10 @@ add_library(sarbench_core SHARED
   coverage/pattern_registry.cpp
   coverage/swept_coverage.cpp
   coverage/camera.cpp
-  path/path_metrics.cpp
+  coverage/prior_planning.cpp
+  geometry/path_metrics.cpp
+  path/waypoints.cpp
+  path/transit.cpp
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
   kinematics/mission_timing.cpp
@@ -44,7 +47,6 @@ add_library(sarbench_core SHARED
   search/timed_path.cpp
   search/sortie_timeline.cpp
   search/detection.cpp
-  search/prior_planning.cpp
   fleet/area_partition.cpp
 )
 sarbench_expose_headers(sarbench_core core)

@@ -140,6 +140,12 @@ foreach(probe allowed_includes:sarbench_analysis analysis_includes_experiments:s
 endforeach()
 add_test(NAME layering_forbidden_includes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
+# The floors of core/ (core/LAYERS): no folder includes one above it; the
+# probe shows the check refusing an upward include and an undeclared folder.
+add_test(NAME layering_core_floors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_core_layers.sh ${CMAKE_SOURCE_DIR}/core)
+add_test(NAME layering_core_floors_probe
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/core_layers_probe.sh ${CMAKE_SOURCE_DIR}/core)
 # Install rules, CMake package, plugins, .deb.
 include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 

@@ -4,7 +4,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 #include <cmath>
 

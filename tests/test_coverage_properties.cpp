@@ -10,7 +10,7 @@
 #include "core/coverage/pattern_registry.hpp"
 #include "core/search/probability_grid.hpp"
 #include "core/coverage/swept_coverage.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
 
 using namespace sarbench;

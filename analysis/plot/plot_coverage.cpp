@@ -9,7 +9,7 @@
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/region/region.hpp"
 
 namespace sarbench {

@@ -38,4 +38,8 @@ const ReachBackend& reach_backend() {
   return table;
 }
 
+const FclBackend& fcl_backend() { return reach_backend().fcl; }
+
+OmplSolve ompl_backend_solve() { return reach_backend().ompl_solve; }
+
 }  // namespace sarbench

@@ -6,31 +6,20 @@
 // command paid, coverage sweeps and `plan` included, for code only reach
 // trials run.
 //
-// CollisionChecker and OmplPlanner forward to this table; nothing else
-// needs it. The table's types are core's own, so the module is built from
-// this source tree only (its version is checked on load).
-#include "core/geometry/vec.hpp"
-#include "core/planners/ompl_planner.hpp"
-#include "core/world/world.hpp"
+// CollisionChecker and OmplPlanner forward to this table through
+// fcl_backend() and ompl_backend_solve(), declared beside them (world/,
+// planners/) and defined in reach_backend.cpp: the backend sits above the
+// folders it serves. The table's types are core's own, so the module is
+// built from this source tree only (its version is checked on load).
+#include "core/planners/ompl_backend.hpp"
+#include "core/world/fcl_backend.hpp"
 
 namespace sarbench {
 
-class CollisionChecker;
-
 struct ReachBackend {
   const char* version;  // SARBENCH_VERSION_STRING of the module's build
-  // One checker's FCL objects (obstacles already validated).
-  void* (*make_world)(const WorldSpec& world, double uav_radius);
-  void (*free_world)(void* world);
-  // The UAV sphere at p (a capsule along a -> b, a != b) touches no obstacle.
-  bool (*sphere_free)(void* world, Vec3 p);
-  bool (*capsule_free)(void* world, Vec3 a, Vec3 b);
-  // Distance from p (from the segment a -> b) to the nearest obstacle
-  // surface, 0 inside one, +infinity without obstacles.
-  double (*point_clearance)(void* world, Vec3 p);
-  double (*segment_clearance)(void* world, Vec3 a, Vec3 b);
-  PlanResult (*ompl_solve)(OmplAlgorithm algorithm, const OmplPlannerParams& params, const PlanRequest& request,
-                           CollisionChecker& checker);
+  FclBackend fcl;       // core/world/fcl_backend.hpp
+  OmplSolve ompl_solve;  // core/planners/ompl_backend.hpp
 };
 
 // The module's table, loaded once (thread-safe) where the optional modules

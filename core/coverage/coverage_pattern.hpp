@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/path/waypoints.hpp"
 #include "core/region/search_area.hpp"
 
 namespace sarbench {
 
 struct ProbabilityGrid;
-
-using Waypoints = std::vector<Vec3>;
 
 struct CoverageRequest {
   const SearchArea& area;

@@ -16,7 +16,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
-#include "core/search/prior_planning.hpp"
+#include "core/coverage/prior_planning.hpp"
 #include "core/search/timed_path.hpp"
 
 namespace sarbench {

@@ -7,7 +7,7 @@
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/coverage/zone_contours.hpp"
 
 #include <stdexcept>

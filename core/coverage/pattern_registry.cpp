@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/params/named_entries.hpp"
-#include "core/plugin/plugin.hpp"
+#include "core/params/registration.hpp"
 
 namespace sarbench {
 

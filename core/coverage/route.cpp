@@ -7,11 +7,6 @@
 
 namespace sarbench {
 
-void append_waypoint(Waypoints& out, Vec3 p, double eps) {
-  if (!out.empty() && distance(out.back(), p) <= eps) return;
-  out.push_back(p);
-}
-
 Waypoints boustrophedon_route(const std::vector<std::vector<Swath>>& tracks, double altitude) {
   Waypoints out;
   out.reserve(tracks.size() * 2);

@@ -5,6 +5,7 @@
 
 #include "core/coverage/coverage_pattern.hpp"
 #include "core/coverage/swaths.hpp"
+#include "core/path/waypoints.hpp"  // append_waypoint
 
 namespace sarbench {
 
@@ -12,10 +13,6 @@ namespace sarbench {
 // a backward track flies its swaths in reverse. Consecutive repeated
 // waypoints are dropped.
 Waypoints boustrophedon_route(const std::vector<std::vector<Swath>>& tracks, double altitude);
-
-// Appends a waypoint unless it repeats the previous one: patterns never emit
-// zero-length segments (degenerate cases such as sweep width == short side).
-void append_waypoint(Waypoints& out, Vec3 p, double eps = 1e-9);
 
 // Cells flown one after another, each boustrophedon: the first from its
 // first swath's start; every next one the unvisited cell with the entry

@@ -14,7 +14,7 @@
 #include "core/coverage/route.hpp"
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/swaths.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 
 namespace sarbench {
 

@@ -6,8 +6,8 @@
 #include <span>
 #include <sstream>
 
-#include "core/coverage/transit.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/path/transit.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 namespace sarbench {
 

@@ -3,7 +3,7 @@
 // split. The vehicle flies the pattern while it can still reach its nearest
 // base with the reserve left, leaves it at the last such point, lands there,
 // swaps the battery, flies back to where it stopped and continues. Transits
-// fly round the no-fly zones (core/coverage/transit.hpp).
+// fly round the no-fly zones (core/path/transit.hpp).
 #include <string>
 #include <vector>
 

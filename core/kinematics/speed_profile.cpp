@@ -8,7 +8,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 namespace sarbench {
 

@@ -1,6 +1,6 @@
 // The OMPL side of OmplPlanner (core/planners/ompl_planner.hpp), in
 // libsarbench_reach_backend.so.
-#include "core/backend/module_parts.hpp"
+#include "core/planners/ompl_backend.hpp"
 
 #include <limits>
 #include <mutex>

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/params/named_entries.hpp"
-#include "core/plugin/plugin.hpp"
+#include "core/params/registration.hpp"
 
 #include "core/planners/ompl_planner.hpp"
 #include "core/planners/rrt_planner.hpp"

@@ -1,6 +1,4 @@
 #pragma once
-#include <stdexcept>
-#include <string>
 // Writing a sarbench plugin: a shared library (CMake: add_library(mine
 // MODULE ...) linked to sarbench::core) that registers planners, coverage
 // patterns or world generators in the same registries as the built-in ones.
@@ -20,6 +18,7 @@
 //
 // None of these headers includes FCL, OMPL or Boost.
 #include "core/coverage/pattern_registry.hpp"
+#include "core/params/registration.hpp"
 #include "core/planners/planner_registry.hpp"
 #include "core/plugin/version.hpp"
 #include "core/world/generator_registry.hpp"
@@ -41,33 +40,5 @@ namespace sarbench {
 // The host's "<version>/<plugin ABI>" (SARBENCH_PLUGIN_ABI_STRING of the
 // library itself, not of the headers a caller was compiled with).
 const char* plugin_abi_version();
-
-// While alive, every register_planner / register_pattern / register_generator
-// call is attributed to plugin `id` ("name@version"). Used by the host's
-// loader around sarbench_plugin_register(); not for plugins themselves.
-class PluginRegistrationScope {
- public:
-  explicit PluginRegistrationScope(const std::string& id);
-  ~PluginRegistrationScope();
-  PluginRegistrationScope(const PluginRegistrationScope&) = delete;
-  PluginRegistrationScope& operator=(const PluginRegistrationScope&) = delete;
-};
-
-// The plugin being registered ("" outside a PluginRegistrationScope).
-const std::string& registering_plugin();
-
-// The registration every registry shares: checks the entry, refuses a name
-// that is already registered (saying by whom), stamps the registering
-// plugin and appends. `kind` is "planner", "pattern" or "generator".
-template <class Entries, class Entry>
-void append_registration(Entries& registry, Entry entry, const char* kind, bool has_factory) {
-  check_registration(kind, entry.name, has_factory, entry.params);
-  for (const auto& e : registry)
-    if (e.name == entry.name)
-      throw std::invalid_argument(std::string(kind) + " '" + entry.name + "' is already registered" +
-                                  (e.plugin.empty() ? " (built in)" : " by plugin " + e.plugin));
-  entry.plugin = registering_plugin();
-  registry.push_back(std::move(entry));
-}
 
 }  // namespace sarbench

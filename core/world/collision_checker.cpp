@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/backend/reach_backend.hpp"
+#include "core/world/fcl_backend.hpp"
 
 namespace sarbench {
 
@@ -33,7 +33,7 @@ void check_obstacle(const Obstacle& o, std::size_t index) {
 // The FCL objects live in the reach backend (loaded on first use); this
 // holds them and frees them there.
 struct CollisionChecker::Fcl {
-  const ReachBackend* backend = nullptr;
+  const FclBackend* backend = nullptr;
   void* world = nullptr;
   ~Fcl() {
     if (world) backend->free_world(world);
@@ -48,7 +48,7 @@ CollisionChecker::CollisionChecker(const WorldSpec& world, double uav_radius)
   if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z))
     throw std::invalid_argument("world bounds_min must not exceed bounds_max");
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) check_obstacle(world.obstacles[i], i);
-  fcl_->backend = &reach_backend();
+  fcl_->backend = &fcl_backend();
   fcl_->world = fcl_->backend->make_world(world, uav_radius);
 }
 

@@ -19,7 +19,7 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
-#include "core/backend/module_parts.hpp"
+#include "core/world/fcl_backend.hpp"
 
 namespace sarbench::backend {
 

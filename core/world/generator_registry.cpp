@@ -3,7 +3,7 @@
 #include "core/params/named_entries.hpp"
 #include <stdexcept>
 
-#include "core/plugin/plugin.hpp"
+#include "core/params/registration.hpp"
 #include "core/world/world_generators.hpp"
 
 namespace sarbench {

@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "core/coverage/swept_coverage.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/coverage/swaths.hpp"
 #include "core/energy/sorties.hpp"
 #include "core/fleet/area_partition.hpp"
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/detection.hpp"

@@ -10,7 +10,7 @@
 #include <tuple>
 
 #include "core/kinematics/mission_timing.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"

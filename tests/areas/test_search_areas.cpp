@@ -12,10 +12,10 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/geo/local_frame.hpp"
 #include "core/kinematics/mission_timing.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
 #include "experiments/areas/vector_file.hpp"
 #include "experiments/runner/runner.hpp"

@@ -7,7 +7,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/energy/flight_energy.hpp"
 #include "core/energy/sorties.hpp"
 #include "core/energy/speed_curve.hpp"

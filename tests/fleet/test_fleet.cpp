@@ -24,7 +24,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/fleet/area_partition.hpp"
 #include "result_format/results_table.hpp"
 #include "core/fleet/vehicle_flight.hpp"

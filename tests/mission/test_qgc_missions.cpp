@@ -18,7 +18,7 @@
 #include "core/kinematics/mission_timing.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "core/mission/mission_files.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "experiments/kinds/mission_kind.hpp"
 
 using namespace sarbench;

@@ -1,11 +1,10 @@
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <queue>
 #include <stdexcept>
 
-#include "core/coverage/route.hpp"
 
 namespace sarbench {
 

@@ -5,8 +5,8 @@
 // is not entering it).
 #include <vector>
 
-#include "core/coverage/coverage_pattern.hpp"
 #include "core/kinematics/mission_timing.hpp"
+#include "core/path/waypoints.hpp"
 #include "core/region/search_area.hpp"
 
 namespace sarbench {

@@ -1,9 +1,9 @@
-#include "core/search/prior_planning.hpp"
+#include "core/coverage/prior_planning.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 #include "core/search/timed_path.hpp"
 
 namespace sarbench {

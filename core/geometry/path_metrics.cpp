@@ -1,4 +1,4 @@
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
