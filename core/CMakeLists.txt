@@ -13,6 +13,7 @@ add_library(sarbench_core SHARED
   plugin/plugin.cpp
   backend/optional_module.cpp
   params/param_info.cpp
+  params/registration.cpp
   region/region.cpp
   region/search_area.cpp
   geo/local_frame.cpp
@@ -21,7 +22,6 @@ add_library(sarbench_core SHARED
   coverage/swaths.cpp
   coverage/route.cpp
   coverage/zone_contours.cpp
-  coverage/transit.cpp
   coverage/canonical_frame.cpp
   coverage/lawnmower.cpp
   coverage/spiral_inward.cpp
@@ -34,7 +34,10 @@ add_library(sarbench_core SHARED
   coverage/camera.cpp
   coverage/direction_objective.cpp
   coverage/direction_objectives.cpp
-  path/path_metrics.cpp
+  coverage/prior_planning.cpp
+  geometry/path_metrics.cpp
+  path/waypoints.cpp
+  path/transit.cpp
   kinematics/vehicle_profile.cpp
   kinematics/speed_profile.cpp
   kinematics/mission_timing.cpp
@@ -47,7 +50,6 @@ add_library(sarbench_core SHARED
   flight/flight.cpp
   search/sortie_timeline.cpp
   search/detection.cpp
-  search/prior_planning.cpp
   fleet/area_partition.cpp
   fleet/vehicle_flight.cpp
 )

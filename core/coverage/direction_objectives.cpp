@@ -1,7 +1,7 @@
 // The built-in best-direction objectives.
 #include "core/coverage/direction_objective.hpp"
 #include "core/energy/power_model.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 namespace sarbench {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/coverage/transit.hpp"
+#include "core/path/transit.hpp"
 
 namespace sarbench {
 

@@ -5,7 +5,7 @@
 #include <bit>
 #include <chrono>
 
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
 

@@ -11,7 +11,7 @@
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/flight/flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
-#include "core/path/path_metrics.hpp"
+#include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/probability_grid.hpp"
 #include "experiments/runner/runner.hpp"
