@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The per-map SAREnv table of the README: sarbench's patterns and its
+"""The per-map SAREnv table of docs/search.md: sarbench's patterns and its
 prior-aware planners under SAREnv's medium evaluation (disc of 33.14 m,
 100 km path-length budget, map cropped to 1.8 km) beside SAREnv's published
 baselines and the oracle bound (the highest-probability cells the budget's
@@ -23,7 +23,7 @@ PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_
 PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
 # A variant with 22 m tiles and no bridging: it follows the cell grid
 # closely enough to hold three columns of cell centres in a 66 m swath, so
-# it can score above the area-based "oracle" (see the README).
+# it can score above the area-based "oracle" (see docs/search.md).
 VARIANT = {"name": "density_strips", "params": {"tile_split": 3, "bridge_tiles": 0}}
 R = 80 * math.tan(0.5 * 45 * math.pi / 180)
 BUDGET = 100000.0

@@ -79,9 +79,15 @@ add_test(NAME cli_determinism_reach
 add_test(NAME cli_determinism_search
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/search_seeds.json)
 
-# The README's column table is generated from the column table.
+# The column table of docs/columns.md is generated from the column table.
 add_test(NAME readme_columns_match_code
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_columns.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/README.md)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_columns.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/docs/columns.md)
+
+# Every fenced block marked `sh runnable` or `json runnable` in README.md
+# and docs/*.md runs (docs/index.md, "Runnable snippets").
+add_test(NAME doc_snippets_run
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_snippets.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(doc_snippets_run PROPERTIES TIMEOUT 300)
 
 # Crash safety: SIGKILL at 20+ random moments, resumed each time.
 add_test(NAME cli_kill_resume

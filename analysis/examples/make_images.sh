@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regenerates the README figures in this directory with the current build:
+# Regenerates the figures of README.md and docs/ in this directory with the current build:
 # the four thesis coverage patterns, the sector search and one RRT tree in
 # the thesis world, a geographic area (parallel track and inward spiral)
 # and a fleet of four vehicles.

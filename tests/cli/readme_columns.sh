@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's CSV column table is the code's: the block between the
+# The documented CSV column table (docs/columns.md) is the code's: the block between the
 # columns markers must equal `sarbench columns` (generated from
 # result_format/columns.def). Regenerate the block with `sarbench columns`.
 set -u
@@ -12,8 +12,8 @@ trap 'rm -f "$want" "$have"' EXIT
 sed -n '/^<!-- columns:begin -->$/,/^<!-- columns:end -->$/p' "$readme" | sed '1d;$d' >"$have"
 [ -s "$have" ] || { echo "FAIL: no columns block in $readme"; exit 1; }
 if diff -u "$have" "$want"; then
-  echo "README column table matches the code ($(($(wc -l <"$want") - 2)) columns)"
+  echo "$(basename "$readme") column table matches the code ($(($(wc -l <"$want") - 2)) columns)"
 else
-  echo "FAIL: README column table differs from \`sarbench columns\` (diff above: - README, + code)"
+  echo "FAIL: $readme column table differs from \`sarbench columns\` (diff above: - $(basename "$readme"), + code)"
   exit 1
 fi
