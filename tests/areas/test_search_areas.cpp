@@ -22,6 +22,7 @@
 #include "experiments/scenario/scenario.hpp"
 #include "result_format/results_table.hpp"
 #include "support/random_areas.hpp"
+#include "support/run_to_table.hpp"
 
 using namespace sarbench;
 using sarbench::test::random_area;
@@ -74,19 +75,8 @@ TEST_CASE("\"best\" on a rotated rectangle flies like on the axis-aligned one (t
       {"experiments",
        {{{"name", "e"}, {"kind", "coverage"}, {"regions", regions}, {"sweep_width_m", 10}, {"altitude_m", 25},
          {"speed_m_s", 10}, {"sweep_angle_deg", "best"}, {"patterns", {"parallel_line", "creeping_line"}}}}}};
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("sarbench_best_rotated_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  RunOptions options;
-  options.out_dir = dir.string();
-  options.quiet = true;
-  std::ostringstream summary;
-  run_scenario(parse_scenario(scenario.dump(), "best_rotated.json"), options, summary);
-  const ResultsTable t = read_results_csv((dir / "results.csv").string());
-  std::filesystem::remove_all(dir);
-  auto col = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin());
-  };
+  const ResultsTable t = test::run_to_table(scenario.dump(), "best_rotated");
+  auto col = [&](const char* name) { return test::column_index(t, name); };
   const std::size_t region = col("region"), algorithm = col("algorithm"), status = col("status"), turns = col("turns"),
                     length = col("path_length_m"), flight = col("flight_time_s"), coverage = col("coverage_ratio");
   int compared = 0;

@@ -3,9 +3,6 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <filesystem>
-#include <sstream>
-#include <unistd.h>
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/fleet/vehicle_flight.hpp"
@@ -14,10 +11,9 @@
 #include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/probability_grid.hpp"
-#include "experiments/runner/runner.hpp"
-#include "experiments/scenario/scenario.hpp"
 #include "result_format/results_table.hpp"
 #include "support/random_areas.hpp"
+#include "support/run_to_table.hpp"
 
 using namespace sarbench;
 
@@ -179,19 +175,8 @@ TEST_CASE("a flight-time budget counts the takeoff's detour round a zone (throug
     "target": {"prior": {"kind": "gaussian", "centre": [150, 100], "sigma_m": 150, "grid_m": 5},
                "detection": {"kind": "footprint", "pd": 1}},
     "budget": {"flight_time_s": 120}}]})";
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("sarbench_budget_detour_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  RunOptions options;
-  options.out_dir = dir.string();
-  options.quiet = true;
-  std::ostringstream summary;
-  run_scenario(parse_scenario(scenario, "budget_detour.json"), options, summary);
-  const ResultsTable t = read_results_csv((dir / "results.csv").string());
-  std::filesystem::remove_all(dir);
-  auto col = [&](const char* name) {
-    return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin());
-  };
+  const ResultsTable t = test::run_to_table(scenario, "budget_detour");
+  auto col = [&](const char* name) { return test::column_index(t, name); };
   REQUIRE(t.rows.size() == 8);
   for (const auto& row : t.rows) {
     INFO(row[col("algorithm")] << ": " << row[col("error")]);
