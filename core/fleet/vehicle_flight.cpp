@@ -53,7 +53,8 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
         last_error = e.what();
         continue;
       }
-      const DirectionCandidate candidate(p, base, conditions);
+      const FlightConditions timing = conditions.timing_only();
+      const DirectionCandidate candidate(p, base, timing);
       const double score = plan.best->score(candidate);
       if (!found || score < best) {
         found = true, best = score, out.angle_deg = angle;
@@ -67,7 +68,9 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
     path = plan.pattern ? plan.pattern->plan(request) : *plan.route;
     out.angle_deg = request.direction_deg;
   }
-  Flight f = flown ? std::move(*flown) : fly(base, std::move(path), base, conditions);
+  // Flown with its energy when it is final; a budget's cut is flown so.
+  const bool cut = plan.budget.path_length_m || plan.budget.flight_time_s;
+  Flight f = flown ? std::move(*flown) : fly(base, std::move(path), base, cut ? conditions.timing_only() : conditions);
   // The budget: the search stops there (return and landing follow).
   if (plan.budget.path_length_m) {
     f = cut_to_length(f, *plan.budget.path_length_m, conditions);
@@ -85,7 +88,7 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   out.home = flight;
   const VehicleProfile& profile = *conditions.profile;
   const PowerModel model(profile);
-  const FlightFigures home = flight_figures(flight, model, conditions);
+  const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
   static const std::vector<Ring> no_zones;
   const std::vector<Ring>& zones = conditions.zones ? *conditions.zones : no_zones;

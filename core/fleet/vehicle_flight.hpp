@@ -45,7 +45,8 @@ struct VehiclePlanRequest {
 };
 
 // Plans and flies one vehicle's flight from `base` (request.home is set
-// to it). Throws std::invalid_argument when the pattern cannot be flown in
+// to it), with its energy when conditions.power is given (candidate
+// directions are timed without). Throws std::invalid_argument when the pattern cannot be flown in
 // any direction tried, or the time budget does not even cover the takeoff.
 VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageRequest request, Vec2 base,
                                   const FlightConditions& conditions);
@@ -71,7 +72,8 @@ struct VehicleFigures {
 };
 
 // `bases`: where it may land (empty: its own base only). `flight` is the
-// vehicle's flight at `conditions` (as planned, or reflown).
+// vehicle's flight flown at `conditions` (as planned, or reflown); its
+// energy is the flight's own when it was flown with conditions.power.
 VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& bases,
                                const FlightConditions& conditions);
 

@@ -14,7 +14,13 @@ const std::vector<Ring>& zones_of(const FlightConditions& c) {
 }
 
 void time_flight(Flight& f, const FlightConditions& c) {
-  f.timing = time_mission(f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+  if (c.power) {
+    f.energy = fly_mission(*c.power, f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+    f.timing = f.energy->timing;
+  } else {
+    f.energy.reset();
+    f.timing = time_mission(f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+  }
 }
 
 // A flight whose outbound leg and waypoints are the first points of its

@@ -7,6 +7,7 @@
 // timeline and the drawn paths all read this object, so a detour on a home
 // leg counts in each of them alike. A new vehicle type or ground changes
 // how a Flight is flown, not its readers.
+#include <optional>
 #include <vector>
 
 #include "core/energy/flight_energy.hpp"
@@ -20,13 +21,16 @@
 namespace sarbench {
 
 // What a flight is flown in: the pattern's speed, the vehicle, the zones
-// its home legs keep out of (none when null). Not stored in a Flight: a
-// plan flown at other speeds or by another vehicle is the same Flight
-// flown again (refly).
+// its home legs keep out of (none when null) and, when its energy is
+// wanted, the vehicle's power model (the same pass then integrates it).
+// Not stored in a Flight: a plan flown at other speeds or by another
+// vehicle is the same Flight flown again (refly).
 struct FlightConditions {
   double speed_m_s = 0.0;
   const VehicleProfile* profile = nullptr;
   const std::vector<Ring>* zones = nullptr;
+  const PowerModel* power = nullptr;
+  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr}; }
 };
 
 struct Flight {
@@ -34,6 +38,9 @@ struct Flight {
   std::vector<Vec3> waypoints;   // the pattern, at mission altitude (their z)
   HomeLegs legs;                 // corners takeoff -> first waypoint, last waypoint -> landing
   MissionTiming timing;          // rtl_* and flight_time_s: the return to `landing`
+  // Flown with a power model: its energy, from the pass that timed it
+  // (energy->timing is `timing`).
+  std::optional<FlightFigures> energy;
   bool empty() const { return waypoints.empty(); }
   // What the mission time times: the takeoff point at altitude, the
   // outbound corners, the waypoints.
@@ -50,7 +57,8 @@ Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const Flight
 Flight refly(const Flight& flight, const FlightConditions& conditions);
 
 // Its energy: the same pieces the timing flies, each integrated with the
-// power model (timing equal to flight.timing to the last bit).
+// power model (timing equal to flight.timing to the last bit), in a pass
+// of its own (a flight flown with conditions.power has it: Flight::energy).
 FlightFigures flight_figures(const Flight& flight, const PowerModel& model, const FlightConditions& conditions);
 
 // A budget's cut of the flight: it flies on until the flown path from the

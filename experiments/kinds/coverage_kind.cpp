@@ -68,7 +68,7 @@ static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const 
 
 // One vehicle flying the trial's pattern (or route) over `area` from `base`.
 VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
-                                        std::optional<Vec2> datum) const {
+                                        std::optional<Vec2> datum, const FlightConditions& conditions) const {
   const auto pattern = r.route ? nullptr : r.pattern->make(r.pattern_params);
   CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
   if (r.target) request.prior = r.target->grid.get();
@@ -83,7 +83,7 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
   plan.route = r.route ? &r.route->waypoints : nullptr;
   if (r.sweep_angle.best && r.pattern && r.pattern->directional && !r.pattern->needs_prior) plan.best = objective_;
   if (r.budget) plan.budget = {r.budget->path_length_m, r.budget->flight_time_s};
-  return plan_vehicle_flight(plan, request, base, conditions(t, r));
+  return plan_vehicle_flight(plan, request, base, conditions);
 }
 
 std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, const CoverageRecipe& r) const {
@@ -94,8 +94,13 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   // One vehicle takes off at home; a fleet's vehicles at the experiment's
   // bases, shared out across the parts (core/fleet: vehicle_bases).
   const Vec2 home = r.region->home;
+  // The final flights are flown with their energy in the same pass; a
+  // balanced partition's trial flights only timed.
+  const PowerModel power(t.profile);
+  FlightConditions with_energy = conditions(t, r);
+  with_energy.power = &power;
   if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
-    out->flights.push_back(plan_flight(t, r, area, home, datum_));
+    out->flights.push_back(plan_flight(t, r, area, home, datum_, with_energy));
   } else {
     // The parts run along the sweep direction: the given one, else the
     // long side of the area (the parallel track's default).
@@ -110,10 +115,11 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
         r.partition == PartitionMethod::strips
             ? strips_partition(area, r.vehicles, direction)
             : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
-                return plan_flight(t, r, part, base[k], datum_in(part)).flight.timing.flight_time_s;
+                return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only())
+                    .flight.timing.flight_time_s;
               });
     for (std::size_t k = 0; k < split.parts.size(); ++k)
-      out->flights.push_back(plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k])));
+      out->flights.push_back(plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy));
   }
   out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::vector<Waypoints> paths;
@@ -126,7 +132,7 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
     out->lengths_m.push_back(path_length(f.path()));
     out->length_m += out->lengths_m.back();
     out->turns += count_turns(f.path());
-    out->figures.push_back(vehicle_figures(f.flight, bases, conditions(t, r)));
+    out->figures.push_back(vehicle_figures(f.flight, bases, with_energy));
   }
   return out;
 }
@@ -138,7 +144,9 @@ std::shared_ptr<const FleetFigures> CoverageSpec::figures_for(const Trial& t, co
                                                               const CoveragePlan& plan) const {
   return flown_.get(r.config_key, [&] {
     auto out = std::make_shared<FleetFigures>();
-    const FlightConditions c = conditions(t, r);
+    const PowerModel power(t.profile);
+    FlightConditions c = conditions(t, r);
+    c.power = &power;
     const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
     for (const VehicleFlight& f : plan.flights) out->push_back(vehicle_figures(refly(f.flight, c), bases, c));
     return std::shared_ptr<const FleetFigures>(std::move(out));

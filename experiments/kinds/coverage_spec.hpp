@@ -54,7 +54,7 @@ class CoverageSpec final : public KindSpec {
   // coverage_kind.cpp
   FlightConditions conditions(const Trial& t, const CoverageRecipe& r) const;
   VehicleFlight plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
-                            std::optional<Vec2> datum) const;
+                            std::optional<Vec2> datum, const FlightConditions& conditions) const;
   std::shared_ptr<const CoveragePlan> plan_trial(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const CoveragePlan> planned(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r,
