@@ -6,6 +6,7 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/energy/sorties.hpp"
 #include "core/fleet/area_partition.hpp"
+#include "core/fleet/vehicle_flight.hpp"
 #include "core/kinematics/mission_timing.hpp"
 #include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
@@ -59,10 +60,10 @@ void BM_CoverageRatio(benchmark::State& state) {
 
 void BM_ThesisRegion(benchmark::State& state) { run_pattern(state, Region::rectangle({300, 100}), 10); }
 
-// The same trial as a coverage run now makes it (CoverageSpec::fly and
-// figures_of): the pattern, one pass that times it and integrates its
-// energy (replacing time_mission's pass), and the battery check; the split
-// only when one battery does not suffice (here it does).
+// The same trial as a coverage run makes it: one vehicle's flight planned
+// and flown with its energy in one pass (plan_vehicle_flight), then its
+// figures: the battery check, the split only when one battery does not
+// suffice (here it does).
 void BM_ThesisRegionEnergy(benchmark::State& state) {
   const PatternEntry& entry = pattern_at(state);
   if (skip_prior_aware(state, entry)) return;
@@ -70,17 +71,16 @@ void BM_ThesisRegionEnergy(benchmark::State& state) {
   const SearchArea area = SearchArea::plain(Region::rectangle({300, 100}));
   const VehicleProfile profile = *find_profile("px4_iris_sitl");
   std::size_t sorties = 0;
+  VehiclePlanRequest plan;
+  plan.pattern = pattern.get();
+  const std::vector<Vec2> bases;
   for (auto _ : state) {
-    const Waypoints w = pattern->plan({area, 10, 25, std::nullopt, std::nullopt});
-    const FlightFigures f = fly_mission({0, 0}, w, {0, 0}, 10, profile);
-    if (fits_one_battery(f, profile)) {
-      benchmark::DoNotOptimize(f.timing.flight_time_s);
-      sorties = 1;
-    } else {
-      const SortiePlan plan = plan_sorties({{0, 0}, &w, 10, &profile, {}, nullptr}, &f);
-      benchmark::DoNotOptimize(plan.total_time_s);
-      sorties = plan.sorties.size();
-    }
+    const PowerModel power(profile);
+    const FlightConditions at{10, &profile, &area.keep_out, &power};
+    const VehicleFlight f = plan_vehicle_flight(plan, {area, 10, 25, std::nullopt, std::nullopt}, {0, 0}, at);
+    const VehicleFigures figures = vehicle_figures(f.flight, bases, at);
+    benchmark::DoNotOptimize(figures.total_s());
+    sorties = figures.sorties();
   }
   state.SetLabel(entry.name);
   state.counters["sorties"] = static_cast<double>(sorties);

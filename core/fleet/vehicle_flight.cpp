@@ -85,9 +85,10 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
 VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& bases,
                                const FlightConditions& conditions) {
   VehicleFigures out;
-  out.home = flight;
+  out.timing = flight.timing;
   const VehicleProfile& profile = *conditions.profile;
-  const PowerModel model(profile);
+  const std::optional<PowerModel> own = conditions.power ? std::nullopt : std::optional<PowerModel>(profile);
+  const PowerModel& model = conditions.power ? *conditions.power : *own;
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
   static const std::vector<Ring> no_zones;

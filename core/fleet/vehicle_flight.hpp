@@ -60,7 +60,7 @@ std::vector<double> candidate_directions(const SearchArea& area);
 // columns), the whole flight in one go landing at the nearest base
 // (energy), and its battery sorties when one battery does not suffice.
 struct VehicleFigures {
-  Flight home;         // the flight as timed at these conditions
+  MissionTiming timing;  // the flight home at these conditions
   FlightFigures single;
   bool fits = true;    // single lands with the reserve: one sortie
   SortiePlan split;    // the sorties when it does not (empty when it fits or nothing is flown)

@@ -30,7 +30,7 @@ void CoverageSpec::fill_flight_columns(const CoverageRecipe& r, const CoveragePl
   const std::vector<VehicleFlight>& flights = plan.flights;
   std::vector<MissionTiming> timings;
   timings.reserve(flights.size());
-  for (const VehicleFigures& v : figures) timings.push_back(v.home.timing);
+  for (const VehicleFigures& v : figures) timings.push_back(v.timing);
   const FleetTimes fleet = fleet_times(timings);
   const MissionTiming& timing = timings[fleet.last];
   if (flights.front().angle_deg) row.set_real(Column::sweep_angle_deg, *flights.front().angle_deg);
@@ -102,7 +102,10 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   const FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
   const SortiePlan one;  // a vehicle that needs one battery: its single flight
   timed.reserve(flights.size());
-  for (const VehicleFigures& v : figures) timed.push_back(time_sortie_search(v.home, v.fits ? one : v.split, c));
+  // The search reads the flight's path and legs; `c` flies them at this
+  // trial's speed and vehicle.
+  for (std::size_t k = 0; k < flights.size(); ++k)
+    timed.push_back(time_sortie_search(flights[k].flight, figures[k].fits ? one : figures[k].split, c));
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);

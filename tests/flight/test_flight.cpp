@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/coverage/direction_objective.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/flight/flight.hpp"
@@ -185,5 +186,42 @@ TEST_CASE("a flight-time budget counts the takeoff's detour round a zone (throug
     CHECK(mission <= 120.0 + 1e-6);
     if (!row[col("etd_s")].empty()) CHECK(std::stod(row[col("etd_s")]) <= mission + 1e-9);
     if (!row[col("t_pos50_s")].empty()) CHECK(std::stod(row[col("t_pos50_s")]) <= mission + 1e-9);
+  }
+}
+
+TEST_CASE("best-direction objectives: registered by name, each choosing its own best", "[flight]") {
+  CHECK(direction_objective_names() == std::vector<std::string>{"energy", "flight_time", "path_length", "turns"});
+  CHECK(find_direction_objective("time") == nullptr);
+  struct Twice final : DirectionObjective {
+    std::string_view name() const override { return "turns"; }
+    double score(const DirectionCandidate&) const override { return 0.0; }
+    bool reads_flight() const override { return false; }
+  };
+  CHECK_THROWS_AS(register_direction_objective(std::make_unique<const Twice>()), std::invalid_argument);
+  // On random areas, the direction each objective picks scores no worse by
+  // it than the direction any other objective picks.
+  const VehicleProfile p = iris();
+  Rng rng(11);
+  const auto pattern = find_pattern("parallel_line")->make(with_defaults(find_pattern("parallel_line")->params, {}));
+  for (int n = 0; n < 4; ++n) {
+    const auto [area, r0] = test::random_area(rng, n % 2 == 0, false);
+    const Vec2 home{1.3 * r0, 0.0};
+    const FlightConditions at{10, &p, &area.keep_out};
+    const CoverageRequest request{area, r0 * 0.08, 30, std::nullopt, std::nullopt};
+    std::vector<VehicleFlight> chosen;
+    for (const std::string& name : direction_objective_names()) {
+      VehiclePlanRequest plan;
+      plan.pattern = pattern.get();
+      plan.best = find_direction_objective(name);
+      chosen.push_back(plan_vehicle_flight(plan, request, home, at));
+    }
+    const std::vector<std::string> names = direction_objective_names();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (const VehicleFlight& other : chosen) {
+        INFO(names[i] << " case " << n);
+        const DirectionObjective& o = *find_direction_objective(names[i]);
+        const double mine = o.score(DirectionCandidate(chosen[i].path(), home, at));
+        CHECK(mine <= o.score(DirectionCandidate(other.path(), home, at)) + 1e-9);
+      }
   }
 }
