@@ -75,11 +75,7 @@ Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const Flight
   f.takeoff = takeoff;
   f.landing = landing;
   f.waypoints = std::move(waypoints);
-  const std::vector<Ring>& zones = zones_of(c);
-  if (!zones.empty() && !f.waypoints.empty()) {
-    f.legs.outbound = detour(takeoff, xy(f.waypoints.front()), zones);
-    f.legs.inbound = detour(xy(f.waypoints.back()), landing, zones);
-  }
+  f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
   time_flight(f, c);
   return f;
 }

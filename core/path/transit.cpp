@@ -112,10 +112,14 @@ Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out)
 }
 
 HomeLegs home_legs(Vec2 home, const Waypoints& path, const std::vector<Ring>& keep_out) {
+  return home_legs(home, path, home, keep_out);
+}
+
+HomeLegs home_legs(Vec2 takeoff, const Waypoints& path, Vec2 landing, const std::vector<Ring>& keep_out) {
   HomeLegs legs;
   if (keep_out.empty() || path.empty()) return legs;
-  legs.outbound = detour(home, xy(path.front()), keep_out);
-  legs.inbound = detour(xy(path.back()), home, keep_out);
+  legs.outbound = detour(takeoff, xy(path.front()), keep_out);
+  legs.inbound = detour(xy(path.back()), landing, keep_out);
   return legs;
 }
 

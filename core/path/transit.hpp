@@ -24,7 +24,11 @@ Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out)
 
 // The corners the takeoff transit (home to the first waypoint) and the
 // return (last waypoint to home) fly through to keep out of the zones;
-// both empty without zones or when the straight legs are clear.
+// both empty without zones or when the straight legs are clear. One
+// function for every reader: a Flight's legs (core/flight), and the legs
+// the plots and mission exports draw from a saved path are the same.
 HomeLegs home_legs(Vec2 home, const Waypoints& path, const std::vector<Ring>& keep_out);
+// The same, landing at `landing`.
+HomeLegs home_legs(Vec2 takeoff, const Waypoints& path, Vec2 landing, const std::vector<Ring>& keep_out);
 
 }  // namespace sarbench
