@@ -1,7 +1,10 @@
 #pragma once
-// SIGINT / SIGTERM while a run is in progress: the first asks the run to
-// stop taking new trials (in-flight trials finish and are written), the
-// second abandons the in-flight ones. Installed only for the run's duration.
+// SIGINT / SIGTERM while a run is in progress: the first stops the run at
+// once (the writer keeps the rows already written, the manifest says
+// "interrupted", in-flight trials are abandoned, not waited for; exit 130 /
+// 143), as a scheduler that sends one SIGTERM and then SIGKILL expects. A
+// second signal while that is under way exits at once from the handler.
+// Installed only for the run's duration.
 namespace sarbench {
 
 class InterruptGuard {
@@ -12,6 +15,9 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
   static int signals_received();  // 0, 1, 2, ...
+  static int first_signal();      // SIGINT or SIGTERM, 0 before any
+  // The exit status of a run stopped by first_signal(): 128 + its number.
+  static int exit_status();
 };
 
 }  // namespace sarbench

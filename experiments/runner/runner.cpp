@@ -1,6 +1,7 @@
 #include "experiments/runner/runner.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -251,15 +252,13 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   Progress progress(total, done, !options.quiet);
   std::uint64_t failures = stats.trials - stats.ok;
   auto last_flush = std::chrono::steady_clock::now();
-  bool interrupted = false, abandoned = false;
+  bool abandoned = false;  // a signal stopped the run
   std::vector<RowBox> batch;
   try {
     while (done < total) {
-      if (InterruptGuard::signals_received() >= 1 && !stop) {
-        interrupted = true;
-        stop = true;  // no new trials; the in-flight ones still arrive
-      }
-      if (InterruptGuard::signals_received() >= 2) {
+      // A signal stops the writer between batches: every row handed to the
+      // sinks is whole; the in-flight trials are not waited for.
+      if (InterruptGuard::signals_received() >= 1) {
         abandoned = true;
         break;
       }
@@ -297,14 +296,27 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     throw;
   }
   if (abandoned) {
-    // Second signal: do not wait for in-flight trials.
+    // Threads busy in a long trial are not joined: the rows written so far
+    // are flushed and synced, the manifest says "interrupted", and the
+    // process ends here. Worker processes go first (they would outlive us).
+    stop = true;
+    rows.abort();
     kill_all_workers();
-    manifest->finish_as("interrupted", "abandoned in-flight trials on a second signal");
-    std::fprintf(stderr, "sarbench: interrupted; %llu of %llu rows kept in %s (continue with --resume)\n",
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                 layout.partial_csv().c_str());
+    progress.finish(done, failures);
+    const int sig = InterruptGuard::first_signal();
+    const std::string why = std::string("stopped by ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") +
+                            "; in-flight trials abandoned";
+    try {
+      sinks.flush();
+      sinks.finish(RunEnd::interrupted, why);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "sarbench: error: %s\n", e.what());
+    }
+    std::fprintf(stderr, "sarbench: interrupted (%s); %llu of %llu rows kept in %s (continue with --resume)\n",
+                 sig == SIGTERM ? "SIGTERM" : "SIGINT", static_cast<unsigned long long>(done),
+                 static_cast<unsigned long long>(total), layout.partial_csv().c_str());
     std::fflush(stderr);
-    std::_Exit(130);
+    std::_Exit(InterruptGuard::exit_status());
   }
   stop = true;
   rows.abort();
@@ -314,7 +326,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     sinks.finish(RunEnd::failed, worker_error);
     throw OutputError(worker_error);
   }
-  if (interrupted || done < total) {
+  if (done < total) {
     sinks.finish(RunEnd::interrupted, "");
     throw Interrupted("interrupted; " + std::to_string(done) + " of " + std::to_string(total) + " rows kept in " +
                       layout.partial_csv().string() + " (continue with --resume)");

@@ -5,7 +5,7 @@
 #    the run identically;
 #  - SIGKILL of a worker mid-run: the run goes on (the trial is retried in a
 #    fresh worker), exits 0 and is identical, no zombie child meanwhile;
-#  - SIGINT: in-flight trials finish, exit 130, no worker left; --resume
+#  - SIGINT: in-flight trials abandoned, exit 130, no worker left; --resume
 #    completes it identically.
 set -u
 sarbench="$1"
@@ -63,7 +63,7 @@ same kw || fail "a killed worker changed the results"
 [ -z "$(workers_of kw)" ] || fail "workers left after the run"
 echo "SIGKILL of a worker: run continued, identical, no zombie"
 
-# 3. SIGINT: finish in-flight trials, exit 130, then resume.
+# 3. SIGINT: abandon in-flight trials, exit 130, then resume.
 "$sarbench" run "$scenario" --seeds "$seeds" -q --out "$work/si" --jobs 2 >/dev/null 2>"$work/err" &
 pid=$!
 for _ in $(seq 100); do [ -n "$(workers_of si)" ] && break; sleep 0.02; done
