@@ -35,10 +35,11 @@ void write_output(const std::string& path, const std::string& text) {
     std::cout << text;
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw OutputFailure(path + ": cannot write");
+  try {
+    write_file_atomically(path, text);
+  } catch (const OutputError& e) {
+    throw OutputFailure(e.what());
+  }
 }
 
 std::vector<ResultsSet> load_all(const std::vector<std::string>& paths) {

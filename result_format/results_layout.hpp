@@ -29,8 +29,12 @@ struct ResultsLayout {
   std::filesystem::path curve_file(std::uint64_t trial) const { return curves_dir() / (std::to_string(trial) + ".csv"); }
 };
 
-// Writes `text` to path.tmp and renames it over `path`: readers see the old
-// file or the new one, never half of one. Throws OutputError.
+// Writes `text` to path.tmp, syncs it and renames it over `path`: readers
+// see the old file or the new one, never half of one. Every output file of
+// sarbench (manifest, mission files, SVG plots, reports, OMPL logs) goes
+// through here: a failed write (a full disk, `path` a directory) leaves
+// neither the temporary nor a new file and throws OutputError with the
+// errno text.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace sarbench

@@ -8,23 +8,27 @@
 
 #include "core/backend/optional_module.hpp"
 #include "result_format/output_error.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace sarbench {
 
 namespace {
 
-using WriteFn = int (*)(const MissionGis*, const char* driver, const char* path, std::string* error);
+// Renders the file in memory (GDAL's /vsimem): the bytes then go to disk
+// through write_file_atomically like every other output, so that a full
+// disk is seen (GDAL's drivers do not all report a short write).
+using RenderFn = int (*)(const MissionGis*, const char* driver, std::string* text, std::string* error);
 
 // libsarbench_gis_export.so (core/backend/optional_module.hpp);
 // SARBENCH_GIS_EXPORT_MODULE overrides.
-WriteFn gis_writer() {
+RenderFn gis_writer() {
   static std::once_flag once;
-  static WriteFn fn = nullptr;
+  static RenderFn fn = nullptr;
   static std::string failure;
   std::call_once(once, [] {
     if (void* h = open_optional_module("libsarbench_gis_export.so", "SARBENCH_GIS_EXPORT_MODULE",
-                                       "sarbench_gis_write_mission", failure))
-      fn = reinterpret_cast<WriteFn>(::dlsym(h, "sarbench_gis_write_mission"));
+                                       "sarbench_gis_render_mission", failure))
+      fn = reinterpret_cast<RenderFn>(::dlsym(h, "sarbench_gis_render_mission"));
   });
   if (!fn) throw OutputError("cannot load the GIS writer (libsarbench_gis_export.so): " + failure);
   return fn;
@@ -61,23 +65,11 @@ MissionGis mission_gis(const Mission& mission, const GeoPoint& origin, const std
 }
 
 void write_mission_gis(const MissionGis& gis, GisFormat format, const std::string& path) {
-  const WriteFn write = gis_writer();
-  // The drivers choose by extension (LIBKML makes a directory of a name
-  // without .kml): the temporary file keeps the format's.
-  const std::string tmp = path + (format == GisFormat::geojson ? ".tmp.geojson" : ".tmp.kml");
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  std::string error;
-  if (write(&gis, format == GisFormat::geojson ? "GeoJSON" : "KML", tmp.c_str(), &error) != 0) {
-    std::filesystem::remove(tmp, ec);
+  const RenderFn render = gis_writer();
+  std::string text, error;
+  if (render(&gis, format == GisFormat::geojson ? "GeoJSON" : "KML", &text, &error) != 0)
     throw OutputError("cannot write " + path + ": " + error);
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw OutputError("cannot rename " + tmp + " to " + path + ": " + ec.message());
-  }
+  write_file_atomically(path, text);
 }
 
 }  // namespace sarbench

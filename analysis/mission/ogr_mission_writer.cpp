@@ -1,8 +1,10 @@
 // GDAL/OGR writing a mission's GIS view, built as its own module
 // (libsarbench_gis_export.so) behind one C entry point: only an export to
 // GeoJSON or KML loads GDAL.
+#include <gdal/cpl_vsi.h>
 #include <gdal/ogrsf_frmts.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -154,11 +156,16 @@ void write(const MissionGis& gis, const char* driver, const char* path) {
 
 }  // namespace sarbench
 
-// Returns 0, or 1 with `error` set (nothing is left to clean but the file).
-extern "C" __attribute__((visibility("default"))) int sarbench_gis_write_mission(const sarbench::MissionGis* gis,
-                                                                                  const char* driver,
-                                                                                  const char* path,
-                                                                                  std::string* error) {
+// Renders the file into `text`: 0, or 1 with `error` set. GDAL writes to
+// a /vsimem file (the drivers choose by extension: LIBKML makes a
+// directory of a name without .kml), taken back and freed here.
+extern "C" __attribute__((visibility("default"))) int sarbench_gis_render_mission(const sarbench::MissionGis* gis,
+                                                                                   const char* driver,
+                                                                                   std::string* text,
+                                                                                   std::string* error) {
+  static std::atomic<unsigned> counter{0};
+  const std::string path = "/vsimem/sarbench_mission_" + std::to_string(counter++) +
+                           (std::string(driver) == "KML" ? ".kml" : ".geojson");
   try {
     static std::once_flag registered;
     std::call_once(registered, [] { GDALAllRegister(); });
@@ -166,9 +173,15 @@ extern "C" __attribute__((visibility("default"))) int sarbench_gis_write_mission
     struct Pop {
       ~Pop() { CPLPopErrorHandler(); }
     } pop;
-    sarbench::write(*gis, driver, path);
+    sarbench::write(*gis, driver, path.c_str());
+    vsi_l_offset size = 0;
+    GByte* bytes = VSIGetMemFileBuffer(path.c_str(), &size, /*bUnlinkAndSeize=*/FALSE);
+    if (!bytes) throw std::runtime_error("GDAL left no file in memory");
+    text->assign(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(size));
+    VSIUnlink(path.c_str());
     return 0;
   } catch (const std::exception& e) {
+    VSIUnlink(path.c_str());
     *error = e.what();
     return 1;
   }
