@@ -27,6 +27,7 @@
 #include "experiments/scenario/scenario.hpp"
 #include "experiments/sinks/manifest.hpp"
 #include "experiments/sweep/trial_space.hpp"
+#include "result_format/results_layout.hpp"
 
 namespace {
 
@@ -82,10 +83,11 @@ int cmd_profiles_energy(const std::string& svg_file) {
   }
   std::printf("measured J/m: Di Franco & Buttazzo's Iris polynomial over speed, for comparison\n");
   if (!svg_file.empty()) {
-    std::ofstream out(svg_file);
-    out << sarbench::plot_energy_curve_svg(*sarbench::find_profile(sarbench::kDefaultProfile), 20.0, {800, 500});
-    if (!out) {
-      std::cerr << "sarbench: error: cannot write " << svg_file << "\n";
+    try {
+      sarbench::write_file_atomically(
+          svg_file, sarbench::plot_energy_curve_svg(*sarbench::find_profile(sarbench::kDefaultProfile), 20.0, {800, 500}));
+    } catch (const sarbench::OutputError& e) {
+      std::cerr << "sarbench: error: " << e.what() << "\n";
       return 1;
     }
   }
@@ -155,6 +157,8 @@ int main(int argc, char** argv) {
   run->add_flag("--save-curves", run_opts.save_curves,
                 "Write DIR/curves/<trial>.csv (time_s,distance_m,pos) for coverage trials with a target");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
+  bool dry_run = false;
+  run->add_flag("--dry-run", dry_run, "Same as `sarbench plan SCENARIO`: print the sweep axes, trial count and output size; run nothing");
   add_plugin_option(run);
 
   CLI::App* plan = app.add_subcommand("plan", "Print the sweep axes, trial count and output size; run nothing");
@@ -217,7 +221,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*validate) return cmd_validate(validate_files);
-    if (*plan) {
+    if (*plan || (*run && dry_run)) {
       const sarbench::Scenario s = sarbench::load_scenario(scenario_path, overrides);
       print_warnings(s);
       sarbench::print_plan(s, std::cout);
@@ -262,6 +266,12 @@ int main(int argc, char** argv) {
                 << stats.timeout << " timeout, " << stats.errors << " error";
       if (stats.crash || stats.memory) std::cerr << ", " << stats.crash << " crash, " << stats.memory << " memory";
       std::cerr << "; results in " << stats.results_csv << "\n";
+      if (stats.trials > 0 && stats.ok == 0) {
+        // Nothing measured: a script or scheduler must not take this for success.
+        std::cerr << "sarbench: error: no trial ended ok (all " << stats.trials
+                  << " failed or errored); see the status and error columns of " << stats.results_csv << "\n";
+        return 1;
+      }
       return 0;
     }
   } catch (const sarbench::InputError& e) {

@@ -2,6 +2,7 @@
 // patterns, target, budget, fleet and bases, each checked where it is read.
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -45,6 +46,31 @@ CameraSpec read_camera(const JsonReader& c) {
 
 // "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
 // or a list of them}; both may be sweep axes.
+namespace {
+
+// The vehicle flies no faster than its profile's max_speed_xy_m_s (the
+// highest over its swept presets and overrides): a speed above it is
+// capped in flight, which is said here, with the likely slip.
+void warn_speed_above_limit(const JsonReader& speeds, const VehicleSpec& vehicle, std::vector<std::string>& warnings) {
+  double limit = 0.0;
+  for (const VehicleProfile& p : vehicle.bases) limit = std::max(limit, p.max_speed_xy_m_s);
+  for (const ProfileOverride& o : vehicle.overrides)
+    if (o.parameter && o.parameter->name == std::string("max_speed_xy_m_s"))
+      for (double v : o.values) limit = std::max(limit, v);
+  if (!(limit > 0.0)) return;
+  for (double v : speeds.as_positive_list()) {
+    if (v <= limit) continue;
+    std::ostringstream s;
+    s << speeds.file() << ": " << speeds.pointer() << ": speed_m_s " << v << " is above the vehicle's maximum "
+      << limit << " m/s (max_speed_xy_m_s); it flies at " << limit << " m/s";
+    if (v > 1.5 * limit && v / 3.6 <= limit) s << " (km/h typed as m/s? " << v << " km/h is " << std::setprecision(3) << v / 3.6 << " m/s)";
+    warnings.push_back(s.str());
+    return;  // one line per experiment
+  }
+}
+
+}  // namespace
+
 void CoverageSpec::read_fleet(const JsonReader& f) {
   f.expect_object();
   f.allow_keys({"vehicles", "partition"});
@@ -189,6 +215,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   }
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
+  if (e.has("speed_m_s") && context.warnings) warn_speed_above_limit(e.at("speed_m_s"), vehicle_, *context.warnings);
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
   // The patterns' reach at their altitudes and speeds (a mission's own is
   // checked when it is flown). A battery that reaches the region but not

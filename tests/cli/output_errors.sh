@@ -13,7 +13,8 @@ fail=0
 touch "$work/not_a_dir"
 "$sarbench" run "$scenario" --out "$work/not_a_dir/results" -q >/dev/null 2>"$work/err"
 rc=$?
-if [ "$rc" -ne 1 ] || [ "$(wc -l <"$work/err")" -ne 1 ] || ! grep -q "not_a_dir" "$work/err"; then
+# (The scenario's speed of 15 m/s is above the profile's 12: a warning line.)
+if [ "$rc" -ne 1 ] || [ "$(grep -vc "warning:" "$work/err")" -ne 1 ] || ! grep -q "not_a_dir" "$work/err"; then
   echo "FAIL unwritable directory: exit $rc: $(cat "$work/err")"; fail=1
 fi
 # 2. A directory in a read-only place (/proc refuses new entries even to root).
