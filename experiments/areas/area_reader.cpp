@@ -18,9 +18,23 @@ namespace fs = std::filesystem;
 // A circle as a polygon: 256 vertices keep the area within 1e-4 of pi r^2.
 constexpr int kCircleVertices = 256;
 
+// Local metres from the origin: beyond this the geometry's arithmetic (and
+// the trial's work) is no longer meaningful; docs/areas.md.
+constexpr double kMaxLocalCoordinateM = 1e7;
+
 Vec2 read_xy(const JsonReader& r) {
   if (r.array_size() != 2) r.fail("expected [x, y], an array of 2 numbers");
-  return {r.at(std::size_t{0}).as_number(), r.at(std::size_t{1}).as_number()};
+  const Vec2 p{r.at(std::size_t{0}).as_number(), r.at(std::size_t{1}).as_number()};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double v = i == 0 ? p.x : p.y;
+    if (std::abs(v) > kMaxLocalCoordinateM) {
+      std::ostringstream s;
+      s << "coordinate " << v << " m is beyond the bound of 1e7 m (10 000 km) from the local origin: a typo in the "
+           "exponent, or a unit slip (millimetres or centimetres given as metres)?";
+      r.at(i).fail(s.str());
+    }
+  }
+  return p;
 }
 
 Ring read_ring(const JsonReader& r) {

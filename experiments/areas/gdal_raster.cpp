@@ -30,7 +30,12 @@ RasterData read_with_gdal(const std::string& path) {
   RasterData r;
   r.cols = static_cast<std::size_t>(ds->GetRasterXSize());
   r.rows = static_cast<std::size_t>(ds->GetRasterYSize());
-  r.values.resize(r.rows * r.cols);
+  try {
+    r.values.resize(r.rows * r.cols);
+  } catch (const std::bad_alloc&) {
+    throw std::runtime_error("raster " + path + " of " + std::to_string(r.cols) + " x " + std::to_string(r.rows) +
+                             " cells does not fit in memory");
+  }
   if (band->RasterIO(GF_Read, 0, 0, static_cast<int>(r.cols), static_cast<int>(r.rows), r.values.data(),
                      static_cast<int>(r.cols), static_cast<int>(r.rows), GDT_Float64, 0, 0) != CE_None)
     throw std::runtime_error("GDAL cannot read the cells of " + path + ": " + CPLGetLastErrorMsg());

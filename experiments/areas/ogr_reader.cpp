@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace sarbench {
 
@@ -36,6 +38,34 @@ void read_rings(const OGRPolygon& poly, OGRCoordinateTransformation* to_wgs84, V
   for (int i = 0; i < poly.getNumInteriorRings(); ++i) f.rings.push_back(ring_points(poly.getInteriorRing(i)));
 }
 
+// GDAL's and PROJ's messages while reading one file, gathered instead of
+// printed: folded into sarbench's one line when the file is refused.
+struct GdalMessages {
+  std::vector<std::string> lines;
+  std::vector<std::string> failures;  // CE_Failure and worse
+  GdalMessages() { CPLPushErrorHandlerEx(collect, this); }
+  ~GdalMessages() { CPLPopErrorHandler(); }
+  GdalMessages(const GdalMessages&) = delete;
+  GdalMessages& operator=(const GdalMessages&) = delete;
+  static void CPL_STDCALL collect(CPLErr cls, CPLErrorNum, const char* msg) {
+    auto* self = static_cast<GdalMessages*>(CPLGetErrorHandlerUserData());
+    if (!self || !msg || !*msg) return;
+    if (cls >= CE_Warning) self->lines.emplace_back(msg);
+    if (cls >= CE_Failure) self->failures.emplace_back(msg);
+  }
+  bool about_crs() const {
+    for (const std::string& l : failures)
+      for (const char* word : {"PROJ", "crs", "CRS", "SRS", "EPSG"})
+        if (l.find(word) != std::string::npos) return true;
+    return false;
+  }
+  std::string joined() const {
+    std::string out;
+    for (const std::string& l : lines) out += (out.empty() ? "" : "; ") + l;
+    return out;
+  }
+};
+
 }  // namespace
 
 std::vector<VectorFeature> read_with_ogr(const std::string& path) {
@@ -43,16 +73,28 @@ std::vector<VectorFeature> read_with_ogr(const std::string& path) {
   std::call_once(registered, [] { GDALAllRegister(); });
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw std::runtime_error("no such file " + path);
+  GdalMessages messages;
   std::unique_ptr<GDALDataset, DatasetCloser> ds(
       static_cast<GDALDataset*>(GDALOpenEx(path.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, nullptr, nullptr, nullptr)));
-  if (!ds) throw std::runtime_error("GDAL cannot read " + path + " as a vector file: " + CPLGetLastErrorMsg());
+  if (!ds) {
+    const std::string why = messages.joined();
+    throw std::runtime_error("GDAL cannot read " + path + " as a vector file: " +
+                             (why.empty() ? std::string("empty, truncated or not a format it knows") : why));
+  }
   OGRSpatialReference wgs84;
   wgs84.importFromEPSG(4326);
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   std::vector<VectorFeature> out;
   for (OGRLayer* layer : ds->GetLayers()) {
     std::unique_ptr<OGRCoordinateTransformation> to_wgs84;
-    if (const OGRSpatialReference* srs = layer->GetSpatialRef()) {
+    const OGRSpatialReference* srs = layer->GetSpatialRef();
+    // A CRS the file names but PROJ cannot resolve: the drivers fall back
+    // to WGS84 (GeoJSON) or to none; either would be a silent guess.
+    if (messages.about_crs())
+      throw std::runtime_error(path + ": its CRS cannot be resolved (" + messages.joined() +
+                               "): a typo in the EPSG code, or a CRS this PROJ does not know? Reproject the file "
+                               "(ogr2ogr -t_srs EPSG:4326) or fix its \"crs\"");
+    if (srs) {
       OGRSpatialReference source(*srs);
       source.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
       if (!source.IsSame(&wgs84)) {

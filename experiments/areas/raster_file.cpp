@@ -86,6 +86,10 @@ RasterData read_npy(const std::string& path) {
       std::size_t j = i;
       while (j < shape.size() && shape[j] >= '0' && shape[j] <= '9') ++j;
       if (j == i) throw std::runtime_error("bad .npy shape " + shape + ": " + path);
+      // More than 19 digits cannot be a real shape (and would overflow stoull).
+      if (j - i > 19)
+        throw std::runtime_error(".npy shape " + shape + " has a dimension of " + std::to_string(j - i) +
+                                 " digits: the header is corrupt: " + path);
       if (n < 2) dims[n] = std::stoull(shape.substr(i, j - i));
       ++n;
       i = j;
@@ -96,11 +100,15 @@ RasterData read_npy(const std::string& path) {
   r.rows = dims[0];
   r.cols = dims[1];
   const std::size_t data = offset + header_len;
-  const std::size_t want = r.rows * r.cols * item;
   if (r.rows == 0 || r.cols == 0) throw std::runtime_error(".npy array is empty: " + path);
-  if (bytes.size() - data != want)
+  // Overflow-safe: a shape whose byte count wraps must not pass the size
+  // check (the cells would then be read past the end of the data).
+  std::size_t cells = 0, want = 0;
+  const bool wraps = __builtin_mul_overflow(r.rows, r.cols, &cells) || __builtin_mul_overflow(cells, item, &want);
+  if (wraps || bytes.size() - data != want)
     throw std::runtime_error(".npy data is " + std::to_string(bytes.size() - data) + " bytes, the shape " + shape +
-                             " needs " + std::to_string(want) + ": " + path);
+                             " needs " + (wraps ? std::string("more than 2^64 bytes") : std::to_string(want) + " bytes") +
+                             " (a corrupt header, or the file cut short?): " + path);
   r.values.resize(r.rows * r.cols);
   for (std::size_t i = 0; i < r.values.size(); ++i) {
     if (item == 8) {

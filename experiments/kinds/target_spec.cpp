@@ -35,6 +35,15 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
   } catch (const std::exception& e) {
     f.fail(e.what());
   }
+  if (data.georeferenced && !data.has_wgs84_corners && !r.has("centre")) {
+    // Its geotransform says where and how large its cells are, but in no
+    // known frame: placing it at [0, 0] with 30 m cells would be a guess.
+    std::ostringstream s;
+    s << "raster " << f.as_string() << " has a geotransform (cells " << std::abs(data.geotransform[1]) << " x "
+      << std::abs(data.geotransform[5]) << " in its own units) but no CRS, so sarbench cannot place it: give \"centre\" (and "
+      << "\"cell_m\") in local metres, or assign its CRS (gdal_edit.py -a_srs EPSG:<code>)";
+    f.fail(s.str());
+  }
   auto g = std::make_shared<ProbabilityGrid>();
   g->cell_m = r.has("cell_m") ? r.at("cell_m").as_positive() : 30.0;
   g->rows = data.rows;
