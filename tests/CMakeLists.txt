@@ -107,6 +107,16 @@ add_test(NAME cli_worker_mixed
 add_test(NAME cli_worker_signals
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_signals.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/bench/thesis_ompl.json)
 # Unwritable directories and a full disk: exit 1, rows intact and resumable.
+# One SIGTERM/SIGINT with a long coverage trial in flight: exit 143/130 within 2 s, resumable.
+add_test(NAME cli_sigterm_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigterm_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/sigterm_long.json)
+set_tests_properties(cli_sigterm_resume PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+# Every writer against a full tmpfs: exit 1, nothing left; ENOSPC on the CSV header, then --resume.
+add_test(NAME cli_full_disk
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/full_disk.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/full_disk.json)
+set_tests_properties(cli_full_disk PROPERTIES TIMEOUT 60 SKIP_REGULAR_EXPRESSION "^SKIP:")
+add_test(NAME cli_run_verdicts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_verdicts.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
 include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)

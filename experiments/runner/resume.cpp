@@ -61,6 +61,18 @@ void check_resumable(const std::string& dir, const Scenario& scenario, const Sha
                          "; rerun with --force instead of --resume");
 }
 
+bool partial_lacks_header(const std::string& partial_path) {
+  std::error_code ec;
+  if (!fs::exists(partial_path, ec)) return true;
+  const std::string header = csv_header_line();
+  const auto size = fs::file_size(partial_path, ec);
+  if (ec || size >= header.size()) return false;
+  std::ifstream in(partial_path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  return in && header.compare(0, text.size(), text) == 0;
+}
+
 std::uint64_t recover_partial(const std::string& partial_path, const Shard& shard,
                               const std::function<void(const ResultRow&)>& on_row) {
   std::ifstream in(partial_path, std::ios::binary);

@@ -98,6 +98,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   RunStats stats;
   SummaryTable summary(scenario);
   std::uint64_t done = 0;  // rows of this shard already in the partial file
+  bool fresh_csv = !options.resume;  // a new partial file with the header
   std::error_code ec;
   if (options.resume) {
     check_resumable(layout.dir.string(), scenario, shard);
@@ -115,10 +116,14 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
       fs::rename(layout.results_csv(), layout.partial_csv(), ec);
       if (ec) throw OutputError("cannot rename " + layout.results_csv().string() + ": " + ec.message());
     }
-    done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
-      summary.add(row);
-      tally(stats, row);
-    });
+    if (partial_lacks_header(layout.partial_csv().string())) {
+      fresh_csv = true;  // stopped before its header was whole: no rows to keep
+    } else {
+      done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
+        summary.add(row);
+        tally(stats, row);
+      });
+    }
     stats.resumed = done;
   } else {
     if (!options.force && (fs::exists(layout.results_csv(), ec) || fs::exists(layout.partial_csv(), ec) ||
@@ -127,7 +132,13 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
                        "results directory already holds results; pass --resume to continue or --force to overwrite");
     fs::create_directories(layout.dir, ec);
     if (ec) throw OutputError("cannot create results directory " + layout.dir.string() + ": " + ec.message());
-    fs::remove(layout.results_csv(), ec);
+    // --force over an earlier run: its artefacts go too, so that no old
+    // paths/, trees/ or curves/ file sits beside the new results.
+    for (const fs::path& old : {layout.results_csv(), layout.partial_csv(), layout.paths_dir(), layout.trees_dir(),
+                                layout.curves_dir()}) {
+      fs::remove_all(old, ec);
+      if (ec) throw OutputError("cannot remove " + old.string() + ": " + ec.message());
+    }
   }
 
   const unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -145,7 +156,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   auto manifest_owner = std::make_unique<ManifestSink>(layout, scenario, info);
   ManifestSink* manifest = manifest_owner.get();
   sinks.add(std::move(manifest_owner));
-  sinks.add(std::make_unique<CsvSink>(layout, /*append=*/options.resume));
+  sinks.add(std::make_unique<CsvSink>(layout, /*append=*/!fresh_csv));
   sinks.begin();
 
   const RunFlags flags{options.save_paths, options.save_trees, options.save_curves};
