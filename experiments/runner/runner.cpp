@@ -1,6 +1,7 @@
 #include "experiments/runner/runner.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -97,6 +98,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   RunStats stats;
   SummaryTable summary(scenario);
   std::uint64_t done = 0;  // rows of this shard already in the partial file
+  bool fresh_csv = !options.resume;  // a new partial file with the header
   std::error_code ec;
   if (options.resume) {
     check_resumable(layout.dir.string(), scenario, shard);
@@ -114,10 +116,14 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
       fs::rename(layout.results_csv(), layout.partial_csv(), ec);
       if (ec) throw OutputError("cannot rename " + layout.results_csv().string() + ": " + ec.message());
     }
-    done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
-      summary.add(row);
-      tally(stats, row);
-    });
+    if (partial_lacks_header(layout.partial_csv().string())) {
+      fresh_csv = true;  // stopped before its header was whole: no rows to keep
+    } else {
+      done = recover_partial(layout.partial_csv().string(), shard, [&](const ResultRow& row) {
+        summary.add(row);
+        tally(stats, row);
+      });
+    }
     stats.resumed = done;
   } else {
     if (!options.force && (fs::exists(layout.results_csv(), ec) || fs::exists(layout.partial_csv(), ec) ||
@@ -126,7 +132,13 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
                        "results directory already holds results; pass --resume to continue or --force to overwrite");
     fs::create_directories(layout.dir, ec);
     if (ec) throw OutputError("cannot create results directory " + layout.dir.string() + ": " + ec.message());
-    fs::remove(layout.results_csv(), ec);
+    // --force over an earlier run: its artefacts go too, so that no old
+    // paths/, trees/ or curves/ file sits beside the new results.
+    for (const fs::path& old : {layout.results_csv(), layout.partial_csv(), layout.paths_dir(), layout.trees_dir(),
+                                layout.curves_dir()}) {
+      fs::remove_all(old, ec);
+      if (ec) throw OutputError("cannot remove " + old.string() + ": " + ec.message());
+    }
   }
 
   const unsigned jobs = options.jobs ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -144,7 +156,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   auto manifest_owner = std::make_unique<ManifestSink>(layout, scenario, info);
   ManifestSink* manifest = manifest_owner.get();
   sinks.add(std::move(manifest_owner));
-  sinks.add(std::make_unique<CsvSink>(layout, /*append=*/options.resume));
+  sinks.add(std::make_unique<CsvSink>(layout, /*append=*/!fresh_csv));
   sinks.begin();
 
   const RunFlags flags{options.save_paths, options.save_trees, options.save_curves};
@@ -251,15 +263,13 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   Progress progress(total, done, !options.quiet);
   std::uint64_t failures = stats.trials - stats.ok;
   auto last_flush = std::chrono::steady_clock::now();
-  bool interrupted = false, abandoned = false;
+  bool abandoned = false;  // a signal stopped the run
   std::vector<RowBox> batch;
   try {
     while (done < total) {
-      if (InterruptGuard::signals_received() >= 1 && !stop) {
-        interrupted = true;
-        stop = true;  // no new trials; the in-flight ones still arrive
-      }
-      if (InterruptGuard::signals_received() >= 2) {
+      // A signal stops the writer between batches: every row handed to the
+      // sinks is whole; the in-flight trials are not waited for.
+      if (InterruptGuard::signals_received() >= 1) {
         abandoned = true;
         break;
       }
@@ -297,14 +307,27 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     throw;
   }
   if (abandoned) {
-    // Second signal: do not wait for in-flight trials.
+    // Threads busy in a long trial are not joined: the rows written so far
+    // are flushed and synced, the manifest says "interrupted", and the
+    // process ends here. Worker processes go first (they would outlive us).
+    stop = true;
+    rows.abort();
     kill_all_workers();
-    manifest->finish_as("interrupted", "abandoned in-flight trials on a second signal");
-    std::fprintf(stderr, "sarbench: interrupted; %llu of %llu rows kept in %s (continue with --resume)\n",
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                 layout.partial_csv().c_str());
+    progress.finish(done, failures);
+    const int sig = InterruptGuard::first_signal();
+    const std::string why = std::string("stopped by ") + (sig == SIGTERM ? "SIGTERM" : "SIGINT") +
+                            "; in-flight trials abandoned";
+    try {
+      sinks.flush();
+      sinks.finish(RunEnd::interrupted, why);
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "sarbench: error: %s\n", e.what());
+    }
+    std::fprintf(stderr, "sarbench: interrupted (%s); %llu of %llu rows kept in %s (continue with --resume)\n",
+                 sig == SIGTERM ? "SIGTERM" : "SIGINT", static_cast<unsigned long long>(done),
+                 static_cast<unsigned long long>(total), layout.partial_csv().c_str());
     std::fflush(stderr);
-    std::_Exit(130);
+    std::_Exit(InterruptGuard::exit_status());
   }
   stop = true;
   rows.abort();
@@ -314,7 +337,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     sinks.finish(RunEnd::failed, worker_error);
     throw OutputError(worker_error);
   }
-  if (interrupted || done < total) {
+  if (done < total) {
     sinks.finish(RunEnd::interrupted, "");
     throw Interrupted("interrupted; " + std::to_string(done) + " of " + std::to_string(total) + " rows kept in " +
                       layout.partial_csv().string() + " (continue with --resume)");
