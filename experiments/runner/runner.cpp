@@ -153,9 +153,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
   info.rows_written = done;
   Sinks sinks;
   sinks.add(std::make_unique<ArtifactSink>(layout, options.save_paths, options.save_trees, options.save_curves));
-  auto manifest_owner = std::make_unique<ManifestSink>(layout, scenario, info);
-  ManifestSink* manifest = manifest_owner.get();
-  sinks.add(std::move(manifest_owner));
+  sinks.add(std::make_unique<ManifestSink>(layout, scenario, info));
   sinks.add(std::make_unique<CsvSink>(layout, /*append=*/!fresh_csv));
   sinks.begin();
 
