@@ -9,49 +9,19 @@ find_package(Boost REQUIRED)  # Boost.Geometry (header-only) for exact coverage
 # sarbench::core) must see one instance of the registries, so core is one
 # libsarbench_core.so that both load. Boost stays PRIVATE to it; FCL and
 # OMPL are in its module libsarbench_reach_backend.so (reach.cmake).
-add_library(sarbench_core SHARED
-  plugin/plugin.cpp
+# Every .cpp of these folders, found by a glob (CONFIGURE_DEPENDS:
+# a new file is picked up at the next build): adding a pattern is one new
+# file in coverage/ (it registers itself, core/params/registry.hpp).
+# reach.cmake adds world/, planners/ and backend/.
+set(SARBENCH_CORE_FOLDERS plugin params region geo mission coverage path geometry kinematics energy search fleet
+                          flight)
+set(SARBENCH_CORE_SOURCES)
+foreach(folder ${SARBENCH_CORE_FOLDERS})
+  file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  list(APPEND SARBENCH_CORE_SOURCES ${folder_sources})
+endforeach()
+add_library(sarbench_core SHARED ${SARBENCH_CORE_SOURCES}
   backend/optional_module.cpp
-  params/param_info.cpp
-  params/registration.cpp
-  region/region.cpp
-  region/search_area.cpp
-  geo/local_frame.cpp
-  mission/mission.cpp
-  mission/mission_files.cpp
-  coverage/swaths.cpp
-  coverage/route.cpp
-  coverage/zone_contours.cpp
-  coverage/canonical_frame.cpp
-  coverage/lawnmower.cpp
-  coverage/spiral_inward.cpp
-  coverage/expanding_square.cpp
-  coverage/sector_search.cpp
-  coverage/density_strips.cpp
-  coverage/greedy_lookahead.cpp
-  coverage/pattern_registry.cpp
-  coverage/swept_coverage.cpp
-  coverage/camera.cpp
-  coverage/direction_objective.cpp
-  coverage/direction_objectives.cpp
-  coverage/prior_planning.cpp
-  geometry/path_metrics.cpp
-  path/waypoints.cpp
-  path/transit.cpp
-  kinematics/vehicle_profile.cpp
-  kinematics/speed_profile.cpp
-  kinematics/mission_timing.cpp
-  energy/power_model.cpp
-  energy/flight_energy.cpp
-  energy/sorties.cpp
-  energy/speed_curve.cpp
-  search/probability_grid.cpp
-  flight/timed_path.cpp
-  flight/flight.cpp
-  search/sortie_timeline.cpp
-  search/detection.cpp
-  fleet/area_partition.cpp
-  fleet/vehicle_flight.cpp
 )
 sarbench_expose_headers(sarbench_core core)
 add_library(sarbench::core ALIAS sarbench_core)

@@ -3,22 +3,18 @@
 find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)  # lowercase; variables only, no imported target
 
-target_sources(sarbench_core PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/collision_checker.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/thesis_world.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/world_generators.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/generator_registry.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/planner.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/move_vectors.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/nearest_neighbor_index.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/search_tree.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/goal_connection.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/thesis_walk.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/rrt_planner.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/ompl_planner.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/planner_registry.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/backend/reach_backend.cpp
+# Every .cpp of world/, planners/ and backend/ (a glob: a new planner or
+# generator is one new file), except the module's files below.
+set(SARBENCH_REACH_MODULE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/world/fcl_world.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/planners/ompl_solve.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/backend/reach_backend_module.cpp
 )
+file(GLOB SARBENCH_REACH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/planners/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp)
+list(REMOVE_ITEM SARBENCH_REACH_SOURCES ${SARBENCH_REACH_MODULE_SOURCES}
+     ${CMAKE_CURRENT_SOURCE_DIR}/backend/optional_module.cpp)  # in core/CMakeLists.txt
+target_sources(sarbench_core PRIVATE ${SARBENCH_REACH_SOURCES})
 
 # FCL and OMPL themselves are in a module beside libsarbench_core.so,
 # loaded by reach_backend() on the first collision checker or OMPL solve:
@@ -26,11 +22,7 @@ target_sources(sarbench_core PRIVATE
 # does not pay their ~20 ms of dynamic relocation. Only these three files
 # see FCL/OMPL headers; the SYSTEM include keeps OMPL's (and Eigen's)
 # warnings out of our -Wall build.
-add_library(sarbench_reach_backend MODULE
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/fcl_world.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/planners/ompl_solve.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/backend/reach_backend_module.cpp
-)
+add_library(sarbench_reach_backend MODULE ${SARBENCH_REACH_MODULE_SOURCES})
 set_target_properties(sarbench_reach_backend PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}  # beside libsarbench_core.so
   CXX_VISIBILITY_PRESET hidden)

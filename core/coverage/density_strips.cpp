@@ -381,4 +381,7 @@ PatternEntry density_strips_entry() {
   return e;
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kDensityStrips{70, density_strips_entry};
+
 }  // namespace sarbench

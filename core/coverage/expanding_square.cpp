@@ -116,4 +116,7 @@ PatternEntry expanding_square_entry() {
           [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<ExpandingSquare>(); }};
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kExpandingSquare{50, expanding_square_entry};
+
 }  // namespace sarbench

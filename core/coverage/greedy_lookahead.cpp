@@ -222,4 +222,7 @@ PatternEntry greedy_lookahead_entry() {
   return e;
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kGreedyLookahead{80, greedy_lookahead_entry};
+
 }  // namespace sarbench

@@ -91,4 +91,8 @@ PatternEntry creeping_line_entry() {
           /*directional=*/true};
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kParallelLine{10, parallel_line_entry};
+static const BuiltInPattern kCreepingLine{20, creeping_line_entry};
+
 }  // namespace sarbench

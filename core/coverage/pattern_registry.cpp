@@ -7,23 +7,12 @@
 
 namespace sarbench {
 
-namespace {
-std::deque<PatternEntry>& registry() {
-  static std::deque<PatternEntry> entries = {
-      parallel_line_entry(),
-      creeping_line_entry(),
-      spiral_long_edge_first_entry(),
-      spiral_short_edge_first_entry(),
-      expanding_square_entry(),
-      sector_search_entry(),
-      density_strips_entry(),
-      greedy_lookahead_entry(),
-  };
-  return entries;
+Registry<PatternEntry>& pattern_registry() {
+  static Registry<PatternEntry> registry("pattern");
+  return registry;
 }
-}  // namespace
 
-const std::deque<PatternEntry>& pattern_entries() { return registry(); }
+const std::deque<PatternEntry>& pattern_entries() { return pattern_registry().entries(); }
 
 const PatternEntry* find_pattern(const std::string& name) { return find_named(pattern_entries(), name); }
 
@@ -44,7 +33,7 @@ Waypoints generate_pattern(const std::string& name, const Region& region, double
 
 void register_pattern(PatternEntry entry) {
   const bool has_factory = entry.make != nullptr;
-  append_registration(registry(), std::move(entry), "pattern", has_factory);
+  append_registration(pattern_registry().entries_for_append(), std::move(entry), "pattern", has_factory);
 }
 
 }  // namespace sarbench

@@ -1,8 +1,8 @@
 #pragma once
 // Coverage patterns by name, with their declared parameters, the way
-// planners are registered. A new pattern is one file defining its entry
-// plus one line in pattern_registry.cpp, or a plugin calling
-// register_pattern (core/plugin/plugin.hpp).
+// planners are registered. A new pattern is one file in core/coverage/
+// defining and registering its entry (see pattern_registry() below), or a
+// plugin calling register_pattern (core/plugin/plugin.hpp).
 #include <deque>
 #include <memory>
 #include <string>
@@ -10,6 +10,7 @@
 
 #include "core/coverage/coverage_pattern.hpp"
 #include "core/params/param_info.hpp"
+#include "core/params/registry.hpp"
 
 namespace sarbench {
 
@@ -47,15 +48,17 @@ Waypoints generate_pattern(const std::string& name, const CoverageRequest& reque
 // already registered (or empty, or a null make). Not thread-safe.
 void register_pattern(PatternEntry entry);
 
-// The pattern entries each pattern file defines.
-PatternEntry parallel_line_entry();
-PatternEntry creeping_line_entry();
-PatternEntry spiral_long_edge_first_entry();
-PatternEntry spiral_short_edge_first_entry();
-PatternEntry expanding_square_entry();
-PatternEntry sector_search_entry();
-// Prior-aware patterns (they need CoverageRequest::prior).
-PatternEntry density_strips_entry();
-PatternEntry greedy_lookahead_entry();
+// The registry itself, for the static registrars of the built-in patterns:
+// a pattern file defines a function returning its entry and registers it
+// beside it (the rank orders `sarbench patterns`: lower first, ties by
+// name), e.g. in core/coverage/sector_search.cpp:
+//
+//   PatternEntry sector_search_entry() { return {"sector_search", ...}; }
+//   static const BuiltInPattern kRegistered{60, sector_search_entry};
+//
+// Nothing else lists the built-ins; core/CMakeLists.txt compiles every .cpp
+// of the folder.
+Registry<PatternEntry>& pattern_registry();
+using BuiltInPattern = BuiltIn<PatternEntry, pattern_registry>;
 
 }  // namespace sarbench

@@ -78,4 +78,7 @@ PatternEntry sector_search_entry() {
           }};
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kSectorSearch{60, sector_search_entry};
+
 }  // namespace sarbench

@@ -337,4 +337,8 @@ PatternEntry spiral_short_edge_first_entry() {
           [](const ParamValues&) -> std::unique_ptr<CoveragePattern> { return std::make_unique<SpiralInward>(false); }};
 }
 
+// Registered beside its code (core/coverage/pattern_registry.hpp).
+static const BuiltInPattern kSpiralLongEdgeFirst{30, spiral_long_edge_first_entry};
+static const BuiltInPattern kSpiralShortEdgeFirst{40, spiral_short_edge_first_entry};
+
 }  // namespace sarbench

@@ -1,13 +1,15 @@
 #pragma once
 // Planners by name, with their declared parameters, for scenarios and the
-// CLI. A new planner is one class plus one entry in planner_registry.cpp,
-// or a plugin calling register_planner (core/plugin/plugin.hpp).
+// CLI. A new planner is one file in core/planners/ with its class and its
+// registered entry (see planner_registry() below), or a plugin calling
+// register_planner (core/plugin/plugin.hpp).
 #include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/params/param_info.hpp"
+#include "core/params/registry.hpp"
 #include "core/planners/planner.hpp"
 
 namespace sarbench {
@@ -52,5 +54,14 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const ParamValues
 // parameter value is out of its own range. Not thread-safe: register before
 // running trials.
 void register_planner(PlannerEntry entry);
+
+// The registry itself, for the static registrars of the built-in planners:
+// a planner's file defines a function returning its entry and registers it
+// beside it (the rank orders `sarbench planners`: lower first, ties by name):
+//
+//   PlannerEntry my_planner_entry() { return {"my_planner", ...}; }
+//   const BuiltInPlanner kRegistered{900, my_planner_entry};
+Registry<PlannerEntry>& planner_registry();
+using BuiltInPlanner = BuiltIn<PlannerEntry, planner_registry>;
 
 }  // namespace sarbench

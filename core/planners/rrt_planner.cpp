@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "core/planners/planner_registry.hpp"
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
 #include "core/planners/search_tree.hpp"
@@ -59,5 +60,22 @@ PlanResult RrtPlanner::plan(const PlanRequest& request, CollisionChecker& checke
     }
   }
 }
+
+// Registered beside its code (core/planners/planner_registry.hpp).
+namespace {
+
+PlannerEntry rrt_entry() {
+  return {"rrt",
+          "classic RRT with goal bias and an exact nearest-neighbour index",
+          {{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"},
+           {"goal_bias", 0.05, 0.0, 1.0, "probability of sampling the goal"}},
+          [](const ParamValues& v) -> std::unique_ptr<Planner> {
+            return std::make_unique<RrtPlanner>(v.at("step"), v.at("goal_bias"));
+          }};
+}
+
+const BuiltInPlanner kRrt{40, rrt_entry};
+
+}  // namespace
 
 }  // namespace sarbench

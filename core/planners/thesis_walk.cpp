@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/planners/planner_registry.hpp"
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/move_vectors.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
@@ -135,5 +136,39 @@ PlanResult ThesisWalkPlanner::plan(const PlanRequest& request, CollisionChecker&
     current = tree.add(candidate, parent);
   }
 }
+
+// The thesis planners, registered beside their code
+// (core/planners/planner_registry.hpp).
+namespace {
+
+template <GreedyMove greedy>
+std::unique_ptr<Planner> make_thesis_walk(const ParamValues& v) {
+  ThesisWalkConfig config{v.at("step"), greedy, 0};
+  if (greedy != GreedyMove::none) config.random_moves_after_collision = static_cast<int>(v.at("random_moves_after_collision"));
+  return std::make_unique<ThesisWalkPlanner>(config);
+}
+
+const ParamInfo kStep{"step", 5.0, 1e-3, 1e4, "longest move or extension in metres (thesis delta travel distance)"};
+const ParamInfo kRandomMoves{"random_moves_after_collision", 10.0, 0.0, 1e6,
+                             "random attempts after a greedy move collides", true};
+
+PlannerEntry thesis_rrt_entry() {
+  return {"thesis_rrt", "thesis unbiased random-walk tree over 46 move vectors", {kStep},
+          make_thesis_walk<GreedyMove::none>};
+}
+PlannerEntry thesis_rrt_biased_entry() {
+  return {"thesis_rrt_biased", "thesis Algorithm 6: move vector nearest the goal direction, random moves after a collision",
+          {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::best_move_vector>};
+}
+PlannerEntry thesis_rrt_goal_entry() {
+  return {"thesis_rrt_goal", "thesis Appendix C runToGoal: step straight at the goal, random moves after a collision",
+          {kStep, kRandomMoves}, make_thesis_walk<GreedyMove::exact_direction>};
+}
+
+const BuiltInPlanner kThesisRrt{10, thesis_rrt_entry};
+const BuiltInPlanner kThesisRrtBiased{20, thesis_rrt_biased_entry};
+const BuiltInPlanner kThesisRrtGoal{30, thesis_rrt_goal_entry};
+
+}  // namespace
 
 }  // namespace sarbench

@@ -1,8 +1,9 @@
 #pragma once
 // Seeded world generators by name, with their declared parameters (the
-// same ParamInfo and validator as planners). A new generator is one
-// function plus one entry in generator_registry.cpp, or a plugin calling
-// register_generator (core/plugin/plugin.hpp).
+// same ParamInfo and validator as planners). A new generator is one file
+// in core/world/ with its function and its registered entry (see
+// generator_registry() below), or a plugin calling register_generator
+// (core/plugin/plugin.hpp).
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "core/geometry/vec.hpp"
 #include "core/params/param_info.hpp"
+#include "core/params/registry.hpp"
 #include "core/world/world.hpp"
 
 namespace sarbench {
@@ -41,5 +43,13 @@ std::vector<std::string> generator_names();
 // Appends a generator (from a plugin); std::invalid_argument for a name
 // already registered (or empty, or a null generate). Not thread-safe.
 void register_generator(GeneratorEntry entry);
+
+// The registry itself, for the static registrars of the built-in
+// generators (the rank orders `sarbench generators`; ties by name):
+//
+//   GeneratorEntry my_world_entry() { return {"my_world", ...}; }
+//   const BuiltInGenerator kRegistered{900, my_world_entry};
+Registry<GeneratorEntry>& generator_registry();
+using BuiltInGenerator = BuiltIn<GeneratorEntry, generator_registry>;
 
 }  // namespace sarbench
