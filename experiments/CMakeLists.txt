@@ -1,5 +1,20 @@
 # Scenario parsing and validation, experiment kinds, sweep expansion, the
 # runner and its sinks. Uses core/ and result_format/; never analysis/.
+# Experiment kinds: every .cpp of kinds/ (a glob), and the list of kinds
+# generated from the files named *_kind.cpp, each defining
+# `const ExperimentKind& <file name>()`: adding a kind is one new file.
+# (A static registrar would be dropped from this static archive with its
+# unreferenced object file; the generated list references every kind.)
+file(GLOB SARBENCH_KIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*.cpp)
+file(GLOB SARBENCH_KIND_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*_kind.cpp)
+set(SARBENCH_KIND_DECLARATIONS "")
+set(SARBENCH_KIND_POINTERS "")
+foreach(file ${SARBENCH_KIND_FILES})  # sorted by name: the listing order
+  get_filename_component(kind ${file} NAME_WE)
+  string(APPEND SARBENCH_KIND_DECLARATIONS "const ExperimentKind& ${kind}();\n")
+  string(APPEND SARBENCH_KIND_POINTERS "&${kind}(), ")
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/kinds/kind_list.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/kind_list.cpp @ONLY)
 add_library(sarbench_experiments STATIC
   scenario/json_reader.cpp
   scenario/param_axes.cpp
@@ -7,14 +22,8 @@ add_library(sarbench_experiments STATIC
   areas/vector_file.cpp
   areas/raster_file.cpp
   areas/area_reader.cpp
-  kinds/kind_registry.cpp
-  kinds/coverage_kind.cpp
-  kinds/coverage_reader.cpp
-  kinds/coverage_row.cpp
-  kinds/bases.cpp
-  kinds/target_spec.cpp
-  kinds/reach_kind.cpp
-  kinds/mission_kind.cpp
+  ${SARBENCH_KIND_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/kind_list.cpp
   sweep/trial_space.cpp
   runner/run_trial.cpp
   runner/runner.cpp

@@ -117,12 +117,14 @@ class ExperimentKind {
   virtual std::shared_ptr<const KindSpec> parse(const JsonReader& experiment, const KindContext& context) const = 0;
 };
 
-// The registered kinds (kind_registry.cpp).
+// The registered kinds: one per file kinds/<name>_kind.cpp, which defines
+// `const ExperimentKind& <name>_kind()` (the list is generated from the
+// file names by experiments/CMakeLists.txt, sorted by name).
 const std::vector<const ExperimentKind*>& experiment_kinds();
 const ExperimentKind* find_experiment_kind(std::string_view name);
 std::vector<std::string> experiment_kind_names();
 
-// The kinds each kind file defines.
+// Kinds other kinds build on (the generated list declares every kind).
 const ExperimentKind& coverage_kind();
 const ExperimentKind& reach_kind();
 const ExperimentKind& mission_kind();

@@ -4,10 +4,7 @@
 
 namespace sarbench {
 
-const std::vector<const ExperimentKind*>& experiment_kinds() {
-  static const std::vector<const ExperimentKind*> kinds = {&coverage_kind(), &reach_kind(), &mission_kind()};
-  return kinds;
-}
+// experiment_kinds() is generated (kind_list.cpp.in) from the kind files.
 
 const ExperimentKind* find_experiment_kind(std::string_view name) {
   for (const ExperimentKind* k : experiment_kinds())
