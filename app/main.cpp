@@ -187,7 +187,9 @@ int main(int argc, char** argv) {
   CLI::App* planners = app.add_subcommand("planners", "List the planners (built in and from plugins) and their parameters");
   CLI::App* patterns = app.add_subcommand("patterns", "List the coverage patterns and their parameters");
   CLI::App* generators = app.add_subcommand("generators", "List the world generators and their parameters");
-  for (CLI::App* cmd : {planners, patterns, generators}) add_plugin_option(cmd);
+  CLI::App* objectives =
+      app.add_subcommand("objectives", "List the objectives a \"best\" sweep direction minimises (best_angle_objective)");
+  for (CLI::App* cmd : {planners, patterns, generators, objectives}) add_plugin_option(cmd);
 
   sarbench::AnalysisCommands analysis(app);
 
@@ -213,10 +215,11 @@ int main(int argc, char** argv) {
     if (seeds > 0) overrides.seeds = seeds;
     // Before any scenario is read, so that it may name what they register.
     for (const std::string& p : plugin_paths) sarbench::load_plugin(p);
-    if (*planners || *patterns || *generators) {
+    if (*planners || *patterns || *generators || *objectives) {
       if (*planners) sarbench::list_planners(std::cout);
       if (*patterns) sarbench::list_patterns(std::cout);
       if (*generators) sarbench::list_generators(std::cout);
+      if (*objectives) sarbench::list_objectives(std::cout);
       sarbench::list_plugins(std::cout);
       return 0;
     }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/coverage/direction_objective.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/planners/planner_registry.hpp"
 #include "core/world/generator_registry.hpp"
@@ -50,6 +51,14 @@ void list_patterns(std::ostream& out) {
 
 void list_generators(std::ostream& out) {
   for (const GeneratorEntry& e : generator_entries()) list_entries(out, e);
+}
+
+void list_objectives(std::ostream& out) {
+  for (const std::string& name : direction_objective_names()) {
+    const DirectionObjective* o = find_direction_objective(name);
+    out << name << ": " << (o->description().empty() ? "(no description)" : o->description()) << "\n"
+        << (o->reads_flight() ? "  reads the flight (speed and vehicle)\n" : "  reads the pattern's waypoints only\n");
+  }
 }
 
 void list_plugins(std::ostream& out) {

@@ -1,6 +1,6 @@
 #include "core/coverage/direction_objective.hpp"
 
-#include <map>
+#include <algorithm>
 #include <stdexcept>
 
 namespace sarbench {
@@ -13,31 +13,29 @@ const Flight& DirectionCandidate::flight() const {
   return flight_;
 }
 
-namespace {
-// Built on first use, so registrars in any translation unit may run first.
-std::map<std::string, std::unique_ptr<const DirectionObjective>, std::less<>>& objectives() {
-  static std::map<std::string, std::unique_ptr<const DirectionObjective>, std::less<>> all;
-  return all;
+Registry<DirectionObjectiveEntry>& direction_objective_registry() {
+  static Registry<DirectionObjectiveEntry> registry("direction objective");
+  return registry;
 }
-}  // namespace
 
 const DirectionObjective* find_direction_objective(std::string_view name) {
-  const auto& all = objectives();
-  const auto it = all.find(name);
-  return it == all.end() ? nullptr : it->second.get();
+  const DirectionObjectiveEntry* entry = direction_objective_registry().find(std::string(name));
+  return entry ? entry->objective.get() : nullptr;
 }
 
 std::vector<std::string> direction_objective_names() {
-  std::vector<std::string> out;
-  for (const auto& [name, objective] : objectives()) out.push_back(name);
+  std::vector<std::string> out = direction_objective_registry().names();
+  std::sort(out.begin(), out.end());  // registrations too, not only the built-ins
   return out;
 }
 
 void register_direction_objective(std::unique_ptr<const DirectionObjective> objective) {
   if (!objective || objective->name().empty()) throw std::invalid_argument("a direction objective needs a name");
   std::string name(objective->name());
-  if (!objectives().emplace(name, std::move(objective)).second)
-    throw std::invalid_argument("direction objective \"" + name + "\" is already registered");
+  auto& entries = direction_objective_registry().entries_for_append();
+  for (const DirectionObjectiveEntry& e : entries)
+    if (e.name == name) throw std::invalid_argument("direction objective \"" + name + "\" is already registered");
+  entries.push_back({std::move(name), std::move(objective)});
 }
 
 }  // namespace sarbench

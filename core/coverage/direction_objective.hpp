@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/flight/flight.hpp"
+#include "core/params/registry.hpp"
 
 namespace sarbench {
 
@@ -36,6 +37,8 @@ class DirectionObjective {
  public:
   virtual ~DirectionObjective() = default;
   virtual std::string_view name() const = 0;
+  // One line for `sarbench objectives` (an objective may leave it empty).
+  virtual std::string_view description() const { return {}; }
   // Lower is better; the first candidate wins ties.
   virtual double score(const DirectionCandidate& candidate) const = 0;
   // True when the score reads the flight's speed or vehicle (a plan chosen
@@ -48,12 +51,29 @@ const DirectionObjective* find_direction_objective(std::string_view name);
 std::vector<std::string> direction_objective_names();
 
 // Registers an objective (std::invalid_argument for a taken name). Built-ins
-// register from a static DirectionObjectiveRegistrar beside their class.
+// register from a static DirectionObjectiveRegistrar beside their class:
+//
+//   // core/coverage/direction_objectives.cpp, or a new file of coverage/
+//   const DirectionObjectiveRegistrar<MyObjective> my_objective;
 void register_direction_objective(std::unique_ptr<const DirectionObjective> objective);
+
+// The registry (core/params/registry.hpp), for the registrars: every
+// built-in has rank 0, so they are listed by name.
+struct DirectionObjectiveEntry {
+  std::string name;
+  std::shared_ptr<const DirectionObjective> objective;
+};
+Registry<DirectionObjectiveEntry>& direction_objective_registry();
+
+template <class T>
+DirectionObjectiveEntry direction_objective_entry() {
+  auto objective = std::make_shared<const T>();
+  return {std::string(objective->name()), std::move(objective)};
+}
 
 template <class T>
 struct DirectionObjectiveRegistrar {
-  DirectionObjectiveRegistrar() { register_direction_objective(std::make_unique<const T>()); }
+  DirectionObjectiveRegistrar() { direction_objective_registry().add_builtin(0, &direction_objective_entry<T>); }
 };
 
 }  // namespace sarbench
