@@ -72,6 +72,11 @@ add_test(NAME mission_gis_readers
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_gis_exports.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
+# The schema's pattern, planner, generator, kind and best_angle_objective
+# enums equal the names the registries hold (built-ins register beside
+# their code, so nothing else lists them).
+add_test(NAME scenario_schema_registries
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_registry_enums.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.
 add_test(NAME cli_determinism_reach
