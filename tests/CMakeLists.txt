@@ -176,3 +176,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 # These drive cmake on the build tree itself (building probe targets,
 # installing, packaging): never at the same time.
 set_tests_properties(layering_forbidden_includes install_and_plugin deb_package PROPERTIES RESOURCE_LOCK build_tree)
+
+# The extension guide (docs/extending.md) is tested: a patch that follows it
+# for a pattern and a column, applied to a copy of the tree, builds
+# `sarbench` (ccache), runs a scenario and checks the schema and the column
+# table (ctest -L extending).
+add_test(NAME extension_guide
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extending/check_extension_guide.sh ${CMAKE_SOURCE_DIR} 2)
+set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
