@@ -72,6 +72,11 @@ add_test(NAME mission_gis_readers
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_gis_exports.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
 add_test(NAME scenario_schema COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_schema.py ${CMAKE_SOURCE_DIR})
+# The schema's pattern, planner, generator, kind and best_angle_objective
+# enums equal the names the registries hold (built-ins register beside
+# their code, so nothing else lists them).
+add_test(NAME scenario_schema_registries
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_registry_enums.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # Determinism across processes and thread counts, reach planners included.
 add_test(NAME cli_determinism_reach
@@ -171,3 +176,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
 # These drive cmake on the build tree itself (building probe targets,
 # installing, packaging): never at the same time.
 set_tests_properties(layering_forbidden_includes install_and_plugin deb_package PROPERTIES RESOURCE_LOCK build_tree)
+
+# The extension guide (docs/extending.md) is tested: a patch that follows it
+# for a pattern and a column, applied to a copy of the tree, builds
+# `sarbench` (ccache), runs a scenario and checks the schema and the column
+# table (ctest -L extending).
+add_test(NAME extension_guide
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extending/check_extension_guide.sh ${CMAKE_SOURCE_DIR} 2)
+set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
