@@ -1,4 +1,5 @@
-// The built-in best-direction objectives.
+// The built-in best-direction objectives: each one scoring function of a
+// candidate, registered beside it.
 #include "core/coverage/direction_objective.hpp"
 #include "core/energy/power_model.hpp"
 #include "core/geometry/path_metrics.hpp"
@@ -6,46 +7,49 @@
 namespace sarbench {
 namespace {
 
-// The whole flight's time, takeoff to landing (the default).
-class FlightTime final : public DirectionObjective {
+class ScoredBy : public DirectionObjective {
  public:
-  std::string_view name() const override { return "flight_time"; }
-  std::string_view description() const override { return "the whole flight's time, takeoff to landing (the default)"; }
-  double score(const DirectionCandidate& c) const override { return c.flight().timing.flight_time_s; }
-  bool reads_flight() const override { return true; }
+  using Score = double (*)(const DirectionCandidate&);
+  ScoredBy(std::string_view name, std::string_view description, bool reads_flight, Score score)
+      : name_(name), description_(description), reads_flight_(reads_flight), score_(score) {}
+  std::string_view name() const override { return name_; }
+  std::string_view description() const override { return description_; }
+  double score(const DirectionCandidate& c) const override { return score_(c); }
+  bool reads_flight() const override { return reads_flight_; }
+
+ private:
+  std::string_view name_, description_;
+  bool reads_flight_;
+  Score score_;
+};
+
+struct FlightTime final : ScoredBy {
+  FlightTime()
+      : ScoredBy("flight_time", "the whole flight's time, takeoff to landing (the default)", true,
+                 [](const DirectionCandidate& c) { return c.flight().timing.flight_time_s; }) {}
 };
 const DirectionObjectiveRegistrar<FlightTime> flight_time;
 
-// The pattern's turns (each costs a slow-down).
-class Turns final : public DirectionObjective {
- public:
-  std::string_view name() const override { return "turns"; }
-  std::string_view description() const override { return "the pattern's turns (each costs a slow-down)"; }
-  double score(const DirectionCandidate& c) const override { return count_turns(c.waypoints()); }
-  bool reads_flight() const override { return false; }
+struct Turns final : ScoredBy {
+  Turns()
+      : ScoredBy("turns", "the pattern's turns (each costs a slow-down)", false,
+                 [](const DirectionCandidate& c) { return static_cast<double>(count_turns(c.waypoints())); }) {}
 };
 const DirectionObjectiveRegistrar<Turns> turns;
 
-// The pattern's own length (no home legs).
-class PathLength final : public DirectionObjective {
- public:
-  std::string_view name() const override { return "path_length"; }
-  std::string_view description() const override { return "the pattern's own length (no home legs)"; }
-  double score(const DirectionCandidate& c) const override { return path_length(c.waypoints()); }
-  bool reads_flight() const override { return false; }
+struct PathLength final : ScoredBy {
+  PathLength()
+      : ScoredBy("path_length", "the pattern's own length (no home legs)", false,
+                 [](const DirectionCandidate& c) { return path_length(c.waypoints()); }) {}
 };
 const DirectionObjectiveRegistrar<PathLength> path_length_objective;
 
-// The whole flight's energy with the vehicle's power model.
-class Energy final : public DirectionObjective {
- public:
-  std::string_view name() const override { return "energy"; }
-  std::string_view description() const override { return "the whole flight's energy with the vehicle's power model"; }
-  double score(const DirectionCandidate& c) const override {
-    const FlightConditions& fc = c.conditions();
-    return flight_figures(c.flight(), PowerModel(*fc.profile), fc).energy_j();
-  }
-  bool reads_flight() const override { return true; }
+double flight_energy_j(const DirectionCandidate& c) {
+  const FlightConditions& fc = c.conditions();
+  return flight_figures(c.flight(), PowerModel(*fc.profile), fc).energy_j();
+}
+struct Energy final : ScoredBy {
+  Energy() : ScoredBy("energy", "the whole flight's energy with the vehicle's power model", true, flight_energy_j) {}
 };
 const DirectionObjectiveRegistrar<Energy> energy;
 

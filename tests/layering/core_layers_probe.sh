@@ -13,21 +13,20 @@ fail=0
 if ! bash "$here/check_core_layers.sh" "$tmp/core" >"$tmp/log" 2>&1; then
   echo "FAIL: the untouched copy is refused:"; cat "$tmp/log"; fail=1
 fi
+# expect_refused WHAT MESSAGE: the check must refuse the copy, saying MESSAGE.
+expect_refused() {
+  if bash "$here/check_core_layers.sh" "$tmp/core" >"$tmp/log" 2>&1; then
+    echo "FAIL: $1 passed the check"; fail=1
+  elif grep -q "$2" "$tmp/log"; then
+    echo "ok: $1 refused"
+  else
+    echo "FAIL: refused for another reason:"; cat "$tmp/log"; fail=1
+  fi
+}
 printf '#pragma once\n#include "core/coverage/route.hpp"\n' >"$tmp/core/geometry/layering_probe.hpp"
-if bash "$here/check_core_layers.sh" "$tmp/core" >"$tmp/log" 2>&1; then
-  echo "FAIL: geometry including coverage passed the check"; fail=1
-elif grep -q 'core/geometry/layering_probe.hpp:2 includes core/coverage/route.hpp: coverage is above geometry' "$tmp/log"; then
-  echo "ok: geometry including coverage refused"
-else
-  echo "FAIL: refused for another reason:"; cat "$tmp/log"; fail=1
-fi
+expect_refused "geometry including coverage" \
+  'core/geometry/layering_probe.hpp:2 includes core/coverage/route.hpp: coverage is above geometry'
 rm "$tmp/core/geometry/layering_probe.hpp"
 mkdir "$tmp/core/undeclared_probe"
-if bash "$here/check_core_layers.sh" "$tmp/core" >"$tmp/log" 2>&1; then
-  echo "FAIL: an undeclared folder passed the check"; fail=1
-elif grep -q 'core/undeclared_probe is not declared' "$tmp/log"; then
-  echo "ok: an undeclared folder refused"
-else
-  echo "FAIL: refused for another reason:"; cat "$tmp/log"; fail=1
-fi
+expect_refused "an undeclared folder" 'core/undeclared_probe is not declared'
 exit $fail
