@@ -22,6 +22,7 @@ add_executable(sarbench_tests
   energy/test_energy.cpp
   fleet/test_fleet.cpp
   flight/test_flight.cpp
+  test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
 )

@@ -40,10 +40,11 @@ class Registry {
   const char* kind() const { return kind_; }
 
   // A built-in (called by a BuiltIn registrar during static initialisation).
-  // `rank` orders the listing: lower first, ties by name.
+  // `rank` orders the listing: lower first, ties by name (one registered
+  // after the first read is appended).
   void add_builtin(int rank, Make make) {
     if (made_) {
-      insert_builtin(rank, make());
+      insert_builtin(make());
     } else {
       pending_.push_back({rank, make});
     }
@@ -92,28 +93,22 @@ class Registry {
       if (made[i].second.name == made[i - 1].second.name)
         throw std::logic_error(std::string("built-in ") + kind_ + " '" + made[i].second.name +
                                "' is registered twice");
-    for (auto& [rank, entry] : made) {
-      ranks_.push_back(rank);
-      entries_.push_back(std::move(entry));
-    }
+    for (auto& item : made) entries_.push_back(std::move(item.second));
     made_ = true;
   }
 
   // A built-in registered after the first read (a registrar whose static
-  // initialisation ran late): placed among the built-ins by rank and name.
-  void insert_builtin(int rank, Entry entry) {
+  // initialisation ran late): appended, so that no entry already handed out
+  // moves (a deque keeps references on push_back, not on insert).
+  void insert_builtin(Entry entry) {
     for (const Entry& e : entries_)
       if (e.name == entry.name)
         throw std::logic_error(std::string("built-in ") + kind_ + " '" + entry.name + "' is registered twice");
-    std::size_t i = 0;
-    while (i < ranks_.size() && std::tie(ranks_[i], entries_[i].name) < std::tie(rank, entry.name)) ++i;
-    ranks_.insert(ranks_.begin() + static_cast<std::ptrdiff_t>(i), rank);
-    entries_.insert(entries_.begin() + static_cast<std::ptrdiff_t>(i), std::move(entry));
+    entries_.push_back(std::move(entry));
   }
 
   const char* kind_;
   std::vector<Pending> pending_;
-  std::vector<int> ranks_;  // of the built-ins, the first ranks_.size() entries
   std::deque<Entry> entries_;
   std::once_flag once_;
   bool made_ = false;
