@@ -225,3 +225,36 @@ TEST_CASE("best-direction objectives: registered by name, each choosing its own 
       }
   }
 }
+
+TEST_CASE("greedy_lookahead from a base outside its part: a two-base balanced fleet runs (it crashed)", "[flight][regression]") {
+  // A field parcel, a zone with a margin, two bases, two vehicles: a part's
+  // base lay off the greedy lattice, whose start index then read and wrote
+  // out of bounds (segfault, or "malloc(): unaligned tcache chunk"); without
+  // bases every trial failed with "the start lies outside the region".
+  const std::string parcel = R"({"format_version":1,"name":"greedy_crash","seed":7,
+    "vehicle":{"profile":"px4_iris_sitl","overrides":{"battery_wh":100}},
+    "experiments":[{"name":"parcel","kind":"coverage","seeds":1,
+      "regions":[{"name":"parcel","no_fly":[[[20,-40],[80,-40],[80,20],[20,20]]],"home":{"x_m":140,"y_m":-240},
+        "polygon":[[156.63,-254.74],[159.3,-247.09],[180.6,-165.98],[213.91,-42.29],[240.49,57.97],[256.64,121.08],
+                   [-256.23,264.67],[-254.78,257.99],[-214.53,81.33],[-165.83,-134.22],[-154.29,-184.5],[153.26,-270.61]]}],
+      "no_fly_margin_m":5,BASES
+      "camera":{"sensor_width_mm":6.17,"sensor_height_mm":4.55,"focal_length_mm":4.5,"image_width_px":4000,
+                "side_overlap_pct":30,"front_overlap_pct":30},
+      "altitude_m":50,"speed_m_s":8,"fleet":{"vehicles":[1,2,3],"partition":["strips","balanced"]},
+      "patterns":["greedy_lookahead"],
+      "target":{"prior":{"kind":"gaussian","centre":[-60,80],"sigma_m":120,"grid_m":5},
+                "detection":{"kind":"footprint","pd":0.8},"targets_per_trial":500},
+      "budget":{"path_length_m":6000}}]})";
+  for (const char* bases : {R"("bases":[{"x_m":140,"y_m":-240},{"x_m":-230,"y_m":230}],)", ""}) {
+    std::string scenario = parcel;
+    scenario.replace(scenario.find("BASES"), 5, bases);
+    const ResultsTable t = test::run_to_table(scenario, "greedy_crash");
+    REQUIRE(t.rows.size() == 6);
+    for (const auto& row : t.rows) {
+      INFO((*bases ? "with bases, " : "no bases, ") << row[test::column_index(t, "params")] << ": "
+                                                     << row[test::column_index(t, "error")]);
+      CHECK(row[test::column_index(t, "status")] == "ok");
+      CHECK(std::stod(row[test::column_index(t, "coverage_ratio")]) > 0.5);
+    }
+  }
+}
