@@ -22,7 +22,6 @@ namespace sarbench {
 struct VehicleFlight {
   Flight flight;                     // from its base, back to it
   std::optional<double> angle_deg;   // the direction its pattern flew (directional patterns)
-  Vec2 base() const { return flight.takeoff; }
   const std::vector<Vec3>& path() const { return flight.waypoints; }
 };
 

@@ -56,20 +56,6 @@ std::vector<Vec3> Flight::outbound_and_pattern() const {
   return flown;
 }
 
-std::vector<Vec3> Flight::trajectory(const VehicleProfile& profile) const {
-  std::vector<Vec3> out;
-  if (waypoints.empty()) return out;
-  out.push_back({takeoff.x, takeoff.y, 0.0});
-  for (const Vec3& p : outbound_and_pattern()) out.push_back(p);
-  const Vec3 last = waypoints.back();
-  const double rtl_alt = std::max(profile.rtl_altitude_m, last.z);
-  if (rtl_alt > last.z) out.push_back({last.x, last.y, rtl_alt});
-  for (const Vec2& c : legs.inbound) out.push_back({c.x, c.y, rtl_alt});
-  out.push_back({landing.x, landing.y, rtl_alt});
-  out.push_back({landing.x, landing.y, 0.0});
-  return out;
-}
-
 Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& c) {
   Flight f;
   f.takeoff = takeoff;

@@ -45,8 +45,6 @@ struct Flight {
   // What the mission time times: the takeoff point at altitude, the
   // outbound corners, the waypoints.
   std::vector<Vec3> outbound_and_pattern() const;
-  // The whole flown path in 3D, ground to ground (for drawings and exports).
-  std::vector<Vec3> trajectory(const VehicleProfile& profile) const;
 };
 
 // Flies `waypoints` from `takeoff`, returning to `landing`; the home legs
