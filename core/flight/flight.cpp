@@ -23,10 +23,10 @@ void time_flight(Flight& f, const FlightConditions& c) {
   }
 }
 
-// A flight whose outbound leg and waypoints are the first points of its
-// flown path: `kept` of them (the cut point last), of which the first
-// `corners` were outbound corners. The return is found anew from the new
-// last point.
+// The flight cut to `kept`, the first points of its flown path after the
+// takeoff point (the cut point last; `whole` of them kept whole): the
+// outbound corners among them stay corners, the rest are its waypoints. The
+// return is found anew from the new last point.
 Flight from_prefix(const Flight& f, const std::vector<Vec3>& kept, std::size_t whole, const FlightConditions& c) {
   Flight out;
   out.takeoff = f.takeoff;
