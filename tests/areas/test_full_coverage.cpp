@@ -1,0 +1,64 @@
+// Full coverage of areas that are not star-shaped (tests/support/
+// nonstar_areas.hpp): every full-coverage pattern sees the whole searchable
+// area and its whole boundary, keeps out of the zones, and flies no more
+// than a bounded multiple of area / sweep width plus its transits.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/swept_coverage.hpp"
+#include "core/geometry/path_metrics.hpp"
+#include "core/random/rng.hpp"
+#include "support/coverage_checks.hpp"
+#include "support/nonstar_areas.hpp"
+
+using namespace sarbench;
+using namespace sarbench::test;
+
+TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[areas][property][full_coverage]") {
+  Rng rng(20261218);
+  std::map<std::string, double> worst_cov, worst_len;
+  std::map<std::string, int> failures;
+  int cases = 0;
+  for (int n = 0; n < 200; ++n) {
+    const NonStarArea a = nonstar_area(rng, n);
+    const double sw = nonstar_sweep(rng, a);
+    for (const PatternEntry& e : pattern_entries()) {
+      if (!e.full_coverage) continue;
+      const std::optional<double> deg =
+          e.directional && rng.below(2) ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
+      INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m"
+                  << (deg ? ", direction " + std::to_string(*deg) : std::string()));
+      Waypoints w;
+      CHECK_NOTHROW(w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt}));
+      if (w.empty()) {
+        ++failures[e.name];
+        continue;
+      }
+      const CoverageFigures f = coverage_figures(a.area, w, sw);
+      CHECK(f.coverage_ratio >= 0.999);
+      CHECK(path_clear_of_zones(a.area, w));
+      const double unseen = longest_unseen_boundary(a.area, w, sw);
+      CHECK(unseen <= sw);
+      const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
+      const bool lawnmower = e.name == "parallel_line" || e.name == "creeping_line";
+      const bool spiral = e.name.rfind("spiral", 0) == 0;
+      if (lawnmower) CHECK(ratio <= 1.25);
+      if (spiral) CHECK(ratio <= 1.6);
+      if (f.coverage_ratio < 0.999 || unseen > sw || (lawnmower && ratio > 1.25) || (spiral && ratio > 1.6))
+        ++failures[e.name];
+      worst_cov.try_emplace(e.name, 1.0);
+      worst_cov[e.name] = std::min(worst_cov[e.name], f.coverage_ratio);
+      worst_len[e.name] = std::max(worst_len[e.name], ratio);
+      ++cases;
+    }
+  }
+  for (const auto& [name, c] : worst_cov)
+    WARN(name << ": lowest coverage " << c << ", longest path " << worst_len[name] << " x area/sweep, "
+              << failures[name] << " failing cases");
+  CHECK(cases == 200 * 5);
+}
