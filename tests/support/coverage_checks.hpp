@@ -97,8 +97,10 @@ inline double longest_unseen_boundary(const SearchArea& area, const Waypoints& w
 }
 
 // The length of the path's transits: segments whose footprint sees less than
-// a quarter of its own area of searchable ground not seen before (flown in
-// order, on a raster of sweep / 8 cells).
+// a quarter of its own area of searchable ground not seen before, or lies
+// less than half over searchable ground (a pass through a passage narrower
+// than half a sweep, over a hole, beside a zone, outside the area); flown in
+// order, on a raster of sweep / 8 cells.
 inline double transit_length(const SearchArea& area, const Waypoints& w, double sw) {
   Box2 box = area.searchable.front().bounds();
   for (const Region& p : area.searchable) {
@@ -121,7 +123,7 @@ inline double transit_length(const SearchArea& area, const Waypoints& w, double 
     const auto q = leg_footprint(a, b, sw / 2.0);
     double x0 = q[0].x, x1 = x0, y0 = q[0].y, y1 = y0;
     for (const Vec2& p : q) x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-    long fresh = 0;
+    long fresh = 0, over = 0, total = 0;
     const long i0 = std::max(0L, static_cast<long>(std::floor((x0 - box.min.x) / c)));
     const long i1 = std::min(nx - 1, static_cast<long>(std::floor((x1 - box.min.x) / c)));
     const long j0 = std::max(0L, static_cast<long>(std::floor((y0 - box.min.y) / c)));
@@ -129,12 +131,17 @@ inline double transit_length(const SearchArea& area, const Waypoints& w, double 
     for (long j = j0; j <= j1; ++j)
       for (long i = i0; i <= i1; ++i) {
         char& cell = cells[static_cast<std::size_t>(j * nx + i)];
-        if (cell == 1 && detail_checks::in_quad(q, {box.min.x + (i + 0.5) * c, box.min.y + (j + 0.5) * c}, 0.0)) {
+        if (!detail_checks::in_quad(q, {box.min.x + (i + 0.5) * c, box.min.y + (j + 0.5) * c}, 0.0)) continue;
+        ++total;
+        if (cell != 0) ++over;
+        if (cell == 1) {
           cell = 2;
           ++fresh;
         }
       }
-    if (static_cast<double>(fresh) * c * c < 0.25 * len * sw) transit += len;
+    // Cells beyond the raster (outside the area's box) count in the total.
+    total = std::max(total, static_cast<long>(len * sw / (c * c)));
+    if (static_cast<double>(fresh) * c * c < 0.25 * len * sw || 2 * over < total) transit += len;
   }
   return transit;
 }
