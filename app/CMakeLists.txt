@@ -5,7 +5,7 @@ add_executable(sarbench
   analysis_commands.cpp
   trial_scenes.cpp
   registry_listing.cpp
-  debug_planners.cpp
+  debug_faults.cpp
 )
 target_link_libraries(sarbench PRIVATE sarbench_experiments sarbench_analysis CLI11::CLI11)
 target_include_directories(sarbench PRIVATE ${CMAKE_SOURCE_DIR})

@@ -20,7 +20,7 @@
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
 #include "experiments/plugins/plugin_loader.hpp"
-#include "app/debug_planners.hpp"
+#include "app/debug_faults.hpp"
 #include "experiments/runner/process_pool.hpp"
 #include "experiments/runner/runner.hpp"
 #include "experiments/scenario/input_error.hpp"
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   // Under a file-size limit, writes must fail with EFBIG (reported, rows
   // kept) instead of the default SIGXFSZ killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
-  sarbench::register_debug_planners_if_enabled();
+  sarbench::register_debug_faults_if_enabled();
   // Hidden: a worker process of `run` (experiments/runner/process_pool.hpp).
   if (argc > 1 && std::string(argv[1]) == "__worker") return sarbench::worker_main({argv + 2, argv + argc});
   std::string command_line;
@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
   run->add_flag("--save-curves", run_opts.save_curves,
                 "Write DIR/curves/<trial>.csv (time_s,distance_m,pos) for coverage trials with a target");
   run->add_flag("--force", run_opts.force, "Overwrite existing results; allow huge sweeps");
+  run->add_flag("--isolate", run_opts.isolate,
+                "Run every trial in a worker process: a crash or hang is recorded in its row (status crash/timeout) "
+                "and the run goes on");
   bool dry_run = false;
   run->add_flag("--dry-run", dry_run, "Same as `sarbench plan SCENARIO`: print the sweep axes, trial count and output size; run nothing");
   add_plugin_option(run);

@@ -104,6 +104,10 @@ add_test(NAME cli_kill_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/kill_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/resume_reach.json 20)
 # OMPL trials in worker processes: crash, abort, hang and memory guards
 # (test hook debug_fault), the other trials unchanged, no worker left.
+# Coverage trials in worker processes: a crashing, hanging or allocating
+# pattern (test hook debug_fault) and --isolate.
+add_test(NAME cli_coverage_isolation
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/coverage_isolation.sh $<TARGET_FILE:sarbench>)
 add_test(NAME cli_worker_isolation
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/worker_isolation.sh $<TARGET_FILE:sarbench>)
 # OMPL trials in workers between thousands of coverage trials in threads.

@@ -32,6 +32,10 @@ struct PatternEntry {
   // True when the pattern plans from the target prior (CoverageRequest::
   // prior): experiments without a `target` refuse it.
   bool needs_prior = false;
+  // True when its trials should run in a worker process (a pattern not
+  // known to be safe: a crash or hang then stays in its trial). A plugin's
+  // patterns always do.
+  bool process_isolation = false;
 };
 
 // Built-ins first, then registrations; entries never move.

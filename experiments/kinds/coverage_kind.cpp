@@ -177,6 +177,12 @@ void CoverageSpec::run(const Trial& t, const RunFlags& flags, ResultRow& row) co
   }
 }
 
+TrialIsolation CoverageSpec::isolation(const Trial& t) const {
+  const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
+  const bool unsafe = r.pattern && (r.pattern->process_isolation || !r.pattern->plugin.empty());
+  return {unsafe || time_limit_s_ > 0.0 || memory_limit_mb_ > 0.0, time_limit_s_, memory_limit_mb_};
+}
+
 namespace {
 
 class CoverageKind final : public ExperimentKind {
@@ -185,7 +191,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget",        "fleet",  "bases"};
+            "target",          "budget",        "fleet",  "bases",      "time_limit_s", "memory_limit_mb"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -176,6 +176,8 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
   if (auto b = e.find("budget")) budget_ = read_budget(*b);
+  if (auto t = e.find("time_limit_s")) time_limit_s_ = t->as_positive();
+  if (auto m = e.find("memory_limit_mb")) memory_limit_mb_ = m->as_positive();
   if (auto f = e.find("fleet")) read_fleet(*f);
   if (auto tg = e.find("target")) {
     target_ = read_target(*tg, *context.geo);

@@ -46,6 +46,10 @@ class CoverageSpec final : public KindSpec {
   void run(const Trial& t, const RunFlags& flags, ResultRow& row) const override;
   std::vector<Column> metric_columns() const override;
   SummaryStyle summary() const override;
+  // A worker process for trials of a plugin's pattern (not known to be
+  // safe) and for experiments with a time or memory limit (only a process
+  // can be stopped); the built-ins run on the runner's threads.
+  TrialIsolation isolation(const Trial& t) const override;
 
  private:
   // coverage_reader.cpp
@@ -84,6 +88,7 @@ class CoverageSpec final : public KindSpec {
   std::optional<TargetSpec> target_;
   std::vector<std::shared_ptr<const RegionTarget>> region_targets_;  // per region, with a target
   std::optional<Budget> budget_;
+  double time_limit_s_ = 0.0, memory_limit_mb_ = 0.0;  // 0: none
   bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
   std::vector<std::int64_t> fleet_vehicles_ = {1};
   std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};

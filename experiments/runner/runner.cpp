@@ -214,7 +214,8 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
             }
             const std::uint64_t j = next_j++;
             Trial trial = space.trial(shard.global(j));
-            const TrialIsolation isolation = trial.experiment->spec->isolation(trial);
+            TrialIsolation isolation = trial.experiment->spec->isolation(trial);
+            isolation.process = isolation.process || options.isolate;
             if (isolation.process && !launch.argv.empty()) {
               hand_over();
               job = WorkerJob{j, std::move(trial), isolation};

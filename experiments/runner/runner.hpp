@@ -29,6 +29,9 @@ struct RunOptions {
   // asks for one; the runner adds the output options. Empty: every trial
   // runs in a thread (OMPL's then take turns).
   std::vector<std::string> worker_command;
+  // Every trial in a worker process (a crash or hang stays in its trial),
+  // not only those whose kind asks for one.
+  bool isolate = false;
 };
 
 // SIGINT or SIGTERM stopped the run; finished rows are kept (exit 130).
