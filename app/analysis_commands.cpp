@@ -265,8 +265,7 @@ int AnalysisCommands::State::run_export_mission() {
   bool warned = false;
   const auto one = [&](std::uint64_t n, const std::string& file) {
     const std::vector<TrialFlight> flights = coverage_flights(set, n);
-    // A fleet: one file per vehicle, <name>-v<k>.<ext>; all made before
-    // any is written.
+    // One file per vehicle and sortie, all made before any is written.
     struct Output {
       std::string path;
       std::size_t items = 0;
@@ -274,14 +273,9 @@ int AnalysisCommands::State::run_export_mission() {
       std::optional<MissionGis> gis;  // GeoJSON or KML
     };
     std::vector<Output> outputs;
+    std::vector<std::string> labels;  // per output: the algorithm, vehicle and sortie it flies
     for (std::size_t k = 0; k < flights.size(); ++k) {
       const TrialFlight& flight = flights[k];
-      Output out;
-      out.path = file;
-      if (flights.size() > 1) {
-        const std::filesystem::path f(file);
-        out.path = (f.parent_path() / (f.stem().string() + "-v" + std::to_string(k + 1) + f.extension().string())).string();
-      }
       GeoPoint origin = px4_sitl_default_home;
       if (flight.origin)
         origin = *flight.origin;
@@ -290,18 +284,30 @@ int AnalysisCommands::State::run_export_mission() {
                      "home (47.397742 N, 8.545594 E, 488 m AMSL; the manifest's mission_origin)\n";
         warned = true;
       }
-      Mission mission;
-      try {
-        mission = make_mission(flight.plan, origin);
-      } catch (const std::invalid_argument& e) {
-        throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
+      // A fleet: <name>-v<k>; battery sorties: <name>[-v<k>]-s<j>, one
+      // mission per sortie (no battery flies the whole one).
+      const std::filesystem::path f(file);
+      const std::string stem = f.stem().string() + (flights.size() > 1 ? "-v" + std::to_string(k + 1) : "");
+      const std::vector<FlownPlan> plans = flight.sorties.empty() ? std::vector<FlownPlan>{flight.plan} : flight.sorties;
+      for (std::size_t j = 0; j < plans.size(); ++j) {
+        Output out;
+        const std::string name = stem + (flight.sorties.empty() ? "" : "-s" + std::to_string(j + 1));
+        out.path = name == f.stem().string() ? file : (f.parent_path() / (name + f.extension().string())).string();
+        Mission mission;
+        try {
+          mission = make_mission(plans[j], origin);
+        } catch (const std::invalid_argument& e) {
+          throw AnalysisInputError(set.name + ": trial " + std::to_string(n) + ": " + e.what());
+        }
+        out.items = mission.items.size();
+        if (mission_format == "geojson" || mission_format == "kml")
+          out.gis = mission_gis(mission, origin, waypoint_arrival_times(plans[j], flight.profile));
+        else
+          out.text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
+        outputs.push_back(std::move(out));
+        labels.push_back(flight.algorithm + (flight.sorties.empty() ? "" : ", sortie " + std::to_string(j + 1) + " of " +
+                                                                               std::to_string(plans.size())));
       }
-      out.items = mission.items.size();
-      if (mission_format == "geojson" || mission_format == "kml")
-        out.gis = mission_gis(mission, origin, waypoint_arrival_times(flight.plan, flight.profile));
-      else
-        out.text = mission_format == "plan" ? qgc_plan_text(mission) : wpl_text(mission);
-      outputs.push_back(std::move(out));
     }
     for (std::size_t k = 0; k < outputs.size(); ++k) {
       const Output& out = outputs[k];
@@ -313,7 +319,7 @@ int AnalysisCommands::State::run_export_mission() {
       } catch (const OutputError& e) {
         throw OutputFailure(e.what());
       }
-      std::cerr << "sarbench: trial " << n << " (" << flights[k].algorithm << "): " << out.items
+      std::cerr << "sarbench: trial " << n << " (" << labels[k] << "): " << out.items
                 << " mission items written to " << out.path << "\n";
     }
   };

@@ -1,6 +1,8 @@
 #include "app/trial_scenes.hpp"
 
 #include "core/fleet/area_partition.hpp"
+#include "core/fleet/vehicle_flight.hpp"
+#include "core/energy/power_model.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -110,6 +112,33 @@ ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial) {
   return {c.world, c.start, c.goal, c.goal_tolerance_m, r.trial.algorithm, r.trial.params, r.trial.seed_index};
 }
 
+namespace {
+
+// The sorties the runner split `whole` into (flown again from the saved
+// path with the trial's vehicle, as the kind flies it); empty when one
+// battery suffices.
+std::vector<FlownPlan> sortie_plans(const CoverageRecipe& c, const VehicleProfile& profile, const FlownPlan& whole) {
+  const PowerModel power(profile);
+  const FlightConditions conditions{c.speed_m_s, &profile, &c.region->area.keep_out, &power};
+  const Flight flight = fly(whole.home, whole.waypoints, whole.home, conditions);
+  const VehicleFigures figures = vehicle_figures(flight, c.bases ? *c.bases : std::vector<Vec2>{}, conditions);
+  std::vector<FlownPlan> out;
+  if (figures.fits) return out;
+  if (!figures.split.complete) throw AnalysisInputError("the battery sorties do not complete: " + figures.split.problem);
+  for (const Sortie& s : figures.split.sorties) {
+    FlownPlan p = whole;
+    p.home = s.takeoff;
+    p.waypoints = s.waypoints;
+    p.outbound = s.legs.outbound;
+    p.inbound = s.legs.inbound;
+    p.landing = s.landing;
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t trial) {
   const Rebuilt r = rebuild(set, trial);
   const auto* recipe = dynamic_cast<const CoverageRecipe*>(r.trial.recipe.get());
@@ -139,13 +168,15 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
       throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
     }
     p.altitude_m = c.altitude_m;
-    p.speed_m_s = c.speed_m_s;
+    // The speed flown: the model caps the asked speed at the profile's limit.
+    p.speed_m_s = std::min(c.speed_m_s, r.trial.profile.max_speed_xy_m_s);
     p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
     p.area = c.region->area.region;
     p.no_fly = c.region->area.no_fly;
     out.origin = c.region->origin;
     out.algorithm = r.trial.algorithm;
     out.profile = r.trial.profile;
+    out.sorties = sortie_plans(c, r.trial.profile, p);
     flights.push_back(std::move(out));
   }
   return flights;

@@ -25,6 +25,10 @@ ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial);
 // for a scenario in plain local metres.
 struct TrialFlight {
   FlownPlan plan;
+  // Its battery sorties when one battery does not fly it (the runner's
+  // split, core/energy/sorties.hpp): each takes off where the last landed,
+  // resumes where it stopped and lands at its base. Empty: one flight.
+  std::vector<FlownPlan> sorties;
   std::optional<GeoPoint> origin;
   std::string algorithm;
   VehicleProfile profile;  // the trial's, for planned arrival times

@@ -68,6 +68,11 @@ add_test(NAME mission_files_schema
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_mission_files.py $<TARGET_FILE:sarbench>
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json
           ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
+# A trial flown in 13 battery sorties exports 13 missions, each valid,
+# taking off where the last landed, together flying the trial's path.
+add_test(NAME mission_sortie_exports
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_sortie_missions.py $<TARGET_FILE:sarbench>
+          ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json ${CMAKE_CURRENT_SOURCE_DIR}/data/sorties_13.json)
 # GeoJSON and KML exports of the same trials read back by ogrinfo and
 # geopandas: counts, types, the local frame within 1 cm, arrival times.
 add_test(NAME mission_gis_readers

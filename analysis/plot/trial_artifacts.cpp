@@ -47,12 +47,29 @@ auto parse_artifact(const fs::path& path, Parse parse) {
   }
 }
 
+// Why a trial has no saved path: it did not end ok (the runner saves the
+// paths of ok trials only), or the run was made without --save-paths.
+std::string no_path_reason(const ResultsSet& set, std::uint64_t trial, const fs::path& path) {
+  const std::string label = std::to_string(trial);
+  for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
+    if (set.cell(row, "trial") != label) continue;
+    const std::string& status = set.cell(row, "status");
+    if (status != "ok") {
+      std::string error = set.cell(row, "error");
+      if (error.size() > 160) error = error.substr(0, 157) + "...";
+      return set.name + ": trial " + label + " ended " + status + (error.empty() ? "" : " (" + error + ")") +
+             ", so it has no saved path";
+    }
+  }
+  return path.string() + ": missing (run the scenario with --save-paths)";
+}
+
 }  // namespace
 
 std::vector<Vec3> read_trial_path(const ResultsSet& set, std::uint64_t trial) {
   const fs::path path = layout_of(set).path_file(trial);
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw AnalysisInputError(path.string() + ": missing (run the scenario with --save-paths)");
+  if (!fs::exists(path, ec)) throw AnalysisInputError(no_path_reason(set, trial, path));
   return parse_artifact(path, parse_path_csv);
 }
 
@@ -63,8 +80,7 @@ std::vector<std::vector<Vec3>> read_trial_paths(const ResultsSet& set, std::uint
   std::vector<std::vector<Vec3>> out;
   for (std::size_t k = 1; fs::exists(layout.vehicle_path_file(trial, k), ec); ++k)
     out.push_back(parse_artifact(layout.vehicle_path_file(trial, k), parse_path_csv));
-  if (out.empty())
-    throw AnalysisInputError(layout.path_file(trial).string() + ": missing (run the scenario with --save-paths)");
+  if (out.empty()) throw AnalysisInputError(no_path_reason(set, trial, layout.path_file(trial)));
   return out;
 }
 

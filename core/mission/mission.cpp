@@ -74,10 +74,23 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   for (const Vec3& p : plan.waypoints) waypoint(p);
   for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, plan.waypoints.back().z});
 
-  MissionItem rtl;
-  rtl.command = mav::cmd_nav_return_to_launch;
-  rtl.frame = mav::frame_mission;
-  m.items.push_back(rtl);
+  if (plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y)) {
+    if (!finite(*plan.landing)) throw std::invalid_argument("the landing point is not finite");
+    const GeoPoint g = frame.to_geodetic(Vec3{plan.landing->x, plan.landing->y, 0.0});
+    MissionItem land;
+    land.command = mav::cmd_nav_land;
+    land.frame = mav::frame_global_relative_alt;
+    land.param = {0.0, 0.0, 0.0, mission_unset};  // abort altitude, precision mode, -, yaw
+    land.lat_deg = g.lat_deg;
+    land.lon_deg = g.lon_deg;
+    land.alt_m = 0.0;
+    m.items.push_back(land);
+  } else {
+    MissionItem rtl;
+    rtl.command = mav::cmd_nav_return_to_launch;
+    rtl.frame = mav::frame_mission;
+    m.items.push_back(rtl);
+  }
 
   m.fence_inclusion = ring_to_geo(frame, plan.area.outer());
   for (const Ring& h : plan.area.holes()) m.area_holes.push_back(ring_to_geo(frame, h));

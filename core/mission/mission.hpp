@@ -5,6 +5,7 @@
 // analysis/mission/ turn a Mission into text.
 #include <array>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/geo/local_frame.hpp"
@@ -17,6 +18,7 @@ namespace sarbench {
 namespace mav {
 inline constexpr int cmd_nav_waypoint = 16;
 inline constexpr int cmd_nav_return_to_launch = 20;
+inline constexpr int cmd_nav_land = 21;
 inline constexpr int cmd_nav_takeoff = 22;
 inline constexpr int cmd_do_change_speed = 178;
 inline constexpr int frame_global = 0;               // altitude AMSL
@@ -53,7 +55,10 @@ struct FlownPlan {
   Vec2 home;                     // on the ground (z = 0)
   std::vector<Vec3> waypoints;   // at mission altitude (their z), as planned
   std::vector<Vec2> outbound;    // detour corners home -> first waypoint (home_legs), flown at altitude
-  std::vector<Vec2> inbound;     // detour corners last waypoint -> home, before the RTL
+  std::vector<Vec2> inbound;     // detour corners last waypoint -> landing, before the RTL or the landing
+  // Where it lands when not at home (a battery sortie ending at another
+  // base): the mission flies there and lands (NAV_LAND) instead of an RTL.
+  std::optional<Vec2> landing;
   double altitude_m = 0.0;
   double speed_m_s = 0.0;
   double acceptance_radius_m = 0.0;  // the vehicle profile's
@@ -67,7 +72,8 @@ inline constexpr GeoPoint px4_sitl_default_home{47.397742, 8.545594, 488.0};
 // Items: NAV_TAKEOFF (22) to the mission altitude above home, DO_CHANGE_SPEED
 // (178, ground speed), NAV_WAYPOINT (16, frame 3, acceptance radius in
 // param 2) for every outbound corner, waypoint and inbound corner, then
-// RETURN_TO_LAUNCH (20). Local points go through LocalFrame(origin); the
+// RETURN_TO_LAUNCH (20), or with a landing elsewhere than home NAV_LAND
+// (21) there. Local points go through LocalFrame(origin); the
 // origin's altitude is taken as the home's AMSL altitude (flat ground).
 // Throws std::invalid_argument for an empty plan or non-finite numbers.
 Mission make_mission(const FlownPlan& plan, const GeoPoint& origin);

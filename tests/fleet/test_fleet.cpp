@@ -432,9 +432,22 @@ TEST_CASE("fleet through the CLI: one path file, plot colour and mission file pe
 
   REQUIRE(run_cli("export mission " + out.string() + " --trial 1 --format plan --out " + (dir / "m.plan").string()) == 0);
   CHECK_FALSE(fs::exists(dir / "m.plan"));
-  for (int k = 1; k <= 3; ++k) CHECK(fs::exists(dir / ("m-v" + std::to_string(k) + ".plan")));
+  // One file per vehicle, or per sortie of a vehicle the battery splits:
+  // as many missions as the trial's sorties.
+  auto missions = [&](const std::string& prefix, const std::string& ext) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir))
+      n += e.path().filename().string().rfind(prefix, 0) == 0 && e.path().extension() == ext;
+    return n;
+  };
+  for (int k = 1; k <= 3; ++k) {
+    const std::string v = "m-v" + std::to_string(k);
+    CHECK(fs::exists(dir / (v + ".plan")) != fs::exists(dir / (v + "-s1.plan")));
+  }
+  CHECK(missions("m-v", ".plan") == static_cast<std::size_t>(value(2, "sorties")));  // row 2: trial 1
   REQUIRE(run_cli("export mission " + out.string() + " --trial 0 --format wpl --out " + (dir / "one.waypoints").string()) == 0);
-  CHECK(fs::exists(dir / "one.waypoints"));
+  CHECK(fs::exists(dir / "one.waypoints") == (value(1, "sorties") == 1));
+  CHECK(missions("one", ".waypoints") == static_cast<std::size_t>(value(1, "sorties")));
   fs::remove_all(dir);
 }
 

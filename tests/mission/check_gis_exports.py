@@ -214,7 +214,7 @@ def check_trial(scenario, manifest, row, geojson, kml, saved):
 
 def main():
     sarbench, scenarios = sys.argv[1], sys.argv[2:]
-    checked = 0
+    checked = sortie_trials = 0
     with tempfile.TemporaryDirectory() as tmp:
         for scenario in scenarios:
             out = run_and_export(sarbench, scenario, tmp, ("geojson", "kml"))
@@ -222,13 +222,25 @@ def main():
             with open(out / "r" / "results.csv") as f:
                 rows = [r for r in csv.DictReader(f) if r["status"] == "ok"]
             for row in rows:
+                if int(row["sorties"] or 1) > 1:
+                    # One mission per battery sortie: every one read back
+                    # (their path as a whole: check_sortie_missions.py).
+                    for fmt, ext in (("geojson", "geojson"), ("kml", "kml")):
+                        files = sorted((out / fmt).glob(f"{row['trial']}-s*.{ext}"))
+                        if len(files) != int(row["sorties"]):
+                            fail(f"{scenario} trial {row['trial']}", f"{len(files)} {fmt} sortie files, {row['sorties']} sorties")
+                        for p in files:
+                            if len(geopandas.read_file(p)) == 0:
+                                fail(str(p), "no features")
+                    sortie_trials += 1
+                    continue
                 with open(out / "r" / "paths" / f"{row['trial']}.csv") as f:
                     saved = [tuple(float(v) for v in r) for r in list(csv.reader(f))[1:]]
                 check_trial(scenario, manifest, row, out / "geojson" / f"{row['trial']}.geojson",
                             out / "kml" / f"{row['trial']}.kml", saved)
                 checked += 1
     print(f"{checked} trials: GeoJSON and KML read back by ogrinfo and geopandas, largest waypoint error "
-          f"{largest['points'] * 1000:.4f} mm, {len(problems)} problems")
+          f"{largest['points'] * 1000:.4f} mm, {len(problems)} problems; {sortie_trials} trials in sorties read back")
     return 0 if checked > 0 and not problems else 1
 
 

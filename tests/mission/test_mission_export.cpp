@@ -214,8 +214,24 @@ void check_exports(const std::string& scenario_file, const std::vector<std::uint
   const fs::path results = run_saved(scenario_file, dir);
   const Scenario scenario = load_scenario(std::string(SARBENCH_SOURCE_DIR) + "/scenarios/" + scenario_file);
   const ResultsSet set = load_results(results.string());
+  std::size_t checked = 0;
   for (std::uint64_t n : trials) {
     INFO(scenario_file << " trial " << n);
+    // Trials flown in battery sorties export one mission per sortie
+    // (tests/mission/check_sortie_missions.py); the whole flight here.
+    const auto sorties = set.number(static_cast<std::size_t>(n), "sorties");
+    if (sorties && *sorties > 1) {
+      REQUIRE(export_cli(results, n, "plan", dir / (std::to_string(n) + ".plan")) == 0);
+      CHECK_FALSE(fs::exists(dir / (std::to_string(n) + ".plan")));
+      for (int k = 1; k <= static_cast<int>(*sorties); ++k) {
+        const fs::path f = dir / (std::to_string(n) + "-s" + std::to_string(k) + ".plan");
+        REQUIRE(fs::exists(f));
+        CHECK(!mission_local_points(read_qgc_plan(read_text(f), f.string()), px4_sitl_default_home).empty());
+      }
+      CHECK_FALSE(fs::exists(dir / (std::to_string(n) + "-s" + std::to_string(static_cast<int>(*sorties) + 1) + ".plan")));
+      continue;
+    }
+    ++checked;
     const RunTrial t = rebuild_trial(scenario, set, n);
     CHECK(t.has_origin == want_origin);
     const fs::path plan_file = dir / (std::to_string(n) + ".plan");
@@ -233,6 +249,7 @@ void check_exports(const std::string& scenario_file, const std::vector<std::uint
     check_round_trip(mission_local_points(read_wpl(wpl_text_, wpl_file.string()), t.origin), want, t.plan.home,
                      t.plan.speed_m_s);
   }
+  CHECK(checked > 0);
   fs::remove_all(dir);
 }
 
