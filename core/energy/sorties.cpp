@@ -114,6 +114,10 @@ class Splitter {
         msg << "battery too small: " << p_.battery_wh << " Wh with a " << p_.reserve_pct
             << " % reserve cannot fly from (" << from.x << ", " << from.y << ") to the pattern point (" << q.x << ", "
             << q.y << ") and return to a base";
+        // A climb that eats the battery: the altitude is the cause.
+        if (whole_flight.takeoff_j > 0.25 * model_.usable_j())
+          msg << "; the climb to " << q.z << " m alone takes " << whole_flight.takeoff_j / 3600.0 << " Wh of the "
+              << model_.usable_j() / 3600.0 << " Wh usable: the altitude is the limit";
         plan.complete = false;
         plan.problem = msg.str();
         break;

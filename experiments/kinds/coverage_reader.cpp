@@ -10,6 +10,7 @@
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
+#include "experiments/kinds/coverage_warnings.hpp"
 
 namespace sarbench {
 
@@ -46,31 +47,6 @@ CameraSpec read_camera(const JsonReader& c) {
 
 // "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
 // or a list of them}; both may be sweep axes.
-namespace {
-
-// The vehicle flies no faster than its profile's max_speed_xy_m_s (the
-// highest over its swept presets and overrides): a speed above it is
-// capped in flight, which is said here, with the likely slip.
-void warn_speed_above_limit(const JsonReader& speeds, const VehicleSpec& vehicle, std::vector<std::string>& warnings) {
-  double limit = 0.0;
-  for (const VehicleProfile& p : vehicle.bases) limit = std::max(limit, p.max_speed_xy_m_s);
-  for (const ProfileOverride& o : vehicle.overrides)
-    if (o.parameter && o.parameter->name == std::string("max_speed_xy_m_s"))
-      for (double v : o.values) limit = std::max(limit, v);
-  if (!(limit > 0.0)) return;
-  for (double v : speeds.as_positive_list()) {
-    if (v <= limit) continue;
-    std::ostringstream s;
-    s << speeds.file() << ": " << speeds.pointer() << ": speed_m_s " << v << " is above the vehicle's maximum "
-      << limit << " m/s (max_speed_xy_m_s); it flies at " << limit << " m/s";
-    if (v > 1.5 * limit && v / 3.6 <= limit) s << " (km/h typed as m/s? " << v << " km/h is " << std::setprecision(3) << v / 3.6 << " m/s)";
-    warnings.push_back(s.str());
-    return;  // one line per experiment
-  }
-}
-
-}  // namespace
-
 void CoverageSpec::read_fleet(const JsonReader& f) {
   f.expect_object();
   f.allow_keys({"vehicles", "partition"});
@@ -115,6 +91,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     const JsonReader r = regions.at(i);
     for (auto& region : read_region(r, i, margin, *context.geo)) {
       if (region == nullptr) continue;
+      if (context.warnings) warn_about_region(r, *region, *context.warnings);
       regions_.push_back(std::move(region));
     }
     if (!names.insert(regions_.back()->name).second) r.at("name").fail("duplicate region name \"" + regions_.back()->name + "\"");
@@ -134,7 +111,9 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     }
   }
   double min_short_side = 1e300;
-  for (const auto& r : regions_) min_short_side = std::min({min_short_side, r->length_m, r->breadth_m});
+  const CoverageRegion* narrowest = nullptr;
+  for (const auto& r : regions_)
+    if (std::min(r->length_m, r->breadth_m) < min_short_side) min_short_side = std::min(r->length_m, r->breadth_m), narrowest = r.get();
   if (e.has("sweep_width_m") == e.has("camera"))
     e.fail(e.has("camera") ? "give sweep_width_m or camera, not both" : "missing required key \"sweep_width_m\" (or a \"camera\")");
   if (auto c = e.find("camera")) {
@@ -145,8 +124,8 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     for (std::size_t i = 0; i < sweep_width_m_.size(); ++i) {
       if (sweep_width_m_[i] > min_short_side * (1.0 + 1e-12)) {
         std::ostringstream s;
-        s << "sweep width " << sweep_width_m_[i] << " m is larger than the short side of a region (" << min_short_side
-          << " m)";
+        s << "sweep width " << sweep_width_m_[i] << " m is larger than the short side of region \"" << narrowest->name
+          << "\" (" << min_short_side << " m)" << degrees_hint(*narrowest);
         (sw.value().is_array() ? sw.at(i) : sw).fail(s.str());
       }
     }
@@ -218,6 +197,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
   if (e.has("speed_m_s") && context.warnings) warn_speed_above_limit(e.at("speed_m_s"), vehicle_, *context.warnings);
+  if (e.has("altitude_m") && context.warnings) warn_altitude_above_ceiling(e.at("altitude_m"), *context.warnings);
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
   // The patterns' reach at their altitudes and speeds (a mission's own is
   // checked when it is flown). A battery that reaches the region but not

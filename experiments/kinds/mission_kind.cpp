@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -17,6 +19,9 @@
 namespace sarbench {
 
 namespace {
+
+// Missions whose every waypoint is further than this from the region warn.
+constexpr double kMissionFarFromRegionM = 1000.0;
 
 bool is_navigation_point(int command) {
   switch (command) {
@@ -129,6 +134,17 @@ class MissionKind final : public ExperimentKind {
                                                                : 0.0;
         if (!(route->speed_m_s > 0.0))
           list.at(i).fail(m.name + ": no speed (no DO_CHANGE_SPEED, no hoverSpeed): give the experiment a speed_m_s");
+        // A mission that flies nowhere near the region covers none of it.
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Vec3& p : route->waypoints)
+          nearest = std::min(nearest, region.area.region.contains({p.x, p.y}) ? 0.0 : region.area.region.boundary_distance({p.x, p.y}));
+        if (context.warnings && nearest > kMissionFarFromRegionM) {
+          std::ostringstream w;
+          w << std::fixed << std::setprecision(1) << list.at(i).file() << ": " << list.at(i).pointer() << ": mission "
+            << m.name << " flies " << nearest / 1000.0 << " km from region \"" << region.name
+            << "\" at its nearest and covers none of it (a mission for another area, or another origin?)";
+          context.warnings->push_back(w.str());
+        }
         out.push_back(std::move(route));
       }
       warned = true;  // once per file, not once per region

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # What a run says about itself: a run with no ok trial exits 1 and says so;
-# --dry-run is `plan`; a speed above the profile's maximum is a one-line
-# warning naming the value and the likely slip (km/h typed as m/s).
+# --dry-run is `plan`; values accepted but probably slips give one warning
+# line naming the value and the likely slip: a speed above the profile's
+# maximum (km/h typed as m/s), an altitude above the 120 m ceiling, a
+# no-fly zone outside its region, an area far from a swapped origin, a
+# mission far from its region; degrees in a metre polygon are named in the
+# error; a battery too small for the climb says the altitude is the cause.
 set -u
 sarbench="$1"
 data="$2"  # tests/data
@@ -31,5 +35,43 @@ if [ "$rc" -ne 0 ] || [ "$(wc -l <"$work/err")" -ne 1 ] ||
    ! grep -q "/experiments/0/speed_m_s: speed_m_s 36 is above the vehicle's maximum 12 m/s.*km/h typed as m/s" "$work/err"; then
   echo "FAIL speed warning: exit $rc: $(cat "$work/err")"; fail=1
 else echo "ok speed warning: $(cat "$work/err")"; fi
+# expect NAME PATTERN FILE: one line of FILE matches PATTERN.
+expect() {
+  if grep -q -- "$2" "$3"; then echo "ok $1: $(grep -- "$2" "$3" | head -1)"
+  else echo "FAIL $1: $(cat "$3")"; fail=1; fi
+}
+src="$(cd "$data/../.." && pwd)"
+cat >"$work/slips.json" <<JSON
+{"format_version": 1, "name": "slips", "seed": 1, "experiments": [
+ {"name": "high", "kind": "coverage", "regions": [{"name": "f", "polygon": [[0,0],[300,0],[300,200],[0,200]],
+   "no_fly": [[[500,500],[520,500],[520,520],[500,520]]]}],
+  "sweep_width_m": 20, "altitude_m": 400, "speed_m_s": 8, "patterns": ["parallel_line"]}]}
+JSON
+"$sarbench" validate "$work/slips.json" >/dev/null 2>"$work/err"
+expect "altitude warning" "/experiments/0/altitude_m: altitude_m 400 is above 120 m" "$work/err"
+expect "zone outside" "/experiments/0/regions/0: no-fly zone 0 lies wholly outside region \"f\"" "$work/err"
+"$sarbench" run "$work/slips.json" --out "$work/slips" -q >/dev/null 2>&1
+expect "climb named" "the climb to 400 m alone takes .* the altitude is the limit" "$work/slips/results.csv"
+
+"$sarbench" plan "$work/slips.json" --set '/experiments/0/regions/0/polygon=[[8.545,47.397],[8.549,47.397],[8.549,47.399],[8.545,47.399]]' \
+  >/dev/null 2>"$work/err"
+expect "degrees in metres" "look like degrees in a metre field" "$work/err"
+
+cat >"$work/swapped.json" <<JSON
+{"format_version": 1, "name": "swapped", "seed": 1, "origin": {"lat_deg": 8.53, "lon_deg": 47.26, "alt_m": 0},
+ "experiments": [{"name": "e", "kind": "coverage", "regions": [{"name": "valley", "file": "$src/scenarios/areas/search_area_valley.geojson"}],
+  "sweep_width_m": 20, "altitude_m": 50, "speed_m_s": 8, "patterns": ["parallel_line"]}]}
+JSON
+"$sarbench" validate "$work/swapped.json" >/dev/null 2>"$work/err"
+expect "swapped origin" "latitude and longitude swapped" "$work/err"
+
+cat >"$work/far.json" <<JSON
+{"format_version": 1, "name": "far", "seed": 1, "origin": {"lat_deg": 47.633389756176875, "lon_deg": -122.09076300000001, "alt_m": 20},
+ "experiments": [{"name": "m", "kind": "mission", "missions": ["$src/tests/data/qgc/SectionTest.plan"],
+  "regions": [{"name": "elsewhere", "polygon": [[3000,3000],[3400,3000],[3400,3200],[3000,3200]]}],
+  "sweep_width_m": 20, "altitude_m": 20, "speed_m_s": 5}]}
+JSON
+"$sarbench" validate "$work/far.json" >/dev/null 2>"$work/err"
+expect "mission far" "km from region \"elsewhere\" at its nearest and covers none of it" "$work/err"
 [ "$fail" -eq 0 ] && echo "1 passed, 0 failed"
 exit $fail
