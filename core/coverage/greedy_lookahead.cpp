@@ -159,13 +159,21 @@ class Greedy final : public CoveragePattern {
     }
     double used = 0.0;
     double found = 0.0;  // mass detected so far (for the mean rate)
+    // Bounded without a budget: the plan stops when less than a millionth
+    // of the prior's mass is left undetected, and a run of more than
+    // `depth` moves that detect nothing (a sequence whose mass lies past
+    // its first move can send the vehicle back and forth) forces the jump
+    // to the richest point, or ends the plan. Every other step detects
+    // something, so the steps are at most (depth + 2) x the prior's cells.
+    const double exhausted = 1e-6 * remaining;
+    int idle = 0;
     if (norm(point(at) - start) > 1e-9) {
       found += gain(start, point(at));
       used += norm(point(at) - start);
       append_waypoint(out, {point(at).x, point(at).y, req.altitude});
     }
     mark(start, point(at));
-    while (used < budget && remaining > 1e-15) {
+    while (used < budget && remaining > std::max(exhausted, 1e-15)) {
       ++step;
       trail.assign({at});
       const Best b = search(at, depth_);
@@ -176,7 +184,8 @@ class Greedy final : public CoveragePattern {
       // per metre of transit, when that beats the local move (finish_plan
       // routes the transit around no-fly zones).
       const double mean_rate = used > 0.0 ? found / used : 0.0;
-      if (!(local > 0.0) || local < 0.2 * mean_rate) {
+      const bool stuck = idle > depth_;
+      if (!(local > 0.0) || local < 0.2 * mean_rate || stuck) {
         double best_jump = 0.0;
         for (int q = 0; q < nx * ny; ++q) {
           if (!searchable[q] || q == at) continue;
@@ -185,13 +194,16 @@ class Greedy final : public CoveragePattern {
           const double rate = g / (norm(point(q) - point(at)) + w);
           if (rate > best_jump) best_jump = rate, next = q;
         }
-        if (local > best_jump) next = -1;
+        if (local > best_jump && !stuck) next = -1;
+        if (stuck && next < 0) break;
       }
       if (next < 0) {
         if (!(b.first >= 0 && b.mass > 0.0)) break;
         next = at + kDy[b.first] * nx + kDx[b.first];
       }
-      found += gain(point(at), point(next));
+      const double got = gain(point(at), point(next));
+      idle = got > 0.0 ? 0 : idle + 1;
+      found += got;
       mark(point(at), point(next));
       used += norm(point(next) - point(at));
       at = next;

@@ -11,6 +11,7 @@
 #include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
 #include "experiments/kinds/coverage_warnings.hpp"
+#include "experiments/kinds/coverage_work.hpp"
 
 namespace sarbench {
 
@@ -158,6 +159,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   if (auto t = e.find("time_limit_s")) time_limit_s_ = t->as_positive();
   if (auto m = e.find("memory_limit_mb")) memory_limit_mb_ = m->as_positive();
   if (auto f = e.find("fleet")) read_fleet(*f);
+  const WorkLimits limits = read_work_limits(e);
   if (auto tg = e.find("target")) {
     target_ = read_target(*tg, *context.geo);
     const JsonReader prior = tg->at("prior");
@@ -171,6 +173,9 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
         const Box2 b = region->shape().bounds();
         p.grid_m = std::max(1.0, std::max(b.width(), b.height()) / 500.0);
       }
+      if (target_->prior.grid_m > 0.0)
+        check_prior_cells(prior.value().is_object() && prior.has("grid_m") ? prior.at("grid_m") : prior, p.grid_m,
+                          *region, limits);
       try {
         rt->grid = p.grid_for(region->area);
       } catch (const std::invalid_argument& ex) {
@@ -219,6 +224,27 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     for (std::size_t j = 0; j < i; ++j)
       if (pats.value().is_array() && pats.at(j).value() == item.value())
         item.fail("pattern \"" + patterns_.back().name + "\" is listed twice");
+  }
+  bool prior_aware = false;
+  for (const AlgorithmSpec& p : patterns_) prior_aware = prior_aware || find_pattern(p.name)->needs_prior;
+  for (const auto& region : regions_) {
+    if (camera_) {
+      for (double alt : altitude_m_) {
+        const double sw = camera_footprint(*camera_, alt).sweep_width_m;
+        std::ostringstream what;
+        what << "the camera at altitude_m " << alt << " (sweep width " << sw << " m)";
+        check_sweep_work(e.at("camera"), what.str(), "a camera value off by a factor, e.g. focal_length_mm?", sw, *region,
+                         prior_aware, limits);
+      }
+    } else {
+      const JsonReader sw = e.at("sweep_width_m");
+      for (std::size_t i = 0; i < sweep_width_m_.size(); ++i) {
+        std::ostringstream what;
+        what << "sweep_width_m " << sweep_width_m_[i] << " m";
+        check_sweep_work(sw.value().is_array() ? sw.at(i) : sw, what.str(), "the sweep width in another unit?",
+                         sweep_width_m_[i], *region, prior_aware, limits);
+      }
+    }
   }
   build_axes(routes != nullptr);
 }

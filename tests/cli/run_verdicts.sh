@@ -73,5 +73,12 @@ cat >"$work/far.json" <<JSON
 JSON
 "$sarbench" validate "$work/far.json" >/dev/null 2>"$work/err"
 expect "mission far" "km from region \"elsewhere\" at its nearest and covers none of it" "$work/err"
+# A prior-aware trial without a budget ends within its time limit (in a
+# worker, time_limit_s 60): every row ok.
+"$sarbench" run "$data/slow_greedy.json" --out "$work/slow" -q >/dev/null 2>"$work/err"
+rc=$?
+if [ "$rc" -ne 0 ] || [ "$(grep -c ',ok,' "$work/slow/results.csv")" -ne 5 ]; then
+  echo "FAIL unbounded greedy: exit $rc: $(cat "$work/err") $(cut -c1-200 "$work/slow/results.csv")"; fail=1
+else echo "ok prior-aware without a budget: 5 trials ok within time_limit_s"; fi
 [ "$fail" -eq 0 ] && echo "1 passed, 0 failed"
 exit $fail
