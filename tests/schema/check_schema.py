@@ -37,6 +37,9 @@ semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", 
                  "target_shape_huge.json", "target_tiff_no_crs.json", "area_crs_unknown.json",
                  # the 1e7 m bound on local vertices (not in the schema's numbers)
                  "area_vertex_1e300.json",
+                 # work estimates: products of the area, sweep and grid sizes
+                 "work_sweep_too_fine.json", "work_camera_too_fine.json", "work_lattice_too_large.json",
+                 "work_prior_grid_too_fine.json",
                  # mission files: what the .plan / WPL files hold
                  "mission_not_json.json", "mission_wrong_filetype.json", "mission_wrong_version.json",
                  "mission_missing_coordinate.json", "mission_non_numeric.json", "mission_latitude.json",
