@@ -21,8 +21,9 @@ struct WorkLimits {
   // sweep pattern flies about that many legs, a spiral as many ring sides.
   double max_tracks = 5000;
   // Points of the lattice a prior-aware pattern plans on (one sweep width
-  // apart over the searchable area): 1 km^2 at a 5 m sweep.
-  double max_lattice_points = 40000;
+  // apart over the searchable area): 1 km^2 at a 10 m sweep, which
+  // greedy_lookahead plans in seconds without a budget (docs/search.md).
+  double max_lattice_points = 10000;
   // Cells of the prior's grid over the region's bounding box.
   double max_prior_cells = 25e6;
 };
