@@ -7,16 +7,14 @@
 
 namespace sarbench {
 
-Waypoints boustrophedon_route(const std::vector<std::vector<Swath>>& tracks, double altitude) {
-  Waypoints out;
-  out.reserve(tracks.size() * 2);
+std::vector<Swath> boustrophedon_order(const std::vector<std::vector<Swath>>& tracks) {
+  std::vector<Swath> out;
+  out.reserve(tracks.size());
   bool forward = true;
   for (const std::vector<Swath>& track : tracks) {
     for (std::size_t k = 0; k < track.size(); ++k) {
       const Swath& s = track[forward ? k : track.size() - 1 - k];
-      const Vec2 a = forward ? s.start : s.end, b = forward ? s.end : s.start;
-      append_waypoint(out, {a.x, a.y, altitude});
-      append_waypoint(out, {b.x, b.y, altitude});
+      out.push_back(forward ? s : Swath{s.end, s.start});
     }
     forward = !forward;
   }
@@ -117,8 +115,8 @@ class EntryGrid {
 
 }  // namespace
 
-Waypoints cell_route(const std::vector<std::vector<Swath>>& cells, double altitude) {
-  Waypoints out;
+std::vector<Swath> cell_order(const std::vector<std::vector<Swath>>& cells) {
+  std::vector<Swath> out;
   if (cells.empty()) return out;
   EntryGrid grid(cells);
   auto fly = [&](std::size_t c, bool reverse_cells, bool from_end) {
@@ -127,15 +125,13 @@ Waypoints cell_route(const std::vector<std::vector<Swath>>& cells, double altitu
     if (reverse_cells) std::reverse(cell.begin(), cell.end());
     bool forward = !from_end;
     for (const Swath& s : cell) {
-      const Vec2 a = forward ? s.start : s.end, b = forward ? s.end : s.start;
-      append_waypoint(out, {a.x, a.y, altitude});
-      append_waypoint(out, {b.x, b.y, altitude});
+      out.push_back(forward ? s : Swath{s.end, s.start});
       forward = !forward;
     }
   };
   fly(0, false, false);  // the first cell from its first swath's start
   for (std::size_t visited = 1; visited < cells.size(); ++visited) {
-    const auto e = grid.nearest(xy(out.back()));
+    const auto e = grid.nearest(out.back().end);
     fly(e->cell, e->last, e->end);
   }
   return out;

@@ -7,8 +7,8 @@
 
 namespace sarbench {
 
-void append_zone_contours(Waypoints& path, const SearchArea& area, double sw, double altitude) {
-  if (area.keep_out.empty()) return;
+std::vector<std::vector<Vec2>> zone_contour_pieces(const SearchArea& area, double sw, std::optional<Vec2> from) {
+  if (area.keep_out.empty()) return {};
   const std::vector<Region> seen = grown_outside(area.searchable, sw / 2.0, area.keep_out);
   // The pieces of every contour that still see the area, as polylines.
   std::vector<std::vector<Vec2>> pieces;
@@ -38,9 +38,10 @@ void append_zone_contours(Waypoints& path, const SearchArea& area, double sw, do
     }
   }
   // Nearest end first, from where the path ends.
+  std::vector<std::vector<Vec2>> out;
   std::vector<bool> done(pieces.size(), false);
   for (std::size_t n = 0; n < pieces.size(); ++n) {
-    const Vec2 here = path.empty() ? pieces.front().front() : xy(path.back());
+    const Vec2 here = out.empty() ? (from ? *from : pieces.front().front()) : out.back().back();
     std::size_t best = 0;
     bool reverse = false;
     double best_d = -1.0;
@@ -55,8 +56,15 @@ void append_zone_contours(Waypoints& path, const SearchArea& area, double sw, do
     done[best] = true;
     std::vector<Vec2> piece = pieces[best];
     if (reverse) std::reverse(piece.begin(), piece.end());
-    for (const Vec2& p : piece) append_waypoint(path, {p.x, p.y, altitude});
+    out.push_back(std::move(piece));
   }
+  return out;
+}
+
+void append_zone_contours(Waypoints& path, const SearchArea& area, double sw, double altitude) {
+  const std::optional<Vec2> from = path.empty() ? std::nullopt : std::optional<Vec2>(xy(path.back()));
+  for (const std::vector<Vec2>& piece : zone_contour_pieces(area, sw, from))
+    for (const Vec2& p : piece) append_waypoint(path, {p.x, p.y, altitude});
 }
 
 }  // namespace sarbench

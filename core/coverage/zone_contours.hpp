@@ -4,15 +4,21 @@
 // tracks leaves a strip between the last track beside it and its edge that
 // no track's footprint reaches; the contour's footprint covers the sweep
 // width next to the zone all round.
+#include <optional>
 #include <vector>
 
 #include "core/coverage/coverage_pattern.hpp"
 
 namespace sarbench {
 
-// `path` with the contours of the area's keep-out zones appended, each cut
-// to where it still sees the area (within half a sweep of it, outside every
-// zone), the pieces flown nearest end first. Unchanged without zones.
+// The contours of the area's keep-out zones, each cut to where it still
+// sees the area (within half a sweep of it, outside every zone), as the
+// polylines a vehicle flies one after another from `from` (unset: from the
+// first piece's start), the nearest end first.
+std::vector<std::vector<Vec2>> zone_contour_pieces(const SearchArea& area, double sweep_width, std::optional<Vec2> from);
+
+// `path` with those pieces appended (flown from its last waypoint).
+// Unchanged without zones.
 void append_zone_contours(Waypoints& path, const SearchArea& area, double sweep_width, double altitude);
 
 }  // namespace sarbench
