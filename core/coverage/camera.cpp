@@ -1,5 +1,10 @@
 #include "core/coverage/camera.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/geometry/path_metrics.hpp"
+
 namespace sarbench {
 
 CameraFootprint camera_footprint(const CameraSpec& c, double altitude_m) {
@@ -10,6 +15,33 @@ CameraFootprint camera_footprint(const CameraSpec& c, double altitude_m) {
   f.sweep_width_m = f.across_m * (1.0 - c.side_overlap_pct / 100.0);
   f.trigger_distance_m = f.along_m * (1.0 - c.front_overlap_pct / 100.0);
   return f;
+}
+
+std::int64_t photos_taken(const Waypoints& path, const std::vector<bool>& search, double d) {
+  auto every = [d](double length) { return static_cast<std::int64_t>(std::floor(length / d)); };
+  if (search.empty()) return every(path_length(path)) + 1;
+  std::int64_t photos = 0;
+  double run = 0.0;
+  bool on = false;
+  // A track's photos: at its entry, every trigger distance, and at its
+  // exit unless the last one fell there.
+  auto close_track = [&] {
+    if (!on) return;
+    const std::int64_t n = every(run);
+    photos += n + 1 + (run - static_cast<double>(n) * d > 1e-9 * std::max(1.0, run) ? 1 : 0);
+    run = 0.0, on = false;
+  };
+  const std::size_t segments = std::min(search.size(), path.size() > 0 ? path.size() - 1 : 0);
+  for (std::size_t k = 0; k < segments; ++k) {
+    if (!search[k]) {
+      close_track();
+      continue;
+    }
+    on = true;
+    run += norm(xy(path[k + 1]) - xy(path[k]));
+  }
+  close_track();
+  return photos;
 }
 
 std::string camera_problem(const CameraSpec& c) {

@@ -8,7 +8,11 @@
 //   track spacing    = footprint across x (1 - side overlap)
 //   trigger distance = footprint along x (1 - front overlap)
 // The sweep width sarbench plans with is the track spacing.
+#include <cstdint>
 #include <string>
+#include <vector>
+
+#include "core/path/waypoints.hpp"
 
 namespace sarbench {
 
@@ -26,6 +30,14 @@ struct CameraFootprint {
 };
 
 CameraFootprint camera_footprint(const CameraSpec& camera, double altitude_m);
+
+// The photos a camera triggering every `trigger_distance_m` takes along a
+// path. With its search tracks marked (`search`, one flag per segment, as
+// TrackedPlan), only on the tracks, as QGroundControl's Survey triggers:
+// one on entering each track (a run of marked segments), one every trigger
+// distance along it and one on leaving it. Without (`search` empty): one at
+// the start and one every trigger distance along the whole path.
+std::int64_t photos_taken(const Waypoints& path, const std::vector<bool>& search, double trigger_distance_m);
 
 // What is impossible about the camera ("focal_length_mm must be greater
 // than 0", "side_overlap_pct must be in [0, 100)"), or empty.

@@ -34,7 +34,21 @@ struct CoverageRequest {
   // Where the flight starts (at mission altitude after the takeoff); unset:
   // the region's centroid.
   std::optional<Vec2> home = std::nullopt;
+  // How far past each end of a search track to fly before turning, so
+  // that the vehicle enters the next track at speed (QGroundControl's
+  // Survey "turnaround distance"); 0: turn at the track's end. Patterns
+  // that fly tracks say in their entry whether they honour it.
+  double turnaround_m = 0.0;
   const Region& region() const { return area.region; }
+};
+
+// A plan with its search tracks marked: search[k] tells whether the
+// segment from waypoints[k] to waypoints[k + 1] is part of a search track
+// (where a camera triggers), not a turn, a turnaround or a transit
+// between tracks. Empty: the pattern does not tell them apart.
+struct TrackedPlan {
+  Waypoints waypoints;
+  std::vector<bool> search;
 };
 
 class CoveragePattern {
@@ -44,6 +58,9 @@ class CoveragePattern {
   // request (a sweep width wider than the region, a region shape the
   // pattern does not handle).
   virtual Waypoints plan(const CoverageRequest& request) const = 0;
+  // The same plan with its search tracks marked. A pattern that does not
+  // override it does not tell its tracks apart (search empty).
+  virtual TrackedPlan plan_tracks(const CoverageRequest& request) const { return {plan(request), {}}; }
 };
 
 }  // namespace sarbench

@@ -39,6 +39,7 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
   VehicleFlight out;
   request.home = base;
   std::vector<Vec3> path;
+  std::vector<bool> search;
   std::optional<Flight> flown;  // the flight of `path`, when the objective flew it
   if (plan.best && plan.pattern) {
     double best = 0.0;
@@ -46,26 +47,33 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
     std::string last_error;
     for (double angle : candidate_directions(request.area)) {
       request.direction_deg = angle;
-      std::vector<Vec3> p;
+      TrackedPlan p;
       try {
-        p = plan.pattern->plan(request);
+        p = plan.pattern->plan_tracks(request);
       } catch (const std::invalid_argument& e) {
         last_error = e.what();
         continue;
       }
       const FlightConditions timing = conditions.timing_only();
-      const DirectionCandidate candidate(p, base, timing);
+      const DirectionCandidate candidate(p.waypoints, base, timing);
       const double score = plan.best->score(candidate);
       if (!found || score < best) {
         found = true, best = score, out.angle_deg = angle;
         if (candidate.flown()) flown = candidate.flight();
         else flown.reset();
-        path = std::move(p);
+        path = std::move(p.waypoints);
+        search = std::move(p.search);
       }
     }
     if (!found) throw std::invalid_argument(last_error);
   } else {
-    path = plan.pattern ? plan.pattern->plan(request) : *plan.route;
+    if (plan.pattern) {
+      TrackedPlan p = plan.pattern->plan_tracks(request);
+      path = std::move(p.waypoints);
+      search = std::move(p.search);
+    } else {
+      path = *plan.route;
+    }
     out.angle_deg = request.direction_deg;
   }
   // Flown with its energy when it is final; a budget's cut is flown so.
@@ -79,6 +87,7 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
     if (f.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
   }
   out.flight = std::move(f);
+  out.search = std::move(search);
   return out;
 }
 

@@ -22,6 +22,9 @@ namespace sarbench {
 struct VehicleFlight {
   Flight flight;                     // from its base, back to it
   std::optional<double> angle_deg;   // the direction its pattern flew (directional patterns)
+  // Per segment of path(), whether it is a search track (TrackedPlan);
+  // empty when the pattern does not tell them apart or a route is flown.
+  std::vector<bool> search;
   const std::vector<Vec3>& path() const { return flight.waypoints; }
 };
 

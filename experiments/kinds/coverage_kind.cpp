@@ -71,6 +71,7 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
                                         std::optional<Vec2> datum, const FlightConditions& conditions) const {
   const auto pattern = r.route ? nullptr : r.pattern->make(r.pattern_params);
   CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
+  request.turnaround_m = turnaround_m_;
   if (r.target) request.prior = r.target->grid.get();
   if (r.budget) request.budget_m = planning_budget_m(*r.budget, r, t.profile);
   // A route (an imported mission) is flown as given, in no direction; a
@@ -185,7 +186,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget",        "fleet",  "bases"};
+            "target",          "budget",        "fleet",  "bases",        "turnaround_m"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -107,6 +107,10 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     margin = m->as_number();
     if (margin < 0.0) m->fail("must be at least 0");
   }
+  if (auto t = e.find("turnaround_m")) {
+    turnaround_m_ = t->as_number();
+    if (turnaround_m_ < 0.0) t->fail("must be at least 0 (metres flown past each track end before turning)");
+  }
   const JsonReader regions = e.at("regions");
   const std::size_t n = regions.array_size();
   if (n == 0) regions.fail("expected at least one region");

@@ -42,7 +42,7 @@ void CoverageSpec::fill_flight_columns(const CoverageRecipe& r, const CoveragePl
   if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
   for (std::size_t k = 0; k < flights.size(); ++k) {
     waypoints += flights[k].path().size();
-    if (foot) photos += static_cast<std::int64_t>(std::floor(plan.lengths_m[k] / foot->trigger_distance_m)) + 1;
+    if (foot) photos += photos_taken(flights[k].path(), flights[k].search, foot->trigger_distance_m);
   }
   row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
   row.set_real(Column::path_length_m, plan.length_m);
