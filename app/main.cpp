@@ -268,7 +268,10 @@ int main(int argc, char** argv) {
       std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
                 << stats.timeout << " timeout, " << stats.errors << " error";
       if (stats.crash || stats.memory) std::cerr << ", " << stats.crash << " crash, " << stats.memory << " memory";
-      std::cerr << "; results in " << stats.results_csv << "\n";
+      std::cerr << "; results in " << stats.results_csv;
+      // Warnings scroll away above a long run: the summary counts them.
+      if (!s.warnings.empty()) std::cerr << "; " << s.warnings.size() << " warning(s) when reading the scenario, above";
+      std::cerr << "\n";
       if (stats.trials > 0 && stats.ok == 0) {
         // Nothing measured: a script or scheduler must not take this for success.
         std::cerr << "sarbench: error: no trial ended ok (all " << stats.trials

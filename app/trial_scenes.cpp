@@ -98,8 +98,9 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
     std::snprintf(buf, sizeof buf, "origin %.6f, %.6f (lat, lon)", c.region->origin->lat_deg, c.region->origin->lon_deg);
     origin = buf;
   }
-  CoverageScene scene{c.region->shape(),   c.region->area.no_fly, c.region->area.keep_out, c.region->name,
-                      c.region->home,      c.sweep_width_m,       r.trial.algorithm,        origin, {}};
+  CoverageScene scene{c.region->area.region, c.region->area.more_parts, c.region->area.no_fly,
+                      c.region->area.keep_out, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
+                      origin, {}};
   if (c.vehicles > 1) scene.vehicle_bases = fleet_bases(c, c.vehicles);
   return scene;
 }
@@ -142,6 +143,7 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     p.speed_m_s = c.speed_m_s;
     p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
     p.area = c.region->area.region;
+    p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;
     out.origin = c.region->origin;
     out.algorithm = r.trial.algorithm;

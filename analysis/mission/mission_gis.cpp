@@ -41,6 +41,7 @@ MissionGis mission_gis(const Mission& mission, const GeoPoint& origin, const std
   g.origin = origin;
   g.area.push_back(mission.fence_inclusion);
   g.area.insert(g.area.end(), mission.area_holes.begin(), mission.area_holes.end());
+  g.more_parts = mission.more_parts;
   g.no_fly = mission.fence_exclusion;
   const double home_alt = mission.home.alt_m;
   g.path.push_back(mission.home);

@@ -16,6 +16,7 @@ namespace sarbench {
 struct MissionGis {
   GeoPoint origin;  // of the scenario's local frame, so readers can convert back
   std::vector<std::vector<GeoPoint>> area;    // outer ring, then holes (open rings)
+  std::vector<std::vector<std::vector<GeoPoint>>> more_parts;  // a multi-part area's others, each as `area`
   std::vector<std::vector<GeoPoint>> no_fly;  // as given (no margin)
   // Home on the ground, above home at the mission altitude (takeoff),
   // every waypoint, home on the ground (the RTL).

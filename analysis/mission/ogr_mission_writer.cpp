@@ -120,8 +120,19 @@ class Writer {
 void write(const MissionGis& gis, const char* driver, const char* path) {
   Writer w(driver, path);
   {
+    // A multi-part area as one MultiPolygon feature (read back as the same area).
     OGRPolygon area = polygon_of(gis.area);
-    w.add(w.layer("area"), area, "search area", "area");
+    if (gis.more_parts.empty()) {
+      w.add(w.layer("area"), area, "search area", "area");
+    } else {
+      OGRMultiPolygon parts;
+      parts.addGeometry(&area);
+      for (const auto& rings : gis.more_parts) {
+        OGRPolygon part = polygon_of(rings);
+        parts.addGeometry(&part);
+      }
+      w.add(w.layer("area"), parts, "search area", "area");
+    }
   }
   OGRLayer* zones = w.layer("no_fly");
   for (std::size_t i = 0; i < gis.no_fly.size(); ++i) {

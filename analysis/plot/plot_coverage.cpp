@@ -52,11 +52,16 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const std::vector<std::vector<Vec3>> paths = read_trial_paths(set, trial);
   const bool fleet = paths.size() > 1;
   auto color_of = [&](std::size_t k) { return fleet ? kVehicleColors[k % kVehicleColors.size()] : kPathColor; };
-  const Box2 box = t.region.bounds();
+  Box2 box = t.region.bounds();
+  for (const Region& part : t.more_parts) {
+    const Box2 o = part.bounds();
+    box.min = {std::min(box.min.x, o.min.x), std::min(box.min.y, o.min.y)};
+    box.max = {std::max(box.max.x, o.max.x), std::max(box.max.y, o.max.y)};
+  }
   const double L = box.width(), B = box.height();
 
   // A rectangle's sides exactly; another area's bounding box to the metre.
-  const bool rect = t.region.as_rectangle().has_value();
+  const bool rect = t.region.as_rectangle().has_value() && t.more_parts.empty();
   const std::string size_text = rect ? exact_number(L) + " m x " + exact_number(B) + " m"
                                      : fixed_number(L, 0) + " m x " + fixed_number(B, 0) + " m box";
   const std::string title = t.algorithm + ", region " + t.region_name + " (" + size_text + "), sweep width " +
@@ -99,16 +104,20 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
 
   const std::string region_style = R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
-  if (t.region.as_rectangle() && t.region.holes().empty()) {
+  if (rect && t.region.holes().empty()) {
     svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), region_style);
   } else {
-    std::vector<Point2> outer;
-    for (const Vec2& p : t.region.outer()) outer.push_back({xs(p.x), ys(p.y)});
-    svg.polygon(outer, region_style);
-    for (const Ring& h : t.region.holes()) {
-      std::vector<Point2> hole;
-      for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
-      svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+    // Every part of a multi-part area, each with its holes.
+    for (std::size_t k = 0; k <= t.more_parts.size(); ++k) {
+      const Region& part = k == 0 ? t.region : t.more_parts[k - 1];
+      std::vector<Point2> outer;
+      for (const Vec2& p : part.outer()) outer.push_back({xs(p.x), ys(p.y)});
+      svg.polygon(outer, region_style);
+      for (const Ring& h : part.holes()) {
+        std::vector<Point2> hole;
+        for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
+        svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+      }
     }
   }
   // No-fly zones, hatched.

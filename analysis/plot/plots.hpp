@@ -19,6 +19,7 @@ namespace sarbench {
 // rebuilt by the caller from the manifest's scenario.
 struct CoverageScene {
   Region region;
+  std::vector<Region> more_parts;  // the other parts of a multi-part area
   std::vector<Ring> no_fly;  // as given (drawn hatched)
   std::vector<Ring> keep_out;  // inflated by the margin: the legs home fly round these
   std::string region_name;

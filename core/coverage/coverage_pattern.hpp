@@ -5,6 +5,7 @@
 // frame. Coverage model: the sensor footprint is a square of side
 // `sweep_width` centred under the vehicle and aligned with its heading.
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -23,7 +24,7 @@ struct CoverageRequest {
   // unset: the pattern's own choice (the long side for a parallel track).
   std::optional<double> direction_deg;
   // Centre of a datum search (sector, expanding square); unset: the
-  // region's centroid.
+  // pattern's default (default_datum).
   std::optional<Vec2> datum;
   // Experiments with a target: the prior (core/search/probability_grid.hpp;
   // patterns that need it say so in their entry) and the search budget, as
@@ -32,9 +33,16 @@ struct CoverageRequest {
   const ProbabilityGrid* prior = nullptr;
   double budget_m = 0.0;
   // Where the flight starts (at mission altitude after the takeoff); unset:
-  // the region's centroid.
+  // the area's centroid.
   std::optional<Vec2> home = std::nullopt;
-  const Region& region() const { return area.region; }
+  // The area's one region. Full-coverage patterns plan a multi-part area
+  // one part at a time (part_by_part, through make_pattern) and never see
+  // more; reaching one here is a wiring error, not a silent first part.
+  const Region& region() const {
+    if (!area.more_parts.empty())
+      throw std::invalid_argument("a multi-part area reached a one-part pattern (make it with make_pattern)");
+    return area.region;
+  }
 };
 
 class CoveragePattern {

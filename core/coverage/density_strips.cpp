@@ -47,10 +47,11 @@ Tiles make_tiles(const CoverageRequest& req, const ProbabilityGrid& grid, double
   t.w = req.sweep_width;
   t.len = t.w / split;
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (const Vec2& p : req.area.region.outer()) {
-    const Vec2 q = t.f.to(p);
-    umin = std::min(umin, q.x), umax = std::max(umax, q.x), vmin = std::min(vmin, q.y), vmax = std::max(vmax, q.y);
-  }
+  for (std::size_t k = 0; k < req.area.part_count(); ++k)
+    for (const Vec2& p : req.area.part(k).outer()) {
+      const Vec2 q = t.f.to(p);
+      umin = std::min(umin, q.x), umax = std::max(umax, q.x), vmin = std::min(vmin, q.y), vmax = std::max(vmax, q.y);
+    }
   t.u0 = umin;
   t.v0 = vmin - phase * t.w;  // the tracks shifted across by a fraction of the spacing
   t.per_track = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((umax - umin) / t.len - 1e-9)));
@@ -61,7 +62,7 @@ Tiles make_tiles(const CoverageRequest& req, const ProbabilityGrid& grid, double
     for (std::size_t j = 0; j < t.per_track; ++j)
       t.valid[k * t.per_track + j] = parts_contain(req.area.searchable, t.centre(k, j), 0.0) ? 1 : 0;
   // Prior mass into tiles, over the cells near the region.
-  const Box2 b = req.area.region.bounds();
+  const Box2 b = req.area.bounds();
   const double pad = t.w;
   const auto clamp_index = [](double v, std::size_t n) {
     return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n)));

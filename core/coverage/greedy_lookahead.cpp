@@ -76,7 +76,7 @@ class Greedy final : public CoveragePattern {
     // The lattice: points one sweep width apart through the start, over the
     // region's bounding box; which moves stay in the region and out of the
     // no-fly zones, once.
-    const Box2 box = req.area.region.bounds();
+    const Box2 box = req.area.bounds();
     const double x0 = start.x - std::ceil((start.x - box.min.x) / w) * w;
     const double y0 = start.y - std::ceil((start.y - box.min.y) / w) * w;
     const int nx = static_cast<int>(std::floor((box.max.x - x0) / w + 1e-9)) + 1;
@@ -84,7 +84,7 @@ class Greedy final : public CoveragePattern {
     const auto point = [&](int n) { return Vec2{x0 + (n % nx) * w, y0 + (n / nx) * w}; };
     std::vector<char> inside(static_cast<std::size_t>(nx) * ny), searchable(inside.size());
     for (int n = 0; n < nx * ny; ++n) {
-      inside[n] = req.area.region.contains(point(n)) ? 1 : 0;
+      inside[n] = req.area.contains(point(n)) ? 1 : 0;
       searchable[n] = inside[n] && parts_contain(req.area.searchable, point(n), 0.0) ? 1 : 0;
     }
     std::vector<std::uint8_t> moves(inside.size(), 0);  // bit d: the move in direction d is allowed

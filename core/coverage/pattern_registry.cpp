@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/coverage/part_by_part.hpp"
 #include "core/params/named_entries.hpp"
 #include "core/params/registration.hpp"
 
@@ -18,10 +19,16 @@ const PatternEntry* find_pattern(const std::string& name) { return find_named(pa
 
 std::vector<std::string> pattern_names() { return names_of(pattern_entries()); }
 
+std::unique_ptr<CoveragePattern> make_pattern(const PatternEntry& entry, const ParamValues& values) {
+  auto pattern = entry.make(values);
+  if (entry.full_coverage && !entry.needs_prior) return part_by_part(std::move(pattern));
+  return pattern;
+}
+
 Waypoints generate_pattern(const std::string& name, const CoverageRequest& request, const ParamValues& params) {
   const PatternEntry* entry = find_pattern(name);
   if (!entry) throw std::invalid_argument("unknown pattern '" + name + "'");
-  const auto pattern = entry->make(complete_params(entry->params, params, "pattern '" + name + "'"));
+  const auto pattern = make_pattern(*entry, complete_params(entry->params, params, "pattern '" + name + "'"));
   return pattern->plan(request);
 }
 

@@ -39,6 +39,11 @@ const std::deque<PatternEntry>& pattern_entries();
 const PatternEntry* find_pattern(const std::string& name);  // nullptr when unknown
 std::vector<std::string> pattern_names();
 
+// The entry's pattern from complete values (complete_params): a
+// full-coverage pattern that plans without a prior flies a multi-part area
+// part by part (core/coverage/part_by_part.hpp); the others plan it whole.
+std::unique_ptr<CoveragePattern> make_pattern(const PatternEntry& entry, const ParamValues& values);
+
 // Validates `params` (std::invalid_argument), checks the request and plans.
 Waypoints generate_pattern(const std::string& name, const Region& region, double sweep_width, double altitude,
                            const ParamValues& params = {});

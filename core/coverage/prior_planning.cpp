@@ -9,7 +9,7 @@
 namespace sarbench {
 
 Vec2 planning_start(const CoverageRequest& request) {
-  return request.home ? *request.home : request.area.region.centroid();
+  return request.home ? *request.home : request.area.centroid();
 }
 
 TimedPath distance_path(Vec2 start, const Waypoints& waypoints) {

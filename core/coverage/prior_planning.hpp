@@ -10,7 +10,7 @@
 
 namespace sarbench {
 
-// The start of the flight: the request's home, or the region's centroid.
+// The start of the flight: the request's home, or the area's centroid.
 Vec2 planning_start(const CoverageRequest& request);
 
 // The path from `start` through the waypoints with distance as its clock.

@@ -26,8 +26,12 @@ class SectorSearch final : public CoveragePattern {
 
   Waypoints plan(const CoverageRequest& request) const override {
     detail::check_sweep_width(request);
-    const Region& region = request.region();
+    // Of a multi-part area, the part that holds the datum.
     const Vec2 datum = request.datum ? *request.datum : default_datum(request.area);
+    std::size_t part = 0;
+    for (std::size_t k = 1; k < request.area.part_count(); ++k)
+      if (request.area.part(k).contains(datum)) part = k;
+    const Region& region = request.area.part(part);
     if (!region.contains(datum)) throw std::invalid_argument("the sector search datum lies outside the region");
     double r = radius_;
     if (r == 0.0) {

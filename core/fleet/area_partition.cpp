@@ -284,7 +284,7 @@ Partition balanced_partition(const SearchArea& area, std::size_t n, double direc
 }
 
 double default_partition_direction(const SearchArea& area) {
-  const Box2 b = area.region.bounds();
+  const Box2 b = area.bounds();
   return b.width() >= b.height() ? 0.0 : 90.0;
 }
 

@@ -27,8 +27,10 @@ std::vector<double> candidate_directions(const SearchArea& area) {
       }
     }
   };
-  edges(area.region.outer());
-  for (const Ring& h : area.region.holes()) edges(h);
+  for (std::size_t k = 0; k < area.part_count(); ++k) {
+    edges(area.part(k).outer());
+    for (const Ring& h : area.part(k).holes()) edges(h);
+  }
   for (const Ring& z : area.keep_out) edges(z);
   for (int deg = 0; deg < 360; ++deg) add(deg);
   return out;

@@ -81,6 +81,10 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
 
   m.fence_inclusion = ring_to_geo(frame, plan.area.outer());
   for (const Ring& h : plan.area.holes()) m.area_holes.push_back(ring_to_geo(frame, h));
+  for (const Region& part : plan.more_parts) {
+    m.more_parts.push_back({ring_to_geo(frame, part.outer())});
+    for (const Ring& h : part.holes()) m.more_parts.back().push_back(ring_to_geo(frame, h));
+  }
   for (const Ring& z : plan.no_fly) m.fence_exclusion.push_back(ring_to_geo(frame, z));
   return m;
 }

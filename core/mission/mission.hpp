@@ -45,6 +45,9 @@ struct Mission {
   std::vector<MissionItem> items;               // takeoff, speed, waypoints, RTL
   std::vector<GeoPoint> fence_inclusion;        // the area's outer ring
   std::vector<std::vector<GeoPoint>> area_holes;       // kept for GIS exports; not fenced (holes may be overflown)
+  // The other parts of a multi-part area, each its outer ring then its
+  // holes: their outer rings are inclusion fences too.
+  std::vector<std::vector<std::vector<GeoPoint>>> more_parts;
   std::vector<std::vector<GeoPoint>> fence_exclusion;  // the no-fly zones as given (no margin)
 };
 
@@ -58,6 +61,7 @@ struct FlownPlan {
   double speed_m_s = 0.0;
   double acceptance_radius_m = 0.0;  // the vehicle profile's
   Region area;                   // outer ring and holes
+  std::vector<Region> more_parts;  // the other parts of a multi-part area
   std::vector<Ring> no_fly;      // as given in the scenario
 };
 

@@ -82,6 +82,7 @@ std::string qgc_plan_text(const Mission& m) {
   }
   json polygons = json::array();
   if (!m.fence_inclusion.empty()) polygons.push_back(polygon_json(m.fence_inclusion, true));
+  for (const auto& part : m.more_parts) polygons.push_back(polygon_json(part.front(), true));
   for (const auto& z : m.fence_exclusion) polygons.push_back(polygon_json(z, false));
   const json plan = {
       {"fileType", "Plan"},
@@ -213,6 +214,8 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
           ring.push_back({v[0].get<double>(), v[1].get<double>(), m.home.alt_m});
       if (pj.contains("inclusion") && pj["inclusion"] == true && m.fence_inclusion.empty())
         m.fence_inclusion = std::move(ring);
+      else if (pj.contains("inclusion") && pj["inclusion"] == true)
+        m.more_parts.push_back({std::move(ring)});
       else if (pj.contains("inclusion") && pj["inclusion"] == false)
         m.fence_exclusion.push_back(std::move(ring));
     }

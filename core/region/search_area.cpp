@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 namespace sarbench {
@@ -144,13 +146,16 @@ Ring inflate_ring(const Ring& ring, double distance) {
 }
 
 SearchArea make_search_area(Region region, std::vector<Ring> no_fly, double margin_m) {
-  if (no_fly.empty()) {
-    SearchArea a = SearchArea::plain(std::move(region));
-    a.no_fly_margin_m = margin_m;
-    return a;
-  }
+  std::vector<Region> parts;
+  parts.push_back(std::move(region));
+  return make_search_area(std::move(parts), std::move(no_fly), margin_m);
+}
+
+SearchArea make_search_area(std::vector<Region> parts, std::vector<Ring> no_fly, double margin_m) {
+  if (parts.empty()) throw std::invalid_argument("an area needs at least one part");
   SearchArea a;
-  a.region = std::move(region);
+  a.region = std::move(parts.front());
+  a.more_parts.assign(std::make_move_iterator(parts.begin() + 1), std::make_move_iterator(parts.end()));
   a.no_fly = std::move(no_fly);
   a.no_fly_margin_m = margin_m;
   BgMulti zones;
@@ -162,19 +167,77 @@ SearchArea make_search_area(Region region, std::vector<Ring> no_fly, double marg
     bg::union_(zones, p, next);
     zones = std::move(next);
   }
-  BgMulti left;
-  bg::difference(to_bg(a.region.outer(), a.region.holes()), zones, left);
-  for (const BgPolygon& part : left) {
-    std::vector<Ring> holes;
-    for (const BgRing& h : part.inners()) holes.push_back(from_bg(h));
-    const Ring outer = from_bg(part.outer());
-    if (outer.size() < 3 || !(bg::area(part) > 0.0)) continue;
-    a.searchable.emplace_back(outer, holes);
-    a.searchable_area_m2 += a.searchable.back().area();
+  for (std::size_t k = 0; k < a.part_count(); ++k) {
+    const Region& given = a.part(k);
+    if (a.no_fly.empty()) {
+      a.searchable.push_back(given);
+      a.piece_part.push_back(k);
+      a.searchable_area_m2 += given.area();
+      continue;
+    }
+    BgMulti left;
+    bg::difference(to_bg(given.outer(), given.holes()), zones, left);
+    for (const BgPolygon& piece : left) {
+      std::vector<Ring> holes;
+      for (const BgRing& h : piece.inners()) holes.push_back(from_bg(h));
+      const Ring outer = from_bg(piece.outer());
+      if (outer.size() < 3 || !(bg::area(piece) > 0.0)) continue;
+      a.searchable.emplace_back(outer, holes);
+      a.piece_part.push_back(k);
+      a.searchable_area_m2 += a.searchable.back().area();
+    }
   }
+  if (a.more_parts.empty()) a.piece_part.clear();  // every piece in the region
   if (a.searchable.empty() || !(a.searchable_area_m2 > 0.0))
     throw std::invalid_argument("the no-fly zones leave nothing of the area to search");
   return a;
+}
+
+std::string parts_problem(const std::vector<Region>& parts) {
+  std::vector<BgPolygon> polys;
+  for (const Region& r : parts) polys.push_back(to_bg(r.outer(), r.holes()));
+  for (std::size_t i = 1; i < polys.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      BgMulti common;
+      bg::intersection(polys[i], polys[j], common);
+      const double shared = bg::area(common);
+      // Shared edges leave at most rounding slivers.
+      if (shared > 1e-9 * std::min(parts[i].area(), parts[j].area())) {
+        std::ostringstream s;
+        s << "part " << i << " overlaps part " << j << " (by " << shared
+          << " m^2): parts of a multi-part area must be disjoint (merge them into one polygon, or cut one)";
+        return s.str();
+      }
+    }
+  return "";
+}
+
+Box2 SearchArea::bounds() const {
+  Box2 b = region.bounds();
+  for (const Region& r : more_parts) {
+    const Box2 o = r.bounds();
+    b.min = {std::min(b.min.x, o.min.x), std::min(b.min.y, o.min.y)};
+    b.max = {std::max(b.max.x, o.max.x), std::max(b.max.y, o.max.y)};
+  }
+  return b;
+}
+
+Vec2 SearchArea::centroid() const {
+  if (more_parts.empty()) return region.centroid();
+  Vec2 sum{0.0, 0.0};
+  double total = 0.0;
+  for (std::size_t k = 0; k < part_count(); ++k) {
+    const double w = part(k).area();
+    sum = sum + w * part(k).centroid();
+    total += w;
+  }
+  return (1.0 / total) * sum;
+}
+
+bool SearchArea::contains(Vec2 p, double tol) const {
+  for (std::size_t k = 0; k < part_count(); ++k)
+    if (part(k).contains(p, tol)) return true;
+  return false;
 }
 
 bool segment_enters(const Ring& zone, Vec2 a, Vec2 b) {
@@ -293,8 +356,9 @@ std::vector<Region> grown_outside(const std::vector<Region>& parts, double dista
 }
 
 Vec2 default_datum(const SearchArea& area) {
-  const Vec2 c = area.region.centroid();
-  bool ok = ring_contains(area.region.outer(), c);
+  const Vec2 c = area.centroid();
+  bool ok = false;
+  for (std::size_t k = 0; k < area.part_count(); ++k) ok = ok || ring_contains(area.part(k).outer(), c);
   for (const Ring& z : area.keep_out) ok = ok && !ring_contains(z, c);
   if (ok) return c;
   const Region* largest = &area.searchable.front();

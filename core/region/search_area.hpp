@@ -1,9 +1,12 @@
 #pragma once
 // What a coverage plan works on: the region (its holes need no search but
-// may be overflown) and the no-fly zones no part of the flight may enter,
-// inflated by a margin. The searchable area (region minus holes minus the
-// inflated zones, possibly in several parts) is derived once, when the
-// scenario is read.
+// may be overflown), possibly with further disjoint parts (a GIS
+// MultiPolygon: two meadows either side of a stream), and the no-fly zones
+// no part of the flight may enter, inflated by a margin. The searchable
+// area (the parts minus holes minus the inflated zones, possibly in several
+// pieces) is derived once, when the scenario is read.
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/region/region.hpp"
@@ -11,13 +14,26 @@
 namespace sarbench {
 
 struct SearchArea {
-  Region region;
+  Region region;                   // the area, or its first part
+  std::vector<Region> more_parts;  // the other parts of a multi-part area (disjoint)
   std::vector<Ring> no_fly;   // as given
   double no_fly_margin_m = 0.0;
   // Derived by make_search_area:
-  std::vector<Region> searchable;  // parts, each an outer ring with holes
+  std::vector<Region> searchable;  // pieces, each an outer ring with holes
+  // For each searchable piece, the part it lies in (0: region, k:
+  // more_parts[k - 1]); empty when every piece lies in the region.
+  std::vector<std::size_t> piece_part;
   std::vector<Ring> keep_out;      // the no-fly zones inflated by the margin
   double searchable_area_m2 = 0.0;
+
+  std::size_t part_count() const { return 1 + more_parts.size(); }
+  const Region& part(std::size_t k) const { return k == 0 ? region : more_parts[k - 1]; }
+  std::size_t part_of_piece(std::size_t i) const { return piece_part.empty() ? 0 : piece_part[i]; }
+  // Over every part: the bounding box, the area-weighted centroid, and
+  // whether p lies in one of them (within `tol` of a boundary counts).
+  Box2 bounds() const;
+  Vec2 centroid() const;
+  bool contains(Vec2 p, double tol = 1e-9) const;
 
   // A region without no-fly zones: searchable is the region itself.
   static SearchArea plain(Region region);
@@ -25,6 +41,13 @@ struct SearchArea {
 
 // Throws std::invalid_argument when the no-fly zones leave nothing to search.
 SearchArea make_search_area(Region region, std::vector<Ring> no_fly, double margin_m);
+// An area of several parts (the first becomes `region`); each part's
+// searchable pieces are its own (parts that share an edge stay apart).
+SearchArea make_search_area(std::vector<Region> parts, std::vector<Ring> no_fly, double margin_m);
+
+// What is wrong with a multi-part area: "part 2 overlaps part 0 (by 12.5
+// m^2)", or empty. Parts may touch (share an edge or a vertex).
+std::string parts_problem(const std::vector<Region>& parts);
 
 // True when the segment a-b passes through the interior of a keep-out ring
 // (touching its boundary is allowed).
@@ -48,7 +71,7 @@ std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::ve
 std::vector<Region> grown_outside(const std::vector<Region>& parts, double distance, const std::vector<Ring>& keep_out);
 
 // Where a datum-centred pattern starts when no datum is given: the
-// region's centroid when it lies inside the outer ring and outside every
+// area's centroid when it lies inside a part's outer ring and outside every
 // no-fly zone (a hole may be overflown), otherwise the middle of the widest
 // searchable stretch of the horizontal line through the centroid of the
 // largest searchable part.

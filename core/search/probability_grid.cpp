@@ -75,7 +75,7 @@ double TargetPrior::density(Vec2 p) const {
 std::shared_ptr<const ProbabilityGrid> TargetPrior::grid_for(const SearchArea& area) const {
   if (kind == Kind::raster) return raster;
   auto g = std::make_shared<ProbabilityGrid>();
-  const Box2 b = area.region.bounds();
+  const Box2 b = area.bounds();
   g->cell_m = grid_m;
   g->origin = b.min;
   g->cols = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(b.width() / grid_m - 1e-9)));
@@ -113,7 +113,7 @@ std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& are
   out.reserve(n);
   switch (prior.kind) {
     case TargetPrior::Kind::uniform: {
-      const Box2 b = area.region.bounds();
+      const Box2 b = area.bounds();
       while (out.size() < n) {
         const Vec2 p{rng.uniform(b.min.x, b.max.x), rng.uniform(b.min.y, b.max.y)};
         if (parts_contain(area.searchable, p, 0.0)) out.push_back(p);
@@ -162,7 +162,7 @@ std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& are
 }
 
 double probability_of_area(const ProbabilityGrid& grid, const SearchArea& area) {
-  const Box2 b = area.region.bounds();
+  const Box2 b = area.bounds();
   double sum = 0.0;
   // Only rows and columns that reach the region's bounding box can be inside.
   const auto first = [&](double lo, double o) {

@@ -65,7 +65,8 @@ struct TargetPrior {
   // Probability density at p (per m^2) for the continuous kinds.
   double density(Vec2 p) const;
   // The prior on a grid for `area` (the raster as it is; others over the
-  // region's bounding box, uniform restricted to the searchable parts).
+  // bounding box of all its parts, uniform restricted to the searchable
+  // pieces).
   std::shared_ptr<const ProbabilityGrid> grid_for(const SearchArea& area) const;
 };
 

@@ -63,13 +63,26 @@ const std::vector<VectorFeature>& features_of(GeoContext& geo, const JsonReader&
 }
 
 void check_coordinates(const JsonReader& at, const VectorFeature& f) {
-  for (const auto& ring : f.rings)
-    for (const GeoPoint& p : ring) {
-      std::ostringstream s;
-      if (!(p.lat_deg >= -90.0 && p.lat_deg <= 90.0)) s << "latitude " << p.lat_deg << " outside [-90, 90]";
-      else if (!(p.lon_deg >= -180.0 && p.lon_deg <= 180.0)) s << "longitude " << p.lon_deg << " outside [-180, 180]";
-      if (!s.str().empty()) at.fail("feature " + std::to_string(f.index) + ": " + s.str());
-    }
+  auto check = [&](const std::vector<std::vector<GeoPoint>>& rings) {
+    for (const auto& ring : rings)
+      for (const GeoPoint& p : ring) {
+        std::ostringstream s;
+        if (!(p.lat_deg >= -90.0 && p.lat_deg <= 90.0)) s << "latitude " << p.lat_deg << " outside [-90, 90]";
+        else if (!(p.lon_deg >= -180.0 && p.lon_deg <= 180.0)) s << "longitude " << p.lon_deg << " outside [-180, 180]";
+        if (!s.str().empty()) at.fail("feature " + std::to_string(f.index) + ": " + s.str());
+      }
+  };
+  check(f.rings);
+  for (const auto& polygon : f.more_polygons) check(polygon);
+}
+
+// Parts 0..k - 1 are checked already: part k's own rings, then overlaps
+// with the parts before it.
+std::string part_problem(const std::vector<Region>& parts, const Ring& outer, const std::vector<Ring>& holes) {
+  if (std::string p = polygon_problem(outer, holes); !p.empty()) return p;
+  std::vector<Region> so_far = parts;
+  so_far.emplace_back(outer, holes);
+  return parts_problem(so_far);
 }
 
 // The scenario's frame, or the feature's own: its centroid (of the outer
@@ -130,11 +143,12 @@ std::string label_of(Vec2 p) {
 
 std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader& r, std::size_t index,
                                                                double no_fly_margin_m, GeoContext& geo) {
-  r.allow_keys({"name", "length_m", "breadth_m", "polygon", "holes", "circle", "file", "feature", "no_fly",
+  r.allow_keys({"name", "length_m", "breadth_m", "polygon", "holes", "parts", "circle", "file", "feature", "no_fly",
                 "no_fly_property", "home"});
   const std::string name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(index);
-  const int forms = (r.has("length_m") || r.has("breadth_m")) + r.has("polygon") + r.has("circle") + r.has("file");
-  if (forms != 1) r.fail("give exactly one of length_m and breadth_m, polygon, circle or file");
+  const int forms =
+      (r.has("length_m") || r.has("breadth_m")) + r.has("polygon") + r.has("parts") + r.has("circle") + r.has("file");
+  if (forms != 1) r.fail("give exactly one of length_m and breadth_m, polygon, parts, circle or file");
   if (r.has("holes") && !r.has("polygon")) r.at("holes").fail("holes belong to a \"polygon\" region");
   if (r.has("feature") && !r.has("file")) r.at("feature").fail("feature belongs to a \"file\" region");
   std::optional<LocalFrame> frame;
@@ -144,21 +158,38 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
 
   // The shapes: several for a swept rectangle.
   struct Shape {
-    Region region;
+    std::vector<Region> parts;  // one, or the disjoint parts of a multi-part area
     std::optional<Rectangle> rectangle;
   };
   std::vector<Shape> shapes;
   std::string file_path;
   if (r.has("length_m") || r.has("breadth_m")) {
     for (double l : r.at("length_m").as_positive_list())
-      for (double b : r.at("breadth_m").as_positive_list()) shapes.push_back({Region::rectangle({l, b}), Rectangle{l, b}});
+      for (double b : r.at("breadth_m").as_positive_list()) shapes.push_back({{Region::rectangle({l, b})}, Rectangle{l, b}});
   } else if (auto poly = r.find("polygon")) {
     const Ring outer = read_ring(*poly);
     std::vector<Ring> holes;
     if (auto h = r.find("holes"))
       for (std::size_t i = 0; i < h->array_size(); ++i) holes.push_back(read_ring(h->at(i)));
     if (const std::string p = polygon_problem(outer, holes); !p.empty()) poly->fail(p);
-    shapes.push_back({Region(outer, holes), std::nullopt});
+    shapes.push_back({{Region(outer, holes)}, std::nullopt});
+  } else if (auto parts = r.find("parts")) {
+    // A multi-part area: {"polygon": ..., "holes": ...} for each part.
+    const std::size_t n = parts->array_size();
+    if (n == 0) parts->fail("expected at least one part, {\"polygon\": [[x, y], ...], \"holes\": [...]}");
+    Shape shape;
+    for (std::size_t k = 0; k < n; ++k) {
+      const JsonReader part = parts->at(k);
+      part.allow_keys({"polygon", "holes"});
+      const Ring outer = read_ring(part.at("polygon"));
+      std::vector<Ring> holes;
+      if (auto h = part.find("holes"))
+        for (std::size_t i = 0; i < h->array_size(); ++i) holes.push_back(read_ring(h->at(i)));
+      if (const std::string p = part_problem(shape.parts, outer, holes); !p.empty())
+        (p.rfind("part ", 0) == 0 ? part : part.at("polygon")).fail(p);
+      shape.parts.emplace_back(outer, holes);
+    }
+    shapes.push_back(std::move(shape));
   } else if (auto c = r.find("circle")) {
     c->allow_keys({"centre", "radius_m"});
     const Vec2 centre = read_xy(c->at("centre"));
@@ -168,7 +199,7 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
       const double a = 2.0 * std::numbers::pi * i / kCircleVertices;
       ring.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
     }
-    shapes.push_back({Region(ring), std::nullopt});
+    shapes.push_back({{Region(ring)}, std::nullopt});
   } else {
     const JsonReader f = r.at("file");
     file_path = resolve(geo, f.as_string());
@@ -179,12 +210,20 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     check_coordinates(which ? *which : f, feature);
     origin = origin_for(geo, feature);
     frame = LocalFrame(*origin);
-    const Ring outer = to_local(*frame, feature.rings.front());
-    std::vector<Ring> holes;
-    for (std::size_t i = 1; i < feature.rings.size(); ++i) holes.push_back(to_local(*frame, feature.rings[i]));
-    if (const std::string p = polygon_problem(outer, holes); !p.empty())
-      (which ? *which : f).fail("feature " + std::to_string(feature.index) + ": " + p);
-    shapes.push_back({Region(outer, holes), std::nullopt});
+    // A MultiPolygon feature: one part per polygon.
+    Shape shape;
+    for (std::size_t k = 0; k <= feature.more_polygons.size(); ++k) {
+      const auto& rings = k == 0 ? feature.rings : feature.more_polygons[k - 1];
+      const Ring outer = to_local(*frame, rings.front());
+      std::vector<Ring> holes;
+      for (std::size_t i = 1; i < rings.size(); ++i) holes.push_back(to_local(*frame, rings[i]));
+      if (const std::string p = part_problem(shape.parts, outer, holes); !p.empty())
+        (which ? *which : f)
+            .fail("feature " + std::to_string(feature.index) + ": " +
+                  (feature.more_polygons.empty() || p.rfind("part ", 0) == 0 ? p : "part " + std::to_string(k) + ": " + p));
+      shape.parts.emplace_back(outer, holes);
+    }
+    shapes.push_back(std::move(shape));
   }
 
   // No-fly zones: local rings, or polygon features of a file whose
@@ -216,10 +255,13 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
           origin = geo.origin;
           frame = LocalFrame(*origin);
         }
-        const Ring ring = to_local(*frame, f.rings.front());
-        if (const std::string p = ring_problem(ring); !p.empty())
-          z.fail("feature " + std::to_string(f.index) + ": the no-fly zone " + p);
-        no_fly.push_back(ring);
+        // A MultiPolygon zone: every polygon's outline.
+        for (std::size_t k = 0; k <= f.more_polygons.size(); ++k) {
+          const Ring ring = to_local(*frame, (k == 0 ? f.rings : f.more_polygons[k - 1]).front());
+          if (const std::string p = ring_problem(ring); !p.empty())
+            z.fail("feature " + std::to_string(f.index) + ": the no-fly zone " + p);
+          no_fly.push_back(ring);
+        }
         ++found;
       }
       if (found == 0) z.fail("no polygon feature of " + path + " has \"" + property + "\" set to true");
@@ -232,24 +274,25 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     region.name = name;
     region.origin = origin;
     try {
-      region.area = make_search_area(shape.region, no_fly, no_fly_margin_m);
+      region.area = make_search_area(shape.parts, no_fly, no_fly_margin_m);
     } catch (const std::invalid_argument& e) {
       r.at("no_fly").fail(e.what());
     }
-    const Box2 box = shape.region.bounds();
+    region.pointer = r.pointer();
+    const Box2 box = region.area.bounds();
     region.length_m = shape.rectangle ? shape.rectangle->length_m : box.width();
     region.breadth_m = shape.rectangle ? shape.rectangle->breadth_m : box.height();
     // Home: a corner of a rectangle (default A), the centre, or a point.
     std::string home = "A";
     if (!shape.rectangle) {
-      region.home = shape.region.outer().front();
+      region.home = shape.parts.front().outer().front();
       region.home_label = label_of(region.home);
     }
     if (auto h = r.find("home")) {
       if (h->value().is_string()) {
         home = h->as_string();
         if (home == "centre" || home == "center") {
-          region.home = shape.region.centroid();
+          region.home = region.area.centroid();
           region.home_label = "centre";
         } else if (home.size() == 1 && home[0] >= 'A' && home[0] <= 'D') {
           if (!shape.rectangle) h->fail("corner homes A-D need a rectangle; use \"centre\" or {\"x_m\": .., \"y_m\": ..}");

@@ -21,7 +21,8 @@ struct DatasetCloser {
   void operator()(GDALDataset* d) const { GDALClose(d); }
 };
 
-void read_rings(const OGRPolygon& poly, OGRCoordinateTransformation* to_wgs84, VectorFeature& f) {
+void read_rings(const OGRPolygon& poly, OGRCoordinateTransformation* to_wgs84,
+                std::vector<std::vector<GeoPoint>>& rings) {
   auto ring_points = [&](const OGRLinearRing* ring) {
     std::vector<GeoPoint> out;
     const int n = ring->getNumPoints();
@@ -34,8 +35,8 @@ void read_rings(const OGRPolygon& poly, OGRCoordinateTransformation* to_wgs84, V
       out.pop_back();  // files close their rings; ours are open
     return out;
   };
-  f.rings.push_back(ring_points(poly.getExteriorRing()));
-  for (int i = 0; i < poly.getNumInteriorRings(); ++i) f.rings.push_back(ring_points(poly.getInteriorRing(i)));
+  rings.push_back(ring_points(poly.getExteriorRing()));
+  for (int i = 0; i < poly.getNumInteriorRings(); ++i) rings.push_back(ring_points(poly.getInteriorRing(i)));
 }
 
 // GDAL's and PROJ's messages while reading one file, gathered instead of
@@ -118,9 +119,14 @@ std::vector<VectorFeature> read_with_ogr(const std::string& path) {
       const OGRGeometry* g = feature->GetGeometryRef();
       f.geometry_type = g ? OGRGeometryTypeToName(g->getGeometryType()) : "none";
       if (g && wkbFlatten(g->getGeometryType()) == wkbPolygon) {
-        read_rings(*g->toPolygon(), to_wgs84.get(), f);
-      } else if (g && wkbFlatten(g->getGeometryType()) == wkbMultiPolygon && g->toMultiPolygon()->getNumGeometries() == 1) {
-        read_rings(*g->toMultiPolygon()->getGeometryRef(0), to_wgs84.get(), f);
+        read_rings(*g->toPolygon(), to_wgs84.get(), f.rings);
+      } else if (g && wkbFlatten(g->getGeometryType()) == wkbMultiPolygon && !g->toMultiPolygon()->IsEmpty()) {
+        const OGRMultiPolygon& multi = *g->toMultiPolygon();
+        read_rings(*multi.getGeometryRef(0), to_wgs84.get(), f.rings);
+        for (int i = 1; i < multi.getNumGeometries(); ++i) {
+          f.more_polygons.emplace_back();
+          read_rings(*multi.getGeometryRef(i), to_wgs84.get(), f.more_polygons.back());
+        }
       }
       out.push_back(std::move(f));
     }

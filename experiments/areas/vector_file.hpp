@@ -16,7 +16,9 @@ struct VectorFeature {
   std::map<std::string, std::string> fields;
   std::string geometry_type;    // OGR's name ("Polygon", "LineString", ...)
   // Polygon features: outer ring then holes, WGS84 degrees, not closed.
+  // A MultiPolygon: its first polygon, the others in more_polygons.
   std::vector<std::vector<GeoPoint>> rings;
+  std::vector<std::vector<std::vector<GeoPoint>>> more_polygons;
   bool is_polygon() const { return !rings.empty(); }
 };
 

@@ -33,7 +33,7 @@ std::vector<std::vector<Vec2>> read_bases(const JsonReader& r,
       } else {
         p = {b.at("x_m").as_number(), b.at("y_m").as_number()};
       }
-      const Box2 box = region.shape().bounds();
+      const Box2 box = region.area.bounds();
       const double tol = 1e-9 * std::max({1.0, box.width(), box.height()});
       std::ostringstream at;
       at << "(" << p.x << ", " << p.y << ")";
@@ -51,18 +51,20 @@ std::vector<std::vector<Vec2>> read_bases(const JsonReader& r,
 
 namespace {
 
-// The point of the region's outline nearest to p (p itself inside it).
-Vec2 nearest_point(const Region& region, Vec2 p) {
-  if (region.contains(p)) return p;
-  const Ring& ring = region.outer();
-  Vec2 best = ring.front();
+// The point of the area's outlines nearest to p (p itself inside a part).
+Vec2 nearest_point(const SearchArea& area, Vec2 p) {
+  if (area.contains(p)) return p;
+  Vec2 best = area.region.outer().front();
   double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec2 a = ring[i], d = ring[(i + 1) % ring.size()] - a;
-    const double len2 = dot(d, d);
-    const double t = len2 > 0.0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + t * d;
-    if (norm(q - p) < best_d) best_d = norm(q - p), best = q;
+  for (std::size_t k = 0; k < area.part_count(); ++k) {
+    const Ring& ring = area.part(k).outer();
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Vec2 a = ring[i], d = ring[(i + 1) % ring.size()] - a;
+      const double len2 = dot(d, d);
+      const double t = len2 > 0.0 ? std::clamp(dot(p - a, d) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 q = a + t * d;
+      if (norm(q - p) < best_d) best_d = norm(q - p), best = q;
+    }
   }
   return best;
 }
@@ -98,7 +100,7 @@ void check_battery_reach(const JsonReader& where, const VehicleSpec& vehicle,
       const std::vector<Vec2> ground = bases[k].empty() ? std::vector<Vec2>{region.home} : bases[k];
       double cheapest = std::numeric_limits<double>::infinity();
       for (const Vec2& b : ground) {
-        const Vec2 q = nearest_point(region.shape(), b);
+        const Vec2 q = nearest_point(region.area, b);
         for (double speed : speeds)
           cheapest = std::min(cheapest, fly_mission(model, b, {{q.x, q.y, altitude}}, b, speed, p).energy_j());
       }

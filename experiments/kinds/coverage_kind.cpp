@@ -69,7 +69,7 @@ static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const 
 // One vehicle flying the trial's pattern (or route) over `area` from `base`.
 VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
                                         std::optional<Vec2> datum, const FlightConditions& conditions) const {
-  const auto pattern = r.route ? nullptr : r.pattern->make(r.pattern_params);
+  const auto pattern = r.route ? nullptr : make_pattern(*r.pattern, r.pattern_params);
   CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
   if (r.target) request.prior = r.target->grid.get();
   if (r.budget) request.budget_m = planning_budget_m(*r.budget, r, t.profile);

@@ -28,7 +28,7 @@ struct CoverageRegion {
   // The geodetic origin of the local frame the area is in (geographic
   // areas: the scenario's origin, or the area's own centroid).
   std::optional<GeoPoint> origin;
-  const Region& shape() const { return area.region; }
+  std::string pointer;  // its `regions` entry in the scenario (JSON pointer), for warnings
 };
 
 // How a trial chooses the direction of its search legs.

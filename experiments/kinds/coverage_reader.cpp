@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/coverage/part_by_part.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
@@ -99,6 +100,27 @@ void CoverageSpec::read_fleet(const JsonReader& f) {
   }
 }
 
+// A part of a multi-part area smaller than one sweep-width square is not
+// flown (core/coverage/part_by_part.hpp): one line per part and sweep width.
+void CoverageSpec::warn_small_parts(const std::string& file, std::vector<std::string>& warnings) const {
+  std::vector<double> widths = sweep_width_m_;
+  if (camera_)
+    for (double alt : altitude_m_) widths.push_back(camera_footprint(*camera_, alt).sweep_width_m);
+  for (const auto& region : regions_) {
+    const SearchArea& area = region->area;
+    if (area.more_parts.empty()) continue;
+    for (std::size_t k = 0; k < area.part_count(); ++k)
+      for (double sw : widths)
+        if (part_too_small(area.part(k), sw)) {
+          std::ostringstream s;
+          s << file << ": " << region->pointer << ": part " << k << " of region \"" << region->name << "\" ("
+            << area.part(k).area() << " m^2) is smaller than one sweep-width square (" << sw * sw
+            << " m^2 at sweep width " << sw << " m): it is not flown (its area still counts in area_m2 and coverage_ratio)";
+          warnings.push_back(s.str());
+        }
+  }
+}
+
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
                            const RoutesForRegion* routes)
     : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
@@ -173,7 +195,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     if (d->array_size() != 2) d->fail("expected [x, y], an array of 2 numbers");
     datum_ = Vec2{d->at(std::size_t{0}).as_number(), d->at(std::size_t{1}).as_number()};
     for (const auto& r : regions_)
-      if (!r->shape().contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
+      if (!r->area.contains(*datum_)) d->fail("the datum lies outside region \"" + r->name + "\"");
   }
   if (auto b = e.find("budget")) budget_ = read_budget(*b);
   if (auto f = e.find("fleet")) read_fleet(*f);
@@ -187,7 +209,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       if (p.grid_m <= 0.0) {
         // The default grid for continuous priors: 1 m, or 1/500 of the
         // region's longer side when that is coarser.
-        const Box2 b = region->shape().bounds();
+        const Box2 b = region->area.bounds();
         p.grid_m = std::max(1.0, std::max(b.width(), b.height()) / 500.0);
       }
       try {
@@ -216,6 +238,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
   if (e.has("speed_m_s") && context.warnings) warn_speed_above_limit(e.at("speed_m_s"), vehicle_, *context.warnings);
+  if (context.warnings) warn_small_parts(e.file(), *context.warnings);
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
   // The patterns' reach at their altitudes and speeds (a mission's own is
   // checked when it is flown). A battery that reaches the region but not

@@ -51,6 +51,7 @@ class CoverageSpec final : public KindSpec {
   // coverage_reader.cpp
   void read_fleet(const JsonReader& f);
   void build_axes(bool with_routes);
+  void warn_small_parts(const std::string& file, std::vector<std::string>& warnings) const;
   // coverage_kind.cpp
   FlightConditions conditions(const Trial& t, const CoverageRecipe& r) const;
   VehicleFlight plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
