@@ -55,6 +55,15 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 # with shapely (GEOS), an independent implementation.
 add_test(NAME areas_shapely_cross_check
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/areas/shapely_check.py $<TARGET_FILE:sarbench>)
+# The same on a sample of the full-coverage property test's random non-star
+# areas and multi-part areas: coverage_figures against shapely's union of
+# the footprints, within 1e-4 of the area.
+add_executable(sarbench_coverage_sample areas/coverage_sample.cpp)
+target_link_libraries(sarbench_coverage_sample PRIVATE sarbench_experiments)
+target_include_directories(sarbench_coverage_sample PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME areas_shapely_coverage_figures
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/areas/shapely_figures_check.py
+          $<TARGET_FILE:sarbench_coverage_sample>)
 # SAREnv equivalence (issue 11): pos under the disc model equals SAREnv's
 # likelihood score, computed independently with numpy, on the shipped map
 # and on every SAREnv map of ../shared/data/sarenv that is present.

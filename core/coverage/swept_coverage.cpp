@@ -5,6 +5,9 @@
 #include <array>
 #include <tuple>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <functional>
 #include <vector>
 
 namespace sarbench {
@@ -269,71 +272,215 @@ void insertion_sort(It first, It last, Less less) {
 // that leg is vertical): a sweep pattern's tracks then each span a narrow
 // range of x, and a slab meets only the few footprints and boundary edges
 // active there (kept in lists as the sweep advances), not all of them.
-std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& feet_in,
-                                     const std::vector<const Ring*>& rings_in) {
+// The footprints of the paths' legs (one square for a path that does not
+// move), in path order, computed where they are visited rather than
+// stored: a long path's would be fresh memory on every call.
+struct PathFeet {
+  std::span<const Waypoints* const> paths;
+  double half;
+  template <class Visit>
+  void each(Visit&& visit) const {
+    for (const Waypoints* one : paths) {
+      const Waypoints& path = *one;
+      if (path.empty()) continue;
+      bool moved = false;
+      for (std::size_t i = 1; i < path.size(); ++i)
+        if (!(xy(path[i - 1]) == xy(path[i]))) visit(leg_footprint(xy(path[i - 1]), xy(path[i]), half)), moved = true;
+      if (!moved) visit(leg_footprint(xy(path[0]), xy(path[0]), half));
+    }
+  }
+};
+
+// Sorts a range that is mostly in order already (the events of a sweep
+// pattern, pushed track by track): insertion while it stays cheap, the
+// general sort once the moves exceed a few per element.
+template <class It, class Less>
+void sort_mostly_sorted(It first, It last, Less less) {
+  const auto n = last - first;
+  std::ptrdiff_t moves = 0;
+  for (It i = first + (n > 0 ? 1 : 0); i < last; ++i) {
+    auto v = std::move(*i);
+    It j = i;
+    for (; j != first && less(v, *(j - 1)); --j, ++moves) *j = std::move(*(j - 1));
+    *j = std::move(v);
+    if (moves > 8 * n) {
+      std::sort(first, last, less);
+      return;
+    }
+  }
+}
+
+std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<const Ring*>& rings_in) {
   // The frame: the longest footprint side becomes the y axis.
   Vec2 dir{0.0, 1.0};
   double longest = -1.0;
-  for (const auto& f : feet_in)
+  std::size_t n_feet = 0;
+  feet_in.each([&](const std::array<Vec2, 4>& f) {
+    ++n_feet;
     for (int i = 0; i < 2; ++i) {
       const Vec2 d = f[i + 1] - f[i];
       if (dot(d, d) > longest) longest = dot(d, d), dir = d;
     }
+  });
   const double len = norm(dir);
   dir = len > 0.0 ? (1.0 / len) * dir : Vec2{0.0, 1.0};
   const Vec2 ex{dir.y, -dir.x};  // x' across the longest leg, y' along it
   auto to_frame = [&](Vec2 p) { return Vec2{dot(p, ex), dot(p, dir)}; };
-  std::vector<std::array<Vec2, 4>> feet(feet_in.size());
-  for (std::size_t k = 0; k < feet.size(); ++k)
-    for (int i = 0; i < 4; ++i) feet[k][i] = to_frame(feet_in[k][i]);
 
+  // Footprints by the left end of their x extent, made active as the sweep
+  // reaches it and dropped once it has passed. Most are boxes, rectangles
+  // square to this frame (a track, a step between tracks): their interval
+  // is the same all along their extent, and only they are kept (as spans);
+  // the corners are kept only for the others.
+  struct Span {
+    double x0, x1;
+    std::size_t index;  // oblique footprints: into `oblique_feet`; ring edges: into `edges`
+    bool box = false;
+    double y0 = 0.0, y1 = 0.0;
+  };
+  // The flat tolerance scales with the frame's x extent.
+  double lo_x = 1e300, hi_x = -1e300;
+  feet_in.each([&](const std::array<Vec2, 4>& f) {
+    for (const Vec2& p : f) {
+      const double x = dot(p, ex);
+      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
+    }
+  });
+  for (const Ring* r : rings_in)
+    for (const Vec2& p : *r) {
+      const double x = dot(p, ex);
+      lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
+    }
+  // An edge vertical in this frame (a track's long side) crosses others
+  // only at its own abscissa, already an event; a footprint whose sides
+  // are all vertical or horizontal within this is a box.
+  const double flat = 1e-9 * (1.0 + std::max(std::abs(lo_x), std::abs(hi_x)));
+  std::vector<Span> foot_spans;
+  std::vector<std::array<Vec2, 4>> oblique_feet;
+  std::vector<double> xs;
+  std::size_t ring_edges = 0;
+  for (const Ring* r : rings_in) ring_edges += r->size();
+  foot_spans.reserve(n_feet);
+  // Two abscissae a box, a few crossings where tracks end at the boundary.
+  xs.reserve(4 * n_feet + 2 * ring_edges + 64);
+  feet_in.each([&](const std::array<Vec2, 4>& f_in) {
+    std::array<Vec2, 4> f;
+    for (int i = 0; i < 4; ++i) f[i] = to_frame(f_in[i]);
+    Span sp{f[0].x, f[0].x, 0};
+    sp.y0 = sp.y1 = f[0].y;
+    sp.box = true;
+    for (int j = 0; j < 4; ++j) {
+      const Vec2 a = f[j], b = f[(j + 1) % 4];
+      sp.x0 = std::min(sp.x0, a.x), sp.x1 = std::max(sp.x1, a.x);
+      sp.y0 = std::min(sp.y0, a.y), sp.y1 = std::max(sp.y1, a.y);
+      if (std::abs(b.x - a.x) > flat && std::abs(b.y - a.y) > flat) sp.box = false;
+    }
+    if (sp.box) {
+      xs.push_back(sp.x0);
+      xs.push_back(sp.x1);
+    } else {
+      sp.index = oblique_feet.size();
+      oblique_feet.push_back(f);
+    }
+    foot_spans.push_back(sp);
+  });
+
+  // The boundary's edges (only they are kept as edges; footprints keep
+  // their corners or their box).
   struct Edge {
     Vec2 a, b;
     double x0, x1;
-    std::size_t owner;  // footprint index, or kRing
   };
-  constexpr std::size_t kRing = static_cast<std::size_t>(-1);
   std::vector<Edge> edges;
-  std::vector<double> xs;
-  auto add_edge = [&](Vec2 a, Vec2 b, std::size_t owner) {
-    edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x), owner});
-    xs.push_back(a.x);
-  };
-  std::size_t ring_edges = 0;
-  for (const Ring* r : rings_in) ring_edges += r->size();
-  edges.reserve(4 * feet.size() + ring_edges);
-  xs.reserve(16 * feet.size() + 2 * ring_edges);
-  for (std::size_t k = 0; k < feet.size(); ++k)
-    for (int i = 0; i < 4; ++i) add_edge(feet[k][i], feet[k][(i + 1) % 4], k);
+  edges.reserve(ring_edges);
   for (const Ring* r : rings_in)
-    for (std::size_t i = 0; i < r->size(); ++i) add_edge(to_frame((*r)[i]), to_frame((*r)[(i + 1) % r->size()]), kRing);
-  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.x0 < b.x0; });
-  // Edge crossings, found by a sweep over the edges sorted by their left
-  // end. An edge vertical in this frame (a track's long side) crosses
-  // others only at its own abscissa, already an event: left out, which
-  // leaves the sweep the few oblique and short edges.
-  const double flat = 1e-9 * (1.0 + std::max(std::abs(edges.front().x0), std::abs(edges.back().x1)));
-  std::vector<const Edge*> oblique;
-  oblique.reserve(edges.size());
-  for (const Edge& e : edges)
-    if (e.x1 - e.x0 > flat) oblique.push_back(&e);
-  for (std::size_t i = 0; i < oblique.size(); ++i) {
-    const Edge& e = *oblique[i];
-    for (std::size_t j = i + 1; j < oblique.size() && oblique[j]->x0 <= e.x1; ++j) {
-      const Edge& g = *oblique[j];
-      if (e.owner == g.owner && e.owner != kRing) continue;  // a convex footprint's own sides meet at corners
-      if (std::max(e.a.y, e.b.y) < std::min(g.a.y, g.b.y) || std::max(g.a.y, g.b.y) < std::min(e.a.y, e.b.y)) continue;
-      const Vec2 d = e.b - e.a, h = g.b - g.a;
+    for (std::size_t i = 0; i < r->size(); ++i) {
+      const Vec2 a = to_frame((*r)[i]), b = to_frame((*r)[(i + 1) % r->size()]);
+      edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x)});
+    }
+  // The abscissae come in runs that are each mostly in order (boxes and
+  // crossings in path or sweep order): each run sorted, then merged.
+  std::vector<std::size_t> runs = {0, xs.size()};
+  for (const Edge& e : edges) xs.push_back(e.a.x);
+  for (const auto& f : oblique_feet)
+    for (const Vec2& p : f) xs.push_back(p.x);
+  runs.push_back(xs.size());
+  auto by_x0 = [](const Span& a, const Span& b) { return a.x0 < b.x0; };
+  sort_mostly_sorted(foot_spans.begin(), foot_spans.end(), by_x0);
+  std::vector<Span> ring_spans;
+  ring_spans.reserve(edges.size());
+  for (std::size_t i = 0; i < edges.size(); ++i) ring_spans.push_back({edges[i].x0, edges[i].x1, i});
+  std::sort(ring_spans.begin(), ring_spans.end(), by_x0);
+
+  // Crossings: every pair of items (footprints and boundary edges) whose x
+  // extents meet, by a sweep over them in x0 order, their sides compared.
+  // Sides vertical in this frame (a track's long sides) cross others only
+  // at their own abscissa, already an event: left out. Two boxes' sides
+  // never cross (parallel or vertical), and a convex footprint's own sides
+  // meet only at its corners.
+  {
+    struct Item {
+      double x0, x1;
+      std::uint32_t index;  // into foot_spans, or ring_spans
+      bool ring;
+    };
+    std::vector<Item> items;
+    items.reserve(foot_spans.size() + ring_spans.size());
+    for (std::size_t f = 0, r = 0; f < foot_spans.size() || r < ring_spans.size();) {
+      const bool ring = f == foot_spans.size() || (r < ring_spans.size() && ring_spans[r].x0 < foot_spans[f].x0);
+      const Span& sp = ring ? ring_spans[r] : foot_spans[f];
+      items.push_back({sp.x0, sp.x1, static_cast<std::uint32_t>(ring ? r++ : f++), ring});
+    }
+    auto sides = [&](const Item& it, std::array<std::pair<Vec2, Vec2>, 4>& out) -> int {
+      int n = 0;
+      auto add = [&](Vec2 a, Vec2 b) {
+        if (std::abs(b.x - a.x) > flat) out[n++] = {a, b};
+      };
+      if (it.ring) {
+        const Edge& e = edges[ring_spans[it.index].index];
+        add(e.a, e.b);
+      } else if (const Span& sp = foot_spans[it.index]; sp.box) {
+        add({sp.x0, sp.y0}, {sp.x1, sp.y0});
+        add({sp.x0, sp.y1}, {sp.x1, sp.y1});
+      } else {
+        const auto& f = oblique_feet[sp.index];
+        for (int j = 0; j < 4; ++j) add(f[j], f[(j + 1) % 4]);
+      }
+      return n;
+    };
+    auto cross = [&](std::pair<Vec2, Vec2> e, std::pair<Vec2, Vec2> g) {
+      if (std::max(e.first.y, e.second.y) < std::min(g.first.y, g.second.y) ||
+          std::max(g.first.y, g.second.y) < std::min(e.first.y, e.second.y))
+        return;
+      const Vec2 d = e.second - e.first, h = g.second - g.first;
       double den = d.x * h.y - d.y * h.x;
-      if (den == 0.0) continue;
-      const Vec2 w = g.a - e.a;
+      if (den == 0.0) return;
+      const Vec2 w = g.first - e.first;
       double tn = w.x * h.y - w.y * h.x, un = w.x * d.y - w.y * d.x;
       if (den < 0.0) den = -den, tn = -tn, un = -un;
       // Strictly inside both (t, u in (0, 1)), decided before dividing.
-      if (tn > 0.0 && tn < den && un > 0.0 && un < den) xs.push_back(e.a.x + (tn / den) * d.x);
+      if (tn > 0.0 && tn < den && un > 0.0 && un < den) xs.push_back(e.first.x + (tn / den) * d.x);
+    };
+    std::array<std::pair<Vec2, Vec2>, 4> si, sj;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const Item& a = items[i];
+      const bool a_box = !a.ring && foot_spans[a.index].box;
+      int ni = -1;
+      for (std::size_t j = i + 1; j < items.size() && items[j].x0 <= a.x1; ++j) {
+        const Item& b = items[j];
+        if (a_box && !b.ring && foot_spans[b.index].box) continue;
+        if (ni < 0) ni = sides(a, si);
+        const int nj = sides(b, sj);
+        for (int p = 0; p < ni; ++p)
+          for (int q = 0; q < nj; ++q) cross(si[p], sj[q]);
+      }
     }
   }
-  std::sort(xs.begin(), xs.end());
+  runs.push_back(xs.size());
+  for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+    sort_mostly_sorted(xs.begin() + runs[r], xs.begin() + runs[r + 1], std::less<double>());
+    if (r > 0) std::inplace_merge(xs.begin(), xs.begin() + runs[r], xs.begin() + runs[r + 1]);
+  }
   // Events closer than rounding are one event: a crossing with a side that
   // is vertical in this frame (a track's) lies at that side's abscissa but
   // for the rotation's last bits. A slab that thin holds no area worth the
@@ -346,33 +493,6 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
     xs.resize(kept);
   }
 
-  // Footprints and boundary edges by the left end of their x extent, made
-  // active as the sweep reaches it and dropped once it has passed.
-  struct Span {
-    double x0, x1;
-    std::size_t index;
-    bool box = false;  // a rectangle square to this frame (a track, a step between tracks)
-    double y0 = 0.0, y1 = 0.0;
-  };
-  std::vector<Span> foot_spans, ring_spans;
-  for (std::size_t k = 0; k < feet.size(); ++k) {
-    const auto& f = feet[k];
-    Span sp{f[0].x, f[0].x, k};
-    sp.y0 = sp.y1 = f[0].y;
-    sp.box = true;
-    for (int j = 0; j < 4; ++j) {
-      const Vec2 a = f[j], b = f[(j + 1) % 4];
-      sp.x0 = std::min(sp.x0, a.x), sp.x1 = std::max(sp.x1, a.x);
-      sp.y0 = std::min(sp.y0, a.y), sp.y1 = std::max(sp.y1, a.y);
-      if (std::abs(b.x - a.x) > flat && std::abs(b.y - a.y) > flat) sp.box = false;
-    }
-    foot_spans.push_back(sp);
-  }
-  for (std::size_t i = 0; i < edges.size(); ++i)
-    if (edges[i].owner == kRing) ring_spans.push_back({edges[i].x0, edges[i].x1, i});
-  auto by_x0 = [](const Span& a, const Span& b) { return a.x0 < b.x0; };
-  std::sort(foot_spans.begin(), foot_spans.end(), by_x0);
-  std::sort(ring_spans.begin(), ring_spans.end(), by_x0);
   std::vector<std::size_t> feet_on, rings_on;  // indices into the span lists
   std::size_t next_foot = 0, next_ring = 0;
   auto advance = [](double x, const std::vector<Span>& spans, std::size_t& next, std::vector<std::size_t>& on) {
@@ -407,7 +527,7 @@ std::pair<double, double> slab_areas(const std::vector<std::array<Vec2, 4>>& fee
         events.emplace_back(sp.y1, -1);
         continue;
       }
-      const auto& f = feet[sp.index];
+      const auto& f = oblique_feet[sp.index];
       double lo = 1e300, hi = -1e300;
       for (int j = 0; j < 4; ++j) {
         const Vec2 a = f[j], b = f[(j + 1) % 4];
@@ -495,22 +615,12 @@ CoverageFigures figures_of(const SearchArea& area, std::span<const Waypoints* co
     }
   }
   if (!done) {
-    std::vector<std::array<Vec2, 4>> feet;
-    for (const Waypoints* each : paths) {
-      const Waypoints& path = *each;
-      if (path.empty()) continue;
-      feet.reserve(feet.size() + path.size());
-      const std::size_t before = feet.size();
-      for (std::size_t i = 1; i < path.size(); ++i)
-        if (!(xy(path[i - 1]) == xy(path[i]))) feet.push_back(leg_footprint(xy(path[i - 1]), xy(path[i]), half));
-      if (feet.size() == before) feet.push_back(leg_footprint(xy(path[0]), xy(path[0]), half));
-    }
     std::vector<const Ring*> rings;
     for (const Region& r : area.searchable) {
       rings.push_back(&r.outer());
       for (const Ring& h : r.holes()) rings.push_back(&h);
     }
-    std::tie(once, twice) = slab_areas(feet, rings);
+    std::tie(once, twice) = slab_areas(PathFeet{paths, half}, rings);
   }
   f.covered_area_m2 = std::min(once, f.area_m2);
   f.coverage_ratio = std::clamp(once / f.area_m2, 0.0, 1.0);
