@@ -259,19 +259,6 @@ void insertion_sort(It first, It last, Less less) {
   }
 }
 
-// Areas covered at least once and at least twice by convex footprints,
-// inside the rings (even-odd). Between consecutive event abscissae (every
-// vertex and every crossing of two edges) each footprint and ring meets a
-// vertical line in intervals whose ends move linearly and keep their order,
-// so the covered length is linear in x there and the midpoint rule
-// integrates it exactly. Only intervals are compared: nothing depends on
-// the topology that makes polygon unions fragile with nearly coincident
-// edges (neighbouring tracks share their long sides).
-//
-// The sweep runs across the path's longest leg (the frame is rotated so
-// that leg is vertical): a sweep pattern's tracks then each span a narrow
-// range of x, and a slab meets only the few footprints and boundary edges
-// active there (kept in lists as the sweep advances), not all of them.
 // The footprints of the paths' legs (one square for a path that does not
 // move), in path order, computed where they are visited rather than
 // stored: a long path's would be fresh memory on every call.
@@ -310,6 +297,19 @@ void sort_mostly_sorted(It first, It last, Less less) {
   }
 }
 
+// Areas covered at least once and at least twice by convex footprints,
+// inside the rings (even-odd). Between consecutive event abscissae (every
+// vertex and every crossing of two edges) each footprint and ring meets a
+// vertical line in intervals whose ends move linearly and keep their order,
+// so the covered length is linear in x there and the midpoint rule
+// integrates it exactly. Only intervals are compared: nothing depends on
+// the topology that makes polygon unions fragile with nearly coincident
+// edges (neighbouring tracks share their long sides).
+//
+// The sweep runs across the path's longest leg (the frame is rotated so
+// that leg is vertical): a sweep pattern's tracks then each span a narrow
+// range of x, and a slab meets only the few footprints and boundary edges
+// active there (kept in lists as the sweep advances), not all of them.
 std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<const Ring*>& rings_in) {
   // The frame: the longest footprint side becomes the y axis.
   Vec2 dir{0.0, 1.0};

@@ -12,6 +12,8 @@
 #include "core/coverage/swept_coverage.hpp"
 #include "core/geo/local_frame.hpp"
 #include "core/geometry/path_metrics.hpp"
+#include "core/mission/mission.hpp"
+#include "core/mission/mission_files.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/probability_grid.hpp"
 #include "experiments/areas/vector_file.hpp"
@@ -241,4 +243,25 @@ TEST_CASE("random areas of two and three parts: covered whole (strict)", "[areas
   for (const auto& [name, c] : worst)
     WARN(name << " on multi-part areas: lowest coverage " << c << ", " << failures[name]
               << " of 40 below 0.999, of which " << alone[name] << " have a part the pattern misses as much alone");
+}
+
+TEST_CASE("a multi-part area's mission carries every part as an inclusion fence", "[areas][multi_part][mission]") {
+  FlownPlan plan;
+  plan.home = {-10, -10};
+  plan.waypoints = {{10, 10, 30}, {190, 10, 30}, {310, 10, 30}, {490, 10, 30}};
+  plan.altitude_m = 30;
+  plan.speed_m_s = 8;
+  plan.acceptance_radius_m = 1;
+  plan.area = Region(square_at(0, 0, 200), {square_at(50, 50, 20)});
+  plan.more_parts = {Region(square_at(300, 0, 200))};
+  const Mission m = make_mission(plan, px4_sitl_default_home);
+  REQUIRE(m.more_parts.size() == 1);
+  CHECK(m.area_holes.size() == 1);
+  const nlohmann::json doc = nlohmann::json::parse(qgc_plan_text(m));
+  int inclusions = 0;
+  for (const auto& p : doc["geoFence"]["polygons"]) inclusions += p["inclusion"] == true ? 1 : 0;
+  CHECK(inclusions == 2);
+  const Mission back = read_qgc_plan(qgc_plan_text(m), "m.plan");
+  CHECK(back.more_parts.size() == 1);
+  CHECK(back.more_parts[0].front().size() == 4);
 }
