@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/pattern_registry.hpp"
@@ -22,7 +24,10 @@ namespace {
 
 enum Side { kBottom = 0, kRight = 1, kTop = 2, kLeft = 3 };
 
-Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, bool long_edge_first) {
+// `place` maps the rectangle's frame (corner A at the origin, length along
+// x) to the area's: the identity for a Region::rectangle.
+template <class Place>
+Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, bool long_edge_first, Place place) {
   const detail::CanonicalFrame frame(region);
   const double L = frame.long_side;   // canonical x extent
   const double S = frame.short_side;  // canonical y extent
@@ -52,7 +57,7 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   if (const double n = 2 * std::ceil(S / sw) + 2 * std::ceil(L / sw); n > 0.0 && n < 1e6)
     out.reserve(static_cast<std::size_t>(n) + 2);
   double x = track[kLeft], y = track[kBottom];
-  append_waypoint(out, frame.to_region(x, y, altitude));
+  append_waypoint(out, place(frame.to_region(x, y, altitude)));
   for (int leg = 0; leg < max_legs; ++leg) {
     if (hi_x - lo_x <= eps || hi_y - lo_y <= eps) break;  // nothing left to cover
     const Side side = order[leg % 4];
@@ -62,7 +67,7 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
     } else {
       y = track[next];
     }
-    append_waypoint(out, frame.to_region(x, y, altitude));
+    append_waypoint(out, place(frame.to_region(x, y, altitude)));
     // This side's strip is now covered; move its track inward.
     switch (side) {
       case kBottom: lo_y = track[kBottom] + sw / 2.0; track[kBottom] = next_low(lo_y, hi_y); break;
@@ -74,12 +79,51 @@ Waypoints spiral_inward(const Rectangle& region, double sw, double altitude, boo
   return out;
 }
 
+// A searchable area that is one rectangle at any rotation and position (a
+// polygon read from a file, a fleet part's strip): its corner A, the unit
+// vectors along its length and breadth, and its sides. The outer ring is
+// counter-clockwise, so breadth lies to the left of length as in
+// Region::rectangle; corner A starts the edge pointing most nearly east, so
+// an axis-aligned rectangle gets the frame of its Region::rectangle form.
+struct FramedRectangle {
+  Vec2 origin, along, across;
+  Rectangle sides;
+};
+
+std::optional<FramedRectangle> as_framed_rectangle(const SearchArea& area) {
+  if (area.searchable.size() != 1 || !area.searchable.front().holes().empty()) return std::nullopt;
+  // Corners only: repeated vertices and vertices on a straight edge dropped.
+  Ring r;
+  const Ring& outer = area.searchable.front().outer();
+  for (std::size_t i = 0, n = outer.size(); i < n; ++i) {
+    const Vec2 a = outer[(i + n - 1) % n], b = outer[i], c = outer[(i + 1) % n];
+    const Vec2 u = b - a, v = c - b;
+    if (std::abs(u.x * v.y - u.y * v.x) > 1e-9 * norm(u) * norm(v)) r.push_back(b);
+  }
+  if (r.size() != 4 || !(signed_area(r) > 0.0)) return std::nullopt;
+  std::array<Vec2, 4> e;
+  for (std::size_t i = 0; i < 4; ++i) e[i] = r[(i + 1) % 4] - r[i];
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (std::abs(dot(e[i], e[(i + 1) % 4])) > 1e-9 * norm(e[i]) * norm(e[(i + 1) % 4])) return std::nullopt;
+    if (std::abs(norm(e[i]) - norm(e[(i + 2) % 4])) > 1e-9 * (norm(e[i]) + norm(e[(i + 1) % 4]))) return std::nullopt;
+  }
+  std::size_t a = 0;
+  for (std::size_t i = 1; i < 4; ++i)
+    if (e[i].x / norm(e[i]) > e[a].x / norm(e[a])) a = i;
+  const double length = norm(e[a]), breadth = norm(e[(a + 1) % 4]);
+  const Vec2 along = (1.0 / length) * e[a];
+  return FramedRectangle{r[a], along, {-along.y, along.x}, {length, breadth}};
+}
+
 // Into a sharp corner: a ring's vertex where the region's interior angle is
 // under 90 degrees lies further from the corner (or from the previous
 // ring's vertex) than its legs' footprints reach. Flying out along the
 // bisector until the footprint's front meets it and back covers that tip.
-// `gap` is how far inside the boundary (or the previous ring) this ring
-// runs; `keep_out` zones cut the excursion short of them.
+// Where the ring turns away from its inside by more than 90 degrees (a
+// sharp reflex corner) the legs' footprints leave a wedge short of the next
+// level, behind the corner: the same excursion, into it. `gap` is how far
+// inside the boundary (or the previous ring) this ring runs; `keep_out`
+// zones cut the excursion short of them.
 void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, const std::vector<Region>& area,
                        const std::vector<Ring>& keep_out, std::vector<std::vector<Vec2>>& out_per_vertex) {
   const std::size_t n = loop.size();
@@ -94,11 +138,14 @@ void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, co
     a = (1.0 / norm(a)) * a, b = (1.0 / norm(b)) * b;
     const double turn = orient * (a.x * b.y - a.y * b.x);  // > 0: a convex corner of the ring
     const double cos_turn = dot(a, b);
-    if (!(turn > 0.0) || !(cos_turn < -1e-9)) continue;  // turning by 90 degrees or less: covered
+    if (!(turn != 0.0) || !(cos_turn < -1e-9)) continue;  // turning by 90 degrees or less: covered
     // Interior angle alpha = pi - turning angle; sin(alpha / 2) = cos(turn / 2).
     const double half_alpha_sin = std::sqrt(std::max(0.0, (1.0 + cos_turn) / 2.0));
     if (!(half_alpha_sin > 1e-6)) continue;
-    const double reach = gap / half_alpha_sin - sw / 2.0;
+    // A convex corner looks out to the area's corner `gap` away; a reflex
+    // one into the deeper ground, where the next level's offset, half a
+    // sweep beyond this ring's legs, has its corner.
+    const double reach = (turn > 0.0 ? gap : sw / 2.0) / half_alpha_sin - sw / 2.0;
     if (!(reach > 1e-9)) continue;
     Vec2 w = a - b;
     w = (1.0 / norm(w)) * w;
@@ -164,9 +211,61 @@ Ring without_jitter(const Ring& r, double tol) {
 // the next is begun instead of crossing between the parts at every level.
 // The first ring starts at its longest (or shortest) edge; every later loop
 // at its vertex nearest to where the last one ended.
+// A ring that turns the same way (or goes straight) at every vertex.
+bool is_convex(const Ring& r) {
+  const double sense = signed_area(r) > 0.0 ? 1.0 : -1.0;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+    const Vec2 u = r[i] - r[(i + n - 1) % n], v = r[(i + 1) % n] - r[i];
+    if (sense * (u.x * v.y - u.y * v.x) < -1e-12 * norm(u) * norm(v)) return false;
+  }
+  return true;
+}
+
+// A missed piece that one pass covers: the centre line of its narrowest
+// enclosing rectangle (across a convex hull edge), when that rectangle is
+// no wider than a sweep, shortened by half a sweep at both ends (the
+// footprint reaches that far past them) and clear of the zones. Flying
+// round such a piece would see it twice.
+std::optional<std::pair<Vec2, Vec2>> one_pass(const Ring& piece, double sw, const std::vector<Ring>& keep_out) {
+  // Convex hull (monotone chain).
+  std::vector<Vec2> pts = piece, hull;
+  std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto cross = [](Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (const Vec2& p : pts) {
+      while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0.0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  if (hull.size() < 2) return std::nullopt;
+  double best = std::numeric_limits<double>::infinity();
+  std::pair<Vec2, Vec2> line;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
+    if (!(norm(e) > 0.0)) continue;
+    const Vec2 u = (1.0 / norm(e)) * e, n{-u.y, u.x};
+    double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
+    for (const Vec2& p : hull)
+      a0 = std::min(a0, dot(p, u)), a1 = std::max(a1, dot(p, u)), b0 = std::min(b0, dot(p, n)), b1 = std::max(b1, dot(p, n));
+    if (b1 - b0 >= best) continue;
+    best = b1 - b0;
+    const double mid = (b0 + b1) / 2.0, from = std::min(a0 + sw / 2.0, (a0 + a1) / 2.0),
+                 to = std::max(a1 - sw / 2.0, (a0 + a1) / 2.0);
+    line = {from * u + mid * n, to * u + mid * n};
+  }
+  if (!(best <= sw)) return std::nullopt;
+  for (const Ring& z : keep_out)
+    if (segment_enters(z, line.first, line.second)) return std::nullopt;
+  return line;
+}
+
 struct Loop {
   Ring ring;
   bool is_hole = false;
+  bool closed = true;  // false: a pass from one end to the other
   std::vector<std::vector<Vec2>> excursions;  // per vertex: out to the tip and back
 };
 struct OffsetPiece {
@@ -177,7 +276,11 @@ struct OffsetPiece {
 
 Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   const double sw = request.sweep_width;
-  const double tol = 0.001 * sw;
+  const double tol = 1e-4 * sw;
+  // Rings a little wider than a sweep apart from the boundary, so that
+  // rounding (Boost's set operations snap to ~1e-7 of the extent) never
+  // leaves the boundary or a seam between rings unseen.
+  const double overlap = 1e-3 * sw;
   // Rings at sw/2 + k sw. What a ring's band misses where the offsets
   // change shape (a neck between a hole and the boundary closing, a part
   // narrower than a sweep, the last core) is the set of points of the
@@ -186,7 +289,7 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   // each flown round its own boundary (the footprint then reaches across
   // it, and the boundary passes through its corners, so it needs no
   // excursion: one from a sliver's cusp would cross the area).
-  const double sliver = 0.05 * sw * sw;  // smaller pieces are rounding, not area
+  const double sliver = 0.002 * sw * sw;  // smaller pieces are rounding, not area
   std::vector<OffsetPiece> pieces(1);      // pieces[0]: the root, flown through its children
   std::vector<std::size_t> level_above;   // the previous level's ring pieces
   // The piece of the level above that holds p (the root at the top level).
@@ -206,39 +309,75 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
     pieces.push_back(std::move(piece));
     return pieces.size() - 1;
   };
+  // Every loop is flown the same way round: counter-clockwise when the
+  // first leg runs along the long edge, clockwise along the short one (as
+  // the rectangle's spirals).
+  auto oriented = [&](Ring r) {
+    if ((signed_area(r) > 0.0) != long_edge_first) std::reverse(r.begin(), r.end());
+    return r;
+  };
+  // Convex parts without holes: the footprints of each ring's legs reach
+  // the ring above's (its mitred offset outward by half a sweep), so only
+  // the last core can be missed and the polygon differences are skipped.
+  const bool convex = std::all_of(request.area.searchable.begin(), request.area.searchable.end(),
+                                  [](const Region& r) { return r.holes().empty() && is_convex(r.outer()); });
   std::vector<Region> inside = request.area.searchable;  // the points deeper than k sw
+  std::vector<Ring> seen_above;
   for (int k = 0; k < 100000; ++k) {
-    const std::vector<Region> rings = offset_inward(request.area.searchable, sw / 2.0 + k * sw);
+    std::vector<Region> rings;
+    for (Region& r : offset_inward(request.area.searchable, sw / 2.0 + k * sw - overlap))
+      if (r.area() > sliver) rings.push_back(std::move(r));  // a sliver is missed and flown round
     // Offset rings are flown without their jitter, with their excursions;
-    // what the excursions see is not missed.
+    // what their legs and excursions see is not missed.
     const double gap = k == 0 ? sw / 2.0 : sw;
-    std::vector<Ring> excursions_seen;
+    // The level above's footprints reach a little into this level's ground.
+    std::vector<Ring> seen = std::move(seen_above);
+    const std::size_t seen_before = seen.size();
+    // Footprints a hair wider, each by a different hair: Boost's set
+    // operations (1.74) go wrong on the collinear, overlapping edges of
+    // consecutive legs' footprints (a ring's hole came back filled).
+    auto saw = [&](Vec2 a, Vec2 b) {
+      const auto q = leg_footprint(a, b, sw / 2.0 + 1e-6 * sw * static_cast<double>(1 + seen.size() % 7));
+      seen.emplace_back(q.begin(), q.end());
+    };
     std::vector<std::size_t> level;
     for (const Region& r : rings) {
       OffsetPiece piece{{}, r, {}};
-      piece.loops.push_back({without_jitter(r.outer(), tol), false, {}});
-      for (const Ring& h : r.holes()) piece.loops.push_back({without_jitter(h, tol), true, {}});
+      piece.loops.push_back({oriented(without_jitter(r.outer(), tol)), false, true, {}});
+      for (const Ring& h : r.holes()) piece.loops.push_back({oriented(without_jitter(h, tol)), true, true, {}});
       for (Loop& loop : piece.loops) {
         corner_excursions(loop.ring, loop.is_hole, gap, sw, request.area.searchable, request.area.keep_out,
                           loop.excursions);
-        for (std::size_t i = 0; i < loop.ring.size(); ++i)
-          if (!loop.excursions[i].empty()) {
-            const auto seen = leg_footprint(loop.ring[i], loop.excursions[i].front(), sw / 2.0);
-            excursions_seen.emplace_back(seen.begin(), seen.end());
-          }
+        for (std::size_t i = 0; i < loop.ring.size(); ++i) {
+          if (!convex) saw(loop.ring[i], loop.ring[(i + 1) % loop.ring.size()]);
+          if (!loop.excursions[i].empty()) saw(loop.ring[i], loop.excursions[i].front());
+        }
       }
       level.push_back(add_piece(std::move(piece)));
     }
-    const std::vector<Region> missed = beyond_reach(inside, rings, sw / 2.0, sliver, excursions_seen);
+    // Deeper ground is the next level's.
+    std::vector<Region> deeper = offset_inward(request.area.searchable, (k + 1) * sw - 2.0 * overlap);
+    std::vector<Region> missed;
+    if (!convex) missed = beyond_reach(inside, deeper, 0.0, sliver, seen);
+    else if (rings.empty())
+      for (const Region& r : inside)
+        if (r.area() > sliver) missed.push_back(r);
+    seen_above.assign(seen.begin() + static_cast<std::ptrdiff_t>(seen_before), seen.end());
     for (const Region& m : missed) {
       OffsetPiece piece{{}, m, {}};
-      piece.loops.push_back({m.outer(), false, std::vector<std::vector<Vec2>>(m.outer().size())});
-      for (const Ring& h : m.holes()) piece.loops.push_back({h, true, std::vector<std::vector<Vec2>>(h.size())});
+      if (const auto pass = one_pass(m.outer(), sw, request.area.keep_out)) {
+        piece.loops.push_back({{pass->first, pass->second}, false, false, {{}, {}}});
+        add_piece(std::move(piece));
+        continue;
+      }
+      piece.loops.push_back({oriented(m.outer()), false, true, std::vector<std::vector<Vec2>>(m.outer().size())});
+      for (const Ring& h : m.holes())
+        piece.loops.push_back({oriented(h), true, true, std::vector<std::vector<Vec2>>(h.size())});
       add_piece(std::move(piece));
     }
     if (rings.empty()) break;
     level_above = std::move(level);
-    inside = offset_inward(request.area.searchable, (k + 1) * sw);
+    inside = std::move(deeper);
   }
 
   Waypoints out;
@@ -254,6 +393,12 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   };
   auto fly = [&](const Loop& loop) {
     const Ring& ring = loop.ring;
+    if (!loop.closed) {
+      const bool reversed = !out.empty() && norm(ring.back() - xy(out.back())) < norm(ring.front() - xy(out.back()));
+      for (const Vec2& p : {reversed ? ring.back() : ring.front(), reversed ? ring.front() : ring.back()})
+        append_waypoint(out, {p.x, p.y, request.altitude});
+      return;
+    }
     std::size_t start = 0;
     if (out.empty()) {
       for (std::size_t i = 1; i < ring.size(); ++i) {
@@ -314,8 +459,16 @@ class SpiralInward final : public CoveragePattern {
   Waypoints plan(const CoverageRequest& request) const override {
     if (request.region().as_rectangle() && request.area.keep_out.empty())
       return spiral_inward(detail::rectangle_of(request, "an inward spiral"), request.sweep_width, request.altitude,
-                           long_edge_first_);
-    detail::check_sweep_width(request);
+                           long_edge_first_, [](Vec3 p) { return p; });
+    if (!(request.sweep_width > 0.0)) throw std::invalid_argument("sweep width must be positive");
+    // The rectangle's own spiral wherever it fits; a part narrower than a
+    // sweep (a fleet's strip) is flown by the offsets' fallback.
+    if (const std::optional<FramedRectangle> f = as_framed_rectangle(request.area);
+        f && request.sweep_width <= f->sides.short_side() * (1.0 + 1e-12))
+      return spiral_inward(f->sides, request.sweep_width, request.altitude, long_edge_first_, [&](Vec3 p) {
+        const Vec2 q = f->origin + p.x * f->along + p.y * f->across;
+        return Vec3{q.x, q.y, p.z};
+      });
     return spiral_offsets(request, long_edge_first_);
   }
 

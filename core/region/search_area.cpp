@@ -212,33 +212,140 @@ std::vector<Region> from_multi(const BgMulti& m, double min_area) {
 
 }  // namespace
 
+namespace {
+
+// A counter-clockwise ring that turns left (or goes straight) at every vertex.
+bool is_convex_ccw(const Ring& r) {
+  if (r.size() < 3 || !(signed_area(r) > 0.0)) return false;
+  for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+    const Vec2 u = r[i] - r[(i + n - 1) % n], v = r[(i + 1) % n] - r[i];
+    if (u.x * v.y - u.y * v.x < -1e-12 * norm(u) * norm(v)) return false;
+  }
+  return true;
+}
+
+// A convex ring's mitred inward offset: the intersection of its edges'
+// inner half-planes, each moved inward by `distance`, clipping the ring by
+// one after the other (empty once nothing is left).
+Ring convex_inward(const Ring& r, double distance) {
+  Ring poly = r, next;
+  for (std::size_t i = 0, n = r.size(); i < n && poly.size() >= 3; ++i) {
+    const Vec2 e = r[(i + 1) % n] - r[i];
+    const Vec2 in{-e.y / norm(e), e.x / norm(e)};
+    const double c = dot(in, r[i]) + distance;
+    next.clear();
+    for (std::size_t k = 0, m = poly.size(); k < m; ++k) {
+      const Vec2 a = poly[k], b = poly[(k + 1) % m];
+      const double fa = dot(in, a) - c, fb = dot(in, b) - c;
+      if (fa >= 0.0) next.push_back(a);
+      if ((fa >= 0.0) != (fb >= 0.0)) next.push_back(a + (fa / (fa - fb)) * (b - a));
+    }
+    poly.swap(next);
+  }
+  Ring out;
+  for (const Vec2& p : poly)
+    if (out.empty() || norm(p - out.back()) > 1e-9) out.push_back(p);
+  while (out.size() > 1 && norm(out.front() - out.back()) <= 1e-9) out.pop_back();
+  return out.size() >= 3 && signed_area(out) > 1e-9 ? out : Ring{};
+}
+
+// What lies within `distance` of a ring on the area's side, measured square
+// to the edges: a quadrilateral on every edge, and where the ring turns away
+// from the area (a reflex corner) the mitre between the two, so that the
+// offset keeps that corner sharp. `area_left`: the area lies left of the
+// ring's direction. Each quadrilateral reaches `slack` past the ring and
+// past its edge's ends, so that no two edges of the union coincide with each
+// other or with the ring (Boost 1.74's set operations on coinciding edges
+// leave slivers, or now and then drop the whole result).
+void add_bands(const Ring& r, bool area_left, double distance, double slack, BgMulti& out) {
+  const std::size_t n = r.size();
+  const double side = area_left ? 1.0 : -1.0;
+  auto inward = [&](std::size_t i) {
+    const Vec2 e = r[(i + 1) % n] - r[i];
+    return (side / norm(e)) * Vec2{-e.y, e.x};
+  };
+  auto add = [&](std::initializer_list<Vec2> pts) {
+    BgPolygon q;
+    for (const Vec2& p : pts) q.outer().emplace_back(p.x, p.y);
+    q.outer().push_back(q.outer().front());
+    bg::correct(q);
+    out.push_back(std::move(q));
+  };
+  // The signed turn at vertex i (> 0 towards the area), as tan(turn / 2).
+  auto half_turn_tan = [&](std::size_t i) {
+    const Vec2 u = r[i] - r[(i + n - 1) % n], v = r[(i + 1) % n] - r[i];
+    return side * (u.x * v.y - u.y * v.x) / (norm(u) * norm(v) + dot(u, v));
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = r[i], b = r[(i + 1) % n], nb = inward(i);
+    const Vec2 along = (slack / norm(b - a)) * (b - a), out_by = slack * nb;
+    // An edge between corners that turn towards the area shortens as it
+    // moves in and is gone at depth |e| / (tan(turn_a / 2) + tan(turn_b / 2));
+    // its band stops there (deeper, its neighbours' bands reach), or it would
+    // cut a slot into the offset.
+    const double shrink = half_turn_tan(i) + half_turn_tan((i + 1) % n);
+    const double depth = shrink > 0.0 ? std::min(distance, norm(b - a) / shrink) : distance;
+    add({a - along - out_by, b + along - out_by, b + along + depth * nb, a - along + depth * nb});
+    const Vec2 c = r[(i + 2) % n], nc = inward((i + 1) % n);
+    const Vec2 u = b - a, v = c - b;
+    if (side * (u.x * v.y - u.y * v.x) >= 0.0) continue;  // turns towards the area: the bands overlap
+    const double cos_between = dot(nb, nc);
+    if (cos_between > -0.5) {
+      add({b, b + distance * nb, b + (distance / (1.0 + cos_between)) * (nb + nc), b + distance * nc});
+    } else {  // turning back by more than 120 degrees: the mitre cut square
+      const Vec2 ahead = (1.0 / norm(u)) * u, back = (-1.0 / norm(v)) * v;
+      add({b, b + distance * nb, b + distance * (nb + ahead), b + distance * (nc + back), b + distance * nc});
+    }
+  }
+}
+
+// The union of many small polygons, pairwise (cheaper than one by one).
+BgMulti union_all(BgMulti pieces) {
+  std::vector<BgMulti> level;
+  for (BgPolygon& p : pieces) level.push_back(BgMulti{std::move(p)});
+  while (level.size() > 1) {
+    std::vector<BgMulti> up;
+    for (std::size_t i = 0; i + 1 < level.size(); i += 2) {
+      BgMulti u;
+      bg::union_(level[i], level[i + 1], u);
+      up.push_back(std::move(u));
+    }
+    if (level.size() % 2) up.push_back(std::move(level.back()));
+    level = std::move(up);
+  }
+  return level.empty() ? BgMulti{} : std::move(level.front());
+}
+
+}  // namespace
+
 std::vector<Region> offset_inward(const std::vector<Region>& parts, double distance) {
-  // The outer ring shrunk and each hole grown, then the one minus the
-  // others: Boost.Geometry's negative buffer of a polygon with holes drops
-  // the holes once they have grown a little (Debian 12's Boost 1.74), so the
-  // rings are buffered one by one. Mitred corners: an inward offset keeps
-  // sharp corners sharp (the spiral flies into them).
-  namespace sb = bg::strategy::buffer;
+  // Boost.Geometry's negative buffer (Debian 12's 1.74) loses vertices and
+  // returns wrong shapes once the distance is several times the edges (a
+  // 256-gon of radius 1800 m shrunk by 1690 m came back 17 times too
+  // large), so the offset is built from polygon differences instead: the
+  // part minus what lies within `distance` of its rings. Mitred corners:
+  // an inward offset keeps sharp corners sharp (the spiral flies into them).
   std::vector<Region> out;
   for (const Region& part : parts) {
-    const BgPolygon outer = clean_polygon(part.outer());
-    BgMulti shrunk;
-    bg::buffer(outer, shrunk, sb::distance_symmetric<double>(-distance), sb::side_straight(), sb::join_miter(1000.0),
-               sb::end_flat(), sb::point_square());
-    for (const Ring& h : part.holes()) {
-      if (shrunk.empty()) break;
-      const BgPolygon hole = clean_polygon(h);
-      BgMulti grown, rest;
-      bg::buffer(hole, grown, sb::distance_symmetric<double>(distance), sb::side_straight(), sb::join_miter(4.0),
-                 sb::end_flat(), sb::point_square());
-      bg::difference(shrunk, grown, rest);
-      shrunk = std::move(rest);
+    const Ring outer = cleaned_ring(part.outer());
+    if (part.holes().empty() && is_convex_ccw(outer)) {
+      if (Ring r = convex_inward(outer, distance); !r.empty()) out.emplace_back(std::move(r));
+      continue;
     }
-    for (Region& r : from_multi(shrunk, 1e-9)) out.push_back(std::move(r));
+    const Box2 box = part.bounds();
+    const double slack = 1e-6 * (box.width() + box.height());
+    BgMulti bands;
+    add_bands(outer, signed_area(outer) > 0.0, distance, slack, bands);
+    for (const Ring& h : part.holes()) {
+      const Ring hole = cleaned_ring(h);
+      if (hole.size() >= 3) add_bands(hole, signed_area(hole) < 0.0, distance, slack, bands);
+    }
+    BgMulti rest;
+    bg::difference(to_bg(part.outer(), part.holes()), union_all(std::move(bands)), rest);
+    for (Region& r : from_multi(rest, 1e-9)) out.push_back(std::move(r));
   }
   return out;
 }
-
 
 namespace {
 
@@ -270,13 +377,17 @@ BgMulti grow(const std::vector<Region>& parts, double distance) {
 std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::vector<Region>& cores, double distance,
                                  double min_area, const std::vector<Ring>& also_seen) {
   BgMulti rest;
-  bg::difference(to_multi(parts), grow(cores, distance), rest);
-  for (const Ring& seen : also_seen) {
-    if (rest.empty()) break;
-    BgPolygon p;
-    p.outer() = to_bg_ring(seen);
+  if (cores.empty()) rest = to_multi(parts);
+  else if (distance == 0.0) bg::difference(to_multi(parts), to_multi(cores), rest);
+  else bg::difference(to_multi(parts), grow(cores, distance), rest);
+  if (!also_seen.empty() && !rest.empty()) {
+    BgMulti seen;
+    for (const Ring& r : also_seen) {
+      seen.emplace_back();
+      seen.back().outer() = to_bg_ring(r);
+    }
     BgMulti less;
-    bg::difference(rest, p, less);
+    bg::difference(rest, union_all(std::move(seen)), less);
     rest = std::move(less);
   }
   return from_multi(rest, min_area);

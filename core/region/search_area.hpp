@@ -36,9 +36,10 @@ std::vector<Region> offset_inward(const std::vector<Region>& parts, double dista
 
 // What of `parts` lies farther than `distance` from every point of
 // `cores`: the parts minus the cores grown by `distance` (outer rings grown
-// with round corners drawn as chords, holes shrunk), and minus the
-// `also_seen` rings (any orientation). Pieces smaller than `min_area` are
-// dropped.
+// with round corners drawn as chords, holes shrunk; at distance 0 the cores
+// as they are), and minus the
+// `also_seen` rings (any orientation; their union is taken first, so many
+// small ones cost little). Pieces smaller than `min_area` are dropped.
 std::vector<Region> beyond_reach(const std::vector<Region>& parts, const std::vector<Region>& cores, double distance,
                                  double min_area, const std::vector<Ring>& also_seen = {});
 
