@@ -75,7 +75,10 @@ Waypoints square_spiral(const CoverageRequest& request) {
       throw std::invalid_argument("the expanding square datum lies in a no-fly zone");
   // Legs are kept where the footprint still sees the area: within half a
   // sweep of it (so the edges' strips are searched), never in a no-fly zone.
-  const std::vector<Region> seen = grown_outside(request.area.searchable, sw / 2.0, request.area.keep_out);
+  // The zones are cut out of each leg exactly (outside_zones) rather than out
+  // of the polygon: an end Boost's difference put on a zone's edge can lie a
+  // little inside it, and no transit leaves a zone.
+  const std::vector<Region> seen = grown_outside(request.area.searchable, sw / 2.0, {});
   const Box2 b = request.region().bounds();
   const double reach = std::max({datum.x - b.min.x, b.max.x - datum.x, datum.y - b.min.y, b.max.y - datum.y});
   // Every two legs the square grows by half a sweep width on each side.
@@ -85,10 +88,11 @@ Waypoints square_spiral(const CoverageRequest& request) {
   const Vec2 dirs[4] = {{0.0, 1.0}, {1.0, 0.0}, {0.0, -1.0}, {-1.0, 0.0}};  // north, east, south, west
   for (long k = 0; k < legs; ++k) {
     const Vec2 q = p + (static_cast<double>(k / 2 + 1) * sw) * dirs[k % 4];
-    for (const Swath& piece : clip_segment(seen, p, q)) {
-      append_waypoint(out, {piece.start.x, piece.start.y, request.altitude});
-      append_waypoint(out, {piece.end.x, piece.end.y, request.altitude});
-    }
+    for (const Swath& piece : clip_segment(seen, p, q))
+      for (const auto& [a, b] : outside_zones(request.area.keep_out, piece.start, piece.end)) {
+        append_waypoint(out, {a.x, a.y, request.altitude});
+        append_waypoint(out, {b.x, b.y, request.altitude});
+      }
     p = q;
   }
   if (out.empty()) throw std::invalid_argument("the expanding square does not reach the searchable area");

@@ -1,9 +1,11 @@
 #include "core/path/transit.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <string>
 
 
 namespace sarbench {
@@ -30,6 +32,12 @@ std::vector<Ring> shrunk(const std::vector<Ring>& zones) {
   const double eps = 1e-7 * scale_of(zones);
   for (const Ring& z : zones) out.push_back(inflate_ring(z, -eps));
   return out;
+}
+
+std::string point_text(Vec2 p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
+  return buf;
 }
 
 }  // namespace
@@ -92,7 +100,17 @@ std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
       queue.push({nd, v});
     }
   }
-  if (prev[1] == n) throw std::invalid_argument("no transit around the no-fly zones between two waypoints");
+  if (prev[1] == n) {
+    // Name the end that is shut in (inside a zone, or closed off by them).
+    auto inside = [&](Vec2 p) {
+      return std::any_of(keep_out.begin(), keep_out.end(), [&](const Ring& z) { return ring_contains(z, p); });
+    };
+    const char* why = inside(a) ? ": the first lies inside a no-fly zone"
+                      : inside(b) ? ": the second lies inside a no-fly zone"
+                                  : ": the zones close off one from the other";
+    throw std::invalid_argument("no transit around the no-fly zones from " + point_text(a) + " to " + point_text(b) +
+                                why);
+  }
   std::vector<Vec2> corners;
   for (std::size_t v = prev[1]; v != 0; v = prev[v]) corners.push_back(nodes[v]);
   std::reverse(corners.begin(), corners.end());
@@ -105,7 +123,14 @@ Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out)
   out.reserve(path.size());
   out.push_back(path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
-    for (const Vec2& c : detour(xy(path[i - 1]), xy(path[i]), keep_out)) append_waypoint(out, {c.x, c.y, path[i - 1].z});
+    std::vector<Vec2> corners;
+    try {
+      corners = detour(xy(path[i - 1]), xy(path[i]), keep_out);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("from waypoint " + std::to_string(i - 1) + " to waypoint " + std::to_string(i) + ": " +
+                                  e.what());
+    }
+    for (const Vec2& c : corners) append_waypoint(out, {c.x, c.y, path[i - 1].z});
     append_waypoint(out, path[i]);
   }
   return out;
@@ -118,8 +143,16 @@ HomeLegs home_legs(Vec2 home, const Waypoints& path, const std::vector<Ring>& ke
 HomeLegs home_legs(Vec2 takeoff, const Waypoints& path, Vec2 landing, const std::vector<Ring>& keep_out) {
   HomeLegs legs;
   if (keep_out.empty() || path.empty()) return legs;
-  legs.outbound = detour(takeoff, xy(path.front()), keep_out);
-  legs.inbound = detour(xy(path.back()), landing, keep_out);
+  try {
+    legs.outbound = detour(takeoff, xy(path.front()), keep_out);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("the takeoff transit to waypoint 0: ") + e.what());
+  }
+  try {
+    legs.inbound = detour(xy(path.back()), landing, keep_out);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("the return from waypoint " + std::to_string(path.size() - 1) + ": " + e.what());
+  }
   return legs;
 }
 

@@ -4,6 +4,8 @@
 // core/fleet/area_partition.hpp), and its row written by coverage_row.cpp.
 #include <bit>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "core/geometry/path_metrics.hpp"
 #include "core/random/fnv1a.hpp"
@@ -111,15 +113,27 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
     };
     const std::vector<Vec2> base =
         vehicle_bases(r.bases ? *r.bases : std::vector<Vec2>{}, r.vehicles, direction, home);
+    // A part the pattern cannot fly names its vehicle.
+    auto for_vehicle = [&](std::size_t k, auto&& plan) {
+      try {
+        return plan();
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("vehicle " + std::to_string(k + 1) + " of " + std::to_string(r.vehicles) + ": " +
+                                    e.what());
+      }
+    };
     const Partition split =
         r.partition == PartitionMethod::strips
             ? strips_partition(area, r.vehicles, direction)
             : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
-                return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only())
-                    .flight.timing.flight_time_s;
+                return for_vehicle(k, [&] {
+                  return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only())
+                      .flight.timing.flight_time_s;
+                });
               });
     for (std::size_t k = 0; k < split.parts.size(); ++k)
-      out->flights.push_back(plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy));
+      out->flights.push_back(for_vehicle(
+          k, [&] { return plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy); }));
   }
   out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::vector<Waypoints> paths;
