@@ -10,6 +10,7 @@ include(Catch)
 add_executable(sarbench_tests
   areas/test_search_areas.cpp
   areas/test_full_coverage.cpp
+  areas/test_spiral_polygons.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp

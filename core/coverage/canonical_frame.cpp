@@ -1,15 +1,18 @@
 #include "core/coverage/canonical_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace sarbench::detail {
 
 void check_sweep_width(const CoverageRequest& request) {
-  const Box2 b = request.region().bounds();
-  const double short_side = std::min(b.width(), b.height());
-  if (!(request.sweep_width > 0.0) || request.sweep_width > short_side * (1.0 + 1e-12))
+  if (!(request.sweep_width > 0.0) || !std::isfinite(request.sweep_width))
+    throw std::invalid_argument("sweep width must be positive");
+  // The thesis rectangles keep their check (their patterns are written for
+  // sweeps no wider than the short side).
+  if (const auto& r = request.region().as_rectangle(); r && request.sweep_width > r->short_side() * (1.0 + 1e-12))
     throw std::invalid_argument("sweep width must be positive and at most the short side");
 }
 

@@ -25,7 +25,9 @@ struct CanonicalFrame {
 // against its short side. Throws std::invalid_argument.
 const Rectangle& rectangle_of(const CoverageRequest& request, const char* pattern);
 
-// A positive sweep width no wider than the region's bounding box.
+// A positive, finite sweep width, no wider than a Region::rectangle's short
+// side. Over a polygon a wider one is allowed: a fleet's part can be
+// narrower than a sweep (the scenario reader checks the whole region).
 void check_sweep_width(const CoverageRequest& request);
 
 }  // namespace sarbench::detail

@@ -138,7 +138,8 @@ void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, co
     a = (1.0 / norm(a)) * a, b = (1.0 / norm(b)) * b;
     const double turn = orient * (a.x * b.y - a.y * b.x);  // > 0: a convex corner of the ring
     const double cos_turn = dot(a, b);
-    if (!(turn != 0.0) || !(cos_turn < -1e-9)) continue;  // turning by 90 degrees or less: covered
+    // Turning by 90 degrees or less (to rounding): the legs' square ends cover it.
+    if (!(turn != 0.0) || !(cos_turn < -1e-6)) continue;
     // Interior angle alpha = pi - turning angle; sin(alpha / 2) = cos(turn / 2).
     const double half_alpha_sin = std::sqrt(std::max(0.0, (1.0 + cos_turn) / 2.0));
     if (!(half_alpha_sin > 1e-6)) continue;
@@ -262,6 +263,83 @@ std::optional<std::pair<Vec2, Vec2>> one_pass(const Ring& piece, double sw, cons
   return line;
 }
 
+// A last look for ground the polygon operations lost: points a quarter
+// sweep apart over the area and along its boundary that no leg's
+// footprint covers (Boost 1.74's set operations now and then drop a piece
+// of what the legs missed). Each is visited from the nearest waypoint,
+// out and back. At most about 2e5 points: a quarter sweep apart on small
+// areas, coarser on very large ones.
+void cover_leftovers(Waypoints& path, const SearchArea& area, double sw) {
+  if (path.empty()) return;
+  Box2 box = area.searchable.front().bounds();
+  for (const Region& r : area.searchable) {
+    const Box2 b = r.bounds();
+    box.min.x = std::min(box.min.x, b.min.x), box.min.y = std::min(box.min.y, b.min.y);
+    box.max.x = std::max(box.max.x, b.max.x), box.max.y = std::max(box.max.y, b.max.y);
+  }
+  const double step = std::max(sw / 4.0, std::sqrt(box.width() * box.height() / 2e5));
+  // Footprints bucketed on a grid of one sweep.
+  const double cell = sw;
+  const long nx = static_cast<long>(box.width() / cell) + 3, ny = static_cast<long>(box.height() / cell) + 3;
+  std::vector<std::vector<std::array<Vec2, 4>>> buckets(static_cast<std::size_t>(nx * ny));
+  auto bucket = [&](Vec2 p) -> long {
+    const long i = static_cast<long>(std::floor((p.x - box.min.x) / cell)) + 1;
+    const long j = static_cast<long>(std::floor((p.y - box.min.y) / cell)) + 1;
+    return i < 0 || j < 0 || i >= nx || j >= ny ? -1 : j * nx + i;
+  };
+  auto add = [&](Vec2 a, Vec2 b) {
+    const auto q = leg_footprint(a, b, sw / 2.0);
+    double x0 = q[0].x, x1 = x0, y0 = q[0].y, y1 = y0;
+    for (const Vec2& c : q) x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
+    for (double y = y0; y < y1 + cell; y += cell)
+      for (double x = x0; x < x1 + cell; x += cell)
+        if (const long k = bucket({std::min(x, x1), std::min(y, y1)}); k >= 0) {
+          auto& list = buckets[static_cast<std::size_t>(k)];
+          if (list.empty() || list.back() != q) list.push_back(q);
+        }
+  };
+  auto seen = [&](Vec2 p) {
+    const long k = bucket(p);
+    if (k < 0) return false;
+    for (const auto& q : buckets[static_cast<std::size_t>(k)]) {
+      bool in = true;
+      for (int e = 0; e < 4 && in; ++e) {
+        const Vec2 a = q[static_cast<std::size_t>(e)], d = q[static_cast<std::size_t>((e + 1) % 4)] - a;
+        const double len = norm(d);
+        in = len == 0.0 || (d.x * (p.y - a.y) - d.y * (p.x - a.x)) / len >= -1e-9 * sw;
+      }
+      if (in) return true;
+    }
+    return false;
+  };
+  if (path.size() == 1) add(xy(path[0]), xy(path[0]));
+  for (std::size_t k = 1; k < path.size(); ++k) add(xy(path[k - 1]), xy(path[k]));
+  std::vector<Vec2> samples;
+  for (double y = box.min.y + step / 2.0; y < box.max.y; y += step)
+    for (double x = box.min.x + step / 2.0; x < box.max.x; x += step)
+      if (parts_contain(area.searchable, {x, y}, 0.0)) samples.push_back({x, y});
+  auto along = [&](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2 a = r[i], b = r[(i + 1) % r.size()];
+      const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / step)));
+      for (int k = 0; k < n; ++k) samples.push_back(a + (static_cast<double>(k) / n) * (b - a));
+    }
+  };
+  for (const Region& r : area.searchable) {
+    along(r.outer());
+    for (const Ring& h : r.holes()) along(h);
+  }
+  for (const Vec2& p : samples) {
+    if (seen(p)) continue;
+    std::size_t j = 0;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      if (norm(xy(path[k]) - p) < norm(xy(path[j]) - p)) j = k;
+    const Vec3 v = path[j];
+    path.insert(path.begin() + static_cast<std::ptrdiff_t>(j) + 1, {{p.x, p.y, v.z}, v});
+    add(xy(v), p);
+  }
+}
+
 struct Loop {
   Ring ring;
   bool is_hole = false;
@@ -289,7 +367,7 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   // each flown round its own boundary (the footprint then reaches across
   // it, and the boundary passes through its corners, so it needs no
   // excursion: one from a sliver's cusp would cross the area).
-  const double sliver = 0.002 * sw * sw;  // smaller pieces are rounding, not area
+  const double sliver = 2e-4 * sw * sw;  // smaller pieces are rounding, not area
   std::vector<OffsetPiece> pieces(1);      // pieces[0]: the root, flown through its children
   std::vector<std::size_t> level_above;   // the previous level's ring pieces
   // The piece of the level above that holds p (the root at the top level).
@@ -370,6 +448,33 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
         add_piece(std::move(piece));
         continue;
       }
+      // Wider: cut into strips a sweep wide across its bounding box's short
+      // side, each flown in one pass where it can be (round its boundary
+      // would see a strip outside it half a sweep wide all the way).
+      const Box2 b = m.bounds();
+      const bool across_x = b.width() <= b.height();
+      const double extent = across_x ? b.width() : b.height();
+      const int strips = static_cast<int>(std::ceil(extent / sw - 1e-9));
+      bool all_passes = strips >= 2;
+      std::vector<std::pair<Vec2, Vec2>> passes;
+      for (int t = 0; t < strips && all_passes; ++t) {
+        const double lo = (across_x ? b.min.x : b.min.y) + t * extent / strips, hi = lo + extent / strips;
+        const Ring slab = across_x ? Ring{{lo, b.min.y - 1}, {hi, b.min.y - 1}, {hi, b.max.y + 1}, {lo, b.max.y + 1}}
+                                   : Ring{{b.min.x - 1, lo}, {b.max.x + 1, lo}, {b.max.x + 1, hi}, {b.min.x - 1, hi}};
+        for (const Region& bit : clip_parts({m}, slab)) {
+          const auto pass = one_pass(bit.outer(), sw, request.area.keep_out);
+          if (!pass) all_passes = false;
+          else passes.push_back(*pass);
+        }
+      }
+      if (all_passes) {
+        for (std::size_t i = 0; i < passes.size(); ++i) {
+          OffsetPiece bit{{}, m, {}};
+          bit.loops.push_back({{passes[i].first, passes[i].second}, false, false, {{}, {}}});
+          add_piece(std::move(bit));
+        }
+        continue;
+      }
       piece.loops.push_back({oriented(m.outer()), false, true, std::vector<std::vector<Vec2>>(m.outer().size())});
       for (const Ring& h : m.holes())
         piece.loops.push_back({oriented(h), true, true, std::vector<std::vector<Vec2>>(h.size())});
@@ -393,10 +498,12 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   };
   auto fly = [&](const Loop& loop) {
     const Ring& ring = loop.ring;
-    if (!loop.closed) {
+    if (!loop.closed) {  // from the nearer end
       const bool reversed = !out.empty() && norm(ring.back() - xy(out.back())) < norm(ring.front() - xy(out.back()));
-      for (const Vec2& p : {reversed ? ring.back() : ring.front(), reversed ? ring.front() : ring.back()})
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 p = ring[reversed ? ring.size() - 1 - i : i];
         append_waypoint(out, {p.x, p.y, request.altitude});
+      }
       return;
     }
     std::size_t start = 0;
@@ -450,6 +557,7 @@ Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
     const Vec2 c = request.area.searchable.front().centroid();
     out.push_back({c.x, c.y, request.altitude});
   }
+  if (!convex) cover_leftovers(out, request.area, sw);
   return route_around(out, request.area.keep_out);
 }
 
