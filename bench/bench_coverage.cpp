@@ -87,6 +87,34 @@ void BM_ThesisRegionEnergy(benchmark::State& state) {
 }
 void BM_TenKmRegion(benchmark::State& state) { run_pattern(state, Region::rectangle({10000, 10000}), 5); }
 
+// An inward spiral over SAREnv's medium area (scenarios/sarenv_medium.json:
+// the 1.8 km circle as its 256-gon, 66.28 m sweep, 100 km path budget), as
+// its coverage trial plans it: the pattern, then the flight flown with its
+// energy and cut to the budget (what plan_time_ms times, less the prior).
+void BM_SarenvCircleSpiral(benchmark::State& state) {
+  Ring circle;
+  for (int i = 0; i < 256; ++i) {
+    const double t = 2.0 * 3.14159265358979323846 * i / 256.0;
+    circle.push_back({1800.0 * std::cos(t), 1800.0 * std::sin(t)});
+  }
+  const SearchArea area = SearchArea::plain(Region(circle));
+  const PatternEntry& entry = *find_pattern("spiral_long_edge_first");
+  const auto pattern = entry.make(with_defaults(entry.params, {}));
+  const VehicleProfile profile = *find_profile("px4_iris_sitl");
+  VehiclePlanRequest plan;
+  plan.pattern = pattern.get();
+  plan.budget.path_length_m = 100000.0;
+  std::size_t waypoints = 0;
+  for (auto _ : state) {
+    const PowerModel power(profile);
+    const FlightConditions at{10, &profile, &area.keep_out, &power};
+    const VehicleFlight f = plan_vehicle_flight(plan, {area, 66.28, 80, std::nullopt, std::nullopt}, {0, 0}, at);
+    benchmark::DoNotOptimize(f.flight.timing.flight_time_s);
+    waypoints = f.flight.waypoints.size();
+  }
+  state.counters["waypoints"] = static_cast<double>(waypoints);
+}
+
 const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
 
 }  // namespace
@@ -95,6 +123,7 @@ BENCHMARK(BM_ThesisRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicro
 BENCHMARK(BM_ThesisRegionEnergy)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SarenvCircleSpiral)->Unit(benchmark::kMillisecond);
 
 namespace {
 

@@ -42,7 +42,7 @@ DEFAULT_THRESHOLD = 0.30
 # does not depend on how many cores are free. Each program also runs
 # BM_Calibration. Program -> filter regex.
 SELECTION = {
-    "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_ThesisRegionEnergy/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k|BM_BalancedPartition/8)$",
+    "bench_coverage": r"^(BM_Calibration|BM_ThesisRegion/[01]|BM_ThesisRegionEnergy/[01]|BM_TenKmRegion/0|BM_BestDirection/100/0|BM_CoverageFigures10k|BM_BalancedPartition/8|BM_SarenvCircleSpiral)$",
     "bench_reach": r"^(BM_Calibration|BM_MotionValid/0|BM_NearestNeighbor/16384/0|BM_TreeIterations/0/0|BM_Solve/0/3)$",
     "bench_runner": r"^(BM_Calibration|BM_RunnerDistinctCpu/[12]/process_time)$",
 }

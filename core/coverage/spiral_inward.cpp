@@ -164,18 +164,15 @@ void corner_excursions(const Ring& loop, bool is_hole, double gap, double sw, co
 }
 
 // The ring without the vertices that lie within `tol` of the ring that is
-// left. Boost's offsets leave clusters of vertices millimetres apart where
-// a corner's mitre was cut, and jitter on nearly straight edges; a turn
-// measured across such an edge is noise (a 3 mm edge reads as a right
-// angle) and would send an excursion across the area. One pass: a vertex
-// is dropped when it and every vertex dropped since the last one kept lie
-// within `tol` of the chord from that vertex to the next, so no dropped
-// vertex ends farther than `tol` from the ring flown (repeated passes
-// would flatten a gentle curve by more). An offset ring lies half a sweep
-// or more inside the area, so moving it by `tol` (0.1 % of a sweep) keeps
-// it inside; the outermost ring's footprint then falls short of the
-// boundary by at most that (1 % of a sweep lost 0.09 % of the
-// Fields2Cover field's coverage, 0.1 % loses 0.003 %).
+// left: the offsets keep collinear vertices where an edge's band ends, and
+// Boost's set operations snap vertices by ~1e-7 of the extent, so a turn
+// measured across a tiny edge is noise. One pass: a vertex is dropped when
+// it and every vertex dropped since the last one kept lie within `tol` of
+// the chord from that vertex to the next, so no dropped vertex ends farther
+// than `tol` from the ring flown (repeated passes would flatten a gentle
+// curve by more). The rings' footprints overlap the boundary and the next
+// level's ground by `overlap`, ten times `tol`, so moving one by `tol`
+// leaves no seam.
 Ring without_jitter(const Ring& r, double tol) {
   if (r.size() <= 3) return r;
   auto off_chord = [](Vec2 p, Vec2 a, Vec2 c) {
@@ -200,18 +197,6 @@ Ring without_jitter(const Ring& r, double tol) {
   return kept.size() >= 3 ? kept : r;
 }
 
-// Any other area: successive inward offsets of the searchable area, half a
-// sweep width inside its boundary and then one sweep width apart, each ring
-// flown once round, with an excursion into every corner sharper than a
-// right angle, and a loop round every piece the rings' bands miss.
-//
-// The offsets form a tree: each connected piece of a level lies inside one
-// piece of the level above (a part split by a no-fly corridor, or a neck
-// closing, gives a piece several children). The tree is flown depth first,
-// nearest child first, so that each part is searched to its centre before
-// the next is begun instead of crossing between the parts at every level.
-// The first ring starts at its longest (or shortest) edge; every later loop
-// at its vertex nearest to where the last one ended.
 // A ring that turns the same way (or goes straight) at every vertex.
 bool is_convex(const Ring& r) {
   const double sense = signed_area(r) > 0.0 ? 1.0 : -1.0;
@@ -340,6 +325,19 @@ void cover_leftovers(Waypoints& path, const SearchArea& area, double sw) {
   }
 }
 
+// Any other area: successive mitred inward offsets of the searchable area,
+// half a sweep width inside its boundary and then one sweep width apart,
+// each ring flown once round in one sense and joined to the next by one
+// leg, with an excursion into every corner sharper than a right angle;
+// what the rings' footprints miss is flown in passes a sweep wide.
+//
+// The offsets form a tree: each connected piece of a level lies inside one
+// piece of the level above (a part split by a no-fly corridor, or a neck
+// closing, gives a piece several children). The tree is flown depth first,
+// nearest child first, so that each part is searched to its centre before
+// the next is begun instead of crossing between the parts at every level.
+// The first ring starts at its longest (or shortest) edge; every later loop
+// at its vertex nearest to where the last one ended.
 struct Loop {
   Ring ring;
   bool is_hole = false;
@@ -355,18 +353,16 @@ struct OffsetPiece {
 Waypoints spiral_offsets(const CoverageRequest& request, bool long_edge_first) {
   const double sw = request.sweep_width;
   const double tol = 1e-4 * sw;
-  // Rings a little wider than a sweep apart from the boundary, so that
+  // Rings `overlap` nearer the boundary than sw/2 + k sw, and each level's
+  // ground starting `overlap` short of the footprints' reach, so that
   // rounding (Boost's set operations snap to ~1e-7 of the extent) never
   // leaves the boundary or a seam between rings unseen.
   const double overlap = 1e-3 * sw;
-  // Rings at sw/2 + k sw. What a ring's band misses where the offsets
-  // change shape (a neck between a hole and the boundary closing, a part
-  // narrower than a sweep, the last core) is the set of points of the
-  // previous level's interior beyond half a sweep of this level's area
-  // and outside the excursions' footprints: pieces narrower than a sweep,
-  // each flown round its own boundary (the footprint then reaches across
-  // it, and the boundary passes through its corners, so it needs no
-  // excursion: one from a sliver's cusp would cross the area).
+  // Rings at sw/2 + k sw. What a level misses where the offsets change
+  // shape (a neck between a hole and the boundary closing, a part narrower
+  // than a sweep, the last core) is the ground at least k sw deep that is
+  // neither (k + 1) sw deep (the next level's) nor under a footprint of this
+  // level's or the level above's legs and excursions.
   const double sliver = 2e-4 * sw * sw;  // smaller pieces are rounding, not area
   std::vector<OffsetPiece> pieces(1);      // pieces[0]: the root, flown through its children
   std::vector<std::size_t> level_above;   // the previous level's ring pieces
