@@ -1,11 +1,13 @@
 // The inward spirals over polygons: a rectangle read as a polygon (any
 // rotation, any position) flies the spiral of its length_m / breadth_m form,
 // and every full-coverage pattern flies every part of a fleet's partition of
-// the random non-star areas.
+// the random non-star areas. And a transit that cannot be flown names its
+// waypoints.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include "core/coverage/pattern_registry.hpp"
@@ -130,4 +132,26 @@ TEST_CASE("every full-coverage pattern flies every part of 2-4 vehicle fleets ov
     }
   }
   CHECK(parts > 0);
+}
+
+TEST_CASE("no transit round the zones: the error names the waypoints and their coordinates", "[areas][transit]") {
+  const std::vector<Ring> zones = {{{10, -10}, {20, -10}, {20, 10}, {10, 10}}};
+  // Waypoint 2 lies inside the zone: no way reaches it.
+  const Waypoints w = {{0, 0, 30}, {0, 20, 30}, {15, 0, 30}, {30, 0, 30}};
+  try {
+    route_around(w, zones);
+    FAIL("route_around found a way into a zone");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Catch::Contains("from waypoint 1 to waypoint 2"));
+    CHECK_THAT(what, Catch::Contains("(0.00, 20.00)") && Catch::Contains("(15.00, 0.00)"));
+    CHECK_THAT(what, Catch::Contains("the second lies inside a no-fly zone"));
+  }
+  try {
+    home_legs({15, 5}, {{30, 0, 30}}, zones);
+    FAIL("home_legs found a way out of a zone");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("takeoff transit to waypoint 0") &&
+                                          Catch::Contains("the first lies inside a no-fly zone"));
+  }
 }
