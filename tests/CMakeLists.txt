@@ -12,6 +12,7 @@ add_executable(sarbench_tests
   areas/test_full_coverage.cpp
   areas/test_u_shaped_area.cpp
   areas/test_multi_part.cpp
+  areas/test_spiral_polygons.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp

@@ -180,7 +180,7 @@ def reach(rng, n):
                          "generators": [{"kind": rng.choice(["forest", "urban"])}]}])
     return {"name": f"w{n}", "kind": "reach", "seeds": 2, "world": world, "start": [5, 5, 5], "goal": [90, 90, 20],
             "goal_tolerance_m": 4,
-            "planners": [{"name": p, "max_iterations": 3000, "time_limit_s": 2} for p in rng.sample(PLANNERS, 2)]}
+            "planners": [{"name": p, "max_iterations": 1500, "time_limit_s": 0.5} for p in rng.sample(PLANNERS, 2)]}
 
 
 def scenario(rng, k, src):
