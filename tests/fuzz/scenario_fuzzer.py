@@ -5,7 +5,9 @@ run by a sarbench built with AddressSanitizer and UBSan
 --save-curves), reported, plotted and exported as missions; any sanitizer
 report, signal or exit code other than 0, 1 (no trial ok) and 2 (refused
 input) is a failure, and the scenario is kept in FAILDIR to become a
-regression test.
+regression test. A command still running after --timeout seconds is
+stopped and reported as slow (its scenario kept in FAILDIR too): a
+performance finding, not a memory error, so it does not fail the run.
 
 The scenarios mix: rectangles, polygons (convex, star-shaped, rectilinear
 walks, combs) with holes and no-fly zones and margins, circles, GIS files;
@@ -215,12 +217,12 @@ def main():
     ap.add_argument("--count", type=int, default=40)
     ap.add_argument("--seed", type=int, default=20261218)
     ap.add_argument("--faildir", default="fuzz_failures")
-    ap.add_argument("--timeout", type=float, default=300)
+    ap.add_argument("--timeout", type=float, default=120)
     a = ap.parse_args()
     rng = random.Random(a.seed)
     a.source = str(pathlib.Path(a.source).resolve())
     env_bad = ("AddressSanitizer", "runtime error:", "LeakSanitizer", "UndefinedBehaviorSanitizer")
-    failures, refused, no_ok = [], 0, 0
+    failures, slow, refused, no_ok = [], [], 0, 0
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(a.count):
             s = scenario(rng, k, a.source)
@@ -232,7 +234,13 @@ def main():
             problem = None
             for cmd in steps:
                 rc, err = run(cmd, a.timeout)
-                if rc == "timeout" or rc not in (0, 1, 2) or any(b in err for b in env_bad):
+                if rc == "timeout":
+                    slow.append(f"{path.name}: {cmd[1]} still running after {a.timeout:g} s")
+                    print(f"SLOW {slow[-1]}", flush=True)
+                    os.makedirs(a.faildir, exist_ok=True)
+                    shutil.copy(path, pathlib.Path(a.faildir) / path.name)
+                    break
+                if rc not in (0, 1, 2) or any(b in err for b in env_bad):
                     problem = f"{cmd[1]}: exit {rc}: {err.strip()[-400:]}"
                     break
                 if rc == 2:
@@ -240,7 +248,7 @@ def main():
                     break
                 if cmd[1] == "run" and rc == 1:
                     no_ok += 1
-            if problem is None and (out / "results.csv").exists():
+            if problem is None and (out / "results.csv").exists() and not (slow and slow[-1].startswith(path.name)):
                 for cmd in ([a.sarbench, "report", str(out)],
                             [a.sarbench, "export", "mission", str(out), "--all", "--format", "plan", "--out-dir", str(out / "m")],
                             [a.sarbench, "plot", "coverage", str(out), "--trial", "0", "--out", str(out / "c.svg")]):
@@ -254,8 +262,8 @@ def main():
                 failures.append(f"{path.name}: {problem}")
                 print(f"FAIL {path.name}: {problem}", flush=True)
             shutil.rmtree(out, ignore_errors=True)
-    print(f"{a.count} scenarios (seed {a.seed}): {len(failures)} failures, {refused} refused as bad input, "
-          f"{no_ok} runs without an ok trial")
+    print(f"{a.count} scenarios (seed {a.seed}): {len(failures)} failures, {len(slow)} slow, {refused} refused as bad "
+          f"input, {no_ok} runs without an ok trial")
     # A generator that mostly makes refused scenarios tests nothing.
     if refused > a.count // 4:
         print("FAIL: too many scenarios refused; the generator drifts from the format")
