@@ -50,8 +50,13 @@ JSON
 "$sarbench" validate "$work/slips.json" >/dev/null 2>"$work/err"
 expect "altitude warning" "/experiments/0/altitude_m: altitude_m 400 is above 120 m" "$work/err"
 expect "zone outside" "/experiments/0/regions/0: no-fly zone 0 lies wholly outside region \"f\"" "$work/err"
-"$sarbench" run "$work/slips.json" --out "$work/slips" -q >/dev/null 2>&1
+"$sarbench" run "$work/slips.json" --out "$work/slips" -q --save-paths >/dev/null 2>&1
 expect "climb named" "the climb to 400 m alone takes .* the altitude is the limit" "$work/slips/results.csv"
+# A failed trial has no saved path: plot and export say why, not "run with --save-paths".
+"$sarbench" plot coverage "$work/slips" --trial 0 --out "$work/x.svg" >/dev/null 2>"$work/err"
+expect "plot of a failed trial" "trial 0 ended error (battery too small.*), so it has no saved path" "$work/err"
+"$sarbench" export mission "$work/slips" --trial 0 --format plan --out "$work/x.plan" >/dev/null 2>"$work/err"
+expect "export of a failed trial" "trial 0 ended error (battery too small.*), so it has no saved path" "$work/err"
 
 "$sarbench" plan "$work/slips.json" --set '/experiments/0/regions/0/polygon=[[8.545,47.397],[8.549,47.397],[8.549,47.399],[8.545,47.399]]' \
   >/dev/null 2>"$work/err"
