@@ -183,7 +183,7 @@ void CoverageSpec::run(const Trial& t, const RunFlags& flags, ResultRow& row) co
   std::shared_ptr<const FleetFigures> other;
   if (plan->config_key != r.config_key) other = figures_for(t, r, *plan);
   const FleetFigures& figures = other ? *other : plan->figures;
-  fill_flight_columns(r, *plan, figures, row);
+  fill_flight_columns(t, r, *plan, figures, row);
   if (r.target) fill_search_figures(t, r, plan->flights, figures, flags, row);
   if (flags.keep_path) {
     if (plan->flights.size() == 1) row.path = plan->flights.front().path();

@@ -25,8 +25,8 @@ void CoverageSpec::fill_identity(const Trial& t, ResultRow& row) const {
 // The flight, energy, sortie and coverage columns. A fleet's counts and
 // lengths are totals; its times are those of the vehicle that lands last
 // (one vehicle: its own).
-void CoverageSpec::fill_flight_columns(const CoverageRecipe& r, const CoveragePlan& plan, const FleetFigures& figures,
-                                       ResultRow& row) const {
+void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, const CoveragePlan& plan,
+                                       const FleetFigures& figures, ResultRow& row) const {
   const std::vector<VehicleFlight>& flights = plan.flights;
   std::vector<MissionTiming> timings;
   timings.reserve(flights.size());
@@ -46,6 +46,7 @@ void CoverageSpec::fill_flight_columns(const CoverageRecipe& r, const CoveragePl
   }
   row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
   row.set_real(Column::path_length_m, plan.length_m);
+  row.set_real(Column::flown_speed_m_s, std::min(r.speed_m_s, t.profile.max_speed_xy_m_s));
   row.set_integer(Column::turns, plan.turns);
   row.set_real(Column::mission_time_s, timing.mission_time_s);
   row.set_real(Column::rtl_time_s, timing.rtl_time_s);

@@ -65,8 +65,8 @@ class CoverageSpec final : public KindSpec {
   std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r,
                                                   const CoveragePlan& plan) const;
   // coverage_row.cpp
-  void fill_flight_columns(const CoverageRecipe& r, const CoveragePlan& plan, const FleetFigures& figures,
-                           ResultRow& row) const;
+  void fill_flight_columns(const Trial& t, const CoverageRecipe& r, const CoveragePlan& plan,
+                           const FleetFigures& figures, ResultRow& row) const;
   static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
                                   const FleetFigures& figures, const RunFlags& flags, ResultRow& row);
 

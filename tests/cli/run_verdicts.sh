@@ -35,6 +35,14 @@ if [ "$rc" -ne 0 ] || [ "$(wc -l <"$work/err")" -ne 1 ] ||
    ! grep -q "/experiments/0/speed_m_s: speed_m_s 36 is above the vehicle's maximum 12 m/s.*km/h typed as m/s" "$work/err"; then
   echo "FAIL speed warning: exit $rc: $(cat "$work/err")"; fail=1
 else echo "ok speed warning: $(cat "$work/err")"; fi
+# ... and the CSV carries the speed flown beside the speed asked.
+"$sarbench" run "$data/full_disk.json" --set /experiments/0/speed_m_s=36 --out "$work/fast" -q >/dev/null 2>&1
+if ! python3 - "$work/fast/results.csv" <<'PY'
+import csv, sys
+r = next(x for x in csv.DictReader(open(sys.argv[1])) if x["kind"] == "coverage")
+assert float(r["speed_m_s"]) == 36 and float(r["flown_speed_m_s"]) == 12, (r["speed_m_s"], r["flown_speed_m_s"])
+PY
+then echo "FAIL flown speed column"; fail=1; else echo "ok flown_speed_m_s 12 beside speed_m_s 36"; fi
 # expect NAME PATTERN FILE: one line of FILE matches PATTERN.
 expect() {
   if grep -q -- "$2" "$3"; then echo "ok $1: $(grep -- "$2" "$3" | head -1)"
