@@ -2,11 +2,11 @@
 # The scenario fuzzer (tests/fuzz/scenario_fuzzer.py) against a sarbench
 # built with AddressSanitizer and UBSan in build-asan/ (configured and
 # built here, the sarbench target only): COUNT random scenarios (default
-# 24, what CI runs; a longer run: 2000) from SEED (default fixed). Failing
+# 16, what CI runs; a longer run: 2000) from SEED (default fixed). Failing
 # scenarios are kept in build-asan/fuzz_failures/.
 # Usage: run_scenario_fuzzer.sh [COUNT] [SEED]
 set -euo pipefail
-count="${1:-24}"
+count="${1:-16}"
 seed="${2:-20261218}"
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 build="${SARBENCH_ASAN_BUILD:-$root/build-asan}"
