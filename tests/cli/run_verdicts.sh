@@ -43,6 +43,15 @@ r = next(x for x in csv.DictReader(open(sys.argv[1])) if x["kind"] == "coverage"
 assert float(r["speed_m_s"]) == 36 and float(r["flown_speed_m_s"]) == 12, (r["speed_m_s"], r["flown_speed_m_s"])
 PY
 then echo "FAIL flown speed column"; fail=1; else echo "ok flown_speed_m_s 12 beside speed_m_s 36"; fi
+"$sarbench" run "$data/full_disk.json" --set /experiments/0/speed_m_s=36 --out "$work/fastp" -q --save-paths >/dev/null 2>&1
+"$sarbench" export mission "$work/fastp" --trial 0 --format plan --out "$work/fast.plan" >/dev/null 2>&1
+if ! python3 - "$work/fast.plan" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+speeds = [it["params"][1] for it in d["mission"]["items"] if it["command"] == 178]
+assert speeds == [12] and d["mission"]["cruiseSpeed"] == 12, (speeds, d["mission"]["cruiseSpeed"])
+PY
+then echo "FAIL exported speed"; fail=1; else echo "ok the exported mission's DO_CHANGE_SPEED is the 12 m/s flown"; fi
 # expect NAME PATTERN FILE: one line of FILE matches PATTERN.
 expect() {
   if grep -q -- "$2" "$3"; then echo "ok $1: $(grep -- "$2" "$3" | head -1)"
