@@ -8,6 +8,9 @@ import csv, json, math, random, subprocess, sys, tempfile, pathlib
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from shapely_footprint import footprint as shared_footprint  # noqa: E402
+
 sarbench = sys.argv[1]
 rng = random.Random(20261213)
 regions = []
@@ -41,19 +44,7 @@ subprocess.run([sarbench, "run", str(work / "s.json"), "--out", str(work / "out"
                check=True, stdout=subprocess.DEVNULL)
 
 def footprint(a, b, half):
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    l = math.hypot(dx, dy)
-    ux, uy = (dx / l, dy / l) if l > 0 else (1.0, 0.0)
-    nx, ny = -uy, ux
-    p = (a[0] - half * ux, a[1] - half * uy)
-    q = (b[0] + half * ux, b[1] + half * uy)
-    # Vertices on a millimetre grid: the shared long sides of neighbouring
-    # tracks become exactly coincident, which GEOS handles; nearly
-    # coincident ones make it drop or invent area. The snapping moves the
-    # area by well under 0.1 %.
-    snap = lambda x: round(x, 3)
-    return Polygon([(snap(p[0] - half * nx), snap(p[1] - half * ny)), (snap(q[0] - half * nx), snap(q[1] - half * ny)),
-                    (snap(q[0] + half * nx), snap(q[1] + half * ny)), (snap(p[0] + half * nx), snap(p[1] + half * ny))])
+    return shared_footprint(a, b, half, 3)
 
 by_name = {r["name"]: r for r in regions}
 worst = 0.0

@@ -10,25 +10,16 @@ import json, math, subprocess, sys, tempfile, pathlib
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+from shapely_footprint import footprint as shared_footprint  # noqa: E402
+
 sample = sys.argv[1]
 work = pathlib.Path(tempfile.mkdtemp())
 subprocess.run([sample, str(work / "sample.json")], check=True)
 cases = json.loads((work / "sample.json").read_text())["cases"]
 
 def footprint(a, b, half):
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    l = math.hypot(dx, dy)
-    ux, uy = (dx / l, dy / l) if l > 0 else (1.0, 0.0)
-    nx, ny = -uy, ux
-    p = (a[0] - half * ux, a[1] - half * uy)
-    q = (b[0] + half * ux, b[1] + half * uy)
-    # Vertices on a micrometre grid: neighbouring tracks' shared long sides
-    # become exactly coincident, which GEOS handles; nearly coincident ones
-    # make it drop area (5 % of a creeping line's). The snapping moves the
-    # area by under 1e-8 of it.
-    snap = lambda x: round(x, 6)
-    return Polygon([(snap(p[0] - half * nx), snap(p[1] - half * ny)), (snap(q[0] - half * nx), snap(q[1] - half * ny)),
-                    (snap(q[0] + half * nx), snap(q[1] + half * ny)), (snap(p[0] + half * nx), snap(p[1] + half * ny))])
+    return shared_footprint(a, b, half, 6)
 
 worst = 0.0
 failures = 0
