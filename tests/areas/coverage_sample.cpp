@@ -52,19 +52,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   json cases = json::array();
-  // The draws of test_full_coverage.cpp, in its order.
-  Rng rng(20261218);
-  for (int n = 0; n < 20; ++n) {
-    const NonStarArea a = nonstar_area(rng, n);
-    const double sw = nonstar_sweep(rng, a);
-    for (const PatternEntry& e : pattern_entries()) {
-      if (!e.full_coverage) continue;
-      const std::optional<double> deg =
-          e.directional && rng.below(2) ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
-      const Waypoints w = make_pattern(e, {})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
-      cases.push_back(case_json("case " + std::to_string(n) + " (" + a.describe() + ")", a.area, e.name, sw, w));
-    }
-  }
+  // The first 20 areas of test_full_coverage.cpp's cases.
+  for_each_full_coverage_case(20261218, 20, [&](int n, const NonStarArea& a, double sw, const PatternEntry& e,
+                                                std::optional<double> deg) {
+    const Waypoints w = make_pattern(e, {})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
+    cases.push_back(case_json("case " + std::to_string(n) + " (" + a.describe() + ")", a.area, e.name, sw, w));
+  });
   Rng multi(20261219);
   for (int n = 0; n < 5; ++n) {
     const MultiPartArea a = multipart_area(multi, n);

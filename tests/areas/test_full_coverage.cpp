@@ -20,43 +20,34 @@ using namespace sarbench;
 using namespace sarbench::test;
 
 TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[areas][property][full_coverage]") {
-  Rng rng(20261218);
   std::map<std::string, double> worst_cov, worst_len;
   std::map<std::string, int> failures;
   int cases = 0;
-  for (int n = 0; n < 200; ++n) {
-    const NonStarArea a = nonstar_area(rng, n);
-    const double sw = nonstar_sweep(rng, a);
-    for (const PatternEntry& e : pattern_entries()) {
-      if (!e.full_coverage) continue;
-      const std::optional<double> deg =
-          e.directional && rng.below(2) ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
-      INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m"
-                  << (deg ? ", direction " + std::to_string(*deg) : std::string()));
-      Waypoints w;
-      CHECK_NOTHROW(w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt}));
-      if (w.empty()) {
-        ++failures[e.name];
-        continue;
-      }
-      const CoverageFigures f = coverage_figures(a.area, w, sw);
-      CHECK(f.coverage_ratio >= 0.999);
-      CHECK(path_clear_of_zones(a.area, w));
-      const double unseen = longest_unseen_boundary(a.area, w, sw);
-      CHECK(unseen <= sw);
-      const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
-      const bool lawnmower = e.name == "parallel_line" || e.name == "creeping_line";
-      const bool spiral = e.name.rfind("spiral", 0) == 0;
-      // The lawnmowers' length bound: the test case below.
-      (void)lawnmower;
-      if (spiral) CHECK(ratio <= 1.6);
-      if (f.coverage_ratio < 0.999 || unseen > sw || (spiral && ratio > 1.6)) ++failures[e.name];
-      worst_cov.try_emplace(e.name, 1.0);
-      worst_cov[e.name] = std::min(worst_cov[e.name], f.coverage_ratio);
-      worst_len[e.name] = std::max(worst_len[e.name], ratio);
-      ++cases;
+  for_each_full_coverage_case(20261218, 200, [&](int n, const NonStarArea& a, double sw, const PatternEntry& e,
+                                                 std::optional<double> deg) {
+    INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m"
+                << (deg ? ", direction " + std::to_string(*deg) : std::string()));
+    Waypoints w;
+    CHECK_NOTHROW(w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt}));
+    if (w.empty()) {
+      ++failures[e.name];
+      return;
     }
-  }
+    const CoverageFigures f = coverage_figures(a.area, w, sw);
+    CHECK(f.coverage_ratio >= 0.999);
+    CHECK(path_clear_of_zones(a.area, w));
+    const double unseen = longest_unseen_boundary(a.area, w, sw);
+    CHECK(unseen <= sw);
+    const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
+    // The lawnmowers' length bound: the test case below.
+    const bool spiral = e.name.rfind("spiral", 0) == 0;
+    if (spiral) CHECK(ratio <= 1.6);
+    if (f.coverage_ratio < 0.999 || unseen > sw || (spiral && ratio > 1.6)) ++failures[e.name];
+    worst_cov.try_emplace(e.name, 1.0);
+    worst_cov[e.name] = std::min(worst_cov[e.name], f.coverage_ratio);
+    worst_len[e.name] = std::max(worst_len[e.name], ratio);
+    ++cases;
+  });
   for (const auto& [name, c] : worst_cov)
     WARN(name << ": lowest coverage " << c << ", longest path " << worst_len[name] << " x area/sweep, "
               << failures[name] << " failing cases");
@@ -70,25 +61,17 @@ TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[ar
 // reports it (failures are listed) without failing the build; the same
 // cases, the same bound as the target.
 TEST_CASE("lawnmowers fly at most 1.25 x area / sweep width besides transits", "[areas][property][full_coverage][!mayfail]") {
-  Rng rng(20261218);
   std::map<std::string, int> over;
   std::map<std::string, double> worst;
-  for (int n = 0; n < 200; ++n) {
-    const NonStarArea a = nonstar_area(rng, n);
-    const double sw = nonstar_sweep(rng, a);
-    for (const PatternEntry& e : pattern_entries()) {
-      if (!e.full_coverage) continue;
-      // The same draws as the test above, so the same cases.
-      const std::optional<double> deg =
-          e.directional && rng.below(2) ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
-      if (e.name != "parallel_line" && e.name != "creeping_line") continue;
-      INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m");
-      const Waypoints w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
-      const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
-      CHECK(ratio <= 1.25);
-      if (ratio > 1.25) ++over[e.name];
-      worst[e.name] = std::max(worst[e.name], ratio);
-    }
-  }
+  for_each_full_coverage_case(20261218, 200, [&](int n, const NonStarArea& a, double sw, const PatternEntry& e,
+                                                 std::optional<double> deg) {
+    if (e.name != "parallel_line" && e.name != "creeping_line") return;
+    INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m");
+    const Waypoints w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
+    const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
+    CHECK(ratio <= 1.25);
+    if (ratio > 1.25) ++over[e.name];
+    worst[e.name] = std::max(worst[e.name], ratio);
+  });
   for (const auto& [name, r] : worst) WARN(name << ": longest " << r << " x area/sweep, " << over[name] << " of 200 over 1.25");
 }

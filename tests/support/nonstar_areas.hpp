@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/coverage/pattern_registry.hpp"
 #include "core/random/rng.hpp"
 #include "core/region/search_area.hpp"
 
@@ -237,6 +239,26 @@ inline NonStarArea nonstar_area(Rng& rng, int n) { return nonstar_area(rng, stat
 // A sweep width from 1/40 to 1/4 of the area's size, log-uniform.
 inline double nonstar_sweep(Rng& rng, const NonStarArea& a) {
   return a.size * std::exp(rng.uniform(std::log(1.0 / 40.0), std::log(0.25)));
+}
+
+// The full-coverage property cases: `areas` random areas (kind n % 4, a
+// sweep from nonstar_sweep) x every full-coverage pattern, with a random
+// direction for half of the directional ones; f(n, area, sweep, entry,
+// direction). The same seed gives the same cases wherever they are drawn
+// (the property test, its length check, the shapely sample).
+template <class F>
+void for_each_full_coverage_case(std::uint64_t seed, int areas, const F& f) {
+  Rng rng(seed);
+  for (int n = 0; n < areas; ++n) {
+    const NonStarArea a = nonstar_area(rng, n);
+    const double sw = nonstar_sweep(rng, a);
+    for (const PatternEntry& e : pattern_entries()) {
+      if (!e.full_coverage) continue;
+      const std::optional<double> deg =
+          e.directional && rng.below(2) ? std::optional<double>(rng.uniform(0.0, 180.0)) : std::nullopt;
+      f(n, a, sw, e, deg);
+    }
+  }
 }
 
 }  // namespace sarbench::test
