@@ -170,7 +170,7 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     }
     p.altitude_m = c.altitude_m;
     // The speed flown: the model caps the asked speed at the profile's limit.
-    p.speed_m_s = std::min(c.speed_m_s, r.trial.profile.max_speed_xy_m_s);
+    p.speed_m_s = flown_speed(r.trial.profile, c.speed_m_s);
     p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;

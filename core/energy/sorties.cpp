@@ -69,7 +69,7 @@ class Splitter {
     brake_m_ = speed_change_distance(0.0, v_top, std::min({limits_.accel_xy, limits_.accel_up, limits_.accel_down}),
                                      limits_.jerk);
     // The level cruise's energy per metre: the first guess of how far a battery goes.
-    const double v = std::min(r.mission_speed, p_.max_speed_xy_m_s);
+    const double v = flown_speed(p_, r.mission_speed);
     j_per_m_ = v > 0.0 ? model_.level_w(v) / v : 0.0;
   }
 

@@ -181,7 +181,7 @@ double segment_time(double length, double v_in, double v_out, double cap, double
 
 PathLimits path_limits(const VehicleProfile& p, double speed_xy) {
   PathLimits l;
-  l.speed_xy = std::min(speed_xy, p.max_speed_xy_m_s);
+  l.speed_xy = flown_speed(p, speed_xy);
   l.accel_xy = p.accel_xy_m_s2;
   l.jerk = p.jerk_m_s3;
   l.climb_speed = p.climb_speed_m_s;

@@ -89,4 +89,9 @@ inline constexpr std::string_view kDefaultProfile = "px4_iris_sitl";
 std::string_view corner_model_name(CornerModel m);
 std::optional<CornerModel> parse_corner_model(std::string_view name);
 
+// The horizontal speed the vehicle flies when asked for `asked`: capped at
+// its max_speed_xy_m_s (the model, the CSV's flown_speed_m_s and exported
+// missions all use this).
+inline double flown_speed(const VehicleProfile& p, double asked) { return asked < p.max_speed_xy_m_s ? asked : p.max_speed_xy_m_s; }
+
 }  // namespace sarbench

@@ -65,7 +65,7 @@ static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const 
   if (b.path_length_m) return *b.path_length_m;
   const double takeoff =
       vertical_move_time(r.altitude_m, profile.takeoff_speed_m_s, profile.accel_up_m_s2, profile.jerk_m_s3);
-  return std::max(0.0, *b.flight_time_s - takeoff) * std::min(r.speed_m_s, profile.max_speed_xy_m_s);
+  return std::max(0.0, *b.flight_time_s - takeoff) * flown_speed(profile, r.speed_m_s);
 }
 
 // One vehicle flying the trial's pattern (or route) over `area` from `base`.

@@ -46,7 +46,7 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
   }
   row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
   row.set_real(Column::path_length_m, plan.length_m);
-  row.set_real(Column::flown_speed_m_s, std::min(r.speed_m_s, t.profile.max_speed_xy_m_s));
+  row.set_real(Column::flown_speed_m_s, flown_speed(t.profile, r.speed_m_s));
   row.set_integer(Column::turns, plan.turns);
   row.set_real(Column::mission_time_s, timing.mission_time_s);
   row.set_real(Column::rtl_time_s, timing.rtl_time_s);
