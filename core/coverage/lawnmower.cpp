@@ -1,16 +1,20 @@
 // Parallel line (Algorithm 1) and creeping line (Algorithm 2): back-and-forth
 // legs along one axis, stepping one sweep width along the other. Parallel
-// line flies its search legs along the long side of the region's bounding
-// box, creeping line along the short side. On a rectangle both start at
-// (sw/2, sw/2) next to corner A, as Appendix B does.
+// line flies its search legs along the long side of the area, creeping line
+// along the short side, in the shortest of the pattern's own frames (the
+// axes, the fewest tracks, the dominant edge direction: sweep_frame.hpp).
+// On a rectangle both start at (sw/2, sw/2) next to corner A, as Appendix B
+// does.
 // Stages: swaths (band_swaths) -> cells (boustrophedon_cells) -> order
 // (cell_order) -> waypoints, each search track marked (TrackedPlan).
 #include "core/coverage/canonical_frame.hpp"
 #include "core/coverage/band_swaths.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
+#include "core/coverage/sweep_frame.hpp"
 #include "core/path/transit.hpp"
 #include "core/coverage/zone_contours.hpp"
+#include "core/geometry/path_metrics.hpp"
 
 #include <stdexcept>
 
@@ -92,18 +96,23 @@ class Lawnmower final : public CoveragePattern {
   TrackedPlan plan_tracks(const CoverageRequest& request) const override {
     detail::check_sweep_width(request);
     if (!(request.turnaround_m >= 0.0)) throw std::invalid_argument("turnaround_m must be at least 0");
-    TrackFrame frame;
-    if (request.direction_deg) {
-      // The legs of a creeping line cross those of a parallel track.
-      frame = TrackFrame::at_angle(*request.direction_deg + (legs_along_long_ ? 0.0 : 90.0));
-    } else {
-      const Box2 b = request.region().bounds();
-      const bool long_along_x = b.width() >= b.height();
-      // Legs along x when they should follow the long side and it runs
-      // along x (or the short side and it does); otherwise along y.
-      const bool legs_along_x = legs_along_long_ == long_along_x;
-      frame = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
+    // The legs of a creeping line cross those of a parallel track.
+    if (request.direction_deg)
+      return plan_in(request, TrackFrame::at_angle(*request.direction_deg + (legs_along_long_ ? 0.0 : 90.0)));
+    // Its own frames (sweep_frame.hpp): the shortest flight of them, the
+    // first of equals (the axes keep a tie).
+    const std::vector<TrackFrame> frames = own_track_frames(request.area.searchable, request.sweep_width, legs_along_long_);
+    TrackedPlan best = plan_in(request, frames.front());
+    double shortest = path_length(best.waypoints);
+    for (std::size_t k = 1; k < frames.size(); ++k) {
+      TrackedPlan p = plan_in(request, frames[k]);
+      if (const double len = path_length(p.waypoints); len < shortest) best = std::move(p), shortest = len;
     }
+    return best;
+  }
+
+ private:
+  TrackedPlan plan_in(const CoverageRequest& request, const TrackFrame& frame) const {
     const std::vector<Ring>& zones = request.area.keep_out;
     TrackedPath out(request.altitude);
     if (zones.empty()) {
@@ -157,7 +166,6 @@ class Lawnmower final : public CoveragePattern {
     return routed_around(out.take(), zones);
   }
 
- private:
   bool legs_along_long_;
 };
 

@@ -54,24 +54,29 @@ TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[ar
   CHECK(cases == 200 * 5);
 }
 
-// Issue 25's length target for the lawnmowers, not met yet: tracks on one
-// lattice, each flying over every piece of the area under its band, run
-// past slanted edges, and at sweeps above a tenth of the area's size the
-// lattice alone costs up to 1.22 x. Marked [!mayfail] so that the suite
-// reports it (failures are listed) without failing the build; the same
-// cases, the same bound as the target.
+// Issue 25's length target for the lawnmowers, not met in every case yet:
+// in their own frame (sweep_frame.hpp) 5 of the 200 cases fly more (sweeps
+// above 0.15 of the area's size, with holes or zones: the lattice and the
+// zones' contour passes); a direction given at random runs past slanted
+// edges in about a quarter of its cases. Marked [!mayfail] so that the
+// suite lists the failures without failing the build; the bound is the
+// target.
 TEST_CASE("lawnmowers fly at most 1.25 x area / sweep width besides transits", "[areas][property][full_coverage][!mayfail]") {
-  std::map<std::string, int> over;
+  std::map<std::string, int> over, cases;
   std::map<std::string, double> worst;
   for_each_full_coverage_case(20261218, 200, [&](int n, const NonStarArea& a, double sw, const PatternEntry& e,
                                                  std::optional<double> deg) {
     if (e.name != "parallel_line" && e.name != "creeping_line") return;
-    INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m");
+    INFO(e.name << " on case " << n << " (" << a.describe() << "), sweep " << sw << " m"
+                << (deg ? ", direction " + std::to_string(*deg) : std::string(", its own direction")));
     const Waypoints w = e.make({})->plan(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
     const double ratio = (path_length(w) - transit_length(a.area, w, sw)) / (a.area.searchable_area_m2 / sw);
     CHECK(ratio <= 1.25);
-    if (ratio > 1.25) ++over[e.name];
-    worst[e.name] = std::max(worst[e.name], ratio);
+    const std::string key = e.name + (deg ? ", given direction" : ", own direction");
+    ++cases[key];
+    if (ratio > 1.25) ++over[key];
+    worst[key] = std::max(worst[key], ratio);
   });
-  for (const auto& [name, r] : worst) WARN(name << ": longest " << r << " x area/sweep, " << over[name] << " of 200 over 1.25");
+  for (const auto& [key, r] : worst)
+    WARN(key << ": longest " << r << " x area/sweep, " << over[key] << " of " << cases[key] << " over 1.25");
 }
