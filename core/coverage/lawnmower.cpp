@@ -12,6 +12,7 @@
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
 #include "core/coverage/sweep_frame.hpp"
+#include "core/coverage/swept_coverage.hpp"
 #include "core/path/transit.hpp"
 #include "core/coverage/zone_contours.hpp"
 #include "core/geometry/path_metrics.hpp"
@@ -157,9 +158,12 @@ class Lawnmower final : public CoveragePattern {
     if (tracks.empty()) throw std::invalid_argument("no track fits the area at this sweep width");
     const std::vector<Swath> legs = cell_order(boustrophedon_cells(tracks, frame));
     fly_tracks(out, legs, request.turnaround_m, zones);
-    // The contour passes round the zones search too; the way to each is a
-    // transit.
-    for (const std::vector<Vec2>& piece : zone_contour_pieces(request.area, request.sweep_width, out.last())) {
+    // The contour passes round the zones, where the tracks leave the strip
+    // along a zone unseen, search too; the way to each is a transit.
+    std::vector<std::array<Vec2, 4>> seen;
+    seen.reserve(legs.size());
+    for (const Swath& leg : legs) seen.push_back(leg_footprint(leg.start, leg.end, request.sweep_width / 2.0));
+    for (const std::vector<Vec2>& piece : zone_contour_pieces(request.area, request.sweep_width, out.last(), seen)) {
       out.add(piece.front(), false);
       for (std::size_t k = 1; k < piece.size(); ++k) out.add(piece[k], true);
     }
