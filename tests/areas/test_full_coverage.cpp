@@ -56,8 +56,8 @@ TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[ar
 
 // Issue 25's length target for the lawnmowers, not met in every case yet:
 // in their own frame (sweep_frame.hpp) 5 of the 200 cases fly more (sweeps
-// above 0.15 of the area's size, with holes or zones: the lattice and the
-// zones' contour passes); a direction given at random runs past slanted
+// above 0.15 of the area's size, with holes: the lattice's quantisation
+// where holes are about a sweep across); a direction given at random runs past slanted
 // edges in about a quarter of its cases. Marked [!mayfail] so that the
 // suite lists the failures without failing the build; the bound is the
 // target.
