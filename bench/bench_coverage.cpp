@@ -183,6 +183,23 @@ void BM_CoverageFigures10k(benchmark::State& state) {
 BENCHMARK(BM_BestDirection)->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageFigures10k)->Unit(benchmark::kMillisecond);
 
+// Exact coverage figures of an inward spiral over a 373 m circle (a
+// 256-gon) at a 43.36 m sweep: 2000 short oblique legs whose footprints
+// overlap their neighbours on the ring and across it (the fuzzer's slow
+// finding, tests/fuzz/findings/slow_circle_spiral.json).
+void BM_CoverageFiguresCircleSpiral(benchmark::State& state) {
+  Ring circle;
+  for (int i = 0; i < 256; ++i) {
+    const double t = 2.0 * 3.14159265358979323846 * i / 256.0;
+    circle.push_back({373.12 * std::cos(t), 373.12 * std::sin(t)});
+  }
+  const SearchArea area = SearchArea::plain(Region(circle));
+  const Waypoints w = find_pattern("spiral_long_edge_first")->make({})->plan({area, 43.36, 20, std::nullopt, std::nullopt});
+  for (auto _ : state) benchmark::DoNotOptimize(coverage_figures(area, w, 43.36).coverage_ratio);
+  state.counters["waypoints"] = static_cast<double>(w.size());
+}
+BENCHMARK(BM_CoverageFiguresCircleSpiral)->Unit(benchmark::kMillisecond);
+
 namespace {
 
 // A 100-vertex search area of about 8 km^2 (r 1.4-1.8 km, a smoothly

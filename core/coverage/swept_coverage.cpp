@@ -543,7 +543,9 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     }
     if (events.empty()) continue;
     // By position only: events at the same y enclose nothing, in any order.
-    insertion_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Mostly in order when the footprints are tracks stacked along y (the
+    // lawnmowers); in no order over rings of a spiral: sorted then.
+    sort_mostly_sorted(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     // The footprint events merged with the area's cuts (already in order;
     // even ones enter the area, odd ones leave it).
     int feet_here = 0, inside = 0;
