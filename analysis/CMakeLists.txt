@@ -27,6 +27,7 @@ add_library(sarbench_analysis STATIC
   plot/trial_artifacts.cpp
   plot/group_labels.cpp
   plot/plot_coverage.cpp
+  plot/prior_layer.cpp
   plot/plot_reach.cpp
   plot/plot_box.cpp
   plot/plot_success.cpp

@@ -8,6 +8,7 @@
 #include "analysis/number_format.hpp"
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
+#include "analysis/plot/prior_layer.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "core/path/transit.hpp"
 #include "core/region/region.hpp"
@@ -97,6 +98,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
                       kBaseColor});
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
+  if (t.prior) legend.push_back({LegendEntry::Symbol::box, "prior (scale below)", "#fd8d3c"});
   const double legend_w = legend_width(legend);
   const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
   const double pad = 0.08 * std::max(L, B);
@@ -117,6 +119,24 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
         std::vector<Point2> hole;
         for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
         svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+      }
+    }
+  }
+  // The prior over the region (its outline drawn again on top), so that a
+  // reader sees where the mass is that the path went for.
+  PriorLayer prior;
+  if (t.prior) {
+    prior = draw_prior(svg, *t.prior, xs, ys);
+    const std::string outline = R"(fill="none" stroke="#333333" stroke-width="1.5")";
+    for (std::size_t k = 0; k <= t.more_parts.size(); ++k) {
+      const Region& part = k == 0 ? t.region : t.more_parts[k - 1];
+      std::vector<Point2> outer;
+      for (const Vec2& p : part.outer()) outer.push_back({xs(p.x), ys(p.y)});
+      svg.polygon(outer, outline);
+      for (const Ring& h : part.holes()) {
+        std::vector<Point2> hole;
+        for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
+        svg.polygon(hole, R"(fill="none" stroke="#333333" stroke-width="1")");
       }
     }
   }
@@ -210,9 +230,14 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   }
   if (!t.origin.empty()) extra.push_back(t.origin);
   if (const auto c = set.number(row, "coverage_ratio")) extra.push_back("coverage " + fixed_number(*c * 100.0, 2) + " %");
+  if (const auto p = set.number(row, "pos")) extra.push_back("pos " + fixed_number(*p, 4));
   for (std::size_t i = 0; i < extra.size(); ++i)
     svg.text(size.width - 10, area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i),
              extra[i], R"(text-anchor="end" font-size="12")");
+  const double bar_w = std::max(120.0, legend_w - 10);
+  draw_prior_scale(svg, size.width - 10 - bar_w,
+                   area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(extra.size()) + 18,
+                   bar_w, prior);
   return svg.str();
 }
 

@@ -1,4 +1,4 @@
-// POS against time: for each algorithm the mean, over its trials, of the
+// POS against time (or distance flown): for each algorithm the mean, over its trials, of the
 // probability of success reached by each moment of the flight (a trial's
 // curve holds after its last point: the search is over).
 #include <algorithm>
@@ -13,7 +13,7 @@
 
 namespace sarbench {
 
-std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size) {
+std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x) {
   struct Series {
     std::string label;
     std::vector<std::vector<std::array<double, 3>>> curves;
@@ -21,28 +21,36 @@ std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size) {
   std::vector<Series> series;
   std::map<std::string, std::size_t> index;
   double t_max = 0.0, pos_max = 0.0;
+  const bool by_distance = x == "distance";
   for (const ResultsSet& set : sets)
     for (std::size_t r = 0; r < set.table.rows.size(); ++r) {
       if (set.cell(r, "status") != "ok" || set.cell(r, "pos").empty()) continue;
       const std::string label = set.cell(r, "algorithm");
       if (!index.count(label)) index[label] = series.size(), series.push_back({label, {}});
       auto curve = read_trial_curve(set, std::stoull(set.cell(r, "trial")));
+      // The x column: time_s or distance_m.
+      if (by_distance)
+        for (auto& c : curve) c[0] = c[1];
       for (const auto& c : curve) t_max = std::max(t_max, c[0]), pos_max = std::max(pos_max, c[2]);
       series[index[label]].curves.push_back(std::move(curve));
     }
   if (series.empty()) throw AnalysisInputError("plot pos: no successful trial has a pos (run with a target)");
   if (!(t_max > 0.0)) t_max = 1.0;
 
-  const std::string title = "Probability of success against time";
+  const std::string title =
+      by_distance ? "Probability of success against distance flown" : "Probability of success against time";
+  // Kilometres on the axis once the flights are long.
+  const double unit = by_distance && t_max >= 5000.0 ? 1000.0 : 1.0;
   SvgDocument svg(size.width, size.height, title);
   draw_title(svg, title);
   double legend_w = 0;
   for (const Series& s : series) legend_w = std::max(legend_w, text_width(s.label + " (100.0 %)", 12) + 44);
   const PlotArea area{75, 40, static_cast<double>(size.width) - 20 - legend_w - 10,
                       static_cast<double>(size.height) - 60};
-  const AxisScale xs = AxisScale(0, t_max, area.left, area.right).nice();
+  const AxisScale xs = AxisScale(0, t_max / unit, area.left, area.right).nice();
   const AxisScale ys = AxisScale(0, 100.0 * std::max(pos_max, 1e-9), area.bottom, area.top).nice();
-  draw_axes(svg, area, xs, ys, "time since takeoff (s)", "POS (%)");
+  draw_axes(svg, area, xs, ys,
+            !by_distance ? "time since takeoff (s)" : unit > 1.0 ? "distance flown (km)" : "distance flown (m)", "POS (%)");
   constexpr int kSteps = 400;
   std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -52,7 +60,7 @@ std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size) {
     std::vector<std::size_t> at(s.curves.size(), 0);
     double last = 0.0;
     for (int k = 0; k <= kSteps; ++k) {
-      const double t = xs.lo() + (xs.hi() - xs.lo()) * k / kSteps;
+      const double t = (xs.lo() + (xs.hi() - xs.lo()) * k / kSteps) * unit;
       double sum = 0.0;
       for (std::size_t c = 0; c < s.curves.size(); ++c) {
         const auto& curve = s.curves[c];
@@ -60,7 +68,7 @@ std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size) {
         if (!curve.empty() && curve[at[c]][0] <= t) sum += curve[at[c]][2];
       }
       last = sum / static_cast<double>(s.curves.size());
-      pts.push_back({xs(t), ys(100.0 * last)});
+      pts.push_back({xs(t / unit), ys(100.0 * last)});
     }
     svg.polyline(pts, "fill=\"none\" stroke=\"" + color + R"(" stroke-width="2")");
     legend.push_back({LegendEntry::Symbol::line, s.label + " (" + fixed_number(100.0 * last, 1) + " %)", color});

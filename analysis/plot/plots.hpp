@@ -3,6 +3,7 @@
 // library), deterministic byte for byte: fixed number formatting, no
 // timestamps, elements in data order.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/kinematics/vehicle_profile.hpp"
 #include "core/region/region.hpp"
 #include "core/region/search_area.hpp"
+#include "core/search/probability_grid.hpp"
 #include "core/world/world.hpp"
 
 namespace sarbench {
@@ -28,6 +30,7 @@ struct CoverageScene {
   std::string algorithm;
   std::string origin;  // "47.39774 N, 8.54559 E" for geographic areas, else empty
   std::vector<Vec2> vehicle_bases;  // a fleet's: where each vehicle takes off (empty: home)
+  std::shared_ptr<const ProbabilityGrid> prior;  // the target's grid, drawn under the path (none: no target)
 };
 struct ReachScene {
   WorldSpec world;
@@ -64,8 +67,9 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
 namespace sarbench {
 // POS against time since takeoff, one curve per algorithm: the mean over
 // its trials of each trial's POS curve (DIR/curves/<trial>.csv, from
-// `run --save-curves`), on a common time grid.
-std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size);
+// `run --save-curves`), on a common grid of the x axis. x: "time" (since takeoff, s) or "distance" (flown, m or km: SAREnv's
+// budgets are distances).
+std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x = "time");
 
 // A vehicle profile's energy per metre against speed (0 - max_speed) with
 // its minimum and Di Franco & Buttazzo's measured Iris curve.

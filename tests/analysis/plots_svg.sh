@@ -11,7 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$sarbench" run "$src/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1
 "$sarbench" run "$src/scenarios/thesis_rrt.json" --out "$tmp/rrt" --force --save-paths --save-trees >/dev/null 2>&1
-"$sarbench" run "$src/scenarios/sarenv_medium.json" --out "$tmp/sarenv" --force --save-curves >/dev/null 2>&1
+"$sarbench" run "$src/scenarios/sarenv_medium.json" --out "$tmp/sarenv" --force --save-curves --save-paths >/dev/null 2>&1
 
 svgs=()
 plot() {  # plot NAME ARGS...
@@ -38,6 +38,8 @@ plot success_iterations success "$tmp/rrt" --log-x
 plot success_time success "$tmp/rrt" --x plan_time_ms
 plot small_coverage coverage "$tmp/cov" --trial 1 --width 400 --height 300
 plot pos pos "$tmp/sarenv"
+plot pos_distance pos "$tmp/sarenv" --x distance
+plot prior coverage "$tmp/sarenv" --trial 5
 # A scenario with area files, run from the source tree by a relative path
 # and plotted from elsewhere: the manifest's absolute path finds the files.
 (cd "$src" && "$sarbench" run scenarios/area_sweep.json --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1)
@@ -71,4 +73,42 @@ algos=$(($(wc -l <"$tmp/sarenv/results.csv") - 1))
 [ "$curves" -ge "$algos" ] || { echo "FAIL: $curves POS curves for $algos algorithms"; exit 1; }
 final=$(awk -F, 'NR > 1 && $5 == "density_strips" { printf "%.1f", 100 * $38 }' "$tmp/sarenv/results.csv")
 grep -q "density_strips ($final %)" "$tmp/pos.svg" || { echo "FAIL: the legend does not show density_strips at $final %"; exit 1; }
+# By distance: SAREnv's budget on the axis, the same final POS.
+grep -q "distance flown (km)" "$tmp/pos_distance.svg" || { echo "FAIL: plot pos --x distance has no distance axis"; exit 1; }
+grep -q "density_strips ($final %)" "$tmp/pos_distance.svg" || { echo "FAIL: by distance, density_strips is not at $final %"; exit 1; }
+# The prior under the path: its colour bar, and the ramp's darkest step
+# drawn where the raster's most probable cell lies (read from the map).
+grep -q "prior, per km" "$tmp/prior.svg" || { echo "FAIL: no prior colour bar"; exit 1; }
+! grep -q "prior, per km" "$tmp/coverage_0.svg" || { echo "FAIL: a prior drawn for a trial without a target"; exit 1; }
+/usr/bin/python3 - "$tmp/prior.svg" "$src/scenarios/sarenv/map_1.npy" <<'PY' || exit 1
+import re, sys
+import numpy as np
+svg = open(sys.argv[1]).read()
+m = np.load(sys.argv[2])
+dark = [tuple(map(float, r)) for r in re.findall(r'<rect x="([-0-9.]+)" y="([-0-9.]+)" width="([0-9.]+)" height="([0-9.]+)" fill="#800026"', svg)]
+if not dark:
+    sys.exit("FAIL: the ramp's darkest step is never drawn")
+# The map's most probable cell within the 1.8 km crop, in the figure's
+# pixels: the axes' ticks give the scale (x = 0 and x = 1000 m).
+ticks = {float(v): float(x) for x, v in re.findall(r'<text x="([-0-9.]+)" y="[-0-9.]+"[^>]*text-anchor="middle"[^>]*>(-?[0-9]+)</text>', svg)}
+if 0.0 not in ticks or 1000.0 not in ticks:
+    sys.exit("FAIL: cannot read the x axis ticks")
+px_per_m = (ticks[1000.0] - ticks[0.0]) / 1000.0
+# The drawn blocks: k x k cells from the grid's south-west corner.
+k = int(float(re.search(r"cells of ([0-9.]+) m", svg).group(1)) / 30.0 + 0.5)
+rows, cols = m.shape
+yy, xx = np.mgrid[0:rows, 0:cols]
+cx = (xx + 0.5 - cols / 2) * 30.0
+cy = (yy + 0.5 - rows / 2) * 30.0
+crop = np.where(np.hypot(cx, cy) <= 1800.0, m, 0.0)
+pr, pc = -(-rows // k) * k, -(-cols // k) * k
+padded = np.zeros((pr, pc))
+padded[:rows, :cols] = crop
+blocks = padded.reshape(pr // k, k, pc // k, k).sum(axis=(1, 3))
+r, c = np.unravel_index(np.argmax(blocks), blocks.shape)
+bx = -cols / 2 * 30.0 + (c + 0.5) * k * 30.0
+px = ticks[0.0] + bx * px_per_m
+if not any(x - 1 <= px <= x + w + 1 for x, y, w, h in dark):
+    sys.exit(f"FAIL: the most probable block (x {bx:.0f} m, {px:.1f} px) is not drawn in the darkest step")
+PY
 echo "ok: ${#svgs[@]} SVGs well-formed and deterministic"
