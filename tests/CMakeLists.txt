@@ -146,6 +146,9 @@ add_test(NAME cli_full_disk
 set_tests_properties(cli_full_disk PROPERTIES TIMEOUT 60 SKIP_REGULAR_EXPRESSION "^SKIP:")
 add_test(NAME cli_run_verdicts
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_verdicts.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME cli_run_summary
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_summary.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios)
+set_tests_properties(cli_run_summary PROPERTIES PASS_REGULAR_EXPRESSION "ok: the run summary")
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_errors.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/coverage_sweep.json)
 include(${CMAKE_CURRENT_SOURCE_DIR}/analysis.cmake)

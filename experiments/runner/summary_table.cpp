@@ -6,8 +6,22 @@
 #include <ostream>
 
 #include "core/random/rng.hpp"
+#include "result_format/shortest_double.hpp"
 
 namespace sarbench {
+
+namespace {
+
+// A key cell: text as it is, a number as its shortest decimal.
+std::string key_cell(const ResultRow& row, Column c) {
+  if (column_info(c).type == ColumnType::text) return row.text(c);
+  const std::optional<double> v = row.number(c);
+  if (!v) return "";
+  char buf[40];
+  return std::string(buf, write_shortest(buf, *v));
+}
+
+}  // namespace
 
 void SummaryTable::Metric::add(double v, bool keep) {
   sum += v;
@@ -30,7 +44,13 @@ SummaryTable::SummaryTable(const Scenario& scenario) {
     const std::string kind(e.kind->name());
     if (by_kind_.count(kind)) continue;
     by_kind_[kind] = sections_.size();
-    sections_.push_back({kind, e.spec->summary(), {}, 0});
+    Section s{kind, e.spec->summary(), {}, {}, 0};
+    s.key = s.style.group_by;
+    for (const ColumnInfo& c : columns())
+      if (c.role == ColumnRole::parameter && c.id != Column::kind &&
+          std::find(s.key.begin(), s.key.end(), c.id) == s.key.end())
+        s.key.push_back(c.id);
+    sections_.push_back(std::move(s));
   }
 }
 
@@ -47,7 +67,7 @@ void SummaryTable::add(const ResultRow& row) {
   Group* group = nullptr;
   for (const Recent& r : recent_) {
     bool same = true;
-    for (std::size_t i = 0; same && i < s.style.group_by.size(); ++i) same = row.text(s.style.group_by[i]) == r.key[i];
+    for (std::size_t i = 0; same && i < s.key.size(); ++i) same = key_cell(row, s.key[i]) == r.key[i];
     if (same) {
       group = r.group;
       break;
@@ -55,7 +75,7 @@ void SummaryTable::add(const ResultRow& row) {
   }
   if (group == nullptr) {
     std::vector<std::string> key;
-    for (Column c : s.style.group_by) key.push_back(row.text(c));
+    for (Column c : s.key) key.push_back(key_cell(row, c));
     auto [it, inserted] = s.groups.try_emplace(key);
     if (inserted) {
       it->second.order = s.groups.size();
@@ -107,22 +127,29 @@ std::string mean_text(double mean, bool whole, int decimals) {
 
 void SummaryTable::print_section(const Section& s, std::ostream& out) const {
   const bool median = s.style.aggregate == SummaryStyle::Aggregate::median_iqr;
+  // The style's columns, and the other parameters that vary between groups.
+  std::vector<std::size_t> shown;
+  for (std::size_t i = 0; i < s.key.size(); ++i) {
+    bool varies = i < s.style.group_by.size();
+    for (auto it = s.groups.begin(); !varies && it != s.groups.end(); ++it)
+      varies = it->first[i] != s.groups.begin()->first[i];
+    if (varies) shown.push_back(i);
+  }
   std::vector<std::string> header;
-  for (Column c : s.style.group_by) header.emplace_back(column_info(c).name);
+  for (std::size_t i : shown) header.emplace_back(column_info(s.key[i]).name);
   header.push_back("trials");
   header.push_back(median ? "success" : "ok");
   for (const auto& m : s.style.metrics)
     header.push_back(std::string(column_info(m.column).name) + (median ? " median [IQR]" : ""));
-  const std::size_t key_columns = s.style.group_by.size();
+  const std::size_t key_columns = shown.size();
 
   std::vector<std::pair<const std::vector<std::string>*, const Group*>> groups;
   for (const auto& [k, g] : s.groups) groups.emplace_back(&k, &g);
   std::sort(groups.begin(), groups.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
   std::vector<std::vector<std::string>> lines;
   for (const auto& [key, g] : groups) {
-    std::vector<std::string> line = *key;
-    for (std::string& cell : line)
-      if (cell.empty()) cell = "-";
+    std::vector<std::string> line;
+    for (std::size_t i : shown) line.push_back((*key)[i].empty() ? "-" : (*key)[i]);
     line.push_back(std::to_string(g->trials));
     if (median)
       line.push_back(fixed(g->trials ? 100.0 * static_cast<double>(g->ok) / static_cast<double>(g->trials) : 0.0, 0) + " %");

@@ -1,7 +1,10 @@
 #pragma once
 // The compact table `sarbench run` prints when it finishes: per kind, one
-// line per group the kind's SummaryStyle names, its metrics averaged (or
-// as median and interquartile range) over the ok trials. Accumulates as
+// line per group, its metrics averaged (or as median and interquartile
+// range) over the ok trials. A group is the kind's SummaryStyle columns
+// and every other parameter column (a swept sweep width, speed, vehicle,
+// fleet, ...): nothing swept is averaged over; the extra columns are
+// printed only where they vary. Accumulates as
 // rows stream past, so memory stays bounded whatever the trial count.
 #include <cstdint>
 #include <iosfwd>
@@ -40,6 +43,7 @@ class SummaryTable {
   struct Section {
     std::string kind;
     SummaryStyle style;
+    std::vector<Column> key;  // style.group_by, then the other parameter columns
     std::map<std::vector<std::string>, Group> groups;
     std::uint64_t order = 0;
   };
