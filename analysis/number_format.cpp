@@ -1,5 +1,6 @@
 #include "analysis/number_format.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,31 @@ std::string display_number(double v, const std::string& column) {
   if (decimals < 0) decimals = 0;
   if (decimals > max_decimals) decimals = max_decimals;
   return fixed_number(v, decimals);
+}
+
+int column_decimals(const std::vector<double>& values, const std::string& column) {
+  std::vector<double> v;
+  for (double x : values)
+    if (std::isfinite(x)) v.push_back(x);
+  if (std::all_of(v.begin(), v.end(), [](double x) { return x == std::round(x); })) return 0;
+  const int sig = column_unit(column).empty() && !is_count_metric(column) ? 3 : 4;
+  int d = 0;
+  for (double x : v)
+    if (x != 0.0) d = std::max(d, sig - 1 - static_cast<int>(std::floor(std::log10(std::abs(x)))));
+  constexpr int kMost = 12;
+  d = std::min(d, kMost);
+  // Values within a millionth of each other are the same figure (the
+  // last bits of a sum): they may print alike.
+  std::sort(v.begin(), v.end());
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b)); };
+  v.erase(std::unique(v.begin(), v.end(), same), v.end());
+  auto collide = [&](int dd) {
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if (fixed_number(v[i - 1], dd) == fixed_number(v[i], dd)) return true;
+    return false;
+  };
+  while (d < kMost && collide(d)) ++d;
+  return d;
 }
 
 std::string signed_percent(double percent) {

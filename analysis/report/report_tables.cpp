@@ -1,5 +1,7 @@
 #include "analysis/report/report_tables.hpp"
 
+#include <map>
+
 #include "analysis/columns.hpp"
 #include "analysis/number_format.hpp"
 
@@ -51,11 +53,17 @@ TextTable counts_table(const ReportSection& rs) {
 TextTable references_table(const ReportSection& rs) {
   TextTable t = start_table(rs.section, {"metric", "reference", "sarbench (median)", "n", "deviation", "note"}, 1);
   t.right_aligned.back() = false;
+  // Each metric's measured values at one precision.
+  std::map<std::string, std::vector<double>> measured;
+  for (const ReferenceComparison& c : rs.references)
+    if (c.n) measured[c.metric].push_back(c.measured);
+  std::map<std::string, int> decimals;
+  for (const auto& [metric, values] : measured) decimals[metric] = column_decimals(values, metric);
   for (const ReferenceComparison& c : rs.references) {
     std::vector<std::string> row = key_cells(rs.section.groups[c.group]);
     row.push_back(column_label(c.metric));
     row.push_back(exact_number(c.reference));
-    row.push_back(c.n ? display_number(c.measured, c.metric) : "no successful trial");
+    row.push_back(c.n ? fixed_number(c.measured, decimals[c.metric]) : "no successful trial");
     row.push_back(std::to_string(c.n));
     row.push_back(signed_percent(c.deviation_pct));
     row.push_back(c.note);
@@ -67,10 +75,21 @@ TextTable references_table(const ReportSection& rs) {
 TextTable metrics_table(const ReportSection& rs) {
   TextTable t = start_table(rs.section,
                             {"metric", "n", "median", "Q1", "Q3", "95 % CI of median", "mean", "sd", "min", "max"}, 1);
+  // Every statistic of a metric, over all groups, at one precision (the
+  // spread, sd, follows it and does not set it).
+  std::map<std::string, std::vector<double>> values;
+  for (std::size_t g = 0; g < rs.section.groups.size(); ++g)
+    for (const MetricSummary& m : rs.summaries[g].metrics)
+      if (m.n)
+        values[m.metric].insert(values[m.metric].end(),
+                                {m.median, m.q1, m.q3, m.ci95.low, m.ci95.high, m.mean, m.min, m.max});
+  std::map<std::string, int> decimals;
+  for (const auto& [metric, v] : values) decimals[metric] = column_decimals(v, metric);
   for (std::size_t g = 0; g < rs.section.groups.size(); ++g)
     for (const MetricSummary& m : rs.summaries[g].metrics) {
       std::vector<std::string> row = key_cells(rs.section.groups[g]);
-      const auto d = [&](double v) { return display_number(v, m.metric); };
+      const int dm = decimals[m.metric];
+      const auto d = [&](double v) { return fixed_number(v, dm); };
       row.push_back(column_label(m.metric));
       row.push_back(std::to_string(m.n));
       for (double v : {m.median, m.q1, m.q3}) row.push_back(d(v));

@@ -1,6 +1,7 @@
 // Reports: grouping, counts, reference values beside the measured medians,
 // and the four renderings (the CSV one reads back to the same numbers).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/latex_escape.hpp"
+#include "analysis/number_format.hpp"
 #include "analysis/report/report.hpp"
 #include "core/random/rng.hpp"
 #include "synthetic_results.hpp"
@@ -165,4 +167,41 @@ TEST_CASE("LaTeX output uses booktabs and escapes the special characters") {
   for (const char* rule : {"\\toprule", "\\midrule", "\\bottomrule"}) CHECK_THAT(tex, Catch::Contains(rule));
   CHECK_THAT(tex, Catch::Contains("parallel\\_line\\_50\\%"));
   CHECK_THAT(tex, !Catch::Contains("parallel_line"));
+}
+
+TEST_CASE("a table column prints its values at one precision that tells them apart", "[analysis][format]") {
+  auto printed = [](const std::vector<double>& v, const std::string& column) {
+    const int d = column_decimals(v, column);
+    std::vector<std::string> out;
+    for (double x : v) out.push_back(fixed_number(x, d));
+    return out;
+  };
+  // The rounding cases of issue 28: ratios keep three significant digits.
+  CHECK(printed({0.06, 0.193, 0.36}, "overlap_ratio") == std::vector<std::string>{"0.0600", "0.1930", "0.3600"});
+  CHECK(printed({0.193}, "overlap_ratio") == std::vector<std::string>{"0.193"});
+  // Never "1.0" beside "1": one precision, enough to tell them apart.
+  CHECK(printed({0.99998, 1.0}, "coverage_ratio") == std::vector<std::string>{"0.99998", "1.00000"});
+  CHECK(printed({18, 20, 58}, "turns") == std::vector<std::string>{"18", "20", "58"});
+  CHECK(printed({2990.0, 1480.5}, "path_length_m") == std::vector<std::string>{"2990", "1480"});
+  CHECK(printed({2990.0, 2990.4}, "path_length_m") == std::vector<std::string>{"2990.0", "2990.4"});
+  // Rounding noise is not a difference.
+  CHECK(printed({0.625242571995, 0.6252425719954}, "coverage_ratio") == std::vector<std::string>{"0.625", "0.625"});
+  // Random near-equal values: distinct ones (beyond a millionth) print
+  // distinct, and each keeps at least three significant digits.
+  Rng rng(2812);
+  for (int n = 0; n < 500; ++n) {
+    const double base = std::exp(rng.uniform(std::log(1e-4), std::log(1e5)));
+    std::vector<double> v;
+    for (int k = 0; k < 6; ++k) v.push_back(base * (1.0 + std::pow(10.0, rng.uniform(-5.5, -1.0)) * (rng.uniform() - 0.5)));
+    const char* column = n % 2 ? "pos" : "path_length_m";
+    const std::vector<std::string> p = printed(v, column);
+    const int d = column_decimals(v, column);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      CHECK(std::abs(std::stod(p[i]) - v[i]) <= 0.5 * std::pow(10.0, -d) * (1 + 1e-9));
+      for (std::size_t j = 0; j < i; ++j)
+        if (std::abs(v[i] - v[j]) > 1e-5 * std::max(v[i], v[j]) && d < 12) CHECK(p[i] != p[j]);
+    }
+    CHECK(std::abs(std::stod(p[0])) >= 0.0);
+    CHECK(d >= 2 - static_cast<int>(std::floor(std::log10(*std::min_element(v.begin(), v.end())))));
+  }
 }
