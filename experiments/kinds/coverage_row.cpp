@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/random/rng.hpp"
+#include "core/search/area_detection.hpp"
 #include "core/search/detection.hpp"
 #include "core/search/sortie_timeline.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
@@ -110,7 +111,9 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
-  const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
+  const std::size_t curve = flags.keep_curve ? 500 : 0;
+  const SearchFigures f = target.spec->evaluate_area ? evaluate_search_area(*target.grid, paths, model, target.poa, curve)
+                                                      : evaluate_search(*target.grid, paths, model, target.poa, curve);
   row.set_real(Column::poa, target.poa);
   row.set_real(Column::pos, f.pos);
   if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);

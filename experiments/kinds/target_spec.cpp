@@ -152,8 +152,10 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
     prior.rings.q = isrid_quartiles_m(terrain, climate);
   } else {
     prior.kind = TargetPrior::Kind::raster;
-    p.allow_keys({"kind", "file", "cell_m", "centre", "row0", "crop_radius_m"});
+    p.allow_keys({"kind", "file", "cell_m", "centre", "row0", "crop_radius_m", "evaluate"});
     prior.raster = read_raster_prior(p, geo);
+    if (auto e = p.find("evaluate"))
+      t.evaluate_area = read_known_name(*e, {"centres", "area"}, "evaluate value (how a raster is scored)") == "area";
   }
   if (auto g = p.value().is_object() ? p.find("grid_m") : std::nullopt) prior.grid_m = g->as_positive();
   else prior.grid_m = 0.0;  // the default, from each region's size (coverage_kind)
@@ -190,6 +192,9 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
       if (!(ds.pd > 0.0 && ds.pd <= 1.0)) pd->fail("must be in (0, 1]");
     }
   }
+  if (t.evaluate_area && t.detection.kind == DetectionModel::Kind::inverse_cube)
+    p.at("evaluate").fail("\"area\" scores the swept share of each cell, which the inverse_cube model has not: use "
+                          "\"centres\" or a disc or footprint detection");
   if (auto n = r.find("targets_per_trial")) {
     if (!n->value().is_number() || !(n->as_number() >= 1.0) || n->as_number() != std::floor(n->as_number()) ||
         n->as_number() > 1e8)

@@ -29,6 +29,9 @@ struct TargetSpec {
   TargetPrior prior;
   DetectionSpec detection;
   std::size_t targets_per_trial = 0;
+  // A raster's score: its cell centres (SAREnv's likelihood score, the
+  // default) or its cells' areas (core/search/area_detection.hpp).
+  bool evaluate_area = false;
   std::string prior_pointer;  // for errors found later (a prior outside a region)
   std::string file;
 };

@@ -1,0 +1,611 @@
+#include "core/search/area_detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace sarbench {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// One segment's sweep: a capsule (disc) or a rectangle (footprint).
+struct Shape {
+  Vec2 a, b, d, n;
+  double len = 0.0, half = 0.0;  // disc: r; footprint: w / 2
+  bool disc = true;
+  std::size_t path = 0, seg = 0;
+  double t_start = 0.0;
+  Box2 box;
+};
+
+// A boundary piece: a line P + t D (t in [0, len]) or an arc of radius
+// `r` round Q from angle th0 (t = angle - th0, t in [0, pi]).
+struct Piece {
+  bool arc = false;
+  Vec2 p, dir;
+  double len = 0.0, th0 = 0.0, r = 0.0;
+  Vec2 at(double t) const {
+    return arc ? Vec2{p.x + r * std::cos(th0 + t), p.y + r * std::sin(th0 + t)} : Vec2{p.x + t * dir.x, p.y + t * dir.y};
+  }
+};
+
+double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+
+std::vector<Piece> pieces_of(const Shape& s) {
+  std::vector<Piece> out;
+  const Vec2 rn = s.half * s.n;
+  if (s.disc) {
+    const double phn = std::atan2(s.n.y, s.n.x);
+    out.push_back({false, s.a - rn, s.d, s.len, 0.0, 0.0});
+    out.push_back({true, s.b, {}, kPi, phn - kPi, s.half});
+    out.push_back({false, s.b + rn, -1.0 * s.d, s.len, 0.0, 0.0});
+    out.push_back({true, s.a, {}, kPi, phn, s.half});
+  } else {
+    const Vec2 a = s.a - s.half * s.d, b = s.b + s.half * s.d;
+    const double w = 2.0 * s.half, l = s.len + w;
+    out.push_back({false, a - rn, s.d, l, 0.0, 0.0});
+    out.push_back({false, b - rn, s.n, w, 0.0, 0.0});
+    out.push_back({false, b + rn, -1.0 * s.d, l, 0.0, 0.0});
+    out.push_back({false, a + rn, -1.0 * s.n, w, 0.0, 0.0});
+  }
+  return out;
+}
+
+// Whether p lies in the shape shrunk by eps (its interior).
+bool inside(const Shape& s, Vec2 p, double eps) {
+  const Vec2 q = p - s.a;
+  const double u = dot(q, s.d), x = dot(q, s.n), h = s.half - eps;
+  if (s.disc) {
+    const double uc = std::clamp(u, 0.0, s.len);
+    const double dx = u - uc;
+    return dx * dx + x * x < h * h;
+  }
+  return std::fabs(x) < h && u > -h && u < s.len + h;
+}
+
+// Clips t to lo < alpha + beta t < hi.
+void clip(double alpha, double beta, double lo, double hi, double& t0, double& t1) {
+  if (std::fabs(beta) < 1e-15) {
+    if (!(alpha > lo && alpha < hi)) t0 = 1.0, t1 = 0.0;
+    return;
+  }
+  double a = (lo - alpha) / beta, b = (hi - alpha) / beta;
+  if (a > b) std::swap(a, b);
+  t0 = std::max(t0, a);
+  t1 = std::min(t1, b);
+}
+
+// The t of the line P + t D (|D| = 1) inside the shape shrunk by eps, as
+// [t0, t1] (empty when t0 >= t1); the shape is convex, so it is one interval.
+void line_interval(const Shape& s, Vec2 P, Vec2 D, double eps, double& t0, double& t1) {
+  const Vec2 q = P - s.a;
+  const double x0 = dot(q, s.n), xd = dot(D, s.n), u0 = dot(q, s.d), ud = dot(D, s.d);
+  const double h = s.half - eps;
+  constexpr double big = std::numeric_limits<double>::infinity();
+  if (!s.disc) {
+    t0 = -big, t1 = big;
+    clip(x0, xd, -h, h, t0, t1);
+    clip(u0, ud, -h, s.len + h, t0, t1);
+    return;
+  }
+  double lo = big, hi = -big;
+  double r0 = -big, r1 = big;
+  clip(x0, xd, -h, h, r0, r1);
+  clip(u0, ud, 0.0, s.len, r0, r1);
+  if (r0 < r1) lo = r0, hi = r1;
+  for (const Vec2 c : {s.a, s.b}) {
+    const Vec2 e = P - c;
+    const double bq = dot(D, e), cq = dot(e, e) - h * h, disc = bq * bq - cq;
+    if (disc <= 0.0) continue;
+    const double sq = std::sqrt(disc);
+    lo = std::min(lo, -bq - sq);
+    hi = std::max(hi, -bq + sq);
+  }
+  t0 = lo, t1 = hi;
+}
+
+double wrap(double a) {  // into [0, 2 pi)
+  a = std::fmod(a, 2.0 * kPi);
+  return a < 0.0 ? a + 2.0 * kPi : a;
+}
+
+struct Cover {
+  double t0, t1;
+  std::size_t order;
+  bool before;  // owned by an earlier shape: the piece never counts there
+};
+
+// The parts of the arc piece (t in [0, pi]) inside shape k shrunk by eps.
+void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, bool before, std::vector<Cover>& out) {
+  std::vector<double> cand{0.0, kPi};
+  const double h = k.half - eps;
+  auto add_cos = [&](double phase, double v) {  // cos(theta - phase) = v
+    if (v < -1.0 || v > 1.0) return;
+    const double ac = std::acos(v);
+    for (const double th : {phase + ac, phase - ac}) {
+      const double t = wrap(th - pc.th0);
+      if (t > 0.0 && t < kPi) cand.push_back(t);
+    }
+  };
+  const double phn = std::atan2(k.n.y, k.n.x), phd = std::atan2(k.d.y, k.d.x);
+  const Vec2 q = pc.p - k.a;
+  const double xq = dot(q, k.n), uq = dot(q, k.d);
+  add_cos(phn, (h - xq) / pc.r);
+  add_cos(phn, (-h - xq) / pc.r);
+  if (k.disc) {
+    add_cos(phd, (0.0 - uq) / pc.r);
+    add_cos(phd, (k.len - uq) / pc.r);
+    for (const Vec2 c : {k.a, k.b}) {
+      const Vec2 e = pc.p - c;
+      const double de = norm(e);
+      if (de < 1e-12) continue;
+      add_cos(std::atan2(e.y, e.x) + kPi, (de * de + pc.r * pc.r - h * h) / (2.0 * pc.r * de));
+    }
+  } else {
+    add_cos(phd, (-h - uq) / pc.r);
+    add_cos(phd, (k.len + h - uq) / pc.r);
+  }
+  std::sort(cand.begin(), cand.end());
+  for (std::size_t i = 0; i + 1 < cand.size(); ++i) {
+    if (cand[i + 1] - cand[i] < 1e-15) continue;
+    if (!inside(k, pc.at(0.5 * (cand[i] + cand[i + 1])), eps)) continue;
+    if (!out.empty() && out.back().order == order && out.back().t1 == cand[i]) out.back().t1 = cand[i + 1];
+    else out.push_back({cand[i], cand[i + 1], order, before});
+  }
+}
+
+// Boundary of a shape coinciding with the piece in the same direction:
+// owned by the earlier shape.
+void coincident_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, std::vector<Cover>& out) {
+  for (const Piece& o : pieces_of(k)) {
+    if (o.arc != pc.arc) continue;
+    if (pc.arc) {
+      if (norm(o.p - pc.p) >= eps || std::fabs(o.r - pc.r) >= eps) continue;
+      const double dlt = wrap(o.th0 - pc.th0);
+      for (const double s0 : {dlt, dlt - 2.0 * kPi}) {
+        const double a = std::max(0.0, s0), b = std::min(kPi, s0 + kPi);
+        if (a < b) out.push_back({a, b, order, true});
+      }
+    } else {
+      if (dot(o.dir, pc.dir) < 1.0 - 1e-9 || std::fabs(cross(pc.dir, o.p - pc.p)) >= eps) continue;
+      const double s0 = dot(o.p - pc.p, pc.dir);
+      const double a = std::max(0.0, s0), b = std::min(pc.len, s0 + o.len);
+      if (a < b) out.push_back({a, b, order, true});
+    }
+  }
+}
+
+struct Contribution {
+  std::size_t order, cell;
+  double area;
+};
+
+// Integral of (x - x_left(cell)) dy over the piece's part [s0, s1], split at
+// the grid lines, into `out` (+ at `order`, - at `until` unless none).
+void integrate(const Piece& pc, double s0, double s1, std::size_t order, std::size_t until, const ProbabilityGrid& g,
+               Vec2 o, std::vector<Contribution>& out) {
+  const double c = g.cell_m;
+  std::vector<double> ts{s0, s1};
+  const Vec2 p0 = pc.at(s0), p1 = pc.at(s1);
+  if (pc.arc) {
+    const double lo_x = pc.p.x - pc.r, hi_x = pc.p.x + pc.r, lo_y = pc.p.y - pc.r, hi_y = pc.p.y + pc.r;
+    auto add = [&](double phase, double v) {
+      if (v < -1.0 || v > 1.0) return;
+      const double ac = std::acos(v);
+      for (const double th : {phase + ac, phase - ac}) {
+        const double t = wrap(th - pc.th0);
+        if (t > s0 && t < s1) ts.push_back(t);
+      }
+    };
+    for (double k = std::ceil((lo_x - o.x) / c); o.x + k * c <= hi_x; k += 1.0) add(0.0, (o.x + k * c - pc.p.x) / pc.r);
+    for (double k = std::ceil((lo_y - o.y) / c); o.y + k * c <= hi_y; k += 1.0)
+      add(0.5 * kPi, (o.y + k * c - pc.p.y) / pc.r);
+  } else {
+    const double xa = std::min(p0.x, p1.x), xb = std::max(p0.x, p1.x), ya = std::min(p0.y, p1.y), yb = std::max(p0.y, p1.y);
+    if (std::fabs(pc.dir.x) > 1e-15)
+      for (double k = std::ceil((xa - o.x) / c); o.x + k * c <= xb; k += 1.0) {
+        const double t = s0 + (o.x + k * c - p0.x) / pc.dir.x;
+        if (t > s0 && t < s1) ts.push_back(t);
+      }
+    if (std::fabs(pc.dir.y) > 1e-15)
+      for (double k = std::ceil((ya - o.y) / c); o.y + k * c <= yb; k += 1.0) {
+        const double t = s0 + (o.y + k * c - p0.y) / pc.dir.y;
+        if (t > s0 && t < s1) ts.push_back(t);
+      }
+  }
+  std::sort(ts.begin(), ts.end());
+  for (std::size_t i = 0; i + 1 < ts.size(); ++i) {
+    const double ta = ts[i], tb = ts[i + 1];
+    if (!(tb > ta)) continue;
+    const Vec2 m = pc.at(0.5 * (ta + tb));
+    const double fc = std::floor((m.x - o.x) / c), fr = std::floor((m.y - o.y) / c);
+    if (fc < 0.0 || fr < 0.0 || fc >= static_cast<double>(g.cols) || fr >= static_cast<double>(g.rows)) continue;
+    const std::size_t cell = static_cast<std::size_t>(fr) * g.cols + static_cast<std::size_t>(fc);
+    if (!(g.mass[cell] > 0.0)) continue;
+    const double xl = o.x + fc * c;
+    double v;
+    if (pc.arc) {
+      const double a = pc.th0 + ta, b = pc.th0 + tb, r = pc.r;
+      v = (pc.p.x - xl) * r * (std::sin(b) - std::sin(a)) + r * r * (0.5 * (b - a) + 0.25 * (std::sin(2 * b) - std::sin(2 * a)));
+    } else {
+      v = (m.x - xl) * (tb - ta) * pc.dir.y;
+    }
+    out.push_back({order, cell, v});
+    if (until != std::numeric_limits<std::size_t>::max()) out.push_back({until, cell, -v});
+  }
+}
+
+std::vector<Shape> shapes_of(const std::vector<const TimedPath*>& paths, const DetectionModel& model) {
+  if (model.kind == DetectionModel::Kind::inverse_cube)
+    throw std::invalid_argument("the area evaluation needs the disc or footprint detection model");
+  std::vector<Shape> shapes;
+  const bool disc = model.kind == DetectionModel::Kind::disc;
+  const double half = disc ? model.radius_m : 0.5 * model.width_m;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const TimedPath& p = *paths[k];
+    for (std::size_t i = 0; i < p.segments(); ++i) {
+      Shape s;
+      s.a = p.xy[i], s.b = p.xy[i + 1];
+      s.len = norm(s.b - s.a);
+      if (!(s.len > 1e-9)) continue;
+      s.d = (1.0 / s.len) * (s.b - s.a);
+      s.n = {-s.d.y, s.d.x};
+      s.half = half;
+      s.disc = disc;
+      s.path = k, s.seg = i;
+      s.t_start = p.t[i];
+      const double e = disc ? half : half * std::numbers::sqrt2;
+      s.box = {{std::min(s.a.x, s.b.x) - e, std::min(s.a.y, s.b.y) - e}, {std::max(s.a.x, s.b.x) + e, std::max(s.a.y, s.b.y) + e}};
+      shapes.push_back(s);
+    }
+  }
+  // Flight order (a fleet: by start time; ties by vehicle, then segment).
+  std::stable_sort(shapes.begin(), shapes.end(), [](const Shape& x, const Shape& y) { return x.t_start < y.t_start; });
+  return shapes;
+}
+
+// Contributions of every boundary piece and right cell edge, by shape order.
+std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vector<Shape>& shapes) {
+  std::vector<Contribution> out;
+  if (shapes.empty() || g.rows == 0 || g.cols == 0) return out;
+  const double c = g.cell_m;
+  // Grid lines a millionth of a cell east and north of their place: no
+  // sweep boundary of a pattern aligned with the grid lies on one.
+  const Vec2 o{g.origin.x + 1.234567e-6 * c, g.origin.y + 1.234567e-6 * c};
+  const double eps = 1e-7 * std::max(1.0, shapes.front().half);
+  // Buckets of shapes by their boxes.
+  Box2 all = shapes.front().box;
+  for (const Shape& s : shapes) {
+    all.min.x = std::min(all.min.x, s.box.min.x), all.min.y = std::min(all.min.y, s.box.min.y);
+    all.max.x = std::max(all.max.x, s.box.max.x), all.max.y = std::max(all.max.y, s.box.max.y);
+  }
+  const double bsize = std::max({4.0 * shapes.front().half, all.width() / 1024.0, all.height() / 1024.0, 1e-3});
+  const std::size_t bc = static_cast<std::size_t>(all.width() / bsize) + 1, br = static_cast<std::size_t>(all.height() / bsize) + 1;
+  std::vector<std::vector<std::uint32_t>> bucket(bc * br);
+  auto range = [&](const Box2& b, std::size_t& c0, std::size_t& c1, std::size_t& r0, std::size_t& r1) {
+    c0 = static_cast<std::size_t>(std::max(0.0, (b.min.x - all.min.x) / bsize));
+    c1 = std::min(bc - 1, static_cast<std::size_t>(std::max(0.0, (b.max.x - all.min.x) / bsize)));
+    r0 = static_cast<std::size_t>(std::max(0.0, (b.min.y - all.min.y) / bsize));
+    r1 = std::min(br - 1, static_cast<std::size_t>(std::max(0.0, (b.max.y - all.min.y) / bsize)));
+  };
+  // A long diagonal segment's box holds many buckets it never reaches:
+  // each bucket row takes the segment's own x-extent within it.
+  for (std::size_t j = 0; j < shapes.size(); ++j) {
+    const Shape& s = shapes[j];
+    std::size_t c0, c1, r0, r1;
+    range(s.box, c0, c1, r0, r1);
+    const double e = s.box.max.x - std::max(s.a.x, s.b.x);
+    for (std::size_t r = r0; r <= r1; ++r) {
+      const double y0 = all.min.y + static_cast<double>(r) * bsize - e, y1 = y0 + bsize + 2.0 * e;
+      double t0 = 0.0, t1 = 1.0;
+      const double dy = s.b.y - s.a.y;
+      if (std::fabs(dy) > 1e-12) {
+        double ta = (y0 - s.a.y) / dy, tb = (y1 - s.a.y) / dy;
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+        if (t0 > t1) continue;
+      }
+      const double xa = s.a.x + t0 * (s.b.x - s.a.x), xb = s.a.x + t1 * (s.b.x - s.a.x);
+      Box2 rb{{std::min(xa, xb) - e, y0}, {std::max(xa, xb) + e, y1}};
+      std::size_t cc0, cc1, rr0, rr1;
+      range(rb, cc0, cc1, rr0, rr1);
+      for (std::size_t cc = std::max(cc0, c0); cc <= std::min(cc1, c1); ++cc) bucket[r * bc + cc].push_back(static_cast<std::uint32_t>(j));
+    }
+  }
+  std::vector<std::uint32_t> stamp(shapes.size(), 0), near;
+  std::uint32_t gen = 0;
+  std::vector<Cover> covers;
+  std::vector<double> bps;
+  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  for (std::size_t j = 0; j < shapes.size(); ++j) {
+    for (const Piece& pc : pieces_of(shapes[j])) {
+      // Shapes near the piece.
+      Box2 pb;
+      if (pc.arc) pb = {{pc.p.x - pc.r, pc.p.y - pc.r}, {pc.p.x + pc.r, pc.p.y + pc.r}};
+      else {
+        const Vec2 q = pc.at(pc.len);
+        pb = {{std::min(pc.p.x, q.x), std::min(pc.p.y, q.y)}, {std::max(pc.p.x, q.x), std::max(pc.p.y, q.y)}};
+      }
+      if (pb.max.x < g.origin.x || pb.max.y < g.origin.y || pb.min.x > g.origin.x + c * static_cast<double>(g.cols) ||
+          pb.min.y > g.origin.y + c * static_cast<double>(g.rows))
+        continue;
+      ++gen;
+      near.clear();
+      std::size_t c0, c1, r0, r1;
+      range(pb, c0, c1, r0, r1);
+      for (std::size_t r = r0; r <= r1; ++r)
+        for (std::size_t cc = c0; cc <= c1; ++cc)
+          for (const std::uint32_t k : bucket[r * bc + cc]) {
+            if (k == j || stamp[k] == gen) continue;
+            stamp[k] = gen;
+            const Box2& kb = shapes[k].box;
+            if (kb.max.x < pb.min.x - eps || kb.min.x > pb.max.x + eps || kb.max.y < pb.min.y - eps || kb.min.y > pb.max.y + eps)
+              continue;
+            near.push_back(k);
+          }
+      covers.clear();
+      for (const std::uint32_t k : near) {
+        const bool before = k < j;
+        if (pc.arc) {
+          arc_cover(pc, shapes[k], eps, k, before, covers);
+        } else {
+          double t0, t1;
+          line_interval(shapes[k], pc.p, pc.dir, eps, t0, t1);
+          t0 = std::max(t0, 0.0), t1 = std::min(t1, pc.len);
+          if (t0 < t1) covers.push_back({t0, t1, k, before});
+        }
+        if (before) coincident_cover(pc, shapes[k], eps, k, covers);
+      }
+      const double end = pc.arc ? kPi : pc.len;
+      bps.assign({0.0, end});
+      for (const Cover& cv : covers) bps.push_back(cv.t0), bps.push_back(cv.t1);
+      std::sort(bps.begin(), bps.end());
+      double run0 = 0.0, run1 = 0.0;
+      std::size_t run_until = none;
+      bool open = false;
+      for (std::size_t i = 0; i + 1 < bps.size(); ++i) {
+        const double a = bps[i], b = bps[i + 1];
+        if (!(b > a)) continue;
+        const double mid = 0.5 * (a + b);
+        bool dropped = false;
+        std::size_t until = none;
+        for (const Cover& cv : covers) {
+          if (mid <= cv.t0 || mid >= cv.t1) continue;
+          if (cv.before) {
+            dropped = true;
+            break;
+          }
+          until = std::min(until, cv.order);
+        }
+        if (!dropped && open && until == run_until && a == run1) {
+          run1 = b;
+          continue;
+        }
+        if (open) integrate(pc, run0, run1, j, run_until, g, o, out);
+        open = !dropped;
+        run0 = a, run1 = b, run_until = until;
+      }
+      if (open) integrate(pc, run0, run1, j, run_until, g, o, out);
+    }
+  }
+  // Right cell edges (vertical grid lines 1..cols) inside the sweep: each
+  // shape adds the part of each line that no earlier shape covers.
+  std::vector<std::vector<std::pair<double, double>>> lines(g.cols + 1);
+  std::vector<std::pair<double, double>> merged;
+  for (std::size_t j = 0; j < shapes.size(); ++j) {
+    const Shape& s = shapes[j];
+    const double k0 = std::max(1.0, std::ceil((s.box.min.x - o.x) / c));
+    const double k1 = std::min(static_cast<double>(g.cols), std::floor((s.box.max.x - o.x) / c));
+    for (double kk = k0; kk <= k1; kk += 1.0) {
+      const double X = o.x + kk * c;
+      double t0, t1;
+      line_interval(s, {X, 0.0}, {0.0, 1.0}, 0.0, t0, t1);
+      t0 = std::max(t0, o.y), t1 = std::min(t1, o.y + c * static_cast<double>(g.rows));
+      if (!(t0 < t1)) continue;
+      auto& have = lines[static_cast<std::size_t>(kk)];
+      const std::size_t col = static_cast<std::size_t>(kk) - 1;
+      auto emit = [&](double y0, double y1) {
+        for (double fr = std::max(0.0, std::floor((y0 - o.y) / c)); fr < static_cast<double>(g.rows) && o.y + fr * c < y1;
+             fr += 1.0) {
+          const double lo = std::max(y0, o.y + fr * c), hi = std::min(y1, o.y + (fr + 1.0) * c);
+          const std::size_t cell = static_cast<std::size_t>(fr) * g.cols + col;
+          if (hi > lo && g.mass[cell] > 0.0) out.push_back({j, cell, c * (hi - lo)});
+        }
+      };
+      // The parts of [t0, t1] no earlier shape covers, then the union.
+      double from = t0;
+      for (const auto& iv : have) {
+        if (iv.second <= from) continue;
+        if (iv.first >= t1) break;
+        if (iv.first > from) emit(from, iv.first);
+        from = std::max(from, iv.second);
+      }
+      if (from < t1) emit(from, t1);
+      have.insert(std::lower_bound(have.begin(), have.end(), std::make_pair(t0, t1)), {t0, t1});
+      merged.clear();
+      for (const auto& iv : have) {
+        if (!merged.empty() && iv.first <= merged.back().second) merged.back().second = std::max(merged.back().second, iv.second);
+        else merged.push_back(iv);
+      }
+      have.swap(merged);
+    }
+  }
+  return out;
+}
+
+// Per cell, the mean of 1 - (1 - pd)^n over its 5 x 5 sub-cell centres
+// that the sensor sees, n their passes (the point model's).
+std::vector<double> pass_weights(const ProbabilityGrid& g, const std::vector<const TimedPath*>& paths,
+                                 const std::vector<Shape>& shapes, const DetectionModel& model,
+                                 const std::vector<std::size_t>& cells) {
+  const double c = g.cell_m, miss = 1.0 - model.pd, gap = model.pass_gap_m();
+  const double reach = (shapes.empty() ? 0.0 : (shapes.front().disc ? 1.0 : std::numbers::sqrt2) * shapes.front().half) +
+                       0.5 * c * std::numbers::sqrt2;
+  // Shapes near each cell, in flight order.
+  std::vector<std::pair<std::size_t, std::uint32_t>> pairs;
+  std::vector<char> want(g.mass.size(), 0);
+  for (const std::size_t k : cells) want[k] = 1;
+  for (std::size_t j = 0; j < shapes.size(); ++j) {
+    const Shape& s = shapes[j];
+    const double r0 = std::max(0.0, std::floor((s.box.min.y - 0.5 * c - g.origin.y) / c));
+    const double r1 = std::min(static_cast<double>(g.rows) - 1.0, std::floor((s.box.max.y + 0.5 * c - g.origin.y) / c));
+    for (double fr = r0; fr <= r1; fr += 1.0) {
+      const double yc = g.origin.y + (fr + 0.5) * c;
+      double t0 = 0.0, t1 = 1.0;
+      const double dy = s.b.y - s.a.y;
+      if (std::fabs(dy) > 1e-12) {
+        double ta = (yc - reach - s.a.y) / dy, tb = (yc + reach - s.a.y) / dy;
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+        if (t0 > t1) continue;
+      } else if (std::fabs(yc - s.a.y) > reach) {
+        continue;
+      }
+      const double xa = s.a.x + t0 * (s.b.x - s.a.x), xb = s.a.x + t1 * (s.b.x - s.a.x);
+      const double c0 = std::max(0.0, std::floor((std::min(xa, xb) - reach - g.origin.x) / c));
+      const double c1 = std::min(static_cast<double>(g.cols) - 1.0, std::floor((std::max(xa, xb) + reach - g.origin.x) / c));
+      for (double fc = c0; fc <= c1; fc += 1.0) {
+        const std::size_t k = static_cast<std::size_t>(fr) * g.cols + static_cast<std::size_t>(fc);
+        if (want[k]) pairs.push_back({k, static_cast<std::uint32_t>(j)});
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<double> weight(g.mass.size(), model.pd);
+  std::vector<double> last(paths.size());
+  for (std::size_t i = 0; i < pairs.size();) {
+    std::size_t e = i;
+    while (e < pairs.size() && pairs[e].first == pairs[i].first) ++e;
+    const std::size_t k = pairs[i].first;
+    const double ox = g.origin.x + static_cast<double>(k % g.cols) * c, oy = g.origin.y + static_cast<double>(k / g.cols) * c;
+    double sum = 0.0;
+    int seen = 0;
+    for (int sy = 0; sy < 5; ++sy)
+      for (int sx = 0; sx < 5; ++sx) {
+        const Vec2 p{ox + (sx + 0.5) * c / 5.0, oy + (sy + 0.5) * c / 5.0};
+        std::fill(last.begin(), last.end(), -std::numeric_limits<double>::infinity());
+        int n = 0;
+        for (std::size_t q = i; q < e; ++q) {
+          const Shape& s = shapes[pairs[q].second];
+          const Vec2 v = p - s.a;
+          const double u = dot(v, s.d), x = dot(v, s.n);
+          double lo, hi;
+          if (s.disc) {
+            const double uc = std::clamp(u, 0.0, s.len);
+            if ((u - uc) * (u - uc) + x * x > s.half * s.half) continue;
+            const double hh = std::sqrt(std::max(0.0, s.half * s.half - x * x));
+            lo = std::clamp(u - hh, 0.0, s.len), hi = std::clamp(u + hh, 0.0, s.len);
+          } else {
+            if (std::fabs(x) > s.half || u < -s.half || u > s.len + s.half) continue;
+            lo = std::clamp(u - s.half, 0.0, s.len), hi = std::clamp(u + s.half, 0.0, s.len);
+          }
+          const TimedPath& path = *paths[s.path];
+          const double g_lo = path.s[s.seg] + lo, g_hi = path.s[s.seg] + hi;
+          if (g_lo <= last[s.path] + gap) {
+            last[s.path] = std::max(last[s.path], g_hi);
+            continue;
+          }
+          last[s.path] = g_hi;
+          ++n;
+        }
+        if (n > 0) sum += 1.0 - std::pow(miss, n), ++seen;
+      }
+    if (seen > 0) weight[k] = sum / seen;
+    i = e;
+  }
+  return weight;
+}
+
+}  // namespace
+
+std::vector<double> swept_share(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
+                                const DetectionModel& model) {
+  std::vector<double> share(grid.mass.size(), 0.0);
+  const std::vector<Shape> shapes = shapes_of(paths, model);
+  for (const Contribution& c : contributions(grid, shapes)) share[c.cell] += c.area;
+  const double a = grid.cell_m * grid.cell_m;
+  for (double& s : share) s /= a;
+  return share;
+}
+
+SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
+                                   double poa, std::size_t curve_points) {
+  return evaluate_search_area(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points);
+}
+
+SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
+                                   const DetectionModel& model, double poa, std::size_t curve_points) {
+  SearchFigures out;
+  const std::vector<Shape> shapes = shapes_of(paths, model);
+  std::vector<Contribution> con = contributions(grid, shapes);
+  // Net area each shape adds to each cell.
+  std::sort(con.begin(), con.end(), [](const Contribution& a, const Contribution& b) {
+    return a.order != b.order ? a.order < b.order : a.cell < b.cell;
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < con.size();) {
+    Contribution sum = con[i];
+    std::size_t e = i + 1;
+    for (; e < con.size() && con[e].order == sum.order && con[e].cell == sum.cell; ++e) sum.area += con[e].area;
+    if (sum.area != 0.0) con[kept++] = sum;
+    i = e;
+  }
+  con.resize(kept);
+  std::vector<double> weight;
+  if (model.pd < 1.0) {
+    std::vector<std::size_t> cells;
+    for (const Contribution& c : con) cells.push_back(c.cell);
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    weight = pass_weights(grid, paths, shapes, model, cells);
+  }
+  struct Ev {
+    double t, s, value;
+  };
+  std::vector<Ev> events;
+  events.reserve(con.size());
+  const double area = grid.cell_m * grid.cell_m;
+  const double lead = (shapes.empty() ? 0.0 : shapes.front().half) + 0.5 * grid.cell_m * std::numbers::sqrt2;
+  for (const Contribution& c : con) {
+    const Shape& s = shapes[c.order];
+    const TimedPath& p = *paths[s.path];
+    const Vec2 centre = grid.centre(c.cell / grid.cols, c.cell % grid.cols);
+    // Timed when the segment reaches the cell.
+    const double along = std::clamp(dot(centre - s.a, s.d) - lead, 0.0, s.len);
+    const double w = weight.empty() ? 1.0 : weight[c.cell];
+    events.push_back({p.time_at(s.seg, along), p.s[s.seg] + along, grid.mass[c.cell] * w * c.area / area});
+  }
+  std::stable_sort(events.begin(), events.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
+  double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;
+  for (const TimedPath* p : paths) {
+    if (p->t.empty()) continue;
+    start_time = std::min(start_time, p->t.front());
+    if (p->end_time() >= end_time) end_time = p->end_time(), end_length = p->length();
+  }
+  const bool timed = start_time < std::numeric_limits<double>::infinity();
+  const bool moves = !shapes.empty();
+  double sum = 0.0, weighted = 0.0;
+  const double step = curve_points > 0 && moves ? (end_time - start_time) / static_cast<double>(curve_points) : 0.0;
+  if (curve_points > 0 && timed) out.curve.push_back({start_time, 0.0, 0.0});
+  for (std::size_t j = 0; j < events.size(); ++j) {
+    const Ev& e = events[j];
+    sum += e.value;
+    weighted += e.t * e.value;
+    if (!out.t_pos50_s && sum >= 0.5 * poa * (1.0 - 1e-12)) out.t_pos50_s = e.t;
+    if (!out.t_pos90_s && sum >= 0.9 * poa * (1.0 - 1e-12)) out.t_pos90_s = e.t;
+    if (curve_points > 0) {
+      const bool last = j + 1 == events.size();
+      if (last || (events[j + 1].t > e.t && e.t - out.curve.back().time_s >= step)) out.curve.push_back({e.t, e.s, sum});
+    }
+  }
+  if (curve_points > 0 && timed && end_time > out.curve.back().time_s) out.curve.push_back({end_time, end_length, sum});
+  out.pos = sum;
+  if (sum > 0.0) out.etd_s = weighted / sum;
+  return out;
+}
+
+}  // namespace sarbench
