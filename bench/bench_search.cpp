@@ -11,7 +11,9 @@
 #include "core/coverage/pattern_registry.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "core/geometry/path_metrics.hpp"
+#include "core/search/area_detection.hpp"
 #include "core/search/detection.hpp"
+#include "core/search/search_bound.hpp"
 #include "core/search/probability_grid.hpp"
 #include "core/flight/timed_path.hpp"
 
@@ -91,6 +93,36 @@ void BM_Pos100km(benchmark::State& state) {
   state.counters["segments"] = static_cast<double>(p.segments());
 }
 BENCHMARK(BM_Pos100km)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The `area` evaluation (exact swept share of each cell) of the same paths
+// and of the greedy planner's (many short segments); arg 3: pd 0.5 on the
+// lawnmower (the sub-cell pass counts).
+void BM_PosArea100km(benchmark::State& state) {
+  static const char* names[] = {"parallel_line", "spiral_long_edge_first", "expanding_square", "parallel_line"};
+  const TimedPath p = path100km(names[state.range(0)]);
+  const ProbabilityGrid& g = map660();
+  DetectionModel m = disc();
+  if (state.range(0) == 3) m.pd = 0.5;
+  double pos = 0.0;
+  for (auto _ : state) {
+    const SearchFigures f = evaluate_search_area(g, p, m, 0.28, 500);
+    pos = f.pos;
+    benchmark::DoNotOptimize(f.curve.data());
+  }
+  state.SetLabel(std::string(names[state.range(0)]) + (state.range(0) == 3 ? " pd 0.5" : ""));
+  state.counters["pos"] = pos;
+  state.counters["segments"] = static_cast<double>(p.segments());
+}
+BENCHMARK(BM_PosArea100km)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// Both upper bounds of a 100 km budget on the 660 x 660 map (a sort of its cells).
+void BM_SearchBounds(benchmark::State& state) {
+  const ProbabilityGrid& g = map660();
+  double b = 0.0;
+  for (auto _ : state) b = search_bounds(g, 100000, kRadius).area;
+  state.counters["area_bound"] = b;
+}
+BENCHMARK(BM_SearchBounds)->Unit(benchmark::kMillisecond);
 
 // One trial's 10^4 targets: drawn from the raster prior, then found along
 // the 100 km path.

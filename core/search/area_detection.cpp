@@ -1,6 +1,7 @@
 #include "core/search/area_detection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -16,7 +17,9 @@ constexpr double kPi = std::numbers::pi;
 struct Shape {
   Vec2 a, b, d, n;
   double len = 0.0, half = 0.0;  // disc: r; footprint: w / 2
+  double phn = 0.0, phd = 0.0;   // angles of n and d
   bool disc = true;
+  bool joined = false;  // the path's previous segment ends at a (its disc holds this back cap)
   std::size_t path = 0, seg = 0;
   double t_start = 0.0;
   Box2 box;
@@ -35,24 +38,25 @@ struct Piece {
 
 double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
-std::vector<Piece> pieces_of(const Shape& s) {
-  std::vector<Piece> out;
+std::array<Piece, 4> pieces_of(const Shape& s) {
   const Vec2 rn = s.half * s.n;
   if (s.disc) {
-    const double phn = std::atan2(s.n.y, s.n.x);
-    out.push_back({false, s.a - rn, s.d, s.len, 0.0, 0.0});
-    out.push_back({true, s.b, {}, kPi, phn - kPi, s.half});
-    out.push_back({false, s.b + rn, -1.0 * s.d, s.len, 0.0, 0.0});
-    out.push_back({true, s.a, {}, kPi, phn, s.half});
-  } else {
-    const Vec2 a = s.a - s.half * s.d, b = s.b + s.half * s.d;
-    const double w = 2.0 * s.half, l = s.len + w;
-    out.push_back({false, a - rn, s.d, l, 0.0, 0.0});
-    out.push_back({false, b - rn, s.n, w, 0.0, 0.0});
-    out.push_back({false, b + rn, -1.0 * s.d, l, 0.0, 0.0});
-    out.push_back({false, a + rn, -1.0 * s.n, w, 0.0, 0.0});
+    const double phn = s.phn;
+    return {Piece{false, s.a - rn, s.d, s.len, 0.0, 0.0}, Piece{true, s.b, {}, kPi, phn - kPi, s.half},
+            Piece{false, s.b + rn, -1.0 * s.d, s.len, 0.0, 0.0}, Piece{true, s.a, {}, kPi, phn, s.half}};
   }
-  return out;
+  const Vec2 a = s.a - s.half * s.d, b = s.b + s.half * s.d;
+  const double w = 2.0 * s.half, l = s.len + w;
+  return {Piece{false, a - rn, s.d, l, 0.0, 0.0}, Piece{false, b - rn, s.n, w, 0.0, 0.0},
+          Piece{false, b + rn, -1.0 * s.d, l, 0.0, 0.0}, Piece{false, a + rn, -1.0 * s.n, w, 0.0, 0.0}};
+}
+
+// Distance from p to the shape's segment.
+double segment_distance(const Shape& s, Vec2 p) {
+  const Vec2 q = p - s.a;
+  const double u = std::clamp(dot(q, s.d), 0.0, s.len), x = dot(q, s.n);
+  const double du = dot(q, s.d) - u;
+  return std::sqrt(du * du + x * x);
 }
 
 // Whether p lies in the shape shrunk by eps (its interior).
@@ -121,8 +125,17 @@ struct Cover {
 
 // The parts of the arc piece (t in [0, pi]) inside shape k shrunk by eps.
 void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, bool before, std::vector<Cover>& out) {
-  std::vector<double> cand{0.0, kPi};
   const double h = k.half - eps;
+  if (k.disc) {  // the whole circle outside, or inside
+    const double dq = segment_distance(k, pc.p);
+    if (dq >= pc.r + h) return;
+    if (dq + pc.r < h) {
+      out.push_back({0.0, kPi, order, before});
+      return;
+    }
+  }
+  thread_local std::vector<double> cand;
+  cand.assign({0.0, kPi});
   auto add_cos = [&](double phase, double v) {  // cos(theta - phase) = v
     if (v < -1.0 || v > 1.0) return;
     const double ac = std::acos(v);
@@ -131,7 +144,7 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
       if (t > 0.0 && t < kPi) cand.push_back(t);
     }
   };
-  const double phn = std::atan2(k.n.y, k.n.x), phd = std::atan2(k.d.y, k.d.x);
+  const double phn = k.phn, phd = k.phd;
   const Vec2 q = pc.p - k.a;
   const double xq = dot(q, k.n), uq = dot(q, k.d);
   add_cos(phn, (h - xq) / pc.r);
@@ -141,7 +154,7 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
     add_cos(phd, (k.len - uq) / pc.r);
     for (const Vec2 c : {k.a, k.b}) {
       const Vec2 e = pc.p - c;
-      const double de = norm(e);
+      const double de = std::sqrt(dot(e, e));
       if (de < 1e-12) continue;
       add_cos(std::atan2(e.y, e.x) + kPi, (de * de + pc.r * pc.r - h * h) / (2.0 * pc.r * de));
     }
@@ -160,11 +173,13 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
 
 // Boundary of a shape coinciding with the piece in the same direction:
 // owned by the earlier shape.
-void coincident_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, std::vector<Cover>& out) {
-  for (const Piece& o : pieces_of(k)) {
+void coincident_cover(const Piece& pc, const std::array<Piece, 4>& k, double eps, std::size_t order,
+                      std::vector<Cover>& out) {
+  for (const Piece& o : k) {
     if (o.arc != pc.arc) continue;
     if (pc.arc) {
-      if (norm(o.p - pc.p) >= eps || std::fabs(o.r - pc.r) >= eps) continue;
+      const Vec2 dq = o.p - pc.p;
+      if (dot(dq, dq) >= eps * eps || std::fabs(o.r - pc.r) >= eps) continue;
       const double dlt = wrap(o.th0 - pc.th0);
       for (const double s0 : {dlt, dlt - 2.0 * kPi}) {
         const double a = std::max(0.0, s0), b = std::min(kPi, s0 + kPi);
@@ -189,7 +204,8 @@ struct Contribution {
 void integrate(const Piece& pc, double s0, double s1, std::size_t order, std::size_t until, const ProbabilityGrid& g,
                Vec2 o, std::vector<Contribution>& out) {
   const double c = g.cell_m;
-  std::vector<double> ts{s0, s1};
+  thread_local std::vector<double> ts;
+  ts.assign({s0, s1});
   const Vec2 p0 = pc.at(s0), p1 = pc.at(s1);
   if (pc.arc) {
     const double lo_x = pc.p.x - pc.r, hi_x = pc.p.x + pc.r, lo_y = pc.p.y - pc.r, hi_y = pc.p.y + pc.r;
@@ -254,10 +270,13 @@ std::vector<Shape> shapes_of(const std::vector<const TimedPath*>& paths, const D
       if (!(s.len > 1e-9)) continue;
       s.d = (1.0 / s.len) * (s.b - s.a);
       s.n = {-s.d.y, s.d.x};
+      s.phn = std::atan2(s.n.y, s.n.x);
+      s.phd = std::atan2(s.d.y, s.d.x);
       s.half = half;
       s.disc = disc;
       s.path = k, s.seg = i;
       s.t_start = p.t[i];
+      s.joined = !shapes.empty() && shapes.back().path == k && shapes.back().seg + 1 == i;
       const double e = disc ? half : half * std::numbers::sqrt2;
       s.box = {{std::min(s.a.x, s.b.x) - e, std::min(s.a.y, s.b.y) - e}, {std::max(s.a.x, s.b.x) + e, std::max(s.a.y, s.b.y) + e}};
       shapes.push_back(s);
@@ -283,9 +302,11 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
     all.min.x = std::min(all.min.x, s.box.min.x), all.min.y = std::min(all.min.y, s.box.min.y);
     all.max.x = std::max(all.max.x, s.box.max.x), all.max.y = std::max(all.max.y, s.box.max.y);
   }
-  const double bsize = std::max({4.0 * shapes.front().half, all.width() / 1024.0, all.height() / 1024.0, 1e-3});
+  const double bsize = std::max({2.0 * shapes.front().half, all.width() / 1024.0, all.height() / 1024.0, 1e-3});
   const std::size_t bc = static_cast<std::size_t>(all.width() / bsize) + 1, br = static_cast<std::size_t>(all.height() / bsize) + 1;
-  std::vector<std::vector<std::uint32_t>> bucket(bc * br);
+  thread_local std::vector<std::vector<std::uint32_t>> bucket;
+  for (auto& b : bucket) b.clear();
+  if (bucket.size() < bc * br) bucket.resize(bc * br);
   auto range = [&](const Box2& b, std::size_t& c0, std::size_t& c1, std::size_t& r0, std::size_t& r1) {
     c0 = static_cast<std::size_t>(std::max(0.0, (b.min.x - all.min.x) / bsize));
     c1 = std::min(bc - 1, static_cast<std::size_t>(std::max(0.0, (b.max.x - all.min.x) / bsize)));
@@ -318,11 +339,19 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
   }
   std::vector<std::uint32_t> stamp(shapes.size(), 0), near;
   std::uint32_t gen = 0;
-  std::vector<Cover> covers;
-  std::vector<double> bps;
+  thread_local std::vector<Cover> covers;
+  thread_local std::vector<double> bps;
   constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  thread_local std::vector<std::array<Piece, 4>> pieces;
+  thread_local std::vector<Box2> boxes;
+  pieces.resize(shapes.size());
+  boxes.resize(shapes.size());
+  for (std::size_t j = 0; j < shapes.size(); ++j) pieces[j] = pieces_of(shapes[j]), boxes[j] = shapes[j].box;
   for (std::size_t j = 0; j < shapes.size(); ++j) {
-    for (const Piece& pc : pieces_of(shapes[j])) {
+    for (std::size_t pi = 0; pi < 4; ++pi) {
+      // A joined capsule's back cap lies in the previous capsule: never on U's boundary.
+      if (pi == 3 && shapes[j].disc && shapes[j].joined) continue;
+      const Piece& pc = pieces[j][pi];
       // Shapes near the piece.
       Box2 pb;
       if (pc.arc) pb = {{pc.p.x - pc.r, pc.p.y - pc.r}, {pc.p.x + pc.r, pc.p.y + pc.r}};
@@ -342,7 +371,7 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
           for (const std::uint32_t k : bucket[r * bc + cc]) {
             if (k == j || stamp[k] == gen) continue;
             stamp[k] = gen;
-            const Box2& kb = shapes[k].box;
+            const Box2& kb = boxes[k];
             if (kb.max.x < pb.min.x - eps || kb.min.x > pb.max.x + eps || kb.max.y < pb.min.y - eps || kb.min.y > pb.max.y + eps)
               continue;
             near.push_back(k);
@@ -358,7 +387,7 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
           t0 = std::max(t0, 0.0), t1 = std::min(t1, pc.len);
           if (t0 < t1) covers.push_back({t0, t1, k, before});
         }
-        if (before) coincident_cover(pc, shapes[k], eps, k, covers);
+        if (before) coincident_cover(pc, pieces[k], eps, k, covers);
       }
       const double end = pc.arc ? kPi : pc.len;
       bps.assign({0.0, end});
@@ -394,8 +423,10 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
   }
   // Right cell edges (vertical grid lines 1..cols) inside the sweep: each
   // shape adds the part of each line that no earlier shape covers.
-  std::vector<std::vector<std::pair<double, double>>> lines(g.cols + 1);
-  std::vector<std::pair<double, double>> merged;
+  thread_local std::vector<std::vector<std::pair<double, double>>> lines;
+  for (auto& l : lines) l.clear();
+  if (lines.size() < g.cols + 1) lines.resize(g.cols + 1);
+  thread_local std::vector<std::pair<double, double>> merged;
   for (std::size_t j = 0; j < shapes.size(); ++j) {
     const Shape& s = shapes[j];
     const double k0 = std::max(1.0, std::ceil((s.box.min.x - o.x) / c));
@@ -543,9 +574,19 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
   const std::vector<Shape> shapes = shapes_of(paths, model);
   std::vector<Contribution> con = contributions(grid, shapes);
   // Net area each shape adds to each cell.
-  std::sort(con.begin(), con.end(), [](const Contribution& a, const Contribution& b) {
-    return a.order != b.order ? a.order < b.order : a.cell < b.cell;
-  });
+  {  // by order (counting), then by cell within each order
+    std::vector<std::size_t> start(shapes.size() + 1, 0);
+    for (const Contribution& c : con) ++start[c.order + 1];
+    for (std::size_t i = 0; i < shapes.size(); ++i) start[i + 1] += start[i];
+    thread_local std::vector<Contribution> by;
+    by.resize(con.size());
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (const Contribution& c : con) by[fill[c.order]++] = c;
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      std::sort(by.begin() + static_cast<std::ptrdiff_t>(start[i]), by.begin() + static_cast<std::ptrdiff_t>(start[i + 1]),
+                [](const Contribution& a, const Contribution& b) { return a.cell < b.cell; });
+    con.swap(by);
+  }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < con.size();) {
     Contribution sum = con[i];
