@@ -123,13 +123,20 @@ struct Cover {
   bool before;  // owned by an earlier shape: the piece never counts there
 };
 
-// The parts of the arc piece (t in [0, pi]) inside shape k shrunk by eps.
+// The parts of the arc piece (t in [0, pi]) inside shape k or on its
+// boundary (within eps), less its own arc when k is later (an arc that
+// two capsules share is the earlier one's). Arcs meet other boundaries
+// transversally or share a circle, so the closed test leaves no sliver
+// where a shrunk one would (near tangent points, of width sqrt(eps)).
 void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, bool before, std::vector<Cover>& out) {
-  const double h = k.half - eps;
-  if (k.disc) {  // the whole circle outside, or inside
+  const double h = k.half + eps;
+  bool same_circle = false;
+  if (k.disc) {
+    const Vec2 ea = k.a - pc.p, eb = k.b - pc.p;
+    same_circle = dot(ea, ea) < eps * eps || dot(eb, eb) < eps * eps;
     const double dq = segment_distance(k, pc.p);
     if (dq >= pc.r + h) return;
-    if (dq + pc.r < h) {
+    if (dq + pc.r < h && !same_circle) {  // the whole circle inside
       out.push_back({0.0, kPi, order, before});
       return;
     }
@@ -165,7 +172,15 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
   std::sort(cand.begin(), cand.end());
   for (std::size_t i = 0; i + 1 < cand.size(); ++i) {
     if (cand[i + 1] - cand[i] < 1e-15) continue;
-    if (!inside(k, pc.at(0.5 * (cand[i] + cand[i + 1])), eps)) continue;
+    const double mid = 0.5 * (cand[i] + cand[i + 1]);
+    if (!inside(k, pc.at(mid), -eps)) continue;
+    if (same_circle && !before) {  // on k's own cap arc: not covered
+      const double th = pc.th0 + mid;
+      const Vec2 ea = k.a - pc.p, eb = k.b - pc.p;
+      const bool on_a = dot(ea, ea) < eps * eps && wrap(th - k.phn) <= kPi;          // its back cap
+      const bool on_b = dot(eb, eb) < eps * eps && wrap(th - (k.phn - kPi)) <= kPi;  // its forward cap
+      if (on_a || on_b) continue;
+    }
     if (!out.empty() && out.back().order == order && out.back().t1 == cand[i]) out.back().t1 = cand[i + 1];
     else out.push_back({cand[i], cand[i + 1], order, before});
   }
@@ -292,10 +307,10 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
   std::vector<Contribution> out;
   if (shapes.empty() || g.rows == 0 || g.cols == 0) return out;
   const double c = g.cell_m;
-  // Grid lines a millionth of a cell east and north of their place: no
+  // Grid lines a billionth of a cell east and north of their place: no
   // sweep boundary of a pattern aligned with the grid lies on one.
-  const Vec2 o{g.origin.x + 1.234567e-6 * c, g.origin.y + 1.234567e-6 * c};
-  const double eps = 1e-7 * std::max(1.0, shapes.front().half);
+  const Vec2 o{g.origin.x + 1.234567e-9 * c, g.origin.y + 1.234567e-9 * c};
+  const double eps = 1e-9 * std::max(1.0, shapes.front().half);
   // Buckets of shapes by their boxes.
   Box2 all = shapes.front().box;
   for (const Shape& s : shapes) {
