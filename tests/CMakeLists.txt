@@ -74,6 +74,14 @@ file(GLOB SARENV_MAPS ${CMAKE_SOURCE_DIR}/../shared/data/sarenv/map_*.npy)
 add_test(NAME sarenv_equivalence
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/sarenv_equivalence.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy ${SARENV_MAPS})
+# The `area` evaluation against shapely (1e-3 relative) on the SAREnv maps
+# and 20 generated priors; no pattern above the bounds of its budget.
+add_test(NAME search_area_evaluation
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/area_evaluation.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/bench/generate_priors.py 20 ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy ${SARENV_MAPS})
+add_test(NAME search_bounds
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/search_bounds_check.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/bench 3 ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy)
 # Mission exports (issue 12): every .plan of area_sweep and the thesis
 # scenario validates against a JSON Schema of QGroundControl's format and
 # MAVSDK's import rules; WPL rows have 12 tab-separated fields.
