@@ -155,7 +155,7 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
     p.allow_keys({"kind", "file", "cell_m", "centre", "row0", "crop_radius_m", "evaluate"});
     prior.raster = read_raster_prior(p, geo);
     if (auto e = p.find("evaluate"))
-      t.evaluate_area = read_known_name(*e, {"centres", "area"}, "evaluate value (how a raster is scored)") == "area";
+      t.evaluate_area = read_known_name(*e, {"centres", "area"}, "evaluate value") == "area";
   }
   if (auto g = p.value().is_object() ? p.find("grid_m") : std::nullopt) prior.grid_m = g->as_positive();
   else prior.grid_m = 0.0;  // the default, from each region's size (coverage_kind)

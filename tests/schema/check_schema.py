@@ -34,7 +34,7 @@ semantic_only = {"reach_forest_too_dense.json", "reach_goal_in_collision.json", 
                  # target priors: what the raster files hold, where the prior lies
                  "target_raster_missing.json", "target_npy_header.json", "target_npy_dtype.json",
                  "target_npy_size.json", "target_raster_negative.json", "target_raster_nan.json",
-                 "target_raster_zeros.json", "target_prior_outside.json", "target_shape_wraps.json",
+                 "target_raster_zeros.json", "target_prior_outside.json", "target_evaluate_area_cube.json", "target_shape_wraps.json",
                  "target_shape_huge.json", "target_tiff_no_crs.json", "area_crs_unknown.json",
                  # the 1e7 m bound on local vertices (not in the schema's numbers)
                  "area_vertex_1e300.json",

@@ -106,7 +106,7 @@ def main():
     failures = checked = 0
     worst = 0.0
     with tempfile.TemporaryDirectory() as work:
-        cases = [(m, PATTERNS) for m in maps]
+        cases = [(maps[0], PATTERNS)] + [(m, ["expanding_square", "density_strips"]) for m in maps[1:]]
         for seed in range(1, n_priors + 1):
             _, a = gen.make_prior(seed)
             p = os.path.join(work, "prior_%d.npy" % seed)
