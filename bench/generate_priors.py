@@ -8,9 +8,10 @@ seed choosing the family (seed % 4) and everything else:
             initial planning point up to 400 m from the centre, with a
             heading bias (1 + a cos(angle - heading));
   gaussians 1 to 6 gaussians, anisotropic and rotated, centres within
-            1.6 km, sigmas 60 to 700 m;
-  linear    2 to 8 trails or streams: random polylines one or two cells
-            wide, each with its own weight, over a 5 % ring background;
+            3 km of the centre, sigmas 150 m to 2.5 km;
+  linear    2 to 8 trails or streams: random polylines (3 to 10 legs of
+            0.3 to 3 km) one or two cells wide, each with its own weight,
+            over a ring background of 10 to 40 %;
   blend     a random mixture of the three.
 
 usage: generate_priors.py OUT_DIR N [FIRST_SEED]   writes prior_<seed>.npy
@@ -54,8 +55,8 @@ def rings(rng, gx, gy):
 def gaussians(rng, gx, gy):
     out = np.zeros_like(gx)
     for _ in range(rng.integers(1, 7)):
-        cx, cy = rng.uniform(-1600, 1600, 2)
-        sx, sy = rng.uniform(60, 700, 2)
+        cx, cy = rng.uniform(-3000, 3000, 2)
+        sx, sy = rng.uniform(150, 2500, 2)
         th = rng.uniform(0, math.pi)
         u = (gx - cx) * math.cos(th) + (gy - cy) * math.sin(th)
         v = -(gx - cx) * math.sin(th) + (gy - cy) * math.cos(th)
@@ -66,12 +67,12 @@ def gaussians(rng, gx, gy):
 def _polyline_cells(rng):
     """Cells (row, col) of a random polyline, one or two cells wide."""
     width = int(rng.integers(1, 3))
-    p = rng.uniform(-1500, 1500, 2)
+    p = rng.uniform(-3000, 3000, 2)
     heading = rng.uniform(0, 2 * math.pi)
     cells = set()
-    for _ in range(rng.integers(3, 9)):
+    for _ in range(rng.integers(3, 11)):
         heading += rng.normal(0, 0.6)
-        length = rng.uniform(200, 1500)
+        length = rng.uniform(300, 3000)
         q = p + length * np.array([math.cos(heading), math.sin(heading)])
         steps = int(length / (0.25 * CELL)) + 1
         for t in np.linspace(0, 1, steps):
@@ -88,7 +89,8 @@ def _polyline_cells(rng):
 
 def linear(rng, gx, gy):
     back = rings(rng, gx, gy)
-    back = 0.05 * back / back.sum()
+    share = rng.uniform(0.1, 0.4)
+    back = share * back / back.sum()
     feat = np.zeros_like(gx)
     for _ in range(rng.integers(2, 9)):
         cells = _polyline_cells(rng)
@@ -97,7 +99,7 @@ def linear(rng, gx, gy):
         rr, cc = zip(*cells)
         feat[list(rr), list(cc)] += rng.uniform(0.2, 1.0) / len(cells)
     if feat.sum() > 0:
-        feat = 0.95 * feat / feat.sum()
+        feat = (1 - share) * feat / feat.sum()
     return back + feat
 
 
