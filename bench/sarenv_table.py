@@ -29,7 +29,7 @@ PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_
 PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
 # A variant with 22 m tiles and no bridging: it follows the cell grid
 # closely enough to hold three columns of cell centres in a 66 m swath, so
-# it can score above the area-based "oracle" (see docs/search.md).
+# it lifts the centre score, not the area one (see docs/search.md).
 VARIANT = {"name": "density_strips", "params": {"tile_split": 3, "bridge_tiles": 0}}
 R = 80 * math.tan(0.5 * 45 * math.pi / 180)
 BUDGET = 100000.0
