@@ -154,11 +154,22 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
   const double phn = k.phn, phd = k.phd;
   const Vec2 q = pc.p - k.a;
   const double xq = dot(q, k.n), uq = dot(q, k.d);
-  add_cos(phn, (h - xq) / pc.r);
-  add_cos(phn, (-h - xq) / pc.r);
-  if (k.disc) {
-    add_cos(phd, (0.0 - uq) / pc.r);
-    add_cos(phd, (k.len - uq) / pc.r);
+  if (k.disc) {  // its boundary: the side lines where 0 <= u <= len, and the end circles
+    for (const double side : {h, -h}) {
+      const double v = (side - xq) / pc.r;
+      if (v < -1.0 || v > 1.0) continue;
+      const double ac = std::acos(v), sv = std::sqrt(std::max(0.0, 1.0 - v * v));
+      for (const double sg : {1.0, -1.0}) {
+        const double u = uq - pc.r * sg * sv;  // cos(theta - phd) = -sin(theta - phn)
+        if (u < -eps || u > k.len + eps) continue;
+        const double t = wrap(phn + sg * ac - pc.th0);
+        if (t > 0.0 && t < kPi) cand.push_back(t);
+      }
+    }
+    if (same_circle) {  // where its own cap arc ends (u = 0, u = len)
+      add_cos(phd, (0.0 - uq) / pc.r);
+      add_cos(phd, (k.len - uq) / pc.r);
+    }
     for (const Vec2 c : {k.a, k.b}) {
       const Vec2 e = pc.p - c;
       const double de = std::sqrt(dot(e, e));
@@ -166,6 +177,8 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
       add_cos(std::atan2(e.y, e.x) + kPi, (de * de + pc.r * pc.r - h * h) / (2.0 * pc.r * de));
     }
   } else {
+    add_cos(phn, (h - xq) / pc.r);
+    add_cos(phn, (-h - xq) / pc.r);
     add_cos(phd, (-h - uq) / pc.r);
     add_cos(phd, (k.len + h - uq) / pc.r);
   }
