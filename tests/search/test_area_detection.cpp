@@ -153,7 +153,22 @@ TEST_CASE("area evaluation: retraced, reversed, split and touching paths", "[sea
   // a r x 2 r rectangle and two quarter discs, the path's two ends a half
   // disc each.
   const double pi = std::numbers::pi;
-  CHECK(swept_total(g, lm, disc(r)) == Approx(legs + 5.0 * (2 * r * r + 0.5 * pi * r * r) + pi * r * r).epsilon(1e-9));
+  const double mow_area = legs + 5.0 * (2 * r * r + 0.5 * pi * r * r) + pi * r * r;
+  CHECK(swept_total(g, lm, disc(r)) == Approx(mow_area).epsilon(1e-9));
+  // Turned: the touching sides are no longer grid-aligned, and cancel.
+  for (double deg : {17.0, 30.0, 45.0, 71.3}) {
+    const double a = deg * pi / 180.0;
+    std::vector<Vec2> turned;
+    for (const Vec2 v : mow) turned.push_back({v.x * std::cos(a) - v.y * std::sin(a), v.x * std::sin(a) + v.y * std::cos(a)});
+    const TimedPath tp = path_of(turned);
+    CHECK(swept_total(g, tp, disc(r)) == Approx(mow_area).epsilon(1e-9));
+    std::vector<Vec2> back(turned.rbegin(), turned.rend());
+    const TimedPath bp = path_of(back);
+    CHECK(swept_total(g, bp, disc(r)) == Approx(mow_area).epsilon(1e-9));
+    // A footprint 2 r wide: the legs' rectangles tile the band, the turns'
+    // lie inside it, their sides on the legs' ends.
+    CHECK(swept_total(g, tp, footprint(2 * r)) == Approx(6.0 * (600.0 + 2 * r) * 2 * r).epsilon(1e-9));
+  }
 }
 
 TEST_CASE("area evaluation: pos, pd and fleets", "[search][area]") {
