@@ -82,6 +82,8 @@ struct AnalysisCommands::State {
   std::string baseline, next;
   std::vector<std::string> tolerances;
   std::string timing_threshold = "0.25";
+  bool timing = false;
+  std::size_t min_samples = 5;
   // export
   std::string results;
   std::string mission_format;
@@ -124,6 +126,9 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.compare->add_option("--metrics", s.metrics, "Metric columns, comma-separated (default: all)")->delimiter(',');
   s.compare->add_option("--tolerance", s.tolerances,
                         "METRIC=REL relative tolerance of a deterministic metric (repeatable)");
+  s.compare->add_flag("--timing", s.timing, "Also compare the timing metrics (group medians, Mann-Whitney U, Holm-Bonferroni)");
+  s.compare->add_option("--min-samples", s.min_samples, "Ok trials a group needs on each side for a timing verdict (default 5)")
+      ->check(CLI::PositiveNumber);
   s.compare->add_option("--timing-threshold", s.timing_threshold,
                         "Relative change of a timing median that counts as large (default 0.25; 25% also works)");
   s.compare->add_option("--format", s.format, "md or json")->check(CLI::IsMember({"md", "json"}));
@@ -240,6 +245,8 @@ int AnalysisCommands::State::run_compare() {
     o.tolerance[t.substr(0, eq)] = parse_fraction(t.substr(eq + 1), "--tolerance " + t.substr(0, eq));
   }
   o.timing_threshold = parse_fraction(timing_threshold, "--timing-threshold");
+  o.timing = timing;
+  o.min_samples = min_samples;
   const ResultsSet base = load_results(baseline);
   const ResultsSet fresh = load_results(next);
   const Comparison c = compare_results(base, fresh, o);

@@ -25,6 +25,9 @@ catch_discover_tests(sarbench_analysis_tests TEST_PREFIX "analysis: ")
 # End-to-end scripts: real scenarios through the CLI.
 add_test(NAME analysis_cli_report
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/report_cli.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME analysis_compare_resumed
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/compare_resumed.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/tests/data/resume_reach.json)
+set_tests_properties(analysis_compare_resumed PROPERTIES PASS_REGULAR_EXPRESSION "ok: compare of a resumed run")
 add_test(NAME analysis_cli_bad_input
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/bad_input.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_ompl_benchmark_statistics

@@ -30,6 +30,8 @@ const char* change_kind_name(ChangeKind kind) {
       return "slower";
     case ChangeKind::timing_faster:
       return "faster";
+    case ChangeKind::timing_not_enough_runs:
+      return "not enough runs";
   }
   return "";
 }
@@ -86,6 +88,14 @@ Comparison compare_results(const ResultsSet& baseline, const ResultsSet& next, c
     }
     (is_timing_metric(m) ? out.timing_metrics : out.deterministic_metrics).push_back(m);
   }
+
+  // The timing tests of every group and metric, decided together.
+  struct TimingTest {
+    Change change;
+    double ratio, p;
+    std::size_t n_base, n_new;
+  };
+  std::vector<TimingTest> tests;
 
   // One grouping over both sets, so a group means the same in each.
   std::vector<RowRef> rows;
@@ -158,29 +168,54 @@ Comparison compare_results(const ResultsSet& baseline, const ResultsSet& next, c
           out.changes.push_back(c);
         }
 
+      if (!options.timing) continue;
       for (const std::string& m : out.timing_metrics) {
         const std::vector<double> tb = ok_values(in_base, m), tn = ok_values(in_new, m);
         if (tb.empty() || tn.empty()) continue;
         ++out.timing_groups_compared;
+        if (tb.size() < options.min_samples || tn.size() < options.min_samples) {
+          Change c = base_change;
+          c.kind = ChangeKind::timing_not_enough_runs;
+          c.regression = false;
+          c.metric = m;
+          c.difference = "n " + std::to_string(tb.size()) + " / " + std::to_string(tn.size()) + ", at least " +
+                         std::to_string(options.min_samples) + " each for a verdict";
+          out.changes.push_back(c);
+          continue;
+        }
         const double mb = median(tb), mn = median(tn);
         if (!(mb > 0.0)) continue;
-        const double ratio = mn / mb;
-        const MannWhitney test = mann_whitney_u(tb, tn);
-        const bool significant = test.p < options.alpha;
-        const bool slower = ratio >= 1.0 + options.timing_threshold;
-        const bool faster = ratio <= 1.0 / (1.0 + options.timing_threshold);
-        if (!significant || !(slower || faster)) continue;
         Change c = base_change;
-        c.kind = slower ? ChangeKind::timing_slower : ChangeKind::timing_faster;
-        c.regression = slower;
         c.metric = m;
         c.baseline = exact_number(mb);
         c.next = exact_number(mn);
-        c.difference = "ratio " + fixed_number(ratio, 3) + ", p = " + fixed_number(test.p, 4) + " (n " +
-                       std::to_string(tb.size()) + " / " + std::to_string(tn.size()) + ")";
-        out.changes.push_back(c);
+        tests.push_back({std::move(c), mn / mb, mann_whitney_u(tb, tn).p, tb.size(), tn.size()});
       }
     }
+  }
+  // Holm-Bonferroni: the k-th smallest of m p-values is significant while
+  // it and every smaller one stay below alpha / (m - k); its adjusted p is
+  // the running maximum of (m - k) p.
+  std::vector<std::size_t> order(tests.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tests[a].p < tests[b].p; });
+  double adjusted = 0.0;
+  bool rejecting = true;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    TimingTest& t = tests[order[k]];
+    const double m = static_cast<double>(order.size() - k);
+    adjusted = std::min(1.0, std::max(adjusted, m * t.p));
+    rejecting = rejecting && t.p <= options.alpha / m;
+    const bool slower = t.ratio >= 1.0 + options.timing_threshold;
+    const bool faster = t.ratio <= 1.0 / (1.0 + options.timing_threshold);
+    if (!rejecting || !(slower || faster)) continue;
+    t.change.kind = slower ? ChangeKind::timing_slower : ChangeKind::timing_faster;
+    t.change.regression = slower;
+    t.change.difference = "ratio " + fixed_number(t.ratio, 3) + ", p = " + fixed_number(t.p, 4) +
+                          ", Holm-adjusted p = " + fixed_number(adjusted, 4) + " of " +
+                          std::to_string(order.size()) + " tests (n " + std::to_string(t.n_base) + " / " +
+                          std::to_string(t.n_new) + ")";
+    out.changes.push_back(t.change);
   }
   return out;
 }

@@ -1,10 +1,15 @@
 #pragma once
 // `sarbench compare BASELINE NEW`: what changed between two result sets.
 // Deterministic metrics must agree per trial (matched by experiment, trial
-// and seed) within a relative tolerance; timing metrics compare group
-// medians and count only changes that are both large and significant
-// (two-sided Mann-Whitney U). Groups or trials present in only one set are
-// changes too, never ignored.
+// and seed), exactly or within a relative tolerance. Timing metrics (wall
+// clock: they differ between any two runs) are compared only when asked
+// (`timing`): group medians, a change counted only when it is large and
+// significant (two-sided Mann-Whitney U, Holm-Bonferroni over all the
+// timing tests of the comparison), and a group with fewer than
+// `min_samples` ok trials on either side gets "not enough runs" instead of
+// a verdict. Groups or trials present in only one set are changes too,
+// never ignored. Exit status of `sarbench compare`: 0 no regression, 1 a
+// regression, 2 bad input.
 #include <map>
 #include <optional>
 #include <string>
@@ -17,8 +22,10 @@ namespace sarbench {
 struct CompareOptions {
   std::optional<std::vector<std::string>> metrics;  // default: every metric column
   std::map<std::string, double> tolerance;          // relative, per deterministic metric; default 0 (exact)
+  bool timing = false;                              // compare the timing metrics at all
   double timing_threshold = 0.25;                   // relative change of the median that counts as large
-  double alpha = 0.05;                              // significance level of the timing test
+  double alpha = 0.05;                              // family-wise significance level of the timing tests
+  std::size_t min_samples = 5;                      // per group and side, for a timing verdict
 };
 
 enum class ChangeKind {
@@ -30,6 +37,7 @@ enum class ChangeKind {
   value_changed,
   timing_slower,
   timing_faster,
+  timing_not_enough_runs,  // a note, never a regression
 };
 const char* change_kind_name(ChangeKind kind);
 
@@ -47,7 +55,7 @@ struct Change {
 struct Comparison {
   std::string baseline_name, new_name;
   std::size_t groups_compared = 0, trials_compared = 0, values_compared = 0, timing_groups_compared = 0;
-  std::vector<std::string> deterministic_metrics, timing_metrics;
+  std::vector<std::string> deterministic_metrics, timing_metrics;  // timing_metrics: compared only with options.timing
   // Metric columns only one of the sets has (results of different schema
   // versions): not compared, listed in the report.
   std::vector<std::string> skipped_metrics;

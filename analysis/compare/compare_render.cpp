@@ -23,10 +23,14 @@ std::string render_comparison_markdown(const Comparison& c) {
   out += "Compared " + std::to_string(c.groups_compared) + " group(s), " + std::to_string(c.trials_compared) +
          " trial(s), " + std::to_string(c.values_compared) +
          " deterministic value(s) (tolerance: " + tolerance_text(c) + ")";
-  if (!c.timing_metrics.empty())
+  if (!c.timing_metrics.empty() && c.options.timing)
     out += "; timing medians of " + std::to_string(c.timing_groups_compared) +
            " group(s), flagged when they change by " + exact_number(c.options.timing_threshold * 100.0) +
-           " % or more with p < " + exact_number(c.options.alpha) + " (two-sided Mann-Whitney U)";
+           " % or more, significant at " + exact_number(c.options.alpha) +
+           " after Holm-Bonferroni over all timing tests (two-sided Mann-Whitney U; at least " +
+           std::to_string(c.options.min_samples) + " ok trials a side)";
+  else if (!c.timing_metrics.empty())
+    out += "; timing metrics not compared (wall clock, different in every run: `--timing` compares them)";
   out += ".\n\n";
   if (!c.skipped_metrics.empty()) {
     out += "Not compared (a column of only one set, e.g. results of an older sarbench):";
@@ -68,6 +72,8 @@ std::string render_comparison_json(const Comparison& c) {
   j["tolerance"] = c.options.tolerance;
   j["timing_threshold"] = c.options.timing_threshold;
   j["alpha"] = c.options.alpha;
+  j["timing"] = c.options.timing;
+  j["min_samples"] = c.options.min_samples;
   j["changes"] = nlohmann::ordered_json::array();
   for (const Change& ch : c.changes)
     j["changes"].push_back({{"change", change_kind_name(ch.kind)},
