@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "analysis/analysis_error.hpp"
+#include "core/params/closest_match.hpp"
 #include "result_format/columns.hpp"
 #include "result_format/results_layout.hpp"
 
@@ -130,7 +131,9 @@ void require_columns(const ResultsSet& set, const std::vector<std::string>& name
     if (const auto c = find_column(n))
       throw AnalysisInputError(option + ": " + set.name + " has no column \"" + n + "\" (added in CSV schema version " +
                                std::to_string(column_info(*c).since) + "; these results are older); columns are " + known);
-    throw AnalysisInputError(option + ": unknown column \"" + n + "\"; columns are " + known);
+    const std::string hint = closest_match(n, set.table.columns);
+    throw AnalysisInputError(option + ": unknown column \"" + n + "\"" +
+                             (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") + "; columns are " + known);
   }
 }
 

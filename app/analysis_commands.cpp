@@ -187,6 +187,8 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   common(s.plot_success);
   s.plot_pos = s.plot->add_subcommand("pos", "POS against time per algorithm (run with a target and --save-curves)");
   s.plot_pos->add_option("results", s.inputs, "Results directories")->required();
+  s.plot_pos->add_option("--by", s.by, "Grouping columns, comma-separated (default: algorithm and every varying parameter)")
+      ->delimiter(',');
   s.plot_pos->add_option("--x", s.pos_x, "time (since takeoff, default) or distance (flown)")
       ->check(CLI::IsMember({"time", "distance"}));
   common(s.plot_pos);
@@ -373,7 +375,7 @@ int AnalysisCommands::State::run_plot() {
   else if (*plot_box)
     svg = plot_box_svg(load_all(inputs), metric, optional_list(by), size);
   else if (*plot_pos)
-    svg = plot_pos_svg(load_all(inputs), size, pos_x);
+    svg = plot_pos_svg(load_all(inputs), size, pos_x, optional_list(by));
   else
     svg = plot_success_svg(load_all(inputs), x_metric, log_x, size);
   write_output(output, svg);

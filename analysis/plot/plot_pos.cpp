@@ -7,34 +7,44 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/number_format.hpp"
+#include "analysis/plot/group_labels.hpp"
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 
 namespace sarbench {
 
-std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x) {
+std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x,
+                         const std::optional<std::vector<std::string>>& by) {
   struct Series {
     std::string label;
     std::vector<std::vector<std::array<double, 3>>> curves;
   };
+  // The groups every figure uses (analysis/report/grouping.hpp): one per
+  // experiment, algorithm and every parameter that varies, or `by`; two
+  // runs of different experiments are never one curve.
+  if (by)
+    for (const ResultsSet& set : sets) require_columns(set, *by, "--by");
+  std::vector<RowRef> rows;
+  for (const RowRef& r : all_rows(sets))
+    if (r.cell("status") == "ok" && !r.cell("pos").empty()) rows.push_back(r);
+  if (rows.empty()) throw AnalysisInputError("plot pos: no successful trial has a pos (run with a target)");
+  const std::vector<Section> sections = make_sections(rows, by);
   std::vector<Series> series;
-  std::map<std::string, std::size_t> index;
   double t_max = 0.0, pos_max = 0.0;
   const bool by_distance = x == "distance";
-  for (const ResultsSet& set : sets)
-    for (std::size_t r = 0; r < set.table.rows.size(); ++r) {
-      if (set.cell(r, "status") != "ok" || set.cell(r, "pos").empty()) continue;
-      const std::string label = set.cell(r, "algorithm");
-      if (!index.count(label)) index[label] = series.size(), series.push_back({label, {}});
-      auto curve = read_trial_curve(set, std::stoull(set.cell(r, "trial")));
+  for (const LabelledGroup& g : label_groups(sections)) {
+    Series s{g.label, {}};
+    for (const RowRef& r : g.group->rows) {
+      auto curve = read_trial_curve(*r.set, std::stoull(r.cell("trial")));
       // The x column: time_s or distance_m.
       if (by_distance)
         for (auto& c : curve) c[0] = c[1];
       for (const auto& c : curve) t_max = std::max(t_max, c[0]), pos_max = std::max(pos_max, c[2]);
-      series[index[label]].curves.push_back(std::move(curve));
+      s.curves.push_back(std::move(curve));
     }
-  if (series.empty()) throw AnalysisInputError("plot pos: no successful trial has a pos (run with a target)");
+    series.push_back(std::move(s));
+  }
   if (!(t_max > 0.0)) t_max = 1.0;
 
   const std::string title =

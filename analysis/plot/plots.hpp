@@ -69,7 +69,10 @@ namespace sarbench {
 // its trials of each trial's POS curve (DIR/curves/<trial>.csv, from
 // `run --save-curves`), on a common grid of the x axis. x: "time" (since takeoff, s) or "distance" (flown, m or km: SAREnv's
 // budgets are distances).
-std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x = "time");
+// Groups: the report's (one per experiment, algorithm and varying
+// parameter), or `by`.
+std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x = "time",
+                         const std::optional<std::vector<std::string>>& by = std::nullopt);
 
 // A vehicle profile's energy per metre against speed (0 - max_speed) with
 // its minimum and Di Franco & Buttazzo's measured Iris curve.

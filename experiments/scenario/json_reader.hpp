@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/params/closest_match.hpp"
+
 #include "experiments/scenario/input_error.hpp"
 
 namespace sarbench {
@@ -21,8 +23,6 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
 // Escapes one reference token for a JSON pointer (RFC 6901).
 std::string pointer_token(std::string_view key);
 
-// Closest candidate by edit distance, or empty if none is close.
-std::string closest_match(std::string_view word, const std::vector<std::string>& candidates);
 std::string join(const std::vector<std::string>& words, std::string_view sep = ", ");
 
 class JsonReader;
