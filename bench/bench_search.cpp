@@ -99,11 +99,12 @@ void BM_SampledTargets10k(benchmark::State& state) {
   const ProbabilityGrid& g = map660();
   TargetPrior prior;
   prior.kind = TargetPrior::Kind::raster;
+  prior.raster = std::shared_ptr<const ProbabilityGrid>(&g, [](const ProbabilityGrid*) {});
   const SearchArea area = medium_circle();
   double found = 0.0;
   for (auto _ : state) {
     Rng rng(42);
-    const std::vector<Vec2> t = sample_targets(prior, area, g, 10000, rng);
+    const std::vector<Vec2> t = sample_targets(prior, area, 10000, rng);
     const TargetFigures f = find_targets(t, p, disc(), rng);
     found = static_cast<double>(f.found);
   }

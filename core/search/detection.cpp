@@ -177,12 +177,13 @@ struct Event {
 }  // namespace
 
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
-                              double poa, std::size_t curve_points) {
-  return evaluate_search(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points);
+                              double poa, std::size_t curve_points, const std::vector<char>* counted) {
+  return evaluate_search(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points, counted);
 }
 
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                              const DetectionModel& model, double poa, std::size_t curve_points) {
+                              const DetectionModel& model, double poa, std::size_t curve_points,
+                              const std::vector<char>* counted) {
   SearchFigures out;
   State& st = scratch_state();
   thread_local std::vector<Event> events;
@@ -248,7 +249,10 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
       const std::uint32_t n = st.passes[ev.cell]++;
       dpos = m * model.pd * (n == 0 ? 1.0 : std::pow(miss, static_cast<double>(n)));
     }
-    if (dpos > 0.0) events[kept++] = {ev.t, ev.s, dpos, ev.cell};
+    if (!(dpos > 0.0)) continue;
+    // Detections outside the searchable area are reported apart, never in pos.
+    if (counted && !(*counted)[ev.cell]) out.pos_outside += dpos;
+    else events[kept++] = {ev.t, ev.s, dpos, ev.cell};
   }
   events.resize(kept);
   double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;

@@ -52,7 +52,11 @@ struct CurvePoint {
 };
 
 struct SearchFigures {
-  double pos = 0.0;  // sum over the grid of mass x probability of detection
+  // Sum of mass x probability of detection over the cells counted (those
+  // whose centres lie in the searchable area, the cells `poa` sums), so
+  // pos <= poa; the times, etd and the curve follow it.
+  double pos = 0.0;
+  double pos_outside = 0.0;  // the same sum over the cells not counted
   std::optional<double> t_pos50_s, t_pos90_s;  // POS reaching 50 / 90 % of `poa`
   std::optional<double> etd_s;  // expected time to detection, given detection
   std::vector<CurvePoint> curve;  // POS against time (when asked for)
@@ -61,8 +65,10 @@ struct SearchFigures {
 // The prior on `grid` (cell centres) against the trajectory. `poa` is the
 // reference for t_pos50_s and t_pos90_s. `curve_points`: at most about this
 // many curve points (0: none), the first at the start of the search.
+// `counted`: per cell, whether its detections count in `pos` (else in
+// `pos_outside`); null: every cell counts.
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
-                              double poa, std::size_t curve_points = 0);
+                              double poa, std::size_t curve_points = 0, const std::vector<char>* counted = nullptr);
 
 // A fleet's merged detections: the paths flown together on one clock (all
 // take off at time 0). Passes never continue from one path onto another;
@@ -70,7 +76,8 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path
 // detects with pd (1 - pd)^n), inverse-cube exposures add up. One path
 // gives the same figures as the overload above.
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                              const DetectionModel& model, double poa, std::size_t curve_points = 0);
+                              const DetectionModel& model, double poa, std::size_t curve_points = 0,
+                              const std::vector<char>* counted = nullptr);
 
 struct TargetFigures {
   std::size_t found = 0, targets = 0;

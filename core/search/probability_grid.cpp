@@ -107,8 +107,7 @@ std::shared_ptr<const ProbabilityGrid> TargetPrior::grid_for(const SearchArea& a
   return g;
 }
 
-std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& area, const ProbabilityGrid& grid,
-                                 std::size_t n, Rng& rng) {
+std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& area, std::size_t n, Rng& rng) {
   std::vector<Vec2> out;
   out.reserve(n);
   switch (prior.kind) {
@@ -142,6 +141,7 @@ std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& are
       break;
     }
     case TargetPrior::Kind::raster: {
+      const ProbabilityGrid& grid = prior.raster_uncropped ? *prior.raster_uncropped : *prior.raster;
       std::vector<double> cdf(grid.mass.size());
       std::partial_sum(grid.mass.begin(), grid.mass.end(), cdf.begin());
       const double total = cdf.empty() ? 0.0 : cdf.back();
@@ -156,6 +156,32 @@ std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& are
                        grid.origin.y + (static_cast<double>(row) + rng.uniform()) * grid.cell_m});
       }
       break;
+    }
+  }
+  return out;
+}
+
+bool target_findable(const TargetPrior& prior, const SearchArea& area, const ProbabilityGrid& grid, Vec2 p) {
+  if (!parts_contain(area.searchable, p, 0.0)) return false;
+  if (prior.kind != TargetPrior::Kind::raster) return true;
+  const double c = std::floor((p.x - grid.origin.x) / grid.cell_m), r = std::floor((p.y - grid.origin.y) / grid.cell_m);
+  if (c < 0.0 || r < 0.0 || c >= static_cast<double>(grid.cols) || r >= static_cast<double>(grid.rows)) return false;
+  return grid.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) > 0.0;
+}
+
+std::vector<char> searchable_cells(const ProbabilityGrid& grid, const SearchArea& area) {
+  std::vector<char> out(grid.mass.size(), 0);
+  const Box2 b = area.bounds();
+  const auto first = [&](double lo, double o) {
+    return static_cast<std::size_t>(std::max(0.0, std::floor((lo - o) / grid.cell_m)));
+  };
+  const std::size_t r0 = first(b.min.y, grid.origin.y), c0 = first(b.min.x, grid.origin.x);
+  for (std::size_t r = r0; r < grid.rows; ++r) {
+    if (grid.centre(r, 0).y > b.max.y) break;
+    for (std::size_t c = c0; c < grid.cols; ++c) {
+      const Vec2 p = grid.centre(r, c);
+      if (p.x > b.max.x) break;
+      if (parts_contain(area.searchable, p, 0.0)) out[r * grid.cols + c] = 1;
     }
   }
   return out;

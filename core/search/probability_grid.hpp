@@ -58,8 +58,10 @@ struct TargetPrior {
   double sigma_x_m = 0.0, sigma_y_m = 0.0, rotation_deg = 0.0;
   // isrid
   IsridRings rings;
-  // raster: the grid itself (normalised to total 1 before any crop)
+  // raster: the grid itself (normalised to total 1 before any crop), and
+  // under a crop the whole raster targets are drawn from (null: no crop)
   std::shared_ptr<const ProbabilityGrid> raster;
+  std::shared_ptr<const ProbabilityGrid> raster_uncropped;
   // cell size of the grid continuous priors are evaluated on
   double grid_m = 5.0;
   // Probability density at p (per m^2) for the continuous kinds.
@@ -70,10 +72,20 @@ struct TargetPrior {
   std::shared_ptr<const ProbabilityGrid> grid_for(const SearchArea& area) const;
 };
 
-// n targets drawn from the prior (uniform: over the searchable parts;
-// raster: a cell by its mass, then uniformly inside it).
-std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& area, const ProbabilityGrid& grid,
-                                 std::size_t n, Rng& rng);
+// n targets drawn from the whole prior, the distribution `pos` is a share
+// of (uniform: over the searchable parts; gaussian and ISRID: over the
+// plane; raster: a cell of the uncropped raster by its mass, then uniformly
+// inside it).
+std::vector<Vec2> sample_targets(const TargetPrior& prior, const SearchArea& area, std::size_t n, Rng& rng);
+
+// Whether a drawn target can be found at all: it lies in the searchable
+// parts and, for a raster, in a cell the crop kept (mass > 0 on `grid`).
+// The found share of targets drawn by sample_targets then estimates `pos`
+// (which counts the same mass: the searchable cells of the cropped grid).
+bool target_findable(const TargetPrior& prior, const SearchArea& area, const ProbabilityGrid& grid, Vec2 p);
+
+// Per cell of `grid`, whether its centre lies in the searchable parts.
+std::vector<char> searchable_cells(const ProbabilityGrid& grid, const SearchArea& area);
 
 // Prior mass of the cells whose centres lie in the searchable parts
 // (probability of area).

@@ -207,6 +207,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       } catch (const std::invalid_argument& ex) {
         prior.fail(std::string(ex.what()) + " (region \"" + region->name + "\")");
       }
+      rt->searchable = searchable_cells(*rt->grid, region->area);
       rt->poa = probability_of_area(*rt->grid, region->area);
       if (!(rt->poa > 0.0))
         prior.fail("the prior puts no mass in the searchable area of region \"" + region->name +

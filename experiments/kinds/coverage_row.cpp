@@ -110,15 +110,20 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
-  const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
+  const SearchFigures f =
+      evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0, &target.searchable);
   row.set_real(Column::poa, target.poa);
   row.set_real(Column::pos, f.pos);
+  row.set_real(Column::pos_outside, f.pos_outside);
   if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
   if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
   if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
   if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
+    // Drawn from the whole prior; those outside the searchable area or in
+    // cropped-away cells are never found, so found_pct / 100 estimates pos.
     Rng rng(t.seed);
-    const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
+    std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, n, rng);
+    std::erase_if(targets, [&](Vec2 p) { return !target_findable(target.spec->prior, r.region->area, *target.grid, p); });
     const TargetFigures found = find_targets(targets, paths, model, rng);
     row.set_real(Column::found_pct, 100.0 * static_cast<double>(found.found) / static_cast<double>(n));
     if (found.found > 0) {
@@ -145,7 +150,8 @@ std::vector<Column> CoverageSpec::metric_columns() const {
                            Column::mean_power_w,   Column::sorties,           Column::total_time_s,
                            Column::transit_m};
   if (target_) {
-    c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
+    c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s,
+                        Column::pos_outside});
     if (target_->targets_per_trial > 0)
       c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
   }

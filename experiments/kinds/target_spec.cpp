@@ -26,7 +26,9 @@ std::string resolve_file(const GeoContext& geo, const std::string& file) {
   return (std::filesystem::path(geo.scenario_file).parent_path() / p).string();
 }
 
-std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, const GeoContext& geo) {
+// The raster, and under crop_radius_m its uncropped copy (`whole`).
+std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, const GeoContext& geo,
+                                                         std::shared_ptr<const ProbabilityGrid>& whole) {
   const JsonReader f = r.at("file");
   const std::string path = resolve_file(geo, f.as_string());
   RasterData data;
@@ -97,7 +99,10 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
   // Normalised to total 1 over the raster (SAREnv's maps already are).
   if (total != 1.0)
     for (double& m : g->mass) m /= total;
-  if (auto c = r.find("crop_radius_m")) crop_to_circle(*g, centre, c->as_positive());
+  if (auto c = r.find("crop_radius_m")) {
+    whole = std::make_shared<const ProbabilityGrid>(*g);
+    crop_to_circle(*g, centre, c->as_positive());
+  }
   return g;
 }
 
@@ -153,7 +158,7 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
   } else {
     prior.kind = TargetPrior::Kind::raster;
     p.allow_keys({"kind", "file", "cell_m", "centre", "row0", "crop_radius_m"});
-    prior.raster = read_raster_prior(p, geo);
+    prior.raster = read_raster_prior(p, geo, prior.raster_uncropped);
   }
   if (auto g = p.value().is_object() ? p.find("grid_m") : std::nullopt) prior.grid_m = g->as_positive();
   else prior.grid_m = 0.0;  // the default, from each region's size (coverage_kind)

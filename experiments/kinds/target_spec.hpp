@@ -38,10 +38,12 @@ struct Budget {
   bool any() const { return path_length_m || flight_time_s; }
 };
 
-// The target of one region: the prior on its grid and its POA (> 0).
+// The target of one region: the prior on its grid, which of its cells lie
+// in the searchable area (the cells `poa` and `pos` count) and its POA (> 0).
 struct RegionTarget {
   const TargetSpec* spec = nullptr;
   std::shared_ptr<const ProbabilityGrid> grid;
+  std::vector<char> searchable;
   double poa = 0.0;
 };
 

@@ -246,7 +246,7 @@ TEST_CASE("priors: ISRID rings, gaussian mass, sampling", "[search]") {
       if (norm(g->centre(i, j)) <= r) inside += g->at(i, j);
   CHECK(inside == Approx(0.5).epsilon(0.01));
   Rng rng(5);
-  const auto samples = sample_targets(isrid, circle, *g, 20000, rng);
+  const auto samples = sample_targets(isrid, circle, 20000, rng);
   std::size_t near = 0;
   for (const Vec2& p : samples) near += norm(p) <= r;
   CHECK(static_cast<double>(near) / 20000.0 == Approx(0.5).epsilon(0.03));
@@ -261,7 +261,7 @@ TEST_CASE("priors: ISRID rings, gaussian mass, sampling", "[search]") {
   const SearchArea box = SearchArea::plain(Region(Ring{{-200, -200}, {200, -200}, {200, 200}, {-200, 200}}));
   CHECK(gauss.grid_for(box)->total() == Approx(1.0).epsilon(1e-4));
   CHECK(probability_of_area(*gauss.grid_for(box), box) == Approx(1.0).epsilon(1e-4));
-  const auto gs = sample_targets(gauss, box, *gauss.grid_for(box), 20000, rng);
+  const auto gs = sample_targets(gauss, box, 20000, rng);
   double along = 0.0;
   for (const Vec2& p : gs) {
     const Vec2 d = p - gauss.centre;
