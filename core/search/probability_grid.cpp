@@ -187,6 +187,14 @@ std::vector<char> searchable_cells(const ProbabilityGrid& grid, const SearchArea
   return out;
 }
 
+ProbabilityGrid restricted_to(const ProbabilityGrid& grid, const SearchArea& area) {
+  ProbabilityGrid out = grid;
+  const std::vector<char> in = searchable_cells(grid, area);
+  for (std::size_t i = 0; i < out.mass.size(); ++i)
+    if (!in[i]) out.mass[i] = 0.0;
+  return out;
+}
+
 double probability_of_area(const ProbabilityGrid& grid, const SearchArea& area) {
   const Box2 b = area.bounds();
   double sum = 0.0;

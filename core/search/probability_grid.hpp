@@ -87,6 +87,10 @@ bool target_findable(const TargetPrior& prior, const SearchArea& area, const Pro
 // Per cell of `grid`, whether its centre lies in the searchable parts.
 std::vector<char> searchable_cells(const ProbabilityGrid& grid, const SearchArea& area);
 
+// The grid with the mass of cells whose centres lie outside the
+// searchable parts set to zero (what a planner of `area` may count).
+ProbabilityGrid restricted_to(const ProbabilityGrid& grid, const SearchArea& area);
+
 // Prior mass of the cells whose centres lie in the searchable parts
 // (probability of area).
 double probability_of_area(const ProbabilityGrid& grid, const SearchArea& area);

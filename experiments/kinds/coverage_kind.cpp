@@ -68,14 +68,24 @@ static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const 
   return std::max(0.0, *b.flight_time_s - takeoff) * flown_speed(profile, r.speed_m_s);
 }
 
-// One vehicle flying the trial's pattern (or route) over `area` from `base`.
+// One vehicle flying the trial's pattern (or route) over `area` from `base`,
+// with `budget_share` of the budget (a fleet budget's split). A
+// prior-aware pattern plans from the prior restricted to `area` (the
+// region, or the vehicle's part of it): the mass it may count.
 VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
-                                        std::optional<Vec2> datum, const FlightConditions& conditions) const {
+                                        std::optional<Vec2> datum, const FlightConditions& conditions,
+                                        double budget_share) const {
   const auto pattern = r.route ? nullptr : make_pattern(*r.pattern, r.pattern_params);
   CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
   request.turnaround_m = turnaround_m_;
-  if (r.target) request.prior = r.target->grid.get();
-  if (r.budget) request.budget_m = planning_budget_m(*r.budget, r, t.profile);
+  std::optional<ProbabilityGrid> restricted;
+  if (r.target && r.pattern && r.pattern->needs_prior) {
+    restricted = restricted_to(*r.target->grid, area);
+    request.prior = &*restricted;
+  } else if (r.target) {
+    request.prior = r.target->grid.get();
+  }
+  if (r.budget) request.budget_m = budget_share * planning_budget_m(*r.budget, r, t.profile);
   // A route (an imported mission) is flown as given, in no direction; a
   // pattern that ignores the direction does not report one either; a
   // prior-aware pattern asked for "best" picks its own by the prior.
@@ -85,7 +95,10 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
   plan.pattern = pattern.get();
   plan.route = r.route ? &r.route->waypoints : nullptr;
   if (r.sweep_angle.best && r.pattern && r.pattern->directional && !r.pattern->needs_prior) plan.best = objective_;
-  if (r.budget) plan.budget = {r.budget->path_length_m, r.budget->flight_time_s};
+  if (r.budget) {
+    const auto share = [&](std::optional<double> v) { return v ? std::optional<double>(budget_share * *v) : v; };
+    plan.budget = {share(r.budget->path_length_m), share(r.budget->flight_time_s)};
+  }
   return plan_vehicle_flight(plan, request, base, conditions);
 }
 
@@ -114,6 +127,11 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
     };
     const std::vector<Vec2> base =
         vehicle_bases(r.bases ? *r.bases : std::vector<Vec2>{}, r.vehicles, direction, home);
+    // A fleet budget: each vehicle's share is its part's share of the
+    // searchable area (docs/fleets.md).
+    const auto share = [&](const SearchArea& part) {
+      return r.budget && !r.budget->per_vehicle ? part.searchable_area_m2 / area.searchable_area_m2 : 1.0;
+    };
     // A part the pattern cannot fly names its vehicle.
     auto for_vehicle = [&](std::size_t k, auto&& plan) {
       try {
@@ -128,13 +146,16 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
             ? strips_partition(area, r.vehicles, direction)
             : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
                 return for_vehicle(k, [&] {
-                  return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only())
+                  return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only(), share(part))
                       .flight.timing.flight_time_s;
                 });
               });
     for (std::size_t k = 0; k < split.parts.size(); ++k)
       out->flights.push_back(for_vehicle(
-          k, [&] { return plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy); }));
+          k, [&] {
+            return plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy,
+                               share(split.parts[k]));
+          }));
   }
   out->plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::vector<Waypoints> paths;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -274,7 +275,51 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       }
     }
   }
+  if (auto b = e.find("budget")) check_fleet_budget(*b);
   build_axes(routes != nullptr);
+}
+
+// A fleet budget must take every vehicle to its part and back: checked on
+// the strips partition (where a balanced one starts) of every region,
+// fleet size and given sweep direction, a flight-time budget at the
+// fastest speed flown.
+void CoverageSpec::check_fleet_budget(const JsonReader& at) const {
+  if (!budget_ || budget_->per_vehicle || !fleet_) return;
+  double speed = 0.0;
+  for (const VehicleProfile& p : vehicle_.bases)
+    for (double v : speed_m_s_) speed = std::max(speed, flown_speed(p, v));
+  const double length = budget_->path_length_m ? *budget_->path_length_m : *budget_->flight_time_s * speed;
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    const SearchArea& area = regions_[i]->area;
+    std::vector<double> directions;
+    for (const SweepAngle& a : sweep_angles_)
+      directions.push_back(a.degrees ? *a.degrees : default_partition_direction(area));
+    for (std::int64_t n : fleet_vehicles_) {
+      if (n < 2) continue;
+      for (double direction : directions) {
+        const Partition split = strips_partition(area, static_cast<std::size_t>(n), direction);
+        const std::vector<Vec2> base =
+            vehicle_bases(bases_.empty() ? std::vector<Vec2>{} : bases_[i], static_cast<std::size_t>(n), direction,
+                          regions_[i]->home);
+        for (std::size_t k = 0; k < split.parts.size(); ++k) {
+          const SearchArea& part = split.parts[k];
+          double way = 0.0;
+          if (!parts_contain(part.searchable, base[k])) {
+            way = std::numeric_limits<double>::infinity();
+            for (const Region& piece : part.searchable) way = std::min(way, piece.boundary_distance(base[k]));
+          }
+          const double mine = length * part.searchable_area_m2 / area.searchable_area_m2;
+          if (mine >= 2.0 * way) continue;
+          std::ostringstream s;
+          s << "a fleet budget of " << length << " m" << (budget_->flight_time_s ? " (its flight time at the fastest speed)" : "")
+            << " gives vehicle " << k + 1 << " of " << n << " over region \"" << regions_[i]->name << "\" " << mine
+            << " m (its part's share of the searchable area), less than its way to its part and back (" << 2.0 * way
+            << " m): raise the budget, or give \"per\": \"vehicle\" for a budget of each vehicle";
+          at.fail(s.str());
+        }
+      }
+    }
+  }
 }
 
 void CoverageSpec::build_axes(bool with_routes) {

@@ -59,7 +59,9 @@ class CoverageSpec final : public KindSpec {
   // coverage_kind.cpp
   FlightConditions conditions(const Trial& t, const CoverageRecipe& r) const;
   VehicleFlight plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
-                            std::optional<Vec2> datum, const FlightConditions& conditions) const;
+                            std::optional<Vec2> datum, const FlightConditions& conditions,
+                            double budget_share = 1.0) const;
+  void check_fleet_budget(const JsonReader& at) const;
   std::shared_ptr<const CoveragePlan> plan_trial(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const CoveragePlan> planned(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r,

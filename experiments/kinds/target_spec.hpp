@@ -33,8 +33,12 @@ struct TargetSpec {
   std::string file;
 };
 
+// A fleet's budget ("per": "fleet", the default) is the whole fleet's,
+// split among its vehicles by their parts' shares of the searchable area;
+// "per": "vehicle" gives each vehicle the whole budget.
 struct Budget {
   std::optional<double> path_length_m, flight_time_s;
+  bool per_vehicle = false;
   bool any() const { return path_length_m || flight_time_s; }
 };
 

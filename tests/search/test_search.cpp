@@ -136,6 +136,50 @@ TEST_CASE("acceptance 2: found_pct of 10^4 targets agrees with pos", "[search][a
   CHECK(*rows[0].number(Column::mean_time_to_find_s) != *rows[1].number(Column::mean_time_to_find_s));
 }
 
+namespace {
+std::string npy_file(const std::string& name, std::size_t rows, std::size_t cols, const std::vector<double>& v);
+}
+
+TEST_CASE("acceptance 0: found_pct / 100 estimates pos over the whole prior, with and without a crop",
+          "[search][acceptance]") {
+  // A raster of 5 m cells reaching past the 300 x 100 m region on every
+  // side (mass outside the searchable area), then cropped to a circle that
+  // cuts the region too: found_pct counts targets drawn from the whole
+  // raster, pos the searchable cells of the cropped one.
+  const std::size_t rows = 64, cols = 120;
+  std::vector<double> v(rows * cols);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < cols; ++c) {
+      const double x = -150.0 + 5.0 * (static_cast<double>(c) + 0.5), y = -110.0 + 5.0 * (static_cast<double>(r) + 0.5);
+      v[r * cols + c] = 0.2 + std::exp(-((x - 200) * (x - 200) + (y - 60) * (y - 60)) / (2.0 * 80.0 * 80.0));
+    }
+  const std::string file = npy_file("found_pct_raster.npy", rows, cols, v);
+  const std::string raster = R"({"kind": "raster", "file": ")" + file + R"(", "cell_m": 5, "centre": [150, 50], "row0": "south")";
+  const std::string patterns = R"(["parallel_line", "spiral_long_edge_first", "expanding_square", "sector_search", "density_strips", "greedy_lookahead"])";
+  struct Case {
+    std::string prior, extra;
+  };
+  const std::vector<Case> cases = {
+      {raster + "}", R"(, "budget": {"path_length_m": 1500})"},
+      {raster + R"(, "crop_radius_m": 120})", R"(, "budget": {"path_length_m": 1500})"},
+      {raster + R"(, "crop_radius_m": 120})", ""},
+      {raster + R"(, "crop_radius_m": 120})", R"(, "fleet": {"vehicles": [2]}, "budget": {"path_length_m": 1500})"},
+      {R"({"kind": "gaussian", "centre": [280, 60], "sigma_m": 60})", R"(, "budget": {"path_length_m": 1500})"},
+      {R"({"kind": "isrid", "ipp": [150, 50], "terrain": "flat", "climate": "temperate"})", ""}};
+  for (const Case& k : cases) {
+    const auto rows_out = run_all(coverage_scenario(
+        kThesis, R"({"prior": )" + k.prior + R"(, "detection": {"kind": "footprint", "pd": 0.8}, "targets_per_trial": 10000})",
+        patterns, k.extra));
+    for (const ResultRow& row : rows_out) {
+      INFO(row.text(Column::algorithm) << " " << k.prior << k.extra << ": " << row.text(Column::error));
+      REQUIRE(row.text(Column::status) == "ok");
+      const double pos = *row.number(Column::pos), poa = *row.number(Column::poa);
+      CHECK(pos <= poa + 1e-12);
+      CHECK(std::abs(*row.number(Column::found_pct) - 100.0 * pos) <= 1.5);
+    }
+  }
+}
+
 TEST_CASE("inverse cube: Koopman's lateral range curve and sweep width", "[search]") {
   DetectionModel m;
   m.kind = DetectionModel::Kind::inverse_cube;
@@ -298,6 +342,13 @@ std::string raw(std::initializer_list<T> v) {
   std::string s;
   for (T x : v) s.append(reinterpret_cast<const char*>(&x), sizeof x);
   return s;
+}
+std::string npy_file(const std::string& name, std::size_t rows, std::size_t cols, const std::vector<double>& v) {
+  std::string data;
+  for (double x : v) data.append(reinterpret_cast<const char*>(&x), sizeof x);
+  return write_temp(name, npy("{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(rows) + ", " +
+                                  std::to_string(cols) + "), }",
+                              data));
 }
 }  // namespace
 
