@@ -74,6 +74,14 @@ file(GLOB SARENV_MAPS ${CMAKE_SOURCE_DIR}/../shared/data/sarenv/map_*.npy)
 add_test(NAME sarenv_equivalence
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/sarenv_equivalence.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy ${SARENV_MAPS})
+# pos <= poa on every trial of every shipped scenario with a target.
+add_test(NAME shipped_pos_within_poa
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/check_shipped_pos.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/scenarios)
+# No saved path of a prior-aware pattern leaves its region or fleet part
+# (shapely).
+add_test(NAME prior_paths_inside_shapely
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/check_prior_paths_inside.py $<TARGET_FILE:sarbench>)
 # Mission exports (issue 12): every .plan of area_sweep and the thesis
 # scenario validates against a JSON Schema of QGroundControl's format and
 # MAVSDK's import rules; WPL rows have 12 tab-separated fields.

@@ -40,6 +40,9 @@ struct CoverageRequest {
   // Survey "turnaround distance"); 0: turn at the track's end. Patterns
   // that fly tracks say in their entry whether they honour it.
   double turnaround_m = 0.0;
+  // The whole area when `area` is a fleet vehicle's part of it: where the
+  // vehicle may fly between the pieces of its part (null: `area` itself).
+  const SearchArea* whole_area = nullptr;
   // The area's one region. Full-coverage patterns plan a multi-part area
   // one part at a time (part_by_part, through make_pattern) and never see
   // more; reaching one here is a wiring error, not a silent first part.

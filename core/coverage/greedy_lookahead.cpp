@@ -84,7 +84,9 @@ class Greedy final : public CoveragePattern {
     const auto point = [&](int n) { return Vec2{x0 + (n % nx) * w, y0 + (n / nx) * w}; };
     std::vector<char> inside(static_cast<std::size_t>(nx) * ny), searchable(inside.size());
     for (int n = 0; n < nx * ny; ++n) {
-      inside[n] = req.area.contains(point(n)) ? 1 : 0;
+      // A fleet part's region is its pieces' bounding rectangle: its
+      // searchable pieces are where the vehicle flies.
+      inside[n] = (req.whole_area ? parts_contain(req.area.searchable, point(n)) : req.area.contains(point(n))) ? 1 : 0;
       searchable[n] = inside[n] && parts_contain(req.area.searchable, point(n), 0.0) ? 1 : 0;
     }
     std::vector<std::uint8_t> moves(inside.size(), 0);  // bit d: the move in direction d is allowed

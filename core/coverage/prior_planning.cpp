@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/path/inside_transit.hpp"
 #include "core/path/transit.hpp"
 #include "core/flight/timed_path.hpp"
 
@@ -41,6 +42,17 @@ double planning_score(const ProbabilityGrid& grid, Vec2 start, const Waypoints& 
 }
 
 Waypoints finish_plan(const CoverageRequest& request, Waypoints waypoints) {
+  // A fleet part's region is its pieces' bounding rectangle: the pieces
+  // themselves are what it flies within.
+  std::vector<Ring> rings;
+  if (request.whole_area)
+    for (const Region& piece : request.area.searchable) rings.push_back(piece.outer());
+  else
+    rings = outer_rings(request.area);
+  waypoints = route_inside(waypoints, rings,
+                           request.whole_area ? outer_rings(*request.whole_area) : std::vector<Ring>{},
+                           request.area.keep_out);
+  // The takeoff leg (from a home that may lie outside): around the zones.
   if (!request.area.keep_out.empty() && !waypoints.empty()) {
     const Vec2 s = planning_start(request);
     Waypoints with_start{{s.x, s.y, waypoints.front().z}};

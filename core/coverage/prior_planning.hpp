@@ -19,8 +19,12 @@ TimedPath distance_path(Vec2 start, const Waypoints& waypoints);
 // The prior mass the path detects with a disc of radius sweep_width / 2.
 double planning_score(const ProbabilityGrid& grid, Vec2 start, const Waypoints& waypoints, double sweep_width);
 
-// Detours around the keep-out zones, then the budget cut (request.budget_m,
-// measured from the start, as the experiment cuts it).
+// Every stretch that would leave the area's outer rings (a transit over a
+// bay, a track bridged across a notch) or enter a keep-out zone flown the
+// shortest way inside instead (core/path/inside_transit.hpp; between the
+// pieces of a fleet vehicle's part: inside the whole area), then the
+// budget cut (request.budget_m, measured from the start, as the
+// experiment cuts it).
 Waypoints finish_plan(const CoverageRequest& request, Waypoints waypoints);
 
 // The prior a prior-aware pattern plans from; std::invalid_argument naming

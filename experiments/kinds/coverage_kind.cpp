@@ -78,6 +78,7 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
   const auto pattern = r.route ? nullptr : make_pattern(*r.pattern, r.pattern_params);
   CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
   request.turnaround_m = turnaround_m_;
+  if (&area != &r.region->area) request.whole_area = &r.region->area;
   std::optional<ProbabilityGrid> restricted;
   if (r.target && r.pattern && r.pattern->needs_prior) {
     restricted = restricted_to(*r.target->grid, area);

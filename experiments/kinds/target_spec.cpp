@@ -209,7 +209,7 @@ Budget read_budget(const JsonReader& r) {
   r.allow_keys({"path_length_m", "flight_time_s", "per"});
   Budget b;
   if (auto p = r.find("per"))
-    b.per_vehicle = read_known_name(*p, {"fleet", "vehicle"}, "budget \"per\" (whose budget it is)") == "vehicle";
+    b.per_vehicle = read_known_name(*p, {"fleet", "vehicle"}, "budget owner") == "vehicle";
   if (r.has("path_length_m") == r.has("flight_time_s")) r.fail("give path_length_m or flight_time_s (one of them)");
   if (auto l = r.find("path_length_m")) b.path_length_m = l->as_positive();
   if (auto t = r.find("flight_time_s")) b.flight_time_s = t->as_positive();
