@@ -24,6 +24,7 @@ add_executable(sarbench_tests
   test_plugins.cpp
   search/test_search.cpp
   search/test_area_detection.cpp
+  search/test_search_properties.cpp
   mission/test_mission_export.cpp
   energy/test_energy.cpp
   fleet/test_fleet.cpp
@@ -83,6 +84,14 @@ add_test(NAME search_area_evaluation
 add_test(NAME search_bounds
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/search_bounds_check.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/bench 3 ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy)
+# pos <= poa on every trial of every shipped scenario with a target.
+add_test(NAME shipped_pos_within_poa
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/check_shipped_pos.py $<TARGET_FILE:sarbench>
+          ${CMAKE_SOURCE_DIR}/scenarios)
+# No saved path of a prior-aware pattern leaves its region or fleet part
+# (shapely).
+add_test(NAME prior_paths_inside_shapely
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/check_prior_paths_inside.py $<TARGET_FILE:sarbench>)
 # Mission exports (issue 12): every .plan of area_sweep and the thesis
 # scenario validates against a JSON Schema of QGroundControl's format and
 # MAVSDK's import rules; WPL rows have 12 tab-separated fields.

@@ -597,7 +597,8 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const TimedPath&
 }
 
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                                   const DetectionModel& model, double poa, std::size_t curve_points) {
+                                   const DetectionModel& model, double poa, std::size_t curve_points,
+                                   const std::vector<char>* counted) {
   SearchFigures out;
   const std::vector<Shape> shapes = shapes_of(paths, model);
   std::vector<Contribution> con = contributions(grid, shapes);
@@ -646,7 +647,13 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
     // Timed when the segment reaches the cell.
     const double along = std::clamp(dot(centre - s.a, s.d) - lead, 0.0, s.len);
     const double w = weight.empty() ? 1.0 : weight[c.cell];
-    events.push_back({p.time_at(s.seg, along), p.s[s.seg] + along, grid.mass[c.cell] * w * c.area / area});
+    const double value = grid.mass[c.cell] * w * c.area / area;
+    // Outside the searchable area: reported apart, never in pos.
+    if (counted && !(*counted)[c.cell]) {
+      out.pos_outside += value;
+      continue;
+    }
+    events.push_back({p.time_at(s.seg, along), p.s[s.seg] + along, value});
   }
   std::stable_sort(events.begin(), events.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
   double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;

@@ -34,10 +34,12 @@
 
 namespace sarbench {
 
-// As evaluate_search (detection.hpp), with the `area` score. Throws
-// std::invalid_argument for the inverse-cube model.
+// As evaluate_search (detection.hpp), with the `area` score; `counted` as
+// there (the cells whose mass counts in pos, the rest in pos_outside).
+// Throws std::invalid_argument for the inverse-cube model.
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                                   const DetectionModel& model, double poa, std::size_t curve_points = 0);
+                                   const DetectionModel& model, double poa, std::size_t curve_points = 0,
+                                   const std::vector<char>* counted = nullptr);
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
                                    double poa, std::size_t curve_points = 0);
 

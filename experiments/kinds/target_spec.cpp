@@ -26,7 +26,9 @@ std::string resolve_file(const GeoContext& geo, const std::string& file) {
   return (std::filesystem::path(geo.scenario_file).parent_path() / p).string();
 }
 
-std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, const GeoContext& geo) {
+// The raster, and under crop_radius_m its uncropped copy (`whole`).
+std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, const GeoContext& geo,
+                                                         std::shared_ptr<const ProbabilityGrid>& whole) {
   const JsonReader f = r.at("file");
   const std::string path = resolve_file(geo, f.as_string());
   RasterData data;
@@ -97,7 +99,10 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
   // Normalised to total 1 over the raster (SAREnv's maps already are).
   if (total != 1.0)
     for (double& m : g->mass) m /= total;
-  if (auto c = r.find("crop_radius_m")) crop_to_circle(*g, centre, c->as_positive());
+  if (auto c = r.find("crop_radius_m")) {
+    whole = std::make_shared<const ProbabilityGrid>(*g);
+    crop_to_circle(*g, centre, c->as_positive());
+  }
   return g;
 }
 
@@ -153,7 +158,7 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
   } else {
     prior.kind = TargetPrior::Kind::raster;
     p.allow_keys({"kind", "file", "cell_m", "centre", "row0", "crop_radius_m", "evaluate"});
-    prior.raster = read_raster_prior(p, geo);
+    prior.raster = read_raster_prior(p, geo, prior.raster_uncropped);
     if (auto e = p.find("evaluate"))
       t.evaluate_area = read_known_name(*e, {"centres", "area"}, "evaluate value") == "area";
   }
@@ -206,8 +211,10 @@ TargetSpec read_target(const JsonReader& r, const GeoContext& geo) {
 
 Budget read_budget(const JsonReader& r) {
   r.expect_object();
-  r.allow_keys({"path_length_m", "flight_time_s"});
+  r.allow_keys({"path_length_m", "flight_time_s", "per"});
   Budget b;
+  if (auto p = r.find("per"))
+    b.per_vehicle = read_known_name(*p, {"fleet", "vehicle"}, "budget owner") == "vehicle";
   if (r.has("path_length_m") == r.has("flight_time_s")) r.fail("give path_length_m or flight_time_s (one of them)");
   if (auto l = r.find("path_length_m")) b.path_length_m = l->as_positive();
   if (auto t = r.find("flight_time_s")) b.flight_time_s = t->as_positive();

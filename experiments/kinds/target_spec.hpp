@@ -36,15 +36,21 @@ struct TargetSpec {
   std::string file;
 };
 
+// A fleet's budget ("per": "fleet", the default) is the whole fleet's,
+// split among its vehicles by their parts' shares of the searchable area;
+// "per": "vehicle" gives each vehicle the whole budget.
 struct Budget {
   std::optional<double> path_length_m, flight_time_s;
+  bool per_vehicle = false;
   bool any() const { return path_length_m || flight_time_s; }
 };
 
-// The target of one region: the prior on its grid and its POA (> 0).
+// The target of one region: the prior on its grid, which of its cells lie
+// in the searchable area (the cells `poa` and `pos` count) and its POA (> 0).
 struct RegionTarget {
   const TargetSpec* spec = nullptr;
   std::shared_ptr<const ProbabilityGrid> grid;
+  std::vector<char> searchable;
   double poa = 0.0;
 };
 
