@@ -524,6 +524,21 @@ class Planner {
   std::vector<std::size_t> positions_;
 };
 
+// Without the waypoints where the path goes straight on (a transit along
+// the track of the run it leaves): they are no turn and no corner.
+Waypoints without_straight_points(const Waypoints& w) {
+  Waypoints out;
+  for (const Vec3& p : w) {
+    if (out.size() >= 2) {
+      const Vec2 u = xy(out.back()) - xy(out[out.size() - 2]), v = xy(p) - xy(out.back());
+      const double d = dot(u, v);
+      if (d > 0.0 && std::abs(u.x * v.y - u.y * v.x) <= 1e-7 * d) out.pop_back();
+    }
+    append_waypoint(out, p);
+  }
+  return out;
+}
+
 class Orienteering final : public CoveragePattern {
  public:
   Orienteering(int directions, bool lattice, long iterations, double time_limit_s, std::uint64_t seed, bool early)
@@ -591,7 +606,7 @@ class Orienteering final : public CoveragePattern {
       Rng rng(seed_ * 1000003ULL + s);
       const Planner::Tour t = planner.search(rng, budget < kInf ? per : 0, deadline, early_);
       if (t.runs.empty()) continue;
-      Waypoints w = finish_plan(req, planner.waypoints(t, req.altitude));
+      Waypoints w = without_straight_points(finish_plan(req, planner.waypoints(t, req.altitude)));
       const double pos = planning_score(grid, start, w, req.sweep_width);
       if (pos > best_pos) best_pos = pos, best = std::move(w);
     }

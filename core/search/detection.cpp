@@ -177,12 +177,13 @@ struct Event {
 }  // namespace
 
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
-                              double poa, std::size_t curve_points) {
-  return evaluate_search(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points);
+                              double poa, std::size_t curve_points, const PosMarks& marks) {
+  return evaluate_search(grid, std::vector<const TimedPath*>{&path}, model, poa, curve_points, marks);
 }
 
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                              const DetectionModel& model, double poa, std::size_t curve_points) {
+                              const DetectionModel& model, double poa, std::size_t curve_points,
+                              const PosMarks& marks) {
   SearchFigures out;
   State& st = scratch_state();
   thread_local std::vector<Event> events;
@@ -278,6 +279,12 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
     out.curve.push_back({end_time, end_length, sum});
   out.pos = sum;
   if (sum > 0.0) out.etd_s = weighted / sum;
+  for (double mark : marks.at) {
+    double upto = 0.0;
+    for (const Event& e : events)
+      if ((marks.by_distance ? e.s : e.t) <= mark) upto += e.value;
+    out.pos_at.push_back(upto);
+  }
   if (events.capacity() > (1u << 20)) std::vector<Event>().swap(events);
   return out;
 }

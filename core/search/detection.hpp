@@ -56,13 +56,21 @@ struct SearchFigures {
   std::optional<double> t_pos50_s, t_pos90_s;  // POS reaching 50 / 90 % of `poa`
   std::optional<double> etd_s;  // expected time to detection, given detection
   std::vector<CurvePoint> curve;  // POS against time (when asked for)
+  std::vector<double> pos_at;     // POS at each of PosMarks::at
+};
+
+// Where to read POS part way (a budget's quarters): the detections made by
+// each mark, on the path distance from each path's start or on the clock.
+struct PosMarks {
+  bool by_distance = true;
+  std::vector<double> at;
 };
 
 // The prior on `grid` (cell centres) against the trajectory. `poa` is the
 // reference for t_pos50_s and t_pos90_s. `curve_points`: at most about this
 // many curve points (0: none), the first at the start of the search.
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
-                              double poa, std::size_t curve_points = 0);
+                              double poa, std::size_t curve_points = 0, const PosMarks& marks = {});
 
 // A fleet's merged detections: the paths flown together on one clock (all
 // take off at time 0). Passes never continue from one path onto another;
@@ -70,7 +78,8 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const TimedPath& path
 // detects with pd (1 - pd)^n), inverse-cube exposures add up. One path
 // gives the same figures as the overload above.
 SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
-                              const DetectionModel& model, double poa, std::size_t curve_points = 0);
+                              const DetectionModel& model, double poa, std::size_t curve_points = 0,
+                              const PosMarks& marks = {});
 
 struct TargetFigures {
   std::size_t found = 0, targets = 0;

@@ -110,12 +110,25 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
-  const SearchFigures f = evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0);
+  // POS after a quarter, half and three quarters of the budget, on its clock.
+  PosMarks marks;
+  if (r.budget) {
+    marks.by_distance = r.budget->path_length_m.has_value();
+    const double whole = marks.by_distance ? *r.budget->path_length_m : *r.budget->flight_time_s;
+    marks.at = {0.25 * whole, 0.5 * whole, 0.75 * whole};
+  }
+  const SearchFigures f =
+      evaluate_search(*target.grid, paths, model, target.poa, flags.keep_curve ? 500 : 0, marks);
   row.set_real(Column::poa, target.poa);
   row.set_real(Column::pos, f.pos);
   if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
   if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
   if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
+  if (f.pos_at.size() == 3) {
+    row.set_real(Column::pos_at25, f.pos_at[0]);
+    row.set_real(Column::pos_at50, f.pos_at[1]);
+    row.set_real(Column::pos_at75, f.pos_at[2]);
+  }
   if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
     Rng rng(t.seed);
     const std::vector<Vec2> targets = sample_targets(target.spec->prior, r.region->area, *target.grid, n, rng);
@@ -146,6 +159,7 @@ std::vector<Column> CoverageSpec::metric_columns() const {
                            Column::transit_m};
   if (target_) {
     c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s});
+    if (budget_) c.insert(c.end(), {Column::pos_at25, Column::pos_at50, Column::pos_at75});
     if (target_->targets_per_trial > 0)
       c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
   }
