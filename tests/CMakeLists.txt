@@ -22,6 +22,7 @@ add_executable(sarbench_tests
   test_runner_scale.cpp
   test_plugins.cpp
   search/test_search.cpp
+  search/test_orienteering.cpp
   mission/test_mission_export.cpp
   energy/test_energy.cpp
   fleet/test_fleet.cpp

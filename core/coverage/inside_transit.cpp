@@ -35,9 +35,8 @@ bool convex(const Ring& r) {
   return true;
 }
 
-// Inside the ring or on its boundary (within a centimetre).
-bool in_or_on(const Ring& r, Vec2 p) {
-  if (ring_contains(r, p)) return true;
+// Within a centimetre of the ring's boundary.
+bool near_boundary(const Ring& r, Vec2 p) {
   for (std::size_t i = 0, n = r.size(); i < n; ++i) {
     const Vec2 a = r[i], e = r[(i + 1) % n] - a;
     const double t = std::clamp(dot(p - a, e) / std::max(dot(e, e), 1e-300), 0.0, 1.0);
@@ -45,6 +44,9 @@ bool in_or_on(const Ring& r, Vec2 p) {
   }
   return false;
 }
+
+// Inside the ring or on its boundary (within a centimetre).
+bool in_or_on(const Ring& r, Vec2 p) { return ring_contains(r, p) || near_boundary(r, p); }
 
 }  // namespace
 
@@ -83,8 +85,19 @@ InsideTransits::InsideTransits(const SearchArea& area) : zones_(area.keep_out) {
 
 bool InsideTransits::clear(Vec2 a, Vec2 b) const {
   if (trivial_) return true;
-  for (const Ring& z : zones_)
-    if (segment_enters(z, a, b)) return false;
+  // Into a zone: across one of its edges, or through its inside (sample
+  // points; a corner passed exactly is a crossing of its two edges' lines).
+  for (const Ring& z : zones_) {
+    for (std::size_t i = 0, n = z.size(); i < n; ++i)
+      if (properly_cross(a, b, z[i], z[(i + 1) % n])) return false;
+    for (int k = 1; k < 8; ++k) {
+      const Vec2 p = a + (k / 8.0) * (b - a);
+      if (!ring_contains(z, p)) continue;
+      // Within a centimetre of the boundary: a graze, unless the exact
+      // test says it enters.
+      if (!near_boundary(z, p) || segment_enters(z, a, b)) return false;
+    }
+  }
   // Inside one outer ring: no proper crossing of its edges and sample
   // points inside it.
   for (const Ring& r : outers_) {

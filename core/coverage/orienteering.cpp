@@ -22,6 +22,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <unordered_map>
 
 #include "core/coverage/inside_transit.hpp"
 #include "core/coverage/pattern_registry.hpp"
@@ -151,8 +152,13 @@ class Planner {
   double length(const Run& r) const { return ends(r).second - ends(r).first; }
   double transit(Vec2 a, Vec2 b) const {
     const double d = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
-    if (transits_.trivial() || transits_.clear(a, b)) return d;
-    return transits_.length(a, b);
+    if (transits_.trivial()) return d;
+    // The same ends recur (run ends on a lattice): each pair routed once.
+    const Key k{a.x, a.y, b.x, b.y};
+    if (const auto it = memo_.find(k); it != memo_.end()) return it->second;
+    const double len = transits_.clear(a, b) ? d : transits_.length(a, b);
+    memo_.emplace(k, len);
+    return len;
   }
   double run_mass(const Run& r) const {
     double m = 0.0;
@@ -219,13 +225,17 @@ class Planner {
   // 2-opt of the visiting order (a reversed stretch flies each run the
   // other way), first improvement, until none.
   void two_opt(Tour& t) const {
+    constexpr std::size_t kWindow = 64;
     const std::size_t n = t.runs.size();
     for (bool improved = true; improved;) {
       improved = false;
       for (std::size_t i = 0; i < n; ++i) {
         const Vec2 a = before(t, i);
         const double old_in = transit(a, entry(t.runs[i]));
-        for (std::size_t j = i; j < n; ++j) {
+        // Stretches of at most kWindow runs, and every prefix (the first
+        // run flown).
+        const std::size_t end = i == 0 ? n : std::min(n, i + kWindow);
+        for (std::size_t j = i; j < end; ++j) {
           const bool last = j + 1 == n;
           const double old_out = last ? 0.0 : transit(exit(t.runs[j]), entry(t.runs[j + 1]));
           const double new_in = transit(a, exit(t.runs[j]));
@@ -520,6 +530,18 @@ class Planner {
   double budget_;
   std::vector<char> taken_;
   std::vector<std::size_t> by_mass_;
+  struct Key {
+    double ax, ay, bx, by;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::size_t h = 0;
+      for (double v : {k.ax, k.ay, k.bx, k.by}) h = h * 1000003u ^ std::hash<double>{}(v);
+      return h;
+    }
+  };
+  mutable std::unordered_map<Key, double, KeyHash> memo_;
   std::vector<std::pair<double, std::size_t>> near_;  // scratch of fill
   std::vector<std::size_t> positions_;
 };
@@ -592,7 +614,11 @@ class Orienteering final : public CoveragePattern {
       }
     }
     const InsideTransits transits(req.area);
-    const double piece = std::max(grid.cell_m, settings.front().spacing / 3.0);
+    // Pieces of a third of the spacing, at least a cell, and at most about
+    // kMaxPieces of them over the area.
+    constexpr double kMaxPieces = 20000.0;
+    const double piece = std::max({grid.cell_m, settings.front().spacing / 3.0,
+                                   req.area.searchable_area_m2 / (settings.front().spacing * kMaxPieces)});
     const double budget = req.budget_m > 0.0 ? req.budget_m : kInf;
     const auto deadline = std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
