@@ -115,7 +115,7 @@ BENCHMARK(BM_SampledTargets10k)->Unit(benchmark::kMillisecond);
 void BM_PriorPlanner(benchmark::State& state) {
   const SearchArea area = medium_circle();
   const ProbabilityGrid& g = map660();
-  const std::string name = state.range(0) == 0 ? "density_strips" : "greedy_lookahead";
+  const std::string name = std::vector<std::string>{"density_strips", "greedy_lookahead", "orienteering"}[state.range(0)];
   const PatternEntry* e = find_pattern(name);
   const auto pattern = e->make(complete_params(e->params, {}, name));
   CoverageRequest req{area, 2 * kRadius, 80, std::nullopt, std::nullopt};
@@ -130,6 +130,6 @@ void BM_PriorPlanner(benchmark::State& state) {
   state.SetLabel(name);
   state.counters["km"] = len / 1000;
 }
-BENCHMARK(BM_PriorPlanner)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PriorPlanner)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -19,8 +19,8 @@ import tempfile
 import numpy as np
 
 PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
-            "expanding_square", "sector_search", "density_strips", "greedy_lookahead"]
-PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
+            "expanding_square", "sector_search", "density_strips", "greedy_lookahead", "orienteering"]
+PRIOR_AWARE = ["density_strips", "greedy_lookahead", "orienteering"]
 # A variant with 22 m tiles and no bridging: it follows the cell grid
 # closely enough to hold three columns of cell centres in a 66 m swath, so
 # it can score above the area-based "oracle" (see docs/search.md).
