@@ -570,7 +570,11 @@ class Orienteering final : public CoveragePattern {
   Waypoints plan(const CoverageRequest& req) const override {
     const ProbabilityGrid& grid = require_prior(req, "orienteering");
     const Vec2 start = planning_start(req);
-    const double r = 0.5 * req.sweep_width;
+    // The disc the plan counts on: half the sweep width less 1 %, so that a
+    // run that ends where its last cell just comes into view still sees it
+    // under a detection radius a rounding smaller (SAREnv's 80 m x tan(22.5
+    // deg) = 33.137 m against a 66.28 m sweep).
+    const double r = 0.99 * 0.5 * req.sweep_width;
     // Cells with mass whose centres lie in the searchable area.
     std::vector<Cell> cells;
     const Box2 box = req.area.bounds();
