@@ -53,6 +53,7 @@ struct Lane {
 // end (the most over it and those before).
 struct Family {
   Vec2 along, across;
+  double spacing = 0.0;
   std::vector<Lane> lanes;
   std::vector<double> mass, lo, hi;
   std::vector<std::size_t> lane_of;
@@ -62,6 +63,7 @@ struct Family {
 Family make_family(const SearchArea& area, const std::vector<Cell>& cells, double angle_deg, double spacing,
                    double offset, double piece_len, double r) {
   Family f;
+  f.spacing = spacing;
   const double a = angle_deg * std::numbers::pi / 180.0;
   const bool axis = std::fmod(angle_deg, 90.0) == 0.0;
   const double ca = axis ? std::round(std::cos(a)) : std::cos(a), sa = axis ? std::round(std::sin(a)) : std::sin(a);
@@ -424,7 +426,7 @@ class Planner {
       for (std::size_t k = 0; k < q && !n.runs.empty(); ++k) n.runs.erase(n.runs.begin() + static_cast<long>(rng.below(n.runs.size())));
     } else if (op == 1) {
       const Vec2 c = entry(n.runs[rng.below(n.runs.size())]);
-      const double radius = 2.0 * std::abs(f_.lanes.size() > 1 ? f_.lanes[1].v - f_.lanes[0].v : 100.0) + 100.0 * rng.uniform();
+      const double radius = f_.spacing * (2.0 + 2.0 * rng.uniform());
       std::erase_if(n.runs, [&](const Run& r) { return norm(entry(r) - c) < radius || norm(exit(r) - c) < radius; });
     } else {
       for (Run& r : n.runs) {
