@@ -25,6 +25,7 @@ add_executable(sarbench_tests
   search/test_search.cpp
   search/test_area_detection.cpp
   search/test_search_properties.cpp
+  search/test_orienteering.cpp
   mission/test_mission_export.cpp
   energy/test_energy.cpp
   fleet/test_fleet.cpp

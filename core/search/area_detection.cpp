@@ -598,7 +598,7 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const TimedPath&
 
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
                                    const DetectionModel& model, double poa, std::size_t curve_points,
-                                   const std::vector<char>* counted) {
+                                   const std::vector<char>* counted, const PosMarks& marks) {
   SearchFigures out;
   const std::vector<Shape> shapes = shapes_of(paths, model);
   std::vector<Contribution> con = contributions(grid, shapes);
@@ -681,6 +681,12 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
   if (curve_points > 0 && timed && end_time > out.curve.back().time_s) out.curve.push_back({end_time, end_length, sum});
   out.pos = sum;
   if (sum > 0.0) out.etd_s = weighted / sum;
+  for (double mark : marks.at) {
+    double upto = 0.0;
+    for (const Ev& e : events)
+      if ((marks.by_distance ? e.s : e.t) <= mark) upto += e.value;
+    out.pos_at.push_back(upto);
+  }
   return out;
 }
 

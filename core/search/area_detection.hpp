@@ -39,7 +39,7 @@ namespace sarbench {
 // Throws std::invalid_argument for the inverse-cube model.
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
                                    const DetectionModel& model, double poa, std::size_t curve_points = 0,
-                                   const std::vector<char>* counted = nullptr);
+                                   const std::vector<char>* counted = nullptr, const PosMarks& marks = {});
 SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const TimedPath& path, const DetectionModel& model,
                                    double poa, std::size_t curve_points = 0);
 

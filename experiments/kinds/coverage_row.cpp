@@ -91,6 +91,40 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
   }
 }
 
+namespace {
+
+// The distance a path has flown by time t (the inverse of
+// time_at_distance, by bisection: both grow together).
+double distance_at_time(const TimedPath& p, double t) {
+  if (p.t.empty() || t >= p.end_time()) return p.length();
+  double lo = 0.0, hi = p.length();
+  for (int i = 0; i < 60 && hi - lo > 1e-6; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (p.time_at_distance(mid) <= t ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// When the paths together have flown `d` metres (the last end if never).
+double fleet_time_at_distance(const std::vector<const TimedPath*>& paths, double d) {
+  double end = 0.0;
+  for (const TimedPath* p : paths) end = std::max(end, p->end_time());
+  auto flown = [&](double t) {
+    double sum = 0.0;
+    for (const TimedPath* p : paths) sum += distance_at_time(*p, t);
+    return sum;
+  };
+  if (flown(end) <= d) return end;
+  double lo = 0.0, hi = end;
+  for (int i = 0; i < 60 && hi - lo > 1e-6; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (flown(mid) < d ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
+
 // POS, its times and the detections on the mission clock: a vehicle
 // searches what its single flight searches (the leg from its base and the
 // pattern), each piece timed as the sortie that flies it, the returns,
@@ -111,17 +145,34 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
+  // POS after a quarter, half and three quarters of the budget: the
+  // moments the fleet has flown that share of its whole budget (summed over
+  // its vehicles, all on one clock), or of the mission time.
+  PosMarks marks;
+  marks.by_distance = false;
+  if (r.budget && r.budget->any()) {
+    const double vehicles = r.budget->per_vehicle ? static_cast<double>(paths.size()) : 1.0;
+    for (double share : {0.25, 0.5, 0.75}) {
+      if (r.budget->path_length_m) marks.at.push_back(fleet_time_at_distance(paths, share * vehicles * *r.budget->path_length_m));
+      else marks.at.push_back(share * *r.budget->flight_time_s);
+    }
+  }
   const std::size_t curve = flags.keep_curve ? 500 : 0;
   const SearchFigures f =
       target.spec->evaluate_area
-          ? evaluate_search_area(*target.grid, paths, model, target.poa, curve, &target.searchable)
-          : evaluate_search(*target.grid, paths, model, target.poa, curve, &target.searchable);
+          ? evaluate_search_area(*target.grid, paths, model, target.poa, curve, &target.searchable, marks)
+          : evaluate_search(*target.grid, paths, model, target.poa, curve, &target.searchable, marks);
   row.set_real(Column::poa, target.poa);
   row.set_real(Column::pos, f.pos);
   row.set_real(Column::pos_outside, f.pos_outside);
   if (f.t_pos50_s) row.set_real(Column::t_pos50_s, *f.t_pos50_s);
   if (f.t_pos90_s) row.set_real(Column::t_pos90_s, *f.t_pos90_s);
   if (f.etd_s) row.set_real(Column::etd_s, *f.etd_s);
+  if (f.pos_at.size() == 3) {
+    row.set_real(Column::pos_at25, f.pos_at[0]);
+    row.set_real(Column::pos_at50, f.pos_at[1]);
+    row.set_real(Column::pos_at75, f.pos_at[2]);
+  }
   if (const std::size_t n = target.spec->targets_per_trial; n > 0) {
     // Drawn from the whole prior; those outside the searchable area or in
     // cropped-away cells are never found, so found_pct / 100 estimates pos.
@@ -156,6 +207,7 @@ std::vector<Column> CoverageSpec::metric_columns() const {
   if (target_) {
     c.insert(c.end(), {Column::poa, Column::pos, Column::t_pos50_s, Column::t_pos90_s, Column::etd_s,
                         Column::pos_outside});
+    if (budget_) c.insert(c.end(), {Column::pos_at25, Column::pos_at50, Column::pos_at75});
     if (target_->targets_per_trial > 0)
       c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
   }
