@@ -17,6 +17,9 @@ add_library(sarbench_analysis STATIC
   report/report_latex.cpp
   report/report_csv.cpp
   report/report_json.cpp
+  report/report_html.cpp
+  report/vega_bundle.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/html_page_files.cpp
   compare/compare.cpp
   compare/compare_render.cpp
   export/ompl_benchmark_log.cpp
@@ -34,6 +37,20 @@ add_library(sarbench_analysis STATIC
   plot/plot_pos.cpp
   plot/plot_energy.cpp
 )
+# The results page's template (report/html/), compiled in: the binary
+# needs no data directory to write a page.
+set(html_page_sources ${CMAKE_CURRENT_SOURCE_DIR}/report/html/page.html
+                      ${CMAKE_CURRENT_SOURCE_DIR}/report/html/page.css
+                      ${CMAKE_CURRENT_SOURCE_DIR}/report/html/page.js)
+string(JOIN "," html_page_list ${html_page_sources})
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/html_page_files.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/html_page_files.cpp
+          -DNAMES=page_html,page_css,page_js -DFILES=${html_page_list}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${html_page_sources} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the results page template"
+  VERBATIM)
 sarbench_expose_headers(sarbench_analysis analysis)
 target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
                                          ${CMAKE_DL_LIBS})

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,10 @@
 #include "core/mission/mission_files.hpp"
 #include "analysis/mission/mission_gis.hpp"
 #include "analysis/plot/plots.hpp"
+#include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/report/report.hpp"
+#include "analysis/report/report_html.hpp"
+#include "analysis/report/vega_bundle.hpp"
 #include "app/trial_scenes.hpp"
 #include "experiments/scenario/input_error.hpp"
 #include "result_format/output_error.hpp"
@@ -78,6 +82,7 @@ struct AnalysisCommands::State {
   std::vector<std::string> by, metrics;
   std::string format = "md";
   std::string output;
+  std::string html;
   // compare
   std::string baseline, next;
   std::vector<std::string> tolerances;
@@ -97,6 +102,7 @@ struct AnalysisCommands::State {
   PlotSize size;
 
   int run_report();
+  void write_html_page(const std::vector<ResultsSet>& sets, const Report& r);
   int run_compare();
   int run_export();
   int run_export_mission();
@@ -117,6 +123,8 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.report->add_option("--format", s.format, "md, latex, csv or json")
       ->check(CLI::IsMember({"md", "latex", "csv", "json"}));
   s.report->add_option("--output,-o", s.output, "Write to FILE instead of stdout");
+  s.report->add_option("--html", s.html,
+                       "Also write an interactive, self-contained results page to FILE (tables, charts, trial maps)");
 
   s.compare = app.add_subcommand("compare", "Compare two result sets; exit 1 on a regression");
   s.compare->add_option("baseline", s.baseline, "Baseline results")->required();
@@ -226,8 +234,46 @@ int AnalysisCommands::State::run_report() {
     text = render_report_csv(r);
   else
     text = render_report_json(r);
-  write_output(output, text);
+  if (html.empty() || !output.empty() || format != "md") write_output(output, text);
+  if (!html.empty()) write_html_page(sets, r);
   return 0;
+}
+
+namespace {
+
+// A coverage trial's saved path files: paths/<trial>.csv or paths/<trial>-v1.csv.
+bool has_saved_path(const ResultsSet& set, const std::string& trial) {
+  if (set.directory.empty()) return false;
+  std::error_code ec;
+  const std::filesystem::path dir = std::filesystem::path(set.directory) / "paths";
+  return std::filesystem::exists(dir / (trial + ".csv"), ec) || std::filesystem::exists(dir / (trial + "-v1.csv"), ec);
+}
+
+}  // namespace
+
+void AnalysisCommands::State::write_html_page(const std::vector<ResultsSet>& sets, const Report& r) {
+  // SARBENCH_JAVASCRIPT_DIR: where libjs-vega's files are, when not Debian's place.
+  const char* js_dir = std::getenv("SARBENCH_JAVASCRIPT_DIR");
+  const std::string vega = vega_bundle_script(js_dir && *js_dir ? js_dir : kVegaDirectory);
+  // Every coverage trial with a saved path gets a map.
+  std::vector<HtmlTrialMap> maps;
+  for (std::size_t si = 0; si < sets.size(); ++si) {
+    const ResultsSet& set = sets[si];
+    for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
+      const std::string& kind = set.cell(row, "kind");
+      const std::string& trial = set.cell(row, "trial");
+      if ((kind != "coverage" && kind != "mission") || !has_saved_path(set, trial)) continue;
+      const std::uint64_t n = std::stoull(trial);
+      maps.push_back({si, n, coverage_scene(set, n), read_trial_paths(set, n)});
+    }
+  }
+  try {
+    write_file_atomically(html, render_report_html(r, sets, maps, vega));
+  } catch (const OutputError& e) {
+    throw AnalysisInputError("--html " + html + ": cannot write the page: " + e.what());
+  }
+  std::cerr << "sarbench: results page " << html << " (" << maps.size() << " trial map"
+            << (maps.size() == 1 ? "" : "s") << ")\n";
 }
 
 int AnalysisCommands::State::run_compare() {

@@ -33,8 +33,10 @@ add_test(NAME analysis_plots_svg
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/plots_svg.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_old_release
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/old_release.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME analysis_html_page
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/html_page.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_latex_compiles
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/latex_compiles.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 # Exit 77: a tool is missing and cannot be installed (pdflatex is never installed).
-set_tests_properties(analysis_latex_compiles analysis_ompl_benchmark_statistics analysis_plots_svg
+set_tests_properties(analysis_latex_compiles analysis_ompl_benchmark_statistics analysis_plots_svg analysis_html_page
   PROPERTIES SKIP_RETURN_CODE 77)
