@@ -65,5 +65,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # dpkg-shlibdeps looks for libsarbench_core.so (ours, in the package) here.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${CMAKE_BINARY_DIR}/core)
+# `report --html` inlines Vega from it when writing a page; nothing else needs it.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS libjs-vega)
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/packages)
 include(CPack)

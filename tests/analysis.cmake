@@ -12,6 +12,7 @@ add_executable(sarbench_analysis_tests
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_statistics.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_results_set.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_report.cpp
+  ${CMAKE_SOURCE_DIR}/tests/analysis/test_report_html.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_compare.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_ompl_export.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_svg.cpp
