@@ -40,27 +40,39 @@ Json region(const Region& r) {
   return out;
 }
 
-// The prior as density blocks of k x k cells (k chosen so that neither side
-// exceeds kHtmlPriorBlocks), each the block's mass per km^2 scaled to
-// 0..1000 of the largest.
-Json prior_blocks(const ProbabilityGrid& grid) {
+// The prior over the area's bounding box (the cells that meet it) as
+// density blocks of k x k cells, k chosen so that neither side exceeds
+// kHtmlPriorBlocks, each the block's mass per km^2 scaled to 0..1000 of the
+// largest.
+Json prior_blocks(const ProbabilityGrid& grid, Vec2 lo, Vec2 hi) {
   if (grid.cols == 0 || grid.rows == 0 || !(grid.cell_m > 0.0)) return Json();
-  const std::size_t k = std::max<std::size_t>(1, (std::max(grid.cols, grid.rows) + kHtmlPriorBlocks - 1) / kHtmlPriorBlocks);
-  const std::size_t bc = (grid.cols + k - 1) / k, br = (grid.rows + k - 1) / k;
+  const auto first = [&](double v, double o, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(std::floor((v - o) / grid.cell_m), 0.0, static_cast<double>(n)));
+  };
+  const auto last = [&](double v, double o, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(std::ceil((v - o) / grid.cell_m), 0.0, static_cast<double>(n)));
+  };
+  const std::size_t c0 = first(lo.x, grid.origin.x, grid.cols), c1 = last(hi.x, grid.origin.x, grid.cols);
+  const std::size_t r0 = first(lo.y, grid.origin.y, grid.rows), r1 = last(hi.y, grid.origin.y, grid.rows);
+  if (c0 >= c1 || r0 >= r1) return Json();
+  const std::size_t w = c1 - c0, h = r1 - r0;
+  const std::size_t k = std::max<std::size_t>(1, (std::max(w, h) + kHtmlPriorBlocks - 1) / kHtmlPriorBlocks);
+  const std::size_t bc = (w + k - 1) / k, br = (h + k - 1) / k;
   std::vector<double> density(bc * br, 0.0);
   for (std::size_t r = 0; r < br; ++r)
     for (std::size_t c = 0; c < bc; ++c) {
       double sum = 0.0;
       std::size_t cells = 0;
-      for (std::size_t i = r * k; i < std::min(grid.rows, (r + 1) * k); ++i)
-        for (std::size_t j = c * k; j < std::min(grid.cols, (c + 1) * k); ++j) sum += grid.at(i, j), ++cells;
+      for (std::size_t i = r0 + r * k; i < std::min(r1, r0 + (r + 1) * k); ++i)
+        for (std::size_t j = c0 + c * k; j < std::min(c1, c0 + (c + 1) * k); ++j) sum += grid.at(i, j), ++cells;
       density[r * bc + c] = sum / (static_cast<double>(cells) * grid.cell_m * grid.cell_m) * 1e6;
     }
   const double top = *std::max_element(density.begin(), density.end());
   if (!(top > 0.0)) return Json();
   Json values = Json::array();
   for (double d : density) values.push_back(static_cast<int>(std::lround(d / top * 1000.0)));
-  return {{"x0", coordinate(grid.origin.x)}, {"y0", coordinate(grid.origin.y)},
+  return {{"x0", coordinate(grid.origin.x + static_cast<double>(c0) * grid.cell_m)},
+          {"y0", coordinate(grid.origin.y + static_cast<double>(r0) * grid.cell_m)},
           {"block_m", static_cast<double>(k) * grid.cell_m}, {"cols", bc}, {"rows", br},
           {"max_density_km2", top}, {"values", values}};
 }
@@ -72,10 +84,16 @@ Json scene_json(const CoverageScene& s) {
   for (const Ring& r : s.no_fly) no_fly.push_back(ring(r));
   for (const Ring& r : s.keep_out) keep_out.push_back(ring(r));
   for (const Vec2& b : s.vehicle_bases) bases.push_back(point(b));
+  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
+  const auto extend = [&](const Region& r) {
+    for (const Vec2& p : r.outer()) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  };
+  extend(s.region);
+  for (const Region& r : s.more_parts) extend(r);
   return {{"region", s.region_name}, {"parts", parts},     {"no_fly", no_fly},
           {"keep_out", keep_out},    {"home", point(s.home)}, {"bases", bases},
           {"sweep_width_m", number(s.sweep_width_m)},
-          {"prior", s.prior ? prior_blocks(*s.prior) : Json()}};
+          {"prior", s.prior ? prior_blocks(*s.prior, lo, hi) : Json()}};
 }
 
 Json section_groups(const Report& report) {

@@ -23,7 +23,8 @@ struct HtmlTrialMap {
   std::vector<std::vector<Vec3>> paths;
 };
 
-// The prior is embedded in blocks of whole cells, at most this many a side.
+// The prior over the area's bounding box is embedded in blocks of whole
+// cells, at most this many a side.
 inline constexpr std::size_t kHtmlPriorBlocks = 200;
 
 // `vega_script` is vega_bundle_script()'s text. Curves are read from each

@@ -1,7 +1,8 @@
-// The results page's data block: the prior in at most 200 x 200 blocks that
-// keep its density, one scene per distinct area, every vehicle's path, and
+// The results page's data block: the prior over the area in at most
+// 200 x 200 blocks that keep its density, one scene per distinct area, every vehicle's path, and
 // no text that could end a <script> element early.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -76,26 +77,46 @@ TEST_CASE("html data: priors as density blocks, a scene per area, every vehicle'
     CHECK(data["scenes"][0]["parts"][0].size() == 2);  // outer ring and hole
     CHECK(data["scenes"][0]["no_fly"].size() == 1);
 
-    // The blocks: whole cells, at most 200 a side, each the block's mean
-    // mass scaled to the densest block's 1000 (computed here cell by cell).
+    // The blocks: the cells that meet the area's bounding box, in whole
+    // cells, at most 200 a side, each the block's mean mass scaled to the
+    // densest block's 1000 (computed here cell by cell).
+    double lx = INFINITY, ly = INFINITY, hx = -INFINITY, hy = -INFINITY;
+    for (const Vec2& q : scene.region.outer())
+      lx = std::min(lx, q.x), ly = std::min(ly, q.y), hx = std::max(hx, q.x), hy = std::max(hy, q.y);
+    const auto cell = [&](double v, double o, std::size_t n, bool up) {
+      const double c = (v - o) / grid->cell_m;
+      return static_cast<std::size_t>(std::clamp(up ? std::ceil(c) : std::floor(c), 0.0, static_cast<double>(n)));
+    };
+    const std::size_t c0 = cell(lx, grid->origin.x, grid->cols, false), c1 = cell(hx, grid->origin.x, grid->cols, true);
+    const std::size_t r0 = cell(ly, grid->origin.y, grid->rows, false), r1 = cell(hy, grid->origin.y, grid->rows, true);
     const nlohmann::json& p = data["scenes"][0]["prior"];
-    const std::size_t bc = p["cols"], br = p["rows"];
+    double top = 0;
+    std::vector<double> sum, count;
+    std::size_t ki = 1, bc = 0, br = 0;
+    if (c0 < c1 && r0 < r1) {
+      const std::size_t w = c1 - c0, h = r1 - r0;
+      ki = (std::max(w, h) + kHtmlPriorBlocks - 1) / kHtmlPriorBlocks;
+      bc = (w + ki - 1) / ki, br = (h + ki - 1) / ki;
+      sum.assign(bc * br, 0.0), count.assign(bc * br, 0.0);
+      for (std::size_t i = r0; i < r1; ++i)
+        for (std::size_t j = c0; j < c1; ++j) {
+          sum[((i - r0) / ki) * bc + (j - c0) / ki] += grid->at(i, j);
+          count[((i - r0) / ki) * bc + (j - c0) / ki] += 1;
+        }
+      for (std::size_t b = 0; b < sum.size(); ++b) top = std::max(top, sum[b] / count[b]);
+    }
+    if (!(top > 0)) {
+      CHECK(p.is_null());
+      continue;
+    }
+    REQUIRE(p.is_object());
+    CHECK(p["cols"] == bc);
+    CHECK(p["rows"] == br);
     CHECK(bc <= kHtmlPriorBlocks);
     CHECK(br <= kHtmlPriorBlocks);
-    const double k = p["block_m"].get<double>() / grid->cell_m;
-    REQUIRE(std::abs(k - std::round(k)) < 1e-9);
-    const std::size_t ki = static_cast<std::size_t>(std::round(k));
-    CHECK(bc == (grid->cols + ki - 1) / ki);
-    CHECK(br == (grid->rows + ki - 1) / ki);
-    CHECK((ki == 1 || std::max(grid->cols, grid->rows) > kHtmlPriorBlocks * (ki - 1)));  // no coarser than needed
-    std::vector<double> sum(bc * br, 0.0), count(bc * br, 0.0);
-    for (std::size_t i = 0; i < grid->rows; ++i)
-      for (std::size_t j = 0; j < grid->cols; ++j) {
-        sum[(i / ki) * bc + j / ki] += grid->at(i, j);
-        count[(i / ki) * bc + j / ki] += 1;
-      }
-    double top = 0;
-    for (std::size_t b = 0; b < sum.size(); ++b) top = std::max(top, sum[b] / count[b]);
+    CHECK(std::abs(p["block_m"].get<double>() - static_cast<double>(ki) * grid->cell_m) < 1e-9);
+    CHECK(std::abs(p["x0"].get<double>() - (grid->origin.x + static_cast<double>(c0) * grid->cell_m)) <= 0.005);
+    CHECK(std::abs(p["y0"].get<double>() - (grid->origin.y + static_cast<double>(r0) * grid->cell_m)) <= 0.005);
     REQUIRE(p["values"].size() == bc * br);
     for (std::size_t b = 0; b < sum.size(); ++b)
       CHECK(std::abs(p["values"][b].get<double>() - sum[b] / count[b] / top * 1000) <= 0.5 + 1e-6);

@@ -368,7 +368,7 @@
       scales: [
         { name: "x", type: "linear", domain: [0, end / scale], range: "width", nice: false },
         { name: "y", type: "linear", domain: { data: "rows", field: "pos" }, range: "height", nice: true, zero: true },
-        { name: "colour", type: "ordinal", domain: { data: "rows", field: "group" }, range: PALETTE }
+        { name: "colour", type: "ordinal", domain: groups.map(function (g) { return g.name; }), range: PALETTE }
       ],
       axes: [
         { orient: "bottom", scale: "x", title: (key === "time_s" ? "time since takeoff" : "distance flown") + " (" + unit + ")",
@@ -442,8 +442,9 @@
           while (e < p.cols && step(p.values[r * p.cols + e]) === s) ++e;
           if (s >= 0) {
             var xa = p.x0 + c * p.block_m, xb = p.x0 + e * p.block_m, ya = p.y0 + r * p.block_m, yb = ya + p.block_m;
-            g.appendChild(svgEl("rect", { x: X(xa), y: Y(yb), width: (k * (xb - xa)).toFixed(1),
-                                          height: (k * (yb - ya)).toFixed(1), fill: RAMP[s] }));
+            // Edges from the rounded coordinates, so that neighbours meet without a seam.
+            g.appendChild(svgEl("rect", { x: X(xa), y: Y(yb), width: (X(xb) - X(xa)).toFixed(1),
+                                          height: (Y(ya) - Y(yb)).toFixed(1), fill: RAMP[s] }));
           }
           c = e;
         }
