@@ -255,17 +255,27 @@ void AnalysisCommands::State::write_html_page(const std::vector<ResultsSet>& set
   // SARBENCH_JAVASCRIPT_DIR: where libjs-vega's files are, when not Debian's place.
   const char* js_dir = std::getenv("SARBENCH_JAVASCRIPT_DIR");
   const std::string vega = vega_bundle_script(js_dir && *js_dir ? js_dir : kVegaDirectory);
-  // Every coverage trial with a saved path gets a map.
+  // Every coverage trial with a saved path gets a map; one that cannot be
+  // rebuilt (no manifest, edited files) is left without one, and said so.
   std::vector<HtmlTrialMap> maps;
   for (std::size_t si = 0; si < sets.size(); ++si) {
     const ResultsSet& set = sets[si];
+    std::size_t unmapped = 0;
+    std::string first_problem;
     for (std::size_t row = 0; row < set.table.rows.size(); ++row) {
       const std::string& kind = set.cell(row, "kind");
       const std::string& trial = set.cell(row, "trial");
       if ((kind != "coverage" && kind != "mission") || !has_saved_path(set, trial)) continue;
       const std::uint64_t n = std::stoull(trial);
-      maps.push_back({si, n, coverage_scene(set, n), read_trial_paths(set, n)});
+      try {
+        maps.push_back({si, n, coverage_scene(set, n), read_trial_paths(set, n)});
+      } catch (const AnalysisInputError& e) {
+        if (unmapped++ == 0) first_problem = e.what();
+      }
     }
+    if (unmapped)
+      std::cerr << "sarbench: warning: " << unmapped << " trial(s) of " << set.name
+                << " have no map on the page: " << first_problem << "\n";
   }
   try {
     write_file_atomically(html, render_report_html(r, sets, maps, vega));

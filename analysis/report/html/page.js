@@ -110,6 +110,7 @@
       trial.appendChild(el("option", { value: t.id }, t.id + ": " + trialLabel(t)));
     });
     trial.addEventListener("change", function () { update({ trial: trial.value }); });
+    if (!trial.options.length) trial.parentNode.hidden = true;
   }
   function syncControls(state) {
     document.getElementById("metric").value = state.metric;
