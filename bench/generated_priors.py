@@ -9,7 +9,10 @@ prior-aware planner scores at least every full-coverage pattern, and the
 mean share of the gap from the best full-coverage pattern to the bound
 that it closes.
 
-usage: generated_priors.py SARBENCH N [--first SEED] [--evaluate centres|area] [--budget M] [--out DIR] [--jobs J]
+usage: generated_priors.py SARBENCH N [--first SEED] [--evaluate centres|area] [--budget M] [--vehicles K] [--out DIR] [--jobs J]
+
+--vehicles K: a fleet of K in strips with the budget for the whole fleet
+(the bounds then count K end discs), as SAREnv's multi-drone evaluation.
 """
 import argparse
 import csv
@@ -26,7 +29,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 FULL = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first", "expanding_square",
         "sector_search"]
-PRIOR_AWARE = ["density_strips", "greedy_lookahead"]
+PRIOR_AWARE = ["density_strips", "greedy_lookahead", "orienteering"]
 CELL, CROP = 30.0, 1800.0
 R = 80 * math.tan(0.5 * 45 * math.pi / 180)
 
@@ -45,6 +48,7 @@ def main():
     ap.add_argument("--first", type=int, default=1)
     ap.add_argument("--evaluate", choices=["centres", "area"], default="centres")
     ap.add_argument("--budget", type=float, default=100000.0)
+    ap.add_argument("--vehicles", type=int, default=1)
     ap.add_argument("--out")
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
@@ -57,7 +61,7 @@ def main():
         family[seed], prior = gen.make_prior(seed)
         f = os.path.join(out, "prior_%d.npy" % seed)
         np.save(f, prior)
-        bounds[seed] = sb.bounds(sb.cropped(prior, CELL, CROP), CELL, a.budget, R)
+        bounds[seed] = sb.bounds(sb.cropped(prior, CELL, CROP), CELL, a.budget, R, a.vehicles)
         exps.append({
             "name": "prior_%d" % seed, "kind": "coverage",
             "regions": [{"name": "medium", "circle": {"centre": [0, 0], "radius_m": CROP}, "home": "centre"}],
@@ -66,6 +70,8 @@ def main():
                                  "row0": "south", "crop_radius_m": CROP, "evaluate": a.evaluate},
                        "detection": {"kind": "disc", "fov_deg": 45}},
             "budget": {"path_length_m": a.budget}})
+        if a.vehicles > 1:
+            exps[-1]["fleet"] = {"vehicles": a.vehicles, "partition": "strips"}
     sfile = os.path.join(out, "generated_priors.json")
     with open(sfile, "w") as fh:
         json.dump({"format_version": 1, "name": "generated_priors", "seed": 1, "experiments": exps}, fh, indent=1)

@@ -106,39 +106,30 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
 
   const std::string region_style = R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
-  if (rect && t.region.holes().empty()) {
-    svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), region_style);
-  } else {
-    // Every part of a multi-part area, each with its holes.
+  // Every part of a multi-part area, each with its holes.
+  auto draw_parts = [&](const std::string& part_style, const std::string& hole_style) {
     for (std::size_t k = 0; k <= t.more_parts.size(); ++k) {
       const Region& part = k == 0 ? t.region : t.more_parts[k - 1];
       std::vector<Point2> outer;
       for (const Vec2& p : part.outer()) outer.push_back({xs(p.x), ys(p.y)});
-      svg.polygon(outer, region_style);
+      svg.polygon(outer, part_style);
       for (const Ring& h : part.holes()) {
         std::vector<Point2> hole;
         for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
-        svg.polygon(hole, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
+        svg.polygon(hole, hole_style);
       }
     }
-  }
+  };
+  if (rect && t.region.holes().empty())
+    svg.rect(xs(0), ys(B), xs(L) - xs(0), ys(0) - ys(B), region_style);
+  else
+    draw_parts(region_style, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
   // The prior over the region (its outline drawn again on top), so that a
   // reader sees where the mass is that the path went for.
   PriorLayer prior;
   if (t.prior) {
     prior = draw_prior(svg, *t.prior, xs, ys);
-    const std::string outline = R"(fill="none" stroke="#333333" stroke-width="1.5")";
-    for (std::size_t k = 0; k <= t.more_parts.size(); ++k) {
-      const Region& part = k == 0 ? t.region : t.more_parts[k - 1];
-      std::vector<Point2> outer;
-      for (const Vec2& p : part.outer()) outer.push_back({xs(p.x), ys(p.y)});
-      svg.polygon(outer, outline);
-      for (const Ring& h : part.holes()) {
-        std::vector<Point2> hole;
-        for (const Vec2& p : h) hole.push_back({xs(p.x), ys(p.y)});
-        svg.polygon(hole, R"(fill="none" stroke="#333333" stroke-width="1")");
-      }
-    }
+    draw_parts(R"(fill="none" stroke="#333333" stroke-width="1.5")", R"(fill="none" stroke="#333333" stroke-width="1")");
   }
   // No-fly zones, hatched.
   if (!t.no_fly.empty()) {

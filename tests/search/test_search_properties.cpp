@@ -67,7 +67,12 @@ TEST_CASE("property: pos <= poa and pos_outside >= 0 over random areas, priors, 
           "[search][property]") {
   Rng rng(20261224);
   std::string patterns = "[";
-  for (const PatternEntry& e : pattern_entries()) patterns += (patterns.size() > 1 ? ", \"" : "\"") + e.name + "\"";
+  // Every pattern; the orienteering search at a tenth of its default
+  // iterations (the property is the figures', not the planner's quality).
+  for (const PatternEntry& e : pattern_entries())
+    patterns += (patterns.size() > 1 ? ", " : "") +
+                (e.name == "orienteering" ? std::string(R"({"name": "orienteering", "params": {"iterations": 60}})")
+                                          : "\"" + e.name + "\"");
   patterns += "]";
   std::size_t ok = 0, rows_seen = 0, outside = 0;
   for (int n = 0; n < 12; ++n) {
