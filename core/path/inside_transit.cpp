@@ -173,9 +173,12 @@ Waypoints route_inside(const Waypoints& path, const std::vector<Ring>& rings, co
       }
     }
     if (left) {
-      // The segment ends outside (a home leg's end, or a point the caller
-      // placed outside): around the zones only.
-      for (const Vec2& c : detour(*left, b, keep_out)) append_waypoint(out, {c.x, c.y, z});
+      // The last stretch is outside. Its end on the boundary (a track's end
+      // on a bay's edge): the way inside to it; the end itself outside (a
+      // home leg's end, or a point the caller placed outside): around the
+      // zones only.
+      const std::vector<Vec2> corners = good(b) ? way(*left, b) : detour(*left, b, keep_out);
+      for (const Vec2& c : corners) append_waypoint(out, {c.x, c.y, z});
     }
     append_waypoint(out, path[i]);
   }
