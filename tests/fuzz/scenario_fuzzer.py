@@ -33,7 +33,7 @@ import sys
 import tempfile
 
 PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
-            "expanding_square", "sector_search", "density_strips", "greedy_lookahead"]
+            "expanding_square", "sector_search", "density_strips", "greedy_lookahead", "orienteering"]
 PLANNERS = ["thesis_rrt", "thesis_rrt_biased", "thesis_rrt_goal", "rrt", "ompl_rrt", "ompl_rrt_connect",
             "ompl_rrt_star", "ompl_informed_rrt_star"]
 
@@ -118,6 +118,9 @@ def pattern(rng):
         params = {"depth": rng.randint(1, 3), "step": rng.choice([0.5, 1, 1.5])}
     elif name == "density_strips":
         params = {"directions": rng.choice([2, 4, 8]), "bridge_tiles": rng.randint(0, 4)}
+    elif name == "orienteering":
+        params = {"directions": rng.choice([1, 2, 4]), "lattice": rng.choice([0, 1]), "early": rng.choice([0, 1]),
+                  "iterations": rng.choice([10, 100, 300])}
     return {"name": name, "params": params} if params else name
 
 
@@ -149,7 +152,7 @@ def coverage(rng, n, src):
         else:
             a, b = [0, 0], [r["length_m"] / 2, r["breadth_m"] / 2]
         e["bases"] = [{"x_m": round(a[0], 2), "y_m": round(a[1], 2)}, {"x_m": round(b[0], 2), "y_m": round(b[1], 2)}]
-    needs_prior = any((p if isinstance(p, str) else p["name"]) in ("density_strips", "greedy_lookahead") for p in e["patterns"])
+    needs_prior = any((p if isinstance(p, str) else p["name"]) in ("density_strips", "greedy_lookahead", "orienteering") for p in e["patterns"])
     if needs_prior or rng.random() < 0.4:
         prior = rng.choice(["uniform", "gaussian", "isrid", "raster"])
         if prior == "uniform":
