@@ -100,6 +100,14 @@ class Lawnmower final : public CoveragePattern {
     // The legs of a creeping line cross those of a parallel track.
     if (request.direction_deg)
       return plan_in(request, TrackFrame::at_angle(*request.direction_deg + (legs_along_long_ ? 0.0 : 90.0)));
+    // The thesis case (an axis-aligned rectangle, no zones) has the axes as
+    // its only own frame: straight to it.
+    if (request.area.keep_out.empty() && request.area.searchable.size() == 1) {
+      const Box2 b = request.area.searchable.front().bounds();
+      const bool legs_along_x = legs_along_long_ == (b.width() >= b.height());
+      const TrackFrame axes = legs_along_x ? TrackFrame{{1.0, 0.0}, {0.0, 1.0}} : TrackFrame{{0.0, 1.0}, {1.0, 0.0}};
+      if (box_tracks(request.area.searchable, request.sweep_width, axes)) return plan_in(request, axes);
+    }
     // Its own frames (sweep_frame.hpp): the shortest flight of them, the
     // first of equals (the axes keep a tie).
     const std::vector<TrackFrame> frames = own_track_frames(request.area.searchable, request.sweep_width, legs_along_long_);

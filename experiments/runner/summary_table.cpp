@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 
 #include "core/random/rng.hpp"
@@ -12,13 +13,55 @@ namespace sarbench {
 
 namespace {
 
-// A key cell: text as it is, a number as its shortest decimal.
+// A key cell: text as it is, a number as its 8 bytes (compared per row,
+// so not formatted there), unset as empty.
 std::string key_cell(const ResultRow& row, Column c) {
   if (column_info(c).type == ColumnType::text) return row.text(c);
   const std::optional<double> v = row.number(c);
   if (!v) return "";
+  std::string bytes(sizeof(double), '\0');
+  std::memcpy(bytes.data(), &*v, sizeof(double));
+  return bytes;
+}
+
+// Whether the row's cell is `cell` (as key_cell makes it), without making it.
+bool same_cell(const ResultRow& row, Column c, const std::string& cell) {
+  if (column_info(c).type == ColumnType::text) return row.text(c) == cell;
+  const std::optional<double> v = row.number(c);
+  if (!v) return cell.empty();
+  return cell.size() == sizeof(double) && std::memcmp(cell.data(), &*v, sizeof(double)) == 0;
+}
+
+// FNV-1a over the row's key cells as key_cell makes them, each ended by a
+// separator (so "ab","c" and "a","bc" differ).
+std::uint64_t key_hash(const ResultRow& row, const std::vector<Column>& key) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto add = [&](const char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 0x100000001b3ULL;
+    h = (h ^ 0x1fU) * 0x100000001b3ULL;
+  };
+  for (Column c : key) {
+    if (column_info(c).type == ColumnType::text) {
+      const std::string& t = row.text(c);
+      add(t.data(), t.size());
+    } else if (const std::optional<double> v = row.number(c)) {
+      char b[sizeof(double)];
+      std::memcpy(b, &*v, sizeof(double));
+      add(b, sizeof(double));
+    } else {
+      add(nullptr, 0);
+    }
+  }
+  return h;
+}
+
+// The key cell as printed: a number as its shortest decimal.
+std::string shown_cell(const std::string& cell, Column c) {
+  if (column_info(c).type == ColumnType::text || cell.size() != sizeof(double)) return cell;
+  double v;
+  std::memcpy(&v, cell.data(), sizeof(double));
   char buf[40];
-  return std::string(buf, write_shortest(buf, *v));
+  return std::string(buf, write_shortest(buf, v));
 }
 
 }  // namespace
@@ -44,7 +87,7 @@ SummaryTable::SummaryTable(const Scenario& scenario) {
     const std::string kind(e.kind->name());
     if (by_kind_.count(kind)) continue;
     by_kind_[kind] = sections_.size();
-    Section s{kind, e.spec->summary(), {}, {}, 0};
+    Section s{kind, e.spec->summary(), {}, {}, {}, 0};
     s.key = s.style.group_by;
     for (const ColumnInfo& c : columns())
       if (c.role == ColumnRole::parameter && c.id != Column::kind &&
@@ -67,26 +110,38 @@ void SummaryTable::add(const ResultRow& row) {
   Group* group = nullptr;
   for (const Recent& r : recent_) {
     bool same = true;
-    for (std::size_t i = 0; same && i < s.key.size(); ++i) same = key_cell(row, s.key[i]) == r.key[i];
+    for (std::size_t i = 0; same && i < s.key.size(); ++i) same = same_cell(row, s.key[i], (*r.key)[i]);
     if (same) {
       group = r.group;
       break;
     }
   }
   if (group == nullptr) {
-    std::vector<std::string> key;
-    for (Column c : s.key) key.push_back(key_cell(row, c));
-    auto [it, inserted] = s.groups.try_emplace(key);
-    if (inserted) {
+    const std::uint64_t h = key_hash(row, s.key);
+    auto& bucket = s.by_hash[h];
+    const std::vector<std::string>* key = nullptr;
+    for (const auto& [k, g] : bucket) {
+      bool same = true;
+      for (std::size_t i = 0; same && i < s.key.size(); ++i) same = same_cell(row, s.key[i], (*k)[i]);
+      if (same) {
+        group = g, key = k;
+        break;
+      }
+    }
+    if (group == nullptr) {
+      std::vector<std::string> cells;
+      for (Column c : s.key) cells.push_back(key_cell(row, c));
+      auto [it, inserted] = s.groups.try_emplace(std::move(cells));
       it->second.order = s.groups.size();
       it->second.metrics.resize(s.style.metrics.size());
       if (s.order == 0) s.order = 1;
+      group = &it->second, key = &it->first;
+      bucket.emplace_back(key, group);
     }
-    group = &it->second;
     if (recent_.size() < kRecent) {
-      recent_.push_back({std::move(key), group});
+      recent_.push_back({key, group});
     } else {
-      recent_[recent_next_] = {std::move(key), group};
+      recent_[recent_next_] = {key, group};
       recent_next_ = (recent_next_ + 1) % kRecent;
     }
   }
@@ -147,9 +202,11 @@ void SummaryTable::print_section(const Section& s, std::ostream& out) const {
   for (const auto& [k, g] : s.groups) groups.emplace_back(&k, &g);
   std::sort(groups.begin(), groups.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
   std::vector<std::vector<std::string>> lines;
+  const std::size_t more = groups.size() > kMaxLines ? groups.size() - kMaxLines : 0;
+  if (more) groups.resize(kMaxLines);
   for (const auto& [key, g] : groups) {
     std::vector<std::string> line;
-    for (std::size_t i : shown) line.push_back((*key)[i].empty() ? "-" : (*key)[i]);
+    for (std::size_t i : shown) line.push_back((*key)[i].empty() ? "-" : shown_cell((*key)[i], s.key[i]));
     line.push_back(std::to_string(g->trials));
     if (median)
       line.push_back(fixed(g->trials ? 100.0 * static_cast<double>(g->ok) / static_cast<double>(g->trials) : 0.0, 0) + " %");
@@ -188,6 +245,7 @@ void SummaryTable::print_section(const Section& s, std::ostream& out) const {
   };
   emit(header);
   for (const auto& l : lines) emit(l);
+  if (more) out << "(and " << more << " more groups; `sarbench report` on the results lists every group)\n";
   if (median)
     out << "(medians and interquartile ranges over the successful trials)\n";
   else if (std::any_of(groups.begin(), groups.end(), [](auto& g) { return g.second->trials > 1; }))

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <map>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ class SummaryTable {
     SummaryStyle style;
     std::vector<Column> key;  // style.group_by, then the other parameter columns
     std::map<std::vector<std::string>, Group> groups;
+    // The groups by a hash of their key cells, so a row finds its group
+    // without building its key (a sweep of thousands of distinct trials).
+    std::unordered_map<std::uint64_t, std::vector<std::pair<const std::vector<std::string>*, Group*>>> by_hash;
     std::uint64_t order = 0;
   };
   std::vector<Section> sections_;       // one per kind present in the scenario
@@ -53,12 +57,14 @@ class SummaryTable {
   // The groups met last (a sweep cycles through a few, e.g. one per
   // pattern): matched before the map is searched.
   struct Recent {
-    std::vector<std::string> key;
+    const std::vector<std::string>* key;  // the group's key in Section::groups
     Group* group;
   };
   std::vector<Recent> recent_;
   std::size_t recent_next_ = 0;  // the slot the next miss replaces
   static constexpr std::size_t kRecent = 16;
+  // Lines printed per section; the rest is counted (report lists them).
+  static constexpr std::size_t kMaxLines = 60;
   void print_section(const Section& s, std::ostream& out) const;
 };
 

@@ -56,7 +56,7 @@ checked = 0
 for n, (region, prior, sw, budget, origin) in enumerate(cases):
     scenario = {"format_version": 1, "name": "inside", "seed": 1, "experiments": [{
         "name": "e", "kind": "coverage", "regions": [region], "sweep_width_m": sw, "altitude_m": 30, "speed_m_s": 8,
-        "patterns": ["density_strips", "greedy_lookahead", "orienteering"],
+        "patterns": ["density_strips", "greedy_lookahead", {"name": "orienteering", "params": {"iterations": 60}}],
         "fleet": {"vehicles": [1, 2, 3], "partition": ["strips", "balanced"]},
         "target": {"prior": prior}, "budget": {"path_length_m": budget, "per": "vehicle"}}]}
     if origin:
