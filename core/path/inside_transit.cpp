@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/path/transit.hpp"
+#include "core/path/visibility_path.hpp"
 
 namespace sarbench {
 
@@ -78,32 +79,7 @@ std::vector<Vec2> inside_detour(Vec2 a, Vec2 b, const std::vector<Ring>& rings, 
     for (const Ring& z : keep_out)
       for (const Vec2& p : inflate_ring(z, eps))
         if (ring_contains(grown, p)) nodes.push_back(p);
-    const std::size_t n = nodes.size();
-    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-    std::vector<std::size_t> prev(n, n);
-    using Item = std::pair<double, std::size_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    dist[0] = 0.0;
-    queue.push({0.0, 0});
-    while (!queue.empty()) {
-      const auto [d, u] = queue.top();
-      queue.pop();
-      if (d > dist[u]) continue;
-      if (u == 1) break;
-      for (std::size_t v = 1; v < n; ++v) {
-        if (v == u) continue;
-        const double nd = d + norm(nodes[v] - nodes[u]);
-        if (nd >= dist[v] || !ok(nodes[u], nodes[v])) continue;
-        dist[v] = nd;
-        prev[v] = u;
-        queue.push({nd, v});
-      }
-    }
-    if (prev[1] == n) continue;
-    std::vector<Vec2> corners;
-    for (std::size_t v = prev[1]; v != 0; v = prev[v]) corners.push_back(nodes[v]);
-    std::reverse(corners.begin(), corners.end());
-    return corners;
+    if (auto corners = visibility_path(nodes, ok)) return *corners;
   }
   throw std::invalid_argument("no way inside the area between the two points");
 }

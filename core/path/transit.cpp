@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
+#include "core/path/visibility_path.hpp"
 
 namespace sarbench {
 
@@ -79,28 +79,8 @@ std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
   const double scale = scale_of(zones);
   for (const Ring& z : zones)
     for (const Vec2& p : inflate_ring(z, 1e-7 * scale)) nodes.push_back(p);
-  const std::size_t n = nodes.size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<std::size_t> prev(n, n);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  dist[0] = 0.0;
-  queue.push({0.0, 0});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[u]) continue;
-    if (u == 1) break;
-    for (std::size_t v = 1; v < n; ++v) {
-      if (v == u) continue;
-      const double nd = d + norm(nodes[v] - nodes[u]);
-      if (nd >= dist[v] || !clear(nodes[u], nodes[v], keep_out)) continue;
-      dist[v] = nd;
-      prev[v] = u;
-      queue.push({nd, v});
-    }
-  }
-  if (prev[1] == n) {
+  const auto corners = visibility_path(nodes, [&](Vec2 p, Vec2 q) { return clear(p, q, keep_out); });
+  if (!corners) {
     // Name the end that is shut in (inside a zone, or closed off by them).
     auto inside = [&](Vec2 p) {
       return std::any_of(keep_out.begin(), keep_out.end(), [&](const Ring& z) { return ring_contains(z, p); });
@@ -111,10 +91,7 @@ std::vector<Vec2> detour(Vec2 a, Vec2 b, const std::vector<Ring>& zones) {
     throw std::invalid_argument("no transit around the no-fly zones from " + point_text(a) + " to " + point_text(b) +
                                 why);
   }
-  std::vector<Vec2> corners;
-  for (std::size_t v = prev[1]; v != 0; v = prev[v]) corners.push_back(nodes[v]);
-  std::reverse(corners.begin(), corners.end());
-  return corners;
+  return *corners;
 }
 
 Waypoints route_around(const Waypoints& path, const std::vector<Ring>& keep_out) {

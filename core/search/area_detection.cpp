@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/search/event_figures.hpp"
+
 namespace sarbench {
 
 namespace {
@@ -656,37 +658,7 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
     events.push_back({p.time_at(s.seg, along), p.s[s.seg] + along, value});
   }
   std::stable_sort(events.begin(), events.end(), [](const Ev& a, const Ev& b) { return a.t < b.t; });
-  double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;
-  for (const TimedPath* p : paths) {
-    if (p->t.empty()) continue;
-    start_time = std::min(start_time, p->t.front());
-    if (p->end_time() >= end_time) end_time = p->end_time(), end_length = p->length();
-  }
-  const bool timed = start_time < std::numeric_limits<double>::infinity();
-  const bool moves = !shapes.empty();
-  double sum = 0.0, weighted = 0.0;
-  const double step = curve_points > 0 && moves ? (end_time - start_time) / static_cast<double>(curve_points) : 0.0;
-  if (curve_points > 0 && timed) out.curve.push_back({start_time, 0.0, 0.0});
-  for (std::size_t j = 0; j < events.size(); ++j) {
-    const Ev& e = events[j];
-    sum += e.value;
-    weighted += e.t * e.value;
-    if (!out.t_pos50_s && sum >= 0.5 * poa * (1.0 - 1e-12)) out.t_pos50_s = e.t;
-    if (!out.t_pos90_s && sum >= 0.9 * poa * (1.0 - 1e-12)) out.t_pos90_s = e.t;
-    if (curve_points > 0) {
-      const bool last = j + 1 == events.size();
-      if (last || (events[j + 1].t > e.t && e.t - out.curve.back().time_s >= step)) out.curve.push_back({e.t, e.s, sum});
-    }
-  }
-  if (curve_points > 0 && timed && end_time > out.curve.back().time_s) out.curve.push_back({end_time, end_length, sum});
-  out.pos = sum;
-  if (sum > 0.0) out.etd_s = weighted / sum;
-  for (double mark : marks.at) {
-    double upto = 0.0;
-    for (const Ev& e : events)
-      if ((marks.by_distance ? e.s : e.t) <= mark) upto += e.value;
-    out.pos_at.push_back(upto);
-  }
+  fill_event_figures(out, events, paths, poa, curve_points, !shapes.empty(), marks);
   return out;
 }
 

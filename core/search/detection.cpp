@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "core/search/event_figures.hpp"
+
 namespace sarbench {
 
 double DetectionModel::reach_m() const {
@@ -255,39 +257,8 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
     else events[kept++] = {ev.t, ev.s, dpos, ev.cell};
   }
   events.resize(kept);
-  double end_time = 0.0, start_time = std::numeric_limits<double>::infinity(), end_length = 0.0;
-  for (const TimedPath* p : paths) {
-    if (p->t.empty()) continue;
-    start_time = std::min(start_time, p->t.front());
-    if (p->end_time() >= end_time) end_time = p->end_time(), end_length = p->length();
-  }
-  const bool timed = start_time < std::numeric_limits<double>::infinity();
   const bool moves = std::any_of(paths.begin(), paths.end(), [](const TimedPath* p) { return p->segments() > 0; });
-  double sum = 0.0, weighted = 0.0;
-  const double step = curve_points > 0 && moves ? (end_time - start_time) / static_cast<double>(curve_points) : 0.0;
-  if (curve_points > 0 && timed) out.curve.push_back({start_time, 0.0, 0.0});
-  for (std::size_t j = 0; j < events.size(); ++j) {
-    const Event& e = events[j];
-    sum += e.value;
-    weighted += e.t * e.value;
-    if (!out.t_pos50_s && sum >= 0.5 * poa * (1.0 - 1e-12)) out.t_pos50_s = e.t;
-    if (!out.t_pos90_s && sum >= 0.9 * poa * (1.0 - 1e-12)) out.t_pos90_s = e.t;
-    if (curve_points > 0) {
-      const bool last = j + 1 == events.size();
-      if (last || (events[j + 1].t > e.t && e.t - out.curve.back().time_s >= step))
-        out.curve.push_back({e.t, e.s, sum});
-    }
-  }
-  if (curve_points > 0 && timed && end_time > out.curve.back().time_s)
-    out.curve.push_back({end_time, end_length, sum});
-  out.pos = sum;
-  if (sum > 0.0) out.etd_s = weighted / sum;
-  for (double mark : marks.at) {
-    double upto = 0.0;
-    for (const Event& e : events)
-      if ((marks.by_distance ? e.s : e.t) <= mark) upto += e.value;
-    out.pos_at.push_back(upto);
-  }
+  fill_event_figures(out, events, paths, poa, curve_points, moves, marks);
   if (events.capacity() > (1u << 20)) std::vector<Event>().swap(events);
   return out;
 }

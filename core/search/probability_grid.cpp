@@ -196,22 +196,11 @@ ProbabilityGrid restricted_to(const ProbabilityGrid& grid, const SearchArea& are
 }
 
 double probability_of_area(const ProbabilityGrid& grid, const SearchArea& area) {
-  const Box2 b = area.bounds();
+  // The mass of the cells searchable_cells marks, the cells pos counts.
+  const std::vector<char> in = searchable_cells(grid, area);
   double sum = 0.0;
-  // Only rows and columns that reach the region's bounding box can be inside.
-  const auto first = [&](double lo, double o) {
-    return static_cast<std::size_t>(std::max(0.0, std::floor((lo - o) / grid.cell_m)));
-  };
-  const std::size_t r0 = first(b.min.y, grid.origin.y), c0 = first(b.min.x, grid.origin.x);
-  for (std::size_t r = r0; r < grid.rows; ++r) {
-    if (grid.centre(r, 0).y > b.max.y) break;
-    for (std::size_t c = c0; c < grid.cols; ++c) {
-      const Vec2 p = grid.centre(r, c);
-      if (p.x > b.max.x) break;
-      const double m = grid.at(r, c);
-      if (m > 0.0 && parts_contain(area.searchable, p, 0.0)) sum += m;
-    }
-  }
+  for (std::size_t i = 0; i < grid.mass.size(); ++i)
+    if (in[i] && grid.mass[i] > 0.0) sum += grid.mass[i];
   return sum;
 }
 
