@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <ostream>
 
 #include "core/random/rng.hpp"
@@ -32,24 +33,24 @@ bool same_cell(const ResultRow& row, Column c, const std::string& cell) {
   return cell.size() == sizeof(double) && std::memcmp(cell.data(), &*v, sizeof(double)) == 0;
 }
 
-// FNV-1a over the row's key cells as key_cell makes them, each ended by a
-// separator (so "ab","c" and "a","bc" differ).
+// A hash of the row's key cells: each cell's own hash (a number's by its
+// 8 bytes, so equal keys as key_cell makes them hash alike), combined in
+// column order.
 std::uint64_t key_hash(const ResultRow& row, const std::vector<Column>& key) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  auto add = [&](const char* p, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 0x100000001b3ULL;
-    h = (h ^ 0x1fU) * 0x100000001b3ULL;
+  std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+  const auto mix = [&h](std::uint64_t v) {
+    h ^= v + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
   };
   for (Column c : key) {
     if (column_info(c).type == ColumnType::text) {
-      const std::string& t = row.text(c);
-      add(t.data(), t.size());
+      mix(std::hash<std::string>{}(row.text(c)));
     } else if (const std::optional<double> v = row.number(c)) {
-      char b[sizeof(double)];
-      std::memcpy(b, &*v, sizeof(double));
-      add(b, sizeof(double));
+      std::uint64_t bits;
+      std::memcpy(&bits, &*v, sizeof bits);
+      std::uint64_t state = bits;
+      mix(splitmix64(state));
     } else {
-      add(nullptr, 0);
+      mix(0x5bd1e995ULL);
     }
   }
   return h;
@@ -87,7 +88,7 @@ SummaryTable::SummaryTable(const Scenario& scenario) {
     const std::string kind(e.kind->name());
     if (by_kind_.count(kind)) continue;
     by_kind_[kind] = sections_.size();
-    Section s{kind, e.spec->summary(), {}, {}, {}, 0};
+    Section s{kind, e.spec->summary(), {}, {}, {}};
     s.key = s.style.group_by;
     for (const ColumnInfo& c : columns())
       if (c.role == ColumnRole::parameter && c.id != Column::kind &&
@@ -103,47 +104,34 @@ void SummaryTable::add(const ResultRow& row) {
     const auto it = by_kind_.find(kind);
     if (it == by_kind_.end()) return;  // a row of another scenario (never from the runner)
     last_section_ = &sections_[it->second];
-    recent_.clear();
-    recent_next_ = 0;
   }
   Section& s = *last_section_;
+  const auto matches = [&](const Group& g) {
+    for (std::size_t i = 0; i < s.key.size(); ++i)
+      if (!same_cell(row, s.key[i], g.key[i])) return false;
+    return true;
+  };
+  const auto [first, fresh] = s.first_with_hash.try_emplace(key_hash(row, s.key), s.groups.size());
   Group* group = nullptr;
-  for (const Recent& r : recent_) {
-    bool same = true;
-    for (std::size_t i = 0; same && i < s.key.size(); ++i) same = same_cell(row, s.key[i], (*r.key)[i]);
-    if (same) {
-      group = r.group;
-      break;
+  if (!fresh) {
+    std::size_t i = first->second;
+    for (;;) {
+      if (matches(s.groups[i])) {
+        group = &s.groups[i];
+        break;
+      }
+      if (s.groups[i].next_same_hash == SIZE_MAX) {
+        s.groups[i].next_same_hash = s.groups.size();
+        break;
+      }
+      i = s.groups[i].next_same_hash;
     }
   }
   if (group == nullptr) {
-    const std::uint64_t h = key_hash(row, s.key);
-    auto& bucket = s.by_hash[h];
-    const std::vector<std::string>* key = nullptr;
-    for (const auto& [k, g] : bucket) {
-      bool same = true;
-      for (std::size_t i = 0; same && i < s.key.size(); ++i) same = same_cell(row, s.key[i], (*k)[i]);
-      if (same) {
-        group = g, key = k;
-        break;
-      }
-    }
-    if (group == nullptr) {
-      std::vector<std::string> cells;
-      for (Column c : s.key) cells.push_back(key_cell(row, c));
-      auto [it, inserted] = s.groups.try_emplace(std::move(cells));
-      it->second.order = s.groups.size();
-      it->second.metrics.resize(s.style.metrics.size());
-      if (s.order == 0) s.order = 1;
-      group = &it->second, key = &it->first;
-      bucket.emplace_back(key, group);
-    }
-    if (recent_.size() < kRecent) {
-      recent_.push_back({key, group});
-    } else {
-      recent_[recent_next_] = {key, group};
-      recent_next_ = (recent_next_ + 1) % kRecent;
-    }
+    group = &s.groups.emplace_back();
+    group->key.reserve(s.key.size());
+    for (Column c : s.key) group->key.push_back(key_cell(row, c));
+    group->metrics.resize(s.style.metrics.size());
   }
   Group& g = *group;
   ++g.trials;
@@ -187,7 +175,7 @@ void SummaryTable::print_section(const Section& s, std::ostream& out) const {
   for (std::size_t i = 0; i < s.key.size(); ++i) {
     bool varies = i < s.style.group_by.size();
     for (auto it = s.groups.begin(); !varies && it != s.groups.end(); ++it)
-      varies = it->first[i] != s.groups.begin()->first[i];
+      varies = it->key[i] != s.groups.front().key[i];
     if (varies) shown.push_back(i);
   }
   std::vector<std::string> header;
@@ -198,15 +186,16 @@ void SummaryTable::print_section(const Section& s, std::ostream& out) const {
     header.push_back(std::string(column_info(m.column).name) + (median ? " median [IQR]" : ""));
   const std::size_t key_columns = shown.size();
 
-  std::vector<std::pair<const std::vector<std::string>*, const Group*>> groups;
-  for (const auto& [k, g] : s.groups) groups.emplace_back(&k, &g);
-  std::sort(groups.begin(), groups.end(), [](auto& a, auto& b) { return a.second->order < b.second->order; });
+  std::vector<const Group*> groups;
+  for (const Group& g : s.groups) {
+    if (groups.size() == kMaxLines) break;
+    groups.push_back(&g);
+  }
   std::vector<std::vector<std::string>> lines;
-  const std::size_t more = groups.size() > kMaxLines ? groups.size() - kMaxLines : 0;
-  if (more) groups.resize(kMaxLines);
-  for (const auto& [key, g] : groups) {
+  const std::size_t more = s.groups.size() - groups.size();
+  for (const Group* g : groups) {
     std::vector<std::string> line;
-    for (std::size_t i : shown) line.push_back((*key)[i].empty() ? "-" : shown_cell((*key)[i], s.key[i]));
+    for (std::size_t i : shown) line.push_back(g->key[i].empty() ? "-" : shown_cell(g->key[i], s.key[i]));
     line.push_back(std::to_string(g->trials));
     if (median)
       line.push_back(fixed(g->trials ? 100.0 * static_cast<double>(g->ok) / static_cast<double>(g->trials) : 0.0, 0) + " %");
@@ -248,7 +237,7 @@ void SummaryTable::print_section(const Section& s, std::ostream& out) const {
   if (more) out << "(and " << more << " more groups; `sarbench report` on the results lists every group)\n";
   if (median)
     out << "(medians and interquartile ranges over the successful trials)\n";
-  else if (std::any_of(groups.begin(), groups.end(), [](auto& g) { return g.second->trials > 1; }))
+  else if (std::any_of(groups.begin(), groups.end(), [](const Group* g) { return g->trials > 1; }))
     out << "(metrics are means over the ok trials of each group)\n";
 }
 

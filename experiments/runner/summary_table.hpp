@@ -7,6 +7,7 @@
 // printed only where they vary. Accumulates as
 // rows stream past, so memory stays bounded whatever the trial count.
 #include <cstdint>
+#include <deque>
 #include <iosfwd>
 #include <map>
 #include <unordered_map>
@@ -37,32 +38,23 @@ class SummaryTable {
     void add(double v, bool keep);
   };
   struct Group {
-    std::uint64_t order = 0;
+    std::vector<std::string> key;  // one cell per Section::key column (key_cell)
     std::uint64_t trials = 0, ok = 0;
     std::vector<Metric> metrics;
+    std::size_t next_same_hash = SIZE_MAX;  // the next group whose key has this one's hash
   };
   struct Section {
     std::string kind;
     SummaryStyle style;
     std::vector<Column> key;  // style.group_by, then the other parameter columns
-    std::map<std::vector<std::string>, Group> groups;
-    // The groups by a hash of their key cells, so a row finds its group
-    // without building its key (a sweep of thousands of distinct trials).
-    std::unordered_map<std::uint64_t, std::vector<std::pair<const std::vector<std::string>*, Group*>>> by_hash;
-    std::uint64_t order = 0;
+    std::deque<Group> groups;  // in the order their first rows came
+    // The first group of each key hash, so a row finds its group without
+    // building its key (a sweep of thousands of distinct trials).
+    std::unordered_map<std::uint64_t, std::size_t> first_with_hash;
   };
   std::vector<Section> sections_;       // one per kind present in the scenario
   std::map<std::string, std::size_t> by_kind_;
   Section* last_section_ = nullptr;
-  // The groups met last (a sweep cycles through a few, e.g. one per
-  // pattern): matched before the map is searched.
-  struct Recent {
-    const std::vector<std::string>* key;  // the group's key in Section::groups
-    Group* group;
-  };
-  std::vector<Recent> recent_;
-  std::size_t recent_next_ = 0;  // the slot the next miss replaces
-  static constexpr std::size_t kRecent = 16;
   // Lines printed per section; the rest is counted (report lists them).
   static constexpr std::size_t kMaxLines = 60;
   void print_section(const Section& s, std::ostream& out) const;
