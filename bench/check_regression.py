@@ -1,18 +1,32 @@
 #!/usr/bin/python3
 """Benchmark regression checker for sarbench (python3 standard library only).
 
-Figures are medians over repetitions, divided by BM_Calibration from the
-same program run, so that a faster or busier machine scales them all alike.
-A figure that grows by more than the threshold (default 30 %; CI passes
---threshold 0.5, see .ci/run) over the
-committed baseline fails the check, as does a benchmark missing from the new
-run; new benchmarks are reported for information. `run` repeats the
-selection (up to --attempts times) while it fails and keeps each figure's
-best attempt: load from other processes comes and goes, a regression stays.
+Two metrics, each with its own committed baseline:
 
-  check_regression.py run     [--build-dir build] [--baseline bench/baseline.json]
+  --metric instructions (CI's): the instructions one iteration of each
+    benchmark executes, counted by valgrind's callgrind between the
+    benchmark loop's start and end (the warm iterations of 3 repetitions,
+    the least). The count does not depend on the machine's speed, its load
+    or its CPU model, only on the code and the toolchain (Debian 12's), so
+    a small threshold holds on any CI runner. Baseline:
+    bench/baseline_instructions.json.
+  --metric time: medians of cpu_time over repetitions, divided by
+    BM_Calibration from the same program run, so that a faster or busier
+    machine scales them all alike. Ratios between kernels still move with
+    the CPU model (division and square-root latency, caches), so this
+    baseline holds only on the machine it was measured on. Baseline:
+    bench/baseline.json.
+
+A figure that grows by more than the threshold (default 30 %) over the
+committed baseline fails the check, as does a benchmark missing from the new
+run; new benchmarks are reported for information. With --metric time `run`
+repeats the selection (up to --attempts times) while it fails and keeps
+each figure's best attempt: load from other processes comes and goes, a
+regression stays.
+
+  check_regression.py run     [--metric instructions|time] [--build-dir build] [--baseline FILE]
   check_regression.py compare BASE.json NEW.json   (google-benchmark output or baseline files)
-  check_regression.py update  [--build-dir build] [--baseline bench/baseline.json]
+  check_regression.py update  [--metric instructions|time] [--build-dir build] [--baseline FILE]
 
 Exit codes: 0 no regression, 1 regression or missing benchmark, 2 bad input.
 """
@@ -23,6 +37,8 @@ import io
 import json
 import os
 import platform
+import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -48,6 +64,12 @@ SELECTION = {
 }
 REPETITIONS = 9
 MIN_TIME_S = 0.05
+BASELINE_FILES = {"time": "baseline.json", "instructions": "baseline_instructions.json"}
+# callgrind cuts its profile into parts at these two calls: the part that
+# ends where the loop ends holds the loop's iterations and nothing else.
+LOOP_START = "benchmark::State::StartKeepRunning()"
+LOOP_END = "benchmark::State::FinishKeepRunning()"
+COUNT_REPETITIONS = 3
 
 _UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
@@ -115,7 +137,7 @@ def compare(base, new, threshold, out=sys.stdout):
         ratio = new[name] / base[name]
         change = f"{(ratio - 1) * 100:+.1f} %"
         if ratio > 1 + threshold:
-            print(f"REGRESSION  {name}: {change} (normalised {base[name]:.4g} -> {new[name]:.4g})", file=out)
+            print(f"REGRESSION  {name}: {change} ({base[name]:.4g} -> {new[name]:.4g})", file=out)
             failed = True
         elif ratio < 1 / (1 + threshold):
             print(f"faster      {name}: {change}; refresh the baseline with 'update' if intended", file=out)
@@ -153,12 +175,77 @@ def run_selection(build_dir, json_dir):
     return figures, contexts
 
 
-def write_baseline(path, figures, contexts):
+def benchmark_names(exe, regex):
+    proc = subprocess.run([exe, "--benchmark_list_tests", f"--benchmark_filter={regex}"],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise InputError(f"{exe} --benchmark_list_tests failed ({proc.returncode}): {proc.stderr.strip()[-500:]}")
+    return [n for n in proc.stdout.split() if n != CALIBRATION]
+
+
+def loop_counts(parts):
+    """The instruction totals of the profile parts (in dump order) that
+    ended where a benchmark loop ended: each began where the loop began."""
+    loops = []
+    for path in parts:
+        trigger, total = None, None
+        with open(path, encoding="utf-8", errors="replace") as f:
+            for line in f:
+                if line.startswith("desc: Trigger:"):
+                    trigger = line
+                elif line.startswith(("summary:", "totals:")) and total is None:
+                    total = int(line.split()[1])
+        if trigger and LOOP_END in trigger and total is not None:
+            loops.append(total)
+    return loops
+
+
+def loop_instructions(exe, name, work_dir):
+    """Instructions of one warm iteration of benchmark `name`: each of
+    COUNT_REPETITIONS repetitions runs a single iteration (any minimum time
+    is reached by one iteration under valgrind); the first may pay for lazy
+    initialisation, so the least of the others counts."""
+    out = os.path.join(work_dir, "callgrind.out")
+    cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+           f"--dump-after={LOOP_START}", f"--dump-before={LOOP_END}",
+           exe, f"--benchmark_filter=^{re.escape(name)}$", "--benchmark_min_time=0.000001",
+           f"--benchmark_repetitions={COUNT_REPETITIONS}"]
+    proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        raise InputError(f"{name} under callgrind failed ({proc.returncode}): {proc.stderr.strip()[-500:]}")
+    parts = sorted(os.listdir(work_dir), key=lambda p: int(p.rsplit(".", 1)[1]) if p[-1].isdigit() else 1 << 30)
+    loops = loop_counts([os.path.join(work_dir, p) for p in parts])
+    for p in parts:
+        os.remove(os.path.join(work_dir, p))
+    if len(loops) != COUNT_REPETITIONS:
+        raise InputError(f"{name}: callgrind saw {len(loops)} benchmark loops, expected {COUNT_REPETITIONS}")
+    return float(min(loops[1:]))
+
+
+def count_selection(build_dir, log=sys.stderr):
+    """Instructions per iteration of every benchmark of the selection."""
+    if shutil.which("valgrind") is None:
+        raise InputError("valgrind is not installed (Debian package valgrind; .ci/setup installs it)")
+    figures = {}
+    with tempfile.TemporaryDirectory() as work_dir:
+        for program, regex in SELECTION.items():
+            exe = os.path.join(build_dir, program)
+            if not os.access(exe, os.X_OK):
+                raise InputError(f"{exe}: not built")
+            for name in benchmark_names(exe, regex):
+                figures[name] = loop_instructions(exe, name, work_dir)
+                print(f"counted     {name}: {figures[name]:.0f} instructions", file=log)
+    return figures
+
+
+def write_baseline(path, figures, contexts, metric="time"):
     any_ctx = next(iter(contexts.values()), {})
     doc = {
         "format": BASELINE_FORMAT,
         "version": 1,
-        "metric": f"median cpu_time over {REPETITIONS} repetitions / median {CALIBRATION} cpu_time, same program run",
+        "metric": (f"median cpu_time over {REPETITIONS} repetitions / median {CALIBRATION} cpu_time, same program run"
+                   if metric == "time" else
+                   f"instructions of one warm benchmark iteration (callgrind; least of repetitions 2-{COUNT_REPETITIONS})"),
         "created": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "machine": {
             "host": any_ctx.get("host_name", platform.node()),
@@ -181,7 +268,8 @@ def main(argv):
     for mode in ("run", "update"):
         p = sub.add_parser(mode)
         p.add_argument("--build-dir", default=os.path.join(os.path.dirname(here), "build"))
-        p.add_argument("--baseline", default=os.path.join(here, "baseline.json"))
+        p.add_argument("--metric", choices=sorted(BASELINE_FILES), default="time")
+        p.add_argument("--baseline", help="default: bench/baseline.json (time), bench/baseline_instructions.json")
         p.add_argument("--json-dir", help="keep the google-benchmark outputs here")
         p.add_argument("--threshold", type=float, default=DEFAULT_THRESHOLD)
         p.add_argument("--attempts", type=int, default=3, help="run: repeat a failing selection up to this often")
@@ -193,15 +281,24 @@ def main(argv):
     try:
         if args.mode == "compare":
             return compare(load_figures(args.base), load_figures(args.new), args.threshold)
+        baseline_path = args.baseline or os.path.join(here, BASELINE_FILES[args.metric])
+        if args.metric == "instructions":
+            if args.mode == "update":
+                figures = count_selection(args.build_dir)
+                write_baseline(baseline_path, figures, {}, metric="instructions")
+                print(f"wrote {baseline_path}: {len(figures)} benchmarks")
+                return 0
+            base = load_figures(baseline_path)
+            return compare(base, count_selection(args.build_dir), args.threshold)
         with tempfile.TemporaryDirectory() as tmp:
             json_dir = args.json_dir or tmp
             os.makedirs(json_dir, exist_ok=True)
             if args.mode == "update":
                 figures, contexts = run_selection(args.build_dir, json_dir)
-                write_baseline(args.baseline, figures, contexts)
-                print(f"wrote {args.baseline}: {len(figures)} benchmarks")
+                write_baseline(baseline_path, figures, contexts)
+                print(f"wrote {baseline_path}: {len(figures)} benchmarks")
                 return 0
-            base = load_figures(args.baseline)
+            base = load_figures(baseline_path)
             best = {}
             for attempt in range(1, max(1, args.attempts) + 1):
                 figures, _ = run_selection(args.build_dir, json_dir)

@@ -103,14 +103,39 @@ class CompareTest(unittest.TestCase):
         self.assertAlmostEqual(cr.normalise(doc, "x")["BM_X"], 0.5)
 
 
+class LoopCountsTest(unittest.TestCase):
+    """The instruction metric reads callgrind's profile parts: only a part
+    that ended where a benchmark loop ended is a loop's count."""
+
+    def test_loop_parts_only(self):
+        parts = [("Trigger: --dump-after=" + cr.LOOP_START, 4000000),
+                 ("Trigger: --dump-before=" + cr.LOOP_END, 56000),
+                 ("Trigger: --dump-after=" + cr.LOOP_START, 9000),
+                 ("Trigger: --dump-before=" + cr.LOOP_END, 32400),
+                 ("Trigger: Program termination", 200000)]
+        with tempfile.TemporaryDirectory() as tmp:
+            paths = []
+            for i, (trigger, total) in enumerate(parts):
+                paths.append(os.path.join(tmp, f"callgrind.out.{i + 1}"))
+                with open(paths[-1], "w") as f:
+                    f.write(f"# callgrind format\nversion: 1\ndesc: {trigger}\nevents: Ir\nfn=main\n0 {total}\n"
+                            f"summary: {total}\ntotals: {total}\n")
+            self.assertEqual(cr.loop_counts(paths), [56000, 32400])
+
+
 class CommittedBaselineTest(unittest.TestCase):
     """The committed baseline and the selection `run` measures agree, so that
     a benchmark swapped in the selection cannot fail CI as MISSING or go
     unchecked."""
 
     def test_baseline_covers_exactly_the_selection(self):
+        for name in cr.BASELINE_FILES.values():
+            with self.subTest(baseline=name):
+                self.check_baseline(name)
+
+    def check_baseline(self, file_name):
         import re
-        with open(os.path.join(HERE, "baseline.json"), encoding="utf-8") as f:
+        with open(os.path.join(HERE, file_name), encoding="utf-8") as f:
             doc = json.load(f)
         self.assertEqual(doc["selection"], cr.SELECTION)
         patterns = [re.compile(r) for r in cr.SELECTION.values()]
