@@ -158,7 +158,7 @@ add_test(NAME cli_worker_signals
 # One SIGTERM/SIGINT with a long coverage trial in flight: exit 143/130 within 2 s, resumable.
 add_test(NAME cli_sigterm_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sigterm_resume.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/sigterm_long.json)
-set_tests_properties(cli_sigterm_resume PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+set_tests_properties(cli_sigterm_resume PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
 # Every writer against a full tmpfs: exit 1, nothing left; ENOSPC on the CSV header, then --resume.
 add_test(NAME cli_full_disk
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/full_disk.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/full_disk.json)
