@@ -120,16 +120,8 @@ Waypoints route_inside(const Waypoints& path, const std::vector<Ring>& rings, co
     // given: a point there is outside the zones every router shrinks).
     std::vector<double> ts = {0.0, 1.0};
     const Vec2 d = b - a;
-    for (const std::vector<Ring>* set : {&rings, &keep_out})
-      for (const Ring& ring : *set)
-        for (std::size_t k = 0, n = ring.size(); k < n; ++k) {
-          const Vec2 p = ring[k], e = ring[(k + 1) % n] - p;
-          const double den = d.x * e.y - d.y * e.x;
-          if (den == 0.0) continue;
-          const Vec2 w = p - a;
-          const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
-          if (t > 0.0 && t < 1.0 && s >= 0.0 && s <= 1.0) ts.push_back(t);
-        }
+    add_edge_crossings(a, b, rings, ts);
+    add_edge_crossings(a, b, keep_out, ts);
     std::sort(ts.begin(), ts.end());
     // Stretches out of the area (or in a zone) between stretches inside:
     // flown as the way inside from the last point inside to the next.

@@ -46,15 +46,7 @@ std::vector<std::pair<Vec2, Vec2>> outside_zones(const std::vector<Ring>& zones,
   if (zones.empty()) return {{a, b}};
   const Vec2 d = b - a;
   std::vector<double> ts = {0.0, 1.0};
-  for (const Ring& ring : zones)
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
-      const Vec2 p = ring[i], e = ring[(i + 1) % n] - p;
-      const double den = d.x * e.y - d.y * e.x;
-      if (den == 0.0) continue;
-      const Vec2 w = p - a;
-      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
-      if (t > 0.0 && t < 1.0 && s >= 0.0 && s <= 1.0) ts.push_back(t);
-    }
+  add_edge_crossings(a, b, zones, ts);
   std::sort(ts.begin(), ts.end());
   std::vector<std::pair<Vec2, Vec2>> out;
   for (std::size_t i = 0; i + 1 < ts.size(); ++i) {

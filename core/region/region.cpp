@@ -137,6 +137,19 @@ bool segments_meet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 bool ring_contains(const Ring& ring, Vec2 p) { return inside_ring(ring, p); }
 
+void add_edge_crossings(Vec2 a, Vec2 b, const std::vector<Ring>& rings, std::vector<double>& ts) {
+  const Vec2 d = b - a;
+  for (const Ring& ring : rings)
+    for (std::size_t k = 0, n = ring.size(); k < n; ++k) {
+      const Vec2 p = ring[k], e = ring[(k + 1) % n] - p;
+      const double den = d.x * e.y - d.y * e.x;
+      if (den == 0.0) continue;
+      const Vec2 w = p - a;
+      const double t = (w.x * e.y - w.y * e.x) / den, s = (w.x * d.y - w.y * d.x) / den;
+      if (t > 0.0 && t < 1.0 && s >= 0.0 && s <= 1.0) ts.push_back(t);
+    }
+}
+
 std::string ring_problem(const Ring& ring) {
   Ring r;
   for (const Vec2& p : ring)

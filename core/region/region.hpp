@@ -59,5 +59,8 @@ std::string polygon_problem(const Ring& outer, const std::vector<Ring>& holes);
 bool rings_touch(const Ring& a, const Ring& b);
 // Whether p lies strictly inside the ring (even-odd rule).
 bool ring_contains(const Ring& ring, Vec2 p);
+// Where the segment a-b meets the rings' edges (not those parallel to it),
+// as fractions strictly between 0 and 1 of the way from a, appended to `ts`.
+void add_edge_crossings(Vec2 a, Vec2 b, const std::vector<Ring>& rings, std::vector<double>& ts);
 
 }  // namespace sarbench
