@@ -24,7 +24,14 @@ for sig in TERM INT; do
   out="$work/$sig"
   "$sarbench" run "$scenario" --out "$out" --jobs 2 -q >/dev/null 2>"$work/err" &
   pid=$!
-  sleep 1.2
+  # The signal once a fast trial's row is written (however loaded the
+  # machine), while the long trial runs.
+  for _ in $(seq 600); do
+    [ -f "$out/results.csv.partial" ] && [ "$(wc -l <"$out/results.csv.partial")" -ge 2 ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.05
+  done
+  sleep 0.2
   kill -0 "$pid" 2>/dev/null || fail "SIG$sig: the run ended before the signal"
   t0=$(now)
   kill -"$sig" "$pid"
