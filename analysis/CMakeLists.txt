@@ -14,6 +14,9 @@ add_library(sarbench_analysis STATIC
   report/report.cpp
   report/report_tables.cpp
   report/report_markdown.cpp
+  report/latex_width.cpp
+  report/latex_table.cpp
+  report/paper_table.cpp
   report/report_latex.cpp
   report/report_csv.cpp
   report/report_json.cpp

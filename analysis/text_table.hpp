@@ -1,6 +1,6 @@
 #pragma once
-// A table of text cells, rendered as GitHub Markdown or as a LaTeX booktabs
-// tabular. Reports and comparisons build the cells once for both.
+// A table of text cells, rendered as GitHub Markdown (reports and
+// comparisons; the LaTeX report lays its tables out in report/latex_table).
 #include <string>
 #include <vector>
 
@@ -13,8 +13,6 @@ struct TextTable {
 
   // Cells containing '|' are escaped so a parameter string cannot break the table.
   std::string markdown() const;
-  // A table float with \toprule, \midrule, \bottomrule; every cell escaped.
-  std::string latex(const std::string& caption) const;
 };
 
 }  // namespace sarbench

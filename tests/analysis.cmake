@@ -13,6 +13,7 @@ add_executable(sarbench_analysis_tests
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_results_set.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_report.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_report_html.cpp
+  ${CMAKE_SOURCE_DIR}/tests/analysis/test_report_latex.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_compare.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_ompl_export.cpp
   ${CMAKE_SOURCE_DIR}/tests/analysis/test_svg.cpp
@@ -41,6 +42,6 @@ add_test(NAME analysis_html_page
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/html_page.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_latex_compiles
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/latex_compiles.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
-# Exit 77: a tool is missing and cannot be installed (pdflatex is never installed).
+# Exit 77: a tool is missing and cannot be installed (no root).
 set_tests_properties(analysis_latex_compiles analysis_ompl_benchmark_statistics analysis_plots_svg analysis_html_page
   PROPERTIES SKIP_RETURN_CODE 77)

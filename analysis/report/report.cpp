@@ -41,6 +41,7 @@ std::vector<std::string> present_metrics(const Section& section) {
 Report build_report(const std::vector<ResultsSet>& sets, const ReportOptions& options) {
   check_options(sets, options);
   Report report;
+  report.metrics_given = options.metrics.has_value();
   for (const ResultsSet& s : sets) {
     if (s.table.rows.empty()) throw AnalysisInputError(s.name + ": no result rows");
     report.inputs.push_back(s.name);

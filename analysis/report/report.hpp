@@ -27,6 +27,7 @@ struct ReportSection {
 
 struct Report {
   std::vector<std::string> inputs;
+  bool metrics_given = false;  // --metrics: the LaTeX tables show exactly these
   std::vector<ReportSection> sections;
 };
 

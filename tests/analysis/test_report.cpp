@@ -160,12 +160,14 @@ TEST_CASE("the thesis coverage report shows Table 6.4 beside sarbench's values")
 TEST_CASE("LaTeX output uses booktabs and escapes the special characters") {
   CHECK(latex_escape("a_b%c&d#e$f{g}h~i^j\\k") ==
         "a\\_b\\%c\\&d\\#e\\$f\\{g\\}h\\textasciitilde{}i\\textasciicircum{}j\\textbackslash{}k");
+  // OT1 would print these as other glyphs, and "--" as an en dash.
+  CHECK(latex_escape("a<b>c|d --e") == "a\\textless{}b\\textgreater{}c\\textbar{}d -{}-e");
   std::vector<Cells> rows = sweep_rows();
   for (Cells& c : rows) c["algorithm"] += "_50%";
   const std::vector<ResultsSet> sets = {load_results(write_results("report_latex", rows))};
   const std::string tex = render_report_latex(build_report(sets, {}));
   for (const char* rule : {"\\toprule", "\\midrule", "\\bottomrule"}) CHECK_THAT(tex, Catch::Contains(rule));
-  CHECK_THAT(tex, Catch::Contains("parallel\\_line\\_50\\%"));
+  CHECK_THAT(tex, Catch::Contains("parallel\\_\\allowbreak{}line\\_\\allowbreak{}50\\%"));
   CHECK_THAT(tex, !Catch::Contains("parallel_line"));
 }
 
