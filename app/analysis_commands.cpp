@@ -120,9 +120,15 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.report
       ->add_option("--by", s.by, "Grouping columns, comma-separated (default: experiment, algorithm, swept parameters)")
       ->delimiter(',');
-  s.report->add_option("--metrics", s.metrics, "Metric columns, comma-separated (default: all non-empty)")
+  s.report
+      ->add_option("--metrics", s.metrics,
+                   "Metric columns, comma-separated (default: all non-empty; latex: the experiment kind's essential "
+                   "ones that fit the page)")
       ->delimiter(',');
-  s.report->add_option("--format", s.format, "md, latex, csv or json")
+  s.report
+      ->add_option("--format", s.format,
+                   "md, latex (a booktabs table per experiment, a column per varying parameter, fitted to the page), "
+                   "csv or json")
       ->check(CLI::IsMember({"md", "latex", "csv", "json"}));
   s.report->add_option("--output,-o", s.output, "Write to FILE instead of stdout");
   s.report->add_option("--html", s.html,

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Regenerates the figures of README.md and docs/ in this directory with the current build:
 # the four thesis coverage patterns, the sector search and one RRT tree in
-# the thesis world, a geographic area (parallel track and inward spiral)
-# and a fleet of four vehicles.
+# the thesis world, a geographic area (parallel track and inward spiral),
+# a fleet of four vehicles and the LaTeX table of the fleet sweep.
 # Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -64,3 +64,6 @@ trial=$(first_trial "$tmp/fleet/results.csv" algorithm=parallel_line params='veh
 echo "$here/coverage_fleet_balanced.svg"
 "$sarbench" profiles --energy --svg "$here/energy_per_metre.svg" >/dev/null
 echo "$here/energy_per_metre.svg"
+# The LaTeX report of fleet_sweep.json as pdflatex sets it (the test that
+# compiles it also renders it; needs texlive-latex-recommended and poppler-utils).
+bash "$root/tests/analysis/latex_compiles.sh" "$sarbench" "$root" "$here" | grep '\.png$'

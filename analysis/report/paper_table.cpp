@@ -64,8 +64,8 @@ bool all_equal(const std::vector<std::string>& v) {
 
 // "sweep width" and "m" from "sweep_width_m", "energy" and "Wh" from
 // "energy_wh": the name without the unit's suffix (the unit lower-case,
-// "/" as "_", "^" left out, "%" as "pct"), underscores as spaces; POS, POA,
-// ETD and RTL in capitals.
+// "/" as "_", "^" left out, "%" as "pct"), underscores as spaces, a
+// leading "t" as a trailing "time"; POS, POA, ETD and RTL in capitals.
 std::pair<std::string, std::string> label_and_unit(const std::string& column) {
   const std::string unit = column_unit(column);
   std::string suffix = "_";
@@ -78,6 +78,7 @@ std::pair<std::string, std::string> label_and_unit(const std::string& column) {
   if (!unit.empty() && label.size() > suffix.size() && label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
     label.resize(label.size() - suffix.size());
   std::replace(label.begin(), label.end(), '_', ' ');
+  if (label.rfind("t ", 0) == 0) label = label.substr(2) + " time";  // t_pos50_s: "POS50 time"
   std::string out, word;
   auto flush = [&] {
     for (const char* caps : {"pos", "poa", "etd", "rtl"})

@@ -87,6 +87,7 @@ tables=$(grep -c -F '\begin{table}' "$tmp/cov.tex")
 [ "$pages" -le "$tables" ] || fail "thesis_coverage's report is $pages pages for $tables tables"
 
 if [ -n "$out_dir" ]; then
+  need_tool pdftotext poppler-utils
   # The page cropped to its text (pdftotext's word boxes, in pt), with a margin.
   pdftotext -bbox "$tmp/fleet-doc.pdf" "$tmp/fleet-words.html"
   read -r x0 y0 x1 y1 < <(sed -n 's/.*xMin="\([0-9.]*\)" yMin="\([0-9.]*\)" xMax="\([0-9.]*\)" yMax="\([0-9.]*\)".*/\1 \2 \3 \4/p' \
@@ -98,7 +99,6 @@ if [ -n "$out_dir" ]; then
   px() { awk -v v="$1" -v s="$s" 'BEGIN {printf "%d", v * s}'; }
   pdftoppm -png -r $dpi -singlefile -x "$(px "$x0")" -y "$(px "$y0")" -W "$(px "$(awk -v a="$x0" -v b="$x1" 'BEGIN {print b - a}')")" \
     -H "$(px "$(awk -v a="$y0" -v b="$y1" 'BEGIN {print b - a}')")" "$tmp/fleet-doc.pdf" "$out_dir/report_latex_fleet_sweep"
-  cp "$tmp/fleet.tex" "$out_dir/report_latex_fleet_sweep.tex"
   echo "$out_dir/report_latex_fleet_sweep.png"
 fi
 echo "ok: the LaTeX reports of fleet_sweep and thesis_coverage compile to one page each, fit, and render"
