@@ -259,6 +259,10 @@ std::string render_latex_table(const LatexTable& t) {
     out += "\\smallskip\n";
     if (scaled(fit)) out += "\\resizebox{\\linewidth}{!}{%\n";
     out += "\\begin{tabular}{" + spec + "}\n\\toprule\n" + header + "\\midrule\n";
+    // A thin space between the first column's blocks, when they are blocks (two rows or more on average).
+    std::size_t blocks = 1;
+    for (std::size_t r = begin + 1; r < end; ++r) blocks += t.columns[0].cells[r] != t.columns[0].cells[r - 1];
+    const bool spaced = t.key_columns > 1 && end - begin >= 2 * blocks;
     for (std::size_t r = begin; r < end; ++r) {
       std::vector<std::string> cells;
       bool same_so_far = r > begin;
@@ -267,7 +271,7 @@ std::string render_latex_table(const LatexTable& t) {
         same_so_far = same_so_far && key && t.columns[c].cells[r] == t.columns[c].cells[r - 1];
         cells.push_back(same_so_far ? "" : p.cells[c][r]);
       }
-      if (r > begin && t.key_columns > 1 && t.columns[0].cells[r] != t.columns[0].cells[r - 1]) out += "\\addlinespace\n";
+      if (spaced && r > begin && t.columns[0].cells[r] != t.columns[0].cells[r - 1]) out += "\\addlinespace\n";
       out += line(cells);
     }
     out += "\\bottomrule\n\\end{tabular}\n";

@@ -41,8 +41,9 @@ struct LatexLayout {
   std::vector<std::pair<std::string, std::string>> legend;  // key letter, full value
 };
 
-// Text cells longer than this many characters are abbreviated.
-inline constexpr std::size_t kLongValue = 16;
+// Text cells longer than this many characters are abbreviated: to at most
+// 12 and the marks (about 3.5 characters wide), so that it saves something.
+inline constexpr std::size_t kLongValue = 18;
 // Wider than \textwidth by at most this factor: scaled down (fonts stay
 // above 7.8 pt) rather than turned to landscape.
 inline constexpr double kScaleAtMost = 1.15;

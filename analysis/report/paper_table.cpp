@@ -99,10 +99,21 @@ std::pair<std::string, std::string> label_and_unit(const std::string& column) {
   return {out, unit};
 }
 
+// A home given as a point, "(x,y)" in metres, to the decimetre: "(1.74239e-10,-4.49143e-10)" is "(0.0,0.0)".
+std::string rounded_point(const std::string& value) {
+  const std::size_t comma = value.find(',');
+  if (value.size() < 5 || value.front() != '(' || value.back() != ')' || comma == std::string::npos) return value;
+  const auto x = parse_number(value.substr(1, comma - 1));
+  const auto y = parse_number(value.substr(comma + 1, value.size() - comma - 2));
+  if (!x || !y) return value;
+  std::string out = "(";
+  return out.append(fixed_number(*x, 1)).append(1, ',').append(fixed_number(*y, 1)).append(1, ')');
+}
+
 // A value as a reader wants it: numbers of a known column at the column's precision, with the unit.
 std::string fixed_text(const std::string& column, const std::string& value, bool known_column) {
   const auto [label, unit] = label_and_unit(column);
-  std::string v = value;
+  std::string v = column == "home" ? rounded_point(value) : value;
   if (known_column)
     if (const auto x = parse_number(value)) v = fixed_number(*x, column_decimals({*x}, column));
   return label + " " + v + (unit.empty() ? "" : " " + unit);
@@ -114,6 +125,7 @@ std::string fixed_text(const std::string& column, const std::string& value, bool
 struct GroupColumns {
   std::vector<LatexColumn> columns;
   std::vector<std::string> fixed;
+  std::string regions;  // "Regions (length x breadth, m): a 300 x 100; b 200 x 200." when the region is a column
 };
 
 GroupColumns group_columns(const ReportSection& rs) {
@@ -135,7 +147,7 @@ GroupColumns group_columns(const ReportSection& rs) {
         const int decimals = column_decimals(x, name);
         for (const std::string& v : values) c.cells.push_back(v.empty() ? "" : fixed_number(*parse_number(v), decimals));
       } else {
-        c.cells = values;
+        for (const std::string& v : values) c.cells.push_back(name == "home" ? rounded_point(v) : v);
       }
       out.columns.push_back(c);
     } else if (!values.empty() && !values.front().empty()) {
@@ -158,13 +170,56 @@ GroupColumns group_columns(const ReportSection& rs) {
       add(k, values, false);
     }
   };
+  // A region's extent (length_m, breadth_m) belongs to the region, not a
+  // parameter of its own: with the region a column, the caption gives each
+  // region's instead of a column.
+  const auto index_of = [&](const std::string& c) {
+    return static_cast<std::size_t>(std::find(s.by.begin(), s.by.end(), c) - s.by.begin());
+  };
+  const std::size_t rb = index_of("region");
+  const auto region_extent = [&](std::size_t b) {
+    if (rb == s.by.size() || (s.by[b] != "length_m" && s.by[b] != "breadth_m")) return false;
+    std::map<std::string, std::string> value;
+    for (const Group& g : s.groups) {
+      const auto [it, inserted] = value.emplace(g.key[rb], g.key[b]);
+      if (!inserted && it->second != g.key[b]) return false;
+    }
+    return true;
+  };
+  std::vector<std::size_t> extents;
   for (std::size_t b = 0; b < s.by.size(); ++b) {
     std::vector<std::string> values;
     for (const Group& g : s.groups) values.push_back(g.key[b]);
-    if (s.by[b] == "params")
+    if (region_extent(b)) {
+      extents.push_back(b);
+      shown.insert(s.by[b]);
+    } else if (s.by[b] == "params") {
       add_params(values);
-    else
+    } else {
       add(s.by[b], values, true);
+    }
+  }
+  if (!extents.empty()) {
+    std::vector<int> decimals;
+    for (std::size_t b : extents) {
+      std::vector<double> all;
+      for (const Group& g : s.groups)
+        if (const auto x = parse_number(g.key[b])) all.push_back(*x);
+      decimals.push_back(column_decimals(all, s.by[b]));
+    }
+    std::string text = "Regions (";
+    for (std::size_t k = 0; k < extents.size(); ++k) text += (k ? " x " : "") + label_and_unit(s.by[extents[k]]).first;
+    text += ", m):";
+    std::set<std::string> named;
+    for (const Group& g : s.groups) {
+      if (!named.insert(g.key[rb]).second) continue;
+      text += (named.size() > 1 ? "; " : " ") + g.key[rb] + " ";
+      for (std::size_t k = 0; k < extents.size(); ++k) {
+        const std::string& v = g.key[extents[k]];
+        text += (k ? " x " : "") + (parse_number(v) ? fixed_number(*parse_number(v), decimals[k]) : v);
+      }
+    }
+    out.regions = text + ".";
   }
   if (out.columns.empty()) {  // one group, or no grouping: a column still names the row
     LatexColumn c;
@@ -291,7 +346,7 @@ std::vector<std::string> essential_metrics(const ReportSection& rs) {
   return out;
 }
 
-LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& metrics) {
+LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& metrics, bool with_spread) {
   const std::size_t ng = rs.section.groups.size();
   GroupColumns keys = group_columns(rs);
   bool need_success = false, need_trials = false;
@@ -319,16 +374,15 @@ LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& 
                                  (unit.empty() ? "" : " " + unit));
       continue;
     }
-    const bool spread = has_spread(rs, metric);
+    const bool spread = with_spread && has_spread(rs, metric);
     any_spread = any_spread || spread;
     std::vector<double> iqr;
     for (const GroupSummary& g : rs.summaries) {
       const MetricSummary* m = find_summary(g, metric);
       iqr.push_back(m && m->n ? m->q3 - m->q1 : std::nan(""));
     }
-    std::vector<double> shown = med;
-    if (spread) shown.insert(shown.end(), iqr.begin(), iqr.end());
-    const int d = column_decimals(shown, metric);
+    // The spread follows the medians' precision and does not set it.
+    const int d = column_decimals(med, metric);
     LatexColumn c{label, unit, true, {}};
     LatexColumn q{"IQR", unit, true, {}};
     for (std::size_t g = 0; g < ng; ++g) {
@@ -362,6 +416,7 @@ LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& 
     for (std::size_t i = 0; i < items.size(); ++i) caption += (i ? ", " : " ") + items[i];
     caption += ".";
   };
+  if (!keys.regions.empty()) caption += " " + keys.regions;
   sentence("Fixed:", keys.fixed);
   sentence("In every group:", equal_everywhere);
   t.caption = caption;
@@ -383,7 +438,15 @@ LatexTable fitted_paper_table(const ReportSection& rs, bool metrics_given) {
     columns.pop_back();
     t = paper_table(rs, with_constant());
   }
-  if (columns.size() + constant.size() < rs.metrics.size())
+  // Still too wide: the medians alone, if they fit.
+  bool spread = true;
+  if (latex_layout(t).fit != PageFit::portrait)
+    if (LatexTable medians_only = paper_table(rs, with_constant(), false);
+        latex_layout(medians_only).fit == PageFit::portrait && medians_only.columns.size() < t.columns.size()) {
+      t = medians_only;
+      spread = false;
+    }
+  if (!spread || columns.size() + constant.size() < rs.metrics.size())
     t.notes.push_back("Further metrics and statistics (quartiles, 95 % CI, mean, sd, min, max): "
                       "sarbench report --format md, csv or json.");
   return t;
@@ -400,13 +463,16 @@ LatexTable paper_reference_table(const ReportSection& rs) {
   const std::size_t key_count = columns.size();
   LatexColumn metric{"metric", "", false, {}}, reference{"reference", "", true, {}}, measured{"sarbench median", "", true, {}},
       n{"n", "", true, {}}, deviation{"deviation", "%", true, {}}, note{"note", "", false, {}};
-  std::map<std::string, std::vector<double>> values;
-  for (const ReferenceComparison& r : rs.references)
+  // Per metric, the measured medians at one precision and the published values at theirs.
+  std::map<std::string, std::vector<double>> values, published;
+  for (const ReferenceComparison& r : rs.references) {
     if (r.n) values[r.metric].push_back(r.measured);
+    published[r.metric].push_back(r.reference);
+  }
   for (const ReferenceComparison& r : rs.references) {
     const auto [label, unit] = label_and_unit(r.metric);
     metric.cells.push_back(unit.empty() ? label : label + " (" + unit + ")");
-    reference.cells.push_back(exact_number(r.reference));
+    reference.cells.push_back(fixed_number(r.reference, column_decimals(published[r.metric], r.metric)));
     measured.cells.push_back(r.n ? fixed_number(r.measured, column_decimals(values[r.metric], r.metric)) : "");
     n.cells.push_back(std::to_string(r.n));
     std::string dev = r.n ? signed_percent(r.deviation_pct) : "";
@@ -414,16 +480,29 @@ LatexTable paper_reference_table(const ReportSection& rs) {
     deviation.cells.push_back(dev);
     note.cells.push_back(r.note);
   }
-  columns.insert(columns.end(), {metric, reference, measured, n, deviation});
+  // The metric, n and note the same in every row (of several): said once in the caption.
+  std::string same;
+  const auto column_or_caption = [&](const LatexColumn& c, const std::string& caption_label) {
+    if (c.cells.size() > 1 && all_equal(c.cells)) {
+      if (!c.cells.front().empty()) same += std::string(same.empty() ? "" : "; ") + caption_label + " " + c.cells.front();
+      return false;
+    }
+    columns.push_back(c);
+    return true;
+  };
+  const bool metric_column = column_or_caption(metric, "metric");
+  columns.insert(columns.end(), {reference, measured});
+  column_or_caption(n, "n");
+  columns.push_back(deviation);
   if (std::any_of(note.cells.begin(), note.cells.end(), [](const std::string& s) { return !s.empty(); }))
-    columns.push_back(note);
+    column_or_caption(note, "note:");
   LatexTable t;
   t.columns = columns;
-  t.key_columns = key_count + 1;  // and the metric: each group's name once
+  t.key_columns = key_count + (metric_column ? 1 : 0);  // with the metric: each group's name once
   const std::string experiment = rs.section.experiment.empty() ? "all" : rs.section.experiment;
   t.label = "tab:sarbench-" + experiment + "-reference";
   t.caption = section_title(rs) + ": reference values (" + reference_sources(rs) + ") beside sarbench's. " +
-              kReferenceNote;
+              kReferenceNote + (same.empty() ? "" : " In every row: " + same + ".");
   return t;
 }
 

@@ -20,11 +20,13 @@ namespace sarbench {
 // time) is left out.
 std::vector<std::string> essential_metrics(const ReportSection& rs);
 
-// The groups' table with these metrics (in this order).
-LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& metrics);
+// The groups' table with these metrics (in this order); without
+// `with_spread`, no IQR columns.
+LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& metrics, bool with_spread = true);
 
 // The table that fits the page: `essential_metrics`, the least important
-// dropped while the table is wider than \textwidth (down to three); with
+// dropped while the table is wider than \textwidth (down to three), then
+// the IQR columns if that makes it fit; with
 // `metrics_given` (`--metrics`) exactly rs.metrics, whatever the width.
 LatexTable fitted_paper_table(const ReportSection& rs, bool metrics_given);
 

@@ -167,7 +167,7 @@ TEST_CASE("LaTeX output uses booktabs and escapes the special characters") {
   const std::vector<ResultsSet> sets = {load_results(write_results("report_latex", rows))};
   const std::string tex = render_report_latex(build_report(sets, {}));
   for (const char* rule : {"\\toprule", "\\midrule", "\\bottomrule"}) CHECK_THAT(tex, Catch::Contains(rule));
-  CHECK_THAT(tex, Catch::Contains("parallel\\_\\allowbreak{}line\\_\\allowbreak{}50\\%"));
+  CHECK_THAT(tex, Catch::Contains("parallel\\_line\\_50\\%"));
   CHECK_THAT(tex, !Catch::Contains("parallel_line"));
 }
 

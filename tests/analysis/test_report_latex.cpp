@@ -101,6 +101,8 @@ TEST_CASE("LaTeX report: a column per varying parameter, the fixed ones named on
   CHECK(count(tex, "spiral\\_long\\ldots{}\\textsuperscript{a}") == 1);  // the block's first row only
   CHECK_THAT(tex, Catch::Contains("Abbreviated: \\textsuperscript{a}\\,spiral\\_\\allowbreak{}long"));
   CHECK_THAT(tex, Catch::StartsWith("% sarbench report; needs \\usepackage{booktabs}\n"));
+  // 13 characters: whole.
+  CHECK_THAT(tex, Catch::Contains("parallel\\_line &"));
   // Units in the header, on a line of their own.
   CHECK_THAT(tex, Catch::Contains("(m)"));
 }
@@ -185,6 +187,8 @@ TEST_CASE("LaTeX report: metrics dropped to fit, unless asked for with --metrics
   CHECK(shown >= 3);
   CHECK((latex_layout(fitted).fit == PageFit::portrait || shown == 3));
   CHECK_THAT(render_report_latex(r), Catch::Contains("Further metrics"));
+  // A home position to the decimetre.
+  CHECK_THAT(render_report_latex(r), Catch::Contains("(0.0,\\allowbreak{}0.0)") || Catch::Contains("(0.0,0.0)"));
   // Every metric the caller names, whatever the width.
   const std::vector<std::string> many = {"path_length_m", "makespan_s", "flight_time_s", "plan_time_ms",
                                          "coverage_ratio"};
