@@ -311,6 +311,15 @@ std::string counts_sentence(const ReportSection& rs, bool* need_success, bool* n
   return s;
 }
 
+// The experiment's name as a \label key: letters, digits, "_", "-" and
+// "." as they are, anything else (LaTeX's specials) as "-".
+std::string label_key(const ReportSection& rs) {
+  std::string key = rs.section.experiment.empty() ? "all" : rs.section.experiment;
+  for (char& c : key)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '-';
+  return key;
+}
+
 }  // namespace
 
 std::vector<std::string> essential_metrics(const ReportSection& rs) {
@@ -404,8 +413,7 @@ LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& 
   LatexTable t;
   t.columns = columns;
   t.key_columns = key_count;
-  const std::string experiment = rs.section.experiment.empty() ? "all" : rs.section.experiment;
-  t.label = "tab:sarbench-" + experiment;
+  t.label = "tab:sarbench-" + label_key(rs);
   std::string caption = section_title(rs) + ": median" + std::string(any_spread ? " (and interquartile range, IQR)" : "") +
                         " over the successful trials of each group";
   if (!counts.empty()) caption += " (" + counts + ")";
@@ -499,8 +507,7 @@ LatexTable paper_reference_table(const ReportSection& rs) {
   LatexTable t;
   t.columns = columns;
   t.key_columns = key_count + (metric_column ? 1 : 0);  // with the metric: each group's name once
-  const std::string experiment = rs.section.experiment.empty() ? "all" : rs.section.experiment;
-  t.label = "tab:sarbench-" + experiment + "-reference";
+  t.label = "tab:sarbench-" + label_key(rs) + "-reference";
   t.caption = section_title(rs) + ": reference values (" + reference_sources(rs) + ") beside sarbench's. " +
               kReferenceNote + (same.empty() ? "" : " In every row: " + same + ".");
   return t;

@@ -163,12 +163,17 @@ TEST_CASE("LaTeX output uses booktabs and escapes the special characters") {
   // OT1 would print these as other glyphs, and "--" as an en dash.
   CHECK(latex_escape("a<b>c|d --e") == "a\\textless{}b\\textgreater{}c\\textbar{}d -{}-e");
   std::vector<Cells> rows = sweep_rows();
-  for (Cells& c : rows) c["algorithm"] += "_50%";
+  for (Cells& c : rows) {
+    c["algorithm"] += "_50%";
+    c["experiment"] = "sweep #1 {a}";
+  }
   const std::vector<ResultsSet> sets = {load_results(write_results("report_latex", rows))};
   const std::string tex = render_report_latex(build_report(sets, {}));
   for (const char* rule : {"\\toprule", "\\midrule", "\\bottomrule"}) CHECK_THAT(tex, Catch::Contains(rule));
   CHECK_THAT(tex, Catch::Contains("parallel\\_line\\_50\\%"));
   CHECK_THAT(tex, !Catch::Contains("parallel_line"));
+  // The experiment's name escaped in the caption, made a plain key in the label.
+  CHECK_THAT(tex, Catch::Contains("experiment sweep \\#1 \\{a\\}") && Catch::Contains("\\label{tab:sarbench-sweep--1--a-}"));
 }
 
 TEST_CASE("a table column prints its values at one precision that tells them apart", "[analysis][format]") {
