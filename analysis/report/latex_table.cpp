@@ -193,10 +193,14 @@ std::string line(const std::vector<std::string>& cells) {
 
 std::string page_fit_name(PageFit fit) {
   switch (fit) {
-    case PageFit::portrait: return "fits \\textwidth";
-    case PageFit::scaled: return "scaled down to \\linewidth";
-    case PageFit::landscape: return "landscape page";
-    case PageFit::landscape_scaled: return "landscape page, scaled down to \\linewidth";
+    case PageFit::portrait:
+      return "fits \\textwidth";
+    case PageFit::scaled:
+      return "scaled down to \\linewidth";
+    case PageFit::landscape:
+      return "landscape page";
+    case PageFit::landscape_scaled:
+      return "landscape page, scaled down to \\linewidth";
   }
   return "";
 }
@@ -243,9 +247,8 @@ std::string render_latex_table(const LatexTable& t) {
   }
   // The notes as wide as the table (at least 60 % of the line, at most all of it).
   const double note_width = std::clamp(p.layout.width_pt, 0.6 * kTextWidthPt, kTextWidthPt);
-  const std::string note_box = scaled(fit) || landscape(fit)
-                                   ? "\\linewidth"
-                                   : fixed_number(std::min(note_width, kTextWidthPt), 0) + "pt";
+  const std::string note_box =
+      scaled(fit) || landscape(fit) ? "\\linewidth" : fixed_number(note_width, 0) + "pt";
 
   std::string out;
   for (std::size_t part = 0; part < parts; ++part) {

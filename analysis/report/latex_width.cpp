@@ -9,7 +9,7 @@ namespace {
 // \textbackslash, \textasciitilde and \textasciicircum are 0.5 em, `<` `>`
 // `|` are \textless, \textgreater, \textbar.
 constexpr double kEm[95] = {
-    // ' '    !       "      #       $     %       &       '       (       )       *     +       ,       -       .       /
+    // space ! " # $ % & ' ( ) * + , - . /
     0.3333, 0.2778, 0.5, 0.8333, 0.5, 0.8333, 0.7778, 0.2778, 0.3889, 0.3889, 0.5, 0.7778, 0.2778, 0.3333, 0.2778, 0.5,
     // 0..9
     0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5,

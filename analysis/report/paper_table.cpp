@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
-#include <cstdint>
 
 #include "analysis/columns.hpp"
 #include "analysis/number_format.hpp"
@@ -32,15 +33,12 @@ const std::map<std::string, std::vector<std::string>>& kind_metrics() {
   return m;
 }
 
+// A whole cell as a finite number (locale-independent), else nothing.
 std::optional<double> parse_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  std::size_t used = 0;
-  try {
-    const double v = std::stod(s, &used);
-    if (used == s.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 // "name=value;name=value" in order; an entry without "=" is its own name and value.
@@ -52,7 +50,9 @@ std::vector<std::pair<std::string, std::string>> parse_params(const std::string&
     if (end == std::string::npos) end = s.size();
     const std::string entry = s.substr(start, end - start);
     const std::size_t eq = entry.find('=');
-    if (!entry.empty()) out.push_back(eq == std::string::npos ? std::pair{entry, entry} : std::pair{entry.substr(0, eq), entry.substr(eq + 1)});
+    if (!entry.empty())
+      out.push_back(eq == std::string::npos ? std::pair{entry, entry}
+                                            : std::pair{entry.substr(0, eq), entry.substr(eq + 1)});
     start = end + 1;
   }
   return out;
@@ -70,12 +70,16 @@ std::pair<std::string, std::string> label_and_unit(const std::string& column) {
   const std::string unit = column_unit(column);
   std::string suffix = "_";
   for (char c : unit) {
-    if (c == '/') suffix += '_';
-    else if (c == '%') suffix += "pct";
-    else if (c != '^') suffix += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (c == '/')
+      suffix += '_';
+    else if (c == '%')
+      suffix += "pct";
+    else if (c != '^')
+      suffix += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   std::string label = column;
-  if (!unit.empty() && label.size() > suffix.size() && label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (!unit.empty() && label.size() > suffix.size() &&
+      label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
     label.resize(label.size() - suffix.size());
   std::replace(label.begin(), label.end(), '_', ' ');
   if (label.rfind("t ", 0) == 0) label = label.substr(2) + " time";  // t_pos50_s: "POS50 time"
@@ -139,13 +143,15 @@ GroupColumns group_columns(const ReportSection& rs) {
     if (ng > 1 && !all_equal(values)) {
       LatexColumn c;
       std::tie(c.label, c.unit) = label_and_unit(name);
-      c.numeric = std::all_of(values.begin(), values.end(), [](const std::string& v) { return v.empty() || parse_number(v); });
+      c.numeric =
+          std::all_of(values.begin(), values.end(), [](const std::string& v) { return v.empty() || parse_number(v); });
       if (c.numeric && known_column) {
         std::vector<double> x;
         for (const std::string& v : values)
           if (const auto d = parse_number(v)) x.push_back(*d);
         const int decimals = column_decimals(x, name);
-        for (const std::string& v : values) c.cells.push_back(v.empty() ? "" : fixed_number(*parse_number(v), decimals));
+        for (const std::string& v : values)
+          c.cells.push_back(v.empty() ? "" : fixed_number(*parse_number(v), decimals));
       } else {
         for (const std::string& v : values) c.cells.push_back(name == "home" ? rounded_point(v) : v);
       }
@@ -278,9 +284,7 @@ std::vector<double> medians(const ReportSection& rs, const std::string& metric) 
   return v;
 }
 
-bool same_figures(double a, double b) {
-  return a == b || std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b));
-}
+bool same_figures(double a, double b) { return a == b || std::abs(a - b) <= 1e-6 * std::max(std::abs(a), std::abs(b)); }
 
 bool has_spread(const ReportSection& rs, const std::string& metric) {
   for (const GroupSummary& g : rs.summaries)
@@ -414,7 +418,8 @@ LatexTable paper_table(const ReportSection& rs, const std::vector<std::string>& 
   t.columns = columns;
   t.key_columns = key_count;
   t.label = "tab:sarbench-" + label_key(rs);
-  std::string caption = section_title(rs) + ": median" + std::string(any_spread ? " (and interquartile range, IQR)" : "") +
+  std::string caption = section_title(rs) + ": median" +
+                        std::string(any_spread ? " (and interquartile range, IQR)" : "") +
                         " over the successful trials of each group";
   if (!counts.empty()) caption += " (" + counts + ")";
   caption += ".";
@@ -455,8 +460,9 @@ LatexTable fitted_paper_table(const ReportSection& rs, bool metrics_given) {
       spread = false;
     }
   if (!spread || columns.size() + constant.size() < rs.metrics.size())
-    t.notes.push_back("Further metrics and statistics (quartiles, 95 % CI, mean, sd, min, max): "
-                      "sarbench report --format md, csv or json.");
+    t.notes.push_back(
+        "Further metrics and statistics (quartiles, 95 % CI, mean, sd, min, max): "
+        "sarbench report --format md, csv or json.");
   return t;
 }
 
@@ -469,8 +475,9 @@ LatexTable paper_reference_table(const ReportSection& rs) {
     c.cells = cells;
   }
   const std::size_t key_count = columns.size();
-  LatexColumn metric{"metric", "", false, {}}, reference{"reference", "", true, {}}, measured{"sarbench median", "", true, {}},
-      n{"n", "", true, {}}, deviation{"deviation", "%", true, {}}, note{"note", "", false, {}};
+  LatexColumn metric{"metric", "", false, {}}, reference{"reference", "", true, {}},
+      measured{"sarbench median", "", true, {}}, n{"n", "", true, {}}, deviation{"deviation", "%", true, {}},
+      note{"note", "", false, {}};
   // Per metric, the measured medians at one precision and the published values at theirs.
   std::map<std::string, std::vector<double>> values, published;
   for (const ReferenceComparison& r : rs.references) {
@@ -492,7 +499,8 @@ LatexTable paper_reference_table(const ReportSection& rs) {
   std::string same;
   const auto column_or_caption = [&](const LatexColumn& c, const std::string& caption_label) {
     if (c.cells.size() > 1 && all_equal(c.cells)) {
-      if (!c.cells.front().empty()) same += std::string(same.empty() ? "" : "; ") + caption_label + " " + c.cells.front();
+      if (!c.cells.front().empty())
+        same += std::string(same.empty() ? "" : "; ") + caption_label + " " + c.cells.front();
       return false;
     }
     columns.push_back(c);

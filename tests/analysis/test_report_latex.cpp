@@ -1,8 +1,8 @@
 // The LaTeX report's tables: a column per varying parameter, the constant
 // ones in the caption, long values abbreviated with a legend, one precision
 // per number column, and the page fit chosen from the width estimate.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <string>
 
 #include "analysis/report/latex_table.hpp"
@@ -80,14 +80,16 @@ TEST_CASE("LaTeX report: a column per varying parameter, the fixed ones named on
   CHECK_THAT(t.caption, Catch::Contains("In every group: POS 0.636"));
   CHECK(std::find(labels.begin(), labels.end(), "POS") == labels.end());
   // The makespan repeats the flight time in every group: one of them only.
-  CHECK(std::count(labels.begin(), labels.end(), "makespan") + std::count(labels.begin(), labels.end(), "flight time") == 1);
+  CHECK(std::count(labels.begin(), labels.end(), "makespan") +
+            std::count(labels.begin(), labels.end(), "flight time") ==
+        1);
   // Blocks of the first column together, in order of first appearance.
   const std::vector<std::string>& alg = t.columns[0].cells;
   CHECK(std::is_sorted(alg.begin(), alg.end(), [](const std::string& a, const std::string& b) {
     return a == "parallel_line" && b != "parallel_line";
   }));
-  CHECK(t.columns[2].cells == std::vector<std::string>{"strips", "balanced", "strips", "balanced", "strips",
-                                                       "balanced", "strips", "balanced"});
+  CHECK(t.columns[2].cells == std::vector<std::string>{"strips", "balanced", "strips", "balanced", "strips", "balanced",
+                                                       "strips", "balanced"});
   // One precision per column: never "1" beside "0.99998".
   const auto cov = std::find(labels.begin(), labels.end(), "coverage ratio");
   REQUIRE(cov != labels.end());
@@ -207,9 +209,12 @@ TEST_CASE("LaTeX report: groups with failures and spread get a success and an IQ
   for (int s = 0; s < 10; ++s)
     for (const char* planner : {"rrt", "rrt_connect"}) {
       const bool failed = std::string(planner) == "rrt" && s % 4 == 0;
-      Cells c{{"experiment", "reach"},      {"trial", std::to_string(rows.size())},
-              {"seed", std::to_string(s)}, {"kind", "reach"},
-              {"algorithm", planner},       {"region", "world"},
+      Cells c{{"experiment", "reach"},
+              {"trial", std::to_string(rows.size())},
+              {"seed", std::to_string(s)},
+              {"kind", "reach"},
+              {"algorithm", planner},
+              {"region", "world"},
               {"status", failed ? "failed" : "ok"}};
       if (!failed) c["path_length_m"] = std::to_string(100 + s * 3.5);
       rows.push_back(c);
