@@ -154,9 +154,9 @@ Prepared prepare(const LatexTable& t) {
     }
     if (!c.unit.empty()) {
       // Appended to an empty string: GCC 12's -Wrestrict misfires on "(" + string.
-      std::string tex, plain;
-      tex.append(1, '(').append(unit_tex(c.unit)).append(1, ')');
-      header.push_back(tex);
+      std::string unit_line, plain;
+      unit_line.append(1, '(').append(unit_tex(c.unit)).append(1, ')');
+      header.push_back(unit_line);
       for (char ch : c.unit)
         if (ch != '^') plain += ch;
       width = std::max(width, small_text_width_pt(plain) + small_text_width_pt("()"));
@@ -167,7 +167,9 @@ Prepared prepare(const LatexTable& t) {
   }
   for (std::size_t i = 0; i < keyed.size(); ++i) p.layout.legend.push_back({key_name(i), keyed[i]});
   p.layout.width_pt = total;
-  if (total <= kTextWidthPt)
+  // A margin for what the estimate leaves out (kerning: a few tenths of a point a column).
+  constexpr double kMarginPt = 2.0;
+  if (total <= kTextWidthPt - kMarginPt)
     p.layout.fit = PageFit::portrait;
   else if (total <= kTextWidthPt * kScaleAtMost)
     p.layout.fit = PageFit::scaled;
@@ -247,8 +249,7 @@ std::string render_latex_table(const LatexTable& t) {
   }
   // The notes as wide as the table (at least 60 % of the line, at most all of it).
   const double note_width = std::clamp(p.layout.width_pt, 0.6 * kTextWidthPt, kTextWidthPt);
-  const std::string note_box =
-      scaled(fit) || landscape(fit) ? "\\linewidth" : fixed_number(note_width, 0) + "pt";
+  const std::string note_box = scaled(fit) || landscape(fit) ? "\\linewidth" : fixed_number(note_width, 0) + "pt";
 
   std::string out;
   for (std::size_t part = 0; part < parts; ++part) {

@@ -135,7 +135,7 @@ TEST_CASE("LaTeX report: the page fit follows the estimated width") {
     const LatexLayout layout = latex_layout(t);
     // At least the column gaps; and every column at least its widest short cell.
     CHECK(layout.width_pt >= 2 * kTabColSepPt * columns);
-    const PageFit expected = layout.width_pt <= kTextWidthPt                  ? PageFit::portrait
+    const PageFit expected = layout.width_pt <= kTextWidthPt - 2              ? PageFit::portrait
                              : layout.width_pt <= kTextWidthPt * kScaleAtMost ? PageFit::scaled
                              : layout.width_pt <= kTextHeightPt               ? PageFit::landscape
                                                                               : PageFit::landscape_scaled;
