@@ -26,6 +26,7 @@ add_library(sarbench_analysis STATIC
   mission/mission_gis.cpp
   svg/svg_document.cpp
   svg/axis_scale.cpp
+  svg/text_metrics.cpp
   plot/plot_frame.cpp
   plot/trial_artifacts.cpp
   plot/group_labels.cpp

@@ -1,6 +1,7 @@
 #include "analysis/columns.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include "result_format/columns.hpp"
 
@@ -40,6 +41,10 @@ namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
 }  // namespace
 
 std::string column_unit(const std::string& name) {
@@ -57,7 +62,7 @@ std::string column_label(const std::string& name) {
   std::string base = name;
   if (unit == "m/s" && ends_with(name, "_m_s"))
     base.resize(name.size() - 4);
-  else if (!unit.empty() && ends_with(name, "_" + unit))
+  else if (!unit.empty() && ends_with(name, "_" + lower(unit)))  // energy_wh in Wh: "energy (Wh)"
     base.resize(name.size() - unit.size() - 1);
   std::replace(base.begin(), base.end(), '_', ' ');
   return unit.empty() ? base : base + " (" + unit + ")";

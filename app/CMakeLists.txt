@@ -4,6 +4,7 @@ add_executable(sarbench
   main.cpp
   analysis_commands.cpp
   trial_scenes.cpp
+  figure_format.cpp
   registry_listing.cpp
   debug_faults.cpp
 )

@@ -15,6 +15,7 @@
 #include "analysis/export/ompl_benchmark_log.hpp"
 #include "core/mission/mission_files.hpp"
 #include "analysis/mission/mission_gis.hpp"
+#include "app/figure_format.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/report/report.hpp"
@@ -102,6 +103,8 @@ struct AnalysisCommands::State {
   bool log_x = false;
   bool footprint = false;
   PlotSize size;
+  std::string plot_format;  // svg, png or pdf; empty: from --out's extension
+  std::vector<CLI::Option*> height_options;
 
   int run_report();
   void write_html_page(const std::vector<ResultsSet>& sets, const Report& r);
@@ -168,9 +171,12 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.plot = app.add_subcommand("plot", "Write an SVG figure");
   s.plot->require_subcommand(1);
   const auto common = [&](CLI::App* p) {
-    p->add_option("--out", s.output, "Output FILE.svg")->required();
+    p->add_option("--out", s.output, "Output FILE (.svg, .png or .pdf)")->required();
+    p->add_option("--format", s.plot_format, "svg, png or pdf (default: from --out's extension, else svg); png and pdf through rsvg-convert");
     p->add_option("--width", s.size.width, "Width in px (default 800)")->check(CLI::Range(300, 4000));
-    p->add_option("--height", s.size.height, "Height in px (default 500)")->check(CLI::Range(200, 4000));
+    s.height_options.push_back(
+        p->add_option("--height", s.size.height, "Height in px (default 500; coverage: from the area's aspect ratio)")
+            ->check(CLI::Range(200, 4000)));
   };
   s.plot_coverage =
       s.plot->add_subcommand("coverage", "A coverage trial's path over its region (run with --save-paths)");
@@ -420,10 +426,20 @@ int AnalysisCommands::State::run_export_mission() {
 }
 
 int AnalysisCommands::State::run_plot() {
+  const PlotFormat fmt = plot_format_for(plot_format, output);
+  for (const CLI::Option* o : height_options) size.height_given = size.height_given || o->count() > 0;
   std::string svg;
   if (*plot_coverage) {
     const ResultsSet set = load_results(results);
-    svg = plot_coverage_svg(set, trial, coverage_scene(set, trial), size, footprint);
+    CoverageScene scene = coverage_scene(set, trial);
+    // Each vehicle's battery sorties as the runner split its flight.
+    try {
+      for (const TrialFlight& f : coverage_flights(set, trial)) scene.sorties.push_back(f.sorties);
+    } catch (const AnalysisInputError& e) {
+      scene.sorties.clear();
+      std::cerr << "sarbench: warning: trial " << trial << ": sorties not drawn: " << e.what() << "\n";
+    }
+    svg = plot_coverage_svg(set, trial, scene, size, footprint);
   } else if (*plot_reach) {
     const ResultsSet set = load_results(results);
     svg = plot_reach_svg(set, trial, reach_scene(set, trial), size);
@@ -434,7 +450,15 @@ int AnalysisCommands::State::run_plot() {
     svg = plot_pos_svg(load_all(inputs), size, pos_x, optional_list(by));
   else
     svg = plot_success_svg(load_all(inputs), x_metric, log_x, size);
-  write_output(output, svg);
+  if (fmt == PlotFormat::svg) {
+    write_output(output, svg);
+    return 0;
+  }
+  try {
+    write_converted_figure(svg, fmt, output);
+  } catch (const OutputError& e) {
+    throw OutputFailure(e.what());
+  }
   return 0;
 }
 

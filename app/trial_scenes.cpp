@@ -102,7 +102,7 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   }
   CoverageScene scene{c.region->area.region, c.region->area.more_parts, c.region->area.no_fly,
                       c.region->area.keep_out, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
-                      origin, {}, nullptr};
+                      origin, {}, nullptr, {}};
   if (c.vehicles > 1) scene.vehicle_bases = fleet_bases(c, c.vehicles);
   if (c.target) scene.prior = c.target->grid;
   return scene;

@@ -35,6 +35,10 @@ add_test(NAME analysis_ompl_benchmark_statistics
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/ompl_statistics.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_plots_svg
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/plots_svg.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME analysis_plots_text_layout
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/plots_text_layout.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME analysis_plots_formats
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/plots_formats.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_old_release
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/old_release.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME analysis_html_page
@@ -43,4 +47,5 @@ add_test(NAME analysis_latex_compiles
   COMMAND bash ${CMAKE_SOURCE_DIR}/tests/analysis/latex_compiles.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 # Exit 77: a tool is missing and cannot be installed (pdflatex is never installed).
 set_tests_properties(analysis_latex_compiles analysis_ompl_benchmark_statistics analysis_plots_svg analysis_html_page
+                     analysis_plots_formats
   PROPERTIES SKIP_RETURN_CODE 77)

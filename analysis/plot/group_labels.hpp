@@ -1,7 +1,9 @@
 #pragma once
-// Short labels for the groups of a figure: the algorithm alone when that
-// tells the groups apart, the full group label otherwise; prefixed with the
-// experiment when the figure spans several.
+// Short labels for the groups of a figure: the algorithm and only the
+// values that differ between the figure's groups ("parallel_line,
+// vehicles=4"; a swept params entry as its own name=value, numbers at their
+// column's precision); prefixed with the experiment when the figure spans
+// several. `full` keeps the whole group key for a subtitle or a footnote.
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +14,7 @@ namespace sarbench {
 
 struct LabelledGroup {
   std::string label;
+  std::string full;
   const Group* group;
 };
 

@@ -31,15 +31,63 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
   }
   if (!std::isfinite(lo)) throw AnalysisInputError("--metric " + metric + ": no successful trial has a value");
 
-  const std::string title = column_label(metric) + " by group (successful trials)";
+  // Long durations in minutes or hours (past 10 min, past 2 h).
+  std::string axis_label = column_label(metric);
+  if (column_unit(metric) == "s" && (hi > 600.0)) {
+    const bool hours = hi > 7200.0;
+    const double unit = hours ? 3600.0 : 60.0;
+    for (auto& v : values)
+      for (double& x : v) x /= unit;
+    lo /= unit, hi /= unit;
+    axis_label = axis_label.substr(0, axis_label.size() - 3) + (hours ? "(h)" : "(min)");
+  }
+  const std::string title = axis_label + " by group";
+  std::string experiments;
+  for (const Section& s : sections)
+    if (!s.experiment.empty()) experiments += (experiments.empty() ? "" : ", ") + s.experiment;
+  const std::string subtitle =
+      "successful trials" + (experiments.empty() ? std::string() : ", experiment " + experiments);
   SvgDocument svg(size.width, size.height, title);
-  draw_title(svg, title);
-  std::size_t longest = 0;
-  for (const LabelledGroup& g : groups) longest = std::max(longest, g.label.size());
-  const bool rotate = groups.size() > 4 || longest > 14;
-  const double label_room = rotate ? std::min(180.0, 10 + text_width(std::string(longest, 'x'), 12) * 0.72) : 30;
-  const PlotArea area{80, 40, static_cast<double>(size.width) - 20, static_cast<double>(size.height) - 30 - label_room};
-  const AxisScale ys = AxisScale(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo), area.bottom, area.top).nice();
+  const double title_bottom = draw_title(svg, title, subtitle);
+  const double w = static_cast<double>(size.width), h = static_cast<double>(size.height);
+  // The y ticks do not depend on the pixels: the margin from a provisional scale.
+  const AxisScale y_domain = AxisScale(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo), 1, 0).nice();
+  const double left = std::max(60.0, y_axis_margin(y_domain));
+  const double right = w - 20;
+  const double slot = (right - left) / static_cast<double>(groups.size());
+  // X labels: one line under each box, two when that fits, else numbers
+  // with a key of the full labels under the axis.
+  enum class Mode { one_line, two_lines, numbered } mode = Mode::one_line;
+  std::vector<std::vector<std::string>> label_lines;
+  for (const LabelledGroup& g : groups) {
+    if (text_width(g.label, 12) > slot - 8) mode = Mode::two_lines;
+    label_lines.push_back(wrap_text(g.label, slot - 8, 12, false, 2));
+  }
+  if (mode == Mode::two_lines)
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      std::string joined;
+      for (const std::string& l : label_lines[i]) joined += (joined.empty() ? "" : " ") + l;
+      if (joined != groups[i].label) mode = Mode::numbered;
+    }
+  std::vector<std::string> key;
+  double key_col_w = 0;
+  if (mode == Mode::numbered)
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      key.push_back(shorten_text(std::to_string(i + 1) + ": " + groups[i].label, w - 20, 11));
+      key_col_w = std::max(key_col_w, text_width(key.back(), 11) + 18);
+    }
+  const std::size_t key_cols = key.empty() ? 1 : std::max<std::size_t>(1, static_cast<std::size_t>((w - 20) / key_col_w));
+  const std::size_t key_rows = (key.size() + key_cols - 1) / key_cols;
+  const double label_h = mode == Mode::two_lines ? 34 : 20;
+  const double key_h = 14.0 * static_cast<double>(key_rows) + (key_rows ? 6 : 0);
+  const double footer_y = h - 8;
+  double n_width = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    n_width = std::max(n_width, text_width("n=" + std::to_string(values[i].size()) + "/" +
+                                               std::to_string(groups[i].group->rows.size()), 11));
+  const bool stagger = n_width + 4 > slot;
+  const PlotArea area{left, title_bottom + 16 + (stagger ? 12 : 0), right, footer_y - 16 - key_h - label_h - 4};
+  const AxisScale ys = AxisScale(y_domain.lo(), y_domain.hi(), area.bottom, area.top);
 
   for (double t : ys.ticks()) {
     svg.line(area.left, ys(t), area.right, ys(t), R"(stroke="#e0e0e0" stroke-width="1")");
@@ -48,25 +96,26 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
   }
   svg.rect(area.left, area.top, area.width(), area.height(), R"(fill="none" stroke="#333333" stroke-width="1")");
   const double cy = (area.top + area.bottom) / 2;
-  svg.text(area.left - 55, cy, column_label(metric),
-           "text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 " + SvgDocument::num(area.left - 55) + " " +
+  const double label_x = area.left - 8 - tick_label_width(ys) - 8;
+  svg.text(label_x, cy, shorten_text(axis_label, area.height(), 13),
+           "text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 " + SvgDocument::num(label_x) + " " +
                SvgDocument::num(cy) + ")\"");
 
-  const double slot = area.width() / static_cast<double>(groups.size());
   const double bw = std::min(60.0, slot * 0.5);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const double cx = area.left + slot * (static_cast<double>(i) + 0.5);
     const std::string color = palette_color(i);
     std::vector<double> v = values[i];
     std::sort(v.begin(), v.end());
-    if (rotate)
-      svg.text(cx + 4, area.bottom + 14, groups[i].label,
-               "text-anchor=\"end\" font-size=\"12\" transform=\"rotate(-35 " + SvgDocument::num(cx + 4) + " " +
-                   SvgDocument::num(area.bottom + 14) + ")\"");
+    if (mode == Mode::numbered)
+      svg.text(cx, area.bottom + 18, std::to_string(i + 1), R"(text-anchor="middle" font-size="12")");
     else
-      svg.text(cx, area.bottom + 18, groups[i].label, R"(text-anchor="middle" font-size="12")");
+      for (std::size_t k = 0; k < label_lines[i].size(); ++k)
+        svg.text(cx, area.bottom + 18 + 14.0 * static_cast<double>(k), label_lines[i][k],
+                 R"(text-anchor="middle" font-size="12")");
     const StatusCounts counts = count_statuses(groups[i].group->rows);
-    svg.text(cx, area.top + 14, "n=" + std::to_string(v.size()) + "/" + std::to_string(counts.total),
+    // Above the frame: never on a box or its median.
+    svg.text(cx, area.top - 5 - (stagger && i % 2 ? 12.0 : 0.0), "n=" + std::to_string(v.size()) + "/" + std::to_string(counts.total),
              R"(text-anchor="middle" font-size="11" fill="#555555")");
     if (v.empty()) {
       svg.text(cx, cy, "no ok trial", R"(text-anchor="middle" font-size="11" fill="#555555")");
@@ -90,8 +139,10 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
     for (double x : v)
       if (x < wlo || x > whi) svg.circle(cx, ys(x), 2.5, R"(fill="none" stroke="#333333" stroke-width="1")");
   }
-  svg.text(area.right, static_cast<double>(size.height) - 8,
-           "box: Q1-Q3, bar: median, whiskers: 1.5 IQR, circles: outliers",
+  for (std::size_t i = 0; i < key.size(); ++i)
+    svg.text(10 + key_col_w * static_cast<double>(i / key_rows), area.bottom + label_h + 14 + 14.0 * static_cast<double>(i % key_rows),
+             key[i], R"(font-size="11")");
+  svg.text(area.right, footer_y, shorten_text("box: Q1-Q3, bar: median, whiskers: 1.5 IQR, circles: outliers", w - 20, 11),
            R"(text-anchor="end" font-size="11" fill="#555555")");
   return svg.str();
 }

@@ -47,12 +47,71 @@ bool is_turn(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
+namespace {
+
+// The decimals a position needs to show at the area's scale: whole metres
+// over a hundred metres and more, so (1.7e-10, -4.5e-10) is (0, 0).
+int position_decimals(double extent) {
+  if (!(extent > 0)) return 0;
+  return std::clamp(2 - static_cast<int>(std::floor(std::log10(extent))), 0, 2);
+}
+
+std::string position_text(Vec2 p, int decimals) {
+  std::string s = "(";
+  s += fixed_number(p.x, decimals);
+  s += ", ";
+  s += fixed_number(p.y, decimals);
+  s += ")";
+  return s;
+}
+
+// A number of the row at its column's precision in this results set.
+std::string cell_text(const ResultsSet& set, std::size_t row, const std::string& column) {
+  const auto v = set.number(row, column);
+  if (!v) return "";
+  std::vector<double> all;
+  for (std::size_t r = 0; r < set.table.rows.size(); ++r)
+    if (const auto x = set.number(r, column)) all.push_back(*x);
+  return fixed_number(*v, column_decimals(all, column));
+}
+
+// Sortie j of n of a vehicle: from a darker to a lighter shade of its colour.
+std::string sortie_color(const std::string& base, std::size_t j, std::size_t n) {
+  if (n <= 1) return base;
+  const double t = -0.35 + 0.8 * static_cast<double>(j) / static_cast<double>(n - 1);
+  return shade_color(base, t);
+}
+
+const std::string kSwapColor = "#FFFFFF";
+
+}  // namespace
+
 std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& t, PlotSize size,
                               bool footprint) {
   const std::size_t row = find_trial_row(set, trial);
   const std::vector<std::vector<Vec3>> paths = read_trial_paths(set, trial);
   const bool fleet = paths.size() > 1;
   auto color_of = [&](std::size_t k) { return fleet ? kVehicleColors[k % kVehicleColors.size()] : kPathColor; };
+  // Each vehicle's flights: its battery sorties, or its one flight from its base.
+  struct Leg {
+    Vec2 takeoff, landing;
+    std::vector<Vec3> waypoints;
+    std::vector<Vec2> outbound, inbound;  // detour corners; empty: computed round the keep-out zones
+    bool given = false;
+  };
+  std::vector<std::vector<Leg>> flights(paths.size());
+  std::size_t swaps = 0, sortie_vehicles = 0;
+  for (std::size_t v = 0; v < paths.size(); ++v) {
+    const Vec2 base = v < t.vehicle_bases.size() ? t.vehicle_bases[v] : t.home;
+    if (v < t.sorties.size() && t.sorties[v].size() > 1) {
+      ++sortie_vehicles;
+      swaps += t.sorties[v].size() - 1;
+      for (const FlownPlan& p : t.sorties[v])
+        flights[v].push_back({p.home, p.landing.value_or(p.home), p.waypoints, p.outbound, p.inbound, true});
+    } else {
+      flights[v].push_back({base, base, paths[v], {}, {}, false});
+    }
+  }
   Box2 box = t.region.bounds();
   for (const Region& part : t.more_parts) {
     const Box2 o = part.bounds();
@@ -60,51 +119,121 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     box.max = {std::max(box.max.x, o.max.x), std::max(box.max.y, o.max.y)};
   }
   const double L = box.width(), B = box.height();
+  const int pos_decimals = position_decimals(std::max(L, B));
 
   // A rectangle's sides exactly; another area's bounding box to the metre.
   const bool rect = t.region.as_rectangle().has_value() && t.more_parts.empty();
-  const std::string size_text = rect ? exact_number(L) + " m x " + exact_number(B) + " m"
+  const std::string size_text = rect ? fixed_number(L, column_decimals({L, B}, "length_m")) + " m x " + fixed_number(B, column_decimals({L, B}, "length_m")) + " m"
                                      : fixed_number(L, 0) + " m x " + fixed_number(B, 0) + " m box";
-  const std::string title = t.algorithm + ", region " + t.region_name + " (" + size_text + "), sweep width " +
-                            exact_number(t.sweep_width_m) + " m, trial " + std::to_string(trial);
-  SvgDocument svg(size.width, size.height, title);
-  draw_title(svg, title);
+  std::string sweep = cell_text(set, row, "sweep_width_m");
+  if (sweep.empty()) sweep = fixed_number(t.sweep_width_m, column_decimals({t.sweep_width_m}, "sweep_width_m"));
+  const std::string title = t.algorithm + ", trial " + std::to_string(trial);
+  const std::string experiment = set.cell(row, "experiment");
+  const std::string subtitle = (experiment.empty() ? std::string() : "experiment " + experiment + ", ") + "region " +
+                               t.region_name + " (" + size_text + "), sweep width " + sweep + " m" +
+                               (fleet ? ", " + std::to_string(paths.size()) + " vehicles" : "");
   std::size_t turns = 0;
   for (const std::vector<Vec3>& path : paths)
     for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
   std::vector<LegendEntry> legend;
-  if (fleet)
-    for (std::size_t k = 0; k < paths.size(); ++k)
-      legend.push_back({LegendEntry::Symbol::line,
-                        "vehicle " + std::to_string(k + 1) + " (" + std::to_string(paths[k].size()) + " waypoints)",
-                        color_of(k)});
-  else
-    legend.push_back({LegendEntry::Symbol::line, "path (" + std::to_string(paths[0].size()) + " waypoints)", kPathColor});
-  legend.insert(legend.end(), {
-      {LegendEntry::Symbol::arrow, "direction", color_of(0)},
-      {LegendEntry::Symbol::dot, "turn (" + std::to_string(turns) + ")", kTurnColor},
-      {LegendEntry::Symbol::dot, "start", kStartColor},
-      {LegendEntry::Symbol::box, "home " + set.cell(row, "home"), kHomeColor},
-      {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
-      {LegendEntry::Symbol::box, "region", "#eef3f8"}});
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const std::size_t n = flights[k].size();
+    const std::string who = fleet ? "vehicle " + std::to_string(k + 1) : "path";
+    if (n > 1 && (fleet || n > 6)) {
+      legend.push_back({LegendEntry::Symbol::line, who + ", " + std::to_string(n) + " sorties (dark to light)", color_of(k)});
+    } else if (n > 1) {
+      for (std::size_t j = 0; j < n; ++j)
+        legend.push_back({LegendEntry::Symbol::line,
+                          "sortie " + std::to_string(j + 1) + " (" + std::to_string(flights[k][j].waypoints.size()) +
+                              " waypoints)",
+                          sortie_color(color_of(k), j, n)});
+    } else {
+      legend.push_back({LegendEntry::Symbol::line, who + " (" + std::to_string(paths[k].size()) + " waypoints)", color_of(k)});
+    }
+  }
   // A fleet's other bases (its vehicles take off there), in their own colour.
   std::vector<Vec2> other_bases;
-  for (const Vec2& b : t.vehicle_bases)
-    if (!(b == t.home) && std::find(other_bases.begin(), other_bases.end(), b) == other_bases.end())
-      other_bases.push_back(b);
+  auto note_base = [&](Vec2 b) {
+    if (!(b == t.home) && std::find(other_bases.begin(), other_bases.end(), b) == other_bases.end()) other_bases.push_back(b);
+  };
+  for (const Vec2& b : t.vehicle_bases) note_base(b);
+  for (const auto& legs : flights)
+    for (const Leg& l : legs) note_base(l.takeoff), note_base(l.landing);
+  const std::string home_label = set.cell(row, "home");
+  const bool named_home = !home_label.empty() && home_label.front() != '(';
+  legend.insert(legend.end(), {
+      {LegendEntry::Symbol::arrow, "direction", color_of(0)},
+      {LegendEntry::Symbol::ring, "turn (" + std::to_string(turns) + ")", kTurnColor},
+      {LegendEntry::Symbol::dot, "start", kStartColor},
+      {LegendEntry::Symbol::square, "home " + (named_home ? home_label + " " : "") + position_text(t.home, pos_decimals),
+       kHomeColor, "none"},
+      {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
+      {LegendEntry::Symbol::box, "region", "#eef3f8"}});
   if (!other_bases.empty())
-    legend.push_back({LegendEntry::Symbol::box,
+    legend.push_back({LegendEntry::Symbol::square,
                       other_bases.size() == 1 ? "other base" : "other bases (" + std::to_string(other_bases.size()) + ")",
-                      kBaseColor});
+                      kBaseColor, kHomeColor});
+  if (swaps)
+    legend.push_back({LegendEntry::Symbol::diamond, "base of battery swaps (" + std::to_string(swaps) + " in all)", kSwapColor, "#000000"});
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   if (t.prior) legend.push_back({LegendEntry::Symbol::box, "prior (scale below)", "#fd8d3c"});
-  const double legend_w = legend_width(legend);
-  const PlotArea area{70, 40, static_cast<double>(size.width) - legend_w - 25, static_cast<double>(size.height) - 60};
+
+  // The row's figures under the legend, each at its column's precision.
+  std::vector<std::string> extra;
+  if (fleet) {
+    extra.push_back("paths " + cell_text(set, row, "path_length_m") + " m in all");
+    extra.push_back(std::to_string(paths.size()) + " vehicles, makespan " + cell_text(set, row, "makespan_s") + " s");
+    extra.push_back("last return " + cell_text(set, row, "rtl_time_s") + " s");
+  } else {
+    extra.push_back("path " + cell_text(set, row, "path_length_m") + " m");
+    extra.push_back("mission " + cell_text(set, row, "mission_time_s") + " s");
+    extra.push_back("return " + cell_text(set, row, "rtl_time_s") + " s");
+  }
+  if (swaps) {
+    extra.push_back(std::to_string(swaps + sortie_vehicles) + " sorties, total " + cell_text(set, row, "total_time_s") + " s");
+    // Swaps per base, in order of first use.
+    std::vector<std::pair<Vec2, std::size_t>> per_base;
+    for (const auto& legs : flights)
+      for (std::size_t j = 0; j + 1 < legs.size(); ++j) {
+        auto it = std::find_if(per_base.begin(), per_base.end(), [&](const auto& p) { return p.first == legs[j].landing; });
+        if (it == per_base.end()) per_base.push_back({legs[j].landing, 1}); else ++it->second;
+      }
+    for (const auto& [b, count] : per_base)
+      extra.push_back(std::to_string(count) + " swap" + (count == 1 ? "" : "s") + " at " +
+                      (b == t.home ? std::string("home") : "base " + position_text(b, pos_decimals)));
+  }
+  if (!t.origin.empty()) extra.push_back(t.origin);
+  if (const auto c = set.number(row, "coverage_ratio")) {
+    std::vector<double> all;
+    for (std::size_t r = 0; r < set.table.rows.size(); ++r)
+      if (const auto x = set.number(r, "coverage_ratio")) all.push_back(100.0 * *x);
+    extra.push_back("coverage " + fixed_number(*c * 100.0, std::max(1, column_decimals(all, "coverage_ratio") - 2)) + " %");
+  }
+  if (set.number(row, "pos")) extra.push_back("pos " + cell_text(set, row, "pos"));
+
+  const double legend_w = std::max(legend_width(legend), 130.0);
+  const double w = static_cast<double>(size.width);
+  // The title block's height, measured on a scratch page.
+  SvgDocument scratch(size.width, 100, title);
+  const double top = draw_title(scratch, title, subtitle) + 6;
   const double pad = 0.08 * std::max(L, B);
+  // The y ticks' room from the data range (the ticks do not depend on pixels).
+  const double left = std::max(60.0, y_axis_margin(AxisScale(box.min.y - pad, box.max.y + pad, 1, 0)));
+  const double right = w - legend_w - 30;
+  const double bottom_margin = 52;
+  const double side_h = legend_height(legend) + 14 + 16.0 * static_cast<double>(extra.size()) + (t.prior ? 62 : 0);
+  double height = size.height;
+  if (!size.height_given) {
+    // The map at this width, then room for the legend column; at most 1.5 x the width.
+    const double map_h = (right - left) * (B + 2 * pad) / std::max(L + 2 * pad, 1e-9);
+    height = std::clamp(top + std::max(map_h, side_h) + bottom_margin, 300.0, std::max(300.0, 1.5 * w));
+  }
+  SvgDocument svg(size.width, static_cast<int>(std::lround(height)), title + " (" + subtitle + ")");
+  draw_title(svg, title, subtitle);
+  const PlotArea area{left, top, right, static_cast<double>(svg.height()) - bottom_margin};
   const auto [xs, ys] = equal_aspect_scales(box.min.x - pad, box.max.x + pad, box.min.y - pad, box.max.y + pad, area);
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
-
   const std::string region_style = R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
   // Every part of a multi-part area, each with its holes.
   auto draw_parts = [&](const std::string& part_style, const std::string& hole_style) {
@@ -165,70 +294,72 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       svg.raw("<path d=\"" + d + "\" fill=\"" + kFootprintColor + "\" fill-opacity=\"0.55\" fill-rule=\"nonzero\"/>");
     }
   }
+  const std::string transit = "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
+  std::vector<std::pair<Vec2, std::size_t>> swap_marks;  // a base and the vehicle that swapped there
   for (std::size_t v = 0; v < paths.size(); ++v) {
+    const std::size_t n = flights[v].size();
+    for (std::size_t j = 0; j < n; ++j) {
+      const Leg& leg = flights[v][j];
+      const std::string color = sortie_color(color_of(v), j, n);
+      std::vector<Point2> px;
+      for (const Vec3& p : leg.waypoints) px.push_back({xs(p.x), ys(p.y)});
+      if (px.empty()) continue;
+      // Takeoff to the first waypoint and back from the last, round the
+      // no-fly zones as the mission flies them.
+      std::vector<Vec2> outbound = leg.outbound, inbound = leg.inbound;
+      if (!leg.given) {
+        const HomeLegs legs = home_legs(leg.takeoff, leg.waypoints, t.keep_out);
+        outbound = legs.outbound;
+        inbound = legs.inbound;
+      }
+      std::vector<Point2> out_leg = {{xs(leg.takeoff.x), ys(leg.takeoff.y)}}, back_leg = {px.back()};
+      for (const Vec2& c : outbound) out_leg.push_back({xs(c.x), ys(c.y)});
+      out_leg.push_back(px.front());
+      for (const Vec2& c : inbound) back_leg.push_back({xs(c.x), ys(c.y)});
+      back_leg.push_back({xs(leg.landing.x), ys(leg.landing.y)});
+      svg.polyline(out_leg, transit);
+      svg.polyline(back_leg, transit);
+      svg.polyline(px, "fill=\"none\" stroke=\"" + color + R"(" stroke-width="2.5" stroke-linejoin="round")");
+      if (j + 1 < n) swap_marks.push_back({leg.landing, v});
+      // One arrow per leg long enough to hold it; at most about 40 a vehicle.
+      const std::size_t legs = px.size() - 1;
+      const std::size_t every = std::max<std::size_t>(1, (paths[v].size() + 39) / 40);
+      for (std::size_t i = 0; i < legs; i += every) {
+        const double dx = px[i + 1].first - px[i].first, dy = px[i + 1].second - px[i].second;
+        if (std::hypot(dx, dy) < 24) continue;
+        svg.polygon(arrow_head((px[i].first + px[i + 1].first) / 2, (px[i].second + px[i + 1].second) / 2, dx, dy, 7),
+                    "fill=\"" + color + "\"");
+      }
+    }
     const std::vector<Vec3>& path = paths[v];
     std::vector<Point2> px;
     for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
-    if (!px.empty()) {
-      // Takeoff from home to the first waypoint and return from the last.
-      const std::string transit =
-          "stroke=\"" + kTransitColor + R"(" stroke-width="1.5" stroke-dasharray="5 4" fill="none")";
-      // Round the no-fly zones as the mission flies them.
-      const Vec2 home = v < t.vehicle_bases.size() ? t.vehicle_bases[v] : t.home;
-      const HomeLegs legs = home_legs(home, path, t.keep_out);
-      std::vector<Point2> out_leg = {{xs(home.x), ys(home.y)}}, back_leg = {px.back()};
-      for (const Vec2& c : legs.outbound) out_leg.push_back({xs(c.x), ys(c.y)});
-      out_leg.push_back(px.front());
-      for (const Vec2& c : legs.inbound) back_leg.push_back({xs(c.x), ys(c.y)});
-      back_leg.push_back({xs(home.x), ys(home.y)});
-      svg.polyline(out_leg, transit);
-      svg.polyline(back_leg, transit);
-      svg.polyline(px, "fill=\"none\" stroke=\"" + color_of(v) + R"(" stroke-width="2.5" stroke-linejoin="round")");
-    }
-    // One arrow per leg long enough to hold it; at most about 40.
-    const std::size_t legs = px.size() > 1 ? px.size() - 1 : 0;
-    const std::size_t every = std::max<std::size_t>(1, (legs + 39) / 40);
-    for (std::size_t i = 0; i < legs; i += every) {
-      const double dx = px[i + 1].first - px[i].first, dy = px[i + 1].second - px[i].second;
-      if (std::hypot(dx, dy) < 24) continue;
-      svg.polygon(arrow_head((px[i].first + px[i + 1].first) / 2, (px[i].second + px[i + 1].second) / 2, dx, dy, 7),
-                  "fill=\"" + color_of(v) + "\"");
-    }
     for (std::size_t i = 1; i + 1 < path.size(); ++i)
-      if (is_turn(path[i - 1], path[i], path[i + 1])) {
+      if (is_turn(path[i - 1], path[i], path[i + 1]))
         svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
-      }
     if (!px.empty())
-      svg.circle(px.front().first, px.front().second, 6, "fill=\"" + kStartColor + R"(" stroke="#333333")");
+      svg.circle(px.front().first, px.front().second, 5, "fill=\"" + kStartColor + R"(" stroke="#333333")");
   }
   svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
   for (const Vec2& b : other_bases)
     svg.rect(xs(b.x) - 6, ys(b.y) - 6, 12, 12, "fill=\"" + kBaseColor + "\" stroke=\"" + kHomeColor + "\" stroke-width=\"2\"");
-  draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
-  draw_legend(svg, size.width - 10, area.top, legend);
-
-  // The row's figures under the legend.
-  const std::vector<std::string> stats = {
-      "path " + display_number(set.number(row, "path_length_m").value_or(NAN), "path_length_m") + " m",
-      "mission " + display_number(set.number(row, "mission_time_s").value_or(NAN), "mission_time_s") + " s",
-      "return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s"};
-  std::vector<std::string> extra = stats;
-  if (fleet) {
-    extra[0] = "paths " + display_number(set.number(row, "path_length_m").value_or(NAN), "path_length_m") + " m in all";
-    extra[1] = std::to_string(paths.size()) + " vehicles, makespan " +
-               display_number(set.number(row, "makespan_s").value_or(NAN), "makespan_s") + " s";
-    extra[2] = "last return " + display_number(set.number(row, "rtl_time_s").value_or(NAN), "rtl_time_s") + " s";
+  // The bases where batteries are swapped: a diamond beside each (the
+  // counts are in the legend and under it).
+  std::vector<Vec2> swap_bases;
+  for (const auto& [b, v] : swap_marks)
+    if (std::find(swap_bases.begin(), swap_bases.end(), b) == swap_bases.end()) swap_bases.push_back(b);
+  for (const Vec2& b : swap_bases) {
+    const double x = xs(b.x) + 15, y = ys(b.y) - 13;
+    svg.polygon({{x, y - 7}, {x + 7, y}, {x, y + 7}, {x - 7, y}},
+                "fill=\"" + kSwapColor + R"(" stroke="#000000" stroke-width="1.5")");
   }
-  if (!t.origin.empty()) extra.push_back(t.origin);
-  if (const auto c = set.number(row, "coverage_ratio")) extra.push_back("coverage " + fixed_number(*c * 100.0, 2) + " %");
-  if (const auto p = set.number(row, "pos")) extra.push_back("pos " + fixed_number(*p, 4));
+  draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
+  const double legend_bottom = draw_legend(svg, w - 10, area.top, legend);
   for (std::size_t i = 0; i < extra.size(); ++i)
-    svg.text(size.width - 10, area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i),
-             extra[i], R"(text-anchor="end" font-size="12")");
-  const double bar_w = std::max(120.0, legend_w - 10);
-  draw_prior_scale(svg, size.width - 10 - bar_w,
-                   area.top + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(extra.size()) + 18,
-                   bar_w, prior);
+    svg.text(w - 10, legend_bottom + 18 + 16.0 * static_cast<double>(i), shorten_text(extra[i], legend_w + 20, 12),
+             R"(text-anchor="end" font-size="12")");
+  const double bar_w = std::max(text_width("prior, per km\u00b2 (cells of 000 m)", 12), legend_w - 10);
+  draw_prior_scale(svg, w - 10 - bar_w, legend_bottom + 18 + 16.0 * static_cast<double>(extra.size()) + 10, bar_w, prior);
   return svg.str();
 }
 

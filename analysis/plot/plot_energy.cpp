@@ -14,17 +14,19 @@ std::string plot_energy_curve_svg(const VehicleProfile& profile, double max_spee
   const PowerModel model(profile);
   const std::vector<SpeedPoint> curve = energy_per_metre(model, max_speed, 0.1);
   const SpeedPoint best = best_range_speed(model, max_speed);
-  const std::string title = "Energy per metre against speed (" + profile.name + ")";
+  const std::string title = "Energy per metre against speed";
   SvgDocument svg(size.width, size.height, title);
-  draw_title(svg, title);
-  const PlotArea area{75, 40, static_cast<double>(size.width) - 20, static_cast<double>(size.height) - 60};
+  const double title_bottom = draw_title(svg, title, "vehicle profile " + profile.name);
   // From 2 m/s: below it hover power over a small speed runs off the scale.
   const double v0 = 2.0;
   double y_max = 0.0;
   for (const SpeedPoint& p : curve)
     if (p.speed_m_s >= v0) y_max = std::max({y_max, p.j_per_m, di_franco_iris_power_w(p.speed_m_s) / p.speed_m_s});
+  const AxisScale y_domain = AxisScale(0, y_max, 1, 0).nice();
+  const PlotArea area{std::max(60.0, y_axis_margin(y_domain)), title_bottom + 8, static_cast<double>(size.width) - 20,
+                      static_cast<double>(size.height) - 50};
   const AxisScale xs = AxisScale(0, max_speed, area.left, area.right).nice();
-  const AxisScale ys = AxisScale(0, y_max, area.bottom, area.top).nice();
+  const AxisScale ys(y_domain.lo(), y_domain.hi(), area.bottom, area.top);
   draw_axes(svg, area, xs, ys, "horizontal speed (m/s)", "energy per metre (J/m)");
   std::vector<Point2> model_pts, measured_pts;
   for (const SpeedPoint& p : curve) {

@@ -107,10 +107,11 @@ std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const Rea
   const std::vector<Vec3> path = status == "ok" ? read_trial_path(set, trial) : std::vector<Vec3>{};
   const std::vector<std::pair<Vec3, Vec3>> tree = read_trial_tree(set, trial);
 
-  const std::string title = t.algorithm + (t.params.empty() ? "" : " (" + t.params + ")") + ", trial " +
-                            std::to_string(trial) + ", seed index " + std::to_string(t.seed_index) + ": " + status;
-  SvgDocument svg(size.width, size.height, title);
-  draw_title(svg, title);
+  const std::string title = t.algorithm + ", trial " + std::to_string(trial) + ": " + status;
+  const std::string subtitle =
+      (t.params.empty() ? std::string() : t.params + ", ") + "seed index " + std::to_string(t.seed_index);
+  SvgDocument svg(size.width, size.height, title + " (" + subtitle + ")");
+  const double top_y = draw_title(svg, title, subtitle) + 18;
   const double w = static_cast<double>(size.width), h = static_cast<double>(size.height);
   std::vector<LegendEntry> legend = {
       {LegendEntry::Symbol::box, "obstacle", "#8c8c8c"},
@@ -121,12 +122,12 @@ std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const Rea
       {LegendEntry::Symbol::dot, "goal (tolerance " + exact_number(t.goal_tolerance_m) + " m)", kGoalColor}};
   const double legend_w = legend_width(legend), gap = 75;
   const double panel_w = (w - 60 - legend_w - gap - 10) / 2;
-  const PlotArea top{60, 55, 60 + panel_w, h - 50};
-  const PlotArea side{top.right + gap, 55, top.right + gap + panel_w, h - 50};
+  const PlotArea top{60, top_y, 60 + panel_w, h - 50};
+  const PlotArea side{top.right + gap, top_y, top.right + gap + panel_w, h - 50};
   draw_view(svg, top, View{false}, world, tree, path, t.start, t.goal, t.goal_tolerance_m);
   draw_view(svg, side, View{true}, world, tree, path, t.start, t.goal, t.goal_tolerance_m);
 
-  draw_legend(svg, w - 10, 55, legend);
+  const double legend_bottom = draw_legend(svg, w - 10, top_y, legend);
   std::vector<std::string> stats;
   if (const auto v = set.number(row, "iterations")) stats.push_back("iterations " + exact_number(*v));
   if (const auto v = set.number(row, "path_length_m"))
@@ -134,7 +135,7 @@ std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const Rea
   if (const auto v = set.number(row, "flight_time_s"))
     stats.push_back("flight " + display_number(*v, "flight_time_s") + " s");
   for (std::size_t i = 0; i < stats.size(); ++i)
-    svg.text(w - 10, 55 + 18.0 * static_cast<double>(legend.size()) + 26 + 16.0 * static_cast<double>(i), stats[i],
+    svg.text(w - 10, legend_bottom + 18 + 16.0 * static_cast<double>(i), stats[i],
              R"(text-anchor="end" font-size="12")");
   return svg.str();
 }

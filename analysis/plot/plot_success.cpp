@@ -40,18 +40,30 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
     throw AnalysisInputError("plot success: no successful trial has a value of " + x_metric);
 
   const std::string title = "Cumulative success rate against " + column_label(x_metric);
-  SvgDocument svg(size.width, size.height, title);
-  draw_title(svg, title);
-  double legend_w = 0;
-  for (const Curve& c : curves) legend_w = std::max(legend_w, text_width(c.label + " (100 %)", 12) + 44);
-  const PlotArea area{75, 40, static_cast<double>(size.width) - 20 - legend_w - 10,
-                      static_cast<double>(size.height) - 60};
+  std::string experiments;
+  for (const Section& s : sections)
+    if (!s.experiment.empty()) experiments += (experiments.empty() ? "" : ", ") + s.experiment;
+  const std::string subtitle = "failed, timed-out and errored trials count in the denominator" +
+                               (experiments.empty() ? std::string() : "; experiment " + experiments);
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    legend.push_back({LegendEntry::Symbol::line,
+                      curves[i].label + " (" +
+                          fixed_number(100.0 * static_cast<double>(curves[i].x.size()) / static_cast<double>(curves[i].total), 0) +
+                          " %)",
+                      palette_color(i), "#333333", palette_dash(i)});
+  SvgDocument scratch(size.width, size.height, title);
+  const double plot_top = draw_title(scratch, title, subtitle) + 8;
+  const LineLegend place = place_line_legend(legend, size, plot_top);
+  SvgDocument svg(size.width, place.height, title);
+  draw_title(svg, title, subtitle);
+  const AxisScale ys0(0, 100, 1, 0);
+  const PlotArea area{std::max(60.0, y_axis_margin(ys0)), plot_top, place.right, place.plot_bottom};
   const AxisScale xs =
       (log_x ? AxisScale(lo, hi, area.left, area.right, true) : AxisScale(0, hi, area.left, area.right)).nice();
   const AxisScale ys(0, 100, area.bottom, area.top);
   draw_axes(svg, area, xs, ys, column_label(x_metric) + (log_x ? ", log scale" : ""), "trials solved (%)");
 
-  std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];
     const std::string color = palette_color(i);
@@ -63,11 +75,12 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
       pts.push_back({px, ys(100.0 * static_cast<double>(k + 1) / n)});
     }
     pts.push_back({xs(xs.hi()), pts.back().second});
-    svg.polyline(pts, "fill=\"none\" stroke=\"" + color + R"(" stroke-width="2")");
-    legend.push_back({LegendEntry::Symbol::line,
-                      c.label + " (" + fixed_number(100.0 * static_cast<double>(c.x.size()) / n, 0) + " %)", color});
+    svg.polyline(pts, "fill=\"none\" stroke=\"" + color + "\" stroke-width=\"2\"" + dash_attribute(palette_dash(i)));
   }
-  draw_legend(svg, size.width - 10, area.top, legend);
+  if (place.below)
+    draw_legend_grid(svg, 10, place.legend_top, static_cast<double>(size.width) - 20, legend);
+  else
+    draw_legend(svg, size.width - 10, area.top, legend);
   return svg.str();
 }
 

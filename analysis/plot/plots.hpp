@@ -10,6 +10,7 @@
 
 #include "analysis/results_set.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
+#include "core/mission/mission.hpp"
 #include "core/region/region.hpp"
 #include "core/region/search_area.hpp"
 #include "core/search/probability_grid.hpp"
@@ -31,6 +32,10 @@ struct CoverageScene {
   std::string origin;  // "47.39774 N, 8.54559 E" for geographic areas, else empty
   std::vector<Vec2> vehicle_bases;  // a fleet's: where each vehicle takes off (empty: home)
   std::shared_ptr<const ProbabilityGrid> prior;  // the target's grid, drawn under the path (none: no target)
+  // Per vehicle, its battery sorties as flown (takeoff, waypoints, legs,
+  // landing base); a vehicle with none flies once. Each is drawn in its
+  // own shade, the base swaps between them marked.
+  std::vector<std::vector<FlownPlan>> sorties;
 };
 struct ReachScene {
   WorldSpec world;
@@ -44,6 +49,9 @@ struct ReachScene {
 struct PlotSize {
   int width = 800;
   int height = 500;
+  // Maps (plot coverage): the height follows the area's aspect ratio at
+  // this width unless a height was asked for.
+  bool height_given = false;
 };
 
 // A coverage trial's path over its region (needs DIR/paths/<trial>.csv).

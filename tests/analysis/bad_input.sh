@@ -57,6 +57,12 @@ expect_bad "plot: no paths saved" "--save-paths" plot coverage "$tmp/nopaths" --
 expect_bad "plot: width out of range" "--width" plot coverage "$good" --trial 0 --out "$tmp/out.any" --width 10
 expect_bad "plot: reach on coverage" "sarbench plot coverage" plot reach "$good" --trial 0 --out "$tmp/out.any"
 expect_bad "plot: box unknown metric" 'unknown column "speed"' plot box "$good" --metric speed --out "$tmp/out.any"
+expect_bad "plot: unknown --format" "use svg, png or pdf" plot coverage "$good" --trial 0 --out "$tmp/out.any" --format jpeg
+# No rsvg-convert on PATH: PNG and PDF name the package to install.
+mkdir -p "$tmp/nobin"
+PATH="$tmp/nobin" expect_bad "plot: no converter for png" "librsvg2-bin" plot coverage "$good" --trial 0 --out "$tmp/out.any" --format png
+PATH="$tmp/nobin" expect_bad "plot: no converter for .pdf" "librsvg2-bin" plot box "$good" --metric turns --out "$tmp/out.pdf"
+[ -e "$tmp/out.pdf" ] && { echo "FAIL: a PDF left behind without a converter"; fail=1; }
 for fmt in plan wpl geojson kml; do
   expect_bad "export mission $fmt: unknown trial" "no trial 99" export mission "$good" --trial 99 --format "$fmt" --out "$tmp/out.any"
   expect_bad "export mission $fmt: no paths saved" "--save-paths" export mission "$tmp/nopaths" --trial 0 --format "$fmt" --out "$tmp/out.any"

@@ -1,0 +1,58 @@
+#!/bin/bash
+# Screenshots of every figure type, as headless Chromium draws the SVGs
+# `sarbench plot` writes, into docs/images/figures/ (the plots page,
+# docs/analysis.md, shows them): coverage (one vehicle on battery sorties,
+# a fleet on sorties, a prior), reach, box, success, POS and energy.
+# Usage: analysis/examples/make_screenshots.sh [BUILD_DIR]   (default: build)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${1:-$root/build}
+sarbench=$(cd "$build" && pwd)/sarbench
+[ -x "$sarbench" ] || { echo "make_screenshots.sh: no sarbench in $build (build it first)" >&2; exit 2; }
+command -v chromium >/dev/null || { echo "make_screenshots.sh: needs chromium (Debian package chromium)" >&2; exit 2; }
+out=$root/docs/images/figures
+mkdir -p "$out"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+first_trial() {
+  /usr/bin/python3 - "$@" <<'PY'
+import csv, sys
+want = dict(a.split("=", 1) for a in sys.argv[2:])
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    if all(row.get(k) == v for k, v in want.items()):
+        print(row["trial"])
+        break
+PY
+}
+run() {  # run NAME SCENARIO [ARGS...]
+  local name=$1 scenario=$2
+  shift 2
+  (cd "$root" && "$sarbench" run "$scenario" --out "$tmp/$name" --force --save-paths --quiet "$@" >/dev/null 2>&1)
+}
+run rrt scenarios/thesis_rrt.json --save-trees
+run sarenv scenarios/sarenv_medium.json --save-curves
+run sorties scenarios/battery_sorties.json
+run fleet scenarios/fleet_sweep.json --save-curves
+
+plot() {  # plot NAME ARGS...
+  local name=$1
+  shift
+  "$sarbench" plot "$@" --out "$tmp/$name.svg"
+}
+plot coverage_sorties coverage "$tmp/sorties" --trial 0
+plot coverage_fleet_sorties coverage "$tmp/fleet" \
+  --trial "$(first_trial "$tmp/fleet/results.csv" algorithm=parallel_line params='vehicles=2;partition=balanced')"
+plot coverage_prior coverage "$tmp/sarenv" --trial 5
+plot reach reach "$tmp/rrt" --trial "$(first_trial "$tmp/rrt/results.csv" algorithm=rrt status=ok)"
+plot box box "$tmp/fleet" --metric total_time_s
+plot success success "$tmp/rrt" --log-x
+plot pos pos "$tmp/fleet"
+"$sarbench" profiles --energy --svg "$tmp/energy.svg" >/dev/null
+for svg in "$tmp"/*.svg; do
+  name=$(basename "$svg" .svg)
+  read -r w h < <(/usr/bin/python3 -c 'import re,sys; print(*re.search(r"<svg [^>]*width=\"(\d+)\" height=\"(\d+)\"", open(sys.argv[1]).read()).groups())' "$svg")
+  chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --screenshot="$out/$name.png" \
+    --window-size="$w,$h" "file://$svg" >/dev/null 2>&1
+  echo "$out/$name.png"
+done

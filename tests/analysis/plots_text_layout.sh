@@ -1,0 +1,92 @@
+#!/bin/bash
+# Every plot type (coverage, reach, box, success, pos, energy) on the
+# shipped scenarios and on fleets with battery sorties: no two texts of a
+# figure overlap and all text lies on the canvas (svg_text_layout.py, a
+# font-metric estimate of each text's box). First the checker itself must
+# flag a figure with overlapping and clipped text.
+# Usage: plots_text_layout.sh SARBENCH SOURCE_DIR
+set -euo pipefail
+sarbench=$1
+src=$2
+check=$src/tests/analysis/svg_text_layout.py
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# The checker can fail: two labels on one spot, a title wider than its canvas.
+cat >"$tmp/bad.svg" <<'SVG'
+<svg xmlns="http://www.w3.org/2000/svg" width="300" height="200" font-size="13">
+<text x="150" y="20" text-anchor="middle" font-size="15" font-weight="bold">A title far too long for a canvas this narrow</text>
+<text x="40" y="100">parallel_line</text>
+<text x="90" y="104" font-size="12">n=3/3</text>
+<text x="6" y="150" transform="rotate(-90 6 150)" text-anchor="middle">energy (Wh)</text>
+</svg>
+SVG
+if /usr/bin/python3 "$check" "$tmp/bad.svg" >"$tmp/bad.out"; then
+  echo "FAIL: the layout check passes a figure with overlapping text"; exit 1
+fi
+grep -q "'parallel_line' overlaps 'n=3/3'" "$tmp/bad.out" || { echo "FAIL: overlap not reported"; cat "$tmp/bad.out"; exit 1; }
+grep -q "'A title far too long.*leaves the" "$tmp/bad.out" || { echo "FAIL: clipped title not reported"; cat "$tmp/bad.out"; exit 1; }
+grep -q "'energy (Wh)' leaves the" "$tmp/bad.out" || { echo "FAIL: rotated label off the canvas not reported"; cat "$tmp/bad.out"; exit 1; }
+
+run() {  # run NAME SCENARIO [ARGS...]
+  local name=$1 scenario=$2
+  shift 2
+  "$sarbench" run "$scenario" --out "$tmp/$name" --force --save-paths --quiet "$@" >/dev/null 2>&1 ||
+    { echo "FAIL: sarbench run $scenario"; exit 1; }
+}
+run cov "$src/scenarios/thesis_coverage.json"
+run rrt "$src/scenarios/thesis_rrt.json" --save-trees
+run sarenv "$src/scenarios/sarenv_medium.json" --save-curves
+run sorties "$src/scenarios/battery_sorties.json"
+run fleet "$src/scenarios/fleet_sweep.json" --save-curves
+(cd "$src" && "$sarbench" run scenarios/area_sweep.json --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1)
+
+svgs=()
+plot() {  # plot NAME ARGS...
+  local name=$1
+  shift
+  "$sarbench" plot "$@" --out "$tmp/$name.svg" || { echo "FAIL: sarbench plot $*"; exit 1; }
+  svgs+=("$tmp/$name.svg")
+}
+# The trial of a results.csv whose cells match every COLUMN=VALUE.
+first_trial() {
+  /usr/bin/python3 - "$@" <<'PY'
+import csv, sys
+want = dict(a.split("=", 1) for a in sys.argv[2:])
+for row in csv.DictReader(open(sys.argv[1], newline="")):
+    if all(row.get(k) == v for k, v in want.items()):
+        print(row["trial"])
+        break
+PY
+}
+for trial in $(tail -n +2 "$tmp/cov/results.csv" | cut -d, -f2); do plot "coverage_$trial" coverage "$tmp/cov" --trial "$trial"; done
+plot coverage_footprint coverage "$tmp/cov" --trial 0 --footprint
+plot coverage_small coverage "$tmp/cov" --trial 1 --width 400 --height 300
+plot coverage_prior coverage "$tmp/sarenv" --trial 5
+plot coverage_area coverage "$tmp/area" --trial 48
+# One vehicle on battery sorties, and fleets of 2 and 4 vehicles on sorties.
+plot coverage_sorties coverage "$tmp/sorties" --trial 0
+plot coverage_sorties_last coverage "$tmp/sorties" --trial "$(($(wc -l <"$tmp/sorties/results.csv") - 2))"
+for n in 2 4; do
+  trial=$(first_trial "$tmp/fleet/results.csv" algorithm=parallel_line params="vehicles=$n;partition=balanced")
+  [ -n "$trial" ] || { echo "FAIL: no $n-vehicle fleet trial in fleet_sweep"; exit 1; }
+  plot "coverage_fleet_$n" coverage "$tmp/fleet" --trial "$trial"
+done
+trial=$(first_trial "$tmp/fleet/results.csv" algorithm=creeping_line params="vehicles=1;partition=strips")
+plot coverage_fleet_1 coverage "$tmp/fleet" --trial "$trial"
+for trial in 0 1 2 3; do plot "reach_$trial" reach "$tmp/rrt" --trial "$trial"; done
+for metric in path_length_m iterations plan_time_ms; do plot "box_$metric" box "$tmp/rrt" --metric "$metric"; done
+plot box_coverage box "$tmp/cov" --metric mission_time_s
+plot box_sorties box "$tmp/sorties" --metric energy_wh
+plot box_fleet box "$tmp/fleet" --metric makespan_s
+plot box_fleet_by box "$tmp/fleet" --metric total_time_s --by algorithm,params
+plot success_iterations success "$tmp/rrt" --log-x
+plot success_time success "$tmp/rrt" --x plan_time_ms
+plot pos_sarenv pos "$tmp/sarenv"
+plot pos_sarenv_distance pos "$tmp/sarenv" --x distance
+plot pos_fleet pos "$tmp/fleet"
+plot pos_two_runs pos "$tmp/sarenv" "$tmp/fleet"
+"$sarbench" profiles --energy --svg "$tmp/energy.svg" >/dev/null
+svgs+=("$tmp/energy.svg")
+
+/usr/bin/python3 "$check" "${svgs[@]}"
