@@ -432,6 +432,7 @@ int AnalysisCommands::State::run_plot() {
   if (*plot_coverage) {
     const ResultsSet set = load_results(results);
     CoverageScene scene = coverage_scene(set, trial);
+    read_trial_paths(set, trial);  // no saved path: that error, before the sorties' own
     // Each vehicle's battery sorties as the runner split its flight.
     try {
       for (const TrialFlight& f : coverage_flights(set, trial)) scene.sorties.push_back(f.sorties);

@@ -90,9 +90,20 @@ void write_converted_figure(const std::string& svg, PlotFormat format, const std
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // A PDF's creation date from SOURCE_DATE_EPOCH (0 unless set): the same
+  // figure gives the same bytes.
+  std::vector<char*> env;
+  bool dated = false;
+  for (char** e = environ; *e; ++e) {
+    dated = dated || std::string(*e).rfind("SOURCE_DATE_EPOCH=", 0) == 0;
+    env.push_back(*e);
+  }
+  std::string epoch = "SOURCE_DATE_EPOCH=0";
+  if (!dated) env.push_back(epoch.data());
+  env.push_back(nullptr);
   pid_t pid = 0;
   int status = 0;
-  const int spawned = posix_spawn(&pid, converter.c_str(), nullptr, nullptr, argv.data(), environ);
+  const int spawned = posix_spawn(&pid, converter.c_str(), nullptr, nullptr, argv.data(), env.data());
   if (spawned != 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     cleanup();
     throw OutputError(out + ": " + kConverter + " failed to convert the figure to " + format_name(format));

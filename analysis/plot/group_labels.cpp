@@ -85,7 +85,11 @@ std::vector<LabelledGroup> label_groups(const std::vector<Section>& sections) {
         const bool varies = values[p.name].size() > 1 || present[p.name] < count;
         if (p.name != "algorithm" && (!varies || count == 1)) continue;
         std::string value = p.value;
-        if (const auto it = decimals.find(p.name); it != decimals.end()) value = fixed_number(*as_number(p.value), it->second);
+        // Rounded only when that is shorter: 38.39111111111111 is 38.39, 0.05 stays 0.05.
+        if (const auto it = decimals.find(p.name); it != decimals.end()) {
+          const std::string rounded = fixed_number(*as_number(p.value), it->second);
+          if (rounded.size() < value.size()) value = rounded;
+        }
         if (!label.empty()) label += ", ";
         label += p.name == "algorithm" ? value : p.name + "=" + value;
       }

@@ -140,7 +140,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     const std::size_t n = flights[k].size();
     const std::string who = fleet ? "vehicle " + std::to_string(k + 1) : "path";
     if (n > 1 && (fleet || n > 6)) {
-      legend.push_back({LegendEntry::Symbol::line, who + ", " + std::to_string(n) + " sorties (dark to light)", color_of(k)});
+      legend.push_back({LegendEntry::Symbol::line, who + " (" + std::to_string(n) + " sorties, dark to light)", color_of(k)});
     } else if (n > 1) {
       for (std::size_t j = 0; j < n; ++j)
         legend.push_back({LegendEntry::Symbol::line,

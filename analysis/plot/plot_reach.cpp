@@ -108,8 +108,10 @@ std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const Rea
   const std::vector<std::pair<Vec3, Vec3>> tree = read_trial_tree(set, trial);
 
   const std::string title = t.algorithm + ", trial " + std::to_string(trial) + ": " + status;
+  std::string params = t.params;
+  for (std::size_t k = params.find(';'); k != std::string::npos; k = params.find(';', k + 2)) params.replace(k, 1, ", ");
   const std::string subtitle =
-      (t.params.empty() ? std::string() : t.params + ", ") + "seed index " + std::to_string(t.seed_index);
+      (params.empty() ? std::string() : params + ", ") + "seed index " + std::to_string(t.seed_index);
   SvgDocument svg(size.width, size.height, title + " (" + subtitle + ")");
   const double top_y = draw_title(svg, title, subtitle) + 18;
   const double w = static_cast<double>(size.width), h = static_cast<double>(size.height);

@@ -60,8 +60,13 @@ expect_bad "plot: box unknown metric" 'unknown column "speed"' plot box "$good" 
 expect_bad "plot: unknown --format" "use svg, png or pdf" plot coverage "$good" --trial 0 --out "$tmp/out.any" --format jpeg
 # No rsvg-convert on PATH: PNG and PDF name the package to install.
 mkdir -p "$tmp/nobin"
-PATH="$tmp/nobin" expect_bad "plot: no converter for png" "librsvg2-bin" plot coverage "$good" --trial 0 --out "$tmp/out.any" --format png
-PATH="$tmp/nobin" expect_bad "plot: no converter for .pdf" "librsvg2-bin" plot box "$good" --metric turns --out "$tmp/out.pdf"
+printf '#!/bin/sh\nPATH=%s exec %s "$@"\n' "$tmp/nobin" "$sarbench" >"$tmp/sarbench-without-converter"
+chmod +x "$tmp/sarbench-without-converter"
+with_converter=$sarbench
+sarbench=$tmp/sarbench-without-converter
+expect_bad "plot: no converter for png" "librsvg2-bin" plot coverage "$good" --trial 0 --out "$tmp/out.any" --format png
+expect_bad "plot: no converter for .pdf" "librsvg2-bin" plot box "$good" --metric turns --out "$tmp/out.pdf"
+sarbench=$with_converter
 [ -e "$tmp/out.pdf" ] && { echo "FAIL: a PDF left behind without a converter"; fail=1; }
 for fmt in plan wpl geojson kml; do
   expect_bad "export mission $fmt: unknown trial" "no trial 99" export mission "$good" --trial 99 --format "$fmt" --out "$tmp/out.any"

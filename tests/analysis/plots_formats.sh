@@ -1,7 +1,7 @@
 #!/bin/bash
 # `plot --format`: PNG and PDF through rsvg-convert, chosen by --format or
 # by --out's extension; the PNG has the SVG's size in pixels and the same
-# input gives the same bytes.
+# input gives the same bytes (PDF too: dated by SOURCE_DATE_EPOCH, 0 unless set).
 # Usage: plots_formats.sh SARBENCH SOURCE_DIR
 set -euo pipefail
 sarbench=$1
@@ -16,6 +16,8 @@ trap 'rm -rf "$tmp"' EXIT
 "$sarbench" plot coverage "$tmp/res" --trial 0 --out "$tmp/map.png"
 "$sarbench" plot coverage "$tmp/res" --trial 0 --out "$tmp/again.png"
 "$sarbench" plot coverage "$tmp/res" --trial 0 --out "$tmp/map.pdf"
+sleep 1  # a PDF dated by the clock would differ now
+"$sarbench" plot coverage "$tmp/res" --trial 0 --out "$tmp/again.pdf"
 "$sarbench" plot box "$tmp/res" --metric energy_wh --format png --out "$tmp/box.img"
 "$sarbench" plot box "$tmp/res" --metric energy_wh --format svg --out "$tmp/box.png"
 /usr/bin/python3 - "$tmp" <<'PY'
@@ -37,6 +39,7 @@ if not open(f"{d}/box.png").read().startswith("<?xml"):
     sys.exit("FAIL: --format svg did not write an SVG")
 PY
 cmp "$tmp/map.png" "$tmp/again.png" || { echo "FAIL: the same figure gave different PNG bytes"; exit 1; }
+cmp "$tmp/map.pdf" "$tmp/again.pdf" || { echo "FAIL: the same figure gave different PDF bytes"; exit 1; }
 # Nothing left beside the outputs.
 leftover=$(find "$tmp" -maxdepth 1 -name '*.tmp*' | wc -l)
 [ "$leftover" = 0 ] || { echo "FAIL: temporary files left beside the figures"; exit 1; }

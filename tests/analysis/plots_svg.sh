@@ -61,7 +61,8 @@ cmp "$tmp/again.svg" "$tmp/reach_0.svg"
 "$sarbench" plot coverage "$tmp/cov" --trial 0 --out "$tmp/again.svg"
 cmp "$tmp/again.svg" "$tmp/coverage_0.svg"
 # The figures show what they claim: 18 turns marked on the parallel line, the tree's edges drawn.
-turns=$(grep -c 'stroke="#D55E00" stroke-width="2"' "$tmp/coverage_0.svg")
+# (less the legend's swatch, drawn as the markers are)
+turns=$(($(grep -c 'stroke="#D55E00" stroke-width="2"' "$tmp/coverage_0.svg") - 1))
 expected_turns=$(awk -F, 'NR == 2 { print $17 }' "$tmp/cov/results.csv")
 [ "$turns" = "$expected_turns" ] || { echo "FAIL: $turns turn markers, the CSV says $expected_turns"; exit 1; }
 edges=$(($(wc -l <"$tmp/rrt/trees/0.csv") - 1))

@@ -3,6 +3,11 @@
 
 #include "analysis/svg/axis_scale.hpp"
 #include "analysis/svg/svg_document.hpp"
+#include "analysis/svg/text_metrics.hpp"
+
+#include <random>
+#include <string>
+#include <vector>
 
 using namespace sarbench;
 
@@ -36,4 +41,36 @@ TEST_CASE("axis ticks are 1, 2 or 5 times a power of ten") {
   CHECK(l.ticks() == std::vector<double>{10, 100, 1000, 10000});
   CHECK(l(100) == Approx(100));
   CHECK(AxisScale(0, 1, 0, 1).label(0.5) == "0.5");
+}
+
+TEST_CASE("text widths follow DejaVu Sans; wrapped and shortened text fits its width") {
+  // The font's advances: "i" is narrower than "m", bold wider than book.
+  CHECK(text_width("i", 10) == Approx(2.778));
+  CHECK(text_width("m", 10) == Approx(9.741));
+  CHECK(text_width("0123", 12) == Approx(4 * 0.6362 * 12));
+  CHECK(text_width("Title", 15, true) > text_width("Title", 15, false));
+  CHECK(text_width("\xC3\x97", 10) == Approx(10.0));  // one character beyond ASCII: one em
+  // Random sentences: every wrapped line and every shortened text fits.
+  std::mt19937 rng(20261225);
+  const std::vector<std::string> words = {"parallel_line", "vehicles=4", "partition=balanced", "sweep", "width",
+                                          "38.39", "m", "region", "thesis_300x100", "(300 m x 100 m),", "trial"};
+  for (int k = 0; k < 300; ++k) {
+    std::string s;
+    const int n = 1 + static_cast<int>(rng() % 12);
+    for (int i = 0; i < n; ++i) s += (i ? " " : "") + words[rng() % words.size()];
+    const double max_px = 40 + static_cast<double>(rng() % 400);
+    const double font = 10 + static_cast<double>(rng() % 6);
+    const std::size_t lines = 1 + rng() % 3;
+    const std::vector<std::string> wrapped = wrap_text(s, max_px, font, k % 2 == 0, lines);
+    CHECK(!wrapped.empty());
+    CHECK(wrapped.size() <= lines);
+    for (const std::string& line : wrapped) CHECK(text_width(line, font, k % 2 == 0) <= max_px + 1e-9);
+    const std::string shortened = shorten_text(s, max_px, font);
+    CHECK(text_width(shortened, font) <= max_px + 1e-9);
+    if (text_width(s, font) <= max_px) CHECK(shortened == s);
+    // Nothing is lost when it fits: the wrapped lines are the words again.
+    std::string joined;
+    for (const std::string& line : wrapped) joined += (joined.empty() ? "" : " ") + line;
+    if (joined.find("\xE2\x80\xA6") == std::string::npos) CHECK(joined == s);
+  }
 }
