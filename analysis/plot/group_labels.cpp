@@ -66,6 +66,36 @@ std::vector<LabelledGroup> label_groups(const std::vector<Section>& sections) {
   for (const Section& s : sections)
     for (const Group& g : s.groups)
       for (const Part& p : key_parts(s, g)) ++present[p.name];
+  // A part that follows another one for one (altitude and the camera's
+  // sweep width and GSD) repeats it: only the first is shown.
+  std::vector<std::map<std::string, std::string>> per_group;
+  std::vector<std::string> order;  // part names in order of first appearance
+  for (const Section& s : sections)
+    for (const Group& g : s.groups) {
+      per_group.emplace_back();
+      for (const Part& p : key_parts(s, g)) {
+        per_group.back()[p.name] = p.value;
+        if (std::find(order.begin(), order.end(), p.name) == order.end()) order.push_back(p.name);
+      }
+    }
+  auto one_for_one = [&](const std::string& a, const std::string& b) {
+    std::map<std::string, std::string> ab, ba;
+    for (const auto& m : per_group) {
+      const auto ia = m.find(a), ib = m.find(b);
+      const std::string va = ia == m.end() ? "\x1f" : ia->second, vb = ib == m.end() ? "\x1f" : ib->second;
+      if (const auto [it, fresh] = ab.emplace(va, vb); !fresh && it->second != vb) return false;
+      if (const auto [it, fresh] = ba.emplace(vb, va); !fresh && it->second != va) return false;
+    }
+    return true;
+  };
+  std::set<std::string> repeats;
+  for (std::size_t j = 0; j < order.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i)
+      if (order[i] != "algorithm" && order[j] != "algorithm" && !repeats.count(order[i]) && values[order[i]].size() > 1 &&
+          one_for_one(order[i], order[j])) {
+        repeats.insert(order[j]);
+        break;
+      }
   // Numbers at their column's precision: 38.39111111111111 is 38.39.
   std::map<std::string, int> decimals;
   for (const auto& [name, vs] : values) {
@@ -83,7 +113,7 @@ std::vector<LabelledGroup> label_groups(const std::vector<Section>& sections) {
       std::string label;
       for (const Part& p : key_parts(s, g)) {
         const bool varies = values[p.name].size() > 1 || present[p.name] < count;
-        if (p.name != "algorithm" && (!varies || count == 1)) continue;
+        if (p.name != "algorithm" && (!varies || count == 1 || repeats.count(p.name))) continue;
         std::string value = p.value;
         // Rounded only when that is shorter: 38.39111111111111 is 38.39, 0.05 stays 0.05.
         if (const auto it = decimals.find(p.name); it != decimals.end()) {

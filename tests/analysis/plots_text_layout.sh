@@ -39,6 +39,9 @@ run rrt "$src/scenarios/thesis_rrt.json" --save-trees
 run sarenv "$src/scenarios/sarenv_medium.json" --save-curves
 run sorties "$src/scenarios/battery_sorties.json"
 run fleet "$src/scenarios/fleet_sweep.json" --save-curves
+# Two vehicles on sorties with a camera's sweep width (long decimals), home
+# in degrees at the origin, two altitudes and two partitions.
+run parcel "$src/tests/data/parcel_fleet.json" --save-curves
 (cd "$src" && "$sarbench" run scenarios/area_sweep.json --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1)
 
 svgs=()
@@ -74,6 +77,10 @@ for n in 2 4; do
 done
 trial=$(first_trial "$tmp/fleet/results.csv" algorithm=creeping_line params="vehicles=1;partition=strips")
 plot coverage_fleet_1 coverage "$tmp/fleet" --trial "$trial"
+for trial in $(tail -n +2 "$tmp/parcel/results.csv" | cut -d, -f2); do plot "coverage_parcel_$trial" coverage "$tmp/parcel" --trial "$trial"; done
+plot box_parcel box "$tmp/parcel" --metric energy_wh
+plot pos_parcel pos "$tmp/parcel"
+plot pos_parcel_by pos "$tmp/parcel" --by algorithm
 for trial in 0 1 2 3; do plot "reach_$trial" reach "$tmp/rrt" --trial "$trial"; done
 for metric in path_length_m iterations plan_time_ms; do plot "box_$metric" box "$tmp/rrt" --metric "$metric"; done
 plot box_coverage box "$tmp/cov" --metric mission_time_s
@@ -90,3 +97,10 @@ plot pos_two_runs pos "$tmp/sarenv" "$tmp/fleet"
 svgs+=("$tmp/energy.svg")
 
 /usr/bin/python3 "$check" "${svgs[@]}"
+# The numbers the figures print are rounded: the camera's sweep width, home at the origin.
+grep -q "sweep width 38.39 m" "$tmp/coverage_parcel_0.svg" || { echo "FAIL: the sweep width is not rounded to 38.39 m"; exit 1; }
+grep -q ">home (0, 0)<" "$tmp/coverage_parcel_0.svg" || { echo "FAIL: home is not printed (0, 0)"; exit 1; }
+! grep -q "energy wh" "$tmp/box_sorties.svg" || { echo "FAIL: the energy unit is printed twice"; exit 1; }
+grep -q "POA [0-9.]* % (ceiling)" "$tmp/pos_parcel.svg" || { echo "FAIL: no POA ceiling on the POS plot"; exit 1; }
+grep -q "time since takeoff (min)" "$tmp/pos_parcel.svg" || { echo "FAIL: a flight of an hour is not in minutes"; exit 1; }
+grep -q "time since takeoff (h)" "$tmp/pos_fleet.svg" || { echo "FAIL: flights of hours are not in hours"; exit 1; }
