@@ -208,7 +208,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     std::vector<double> all;
     for (std::size_t r = 0; r < set.table.rows.size(); ++r)
       if (const auto x = set.number(r, "coverage_ratio")) all.push_back(100.0 * *x);
-    extra.push_back("coverage " + fixed_number(*c * 100.0, std::max(1, column_decimals(all, "coverage_ratio") - 2)) + " %");
+    extra.push_back("coverage " + fixed_number(*c * 100.0, column_decimals(all, "coverage_ratio")) + " %");
   }
   if (set.number(row, "pos")) extra.push_back("pos " + cell_text(set, row, "pos"));
 
@@ -222,7 +222,8 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const double left = std::max(60.0, y_axis_margin(AxisScale(box.min.y - pad, box.max.y + pad, 1, 0)));
   const double right = w - legend_w - 30;
   const double bottom_margin = 52;
-  const double side_h = legend_height(legend) + 14 + 16.0 * static_cast<double>(extra.size()) + (t.prior ? 62 : 0);
+  // The side column: legend, figures, the prior's scale, the scale bar.
+  const double side_h = legend_height(legend) + 14 + 16.0 * static_cast<double>(extra.size()) + (t.prior ? 62 : 0) + 40;
   double height = size.height;
   if (!size.height_given) {
     // The map at this width, then room for the legend column; at most 1.5 x the width.
@@ -353,13 +354,22 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     svg.polygon({{x, y - 7}, {x + 7, y}, {x, y + 7}, {x - 7, y}},
                 "fill=\"" + kSwapColor + R"(" stroke="#000000" stroke-width="1.5")");
   }
-  draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
+
   const double legend_bottom = draw_legend(svg, w - 10, area.top, legend);
   for (std::size_t i = 0; i < extra.size(); ++i)
     svg.text(w - 10, legend_bottom + 18 + 16.0 * static_cast<double>(i), shorten_text(extra[i], legend_w + 20, 12),
              R"(text-anchor="end" font-size="12")");
   const double bar_w = std::max(text_width("prior, per km\u00b2 (cells of 000 m)", 12), legend_w - 10);
-  draw_prior_scale(svg, w - 10 - bar_w, legend_bottom + 18 + 16.0 * static_cast<double>(extra.size()) + 10, bar_w, prior);
+  const double prior_y = legend_bottom + 18 + 16.0 * static_cast<double>(extra.size()) + 10;
+  draw_prior_scale(svg, w - 10 - bar_w, prior_y, bar_w, prior);
+  // The scale bar at the foot of the side column, off the map; inside the
+  // map's corner when the column has no room left (a small --height).
+  const double bar_max = std::min(legend_w, area.width() / 3);
+  const double bar_y = (prior.drawn ? prior_y + 36 : prior_y - 4) + 24;
+  if (bar_y + 4 <= static_cast<double>(svg.height()) - 8)
+    draw_scale_bar(svg, w - 10 - bar_max, bar_y, xs, bar_max);
+  else
+    draw_scale_bar(svg, area.left + 12, area.bottom - 12, xs, area.width() / 4);
   return svg.str();
 }
 
