@@ -104,3 +104,25 @@ grep -q ">home (0, 0)<" "$tmp/coverage_parcel_0.svg" || { echo "FAIL: home is no
 grep -q "POA [0-9.]* % (ceiling)" "$tmp/pos_parcel.svg" || { echo "FAIL: no POA ceiling on the POS plot"; exit 1; }
 grep -q "time since takeoff (min)" "$tmp/pos_parcel.svg" || { echo "FAIL: a flight of an hour is not in minutes"; exit 1; }
 grep -q "time since takeoff (h)" "$tmp/pos_fleet.svg" || { echo "FAIL: flights of hours are not in hours"; exit 1; }
+# The sorties drawn are the run's: the figure's count is the CSV's, its
+# swaps are the sorties less one per vehicle.
+/usr/bin/python3 - "$tmp" <<'PY'
+import csv, re, sys
+d = sys.argv[1]
+fleet = {r["trial"]: r for r in csv.DictReader(open(f"{d}/fleet/results.csv", newline=""))}
+cases = [("coverage_sorties", next(csv.DictReader(open(f"{d}/sorties/results.csv", newline=""))))]
+for n in ("2", "4"):
+    row = next(r for r in fleet.values() if r["algorithm"] == "parallel_line" and r["params"] == f"vehicles={n};partition=balanced")
+    cases.append((f"coverage_fleet_{n}", row))
+for name, row in cases:
+    svg = open(f"{d}/{name}.svg").read()
+    sorties, vehicles = int(row["sorties"]), int(row["vehicles"] or 1)
+    if sorties <= vehicles:
+        continue
+    m = re.search(r">(\d+) sorties, total", svg)
+    if not m or int(m.group(1)) != sorties:
+        sys.exit(f"FAIL: {name}: {m and m.group(1)} sorties drawn, the CSV says {sorties}")
+    m = re.search(r"base of battery swaps \((\d+) in all\)", svg)
+    if not m or int(m.group(1)) != sorties - vehicles:
+        sys.exit(f"FAIL: {name}: {m and m.group(1)} swaps marked, {sorties} sorties of {vehicles} vehicle(s) make {sorties - vehicles}")
+PY
