@@ -41,8 +41,10 @@ namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() > suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+// "_wh" for Wh: names are lower case, units need not be.
+std::string unit_suffix(const std::string& unit) {
+  std::string s(1, '_');
+  for (unsigned char c : unit) s += static_cast<char>(std::tolower(c));
   return s;
 }
 }  // namespace
@@ -62,7 +64,7 @@ std::string column_label(const std::string& name) {
   std::string base = name;
   if (unit == "m/s" && ends_with(name, "_m_s"))
     base.resize(name.size() - 4);
-  else if (!unit.empty() && ends_with(name, "_" + lower(unit)))  // energy_wh in Wh: "energy (Wh)"
+  else if (!unit.empty() && ends_with(name, unit_suffix(unit)))  // energy_wh in Wh: "energy (Wh)"
     base.resize(name.size() - unit.size() - 1);
   std::replace(base.begin(), base.end(), '_', ' ');
   return unit.empty() ? base : base + " (" + unit + ")";
