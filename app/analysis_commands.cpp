@@ -168,7 +168,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.export_mission->add_option("--out", s.output, "Output FILE (with --trial)");
   s.export_mission->add_option("--out-dir", s.out_dir, "Output directory (with --all)");
 
-  s.plot = app.add_subcommand("plot", "Write an SVG figure");
+  s.plot = app.add_subcommand("plot", "Write a figure (SVG; PNG or PDF through rsvg-convert)");
   s.plot->require_subcommand(1);
   const auto common = [&](CLI::App* p) {
     p->add_option("--out", s.output, "Output FILE (.svg, .png or .pdf)")->required();

@@ -1,5 +1,6 @@
 // Loading result sets: schema checks and one-line errors for bad input.
 #include <bit>
+#include <cctype>
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string_view>
 
 #include "analysis/analysis_error.hpp"
+#include "analysis/columns.hpp"
 #include "analysis/results_set.hpp"
 #include "result_format/csv_text.hpp"
 #include "result_format/shortest_double.hpp"
@@ -192,4 +194,25 @@ TEST_CASE("the fast shortest-double writer matches std::to_chars", "[results]") 
   INFO(first_wrong);
   CHECK(checked > 600000);
   CHECK(wrong == 0);
+}
+
+TEST_CASE("column labels carry their unit once") {
+  CHECK(column_label("energy_wh") == "energy (Wh)");
+  CHECK(column_label("mean_power_w") == "mean power (W)");
+  CHECK(column_label("path_length_m") == "path length (m)");
+  CHECK(column_label("speed_m_s") == "speed (m/s)");
+  CHECK(column_label("plan_time_ms") == "plan time (ms)");
+  CHECK(column_label("turns") == "turns");
+  // Every metric: the unit's name is not left in the words before it.
+  for (const std::string& c : metric_columns()) {
+    const std::string label = column_label(c), unit = column_unit(c);
+    if (unit.empty()) continue;
+    std::string lower_unit;
+    for (unsigned char ch : unit) lower_unit += static_cast<char>(std::tolower(ch));
+    const std::string words = label.substr(0, label.size() - unit.size() - 3);
+    const bool repeated = words.size() >= lower_unit.size() + 1 &&
+                          words.compare(words.size() - lower_unit.size() - 1, std::string::npos, " " + lower_unit) == 0;
+    INFO(c << ": " << label);
+    CHECK_FALSE(repeated);
+  }
 }
