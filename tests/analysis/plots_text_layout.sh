@@ -104,6 +104,18 @@ grep -q ">home (0, 0)<" "$tmp/coverage_parcel_0.svg" || { echo "FAIL: home is no
 grep -q "POA [0-9.]* % (ceiling)" "$tmp/pos_parcel.svg" || { echo "FAIL: no POA ceiling on the POS plot"; exit 1; }
 grep -q "time since takeoff (min)" "$tmp/pos_parcel.svg" || { echo "FAIL: a flight of an hour is not in minutes"; exit 1; }
 grep -q "time since takeoff (h)" "$tmp/pos_fleet.svg" || { echo "FAIL: flights of hours are not in hours"; exit 1; }
+# Box plots: "n=ok/total" above the frame, never on a box or its median.
+/usr/bin/python3 - "$tmp"/box_*.svg <<'PY'
+import re, sys
+for path in sys.argv[1:]:
+    svg = open(path).read()
+    frame = re.search(r'<rect x="[-0-9.]+" y="([-0-9.]+)" width="[0-9.]+" height="[0-9.]+" fill="none" stroke="#333333"', svg)
+    ns = [float(y) for y in re.findall(r'<text x="[-0-9.]+" y="([-0-9.]+)"[^>]*>n=\d+/\d+</text>', svg)]
+    if not frame or not ns:
+        sys.exit(f"FAIL: {path}: no frame or no n= labels")
+    if max(ns) > float(frame.group(1)):
+        sys.exit(f"FAIL: {path}: an n= label inside the frame (baseline {max(ns)}, frame top {frame.group(1)})")
+PY
 # The sorties drawn are the run's: the figure's count is the CSV's, its
 # swaps are the sorties less one per vehicle.
 /usr/bin/python3 - "$tmp" <<'PY'
