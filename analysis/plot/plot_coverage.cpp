@@ -175,7 +175,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
                       kBaseColor, kHomeColor});
   if (swaps)
     legend.push_back({LegendEntry::Symbol::diamond, "base of battery swaps (" + std::to_string(swaps) + " in all)", kSwapColor, "#000000"});
-  if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::box, "no-fly zone", "#CC0000"});
+  if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::hatch, "no-fly zone", "url(#nofly)", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   if (t.prior) legend.push_back({LegendEntry::Symbol::box, "prior (scale below)", "#fd8d3c"});
 

@@ -122,6 +122,9 @@ void draw_legend_entry(SvgDocument& svg, double sx, double row_top, const Legend
     case LegendEntry::Symbol::box:
       svg.rect(sx + 3, y - 6, 16, 12, "fill=\"" + c + "\" fill-opacity=\"0.5\" stroke=\"#333333\"");
       break;
+    case LegendEntry::Symbol::hatch:
+      svg.rect(sx + 3, y - 6, 16, 12, "fill=\"" + c + "\" fill-opacity=\"0.6\"" + outline + " stroke-width=\"1.5\"");
+      break;
     case LegendEntry::Symbol::square:
       svg.rect(sx + 5, y - 6, 12, 12, "fill=\"" + c + "\"" + outline + (outline.empty() ? "" : " stroke-width=\"2\""));
       break;

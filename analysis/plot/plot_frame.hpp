@@ -35,7 +35,8 @@ double y_axis_margin(const AxisScale& y);
 // A legend row: its swatch draws the mark it stands for (same colour, shape
 // and outline).
 struct LegendEntry {
-  enum class Symbol { line, dashed_line, dot, ring, box, square, diamond, arrow } symbol;
+  // hatch: `color` is the fill reference (url(#id)) of the zones it stands for.
+  enum class Symbol { line, dashed_line, dot, ring, box, hatch, square, diamond, arrow } symbol;
   std::string label;
   std::string color;
   std::string outline = "#333333";  // dot, square, diamond: the mark's stroke ("none": none)
