@@ -4,6 +4,7 @@
 #include "analysis/svg/axis_scale.hpp"
 #include "analysis/svg/svg_document.hpp"
 #include "analysis/svg/text_metrics.hpp"
+#include "analysis/plot/group_labels.hpp"
 
 #include <random>
 #include <string>
@@ -73,4 +74,29 @@ TEST_CASE("text widths follow DejaVu Sans; wrapped and shortened text fits its w
     for (const std::string& line : wrapped) joined += (joined.empty() ? "" : " ") + line;
     if (joined.find("\xE2\x80\xA6") == std::string::npos) CHECK(joined == s);
   }
+}
+
+TEST_CASE("group labels: the algorithm and what tells the groups apart, rounded, each value once") {
+  Section s{"parcel", {"algorithm", "sweep_width_m", "altitude_m", "vehicles", "params"}, {}};
+  s.groups = {{{"parallel_line", "38.39111111111111", "32", "2", "vehicles=2;partition=strips"}, {}},
+              {{"creeping_line", "38.39111111111111", "32", "2", "vehicles=2;partition=balanced"}, {}},
+              {{"parallel_line", "47.98199999999999", "40", "2", "vehicles=2;partition=strips"}, {}}};
+  const std::vector<LabelledGroup> g = label_groups({s});
+  REQUIRE(g.size() == 3);
+  // The altitude follows the sweep width one for one, the fleet size never
+  // varies: neither is shown; 38.39111111111111 at its column's precision.
+  CHECK(g[0].label == "parallel_line, sweep_width_m=38.39, partition=strips");
+  CHECK(g[1].label == "creeping_line, sweep_width_m=38.39, partition=balanced");
+  CHECK(g[2].label == "parallel_line, sweep_width_m=47.98, partition=strips");
+  // A value as written when rounding would not shorten it (0.05, not 0.0500).
+  Section r{"rrt", {"algorithm", "params"}, {{{"rrt", "goal_bias=0.05;step=5"}, {}}, {{"rrt", "goal_bias=0.1;step=5"}, {}}}};
+  const std::vector<LabelledGroup> rl = label_groups({r});
+  CHECK(rl[0].label == "rrt, goal_bias=0.05");
+  CHECK(rl[1].label == "rrt, goal_bias=0.1");
+  CHECK(g[0].full.find("altitude_m=32") != std::string::npos);
+  // Groups of two experiments are prefixed with theirs.
+  Section t{"other", {"algorithm"}, {{{"spiral"}, {}}}};
+  const std::vector<LabelledGroup> both = label_groups({s, t});
+  CHECK(both.back().label == "other: spiral");
+  CHECK(both.front().label.rfind("parcel: parallel_line", 0) == 0);
 }
