@@ -88,13 +88,17 @@ std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, con
   bool shared_poa = true;
   for (const Series& s : series)
     if (!(std::abs(s.poa - series.front().poa) <= 1e-9)) shared_poa = false;
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    std::vector<std::size_t> at(series[i].curves.size(), 0);
-    const double final_pos = mean_at(series[i], x_domain.hi() * unit, at);
-    legend.push_back({LegendEntry::Symbol::line, series[i].label + " (" + fixed_number(100.0 * final_pos, 1) + " %)",
-                      palette_color(i), "#333333", palette_dash(i)});
+  // Each group's final POS, in percent at the precision that tells them apart.
+  std::vector<double> finals;
+  for (const Series& s : series) {
+    std::vector<std::size_t> at(s.curves.size(), 0);
+    finals.push_back(100.0 * mean_at(s, x_domain.hi() * unit, at));
   }
+  const int final_decimals = column_decimals(finals, "pos");
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    legend.push_back({LegendEntry::Symbol::line, series[i].label + " (" + fixed_number(finals[i], final_decimals) + " %)",
+                      palette_color(i), "#333333", palette_dash(i)});
   if (!shared_poa) legend.push_back({LegendEntry::Symbol::dashed_line, "POA (ceiling)", "#555555"});
 
   SvgDocument scratch(size.width, size.height, title);

@@ -45,12 +45,13 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
     if (!s.experiment.empty()) experiments += (experiments.empty() ? "" : ", ") + s.experiment;
   const std::string subtitle = "failed, timed-out and errored trials count in the denominator" +
                                (experiments.empty() ? std::string() : "; experiment " + experiments);
+  // Each planner's success rate, in percent at the precision that tells them apart.
+  std::vector<double> rates;
+  for (const Curve& c : curves) rates.push_back(100.0 * static_cast<double>(c.x.size()) / static_cast<double>(c.total));
+  const int rate_decimals = column_decimals(rates, "success_rate");
   std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < curves.size(); ++i)
-    legend.push_back({LegendEntry::Symbol::line,
-                      curves[i].label + " (" +
-                          fixed_number(100.0 * static_cast<double>(curves[i].x.size()) / static_cast<double>(curves[i].total), 0) +
-                          " %)",
+    legend.push_back({LegendEntry::Symbol::line, curves[i].label + " (" + fixed_number(rates[i], rate_decimals) + " %)",
                       palette_color(i), "#333333", palette_dash(i)});
   SvgDocument scratch(size.width, size.height, title);
   const double plot_top = draw_title(scratch, title, subtitle) + 8;

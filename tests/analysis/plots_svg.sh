@@ -72,11 +72,20 @@ drawn=$(grep -c '<line x1=[^>]*  */>' "$tmp/reach_0.svg" || true)
 curves=$(grep -c '<polyline' "$tmp/pos.svg")
 algos=$(($(wc -l <"$tmp/sarenv/results.csv") - 1))
 [ "$curves" -ge "$algos" ] || { echo "FAIL: $curves POS curves for $algos algorithms"; exit 1; }
-final=$(awk -F, 'NR > 1 && $5 == "density_strips" { printf "%.1f", 100 * $38 }' "$tmp/sarenv/results.csv")
-grep -q "density_strips ($final %)" "$tmp/pos.svg" || { echo "FAIL: the legend does not show density_strips at $final %"; exit 1; }
-# By distance: SAREnv's budget on the axis, the same final POS.
+# The legend's number, at the precision it prints, is the CSV's pos.
+/usr/bin/python3 - "$tmp/sarenv/results.csv" "$tmp/pos.svg" "$tmp/pos_distance.svg" <<'PY' || exit 1
+import csv, re, sys
+pos = next(float(r["pos"]) for r in csv.DictReader(open(sys.argv[1], newline="")) if r["algorithm"] == "density_strips")
+for path in sys.argv[2:]:
+    m = re.search(r">density_strips \(([0-9.]+) %\)<", open(path).read())
+    if not m:
+        sys.exit(f"FAIL: {path}: no legend entry for density_strips")
+    shown = m.group(1)
+    decimals = len(shown.split(".")[1]) if "." in shown else 0
+    if f"{100 * pos:.{decimals}f}" != shown:
+        sys.exit(f"FAIL: {path}: the legend shows density_strips at {shown} %, the CSV's pos is {100 * pos} %")
+PY
 grep -q "distance flown (km)" "$tmp/pos_distance.svg" || { echo "FAIL: plot pos --x distance has no distance axis"; exit 1; }
-grep -q "density_strips ($final %)" "$tmp/pos_distance.svg" || { echo "FAIL: by distance, density_strips is not at $final %"; exit 1; }
 # The prior under the path: its colour bar, and the ramp's darkest step
 # drawn where the raster's most probable cell lies (read from the map).
 grep -q "prior, per km" "$tmp/prior.svg" || { echo "FAIL: no prior colour bar"; exit 1; }
