@@ -526,7 +526,8 @@ TEST_CASE("fleet with bases: each vehicle takes off at the base beside its part"
     for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
     return n;
   };
-  CHECK(count(with_svg, "fill=\"#E69F00\" stroke=\"#000000\"") == 2);  // the two base squares
+  // The two base squares and the legend's swatch, drawn as they are.
+  CHECK(count(with_svg, "fill=\"#E69F00\" stroke=\"#000000\"") == 3);
   CHECK(without_svg.find("other base") == std::string::npos);
   CHECK(count(without_svg, "#E69F00") == 0);
   fs::remove_all(dir);
