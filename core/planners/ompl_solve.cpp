@@ -2,6 +2,8 @@
 // libsarbench_reach_backend.so.
 #include "core/planners/ompl_backend.hpp"
 
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <mutex>
 
@@ -15,10 +17,24 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -96,35 +112,206 @@ class ExactMotionValidator final : public ob::MotionValidator {
   CollisionChecker* checker_;
 };
 
-ob::PlannerPtr allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob::SpaceInformationPtr& si) {
+// PRM* that samples, connects and looks for a solution in one thread, after
+// every milestone. OMPL's own solve looks for solutions in a second thread
+// every millisecond (calling the validity checker from both threads), so
+// what it returns, and when, depends on timing. Roadmap expansion (OMPL's
+// time-sliced random bounce walks) is left out: it too is scheduled by the
+// clock.
+class SequentialPrmStar final : public og::PRMstar {
+ public:
+  using og::PRMstar::PRMstar;
+
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    checkValidity();
+    if (dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr)
+      return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    while (const ob::State* st = pis_.nextStart()) startM_.push_back(addMilestone(si_->cloneState(st)));
+    if (startM_.empty()) return ob::PlannerStatus::INVALID_START;
+    if (goalM_.empty()) {
+      if (const ob::State* st = pis_.nextGoal(ptc)) goalM_.push_back(addMilestone(si_->cloneState(st)));
+    }
+    if (goalM_.empty()) return ob::PlannerStatus::INVALID_GOAL;
+    if (!sampler_) sampler_ = si_->allocValidStateSampler();
+
+    bestCost_ = opt_->infiniteCost();
+    ob::PathPtr solution;
+    bool satisfied = maybeConstructSolution(startM_, goalM_, solution);
+    ob::State* work = si_->allocState();
+    while (!satisfied && !ptc) {
+      ++iterations_;
+      if (sampler_->sample(work)) addMilestone(si_->cloneState(work));
+      ob::PathPtr found;
+      satisfied = maybeConstructSolution(startM_, goalM_, found);
+      if (found) solution = found;
+    }
+    si_->freeState(work);
+    if (!solution) return ob::PlannerStatus::TIMEOUT;
+    ob::PlannerSolution psol(solution);
+    psol.setPlannerName(getName());
+    psol.setOptimized(opt_, bestCost_, satisfied);
+    pdef_->addSolutionPath(psol);
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+};
+
+// LBT-RRT runs until its termination condition whatever it has found; this
+// tells the condition when it holds a solution.
+class ObservedLbtRrt final : public og::LBTRRT {
+ public:
+  using og::LBTRRT::LBTRRT;
+  bool has_solution() const { return std::isfinite(bestCost_); }
+};
+
+bool flag(const OmplPlannerParams& p, const char* name) { return p.at(name) != 0.0; }
+unsigned count(const OmplPlannerParams& p, const char* name) { return static_cast<unsigned>(p.at(name)); }
+
+// KPIECE1 and SBL grow over a grid in a projection of the state space:
+// here the position itself, in cells of a twentieth of the bounds (OMPL's
+// default split). OMPL's default for three dimensions is a random plane,
+// and its RealVectorIdentityProjectionEvaluator (1.5.2) maps
+// dimension * sizeof(double) values, not dimension.
+class PositionProjection final : public ob::ProjectionEvaluator {
+ public:
+  explicit PositionProjection(const ob::StateSpacePtr& space) : ob::ProjectionEvaluator(space) {}
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override {
+    const ob::RealVectorBounds& b = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    cellSizes_.resize(3);
+    for (std::size_t i = 0; i < 3; ++i) cellSizes_[i] = (b.high[i] - b.low[i]) / 20.0;
+  }
+  void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const Vec3 p = to_vec(state);
+    projection[0] = p.x;
+    projection[1] = p.y;
+    projection[2] = p.z;
+  }
+};
+
+ob::ProjectionEvaluatorPtr position_projection(const ob::SpaceInformationPtr& si) {
+  return std::make_shared<PositionProjection>(si->getStateSpace());
+}
+
+struct Allocated {
+  ob::PlannerPtr planner;
+  // Set for planners that keep going after a solution on their own: true
+  // once they hold one.
+  std::function<bool()> has_solution;
+};
+
+Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob::SpaceInformationPtr& si) {
   switch (algorithm) {
     case OmplAlgorithm::rrt: {
       auto planner = std::make_shared<og::RRT>(si);
-      planner->setRange(p.step);
-      planner->setGoalBias(p.goal_bias);
-      return planner;
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      return {planner, {}};
     }
     case OmplAlgorithm::rrt_connect: {
       auto planner = std::make_shared<og::RRTConnect>(si);
-      planner->setRange(p.step);
-      return planner;
+      planner->setRange(p.at("step"));
+      return {planner, {}};
     }
     case OmplAlgorithm::rrt_star: {
       auto planner = std::make_shared<og::RRTstar>(si);
-      planner->setRange(p.step);
-      planner->setGoalBias(p.goal_bias);
-      planner->setRewireFactor(p.rewire_factor);
-      return planner;
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setRewireFactor(p.at("rewire_factor"));
+      return {planner, {}};
     }
     case OmplAlgorithm::informed_rrt_star: {
       auto planner = std::make_shared<og::InformedRRTstar>(si);
-      planner->setRange(p.step);
-      planner->setGoalBias(p.goal_bias);
-      planner->setRewireFactor(p.rewire_factor);
-      return planner;
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setRewireFactor(p.at("rewire_factor"));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::sorrt_star: {
+      auto planner = std::make_shared<og::SORRTstar>(si);
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setRewireFactor(p.at("rewire_factor"));
+      planner->setBatchSize(count(p, "batch_size"));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::rrt_sharp: {
+      auto planner = std::make_shared<og::RRTsharp>(si);
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setRewireFactor(p.at("rewire_factor"));
+      planner->setKNearest(flag(p, "use_k_nearest"));
+      planner->setUpdateChildren(flag(p, "update_children"));
+      planner->setVariant(static_cast<int>(p.at("rejection_variant")));
+      planner->setInformedSampling(flag(p, "informed_sampling"));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::lbtrrt: {
+      auto planner = std::make_shared<ObservedLbtRrt>(si);
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setApproximationFactor(p.at("epsilon"));
+      const ObservedLbtRrt* observed = planner.get();
+      return {planner, [observed] { return observed->has_solution(); }};
+    }
+    case OmplAlgorithm::bit_star:
+    case OmplAlgorithm::abit_star: {
+      auto planner =
+          algorithm == OmplAlgorithm::bit_star ? std::make_shared<og::BITstar>(si) : std::make_shared<og::ABITstar>(si);
+      planner->setRewireFactor(p.at("rewire_factor"));
+      planner->setSamplesPerBatch(count(p, "samples_per_batch"));
+      planner->setUseKNearest(flag(p, "use_k_nearest"));
+      planner->setPruning(flag(p, "use_graph_pruning"));
+      planner->setPruneThresholdFraction(p.at("prune_threshold"));
+      if (algorithm == OmplAlgorithm::abit_star) {
+        auto* abit = static_cast<og::ABITstar*>(planner.get());
+        abit->setInitialInflationFactor(p.at("initial_inflation_factor"));
+        abit->setInflationScalingParameter(p.at("inflation_scaling_parameter"));
+        abit->setTruncationScalingParameter(p.at("truncation_scaling_parameter"));
+      }
+      return {planner, {}};
+    }
+    case OmplAlgorithm::ait_star: {
+      auto planner = std::make_shared<og::AITstar>(si);
+      planner->setRewireFactor(p.at("rewire_factor"));
+      planner->setBatchSize(count(p, "samples_per_batch"));
+      planner->setUseKNearest(flag(p, "use_k_nearest"));
+      planner->enablePruning(flag(p, "use_graph_pruning"));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::prm_star: return {std::make_shared<SequentialPrmStar>(si), {}};
+    case OmplAlgorithm::lazy_prm_star: return {std::make_shared<og::LazyPRMstar>(si), {}};
+    case OmplAlgorithm::fmt: {
+      auto planner = std::make_shared<og::FMT>(si);
+      planner->setNumSamples(count(p, "num_samples"));
+      planner->setRadiusMultiplier(p.at("radius_multiplier"));
+      planner->setNearestK(flag(p, "use_k_nearest"));
+      planner->setCacheCC(flag(p, "cache_cc"));
+      planner->setHeuristics(flag(p, "heuristics"));
+      planner->setExtendedFMT(flag(p, "extended_fmt"));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::kpiece1: {
+      auto planner = std::make_shared<og::KPIECE1>(si);
+      planner->setRange(p.at("step"));
+      planner->setGoalBias(p.at("goal_bias"));
+      planner->setBorderFraction(p.at("border_fraction"));
+      planner->setFailedExpansionCellScoreFactor(p.at("failed_expansion_score_factor"));
+      planner->setProjectionEvaluator(position_projection(si));
+      return {planner, {}};
+    }
+    case OmplAlgorithm::biest: {
+      auto planner = std::make_shared<og::BiEST>(si);
+      if (p.at("step") > 0.0) planner->setRange(p.at("step"));  // else OMPL configures it in setup
+      return {planner, {}};
+    }
+    case OmplAlgorithm::sbl: {
+      auto planner = std::make_shared<og::SBL>(si);
+      planner->setRange(p.at("step"));
+      planner->setProjectionEvaluator(position_projection(si));
+      return {planner, {}};
     }
   }
-  return nullptr;
+  return {};
 }
 
 enum class StopReason { none, iterations, time };
@@ -172,11 +359,15 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal, request.goal_tolerance);
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  // An infinite threshold is met by any solution: RRT* stops at the first.
-  if (!params.optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  // An infinite threshold is met by any solution: the optimising planners
+  // stop at the first.
+  const bool optimize = params.count("optimize") != 0 && params.at("optimize") != 0.0;
+  if (!optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
 
-  ob::PlannerPtr planner = allocate(algorithm, params, si);
+  const Allocated allocated = allocate(algorithm, params, si);
+  const ob::PlannerPtr& planner = allocated.planner;
+  const bool stop_at_solution = !optimize && allocated.has_solution;
   planner->setProblemDefinition(pdef);
   planner->setup();
 
@@ -185,6 +376,7 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   StopReason stop = StopReason::none;
   const ob::PlannerTerminationCondition ptc([&] {
     if (stop != StopReason::none) return true;
+    if (stop_at_solution && allocated.has_solution()) return true;
     if (limits.iterations_exhausted(checker.motion_checks() - motions_before)) stop = StopReason::iterations;
     else if (limits.time_exhausted()) stop = StopReason::time;
     return stop != StopReason::none;

@@ -35,8 +35,9 @@ const std::deque<PlannerEntry>& planner_entries();
 // nullptr for an unknown name.
 const PlannerEntry* find_planner(const std::string& name);
 
-// thesis_rrt, thesis_rrt_biased, thesis_rrt_goal, rrt, ompl_rrt,
-// ompl_rrt_connect, ompl_rrt_star, ompl_informed_rrt_star.
+// thesis_rrt, thesis_rrt_biased, thesis_rrt_goal, rrt, then the OMPL
+// baselines (ompl_rrt ... ompl_sbl, core/planners/ompl_planner.cpp), then
+// plugins' planners.
 std::vector<std::string> planner_names();
 
 // Throw std::invalid_argument for an unknown name (listing the known ones).

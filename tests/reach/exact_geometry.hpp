@@ -1,6 +1,7 @@
 #pragma once
 // Independent reference geometry for the tests: exact point-to-solid
-// distances written from first principles (no FCL), and a sampled path check.
+// distances written from first principles (no FCL), a sampled path check and
+// an exact one.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -99,6 +100,47 @@ inline PathSample sample_path(const WorldSpec& w, const std::vector<Vec3>& path,
     s.min_distance = std::min(s.min_distance, sampled_segment_distance(w, path[i], path[i + 1], spacing));
   if (path.size() == 1) s.min_distance = world_distance(w, path[0]);
   return s;
+}
+
+// Smallest distance from segment ab to one obstacle, exact up to rounding.
+// Every obstacle kind is a convex solid, and the distance to a convex set is
+// a convex function of the point, so along the segment it is a convex
+// function of t in [0, 1]: a golden-section search brackets its minimum
+// to 1e-12 of the segment (a flat stretch of a convex function is its
+// minimum, so plateaus inside the solid do not mislead it).
+inline double segment_obstacle_distance(const Obstacle& o, Vec3 a, Vec3 b) {
+  auto f = [&](double t) { return obstacle_distance(o, a + t * (b - a)); };
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  double lo = 0.0, hi = 1.0;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  while (hi - lo > 1e-12) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - g * (hi - lo);
+      f1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + g * (hi - lo);
+      f2 = f(x2);
+    }
+  }
+  return std::min({f(0.0), f(1.0), f1, f2});
+}
+
+// Smallest obstacle distance over a whole path, exact (no sampling gap).
+inline double exact_path_distance(const WorldSpec& w, const std::vector<Vec3>& path) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Obstacle& o : w.obstacles) {
+    if (path.size() == 1) best = std::min(best, obstacle_distance(o, path[0]));
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      best = std::min(best, segment_obstacle_distance(o, path[i], path[i + 1]));
+  }
+  return best;
 }
 
 }  // namespace sarbench::test

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/planners/planner_registry.hpp"
@@ -9,15 +10,27 @@
 using namespace sarbench;
 
 TEST_CASE("registry lists the planners and their parameters", "[reach][registry]") {
-  const std::vector<std::string> expected = {"thesis_rrt",      "thesis_rrt_biased", "thesis_rrt_goal",
-                                             "rrt",             "ompl_rrt",          "ompl_rrt_connect",
-                                             "ompl_rrt_star",   "ompl_informed_rrt_star"};
+  const std::vector<std::string> expected = {
+      "thesis_rrt",     "thesis_rrt_biased", "thesis_rrt_goal", "rrt",           "ompl_rrt",
+      "ompl_rrt_connect", "ompl_rrt_star",   "ompl_informed_rrt_star", "ompl_sorrt_star", "ompl_rrt_sharp",
+      "ompl_lbtrrt",    "ompl_bit_star",     "ompl_abit_star",  "ompl_ait_star", "ompl_prm_star",
+      "ompl_lazy_prm_star", "ompl_fmt",      "ompl_kpiece1",    "ompl_biest",    "ompl_sbl"};
   CHECK(planner_names() == expected);
+  // Planners without an extension length (OMPL's roadmaps, FMT*, BIT*,
+  // ABIT*, AIT*) declare no step.
+  const std::vector<std::string> stepless = {"ompl_bit_star", "ompl_abit_star",     "ompl_ait_star",
+                                             "ompl_prm_star", "ompl_lazy_prm_star", "ompl_fmt"};
   for (const std::string& name : planner_names()) {
+    INFO(name);
     const auto params = planner_params(name);
-    REQUIRE(!params.empty());
-    CHECK(params.front().name == "step");
-    CHECK(params.front().default_value == 5.0);
+    CHECK(params.empty() == (name == "ompl_lazy_prm_star"));  // LazyPRM* has nothing to tune
+    const bool has_step = std::find(stepless.begin(), stepless.end(), name) == stepless.end();
+    CHECK((find_param(params, "step") != nullptr) == has_step);
+    if (has_step) {
+      CHECK(params.front().name == "step");
+      // BiEST keeps OMPL's own range (0: self-configured).
+      CHECK(params.front().default_value == (name == "ompl_biest" ? 0.0 : 5.0));
+    }
     for (const ParamInfo& p : params) {
       CHECK(p.default_value >= p.min);
       CHECK(p.default_value <= p.max);
