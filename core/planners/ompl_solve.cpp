@@ -156,11 +156,31 @@ class SequentialPrmStar final : public og::PRMstar {
 };
 
 // LBT-RRT runs until its termination condition whatever it has found; this
-// tells the condition when it holds a solution.
+// tells the condition when it holds a solution. It also sets two values
+// OMPL 1.5.2 leaves uninitialised, which made its runs depend on the heap's
+// contents: bestCost_ (set deep inside solve(), after the condition is
+// first asked) and the start motion's lower-bound cost, which orders every
+// parent choice (so the start is added here, as OMPL's solve would, at cost 0).
 class ObservedLbtRrt final : public og::LBTRRT {
  public:
-  using og::LBTRRT::LBTRRT;
+  explicit ObservedLbtRrt(const ob::SpaceInformationPtr& si) : og::LBTRRT(si) {
+    bestCost_ = std::numeric_limits<double>::infinity();
+  }
   bool has_solution() const { return std::isfinite(bestCost_); }
+
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    checkValidity();
+    while (const ob::State* st = pis_.nextStart()) {
+      auto* motion = new Motion(si_);
+      si_->copyState(motion->state_, st);
+      motion->id_ = nn_->size();
+      motion->costLb_ = 0.0;
+      idToMotionMap_.push_back(motion);
+      nn_->add(motion);
+      lowerBoundGraph_.addVertex(motion->id_);
+    }
+    return og::LBTRRT::solve(ptc);
+  }
 };
 
 bool flag(const OmplPlannerParams& p, const char* name) { return p.at(name) != 0.0; }

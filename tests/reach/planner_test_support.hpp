@@ -11,6 +11,9 @@ namespace sarbench::test {
 // runs to succeed, small enough for the suite to stay fast.
 inline std::int64_t test_iteration_budget(const std::string& planner) {
   if (planner.rfind("thesis", 0) == 0) return 4000;
+  // RRT# checks every neighbour of every new state (its rewiring queue):
+  // in the dense forest 3000 checks solve 38 of 100 seeds.
+  if (planner == "ompl_rrt_sharp") return 12000;
   return 3000;
 }
 

@@ -3,6 +3,7 @@
 // exact solids with the UAV radius.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 #include "core/planners/planner_registry.hpp"
@@ -61,6 +62,22 @@ TEST_CASE("returned paths are collision-free: yawed urban grid", "[reach][paths]
   check_all_planners(test::urban_test_world());
 }
 
+namespace {
+
+// What OMPL's planner data holds besides a tree: roadmaps list each edge
+// both ways; BIT*, ABIT*, AIT* and FMT* also list the samples not yet in
+// their tree; lazy planners (LazyPRM*, SBL) also hold edges never checked,
+// since they check only those of a candidate path.
+const std::vector<std::string> kRoadmaps = {"ompl_prm_star", "ompl_lazy_prm_star"};
+const std::vector<std::string> kWithSamples = {"ompl_bit_star", "ompl_abit_star", "ompl_ait_star", "ompl_fmt"};
+const std::vector<std::string> kLazy = {"ompl_lazy_prm_star", "ompl_sbl"};
+
+bool among(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
 TEST_CASE("recorded trees: one edge per non-root node, every edge collision-free", "[reach][paths]") {
   const auto tw = test::thesis_test_world();
   for (const std::string& name : planner_names()) {
@@ -70,8 +87,18 @@ TEST_CASE("recorded trees: one edge per non-root node, every edge collision-free
     req.record_tree = true;
     const PlanResult r = make_planner(name)->plan(req, checker);
     REQUIRE(!r.tree_edges.empty());
-    // RRT-Connect's two trees come joined by their connecting edge once solved.
-    CHECK(static_cast<std::int64_t>(r.tree_edges.size()) == r.tree_nodes - 1);
+    const auto edges = static_cast<std::int64_t>(r.tree_edges.size());
+    if (among(kRoadmaps, name)) {
+      CHECK(edges % 2 == 0);
+      for (const auto& [a, b] : r.tree_edges)
+        CHECK(std::find(r.tree_edges.begin(), r.tree_edges.end(), std::make_pair(b, a)) != r.tree_edges.end());
+    } else if (among(kWithSamples, name)) {
+      CHECK(edges <= r.tree_nodes - 1);
+    } else {
+      // RRT-Connect's two trees come joined by their connecting edge once solved.
+      CHECK(edges == r.tree_nodes - 1);
+    }
+    if (among(kLazy, name)) continue;
     for (const auto& [a, b] : r.tree_edges) {
       const test::PathSample s = test::sample_path(tw.world, {a, b});
       CHECK(s.inside);
