@@ -35,7 +35,9 @@ import tempfile
 PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
             "expanding_square", "sector_search", "density_strips", "greedy_lookahead", "orienteering"]
 PLANNERS = ["thesis_rrt", "thesis_rrt_biased", "thesis_rrt_goal", "rrt", "ompl_rrt", "ompl_rrt_connect",
-            "ompl_rrt_star", "ompl_informed_rrt_star"]
+            "ompl_rrt_star", "ompl_informed_rrt_star", "ompl_sorrt_star", "ompl_rrt_sharp", "ompl_lbtrrt",
+            "ompl_bit_star", "ompl_abit_star", "ompl_ait_star", "ompl_prm_star", "ompl_lazy_prm_star", "ompl_fmt",
+            "ompl_kpiece1", "ompl_biest", "ompl_sbl"]
 
 
 def star(rng, r0, n):
