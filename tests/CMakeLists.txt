@@ -121,6 +121,14 @@ add_test(NAME scenario_schema_registries
 add_test(NAME cli_determinism_reach
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/thesis_rrt.json)
 
+# The OMPL planner catalogue: 12 planners x 50 seeds in the thesis world,
+# each saved path checked exactly without FCL, named in the OMPL log; and
+# the same results across processes and thread counts.
+add_test(NAME cli_ompl_catalogue
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ompl_catalogue.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_determinism_ompl_catalogue
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/ompl_catalogue.json)
+
 # The same with sampled targets over several seeds (plans shared between
 # the seeds of a pattern), a flight-time budget, ISRID and inverse cube.
 add_test(NAME cli_determinism_search
