@@ -47,7 +47,9 @@ semantic_only = {"target_budget_fleet_too_small.json", "reach_forest_too_dense.j
                  "mission_frame.json", "mission_empty.json", "mission_no_navigation.json", "mission_wpl_header.json",
                  "mission_wpl_fields.json", "mission_missing_file.json",
                  # bases and batteries: where a base lies, what a battery can reach
-                 "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json"}
+                 "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json",
+                 # which parameters a planner declares (the schema lists their union)
+                 "reach_ompl_param_of_another_planner.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:
