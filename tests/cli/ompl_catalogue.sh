@@ -4,7 +4,7 @@
 # 50 seeds) runs with every trial solved and every saved path exactly clear
 # of the obstacles (tests/reach/check_reach_paths_exact.py, no FCL); the
 # checker rejects a path pushed into the sphere; the OMPL log export names
-# every planner geometric_<name>.
+# every planner geometric_<name>, and ompl_benchmark_statistics loads it.
 # Usage: ompl_catalogue.sh SARBENCH SOURCE_DIR
 set -euo pipefail
 sarbench=$1
@@ -38,5 +38,13 @@ planners=$(/usr/bin/python3 -c "import json,sys; print(' '.join(p['name'] for p 
 for p in $planners; do
   grep -qx "geometric_$p" "$tmp/run.log" || { echo "FAIL: OMPL log lacks geometric_$p"; fail=1; }
 done
+# Planner Arena's loader, where Debian's OMPL tools are installed: one
+# configuration per planner, 50 runs each.
+if command -v ompl_benchmark_statistics >/dev/null && command -v sqlite3 >/dev/null; then
+  (cd "$tmp" && ompl_benchmark_statistics run.log -d db.sqlite >/dev/null 2>&1)
+  n=$(echo $planners | wc -w)
+  got=$(sqlite3 "$tmp/db.sqlite" "select count(*) || ' ' || min(c) || ' ' || max(c) from (select count(*) c from runs r join plannerConfigs p on r.plannerid = p.id group by p.name)")
+  [ "$got" = "$n 50 50" ] || { echo "FAIL: ompl_benchmark_statistics database: $got (planners, least and most runs), expected $n 50 50"; fail=1; }
+fi
 [ "$fail" = 0 ] && echo "ok: $(echo $planners | wc -w) planners x 50 seeds solved, paths exactly clear, OMPL log names them"
 exit $fail
