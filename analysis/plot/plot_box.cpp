@@ -22,6 +22,11 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
   const std::vector<RowRef> rows = all_rows(sets);
   const std::vector<Section> sections = make_sections(rows, by);
   const std::vector<LabelledGroup> groups = label_groups(sections);
+  // More boxes than a figure can show, each with its number and key line.
+  constexpr std::size_t kMaxBoxes = 100;
+  if (groups.size() > kMaxBoxes)
+    throw AnalysisInputError("plot box: " + std::to_string(groups.size()) + " groups are more boxes than one figure shows (at most " +
+                             std::to_string(kMaxBoxes) + "); group coarser with --by (e.g. --by algorithm)");
 
   std::vector<std::vector<double>> values;
   double lo = INFINITY, hi = -INFINITY;
@@ -45,11 +50,16 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
   std::string experiments;
   for (const Section& s : sections)
     if (!s.experiment.empty()) experiments += (experiments.empty() ? "" : ", ") + s.experiment;
-  const std::string subtitle =
-      "successful trials" + (experiments.empty() ? std::string() : ", experiment " + experiments);
-  SvgDocument svg(size.width, size.height, title);
-  const double title_bottom = draw_title(svg, title, subtitle);
-  const double w = static_cast<double>(size.width), h = static_cast<double>(size.height);
+  // One n=ok/total shared by every group is said once, in the subtitle.
+  std::vector<std::string> n_labels;
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    n_labels.push_back("n=" + std::to_string(values[i].size()) + "/" + std::to_string(groups[i].group->rows.size()));
+  const bool same_n = std::all_of(n_labels.begin(), n_labels.end(), [&](const std::string& n) { return n == n_labels.front(); });
+  const std::string subtitle = "successful trials" + (experiments.empty() ? std::string() : ", experiment " + experiments) +
+                               (same_n && groups.size() > 1 ? ", " + n_labels.front() + " in every group" : "");
+  SvgDocument probe(size.width, size.height, title);
+  const double title_bottom = draw_title(probe, title, subtitle);
+  const double w = static_cast<double>(size.width);
   // The y ticks do not depend on the pixels: the margin from a provisional scale.
   const AxisScale y_domain = AxisScale(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo), 1, 0).nice();
   const double left = std::max(60.0, y_axis_margin(y_domain));
@@ -80,13 +90,30 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
   const std::size_t key_rows = (key.size() + key_cols - 1) / key_cols;
   const double label_h = mode == Mode::two_lines ? 34 : 20;
   const double key_h = 14.0 * static_cast<double>(key_rows) + (key_rows ? 6 : 0);
-  const double footer_y = h - 8;
+  // Box numbers every `number_step` boxes when every one does not fit.
+  std::size_t number_step = 1;
+  if (mode == Mode::numbered) {
+    const double number_w = text_width(std::to_string(groups.size()), 12) + 6;
+    for (const std::size_t step : {1, 2, 5, 10, 20, 50})
+      if (number_step = step; number_w <= slot * static_cast<double>(step)) break;
+  }
+  // n=ok/total above each box: on one row, on two staggered rows, or
+  // upright; none when the subtitle says it.
   double n_width = 0;
-  for (std::size_t i = 0; i < groups.size(); ++i)
-    n_width = std::max(n_width, text_width("n=" + std::to_string(values[i].size()) + "/" +
-                                               std::to_string(groups[i].group->rows.size()), 11));
-  const bool stagger = n_width + 4 > slot;
-  const PlotArea area{left, title_bottom + 16 + (stagger ? 12 : 0), right, footer_y - 16 - key_h - label_h - 4};
+  for (const std::string& n : n_labels) n_width = std::max(n_width, text_width(n, 11));
+  enum class NRow { none, one, staggered, upright } n_row = NRow::one;
+  if (same_n && groups.size() > 1) n_row = NRow::none;
+  else if (n_width + 4 > 2 * slot) n_row = NRow::upright;
+  else if (n_width + 4 > slot) n_row = NRow::staggered;
+  const double n_h = n_row == NRow::none ? -8 : n_row == NRow::upright ? n_width : n_row == NRow::staggered ? 12 : 0;
+  // The canvas grows when the key leaves the plot less than 200 px.
+  const double top = title_bottom + 16 + n_h;
+  const double below = 16 + key_h + label_h + 4 + 8;
+  const double h = std::max(static_cast<double>(size.height), std::ceil(top + 200 + below));
+  SvgDocument svg(size.width, static_cast<int>(h), title);
+  draw_title(svg, title, subtitle);
+  const double footer_y = h - 8;
+  const PlotArea area{left, top, right, footer_y - 16 - key_h - label_h - 4};
   const AxisScale ys = AxisScale(y_domain.lo(), y_domain.hi(), area.bottom, area.top);
 
   for (double t : ys.ticks()) {
@@ -107,16 +134,22 @@ std::string plot_box_svg(const std::vector<ResultsSet>& sets, const std::string&
     const std::string color = palette_color(i);
     std::vector<double> v = values[i];
     std::sort(v.begin(), v.end());
-    if (mode == Mode::numbered)
-      svg.text(cx, area.bottom + 18, std::to_string(i + 1), R"(text-anchor="middle" font-size="12")");
+    if (mode == Mode::numbered) {
+      if ((i + 1) % number_step == 0 || number_step == 1)
+        svg.text(cx, area.bottom + 18, std::to_string(i + 1), R"(text-anchor="middle" font-size="12")");
+    }
     else
       for (std::size_t k = 0; k < label_lines[i].size(); ++k)
         svg.text(cx, area.bottom + 18 + 14.0 * static_cast<double>(k), label_lines[i][k],
                  R"(text-anchor="middle" font-size="12")");
-    const StatusCounts counts = count_statuses(groups[i].group->rows);
     // Above the frame: never on a box or its median.
-    svg.text(cx, area.top - 5 - (stagger && i % 2 ? 12.0 : 0.0), "n=" + std::to_string(v.size()) + "/" + std::to_string(counts.total),
-             R"(text-anchor="middle" font-size="11" fill="#555555")");
+    if (n_row == NRow::upright)
+      svg.text(cx + 4, area.top - 4, n_labels[i],
+               "font-size=\"11\" fill=\"#555555\" transform=\"rotate(-90 " + SvgDocument::num(cx + 4) + " " +
+                   SvgDocument::num(area.top - 4) + ")\"");
+    else if (n_row != NRow::none)
+      svg.text(cx, area.top - 5 - (n_row == NRow::staggered && i % 2 ? 12.0 : 0.0), n_labels[i],
+               R"(text-anchor="middle" font-size="11" fill="#555555")");
     if (v.empty()) {
       svg.text(cx, cy, "no ok trial", R"(text-anchor="middle" font-size="11" fill="#555555")");
       continue;

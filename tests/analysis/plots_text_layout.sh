@@ -43,6 +43,11 @@ run fleet "$src/scenarios/fleet_sweep.json" --save-curves
 # in degrees at the origin, two altitudes and two partitions.
 run parcel "$src/tests/data/parcel_fleet.json" --save-curves
 (cd "$src" && "$sarbench" run scenarios/area_sweep.json --out "$tmp/area" --force --save-paths --quiet >/dev/null 2>&1)
+# The other shipped scenarios (many groups, reach sweeps, imported missions).
+for s in iamsar_patterns u_shaped_area forest_sweep sarenv_fleet qgc_missions coverage_sweep; do
+  (cd "$src" && "$sarbench" run "scenarios/$s.json" --out "$tmp/$s" --force --save-paths --save-curves --quiet >/dev/null 2>&1) ||
+    { echo "FAIL: sarbench run scenarios/$s.json"; exit 1; }
+done
 
 svgs=()
 plot() {  # plot NAME ARGS...
@@ -93,6 +98,22 @@ plot pos_sarenv pos "$tmp/sarenv"
 plot pos_sarenv_distance pos "$tmp/sarenv" --x distance
 plot pos_fleet pos "$tmp/fleet"
 plot pos_two_runs pos "$tmp/sarenv" "$tmp/fleet"
+for s in iamsar_patterns u_shaped_area sarenv_fleet qgc_missions; do
+  for trial in 0 3; do plot "coverage_${s}_$trial" coverage "$tmp/$s" --trial "$trial"; done
+  plot "box_$s" box "$tmp/$s" --metric flight_time_s
+done
+plot pos_sarenv_fleet pos "$tmp/sarenv_fleet"
+plot coverage_sweep_0 coverage "$tmp/coverage_sweep" --trial 0
+plot box_coverage_sweep box "$tmp/coverage_sweep" --metric flight_time_s --by algorithm,sweep_width_m
+plot reach_forest reach "$tmp/forest_sweep" --trial 0
+plot box_forest box "$tmp/forest_sweep" --metric path_length_m
+plot success_forest success "$tmp/forest_sweep"
+# 720 groups are refused with a hint, not drawn unreadable.
+if "$sarbench" plot box "$tmp/coverage_sweep" --metric flight_time_s --out "$tmp/many.svg" 2>"$tmp/many.err"; then
+  echo "FAIL: a box plot of 720 groups was drawn"; exit 1
+fi
+grep -q "720 groups are more boxes than one figure shows.*--by" "$tmp/many.err" || { echo "FAIL: $(cat "$tmp/many.err")"; exit 1; }
+[ ! -e "$tmp/many.svg" ] || { echo "FAIL: the refused box plot left a file"; exit 1; }
 "$sarbench" profiles --energy --svg "$tmp/energy.svg" >/dev/null
 svgs+=("$tmp/energy.svg")
 
@@ -111,8 +132,13 @@ for path in sys.argv[1:]:
     svg = open(path).read()
     frame = re.search(r'<rect x="[-0-9.]+" y="([-0-9.]+)" width="[0-9.]+" height="[0-9.]+" fill="none" stroke="#333333"', svg)
     ns = [float(y) for y in re.findall(r'<text x="[-0-9.]+" y="([-0-9.]+)"[^>]*>n=\d+/\d+</text>', svg)]
-    if not frame or not ns:
-        sys.exit(f"FAIL: {path}: no frame or no n= labels")
+    if not frame:
+        sys.exit(f"FAIL: {path}: no frame")
+    if not ns:
+        # One count for every group: said once, in the subtitle.
+        if not re.search(r'>[^<]*n=\d+/\d+ in every group<', svg):
+            sys.exit(f"FAIL: {path}: no n= labels and no shared count in the subtitle")
+        continue
     if max(ns) > float(frame.group(1)):
         sys.exit(f"FAIL: {path}: an n= label inside the frame (baseline {max(ns)}, frame top {frame.group(1)})")
 PY
