@@ -7,6 +7,11 @@
 #include <limits>
 #include <mutex>
 
+// GCC 12 at -O2 with ASan takes a boost::optional in Boost.Graph (LBT-RRT's
+// DynamicSSSP) for maybe uninitialised where it is inlined: a false positive
+// in a system header, not silenced there because the inlining is ours.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -37,6 +42,7 @@
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#pragma GCC diagnostic pop
 
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
