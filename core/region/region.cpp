@@ -103,12 +103,11 @@ Box2 Region::bounds() const {
 
 bool Region::contains(Vec2 p, double tol) const {
   if (rectangle_) return rectangle_->contains(p, tol);
-  const bool on_boundary = boundary_distance(p) <= tol;
-  if (on_boundary) return true;
-  if (!inside_ring(outer_, p)) return false;
-  for (const Ring& h : holes_)
-    if (inside_ring(h, p)) return false;
-  return true;
+  // Inside, or within tol of the boundary: the cheap test first (the
+  // distance costs a square root per edge).
+  bool inside = inside_ring(outer_, p);
+  for (std::size_t k = 0; inside && k < holes_.size(); ++k) inside = !inside_ring(holes_[k], p);
+  return inside || boundary_distance(p) <= tol;
 }
 
 double Region::boundary_distance(Vec2 p) const {
