@@ -39,6 +39,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "core/planners/goal_connection.hpp"
+#include "core/planners/ompl_scan_neighbors.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
@@ -389,6 +390,11 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   const ob::PlannerPtr& planner = allocated.planner;
   const bool stop_at_solution = !optimize && allocated.has_solution;
   planner->setProblemDefinition(pdef);
+  // RRT*'s k-nearest neighbourhoods (hundreds of states) from an exact scan
+  // instead of GNAT's tree walk: the same neighbours, a fraction of the
+  // work (core/planners/ompl_scan_neighbors.hpp). After the problem
+  // definition: setNearestNeighbors runs the planner's setup.
+  if (algorithm == OmplAlgorithm::rrt_star) static_cast<og::RRTstar&>(*planner).setNearestNeighbors<ScanNeighbors>();
   planner->setup();
 
   // Iterations first, so that a run ending on its iteration limit never
