@@ -13,6 +13,7 @@
 #include "core/world/collision_checker.hpp"
 #include "core/world/thesis_world.hpp"
 #include "core/world/world_generators.hpp"
+#include "urban_world.hpp"
 
 using namespace sarbench;
 
@@ -205,5 +206,41 @@ void BM_Solve(benchmark::State& state) {
   state.SetLabel(name + " " + world_name(which));
 }
 BENCHMARK(BM_Solve)->ArgsProduct({{0, 1}, benchmark::CreateDenseRange(0, kLastPlanner, 1)})->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// Motion checks a second in the 25-building urban world (bench/urban_world.hpp):
+// one full solve, 10000 motion checks at most, seeds cycling; "checks_per_s"
+// is the collision checker's motion checks over the solve time.
+// range(0): 0 rrt, 1 ompl_rrt, 2 ompl_rrt_connect, 3 ompl_rrt_star,
+// 4 ompl_rrt_star with optimize (refining to the check limit).
+void BM_UrbanChecks(benchmark::State& state) {
+  static const WorldSpec w = bench::urban25();
+  const int which = static_cast<int>(state.range(0));
+  static const char* const kNames[] = {"rrt", "ompl_rrt", "ompl_rrt_connect", "ompl_rrt_star", "ompl_rrt_star"};
+  const std::string name = kNames[which];
+  ParamValues params{{"step", 5.0}};
+  if (which == 4) params["optimize"] = 1.0;
+  auto planner = make_planner(name, params);
+  PlanRequest req;
+  req.start = bench::kUrbanStart;
+  req.goal = bench::kUrbanGoal;
+  req.goal_tolerance = bench::kUrbanGoalTolerance;
+  req.max_iterations = 10000;
+  req.time_limit_s = 60.0;
+  std::int64_t checks = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    CollisionChecker checker(w, bench::kUrbanUavRadius);
+    req.seed = seed++ % 16 + 1;
+    planner->plan(req, checker);
+    checks += checker.motion_checks();
+  }
+  state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(checks), benchmark::Counter::kIsRate);
+  state.SetLabel(name + (which == 4 ? " optimize" : "") + " urban25");
+}
+BENCHMARK(BM_UrbanChecks)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -5,7 +5,19 @@
 // 100 runs each, on sarbench's collision checker with exact motion checks.
 // Prints the wall time of Benchmark::benchmark(). bench/ompl_scaling.sh
 // runs it beside sarbench on the same 400 runs.
+//
+// `ompl_tools_benchmark RUNS urban SECONDS`: the 25-building urban world
+// (bench/urban_world.hpp), RRT, RRTConnect, RRT* to the first solution and
+// RRT* refining for SECONDS (an optimising objective with no threshold),
+// RUNS runs each; prints each planner's motion checks a second (checks
+// counted by the collision checker from the run's start to its end, over
+// the time between them). bench/urban_checks.sh runs it beside sarbench.
 #include <chrono>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -26,6 +38,7 @@
 
 #include "core/world/collision_checker.hpp"
 #include "core/world/thesis_world.hpp"
+#include "urban_world.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -61,15 +74,14 @@ class ExactMotion final : public ob::MotionValidator {
   sarbench::CollisionChecker* c_;
 };
 
-}  // namespace
+// Planner name -> motion checks and seconds, summed over its runs.
+struct Rate {
+  std::int64_t checks = 0;
+  double seconds = 0.0;
+};
 
-int main(int argc, char** argv) {
-  const unsigned runs = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 100;
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(2021);
-  const sarbench::WorldSpec world = sarbench::thesis_world();
-  sarbench::CollisionChecker checker(world, 1.0);
-
+og::SimpleSetup make_setup(const sarbench::WorldSpec& world, sarbench::CollisionChecker& checker, sarbench::Vec3 s,
+                           sarbench::Vec3 g, double tolerance, bool first_solution) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(3);
   ob::RealVectorBounds bounds(3);
   bounds.setLow(0, world.bounds_min.x);
@@ -84,12 +96,76 @@ int main(int argc, char** argv) {
   ss.setStateValidityChecker(std::make_shared<PointValidity>(si, checker));
   si->setMotionValidator(std::make_shared<ExactMotion>(si, checker));
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  start[0] = 80, start[1] = 78, start[2] = 5;
-  goal[0] = 7, goal[1] = 50, goal[2] = 20;
-  ss.setStartAndGoalStates(start, goal, 3.0);
+  start[0] = s.x, start[1] = s.y, start[2] = s.z;
+  goal[0] = g.x, goal[1] = g.y, goal[2] = g.z;
+  ss.setStartAndGoalStates(start, goal, tolerance);
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));  // RRT*: first solution
+  if (first_solution) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   ss.setOptimizationObjective(objective);
+  return ss;
+}
+
+int urban(unsigned runs, double seconds) {
+  const sarbench::WorldSpec world = sarbench::bench::urban25();
+  sarbench::CollisionChecker checker(world, sarbench::bench::kUrbanUavRadius);
+  std::map<std::string, Rate> rates;
+  // Two Benchmark objects: the cost threshold (first solution or none) is
+  // the setup's, not the planner's.
+  for (const bool first_solution : {true, false}) {
+    og::SimpleSetup ss = make_setup(world, checker, sarbench::bench::kUrbanStart, sarbench::bench::kUrbanGoal,
+                                    sarbench::bench::kUrbanGoalTolerance, first_solution);
+    const ob::SpaceInformationPtr si = ss.getSpaceInformation();
+    ompl::tools::Benchmark b(ss, "urban25");
+    std::vector<ob::PlannerPtr> planners;
+    if (first_solution) {
+      auto rrt = std::make_shared<og::RRT>(si);
+      rrt->setRange(5);
+      auto connect = std::make_shared<og::RRTConnect>(si);
+      connect->setRange(5);
+      auto star = std::make_shared<og::RRTstar>(si);
+      star->setRange(5);
+      planners = {rrt, connect, star};
+    } else {
+      auto star = std::make_shared<og::RRTstar>(si);
+      star->setRange(5);
+      star->setName("RRTstar_optimize");
+      planners = {star};
+    }
+    for (const ob::PlannerPtr& p : planners) b.addPlanner(p);
+    std::int64_t checks0 = 0;
+    std::chrono::steady_clock::time_point t0;
+    b.setPreRunEvent([&](const ob::PlannerPtr&) {
+      checks0 = checker.motion_checks();
+      t0 = std::chrono::steady_clock::now();
+    });
+    b.setPostRunEvent([&](const ob::PlannerPtr& p, ompl::tools::Benchmark::RunProperties&) {
+      Rate& r = rates[p->getName()];
+      r.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      r.checks += checker.motion_checks() - checks0;
+    });
+    ompl::tools::Benchmark::Request request(first_solution ? 10.0 : seconds, 4096.0, runs, 0.05,
+                                            /*displayProgress=*/false, /*saveConsoleOutput=*/false,
+                                            /*simplify=*/false);
+    b.benchmark(request);
+  }
+  for (const auto& [name, r] : rates)
+    std::printf("ompl_tools_benchmark urban25: %-18s %u runs, %lld motion checks in %.3f s: %.0f checks/s\n",
+                name.c_str(), runs, static_cast<long long>(r.checks), r.seconds,
+                static_cast<double>(r.checks) / r.seconds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const unsigned runs = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 100;
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(2021);
+  if (argc > 2 && std::strcmp(argv[2], "urban") == 0) return urban(runs, argc > 3 ? std::atof(argv[3]) : 0.5);
+  const sarbench::WorldSpec world = sarbench::thesis_world();
+  sarbench::CollisionChecker checker(world, 1.0);
+  og::SimpleSetup ss = make_setup(world, checker, {80, 78, 5}, {7, 50, 20}, 3.0, /*first_solution=*/true);
+  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
 
   ompl::tools::Benchmark b(ss, "thesis_world");
   auto rrt = std::make_shared<og::RRT>(si);

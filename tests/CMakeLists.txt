@@ -128,6 +128,10 @@ add_test(NAME cli_ompl_catalogue
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ompl_catalogue.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_determinism_ompl_catalogue
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/ompl_catalogue.json)
+add_test(NAME cli_urban_rrt_star_paths_exact
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/urban_rrt_star.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_determinism_urban_rrt_star
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/urban_rrt_star.json)
 
 # The same with sampled targets over several seeds (plans shared between
 # the seeds of a pattern), a flight-time budget, ISRID and inverse cube.
