@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -38,7 +39,9 @@ class ScanNeighbors final : public ompl::NearestNeighborsGNATNoThreadSafety<T> {
   void clear() override {
     Base::clear();
     items_.clear();
-    xyz_.clear();
+    x_.clear();
+    y_.clear();
+    z_.clear();
   }
 
   void add(const T& data) override {
@@ -54,28 +57,40 @@ class ScanNeighbors final : public ompl::NearestNeighborsGNATNoThreadSafety<T> {
   bool remove(const T& data) override {
     if (!Base::remove(data)) return false;
     const auto it = std::find(items_.begin(), items_.end(), data);
-    if (it != items_.end()) {
-      const auto i = static_cast<std::size_t>(it - items_.begin());
-      items_.erase(it);
-      xyz_.erase(xyz_.begin() + static_cast<std::ptrdiff_t>(3 * i), xyz_.begin() + static_cast<std::ptrdiff_t>(3 * i + 3));
-    }
+    if (it != items_.end()) erase(static_cast<std::size_t>(it - items_.begin()));
     return true;
   }
 
   // Selected and ordered by squared distance: the order of the distances
-  // (the square root is monotonic) up to ties.
+  // (the square root is monotonic) up to ties. A threshold from every
+  // eighth state narrows the selection to the states within it when at
+  // least k are (then the k nearest all are); else every state competes.
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
     nbh.clear();
-    if (k == 0 || items_.empty()) return;
+    const std::size_t n = items_.size();
+    if (k == 0 || n == 0) return;
     const double* q = values(data);
-    scratch_.resize(items_.size());
-    for (std::size_t i = 0; i < items_.size(); ++i) scratch_[i] = {squared_distance(q, i), static_cast<std::uint32_t>(i)};
-    const std::size_t n = std::min(k, scratch_.size());
-    const auto end = scratch_.begin() + static_cast<std::ptrdiff_t>(n);
-    if (n < scratch_.size()) std::nth_element(scratch_.begin(), end, scratch_.end());
-    std::sort(scratch_.begin(), end);
-    nbh.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) nbh.push_back(items_[scratch_[i].second]);
+    d2_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = q[0] - x_[i], dy = q[1] - y_[i], dz = q[2] - z_[i];
+      d2_[i] = ((0.0 + dx * dx) + dy * dy) + dz * dz;
+    }
+    const std::size_t take = std::min(k, n);
+    double threshold = std::numeric_limits<double>::infinity();
+    if (take < n && n >= 64) {
+      sample_.clear();
+      for (std::size_t i = 0; i < n; i += 8) sample_.push_back(d2_[i]);
+      const std::size_t rank = std::min(sample_.size() - 1, take / 8 + take / 16 + 1);
+      std::nth_element(sample_.begin(), sample_.begin() + static_cast<std::ptrdiff_t>(rank), sample_.end());
+      threshold = sample_[rank];
+    }
+    select(threshold);
+    if (candidates_.size() < take) select(std::numeric_limits<double>::infinity());
+    const auto end = candidates_.begin() + static_cast<std::ptrdiff_t>(take);
+    if (take < candidates_.size()) std::nth_element(candidates_.begin(), end, candidates_.end());
+    std::sort(candidates_.begin(), end);
+    nbh.reserve(take);
+    for (std::size_t i = 0; i < take; ++i) nbh.push_back(items_[candidates_[i].second]);
   }
 
  private:
@@ -86,24 +101,30 @@ class ScanNeighbors final : public ompl::NearestNeighborsGNATNoThreadSafety<T> {
   void push(const T& data) {
     items_.push_back(data);
     const double* v = values(data);
-    xyz_.insert(xyz_.end(), v, v + 3);
+    x_.push_back(v[0]);
+    y_.push_back(v[1]);
+    z_.push_back(v[2]);
   }
 
-  // RealVectorStateSpace::distance's sum, for three dimensions, before its
-  // square root.
-  double squared_distance(const double* q, std::size_t i) const {
-    const double* p = &xyz_[3 * i];
-    double dist = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      const double diff = q[j] - p[j];
-      dist += diff * diff;
-    }
-    return dist;
+  void erase(std::size_t i) {
+    const auto at = [i](auto& v) { v.erase(v.begin() + static_cast<std::ptrdiff_t>(i)); };
+    at(items_);
+    at(x_);
+    at(y_);
+    at(z_);
   }
 
+  void select(double threshold) const {
+    candidates_.clear();
+    for (std::size_t i = 0; i < d2_.size(); ++i)
+      if (d2_[i] <= threshold) candidates_.emplace_back(d2_[i], static_cast<std::uint32_t>(i));
+  }
+
+  // Coordinates by item, one array per axis; the scratch of nearestK.
   std::vector<T> items_;
-  std::vector<double> xyz_;
-  mutable std::vector<std::pair<double, std::uint32_t>> scratch_;
+  std::vector<double> x_, y_, z_;
+  mutable std::vector<double> d2_, sample_;
+  mutable std::vector<std::pair<double, std::uint32_t>> candidates_;
 };
 
 }  // namespace sarbench::backend
