@@ -113,6 +113,25 @@ class ExactMotionValidator final : public ob::MotionValidator {
   CollisionChecker* checker_;
 };
 
+// OMPL's path length, its motion cost computed here: the same sum as
+// RealVectorStateSpace::distance (x, y, z in that order, then the square
+// root) without the two virtual calls to reach it. RRT* evaluates it for
+// each of its hundreds of neighbours of every new state.
+class PathLength3 final : public ob::PathLengthOptimizationObjective {
+ public:
+  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    const double* a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+    double dist = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double diff = a[i] - b[i];
+      dist += diff * diff;
+    }
+    return ob::Cost(std::sqrt(dist));
+  }
+};
+
 // PRM* that samples, connects and looks for a solution in one thread, after
 // every milestone. OMPL's own solve looks for solutions in a second thread
 // every millisecond (calling the validity checker from both threads), so
@@ -379,7 +398,7 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   goal[2] = request.goal.z;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal, request.goal_tolerance);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  auto objective = std::make_shared<PathLength3>(si);
   // An infinite threshold is met by any solution: the optimising planners
   // stop at the first.
   const bool optimize = params.count("optimize") != 0 && params.at("optimize") != 0.0;
