@@ -45,6 +45,7 @@
 #pragma GCC diagnostic pop
 
 #include "core/planners/goal_connection.hpp"
+#include "core/planners/ompl_scan_neighbors.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
@@ -116,6 +117,25 @@ class ExactMotionValidator final : public ob::MotionValidator {
 
  private:
   CollisionChecker* checker_;
+};
+
+// OMPL's path length, its motion cost computed here: the same sum as
+// RealVectorStateSpace::distance (x, y, z in that order, then the square
+// root) without the two virtual calls to reach it. RRT* evaluates it for
+// each of its hundreds of neighbours of every new state.
+class PathLength3 final : public ob::PathLengthOptimizationObjective {
+ public:
+  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    const double* a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+    double dist = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double diff = a[i] - b[i];
+      dist += diff * diff;
+    }
+    return ob::Cost(std::sqrt(dist));
+  }
 };
 
 // PRM* that samples, connects and looks for a solution in one thread, after
@@ -384,7 +404,7 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   goal[2] = request.goal.z;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal, request.goal_tolerance);
-  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  auto objective = std::make_shared<PathLength3>(si);
   // An infinite threshold is met by any solution: the optimising planners
   // stop at the first.
   const bool optimize = params.count("optimize") != 0 && params.at("optimize") != 0.0;
@@ -395,6 +415,11 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   const ob::PlannerPtr& planner = allocated.planner;
   const bool stop_at_solution = !optimize && allocated.has_solution;
   planner->setProblemDefinition(pdef);
+  // RRT*'s k-nearest neighbourhoods (hundreds of states) from an exact scan
+  // instead of GNAT's tree walk: the same neighbours, a fraction of the
+  // work (core/planners/ompl_scan_neighbors.hpp). After the problem
+  // definition: setNearestNeighbors runs the planner's setup.
+  if (algorithm == OmplAlgorithm::rrt_star) static_cast<og::RRTstar&>(*planner).setNearestNeighbors<ScanNeighbors>();
   planner->setup();
 
   // Iterations first, so that a run ending on its iteration limit never
