@@ -13,16 +13,7 @@ sarbench=$(cd "$build" && pwd)/sarbench
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # The first trial of a results.csv whose cells match every COLUMN=VALUE.
-first_trial() {
-  /usr/bin/python3 - "$@" <<'PY'
-import csv, sys
-want = dict(a.split("=", 1) for a in sys.argv[2:])
-for row in csv.DictReader(open(sys.argv[1], newline="")):
-    if all(row.get(k) == v for k, v in want.items()):
-        print(row["trial"])
-        break
-PY
-}
+first_trial() { /usr/bin/python3 "$here/first_trial.py" "$@"; }
 
 "$sarbench" run "$root/scenarios/thesis_coverage.json" --out "$tmp/cov" --force --save-paths >/dev/null 2>&1
 "$sarbench" run "$root/scenarios/thesis_rrt.json" --out "$tmp/rrt" --force --save-paths --save-trees >/dev/null 2>&1

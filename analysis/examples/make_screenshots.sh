@@ -15,16 +15,7 @@ out=$root/docs/images/figures
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-first_trial() {
-  /usr/bin/python3 - "$@" <<'PY'
-import csv, sys
-want = dict(a.split("=", 1) for a in sys.argv[2:])
-for row in csv.DictReader(open(sys.argv[1], newline="")):
-    if all(row.get(k) == v for k, v in want.items()):
-        print(row["trial"])
-        break
-PY
-}
+first_trial() { /usr/bin/python3 "$here/first_trial.py" "$@"; }
 run() {  # run NAME SCENARIO [ARGS...]
   local name=$1 scenario=$2
   shift 2

@@ -57,16 +57,7 @@ plot() {  # plot NAME ARGS...
   svgs+=("$tmp/$name.svg")
 }
 # The trial of a results.csv whose cells match every COLUMN=VALUE.
-first_trial() {
-  /usr/bin/python3 - "$@" <<'PY'
-import csv, sys
-want = dict(a.split("=", 1) for a in sys.argv[2:])
-for row in csv.DictReader(open(sys.argv[1], newline="")):
-    if all(row.get(k) == v for k, v in want.items()):
-        print(row["trial"])
-        break
-PY
-}
+first_trial() { /usr/bin/python3 "$src/analysis/examples/first_trial.py" "$@"; }
 for trial in $(tail -n +2 "$tmp/cov/results.csv" | cut -d, -f2); do plot "coverage_$trial" coverage "$tmp/cov" --trial "$trial"; done
 plot coverage_footprint coverage "$tmp/cov" --trial 0 --footprint
 plot coverage_small coverage "$tmp/cov" --trial 1 --width 400 --height 300
