@@ -20,10 +20,12 @@ install(TARGETS sarbench_core EXPORT sarbenchTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # FCL and OMPL, opened by libsarbench_core.so on first use (core/backend/).
 install(TARGETS sarbench_reach_backend LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Every core header: none of them includes FCL, OMPL or Boost (a test
-# checks the installed tree), so a plugin needs only sarbench::core.
+# Every core header but the OMPL backend's private one (included by
+# core/planners/ompl_solve.cpp only): none of them includes FCL, OMPL or
+# Boost (a test checks the installed tree), so a plugin needs only
+# sarbench::core.
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sarbench/core
-  FILES_MATCHING PATTERN "*.hpp")
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "ompl_scan_neighbors.hpp" EXCLUDE)
 install(FILES ${CMAKE_BINARY_DIR}/generated/core/plugin/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sarbench/core/plugin)
 
