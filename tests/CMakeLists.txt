@@ -10,6 +10,7 @@ include(Catch)
 add_executable(sarbench_tests
   areas/test_search_areas.cpp
   areas/test_full_coverage.cpp
+  areas/test_track_placement.cpp
   areas/test_u_shaped_area.cpp
   areas/test_multi_part.cpp
   areas/test_spiral_polygons.cpp

@@ -150,8 +150,19 @@ class Lawnmower final : public CoveragePattern {
     }
     // Anything else: each track flies over every piece of the area under
     // its band (core/coverage/band_swaths.hpp), so that no strip along a
-    // bay's foot or below a hole is left between two tracks.
-    auto tracks = band_swaths(request.area.searchable, request.sweep_width, frame);
+    // bay's foot or below a hole is left between two tracks; of the two
+    // placements of the tracks, the shorter flight.
+    TrackedPlan lattice = plan_bands(request, frame, TrackPlacement::lattice);
+    TrackedPlan placed = plan_bands(request, frame, TrackPlacement::least_flight);
+    // The lattice keeps a tie (within rounding: the same tracks a hair apart).
+    const double lattice_length = path_length(lattice.waypoints);
+    return path_length(placed.waypoints) < lattice_length * (1.0 - 1e-9) ? placed : lattice;
+  }
+
+  TrackedPlan plan_bands(const CoverageRequest& request, const TrackFrame& frame, TrackPlacement placement) const {
+    const std::vector<Ring>& zones = request.area.keep_out;
+    TrackedPath out(request.altitude);
+    auto tracks = band_swaths(request.area.searchable, request.sweep_width, frame, placement);
     if (!zones.empty()) {
       // Legs stretched to the band's reach stop at the no-fly zones; the
       // contour pass sees what the zones' edges leave.

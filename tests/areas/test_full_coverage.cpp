@@ -55,12 +55,12 @@ TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[ar
 }
 
 // Issue 25's length target for the lawnmowers, not met in every case yet:
-// in their own frame (sweep_frame.hpp) 5 of the 200 cases fly more (sweeps
-// above 0.15 of the area's size, with holes: the lattice's quantisation
-// where holes are about a sweep across); a direction given at random runs past slanted
-// edges in about a quarter of its cases. Marked [!mayfail] so that the
-// suite lists the failures without failing the build; the bound is the
-// target.
+// in their own frame (sweep_frame.hpp) 6 of the 191 cases fly more (combs
+// and walks with holes at sweeps of 0.08-0.18 of the area's size: turns
+// between a few short tracks, legs over the notches between teeth); a
+// direction given at random runs past slanted edges in about a fifth of
+// its cases. Marked [!mayfail] so that the suite lists the failures
+// without failing the build; the bound is the target.
 TEST_CASE("lawnmowers fly at most 1.25 x area / sweep width besides transits", "[areas][property][full_coverage][!mayfail]") {
   std::map<std::string, int> over, cases;
   std::map<std::string, double> worst;
