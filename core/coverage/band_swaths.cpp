@@ -26,18 +26,31 @@ struct Slab {
   std::vector<Piece> pieces;  // in order along
 };
 
-std::vector<Slab> area_slabs(const std::vector<Region>& parts, const TrackFrame& f) {
+// The slabs, and the cuts between them where a cell of the area ends: a
+// piece begins or ends there (a bay, a hole, another part; between runs of
+// slabs at least `thick` across), or a side of the area runs along the
+// tracks (a step of the boundary).
+struct Slabs {
+  std::vector<Slab> slabs;
+  std::vector<double> cell_edges;
+};
+
+Slabs area_slabs(const std::vector<Region>& parts, const TrackFrame& f, double thick) {
   struct Edge {
     double lo, hi;
     FrameEdge e;
   };
   std::vector<Edge> edges;
   std::vector<double> cuts;
+  Slabs out;
   auto add_ring = [&](const Ring& ring) {
     for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
       const Vec2 a = ring[i], b = ring[(i + 1) % n];
       const double av = dot(a, f.across), bv = dot(b, f.across);
       cuts.push_back(av);
+      // Along the tracks, up to rounding (a turned frame's side).
+      if (std::abs(av - bv) <= 1e-9 * std::abs(dot(a, f.along) - dot(b, f.along)))
+        out.cell_edges.insert(out.cell_edges.end(), {av, bv});
       if (av == bv) continue;  // parallel to the tracks: bounds no slab's side
       edges.push_back({std::min(av, bv), std::max(av, bv), {dot(a, f.along), av, dot(b, f.along), bv}});
     }
@@ -49,7 +62,7 @@ std::vector<Slab> area_slabs(const std::vector<Region>& parts, const TrackFrame&
   std::sort(cuts.begin(), cuts.end());
   cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.lo < b.lo; });
-  std::vector<Slab> slabs;
+  std::vector<Slab>& slabs = out.slabs;
   std::vector<std::size_t> active;
   std::vector<std::pair<double, std::size_t>> cross;
   std::size_t next = 0;
@@ -67,7 +80,19 @@ std::vector<Slab> area_slabs(const std::vector<Region>& parts, const TrackFrame&
       s.pieces.push_back({edges[cross[j].second].e, edges[cross[j + 1].second].e});
     slabs.push_back(std::move(s));
   }
-  return slabs;
+  // Where the number of pieces changes, between runs of slabs with one
+  // number each at least `thick` across (a wiggle of a digitised boundary
+  // makes a run too thin to be a cell of its own).
+  std::size_t run = 0;  // the first slab of the current run
+  double prev_begin = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k <= slabs.size(); ++k) {
+    if (k < slabs.size() && slabs[k].pieces.size() == slabs[run].pieces.size()) continue;
+    const double begin = slabs[run].v0, end = slabs[k - 1].v1;
+    if (run > 0 && end - begin >= thick && begin - prev_begin >= thick) out.cell_edges.push_back(begin);
+    prev_begin = begin;
+    run = k;
+  }
+  return out;
 }
 
 // The swaths of one track at `v` across: every connected piece of the
@@ -86,6 +111,23 @@ class BandTracks {
   // The track's swaths in order along it; tracks must be asked for in
   // increasing v.
   std::vector<Swath> at(double v) {
+    std::vector<Swath> track;
+    legs(v, [&](double start, double end) { track.push_back({f_.point(start, v), f_.point(end, v)}); });
+    return track;
+  }
+
+  // What the track costs to fly: its swaths, and a turn of about a sweep
+  // width onto each.
+  double cost(double v) {
+    double c = 0.0;
+    legs(v, [&](double start, double end) { c += end - start + sw_; });
+    return c;
+  }
+
+ private:
+  // emit(start, end) of each swath along the track, in order.
+  template <class Emit>
+  void legs(double v, Emit&& emit) {
     const double b0 = std::max(lo(), v - sw_ / 2.0) + touch_, b1 = std::min(hi(), v + sw_ / 2.0) - touch_;
     while (first_ < slabs_.size() && slabs_[first_].v1 <= b0) ++first_;
     under_.clear();
@@ -127,7 +169,6 @@ class BandTracks {
     }
     std::erase_if(spans_, [](const auto& sp) { return sp.first > sp.second; });
     std::sort(spans_.begin(), spans_.end());
-    std::vector<Swath> track;
     double a = 0.0, b = 0.0;
     // A piece shorter than a sweep along the track still gets a leg along
     // it, a short one at its middle: the footprint of a bare waypoint
@@ -136,7 +177,7 @@ class BandTracks {
     auto flush = [&] {
       double start = a + sw_ / 2.0, end = b - sw_ / 2.0;
       if (end - start < shortest) start = (a + b - shortest) / 2.0, end = start + shortest;
-      track.push_back({f_.point(start, v), f_.point(end, v)});
+      emit(start, end);
     };
     for (std::size_t i = 0; i < spans_.size(); ++i) {
       if (i > 0 && spans_[i].first <= b) {
@@ -147,10 +188,8 @@ class BandTracks {
       a = spans_[i].first, b = spans_[i].second;
     }
     if (!spans_.empty()) flush();
-    return track;
   }
 
- private:
   struct Under {
     std::size_t piece;
     double a, b;
@@ -170,28 +209,21 @@ class BandTracks {
   std::vector<std::pair<double, double>> spans_;
 };
 
-// What a track costs to fly: its swaths, and a turn of about a sweep width
-// onto each.
-double track_cost(const std::vector<Swath>& track, double sw) {
-  double c = 0.0;
-  for (const Swath& s : track) c += norm(s.end - s.start) + sw;
-  return c;
-}
-
 // Where the tracks go across: the first half a sweep above the lowest
 // point, the last half a sweep below the highest, none more than a sweep
 // from the one before (so the bands cover the whole extent), chosen among
-// positions a sixteenth of a sweep apart, and those that put a band's
-// edge on a vertex, to fly the least (track_cost
+// positions half a sweep apart, and those that put a band's edge
+// on a cell's edge (Slabs), to fly the least (BandTracks::cost
 // summed, by dynamic programming over the candidates). Where a cell of the
 // area ends between two lattice positions, its last band can then end at
 // the cell's edge instead of reaching past it over a bay or a hole. Ties
 // go to the longest steps from the first track: a rectangle keeps the
 // evenly spaced lattice of track_positions.
-std::vector<double> placed_positions(const std::vector<Slab>& slabs, double sw, const TrackFrame& f) {
+std::vector<double> placed_positions(const Slabs& area, double sw, const TrackFrame& f) {
+  const std::vector<Slab>& slabs = area.slabs;
   const double lo = slabs.front().v0, hi = slabs.back().v1, extent = hi - lo;
-  if (extent <= sw) return track_positions(extent, sw);
-  constexpr int kSteps = 16;  // candidates per sweep width
+  if (extent <= sw || area.cell_edges.empty()) return track_positions(extent, sw);
+  constexpr int kSteps = 2;  // candidates per sweep width
   const double h = sw / kSteps, eps = 1e-9 * std::max(1.0, extent);
   const double first = sw / 2.0, last = extent - sw / 2.0;
   std::vector<double> at;  // candidate offsets from lo
@@ -204,8 +236,8 @@ std::vector<double> placed_positions(const std::vector<Slab>& slabs, double sw, 
   // And where a band's edge lies on a vertex (a step of the boundary, a
   // hole's side): there the band ends as its cell does. Such a track may
   // also be the first or the last, its band reaching past the area's edge.
-  for (const Slab& s : slabs)
-    for (double t : {s.v0 - lo - sw / 2.0, s.v0 - lo + sw / 2.0})
+  for (double c : area.cell_edges)
+    for (double t : {c - lo - sw / 2.0, c - lo + sw / 2.0})
       if (t > eps && t < extent - eps) at.push_back(t);
   std::sort(at.begin(), at.end());
   at.erase(std::unique(at.begin(), at.end(), [&](double a, double b) { return b - a <= eps; }), at.end());
@@ -217,7 +249,7 @@ std::vector<double> placed_positions(const std::vector<Slab>& slabs, double sw, 
   const double reach = sw + eps, tie = 1e-6 * sw;
   std::vector<double> cost(m), best(m);
   std::vector<std::size_t> next(m, m);
-  for (std::size_t i = 0; i < m; ++i) cost[i] = track_cost(band.at(lo + at[i]), sw);
+  for (std::size_t i = 0; i < m; ++i) cost[i] = band.cost(lo + at[i]);
   for (std::size_t i = m; i-- > 0;) {
     best[i] = cost[i];
     if (at[i] >= last - eps) continue;
@@ -231,6 +263,17 @@ std::vector<double> placed_positions(const std::vector<Slab>& slabs, double sw, 
   std::size_t start = 0;
   for (std::size_t i = 1; i < m && at[i] <= first + eps; ++i)
     if (best[i] < best[start] + tie) start = i;
+  // Worth a second plan only where it saves more than a turn and a
+  // thousandth of the lattice's flight (its costs are estimates).
+  // (The lattice's positions are candidates: its cost is theirs.)
+  const std::vector<double> lattice = track_positions(extent, sw);
+  double lattice_cost = 0.0;
+  for (double t : lattice) {
+    const auto it = std::lower_bound(at.begin(), at.end(), t - 1e-6 * sw);
+    lattice_cost += it != at.end() && std::abs(*it - t) <= 1e-6 * sw ? cost[static_cast<std::size_t>(it - at.begin())]
+                                                                    : BandTracks(slabs, sw, f, eps).cost(lo + t);
+  }
+  if (best[start] > lattice_cost - std::max(sw, 1e-3 * lattice_cost)) return lattice;
   std::vector<double> positions;
   for (std::size_t i = start; i < m; i = next[i]) positions.push_back(at[i]);
   return positions;
@@ -238,17 +281,37 @@ std::vector<double> placed_positions(const std::vector<Slab>& slabs, double sw, 
 
 }  // namespace
 
-std::vector<std::vector<Swath>> band_swaths(const std::vector<Region>& parts, double sw, const TrackFrame& f,
-                                            TrackPlacement placement) {
-  const std::vector<Slab> slabs = area_slabs(parts, f);
+namespace {
+
+std::vector<std::vector<Swath>> tracks_at(const std::vector<Slab>& slabs, const std::vector<double>& positions,
+                                          double sw, const TrackFrame& f, double touch) {
   std::vector<std::vector<Swath>> tracks;
-  if (slabs.empty()) return tracks;
-  const double extent = slabs.back().v1 - slabs.front().v0;
-  const bool lattice = placement == TrackPlacement::lattice;
-  BandTracks band(slabs, sw, f, lattice ? 0.0 : 1e-9 * std::max(1.0, extent));
-  for (double t : lattice ? track_positions(extent, sw) : placed_positions(slabs, sw, f))
+  BandTracks band(slabs, sw, f, touch);
+  for (double t : positions)
     if (std::vector<Swath> track = band.at(band.lo() + t); !track.empty()) tracks.push_back(std::move(track));
   return tracks;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::vector<Swath>>> band_swath_choices(const std::vector<Region>& parts, double sw,
+                                                                 const TrackFrame& f) {
+  const Slabs area = area_slabs(parts, f, sw / 8.0);
+  if (area.slabs.empty()) return {{}};
+  const double extent = area.slabs.back().v1 - area.slabs.front().v0;
+  const std::vector<double> lattice = track_positions(extent, sw), placed = placed_positions(area, sw, f);
+  std::vector<std::vector<std::vector<Swath>>> choices{tracks_at(area.slabs, lattice, sw, f, 0.0)};
+  const bool same = placed.size() == lattice.size() &&
+                    std::equal(placed.begin(), placed.end(), lattice.begin(),
+                               [&](double a, double b) { return std::abs(a - b) <= 1e-9 * sw; });
+  if (!same) choices.push_back(tracks_at(area.slabs, placed, sw, f, 1e-9 * std::max(1.0, extent)));
+  return choices;
+}
+
+std::vector<std::vector<Swath>> band_swaths(const std::vector<Region>& parts, double sw, const TrackFrame& f,
+                                            TrackPlacement placement) {
+  std::vector<std::vector<std::vector<Swath>>> choices = band_swath_choices(parts, sw, f);
+  return placement == TrackPlacement::lattice ? std::move(choices.front()) : std::move(choices.back());
 }
 
 }  // namespace sarbench

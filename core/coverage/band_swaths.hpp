@@ -19,6 +19,11 @@ namespace sarbench {
 // inset half a sweep width from both ends of its piece's span; a piece
 // shorter than a sweep along the track gets a leg of a thousandth of a
 // sweep at its middle. The parts are disjoint regions with holes.
+// The tracks of the lattice placement, then those of the least-flight
+// placement where its positions differ (a lawnmower flies the shorter).
+std::vector<std::vector<std::vector<Swath>>> band_swath_choices(const std::vector<Region>& parts, double sweep_width,
+                                                                 const TrackFrame& frame);
+
 enum class TrackPlacement {
   lattice,       // track_positions across the area's whole extent
   least_flight,  // positions chosen to fly the least (band_swaths.cpp)

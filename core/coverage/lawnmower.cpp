@@ -17,6 +17,7 @@
 #include "core/coverage/zone_contours.hpp"
 #include "core/geometry/path_metrics.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 namespace sarbench {
@@ -152,17 +153,19 @@ class Lawnmower final : public CoveragePattern {
     // its band (core/coverage/band_swaths.hpp), so that no strip along a
     // bay's foot or below a hole is left between two tracks; of the two
     // placements of the tracks, the shorter flight.
-    TrackedPlan lattice = plan_bands(request, frame, TrackPlacement::lattice);
-    TrackedPlan placed = plan_bands(request, frame, TrackPlacement::least_flight);
-    // The lattice keeps a tie (within rounding: the same tracks a hair apart).
-    const double lattice_length = path_length(lattice.waypoints);
-    return path_length(placed.waypoints) < lattice_length * (1.0 - 1e-9) ? placed : lattice;
+    std::optional<TrackedPlan> best;
+    for (auto& tracks : band_swath_choices(request.area.searchable, request.sweep_width, frame)) {
+      TrackedPlan p = plan_tracks_in(request, frame, std::move(tracks));
+      // The lattice keeps a tie (within rounding: the same tracks a hair apart).
+      if (!best || path_length(p.waypoints) < path_length(best->waypoints) * (1.0 - 1e-9)) best = std::move(p);
+    }
+    return std::move(*best);
   }
 
-  TrackedPlan plan_bands(const CoverageRequest& request, const TrackFrame& frame, TrackPlacement placement) const {
+  TrackedPlan plan_tracks_in(const CoverageRequest& request, const TrackFrame& frame,
+                             std::vector<std::vector<Swath>> tracks) const {
     const std::vector<Ring>& zones = request.area.keep_out;
     TrackedPath out(request.altitude);
-    auto tracks = band_swaths(request.area.searchable, request.sweep_width, frame, placement);
     if (!zones.empty()) {
       // Legs stretched to the band's reach stop at the no-fly zones; the
       // contour pass sees what the zones' edges leave.

@@ -55,7 +55,7 @@ TEST_CASE("every full-coverage pattern covers random non-star areas whole", "[ar
 }
 
 // Issue 25's length target for the lawnmowers, not met in every case yet:
-// in their own frame (sweep_frame.hpp) 6 of the 191 cases fly more (combs
+// in their own frame (sweep_frame.hpp) 5 of the 191 cases fly more (combs
 // and walks with holes at sweeps of 0.08-0.18 of the area's size: turns
 // between a few short tracks, legs over the notches between teeth); a
 // direction given at random runs past slanted edges in about a fifth of
