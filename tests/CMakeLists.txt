@@ -29,6 +29,7 @@ add_executable(sarbench_tests
   search/test_orienteering.cpp
   mission/test_mission_export.cpp
   energy/test_energy.cpp
+  energy/test_wind.cpp
   fleet/test_fleet.cpp
   flight/test_flight.cpp
   test_registry.cpp
@@ -243,3 +244,6 @@ set_tests_properties(layering_forbidden_includes install_and_plugin deb_package 
 add_test(NAME extension_guide
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extending/check_extension_guide.sh ${CMAKE_SOURCE_DIR} 2)
 set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
+
+# A wind sweep: calm rows as without wind, ground time held, headwinds past the maximum airspeed slower.
+add_test(NAME cli_wind_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/wind_sweep.sh $<TARGET_FILE:sarbench>)

@@ -46,7 +46,7 @@ const DirectionObjectiveRegistrar<PathLength> path_length_objective;
 
 double flight_energy_j(const DirectionCandidate& c) {
   const FlightConditions& fc = c.conditions();
-  return flight_figures(c.flight(), PowerModel(*fc.profile), fc).energy_j();
+  return flight_figures(c.flight(), PowerModel(*fc.profile, fc.wind), fc).energy_j();
 }
 struct Energy final : ScoredBy {
   Energy() : ScoredBy("energy", "the whole flight's energy with the vehicle's power model", true, flight_energy_j) {}

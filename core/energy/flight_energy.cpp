@@ -64,7 +64,7 @@ class Memo {
   // all for one power model and jerk (`context`; another one empties them).
   static constexpr int kRecentBits = 7;
   struct Recent {
-    std::array<std::uint64_t, 6> key{};  // peak, v_in, v_out, accel, h2, dz (bits)
+    std::array<std::uint64_t, 8> key{};  // peak, v_in, v_out, accel, h2, dz, dx, dy (bits; dx, dy 0 in calm)
     Value value;
     bool used = false;
   };
@@ -109,12 +109,6 @@ PerThread& per_thread() {
 }
 Memo& memo() { return per_thread().memo; }
 
-// The state at speed v and acceleration a along the unit direction `dir`.
-FlightState state_along(Vec3 dir, double v, double a) {
-  const double h = std::sqrt(dir.x * dir.x + dir.y * dir.y);
-  return {v * h, v * dir.z, a * h, a * dir.z};
-}
-
 // One phase of a speed change: duration, speed and acceleration at its start
 // and the jerk through it (v(t) = v + a t + j t^2 / 2). Split into pieces
 // of at most kPieceDv of speed change, each integrated with the rule.
@@ -128,14 +122,14 @@ double phase_energy(const PowerModel& m, Vec3 dir, double duration, double v, do
   for (int p = 0; p < pieces; ++p)
     for (int k = 0; k < 3; ++k) {
       const double t = (p + kNodes[k]) * h;
-      sum += kWeights[k] * m.power_w(state_along(dir, v + a * t + 0.5 * jerk * t * t, a + jerk * t));
+      sum += kWeights[k] * m.power_w(m.state_along(dir, v + a * t + 0.5 * jerk * t * t, a + jerk * t));
     }
   return sum * h;
 }
 
 // Energy of a constant-speed stretch along `dir`.
 double steady_energy(const PowerModel& m, Vec3 dir, double speed, double duration) {
-  return duration > 0.0 ? m.power_w(state_along(dir, speed, 0.0)) * duration : 0.0;
+  return duration > 0.0 ? m.power_w(m.state_along(dir, speed, 0.0)) * duration : 0.0;
 }
 
 double speed_change_energy(const PowerModel& m, double v0, double v1, double accel, double jerk, Vec3 dir);
@@ -172,20 +166,23 @@ namespace {
 
 // The ramps' energy and the cruise power of a segment depend on its speeds,
 // not on its length.
+// In wind the heading matters too: dx, dy (0 in calm).
 struct SegmentPowers {
-  double v_in, peak, v_out, accel, jerk, h2, dz;
+  double v_in, peak, v_out, accel, jerk, h2, dz, dx, dy;
   bool operator==(const SegmentPowers&) const = default;
 };
 Memo::Value segment_powers(const PowerModel& m, const SegmentPowers& k, Vec3 dir) {
-  return memo().get(Memo::key(m, 1, {k.v_in, k.peak, k.v_out, k.accel, k.jerk, k.h2, k.dz}), [&] {
+  return memo().get(Memo::key(m, 1, {k.v_in, k.peak, k.v_out, k.accel, k.jerk, k.h2, k.dz, k.dx, k.dy}), [&] {
     return Memo::Value{speed_change_energy(m, k.v_in, k.peak, k.accel, k.jerk, dir) +
                            speed_change_energy(m, k.peak, k.v_out, k.accel, k.jerk, dir),
-                       m.power_w(state_along(dir, k.peak, 0.0))};
+                       m.power_w(m.state_along(dir, k.peak, 0.0))};
   });
 }
-SegmentPowers powers_key(const FlownSegment& s) {
+SegmentPowers powers_key(const PowerModel& m, const FlownSegment& s) {
   const SegmentTiming& g = s.timing;
-  return {g.v_in, g.peak, g.v_out, s.accel, s.jerk, s.dir.x * s.dir.x + s.dir.y * s.dir.y, s.dir.z};
+  const bool calm = m.calm();
+  return {g.v_in, g.peak, g.v_out, s.accel, s.jerk, s.dir.x * s.dir.x + s.dir.y * s.dir.y, s.dir.z,
+          calm ? 0.0 : s.dir.x, calm ? 0.0 : s.dir.y};
 }
 double energy_from(const Memo::Value& p, const SegmentTiming& g) {
   return p.a + p.b * std::max(0.0, g.time_s - g.t_up - g.t_down);
@@ -195,7 +192,7 @@ double energy_from(const Memo::Value& p, const SegmentTiming& g) {
 
 double segment_energy_j(const PowerModel& m, const FlownSegment& s) {
   if (!(s.timing.time_s > 0.0)) return 0.0;
-  return energy_from(segment_powers(m, powers_key(s), s.dir), s.timing);
+  return energy_from(segment_powers(m, powers_key(m, s), s.dir), s.timing);
 }
 
 namespace {
@@ -206,7 +203,7 @@ namespace {
 class EnergySum final : public SegmentVisitor {
  public:
   // `jerk`: the traverse's (every segment's) jerk limit.
-  EnergySum(const PowerModel& m, double jerk, Memo& memo) : model_(m), memo_(memo) {
+  EnergySum(const PowerModel& m, double jerk, Memo& memo) : model_(m), memo_(memo), calm_(m.calm()) {
     if (const std::array<std::uint64_t, 2> c{m.fingerprint(), bits(jerk)}; c != memo_.context)
       memo_.context = c, memo_.clear_recent();
   }
@@ -217,9 +214,9 @@ class EnergySum final : public SegmentVisitor {
     const double h2 = s.dir.x * s.dir.x + s.dir.y * s.dir.y;
     const std::uint64_t peak = bits(g.peak), v_in = bits(g.v_in), v_out = bits(g.v_out);
     const Memo::Recent& r = memo_.recent[Memo::recent_slot(peak, v_in, v_out)];
-    const std::array<std::uint64_t, 6>& k = r.key;
+    const std::array<std::uint64_t, 8>& k = r.key;
     if (r.used && k[0] == peak && k[1] == v_in && k[2] == v_out && k[3] == bits(s.accel) && k[4] == bits(h2) &&
-        k[5] == bits(s.dir.z)) {
+        k[5] == bits(s.dir.z) && (calm_ || (k[6] == bits(s.dir.x) && k[7] == bits(s.dir.y)))) {
       energy_j += energy_from(r.value, g);
       return;
     }
@@ -232,14 +229,16 @@ class EnergySum final : public SegmentVisitor {
   // Out of line: the hit path above stays a small leaf.
   [[gnu::noinline]] Memo::Value miss(const FlownSegment& s, double h2) {
     const SegmentTiming& g = s.timing;
-    const Memo::Value v = segment_powers(model_, {g.v_in, g.peak, g.v_out, s.accel, s.jerk, h2, s.dir.z}, s.dir);
+    const double dx = calm_ ? 0.0 : s.dir.x, dy = calm_ ? 0.0 : s.dir.y;
+    const Memo::Value v = segment_powers(model_, {g.v_in, g.peak, g.v_out, s.accel, s.jerk, h2, s.dir.z, dx, dy}, s.dir);
     const std::uint64_t peak = bits(g.peak), v_in = bits(g.v_in), v_out = bits(g.v_out);
     memo_.recent[Memo::recent_slot(peak, v_in, v_out)] = {
-        {peak, v_in, v_out, bits(s.accel), bits(h2), bits(s.dir.z)}, v, true};
+        {peak, v_in, v_out, bits(s.accel), bits(h2), bits(s.dir.z), bits(dx), bits(dy)}, v, true};
     return v;
   }
   const PowerModel& model_;
   Memo& memo_;
+  bool calm_;
 };
 
 // A vertical move of `height` (up or down) from rest to rest.
@@ -276,7 +275,7 @@ double descent_energy_uncached(const PowerModel& m, double altitude, const Vehic
     double sum = 0.0;
     for (int k = 0; k < 3; ++k) {
       const double h = bottom + kNodes[k] * (top - bottom), v = speed_at(h);
-      sum += kWeights[k] * m.power_w({0.0, -v, 0.0, 0.0}) / v;
+      sum += kWeights[k] * m.power_w(m.calm() ? FlightState{0.0, -v, 0.0, 0.0} : m.state_along(down, v, 0.0)) / v;
     }
     e += sum * (top - bottom);
   }
@@ -340,7 +339,7 @@ double return_energy(PerThread& t, const PowerModel& m, Vec3 last, const std::ve
   const VerticalParts vertical = vertical_parts(t, m, takeoff_altitude, last.z, rtl_alt, p);
   double e = vertical.climb_j;
   double cruise_t = 0.0;
-  const PathLimits limits = path_limits(p, p.rtl_speed_m_s);
+  const PathLimits limits = path_limits(p, p.rtl_speed_m_s, m.wind());
   if (corners.empty()) {
     const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {landing.x, landing.y, rtl_alt}};
     e += traverse_energy(t, m, leg, limits, &cruise_t, 0.0, 0.0, nullptr);
@@ -403,7 +402,7 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   double flown_m = 0.0;
-  f.pattern_j = traverse_energy(scratch, model, flown, path_limits(p, mission_speed), &m.pattern_s, 0.0, 0.0, &flown_m);
+  f.pattern_j = traverse_energy(scratch, model, flown, path_limits(p, mission_speed, model.wind()), &m.pattern_s, 0.0, 0.0, &flown_m);
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 

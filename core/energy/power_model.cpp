@@ -10,8 +10,9 @@ namespace {
 constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
 }
 
-PowerModel::PowerModel(const VehicleProfile& p)
-    : mass_kg_(p.mass_kg),
+PowerModel::PowerModel(const VehicleProfile& p, Vec2 wind)
+    : wind_(wind),
+      mass_kg_(p.mass_kg),
       weight_n_(p.mass_kg * kGravity),
       two_rho_a_(2.0 * p.air_density_kg_m3 * p.rotor_disc_area_m2),
       profile0_w_(0.0),
@@ -28,7 +29,31 @@ PowerModel::PowerModel(const VehicleProfile& p)
     h = (h ^ std::bit_cast<std::uint64_t>(c)) * 0x9E3779B97F4A7C15ULL;
     h ^= h >> 31;
   }
+  // Calm keeps the fingerprint it always had; a wind makes another model.
+  if (!calm())
+    for (double c : {wind_.x, wind_.y}) {
+      h = (h ^ std::bit_cast<std::uint64_t>(c)) * 0x9E3779B97F4A7C15ULL;
+      h ^= h >> 31;
+    }
   fingerprint_ = h;
+}
+
+FlightState PowerModel::state_along(Vec3 dir, double v, double a) const {
+  if (calm()) {
+    const double h = std::sqrt(dir.x * dir.x + dir.y * dir.y);
+    return {v * h, v * dir.z, a * h, a * dir.z};
+  }
+  // Airspeed = ground velocity - wind; the acceleration (the same in the
+  // air's frame) split along and across its horizontal part.
+  const double ax = v * dir.x - wind_.x, ay = v * dir.y - wind_.y;
+  const double v_h = std::sqrt(ax * ax + ay * ay);
+  const double gx = a * dir.x, gy = a * dir.y;
+  double along = std::sqrt(gx * gx + gy * gy), across = 0.0;
+  if (v_h > 0.0) {
+    along = (gx * ax + gy * ay) / v_h;
+    across = (gy * ax - gx * ay) / v_h;
+  }
+  return {v_h, v * dir.z, along, a * dir.z, across};
 }
 
 double PowerModel::power_w(const FlightState& s) const {
@@ -37,7 +62,8 @@ double PowerModel::power_w(const FlightState& s) const {
   const double drag = half_rho_cda_ * v2;  // N, along the velocity
   const double dh = v > 0.0 ? drag * s.v_h / v : 0.0, dz = v > 0.0 ? drag * s.v_z / v : 0.0;
   const double th = mass_kg_ * s.a_h + dh, tz = weight_n_ + mass_kg_ * s.a_z + dz;
-  const double thrust = std::sqrt(th * th + tz * tz);
+  const double tc = mass_kg_ * s.a_across;
+  const double thrust = std::sqrt(th * th + tc * tc + tz * tz);
   const double v0_sq = thrust / two_rho_a_;
   // Induced velocity: closed forms for level flight and axial motion, else
   // Newton on f(w) = w^2 (v_h^2 + (v_z + w)^2) - v0^4 from the level value.

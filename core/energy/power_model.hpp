@@ -15,6 +15,7 @@
 //   electrical = shaft / efficiency, profile_0 = ideal hover (1/FM - 1)
 #include <cstdint>
 
+#include "core/geometry/vec.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 
 namespace sarbench {
@@ -25,11 +26,21 @@ namespace sarbench {
 struct FlightState {
   double v_h = 0.0, v_z = 0.0;
   double a_h = 0.0, a_z = 0.0;
+  double a_across = 0.0;  // horizontal acceleration across the airspeed (in wind)
 };
 
+// The vehicle in a steady, uniform wind `wind` (the air's velocity over
+// the ground, m/s, local east/north; zero: calm): it holds its ground
+// speed, as PX4's position control does, and flies at the airspeed
+// ground velocity - wind, which is what the power follows.
 class PowerModel {
  public:
-  explicit PowerModel(const VehicleProfile& profile);
+  explicit PowerModel(const VehicleProfile& profile, Vec2 wind = {});
+  Vec2 wind() const { return wind_; }
+  bool calm() const { return wind_.x == 0.0 && wind_.y == 0.0; }
+  // The state in the air when flying at ground speed v with acceleration a
+  // along the unit direction `dir`.
+  FlightState state_along(Vec3 dir, double v, double a) const;
   // Momentum theory's ideal hover power (m g)^1.5 / sqrt(2 rho A), W.
   double ideal_hover_w() const { return ideal_hover_w_; }
   // Electrical power in hover: ideal / (figure of merit x efficiency).
@@ -44,6 +55,7 @@ class PowerModel {
   std::uint64_t fingerprint() const { return fingerprint_; }
 
  private:
+  Vec2 wind_;
   double mass_kg_, weight_n_, two_rho_a_, profile0_w_, tip_term_, half_rho_cda_, inv_efficiency_;
   double ideal_hover_w_, usable_j_;
   std::uint64_t fingerprint_ = 0;

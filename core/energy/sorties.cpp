@@ -56,7 +56,7 @@ void append_distinct(std::vector<Vec3>& path, Vec3 p) {
 class Splitter {
  public:
   explicit Splitter(const SortieRequest& r)
-      : r_(r), p_(*r.profile), model_(p_), limits_(path_limits(p_, r.mission_speed)), bases_(r.bases) {
+      : r_(r), p_(*r.profile), model_(p_, r.wind), limits_(path_limits(p_, r.mission_speed, r.wind)), bases_(r.bases) {
     if (bases_.empty()) bases_.push_back(r.home);
     if (r.keep_out) zones_ = *r.keep_out;
     for (const Vec3& w : *r.waypoints) append_distinct(pattern_, w);

@@ -48,6 +48,7 @@ struct SortieRequest {
   std::vector<Vec2> bases;
   const std::vector<Ring>* keep_out = nullptr;  // none when null
   const HomeLegs* home_legs = nullptr;  // the whole flight's legs from and to home, when already found
+  Vec2 wind{};                          // the air's velocity (calm: zero)
 };
 
 // The base nearest to `p` by the route round the zones, and that route's corners.

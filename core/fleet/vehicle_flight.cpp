@@ -98,7 +98,7 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   VehicleFigures out;
   out.timing = flight.timing;
   const VehicleProfile& profile = *conditions.profile;
-  const std::optional<PowerModel> own = conditions.power ? std::nullopt : std::optional<PowerModel>(profile);
+  const std::optional<PowerModel> own = conditions.power ? std::nullopt : std::optional<PowerModel>(PowerModel(profile, conditions.wind));
   const PowerModel& model = conditions.power ? *conditions.power : *own;
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
@@ -112,7 +112,7 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   out.fits = !flight.empty() && fits_one_battery(out.single, profile);
   if (!out.fits && !flight.empty())
     out.split = plan_sorties(
-        {flight.takeoff, &flight.waypoints, conditions.speed_m_s, &profile, bases, &zones, &flight.legs},
+        {flight.takeoff, &flight.waypoints, conditions.speed_m_s, &profile, bases, &zones, &flight.legs, conditions.wind},
         &out.single);
   return out;
 }

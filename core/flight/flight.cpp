@@ -19,7 +19,7 @@ void time_flight(Flight& f, const FlightConditions& c) {
     f.timing = f.energy->timing;
   } else {
     f.energy.reset();
-    f.timing = time_mission(f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
+    f.timing = time_mission(f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs, c.wind);
   }
 }
 
@@ -90,7 +90,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
   if (f.empty() || f.timing.mission_time_s <= max_time_s) return f;
   const std::vector<Vec3> flown = f.outbound_and_pattern();
   const std::span<const Vec3> rest = std::span<const Vec3>(flown).subspan(1);
-  const PathLimits limits = path_limits(*c.profile, c.speed_m_s);
+  const PathLimits limits = path_limits(*c.profile, c.speed_m_s, c.wind);
   std::vector<Vec3> prefix;
   // The mission time of the flown path cut at `length`: the takeoff, then
   // the path from the takeoff point at altitude to a stop at the cut.
@@ -119,7 +119,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
 }
 
 TimedPath search_path(const Flight& f, const FlightConditions& c) {
-  return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs.outbound);
+  return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs.outbound, c.wind);
 }
 
 }  // namespace sarbench

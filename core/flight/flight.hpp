@@ -21,8 +21,10 @@
 namespace sarbench {
 
 // What a flight is flown in: the pattern's speed, the vehicle, the zones
-// its home legs keep out of (none when null) and, when its energy is
-// wanted, the vehicle's power model (the same pass then integrates it).
+// its home legs keep out of (none when null), the wind (the air's
+// velocity, m/s; zero: calm) and, when its energy is wanted, the
+// vehicle's power model in that wind (the same pass then integrates it;
+// its wind() is `wind`).
 // Not stored in a Flight: a plan flown at other speeds or by another
 // vehicle is the same Flight flown again (refly).
 struct FlightConditions {
@@ -30,7 +32,8 @@ struct FlightConditions {
   const VehicleProfile* profile = nullptr;
   const std::vector<Ring>* zones = nullptr;
   const PowerModel* power = nullptr;
-  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr}; }
+  Vec2 wind{};
+  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr, wind}; }
 };
 
 struct Flight {

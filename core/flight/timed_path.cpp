@@ -15,7 +15,7 @@ double TimedPath::time_at_distance(double d) const {
 }
 
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& p, const std::vector<Vec2>& outbound) {
+                           const VehicleProfile& p, const std::vector<Vec2>& outbound, Vec2 wind) {
   TimedPath out;
   if (waypoints.empty()) return out;
   const double altitude = waypoints.front().z;
@@ -25,7 +25,7 @@ TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double
   flown.push_back({home.x, home.y, altitude});
   for (const Vec2& c : outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
-  TraverseProfile prof = traverse_profile(flown, path_limits(p, mission_speed));
+  TraverseProfile prof = traverse_profile(flown, path_limits(p, mission_speed, wind));
   out.seg = std::move(prof.segments);
   out.xy.reserve(prof.vertices.size());
   out.s.reserve(prof.vertices.size());

@@ -34,7 +34,7 @@ struct TimedPath {
 // the `outbound` corners to the first waypoint; the same trajectory
 // time_mission times (its end time equals mission_time_s).
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& profile, const std::vector<Vec2>& outbound = {});
+                           const VehicleProfile& profile, const std::vector<Vec2>& outbound = {}, Vec2 wind = {});
 
 // The points of a polyline from `start` through `points` up to where it is
 // `max_length_m` long, the cut point last (start itself not included);

@@ -40,12 +40,12 @@ double descent_and_landing_time(double altitude, const VehicleProfile& p) {
 }
 
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& p, const HomeLegs& legs) {
-  return time_mission(home, waypoints, home, mission_speed, p, legs);
+                           const VehicleProfile& p, const HomeLegs& legs, Vec2 wind) {
+  return time_mission(home, waypoints, home, mission_speed, p, legs, wind);
 }
 
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
-                           const VehicleProfile& p, const HomeLegs& legs) {
+                           const VehicleProfile& p, const HomeLegs& legs, Vec2 wind) {
   MissionTiming m;
   if (waypoints.empty()) return m;
   const double altitude = waypoints.front().z;
@@ -57,7 +57,7 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
   flown.push_back({home.x, home.y, altitude});
   for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
-  m.pattern_s = traverse_time(flown, path_limits(p, mission_speed));
+  m.pattern_s = traverse_time(flown, path_limits(p, mission_speed, wind));
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);  // keep no huge buffer
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
@@ -66,12 +66,12 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
   m.rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   if (legs.inbound.empty()) {
     const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {landing.x, landing.y, rtl_alt}};
-    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s, wind));
   } else {
     std::vector<Vec3> leg = {{last.x, last.y, rtl_alt}};
     for (const Vec2& c : legs.inbound) leg.push_back({c.x, c.y, rtl_alt});
     leg.push_back({landing.x, landing.y, rtl_alt});
-    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s));
+    m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s, wind));
   }
   m.rtl_descent_s = descent_and_landing_time(rtl_alt, p);
   m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;

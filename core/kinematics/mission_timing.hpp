@@ -50,11 +50,12 @@ struct HomeLegs {
   std::vector<Vec2> outbound, inbound;
 };
 
-// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0).
+// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0);
+// `wind` the air's velocity (path_limits).
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& profile, const HomeLegs& legs = {});
+                           const VehicleProfile& profile, const HomeLegs& legs = {}, Vec2 wind = {});
 // The same, returning to `landing` instead of the takeoff point.
 MissionTiming time_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
-                           const VehicleProfile& profile, const HomeLegs& legs = {});
+                           const VehicleProfile& profile, const HomeLegs& legs = {}, Vec2 wind = {});
 
 }  // namespace sarbench

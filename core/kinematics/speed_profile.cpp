@@ -179,8 +179,21 @@ double segment_time(double length, double v_in, double v_out, double cap, double
   return segment_time_peak(length, v_in, v_out, cap, accel, jerk, peak);
 }
 
-PathLimits path_limits(const VehicleProfile& p, double speed_xy) {
+double wind_speed_cap(Vec3 dir, Vec2 wind, double max_airspeed) {
+  // |v d - w|^2 <= A^2 with d the horizontal part of dir (|d| = h):
+  // v^2 h^2 - 2 v (d . w) + |w|^2 - A^2 <= 0, the larger root.
+  const double h2 = dir.x * dir.x + dir.y * dir.y;
+  const double dw = dir.x * wind.x + dir.y * wind.y;
+  const double slack = max_airspeed * max_airspeed - (wind.x * wind.x + wind.y * wind.y);
+  if (slack < 0.0) return 0.0;
+  if (h2 <= 1e-24) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, (dw + std::sqrt(dw * dw + h2 * slack)) / h2);
+}
+
+PathLimits path_limits(const VehicleProfile& p, double speed_xy, Vec2 wind) {
   PathLimits l;
+  l.wind = wind;
+  l.max_airspeed = p.max_speed_xy_m_s;
   l.speed_xy = flown_speed(p, speed_xy);
   l.accel_xy = p.accel_xy_m_s2;
   l.jerk = p.jerk_m_s3;
@@ -220,6 +233,13 @@ struct Segment {
 Segment make_segment(Vec3 a, Vec3 b, double len, const PathLimits& l) {
   const Vec3 d = b - a;
   const Vec3 dir = (1.0 / len) * d;
+  if (l.wind.x != 0.0 || l.wind.y != 0.0) {
+    PathLimits calm = l;
+    calm.wind = {};
+    Segment s = make_segment(a, b, len, calm);
+    s.cap = std::min(s.cap, wind_speed_cap(dir, l.wind, l.max_airspeed));
+    return s;
+  }
   // Level segments, the bulk of a coverage pattern: h = 1, vz = 0.
   if (d.z == 0.0) return {a, dir, len, l.speed_xy, l.accel_xy};
   const double h = std::sqrt(d.x * d.x + d.y * d.y) / len;  // horizontal share of the direction

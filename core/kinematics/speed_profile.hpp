@@ -34,9 +34,20 @@ struct PathLimits {
   CornerModel corner_model = CornerModel::projection;
   double corner_accel = 1.5;
   double acceptance_radius = 2.0;
+  // A steady wind (the air's velocity, m/s; zero: calm): the ground speed
+  // along a segment is held (PX4's position control) unless the airspeed
+  // it needs, |ground velocity - wind| horizontally, would pass
+  // `max_airspeed`; there the segment's speed cap drops to what it allows.
+  Vec2 wind{};
+  double max_airspeed = 0.0;
 };
 
-PathLimits path_limits(const VehicleProfile& profile, double speed_xy);
+PathLimits path_limits(const VehicleProfile& profile, double speed_xy, Vec2 wind = {});
+
+// The highest ground speed along the unit direction `dir` whose horizontal
+// airspeed in `wind` stays within `max_airspeed` (infinite when no
+// horizontal motion; 0 when the wind alone exceeds it).
+double wind_speed_cap(Vec3 dir, Vec2 wind, double max_airspeed);
 
 // Corner speed limit for a heading change of `theta` radians, given the
 // speed cap of the legs on either side.

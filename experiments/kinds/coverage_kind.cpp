@@ -3,6 +3,8 @@
 // vehicle's flight: core/fleet/vehicle_flight.hpp; a fleet's parts:
 // core/fleet/area_partition.hpp), and its row written by coverage_row.cpp.
 #include <bit>
+#include <cmath>
+#include <numbers>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -54,8 +56,18 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   t.recipe = std::move(recipe);
 }
 
+// The air's velocity (east, north) of a wind blowing from `from_deg`,
+// clockwise from north: it moves toward from_deg + 180.
+static Vec2 wind_vector(double speed, double from_deg) {
+  if (speed == 0.0) return {};
+  const double a = from_deg * std::numbers::pi / 180.0;
+  return {-speed * std::sin(a), -speed * std::cos(a)};
+}
+
 FlightConditions CoverageSpec::conditions(const Trial& t, const CoverageRecipe& r) const {
-  return {r.speed_m_s, &t.profile, &r.region->area.keep_out};
+  FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
+  c.wind = wind_vector(r.wind_speed_m_s, r.wind_from_deg);
+  return c;
 }
 
 // The length a prior-aware pattern may plan: the path-length budget, or
@@ -113,7 +125,7 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   const Vec2 home = r.region->home;
   // The final flights are flown with their energy in the same pass; a
   // balanced partition's trial flights only timed.
-  const PowerModel power(t.profile);
+  const PowerModel power(t.profile, wind_vector(r.wind_speed_m_s, r.wind_from_deg));
   FlightConditions with_energy = conditions(t, r);
   with_energy.power = &power;
   if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
@@ -181,7 +193,7 @@ std::shared_ptr<const FleetFigures> CoverageSpec::figures_for(const Trial& t, co
                                                               const CoveragePlan& plan) const {
   return flown_.get(r.config_key, [&] {
     auto out = std::make_shared<FleetFigures>();
-    const PowerModel power(t.profile);
+    const PowerModel power(t.profile, wind_vector(r.wind_speed_m_s, r.wind_from_deg));
     FlightConditions c = conditions(t, r);
     c.power = &power;
     const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
@@ -228,7 +240,7 @@ class CoverageKind final : public ExperimentKind {
   std::vector<std::string> keys() const override {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
-            "target",          "budget",        "fleet",  "bases",      "turnaround_m", "time_limit_s",
+            "target",          "budget",        "fleet",  "bases",      "turnaround_m", "time_limit_s", "wind",
             "memory_limit_mb", "limits"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {

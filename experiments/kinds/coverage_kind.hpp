@@ -53,6 +53,10 @@ struct CoverageRecipe final : TrialRecipe {
   double sweep_width_m = 0.0;
   double altitude_m = 0.0;
   double speed_m_s = 0.0;
+  // A steady wind: its speed and the direction it blows from, degrees
+  // clockwise from north (0: calm).
+  double wind_speed_m_s = 0.0;
+  double wind_from_deg = 0.0;
   const PatternEntry* pattern = nullptr;  // null when `route` is flown
   ParamValues pattern_params;  // complete, validated when the scenario was read
   std::shared_ptr<const FixedRoute> route;  // an imported mission (its region's home is the mission's)

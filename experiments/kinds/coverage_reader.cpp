@@ -2,6 +2,7 @@
 // patterns, target, budget, fleet and bases, each checked where it is read.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -99,6 +100,48 @@ void CoverageSpec::warn_small_parts(const std::string& file, std::vector<std::st
   }
 }
 
+// A number or a list of numbers, each checked by `check` (empty: fine;
+// else what is wrong), failing at the element.
+static std::vector<double> checked_list(const JsonReader& j, const std::function<std::string(double)>& check) {
+  std::vector<double> out;
+  auto one = [&](const JsonReader& x) {
+    const double v = x.as_number();
+    if (const std::string problem = check(v); !problem.empty()) x.fail(problem);
+    out.push_back(v);
+  };
+  if (j.type_name() == "an array") {
+    if (j.array_size() == 0) j.fail("expected at least one value");
+    for (std::size_t i = 0; i < j.array_size(); ++i) one(j.at(i));
+  } else {
+    one(j);
+  }
+  return out;
+}
+
+void CoverageSpec::read_wind(const JsonReader& w) {
+  w.expect_object();
+  w.allow_keys({"speed_m_s", "from_deg"});
+  if (auto s = w.find("speed_m_s"))
+    wind_speed_m_s_ = checked_list(*s, [&](double v) -> std::string {
+      if (v < 0.0) return "must be at least 0 (m/s; the direction goes in from_deg)";
+      for (const VehicleProfile& p : vehicle_.bases)
+        if (v >= p.max_speed_xy_m_s)
+        {
+          std::ostringstream m;
+          m << "is at or above profile " << p.name << "'s max_speed_xy_m_s (" << p.max_speed_xy_m_s
+            << " m/s): a multirotor cannot hold its position in it";
+          return m.str();
+        }
+      return "";
+    });
+  if (auto d = w.find("from_deg"))
+    wind_from_deg_ = checked_list(*d, [](double v) -> std::string {
+      if (v < 0.0 || v >= 360.0)
+        return "must be in [0, 360): the direction the wind blows from, degrees clockwise from north (0 north, 90 east)";
+      return "";
+    });
+}
+
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
                            const RoutesForRegion* routes)
     : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
@@ -111,6 +154,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     turnaround_m_ = t->as_number();
     if (turnaround_m_ < 0.0) t->fail("must be at least 0 (metres flown past each track end before turning)");
   }
+  if (auto w = e.find("wind")) read_wind(*w);
   const JsonReader regions = e.at("regions");
   const std::size_t n = regions.array_size();
   if (n == 0) regions.fail("expected at least one region");
@@ -339,6 +383,12 @@ void CoverageSpec::build_axes(bool with_routes) {
   axes_.push_back({{"sweep_angle_deg", sweep_angles_.size(), true},
                    [this](std::uint64_t i, CoverageRecipe& r, Trial&) { r.sweep_angle = sweep_angles_[i]; }});
   axes_.push_back(number_axis("altitude_m", altitude_m_, &CoverageRecipe::altitude_m));
+  // The wind changes what a "best" direction is: outside the axes that
+  // share one plan.
+  if (wind_speed_m_s_.size() > 1 || wind_speed_m_s_.front() != 0.0) {
+    axes_.push_back(number_axis("wind.speed_m_s", wind_speed_m_s_, &CoverageRecipe::wind_speed_m_s));
+    axes_.push_back(number_axis("wind.from_deg", wind_from_deg_, &CoverageRecipe::wind_from_deg));
+  }
   speed_axis_ = axes_.size();
   axes_.push_back(number_axis("speed_m_s", speed_m_s_, &CoverageRecipe::speed_m_s));
   add_vehicle_axes(axes_, vehicle_);

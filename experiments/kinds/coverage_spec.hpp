@@ -82,7 +82,9 @@ class CoverageSpec final : public KindSpec {
   std::vector<SweepAngle> sweep_angles_;
   const DirectionObjective* objective_ = nullptr;  // "best"'s (flight_time unless given)
   std::optional<Vec2> datum_;
+  void read_wind(const JsonReader& w);
   double turnaround_m_ = 0.0;  // flown past each track end (lawnmowers)
+  std::vector<double> wind_speed_m_s_{0.0}, wind_from_deg_{0.0};  // sweep axes
   std::vector<AlgorithmSpec> patterns_;
   // Per region: its fixed routes, and the region as each route sees it
   // (the route's home; the area, origin and target are the region's).
