@@ -12,6 +12,7 @@ target_link_libraries(bench_search PRIVATE sarbench_core benchmark::benchmark_ma
 
 add_executable(bench_runner bench_runner.cpp ${SARBENCH_BENCH_CALIBRATION})
 target_link_libraries(bench_runner PRIVATE sarbench_experiments benchmark::benchmark_main)
+target_compile_definitions(bench_runner PRIVATE SARBENCH_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 

@@ -40,9 +40,8 @@ const char* kDistinct = R"({
     "patterns": ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first", "expanding_square"]
   } ] })";
 
-void run_sweep(benchmark::State& state, const char* sweep, const char* name) {
+void run_sweep(benchmark::State& state, const char* sweep, const char* name, unsigned jobs) {
   const Scenario scenario = parse_scenario(sweep, name);
-  const auto jobs = static_cast<unsigned>(state.range(0));
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("sarbench_bench_runner_" + std::to_string(::getpid()));
   RunOptions options;
@@ -62,8 +61,29 @@ void run_sweep(benchmark::State& state, const char* sweep, const char* name) {
   state.SetLabel("jobs " + std::to_string(jobs));
 }
 
-void BM_RunnerCoverage(benchmark::State& state) { run_sweep(state, kSweep, "bench_runner.json"); }
-void BM_RunnerDistinct(benchmark::State& state) { run_sweep(state, kDistinct, "bench_runner_distinct.json"); }
+// Issue target (wind): the "best" direction search for a parallel track
+// over area_sweep.json's Zurich area (a 7-vertex polygon with a no-fly
+// corridor, 20 m sweep), in wind within 2 x of the same search in calm
+// air. Arg: 0 calm, 1 an 8 m/s wind from 250 degrees. One trial a run.
+const char* kZurichBest = R"({
+  "format_version": 1, "name": "bench_best_zurich", "seed": 1,
+  "experiments": [ { "name": "best", "kind": "coverage",
+    "regions": [ { "name": "zurich", "file": "areas/search_area_zurich.geojson", "feature": "search area",
+      "no_fly": [{ "property": "no_fly" }], "no_fly_property": "no_fly",
+      "home": { "lat_deg": 47.3922, "lon_deg": 8.5405 } } ],
+    "no_fly_margin_m": 5, "sweep_width_m": 20, "sweep_angle_deg": "best", "altitude_m": 40, "speed_m_s": 10,
+    "patterns": ["parallel_line"] WIND } ] })";
+
+void BM_BestDirectionZurich(benchmark::State& state) {
+  std::string text = kZurichBest;
+  text.replace(text.find("WIND"), 4, state.range(0) ? R"(, "wind": {"speed_m_s": 8, "from_deg": 250})" : "");
+  run_sweep(state, text.c_str(), SARBENCH_SCENARIOS_DIR "/bench_best_zurich.json", 1);
+  state.SetLabel(state.range(0) ? "wind 8 m/s from 250 deg" : "calm");
+}
+BENCHMARK(BM_BestDirectionZurich)->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
+void BM_RunnerCoverage(benchmark::State& state) { run_sweep(state, kSweep, "bench_runner.json", static_cast<unsigned>(state.range(0))); }
+void BM_RunnerDistinct(benchmark::State& state) { run_sweep(state, kDistinct, "bench_runner_distinct.json", static_cast<unsigned>(state.range(0))); }
 // Wall time: the workers run on their own threads.
 BENCHMARK(BM_RunnerCoverage)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RunnerDistinct)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
