@@ -63,6 +63,22 @@ void draw_obstacle(SvgDocument& svg, const Obstacle& o, const View& view, const 
       }
       break;
     }
+    case ObstacleKind::prism: {
+      if (o.rings.empty()) break;
+      if (view.side) {
+        double lo = o.rings.front().front().x, hi = lo;
+        for (const Vec2& v : o.rings.front()) lo = std::min(lo, v.x), hi = std::max(hi, v.x);
+        svg.rect(xs(lo), ys(p.z + o.height), xs(hi) - xs(lo), ys(p.z) - ys(p.z + o.height), kObstacle);
+        break;
+      }
+      // The footprint; its holes (courtyards) drawn over it in white.
+      for (std::size_t i = 0; i < o.rings.size(); ++i) {
+        std::vector<Point2> ring;
+        for (const Vec2& v : o.rings[i]) ring.push_back({xs(v.x), ys(v.y)});
+        svg.polygon(ring, i == 0 ? kObstacle : R"(fill="#ffffff" stroke="#505050" stroke-width="1")");
+      }
+      break;
+    }
   }
 }
 

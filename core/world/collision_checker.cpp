@@ -1,5 +1,6 @@
 #include "core/world/collision_checker.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -11,7 +12,7 @@ namespace sarbench {
 namespace {
 
 void check_obstacle(const Obstacle& o, std::size_t index) {
-  auto fail = [index](const char* what) {
+  auto fail = [index](const std::string& what) {
     throw std::invalid_argument("obstacle " + std::to_string(index) + ": " + what);
   };
   switch (o.kind) {
@@ -25,6 +26,16 @@ void check_obstacle(const Obstacle& o, std::size_t index) {
     case ObstacleKind::box:
       if (!(o.size.x > 0.0) || !(o.size.y > 0.0) || !(o.size.z > 0.0)) fail("box size must be positive");
       break;
+    case ObstacleKind::prism: {
+      if (!(o.height > 0.0)) fail("height must be positive");
+      if (o.rings.empty()) fail("a prism needs a footprint ring");
+      for (const Ring& ring : o.rings)
+        for (const Vec2& p : ring)
+          if (!std::isfinite(p.x) || !std::isfinite(p.y)) fail("footprint vertices must be finite");
+      const std::string p = polygon_problem(o.rings.front(), {o.rings.begin() + 1, o.rings.end()});
+      if (!p.empty()) fail("footprint: " + p);
+      break;
+    }
   }
 }
 

@@ -17,7 +17,8 @@ namespace sarbench {
 class CollisionChecker {
  public:
   // Throws std::invalid_argument for a negative radius, inverted bounds or a
-  // degenerate obstacle (non-positive radius, height or size).
+  // degenerate obstacle (non-positive radius, height or size; a prism footprint
+  // that polygon_problem refuses).
   CollisionChecker(const WorldSpec& world, double uav_radius);
   ~CollisionChecker();
   CollisionChecker(CollisionChecker&&) noexcept;

@@ -12,6 +12,7 @@
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cone.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -20,6 +21,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "core/world/fcl_backend.hpp"
+#include "core/world/footprint_pieces.hpp"
 
 namespace sarbench::backend {
 
@@ -30,9 +32,27 @@ namespace {
 // added back to the distance.
 constexpr double kProbeRadius = 1e-6;
 
+// A convex footprint piece (counter-clockwise) extruded from z0 to z1: a
+// solid FCL convex whose faces (top, bottom, one per side) wind outwards.
+std::shared_ptr<fcl::CollisionGeometryd> make_convex_prism(const Ring& piece, double z0, double z1) {
+  const int n = static_cast<int>(piece.size());
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const Vec2& p : piece) vertices->emplace_back(p.x, p.y, z0);
+  for (const Vec2& p : piece) vertices->emplace_back(p.x, p.y, z1);
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);  // top, counter-clockwise seen from above
+  faces->push_back(n);
+  for (int i = n; i-- > 0;) faces->push_back(i);  // bottom, reversed
+  for (int i = 0; i < n; ++i) faces->insert(faces->end(), {4, i, (i + 1) % n, n + (i + 1) % n, n + i});
+  return std::make_shared<fcl::Convexd>(vertices, n + 2, faces);
+}
+
 // FCL primitives are centred on their local origin; ground-based solids are
-// lifted by half their height.
-std::unique_ptr<fcl::CollisionObjectd> make_fcl_object(const Obstacle& o) {
+// lifted by half their height. A prism (a building footprint, possibly
+// non-convex) is one object per convex piece of its footprint.
+std::vector<std::unique_ptr<fcl::CollisionObjectd>> make_fcl_objects(const Obstacle& o) {
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> out;
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   switch (o.kind) {
@@ -56,10 +76,17 @@ std::unique_ptr<fcl::CollisionObjectd> make_fcl_object(const Obstacle& o) {
       tf.translation() = fcl::Vector3d(o.position.x, o.position.y, o.position.z);
       break;
     }
+    case ObstacleKind::prism:
+      for (const Ring& piece : convex_pieces(o.rings)) {
+        out.push_back(std::make_unique<fcl::CollisionObjectd>(
+            make_convex_prism(piece, o.position.z, o.position.z + o.height), tf));
+        out.back()->computeAABB();
+      }
+      return out;
   }
-  auto object = std::make_unique<fcl::CollisionObjectd>(geometry, tf);
-  object->computeAABB();
-  return object;
+  out.push_back(std::make_unique<fcl::CollisionObjectd>(geometry, tf));
+  out.back()->computeAABB();
+  return out;
 }
 
 struct CollideData {
@@ -134,8 +161,10 @@ void* make_fcl_world(const WorldSpec& world, double uav_radius) {
   auto w = std::make_unique<FclWorld>();
   std::vector<fcl::CollisionObjectd*> raw;
   for (const Obstacle& o : world.obstacles) {
-    w->obstacles.push_back(make_fcl_object(o));
-    raw.push_back(w->obstacles.back().get());
+    for (auto& object : make_fcl_objects(o)) {
+      raw.push_back(object.get());
+      w->obstacles.push_back(std::move(object));
+    }
   }
   if (!raw.empty()) {
     w->manager.registerObjects(raw);
