@@ -22,6 +22,7 @@ add_library(sarbench_experiments STATIC
   areas/vector_file.cpp
   areas/raster_file.cpp
   areas/area_reader.cpp
+  areas/building_file.cpp
   ${SARBENCH_KIND_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/kind_list.cpp
   sweep/trial_space.cpp

@@ -16,6 +16,7 @@
 #include "core/world/collision_checker.hpp"
 #include "core/world/generator_registry.hpp"
 #include "core/world/thesis_world.hpp"
+#include "experiments/areas/building_file.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -206,12 +207,25 @@ class ReachSpec final : public KindSpec {
 ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
   const JsonReader w = e.at("world");
-  w.allow_keys({"preset", "bounds", "obstacles", "generators"});
+  w.allow_keys({"preset", "bounds", "obstacles", "generators", "buildings"});
   if (auto preset = w.find("preset")) {
     if (preset->as_string() != "thesis") preset->fail("unknown world preset \"" + preset->as_string() + "\"; known presets: thesis");
+    if (w.has("buildings")) w.at("buildings").fail("a world is a \"preset\" or has \"buildings\", not both");
     world_ = thesis_world();
-  } else if (!w.has("bounds")) {
-    w.fail("missing required key \"bounds\" (or a \"preset\")");
+  } else if (!w.has("bounds") && !w.has("buildings")) {
+    w.fail("missing required key \"bounds\" (or a \"preset\", or \"buildings\")");
+  }
+  // Buildings from a GIS file: their footprints and heights bound the
+  // world unless "bounds" are given.
+  if (auto b = w.find("buildings")) {
+    BuildingWorld buildings = read_building_world(*b, *context.geo);
+    world_.bounds_min = buildings.bounds_min;
+    world_.bounds_max = buildings.bounds_max;
+    world_.obstacles = std::move(buildings.buildings);
+    if (buildings.skipped > 0 && context.warnings)
+      context.warnings->push_back(b->at("file").file() + ": " + b->at("file").pointer() + ": " +
+                                  std::to_string(buildings.skipped) + " features of " + b->at("file").as_string() +
+                                  " are not polygons and were skipped");
   }
   if (auto b = w.find("bounds")) {
     b->allow_keys({"min", "max"});
