@@ -34,6 +34,14 @@ Vec3 near_some_obstacle(const WorldSpec& w, Rng& rng, double pad) {
       hi = o.position + Vec3{r, r, 0.5 * o.size.z};
       break;
     }
+    case ObstacleKind::prism:
+      lo = hi = {o.rings.front().front().x, o.rings.front().front().y, o.position.z};
+      for (const Vec2& v : o.rings.front()) {
+        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), lo.z};
+        hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), lo.z};
+      }
+      hi.z = o.position.z + o.height;
+      break;
   }
   Vec3 p{rng.uniform(lo.x - pad, hi.x + pad), rng.uniform(lo.y - pad, hi.y + pad), rng.uniform(lo.z - pad, hi.z + pad)};
   // Keep it inside the bounds, so that only obstacles decide validity.
@@ -57,7 +65,8 @@ constexpr double kFclTolerance = 1e-5;
 }  // namespace
 
 TEST_CASE("collision checker: point_valid agrees with exact distances", "[reach][collision]") {
-  for (const auto& tw : {test::thesis_test_world(), test::urban_test_world(), test::forest_test_world()}) {
+  for (const auto& tw : {test::thesis_test_world(), test::urban_test_world(), test::forest_test_world(),
+                        test::building_test_world()}) {
     CollisionChecker checker(tw.world, 1.0);
     Rng rng(3);
     int checked = 0;
@@ -76,7 +85,8 @@ TEST_CASE("collision checker: point_valid agrees with exact distances", "[reach]
 
 TEST_CASE("collision checker: motion_valid agrees with a sampled check near obstacles", "[reach][collision]") {
   const double spacing = 0.05;
-  for (const auto& tw : {test::thesis_test_world(), test::urban_test_world(), test::forest_test_world()}) {
+  for (const auto& tw : {test::thesis_test_world(), test::urban_test_world(), test::forest_test_world(),
+                        test::building_test_world()}) {
     CollisionChecker checker(tw.world, 1.0);
     Rng rng(4);
     int valid = 0, invalid = 0;

@@ -1,10 +1,13 @@
 #pragma once
 // The worlds the planner tests run in: the thesis world, a dense forest and
-// a yawed urban grid, each with its start and goal.
+// a yawed urban grid, a block of non-convex buildings, each with its start
+// and goal.
 #include <string>
 
+#include "core/random/rng.hpp"
 #include "core/world/thesis_world.hpp"
 #include "core/world/world_generators.hpp"
+#include "random_footprints.hpp"
 
 namespace sarbench::test {
 
@@ -58,6 +61,21 @@ inline UrbanParams urban_grid_params() {
 inline TestWorld urban_test_world() {
   const UrbanParams p = urban_grid_params();
   return {"urban", make_urban(p, 11), p.start, p.goal};
+}
+
+// A 4 x 4 block of random rectilinear buildings (L, U, T, courtyards), each
+// on a 16 m lot, 7 m streets between the lots, 10-35 m tall.
+inline TestWorld building_test_world(std::uint64_t seed = 5) {
+  WorldSpec w{{0, 0, 0}, {100, 100, 40}, {}};
+  Rng rng(seed);
+  for (int row = 0; row < 4; ++row)
+    for (int col = 0; col < 4; ++col) {
+      const int n = 3 + static_cast<int>(rng.below(3));
+      const int cells = 2 + static_cast<int>(rng.below(static_cast<std::uint64_t>(n * n - 2)));
+      std::vector<Ring> rings = random_rectilinear_footprint(rng, {7.0 + 23.0 * col, 7.0 + 23.0 * row}, 16.0, n, cells);
+      w.obstacles.push_back(make_prism(std::move(rings), 0.0, rng.uniform(10.0, 35.0)));
+    }
+  return {"buildings", w, {2, 2, 5}, {97, 97, 8}};
 }
 
 }  // namespace sarbench::test
