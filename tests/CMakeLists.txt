@@ -133,6 +133,16 @@ add_test(NAME cli_urban_rrt_star_paths_exact
 add_test(NAME cli_determinism_urban_rrt_star
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/urban_rrt_star.json)
 
+# Building worlds from GIS files (GeoJSON, GeoPackage, Shapefile, written
+# with ogr2ogr): footprints block exactly their shape, every planner's paths
+# exactly clear of them (checked without FCL), the shipped OpenStreetMap
+# scenario included; and its results across processes and thread counts.
+add_test(NAME cli_buildings_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/buildings_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_buildings_world PROPERTIES TIMEOUT 600)
+add_test(NAME cli_determinism_buildings_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/buildings_world.json)
+
 # The same with sampled targets over several seeds (plans shared between
 # the seeds of a pattern), a flight-time budget, ISRID and inverse cube.
 add_test(NAME cli_determinism_search

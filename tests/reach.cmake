@@ -4,6 +4,7 @@ add_executable(sarbench_reach_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_move_vectors.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_nearest_neighbor_index.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_collision_checker.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_building_world.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_world_generators.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_planner_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_thesis_walk.cpp
