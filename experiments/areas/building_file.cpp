@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/geo/local_frame.hpp"
+#include "core/params/closest_match.hpp"
 #include "experiments/areas/vector_file.hpp"
 
 namespace sarbench {
@@ -71,6 +72,16 @@ BuildingWorld read_building_world(const JsonReader& r, GeoContext& geo) {
     if (margin < 0.0) m->fail("margin_m must be non-negative, got " + std::to_string(margin));
   }
 
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    // A typo in the name: the nearest name in the folder it points to.
+    std::vector<std::string> near;
+    const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    for (const auto& entry : fs::directory_iterator(folder, ec)) near.push_back(entry.path().filename().string());
+    const std::string hint = closest_match(fs::path(path).filename().string(), near);
+    file.fail("no such file \"" + name + "\" (looked for " + path +
+              (hint.empty() ? ": relative paths start at the scenario file's folder)" : "; did you mean \"" + hint + "\"?)"));
+  }
   auto it = geo.files.find(path);
   if (it == geo.files.end()) {
     try {

@@ -49,7 +49,11 @@ semantic_only = {"target_budget_fleet_too_small.json", "reach_forest_too_dense.j
                  # bases and batteries: where a base lies, what a battery can reach
                  "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json",
                  # which parameters a planner declares (the schema lists their union)
-                 "reach_ompl_param_of_another_planner.json"}
+                 "reach_ompl_param_of_another_planner.json",
+                 # building files: what they hold, and the origin they need
+                 "buildings_no_polygons.json", "buildings_negative_height.json", "buildings_missing_file.json",
+                 "buildings_height_property_absent.json", "buildings_no_origin.json", "buildings_height_not_number.json",
+                 "buildings_bow_tie.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:
