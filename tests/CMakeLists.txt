@@ -14,6 +14,7 @@ add_executable(sarbench_tests
   areas/test_multi_part.cpp
   areas/test_spiral_polygons.cpp
   areas/test_lawnmower_frames.cpp
+  areas/test_building_file.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp
