@@ -1,7 +1,7 @@
 #!/bin/bash
 # Regenerates the figures of README.md and docs/ in this directory with the current build:
 # the four thesis coverage patterns, the sector search and one RRT tree in
-# the thesis world, a geographic area (parallel track and inward spiral),
+# the thesis world and one through OpenStreetMap buildings, a geographic area (parallel track and inward spiral),
 # a fleet of four vehicles and the LaTeX table of the fleet sweep.
 # Usage: analysis/examples/make_images.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
@@ -45,6 +45,12 @@ echo "$here/reach_rrt_tree.svg"
 echo "$here/reach_success.svg"
 "$sarbench" plot box "$tmp/rrt" --metric path_length_m --out "$here/reach_path_length_box.svg"
 echo "$here/reach_path_length_box.svg"
+# RRT-Connect through the OpenStreetMap buildings of buildings_world.json.
+"$sarbench" run "$root/scenarios/buildings_world.json" --out "$tmp/buildings" --force --save-paths --save-trees --quiet \
+  --seeds 1 >/dev/null 2>&1
+trial=$(first_trial "$tmp/buildings/results.csv" algorithm=ompl_rrt_connect status=ok)
+"$sarbench" plot reach "$tmp/buildings" --trial "$trial" --out "$here/reach_buildings.svg"
+echo "$here/reach_buildings.svg"
 # A fleet: four vehicles over the valley of fleet_sweep.json, the area
 # balanced by their timed flights, each vehicle in its own colour.
 "$sarbench" run "$root/scenarios/fleet_sweep.json" --out "$tmp/fleet" --force --save-paths --quiet >/dev/null 2>&1
