@@ -84,7 +84,7 @@ std::size_t bridge_position(const JoinedRing& j, Vec2 m) {
   double best_tan = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < n; ++k) {
     const Vec2 p = j.points[j.ring[k]];
-    if (!(p.x > m.x && p.x <= hit_x) || !in_triangle(t0, t1, t2, p) || !locally_inside(j, k, m)) continue;
+    if (!(p.x > m.x) || !in_triangle(t0, t1, t2, p) || !locally_inside(j, k, m)) continue;
     if (p == end && k != best && !locally_inside(j, best, m)) {
       best = k;
       continue;

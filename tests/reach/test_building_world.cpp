@@ -4,7 +4,9 @@
 // prism distance of exact_geometry.hpp, which never cuts the polygon.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <iostream>
 
 #include "core/planners/planner_registry.hpp"
@@ -120,6 +122,56 @@ TEST_CASE("buildings: convex pieces cover random rectilinear footprints exactly"
     }
   }
   CHECK(with_courtyard > 5);  // the generator does make courtyards
+}
+
+TEST_CASE("buildings: convex pieces cover random star-shaped footprints with a courtyard exactly", "[reach][buildings]") {
+  // Outlines of 5-60 vertices at random angles and radii round a centre (many
+  // reflex corners, none axis-aligned), a random quadrilateral courtyard
+  // round the centre in about half of them.
+  Rng rng(29);
+  int courtyards = 0;
+  for (int k = 0; k < 300; ++k) {
+    const int n = 5 + static_cast<int>(rng.below(56));
+    std::vector<double> angles;
+    for (int i = 0; i < n; ++i) angles.push_back(rng.uniform(0.0, 2.0 * std::numbers::pi));
+    std::sort(angles.begin(), angles.end());
+    Ring outer;
+    double least = 1e9;
+    for (double a : angles) {
+      const double r = rng.uniform(4.0, 20.0);
+      least = std::min(least, r);
+      outer.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    std::vector<Ring> rings = {outer};
+    if (!polygon_problem(outer, {}).empty()) continue;  // two angles drawn too close
+    if (k % 2 == 0) {
+      Ring court;
+      for (int i = 0; i < 4; ++i) {
+        const double a = (i + rng.uniform(0.1, 0.9)) * std::numbers::pi / 2.0, r = rng.uniform(0.3, 0.9) * least * 0.5;
+        court.push_back({r * std::cos(a), r * std::sin(a)});
+      }
+      // Inside the smallest radius, but a wide gap between two angles
+      // brings an edge closer: then the courtyard is left out.
+      if (polygon_problem(outer, {court}).empty()) rings.push_back(court);
+    }
+    courtyards += rings.size() > 1;
+    INFO("footprint " << k << ": " << n << " vertices, " << rings.size() << " rings");
+    const std::vector<Ring> pieces = convex_pieces(rings);
+    double piece_area = 0.0;
+    for (const Ring& p : pieces) piece_area += signed_area(p);
+    CHECK(piece_area == Approx(area_of(rings)).epsilon(1e-10));
+    CHECK(pieces.size() <= outer.size() + 4);
+    for (int s = 0; s < 200; ++s) {
+      const Vec2 p{rng.uniform(-21, 21), rng.uniform(-21, 21)};
+      bool near_edge = false;
+      for (const Ring& r : pieces) near_edge = near_edge || edge_distance(r, p) < 1e-9;
+      if (near_edge) continue;
+      int in = 0;
+      for (const Ring& r : pieces) in += test::footprint_contains({r}, p);
+      REQUIRE(in == (test::footprint_contains(rings, p) ? 1 : 0));
+    }
+  }
+  CHECK(courtyards > 50);
 }
 
 TEST_CASE("buildings: the checker agrees with exact prism distances over random footprints and heights",
