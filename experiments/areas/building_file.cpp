@@ -114,9 +114,9 @@ BuildingWorld read_building_world(const JsonReader& r, GeoContext& geo) {
           lat_sum += p.lat_deg, lon_sum += p.lon_deg, count += 1.0;
         }
   }
+  std::string found;
+  for (const auto& [type, n] : other_types) found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + type;
   if (polygons == 0) {
-    std::string found;
-    for (const auto& [type, n] : other_types) found += (found.empty() ? "" : ", ") + std::to_string(n) + " " + type;
     file.fail(name + " holds no polygon features" + (found.empty() ? " (it is empty)" : " (it has " + found + ")") +
               ": building footprints must be polygons or multipolygons");
   }
@@ -141,14 +141,12 @@ BuildingWorld read_building_world(const JsonReader& r, GeoContext& geo) {
 
   const LocalFrame frame(*geo.origin);
   BuildingWorld out;
+  out.skipped = found;
   const double inf = std::numeric_limits<double>::infinity();
   Vec2 lo{inf, inf}, hi{-inf, -inf};
   double top = 0.0;
   for (const VectorFeature& f : features) {
-    if (!f.is_polygon()) {
-      ++out.skipped;
-      continue;
-    }
+    if (!f.is_polygon()) continue;
     double height = 0.0;
     const auto field = f.fields.find(property);
     if (field == f.fields.end()) {

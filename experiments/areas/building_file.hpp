@@ -18,7 +18,7 @@ namespace sarbench {
 struct BuildingWorld {
   std::vector<Obstacle> buildings;  // prisms, one per footprint polygon, in file order
   Vec3 bounds_min{}, bounds_max{};  // the footprints and the tallest roof, `margin_m` round them
-  std::size_t skipped = 0;          // features that are not polygons (points, lines)
+  std::string skipped;              // the features that are not polygons, "2 Point, 1 Line String"; "" for none
 };
 
 // Fails through the reader (file, JSON pointer, what is wrong) on a

@@ -222,10 +222,9 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     world_.bounds_min = buildings.bounds_min;
     world_.bounds_max = buildings.bounds_max;
     world_.obstacles = std::move(buildings.buildings);
-    if (buildings.skipped > 0 && context.warnings)
-      context.warnings->push_back(b->at("file").file() + ": " + b->at("file").pointer() + ": " +
-                                  std::to_string(buildings.skipped) + " features of " + b->at("file").as_string() +
-                                  " are not polygons and were skipped");
+    if (!buildings.skipped.empty() && context.warnings)
+      context.warnings->push_back(b->at("file").file() + ": " + b->at("file").pointer() + ": " + b->at("file").as_string() +
+                                  ": skipped the features that are not polygons (" + buildings.skipped + ")");
   }
   if (auto b = w.find("bounds")) {
     b->allow_keys({"min", "max"});

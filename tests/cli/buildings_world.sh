@@ -68,7 +68,7 @@ PY
 # Every planner on the GeoJSON; RRT and RRT-Connect on the projected files.
 s=$(scenario blocks.geojson "$all_planners" 2 -45,-45,3)
 "$sarbench" run "$s" --out "$tmp/geojson" --save-paths --force -q 2>"$tmp/geojson.err" >/dev/null || { cat "$tmp/geojson.err"; exit 1; }
-grep -q "1 features of blocks.geojson are not polygons and were skipped" "$tmp/geojson.err" ||
+grep -q "blocks.geojson: skipped the features that are not polygons (1 Point)" "$tmp/geojson.err" ||
   { echo "FAIL: no warning for the skipped point feature: $(cat "$tmp/geojson.err")"; fail=1; }
 /usr/bin/python3 "$check" "$s" "$tmp/geojson" --all-ok-except thesis_rrt >"$tmp/geojson.out" || { cat "$tmp/geojson.out"; fail=1; }
 for format in gpkg shp; do
