@@ -1,6 +1,8 @@
 #include "result_format/artifact_csv.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "result_format/csv_text.hpp"
@@ -98,6 +100,55 @@ std::string curve_csv(const std::vector<std::array<double, 3>>& curve) {
 std::vector<std::array<double, 3>> parse_curve_csv(const std::string& text, const std::string& file) {
   std::vector<std::array<double, 3>> out;
   for (const auto& v : numbers(text, file, kCurveHeader)) out.push_back({v[0], v[1], v[2]});
+  return out;
+}
+
+namespace {
+const std::vector<std::string> kProgressHeader = {"time_s",    "iterations", "best_cost",       "best_length_m",
+                                                  "best_flight_time_s", "tree_nodes", "collision_checks"};
+
+// An empty cell for a figure not known (NaN, or a negative count).
+void append_known(std::string& out, double v) {
+  if (std::isfinite(v)) append_number(out, v);
+}
+}  // namespace
+
+std::string progress_csv(const std::vector<ProgressSample>& progress) {
+  std::string out = header_line(kProgressHeader);
+  for (const ProgressSample& p : progress) {
+    append_number(out, p.time_s);
+    out += ',' + std::to_string(p.iterations) + ',';
+    append_known(out, p.best_cost);
+    out += ',';
+    append_known(out, p.best_length_m);
+    out += ',';
+    append_known(out, p.best_flight_time_s);
+    out += ',';
+    if (p.tree_nodes >= 0) out += std::to_string(p.tree_nodes);
+    out += ',' + std::to_string(p.collision_checks) + '\n';
+  }
+  return out;
+}
+
+std::vector<ProgressSample> parse_progress_csv(const std::string& text, const std::string& file) {
+  const ResultsTable t = parse_results_csv(text, file);
+  if (t.columns != kProgressHeader)
+    throw std::runtime_error(file + ": unexpected header (expected " +
+                             header_line(kProgressHeader).substr(0, header_line(kProgressHeader).size() - 1) + ")");
+  std::vector<ProgressSample> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    double v[7];
+    for (std::size_t c = 0; c < 7; ++c) {
+      const std::string& s = t.rows[r][c];
+      v[c] = std::numeric_limits<double>::quiet_NaN();
+      if (s.empty() && (c >= 2 && c <= 5)) continue;
+      const auto res = std::from_chars(s.data(), s.data() + s.size(), v[c]);
+      if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size())
+        throw std::runtime_error(file + ": line " + std::to_string(r + 2) + ": \"" + s + "\" is not a number");
+    }
+    out.push_back({v[0], static_cast<std::int64_t>(v[1]), v[2], v[3], v[4],
+                   std::isfinite(v[5]) ? static_cast<std::int64_t>(v[5]) : -1, static_cast<std::int64_t>(v[6])});
+  }
   return out;
 }
 

@@ -22,6 +22,7 @@ void ResultRow::reset() {
   path.clear();
   vehicle_paths.clear();
   tree_edges.clear();
+  progress.clear();
   curve.clear();
   csv_line.clear();
 }

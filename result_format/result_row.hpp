@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/planners/planner.hpp"
 #include "result_format/columns.hpp"
 
 namespace sarbench {
@@ -64,6 +65,9 @@ class ResultRow {
   std::vector<std::pair<Vec3, Vec3>> tree_edges;
   // --save-curves: POS against time, (time_s, distance_m, pos) a point.
   std::vector<std::array<double, 3>> curve;
+  // An optimising reach trial's progress curve (always written, to
+  // progress/<trial>.csv).
+  std::vector<ProgressSample> progress;
   // The CSV line, formatted by the worker that ran the trial so that the
   // single writer thread only appends.
   std::string csv_line;

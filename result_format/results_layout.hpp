@@ -6,6 +6,7 @@
 //   paths/<trial>-v<k>.csv --save-paths, a fleet of two or more: vehicle k's (from 1)
 //   trees/<trial>.csv      --save-trees: reach trees, one edge a line
 //   curves/<trial>.csv     --save-curves: POS against time (time_s,distance_m,pos)
+//   progress/<trial>.csv   optimising reach trials: best cost against planning time
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -27,6 +28,10 @@ struct ResultsLayout {
   std::filesystem::path tree_file(std::uint64_t trial) const { return trees_dir() / (std::to_string(trial) + ".csv"); }
   std::filesystem::path curves_dir() const { return dir / "curves"; }
   std::filesystem::path curve_file(std::uint64_t trial) const { return curves_dir() / (std::to_string(trial) + ".csv"); }
+  std::filesystem::path progress_dir() const { return dir / "progress"; }
+  std::filesystem::path progress_file(std::uint64_t trial) const {
+    return progress_dir() / (std::to_string(trial) + ".csv");
+  }
 };
 
 // Writes `text` to path.tmp, syncs it and renames it over `path`: readers

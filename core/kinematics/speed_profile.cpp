@@ -457,4 +457,16 @@ double traverse_time(std::span<const Vec3> path, const PathLimits& limits) {
   return time;
 }
 
+double hover_to_hover_time(Vec3 a, Vec3 b, const PathLimits& limits) {
+  const double len = distance(a, b);
+  if (!(len > 1e-12)) return 0.0;
+  const Segment g = make_segment(a, b, len, limits);
+  return segment_time(g.length, 0.0, 0.0, g.cap, g.accel, limits.jerk);
+}
+
+double top_speed(const PathLimits& limits) {
+  const double vz = std::max(limits.climb_speed, limits.descent_speed);
+  return std::sqrt(limits.speed_xy * limits.speed_xy + vz * vz);
+}
+
 }  // namespace sarbench

@@ -53,6 +53,15 @@ TraverseResult traverse(std::span<const Vec3> path, const PathLimits& limits, do
                         double v_end = 0.0);
 double traverse_time(std::span<const Vec3> path, const PathLimits& limits);
 
+// One straight segment flown from hover to hover: traverse_time({a, b}),
+// without the passes (the cost of an edge for a planner minimising flight
+// time). 0 when a == b.
+double hover_to_hover_time(Vec3 a, Vec3 b, const PathLimits& limits);
+// The fastest the vehicle moves in any direction (horizontal speed and the
+// faster of climb and descent combined): |b - a| / it never exceeds
+// hover_to_hover_time(a, b), an admissible heuristic for planners.
+double top_speed(const PathLimits& limits);
+
 // The speed profile of one segment as traverse flies it: a ramp from the
 // entry speed to the peak, a cruise, a ramp down to the exit speed.
 struct SegmentTiming {

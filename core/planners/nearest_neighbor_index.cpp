@@ -211,4 +211,84 @@ std::size_t NearestNeighborIndex::nearest(Vec3 q) const {
   return best.id;
 }
 
+namespace {
+
+// Max-heap order: the worst of the k kept on top.
+inline bool heap_less(const auto& a, const auto& b) { return better(a.d2, a.id, b.d2, b.id); }
+
+}  // namespace
+
+void NearestNeighborIndex::offer(double d2, std::uint32_t id, std::size_t k, std::vector<Best>& heap) const {
+  if (heap.size() < k) {
+    heap.push_back({d2, id});
+    std::push_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
+    return;
+  }
+  if (!better(d2, id, heap.front().d2, heap.front().id)) return;
+  std::pop_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
+  heap.back() = {d2, id};
+  std::push_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
+}
+
+// As search(), with the k-th nearest so far as the bound (infinite until k
+// are held).
+void NearestNeighborIndex::search_k(std::uint32_t node, double rd, double* off, const double* q, std::size_t k,
+                                    std::vector<Best>& heap) const {
+  const auto bound = [&] { return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front().d2; };
+  for (;;) {
+    const Node& n = nodes_[node];
+    if (n.leaf != kNoLeaf) {
+      const std::uint32_t size = bucket_size_[n.leaf];
+      const Entry* e = pool_.data() + static_cast<std::size_t>(n.leaf) * kBucket;
+      const std::uint32_t inline_size = std::min<std::uint32_t>(size, kBucket);
+      for (std::uint32_t i = 0; i < inline_size; ++i) {
+        const double dx = e[i].x[0] - q[0], dy = e[i].x[1] - q[1], dz = e[i].x[2] - q[2];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 <= bound()) offer(d2, e[i].id, k, heap);
+      }
+      if (size > kBucket) {
+        for (const Overflow& o : overflow_) {
+          if (o.bucket != n.leaf) continue;
+          for (const Entry& x : o.entries) {
+            const double dx = x.x[0] - q[0], dy = x.x[1] - q[1], dz = x.x[2] - q[2];
+            offer(dx * dx + dy * dy + dz * dz, x.id, k, heap);
+          }
+        }
+      }
+      return;
+    }
+    const double diff = q[n.dim] - n.split;
+    const std::uint32_t near = diff < 0.0 ? n.child[0] : n.child[1];
+    const std::uint32_t far = diff < 0.0 ? n.child[1] : n.child[0];
+    const double old = off[n.dim];
+    const double far_rd = rd - old * old + diff * diff;
+    if (far_rd <= bound()) {
+      search_k(near, rd, off, q, k, heap);
+      if (far_rd <= bound()) {
+        off[n.dim] = diff;
+        search_k(far, far_rd, off, q, k, heap);
+        off[n.dim] = old;
+      }
+      return;
+    }
+    node = near;
+  }
+}
+
+void NearestNeighborIndex::k_nearest(Vec3 q, std::size_t k, std::vector<std::size_t>& out) const {
+  out.clear();
+  if (k == 0 || points_.empty()) return;
+  heap_.clear();
+  const double qa[3] = {q.x, q.y, q.z};
+  double off[3];
+  double rd = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    off[d] = std::max({root_lo_[d] - qa[d], 0.0, qa[d] - root_hi_[d]});
+    rd += off[d] * off[d];
+  }
+  search_k(root_, rd, off, qa, k, heap_);
+  std::sort_heap(heap_.begin(), heap_.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
+  for (const Best& b : heap_) out.push_back(b.id);
+}
+
 }  // namespace sarbench

@@ -25,6 +25,10 @@ class NearestNeighborIndex {
   // smallest id. Precondition: size() > 0.
   std::size_t nearest(Vec3 q) const;
 
+  // The ids of the min(k, size()) points nearest to q, nearest first (ties
+  // by smaller id), into `out` (cleared first). Exact.
+  void k_nearest(Vec3 q, std::size_t k, std::vector<std::size_t>& out) const;
+
   std::size_t size() const { return points_.size(); }
   Vec3 point(std::size_t id) const { return points_[id]; }
   void clear();
@@ -55,6 +59,10 @@ class NearestNeighborIndex {
   void grow_root_to(const double* p);
   void split_overfull(std::uint32_t node, double* lo, double* hi);
   void search(std::uint32_t node, double rd, double* off, const double* q, Best& best) const;
+  // k-nearest: `heap` is a max-heap (by distance, then id) of at most k.
+  void search_k(std::uint32_t node, double rd, double* off, const double* q, std::size_t k,
+                std::vector<Best>& heap) const;
+  void offer(double d2, std::uint32_t id, std::size_t k, std::vector<Best>& heap) const;
 
   // Bucket b holds bucket_size_[b] entries at pool_[b * kBucket ...]; a cell
   // too small to split (coincident points) spills into overflow_.
@@ -69,6 +77,7 @@ class NearestNeighborIndex {
   std::vector<Entry> pool_;
   std::vector<std::uint32_t> bucket_size_;
   std::vector<Overflow> overflow_;
+  mutable std::vector<Best> heap_;  // k_nearest's scratch
   std::uint32_t root_ = 0;
   double root_lo_[3] = {0, 0, 0};
   double root_hi_[3] = {0, 0, 0};

@@ -2,7 +2,10 @@
 // libsarbench_reach_backend.so.
 #include "core/planners/ompl_backend.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -47,6 +50,7 @@
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/ompl_scan_neighbors.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
+#include "core/planners/plan_progress.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
 
@@ -138,6 +142,56 @@ class PathLength3 final : public ob::PathLengthOptimizationObjective {
   }
 };
 
+// Flight time as OMPL's cost: each motion's time flown from hover to hover
+// by the kinematic model (hover_to_hover_time). OMPL's objectives cost one
+// motion at a time and never see the angle between two, so a corner costs
+// a full stop: an upper bound of the time the kinematic model gives the
+// returned path (its flight_time_s), which slows at a corner by its angle.
+// The heuristics divide distances by the top speed in any direction, so
+// they never overestimate: informed planners sample by rejection with them.
+class FlightTime final : public ob::OptimizationObjective {
+ public:
+  FlightTime(const ob::SpaceInformationPtr& si, const PathLimits& limits)
+      : ob::OptimizationObjective(si), limits_(limits), top_speed_(top_speed(limits)) {
+    description_ = "Flight time";
+    const double speed = top_speed_;
+    setCostToGoHeuristic([speed](const ob::State* state, const ob::Goal* goal) {
+      return ob::Cost(ob::goalRegionCostToGo(state, goal).value() / speed);
+    });
+  }
+  ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    return ob::Cost(hover_to_hover_time(to_vec(s1), to_vec(s2), limits_));
+  }
+  ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
+    return ob::Cost(distance(to_vec(s1), to_vec(s2)) / top_speed_);
+  }
+
+ private:
+  PathLimits limits_;
+  double top_speed_;
+};
+
+// An OMPL tree planner with its tree size and best cost in reach of the
+// progress curve (both protected or derived in OMPL).
+template <typename P>
+class Observed final : public P {
+ public:
+  using P::P;
+  std::int64_t tree_size() const { return this->nn_ ? static_cast<std::int64_t>(this->nn_->size()) : 0; }
+  double best_cost_value() const { return this->bestCost_.value(); }
+  // RRT*'s family keeps its best goal motion: its branch, start first.
+  static constexpr bool kKnowsBestPath = std::is_base_of_v<og::RRTstar, P>;
+  std::vector<Vec3> best_path() const {
+    std::vector<Vec3> path;
+    if constexpr (kKnowsBestPath) {
+      for (auto* m = this->bestGoalMotion_; m != nullptr; m = m->parent) path.push_back(to_vec(m->state));
+      std::reverse(path.begin(), path.end());
+    }
+    return path;
+  }
+};
+
 // PRM* that samples, connects and looks for a solution in one thread, after
 // every milestone. OMPL's own solve looks for solutions in a second thread
 // every millisecond (calling the validity checker from both threads), so
@@ -147,6 +201,7 @@ class PathLength3 final : public ob::PathLengthOptimizationObjective {
 class SequentialPrmStar final : public og::PRMstar {
  public:
   using og::PRMstar::PRMstar;
+  double best_cost_value() const { return bestCost_.value(); }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     checkValidity();
@@ -193,6 +248,8 @@ class ObservedLbtRrt final : public og::LBTRRT {
     bestCost_ = std::numeric_limits<double>::infinity();
   }
   bool has_solution() const { return std::isfinite(bestCost_); }
+  double best_cost_value() const { return bestCost_; }
+  std::int64_t tree_size() const { return nn_ ? static_cast<std::int64_t>(nn_->size()) : 0; }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
     checkValidity();
@@ -243,7 +300,28 @@ struct Allocated {
   // Set for planners that keep going after a solution on their own: true
   // once they hold one.
   std::function<bool()> has_solution;
+  // Progress probes, where the planner lets us read them (empty: not known).
+  std::function<double()> best_cost;
+  std::function<std::vector<Vec3>()> best_path;  // empty: the paths OMPL reports as intermediate solutions
+  std::function<std::int64_t()> tree_size;
+  std::function<std::int64_t()> own_iterations;
 };
+
+Allocated plain(ob::PlannerPtr planner) {
+  Allocated a;
+  a.planner = std::move(planner);
+  return a;
+}
+
+template <typename P>
+Allocated observed(const std::shared_ptr<Observed<P>>& planner) {
+  const Observed<P>* p = planner.get();
+  Allocated a{planner, {}, [p] { return p->best_cost_value(); }, {}, [p] { return p->tree_size(); }, {}};
+  if constexpr (Observed<P>::kKnowsBestPath) a.best_path = [p] { return p->best_path(); };
+  if constexpr (requires { p->numIterations(); })
+    a.own_iterations = [p] { return static_cast<std::int64_t>(p->numIterations()); };
+  return a;
+}
 
 Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob::SpaceInformationPtr& si) {
   switch (algorithm) {
@@ -251,37 +329,37 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       auto planner = std::make_shared<og::RRT>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
-      return {planner, {}};
+      return plain(planner);
     }
     case OmplAlgorithm::rrt_connect: {
       auto planner = std::make_shared<og::RRTConnect>(si);
       planner->setRange(p.at("step"));
-      return {planner, {}};
+      return plain(planner);
     }
     case OmplAlgorithm::rrt_star: {
-      auto planner = std::make_shared<og::RRTstar>(si);
+      auto planner = std::make_shared<Observed<og::RRTstar>>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
       planner->setRewireFactor(p.at("rewire_factor"));
-      return {planner, {}};
+      return observed(planner);
     }
     case OmplAlgorithm::informed_rrt_star: {
-      auto planner = std::make_shared<og::InformedRRTstar>(si);
+      auto planner = std::make_shared<Observed<og::InformedRRTstar>>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
       planner->setRewireFactor(p.at("rewire_factor"));
-      return {planner, {}};
+      return observed(planner);
     }
     case OmplAlgorithm::sorrt_star: {
-      auto planner = std::make_shared<og::SORRTstar>(si);
+      auto planner = std::make_shared<Observed<og::SORRTstar>>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
       planner->setRewireFactor(p.at("rewire_factor"));
       planner->setBatchSize(count(p, "batch_size"));
-      return {planner, {}};
+      return observed(planner);
     }
     case OmplAlgorithm::rrt_sharp: {
-      auto planner = std::make_shared<og::RRTsharp>(si);
+      auto planner = std::make_shared<Observed<og::RRTsharp>>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
       planner->setRewireFactor(p.at("rewire_factor"));
@@ -289,15 +367,16 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       planner->setUpdateChildren(flag(p, "update_children"));
       planner->setVariant(static_cast<int>(p.at("rejection_variant")));
       planner->setInformedSampling(flag(p, "informed_sampling"));
-      return {planner, {}};
+      return observed(planner);
     }
     case OmplAlgorithm::lbtrrt: {
       auto planner = std::make_shared<ObservedLbtRrt>(si);
       planner->setRange(p.at("step"));
       planner->setGoalBias(p.at("goal_bias"));
       planner->setApproximationFactor(p.at("epsilon"));
-      const ObservedLbtRrt* observed = planner.get();
-      return {planner, [observed] { return observed->has_solution(); }};
+      const ObservedLbtRrt* lbt = planner.get();
+      return {planner, [lbt] { return lbt->has_solution(); }, [lbt] { return lbt->best_cost_value(); }, {},
+              [lbt] { return lbt->tree_size(); }, {}};
     }
     case OmplAlgorithm::bit_star:
     case OmplAlgorithm::abit_star: {
@@ -314,7 +393,9 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
         abit->setInflationScalingParameter(p.at("inflation_scaling_parameter"));
         abit->setTruncationScalingParameter(p.at("truncation_scaling_parameter"));
       }
-      return {planner, {}};
+      const og::BITstar* bit = planner.get();
+      return {planner, {}, [bit] { return bit->bestCost().value(); }, {}, {},
+              [bit] { return static_cast<std::int64_t>(bit->numIterations()); }};
     }
     case OmplAlgorithm::ait_star: {
       auto planner = std::make_shared<og::AITstar>(si);
@@ -322,10 +403,15 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       planner->setBatchSize(count(p, "samples_per_batch"));
       planner->setUseKNearest(flag(p, "use_k_nearest"));
       planner->enablePruning(flag(p, "use_graph_pruning"));
-      return {planner, {}};
+      return plain(planner);
     }
-    case OmplAlgorithm::prm_star: return {std::make_shared<SequentialPrmStar>(si), {}};
-    case OmplAlgorithm::lazy_prm_star: return {std::make_shared<og::LazyPRMstar>(si), {}};
+    case OmplAlgorithm::prm_star: {
+      auto planner = std::make_shared<SequentialPrmStar>(si);
+      const SequentialPrmStar* prm = planner.get();
+      return {planner, {}, [prm] { return prm->best_cost_value(); }, {},
+              [prm] { return static_cast<std::int64_t>(prm->milestoneCount()); }, {}};
+    }
+    case OmplAlgorithm::lazy_prm_star: return plain(std::make_shared<og::LazyPRMstar>(si));
     case OmplAlgorithm::fmt: {
       auto planner = std::make_shared<og::FMT>(si);
       planner->setNumSamples(count(p, "num_samples"));
@@ -334,7 +420,7 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       planner->setCacheCC(flag(p, "cache_cc"));
       planner->setHeuristics(flag(p, "heuristics"));
       planner->setExtendedFMT(flag(p, "extended_fmt"));
-      return {planner, {}};
+      return plain(planner);
     }
     case OmplAlgorithm::kpiece1: {
       auto planner = std::make_shared<og::KPIECE1>(si);
@@ -343,18 +429,18 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       planner->setBorderFraction(p.at("border_fraction"));
       planner->setFailedExpansionCellScoreFactor(p.at("failed_expansion_score_factor"));
       planner->setProjectionEvaluator(position_projection(si));
-      return {planner, {}};
+      return plain(planner);
     }
     case OmplAlgorithm::biest: {
       auto planner = std::make_shared<og::BiEST>(si);
       if (p.at("step") > 0.0) planner->setRange(p.at("step"));  // else OMPL configures it in setup
-      return {planner, {}};
+      return plain(planner);
     }
     case OmplAlgorithm::sbl: {
       auto planner = std::make_shared<og::SBL>(si);
       planner->setRange(p.at("step"));
       planner->setProjectionEvaluator(position_projection(si));
-      return {planner, {}};
+      return plain(planner);
     }
   }
   return {};
@@ -404,12 +490,33 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   goal[2] = request.goal.z;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal, request.goal_tolerance);
-  auto objective = std::make_shared<PathLength3>(si);
+  // An objective asked for, or the legacy `optimize` flag (path length),
+  // makes an optimising planner refine until a limit.
+  const bool declares_optimize = params.count("optimize") != 0;
+  const bool optimize =
+      declares_optimize && (params.at("optimize") != 0.0 || request.objective != PlanObjective::first_solution);
+  ob::OptimizationObjectivePtr objective;
+  if (request.objective == PlanObjective::flight_time)
+    objective = std::make_shared<FlightTime>(si, request.flight_limits);
+  else
+    objective = std::make_shared<PathLength3>(si);
   // An infinite threshold is met by any solution: the optimising planners
-  // stop at the first.
-  const bool optimize = params.count("optimize") != 0 && params.at("optimize") != 0.0;
+  // stop at the first. (OMPL's default, 0, is met by none: they refine.)
   if (!optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
+  // The paths OMPL reports while it improves (planners whose best path we
+  // cannot read ourselves), start first.
+  std::vector<Vec3> reported;
+  std::uint64_t reports = 0;
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost) {
+        reported.clear();
+        for (const ob::State* st : states) reported.push_back(to_vec(st));
+        if (!reported.empty() && distance(reported.front(), request.goal) < distance(reported.back(), request.goal))
+          std::reverse(reported.begin(), reported.end());
+        if (reported.empty() || !(reported.front() == request.start)) reported.insert(reported.begin(), request.start);
+        ++reports;
+      });
 
   const Allocated allocated = allocate(algorithm, params, si);
   const ob::PlannerPtr& planner = allocated.planner;
@@ -425,15 +532,58 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   // Iterations first, so that a run ending on its iteration limit never
   // depends on the clock.
   StopReason stop = StopReason::none;
+  // The progress curve, read between the planner's iterations (where OMPL
+  // asks the termination condition). Reading it never checks a motion, so
+  // the planner's run does not depend on when samples fall.
+  PlanProgress progress(request, limits);
+  const bool recording = optimize && progress.active();
+  const std::int64_t checks_before = checker.collision_checks();
+  double seen_cost = std::numeric_limits<double>::infinity();
+  std::uint64_t seen_reports = 0;
+  auto best_path = [&] { return allocated.best_path ? allocated.best_path() : reported; };
+  auto observe = [&](std::int64_t motions) {
+    const double cost = allocated.best_cost ? allocated.best_cost() : std::numeric_limits<double>::quiet_NaN();
+    const bool changed = (std::isfinite(cost) && cost != seen_cost) || reports != seen_reports;
+    if (changed) {
+      seen_cost = cost;
+      seen_reports = reports;
+      progress.best_changed();
+      if (result.first_iterations < 0) {
+        const std::vector<Vec3> first = best_path();
+        if (!first.empty()) {
+          result.first_length_m = path_length(first);
+          result.first_flight_time_s = traverse_time(std::span<const Vec3>(first), request.flight_limits);
+          result.first_iterations = motions;
+        }
+      }
+    }
+    return cost;
+  };
+  auto record = [&](std::int64_t motions) {
+    const double cost = observe(motions);
+    progress.record(allocated.own_iterations ? allocated.own_iterations() : motions, cost,
+                    allocated.tree_size ? allocated.tree_size() : -1, checker.collision_checks() - checks_before,
+                    best_path);
+  };
   const ob::PlannerTerminationCondition ptc([&] {
     if (stop != StopReason::none) return true;
     if (stop_at_solution && allocated.has_solution()) return true;
-    if (limits.iterations_exhausted(checker.motion_checks() - motions_before)) stop = StopReason::iterations;
+    const std::int64_t motions = checker.motion_checks() - motions_before;
+    if (optimize) {
+      if (recording && progress.due(motions)) record(motions);
+      else observe(motions);
+    }
+    if (limits.iterations_exhausted(motions)) stop = StopReason::iterations;
     else if (limits.time_exhausted()) stop = StopReason::time;
     return stop != StopReason::none;
   });
   planner->solve(ptc);
   result.iterations = checker.motion_checks() - motions_before;
+  if (optimize) {
+    if (recording) record(result.iterations);
+    else observe(result.iterations);
+  }
+  result.progress = progress.take();
 
   ob::PlannerData data(si);
   planner->getPlannerData(data);

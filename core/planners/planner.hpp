@@ -3,10 +3,13 @@
 // between calls: plan() depends only on the request, the checker's world and
 // the planner's parameters.
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/kinematics/speed_profile.hpp"
 
 namespace sarbench {
 
@@ -19,6 +22,28 @@ enum class PlanStatus {
 };
 
 const char* to_string(PlanStatus status);
+
+// What an optimising planner minimises. first_solution: stop at the first
+// path (the optimising planners then behave as their first-solution
+// variants). path_length: metres. flight_time: the kinematic model's
+// seconds, each edge costed as flown from hover to hover (a corner costs a
+// full stop: the cost is per edge, as OMPL's objectives are per motion).
+enum class PlanObjective { first_solution, path_length, flight_time };
+
+const char* to_string(PlanObjective objective);
+// False for an unknown name (out unchanged).
+bool parse_objective(const std::string& name, PlanObjective& out);
+
+// One point of an optimising run's progress curve.
+struct ProgressSample {
+  double time_s = 0.0;              // planning time since the plan started
+  std::int64_t iterations = 0;      // the planner's own iterations so far
+  double best_cost = 0.0;           // in the objective's unit (NaN: no path yet)
+  double best_length_m = 0.0;       // the best path's length (NaN: none yet)
+  double best_flight_time_s = 0.0;  // its kinematic flight time (NaN: none yet)
+  std::int64_t tree_nodes = 0;      // tree or graph size (-1: not known)
+  std::int64_t collision_checks = 0;
+};
 
 struct PlanRequest {
   Vec3 start{};
@@ -33,6 +58,15 @@ struct PlanRequest {
   // Planners throw std::invalid_argument when both limits are off.
   double time_limit_s = 10.0;
   bool record_tree = false;
+  PlanObjective objective = PlanObjective::first_solution;
+  // The vehicle's limits at the mission speed: flight_time costs and the
+  // flight times of the progress curve.
+  PathLimits flight_limits{};
+  // Progress samples of an optimising run: every progress_every_iterations
+  // iterations when > 0 (the same samples on any machine), else every
+  // progress_interval_s of planning time when > 0; none when both are 0.
+  double progress_interval_s = 0.0;
+  std::int64_t progress_every_iterations = 0;
 };
 
 struct PlanResult {
@@ -50,6 +84,12 @@ struct PlanResult {
   // (parent, child) pairs, filled only when record_tree is set.
   std::vector<std::pair<Vec3, Vec3>> tree_edges;
   double plan_time_ms = 0.0;
+  // Optimising runs: the progress curve, and the first solution's figures
+  // (NaN and -1 when none was found or the run did not optimise).
+  std::vector<ProgressSample> progress;
+  double first_length_m = std::numeric_limits<double>::quiet_NaN();
+  double first_flight_time_s = std::numeric_limits<double>::quiet_NaN();
+  std::int64_t first_iterations = -1;
 };
 
 class Planner {

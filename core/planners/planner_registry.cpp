@@ -23,6 +23,13 @@ const PlannerEntry& find_or_throw(const std::string& name) {
 
 }  // namespace
 
+bool planner_optimises(const PlannerEntry& entry) {
+  if (entry.anytime) return true;
+  for (const ParamInfo& p : entry.params)
+    if (p.name == "optimize") return true;
+  return false;
+}
+
 const std::deque<PlannerEntry>& planner_entries() { return planner_registry().entries(); }
 
 const PlannerEntry* find_planner(const std::string& name) { return find_named(planner_entries(), name); }

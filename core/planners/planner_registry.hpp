@@ -27,7 +27,15 @@ struct PlannerEntry {
   // global generator), so threads must take turns: the runner gives its
   // trials worker processes, which also isolates crashes and hangs.
   bool process_isolation = false;
+  // The planner can keep improving its path after the first solution: it
+  // honours PlanRequest::objective and records progress. OMPL's optimising
+  // planners say so by declaring `optimize` instead (planner_optimises).
+  bool anytime = false;
 };
+
+// The planner improves its path when an objective other than
+// first_solution is asked for: `anytime`, or it declares `optimize`.
+bool planner_optimises(const PlannerEntry& entry);
 
 // Built-ins first, then registrations in order. Entries never move (a
 // deque), so pointers from find_planner stay valid after a registration.

@@ -17,6 +17,9 @@ class SearchTree {
   // Adds a node under parent and returns its index (the root is 0).
   std::size_t add(Vec3 p, std::size_t parent);
   std::size_t nearest(Vec3 q) const { return index_.nearest(q); }
+  void k_nearest(Vec3 q, std::size_t k, std::vector<std::size_t>& out) const { index_.k_nearest(q, k, out); }
+  // Rewiring (RRT*): node hangs under a new parent. Not the root.
+  void set_parent(std::size_t node, std::size_t parent) { parents_[node] = parent; }
 
   Vec3 point(std::size_t node) const { return index_.point(node); }
   std::size_t parent(std::size_t node) const { return parents_[node]; }

@@ -74,25 +74,80 @@ GeneratorSpec read_generator(const JsonReader& r) {
   return g;
 }
 
-AlgorithmSpec read_planner(const JsonReader& r) {
-  AlgorithmSpec p;
+// Limits, in AlgorithmSpec::limits order (labelled only when swept).
+enum ReachLimit : std::size_t { kMaxIterations, kTimeLimit, kMemoryLimit, kProgressInterval, kProgressEvery };
+
+// A planner entry: its name, parameters, limits and objective.
+struct ReachPlanner {
+  AlgorithmSpec spec;
+  PlanObjective objective = PlanObjective::first_solution;
+};
+
+std::vector<std::string> objective_names() {
+  return {to_string(PlanObjective::first_solution), to_string(PlanObjective::path_length),
+          to_string(PlanObjective::flight_time)};
+}
+
+std::vector<double> read_whole_positive(const JsonReader& it, const char* what) {
+  std::vector<double> values = it.as_positive_list();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double v = values[i];
+    if (std::floor(v) != v || v > 1e12) (it.value().is_array() ? it.at(i) : it).fail(std::string("expected a whole number of ") + what);
+  }
+  return values;
+}
+
+ReachPlanner read_planner(const JsonReader& r) {
+  ReachPlanner p;
   if (r.value().is_string()) {
-    p.name = read_known_name(r, planner_names(), "planner");
-    p.limits = {{"max_iterations", {10000}}, {"time_limit_s", {10}}, {"memory_limit_mb", {4096}}};
+    p.spec.name = read_known_name(r, planner_names(), "planner");
+    p.spec.limits = {{"max_iterations", {10000}},
+                     {"time_limit_s", {10}},
+                     {"memory_limit_mb", {4096}},
+                     {"progress_interval_s", {0.01}},
+                     {"progress_every_iterations", {0}}};
     return p;
   }
-  r.allow_keys({"name", "params", "max_iterations", "time_limit_s", "memory_limit_mb"});
+  r.allow_keys({"name", "params", "max_iterations", "time_limit_s", "memory_limit_mb", "objective",
+                "progress_interval_s", "progress_every_iterations"});
   p = read_planner(r.at("name"));
-  if (auto params = r.find("params")) p.params = read_param_axes(*params, find_planner(p.name)->params, "planner " + p.name);
-  if (auto it = r.find("max_iterations")) {
-    p.limits[0].values = it->as_positive_list();
-    for (std::size_t i = 0; i < p.limits[0].values.size(); ++i) {
-      const double v = p.limits[0].values[i];
-      if (std::floor(v) != v || v > 1e12) (it->value().is_array() ? it->at(i) : *it).fail("expected a whole number of iterations");
+  const PlannerEntry* entry = find_planner(p.spec.name);
+  if (auto params = r.find("params")) p.spec.params = read_param_axes(*params, entry->params, "planner " + p.spec.name);
+  if (auto o = r.find("objective")) {
+    parse_objective(read_known_name(*o, objective_names(), "objective"), p.objective);
+    if (p.objective != PlanObjective::first_solution && !planner_optimises(*entry)) {
+      std::string optimising;
+      for (const PlannerEntry& e : planner_entries())
+        if (planner_optimises(e)) optimising += (optimising.empty() ? "" : ", ") + e.name;
+      o->fail("planner " + p.spec.name + " stops at its first solution and optimises no objective; " +
+              "the planners that do: " + optimising);
     }
   }
-  if (auto t = r.find("time_limit_s")) p.limits[1].values = t->as_positive_list();
-  if (auto m = r.find("memory_limit_mb")) p.limits[2].values = m->as_positive_list();
+  const bool optimising = p.objective != PlanObjective::first_solution;
+  if (auto it = r.find("max_iterations")) p.spec.limits[kMaxIterations].values = read_whole_positive(*it, "iterations");
+  if (auto t = r.find("time_limit_s")) {
+    if (optimising)
+      for (std::size_t i = 0; i < (t->value().is_array() ? t->array_size() : 1); ++i) {
+        const JsonReader v = t->value().is_array() ? t->at(i) : *t;
+        if (v.value().is_number() && !(v.as_number() > 0.0))
+          v.fail("must be greater than 0 with objective " + std::string(to_string(p.objective)) +
+                 ": the planner refines its path until this many seconds (or max_iterations); did you mean to "
+                 "leave it out (default 10 s)?");
+      }
+    p.spec.limits[kTimeLimit].values = t->as_positive_list();
+  }
+  if (auto m = r.find("memory_limit_mb")) p.spec.limits[kMemoryLimit].values = m->as_positive_list();
+  if (auto pi = r.find("progress_interval_s")) {
+    for (std::size_t i = 0; i < (pi->value().is_array() ? pi->array_size() : 1); ++i) {
+      const JsonReader v = pi->value().is_array() ? pi->at(i) : *pi;
+      if (v.value().is_number() && !(v.as_number() > 0.0))
+        v.fail("must be greater than 0: seconds of planning time between two progress samples (default 0.01); "
+               "for a sample every N iterations, use progress_every_iterations");
+    }
+    p.spec.limits[kProgressInterval].values = pi->as_positive_list();
+  }
+  if (auto pe = r.find("progress_every_iterations"))
+    p.spec.limits[kProgressEvery].values = read_whole_positive(*pe, "iterations between progress samples");
   return p;
 }
 
@@ -153,6 +208,13 @@ class ReachSpec final : public KindSpec {
     req.max_iterations = r.max_iterations;
     req.time_limit_s = r.time_limit_s;
     req.record_tree = flags.keep_tree;
+    req.objective = r.objective;
+    req.flight_limits = path_limits(t.profile, r.speed_m_s);
+    const bool optimising = r.objective != PlanObjective::first_solution;
+    if (optimising) {
+      req.progress_interval_s = r.progress_interval_s;
+      req.progress_every_iterations = r.progress_every_iterations;
+    }
     PlanResult res = planner->plan(req, checker);
     row.set_text(Column::status, to_string(res.status));
     row.set_integer(Column::iterations, res.iterations);
@@ -170,6 +232,20 @@ class ReachSpec final : public KindSpec {
       row.set_real(Column::mission_time_s, flight);
       row.set_real(Column::flight_time_s, flight);
     }
+    if (optimising) {
+      row.set_text(Column::objective, to_string(r.objective));
+      row.set_real(Column::time_limit_s, r.time_limit_s);
+      if (res.first_iterations >= 0) {
+        row.set_real(Column::first_path_length_m, res.first_length_m);
+        row.set_real(Column::first_flight_time_s, res.first_flight_time_s);
+        row.set_integer(Column::first_solution_iterations, res.first_iterations);
+      }
+      if (!res.progress.empty() && std::isfinite(res.progress.back().best_length_m)) {
+        row.set_real(Column::best_path_length_m, res.progress.back().best_length_m);
+        row.set_real(Column::best_flight_time_s, res.progress.back().best_flight_time_s);
+      }
+      row.progress = std::move(res.progress);
+    }
     if (flags.keep_path) row.path = std::move(res.path);
     if (flags.keep_tree) row.tree_edges = std::move(res.tree_edges);
   }
@@ -177,7 +253,9 @@ class ReachSpec final : public KindSpec {
   std::vector<Column> metric_columns() const override {
     return {Column::iterations,    Column::waypoints,     Column::path_length_m,    Column::turns,
             Column::mission_time_s, Column::flight_time_s, Column::tree_nodes,       Column::collision_checks,
-            Column::walk_length_m, Column::min_clearance_m};
+            Column::walk_length_m, Column::min_clearance_m, Column::first_path_length_m,
+            Column::first_flight_time_s, Column::first_solution_iterations, Column::best_path_length_m,
+            Column::best_flight_time_s};
   }
 
   TrialIsolation isolation(const Trial& t) const override {
@@ -200,6 +278,7 @@ class ReachSpec final : public KindSpec {
   Vec3 start_{}, goal_{};
   std::vector<double> goal_tolerance_m_, uav_radius_m_, speed_m_s_;
   std::vector<AlgorithmSpec> planners_;
+  std::vector<PlanObjective> objectives_;  // one per planner entry
   std::vector<Axis<ReachRecipe>> axes_;
 };
 
@@ -275,7 +354,11 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
   const JsonReader planners = e.at("planners");
   const std::size_t n = planners.array_size();
   if (n == 0) planners.fail("expected at least one planner; known planners: " + join(planner_names()));
-  for (std::size_t i = 0; i < n; ++i) planners_.push_back(read_planner(planners.at(i)));
+  for (std::size_t i = 0; i < n; ++i) {
+    ReachPlanner p = read_planner(planners.at(i));
+    planners_.push_back(std::move(p.spec));
+    objectives_.push_back(p.objective);
+  }
 
   // Axes, outermost first: every generator parameter, goal tolerance, UAV
   // radius, speed, vehicle, planner configuration.
@@ -298,9 +381,12 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
                      const AlgorithmConfig c = configuration(planners_, i);
                      r.planner = find_planner(c.algorithm->name);
                      r.planner_params = with_defaults(r.planner->params, c.params);
-                     r.max_iterations = static_cast<std::int64_t>(c.limits[0]);
-                     r.time_limit_s = c.limits[1];
-                     r.memory_limit_mb = c.limits[2];
+                     r.max_iterations = static_cast<std::int64_t>(c.limits[kMaxIterations]);
+                     r.time_limit_s = c.limits[kTimeLimit];
+                     r.memory_limit_mb = c.limits[kMemoryLimit];
+                     r.objective = objectives_[static_cast<std::size_t>(c.algorithm - planners_.data())];
+                     r.progress_interval_s = c.limits[kProgressInterval];
+                     r.progress_every_iterations = static_cast<std::int64_t>(c.limits[kProgressEvery]);
                      r.world_params = t.params;
                      t.algorithm = c.algorithm->name;
                      t.add_label(c.label);

@@ -22,6 +22,9 @@ struct ReachRecipe final : TrialRecipe {
   std::int64_t max_iterations = 0;
   double time_limit_s = 0.0;
   double memory_limit_mb = 0.0;  // enforced in worker processes
+  PlanObjective objective = PlanObjective::first_solution;
+  double progress_interval_s = 0.0;             // optimising runs: seconds between progress samples
+  std::int64_t progress_every_iterations = 0;   // > 0: every N iterations instead
   // Per generator, its complete parameter values.
   std::vector<ParamValues> generator_values;
   std::uint64_t world_seed = 0;  // same for every planner of a seed index: a fair comparison

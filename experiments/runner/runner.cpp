@@ -135,7 +135,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
     // --force over an earlier run: its artefacts go too, so that no old
     // paths/, trees/ or curves/ file sits beside the new results.
     for (const fs::path& old : {layout.results_csv(), layout.partial_csv(), layout.paths_dir(), layout.trees_dir(),
-                                layout.curves_dir()}) {
+                                layout.curves_dir(), layout.progress_dir()}) {
       fs::remove_all(old, ec);
       if (ec) throw OutputError("cannot remove " + old.string() + ": " + ec.message());
     }
@@ -230,6 +230,7 @@ RunStats run_scenario(const Scenario& scenario, const RunOptions& options, std::
             row->path = {};
             row->vehicle_paths = {};
             row->tree_edges = {};
+            row->progress = {};
             row->append_csv(row->csv_line);
             made.emplace_back(j, std::move(row));
             if (made.size() >= kBatch) hand_over();

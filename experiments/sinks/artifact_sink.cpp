@@ -35,6 +35,14 @@ void ArtifactSink::write_artifacts(const ResultRow& row) {
       save(layout_.vehicle_path_file(trial, k + 1), path_csv(row.vehicle_paths[k]));
   if (trees_ && !row.tree_edges.empty()) save(layout_.tree_file(trial), tree_csv(row.tree_edges));
   if (curves_ && !row.curve.empty()) save(layout_.curve_file(trial), curve_csv(row.curve));
+  if (!row.progress.empty()) {
+    // Made on first use (by any worker thread or process): only runs with
+    // optimising trials have one.
+    std::error_code ec;
+    fs::create_directories(layout_.progress_dir(), ec);
+    if (ec) throw OutputError("cannot create " + layout_.progress_dir().string() + ": " + ec.message());
+    save(layout_.progress_file(trial), progress_csv(row.progress));
+  }
 }
 
 }  // namespace sarbench

@@ -1,7 +1,8 @@
 #pragma once
 // Per-trial artifact files: DIR/paths/<trial>.csv (--save-paths) and
 // DIR/trees/<trial>.csv (--save-trees) and DIR/curves/<trial>.csv
-// (--save-curves: POS against time), written by the worker that ran the
+// (--save-curves: POS against time), and DIR/progress/<trial>.csv for every
+// optimising reach trial (best cost against planning time), written by the worker that ran the
 // trial so the writer thread stays free.
 #include "experiments/sinks/result_sink.hpp"
 #include "result_format/results_layout.hpp"
