@@ -38,6 +38,7 @@ add_library(sarbench_analysis STATIC
   plot/plot_reach.cpp
   plot/plot_box.cpp
   plot/plot_success.cpp
+  plot/plot_progress.cpp
   plot/plot_pos.cpp
   plot/plot_energy.cpp
 )

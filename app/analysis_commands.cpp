@@ -77,7 +77,7 @@ struct AnalysisCommands::State {
   CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *export_mission = nullptr,
            *plot = nullptr;
   CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr,
-           *plot_pos = nullptr;
+           *plot_pos = nullptr, *plot_progress = nullptr;
 
   std::vector<std::string> inputs;
   std::vector<std::string> by, metrics;
@@ -100,6 +100,7 @@ struct AnalysisCommands::State {
   std::string metric;
   std::string x_metric = "iterations";
   std::string pos_x = "time";
+  std::string progress_cost;
   bool log_x = false;
   bool footprint = false;
   PlotSize size;
@@ -212,6 +213,15 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.plot_pos->add_option("--x", s.pos_x, "time (since takeoff, default) or distance (flown)")
       ->check(CLI::IsMember({"time", "distance"}));
   common(s.plot_pos);
+  s.plot_progress = s.plot->add_subcommand(
+      "progress", "Median best cost against planning time per planner, interquartile band, share solved (optimising runs)");
+  s.plot_progress->add_option("results", s.inputs, "Results directories")->required();
+  s.plot_progress->add_option("--by", s.by, "Grouping columns, comma-separated (default: algorithm and every varying parameter)")
+      ->delimiter(',');
+  s.plot_progress->add_option("--cost", s.progress_cost,
+                              "length or flight_time (default: flight_time when every trial minimised it, else length)")
+      ->check(CLI::IsMember({"length", "flight_time"}));
+  common(s.plot_progress);
 }
 
 AnalysisCommands::~AnalysisCommands() = default;
@@ -455,6 +465,8 @@ int AnalysisCommands::State::run_plot() {
     svg = plot_box_svg(load_all(inputs), metric, optional_list(by), size);
   else if (*plot_pos)
     svg = plot_pos_svg(load_all(inputs), size, pos_x, optional_list(by));
+  else if (*plot_progress)
+    svg = plot_progress_svg(load_all(inputs), size, progress_cost, optional_list(by));
   else
     svg = plot_success_svg(load_all(inputs), x_metric, log_x, size);
   if (fmt == PlotFormat::svg) {

@@ -132,6 +132,9 @@ add_test(NAME cli_urban_rrt_star_paths_exact
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/urban_rrt_star.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_determinism_urban_rrt_star
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/data/urban_rrt_star.json)
+# Optimising runs: progress curves, --jobs 1/2, exact paths, OMPL's reader.
+add_test(NAME cli_anytime
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/anytime.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The same with sampled targets over several seeds (plans shared between
 # the seeds of a pattern), a flight-time budget, ISRID and inverse cube.

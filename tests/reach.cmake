@@ -11,6 +11,7 @@ add_executable(sarbench_reach_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_planner_determinism.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_planner_limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_ompl_planner_catalogue.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_anytime_planners.cpp
 )
 target_link_libraries(sarbench_reach_tests PRIVATE sarbench_core Catch2::Catch2WithMain Threads::Threads)
 if(COMMAND sarbench_needs_reach_backend)

@@ -1,11 +1,14 @@
 #include "analysis/export/ompl_benchmark_log.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <map>
 #include <set>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/number_format.hpp"
+#include "analysis/plot/trial_artifacts.hpp"
 #include "analysis/report/grouping.hpp"
 #include "result_format/columns.hpp"
 
@@ -117,6 +120,36 @@ std::string manifest_string(const ResultsSet& set, const char* key, const char* 
   return fallback;
 }
 
+// OMPL's progress properties (tools::Benchmark's planner progress data):
+// the names, then one line a run of `,`-terminated values per sample, each
+// sample `;`-terminated. Empty when no run of the planner has a curve.
+std::string progress_block(const std::vector<RowRef>& rows) {
+  std::vector<std::optional<std::vector<ProgressSample>>> curves;
+  bool any = false;
+  for (const RowRef& r : rows) {
+    curves.push_back(read_trial_progress(*r.set, std::stoull(r.cell("trial"))));
+    any = any || curves.back().has_value();
+  }
+  if (!any) return "";
+  static const char* const kNames[] = {"time REAL",        "best cost REAL", "best length REAL",
+                                       "best flight time REAL", "iterations INTEGER", "graph states INTEGER",
+                                       "collision checks INTEGER"};
+  std::string out = std::to_string(std::size(kNames)) + " progress properties for each run\n";
+  for (const char* n : kNames) out += std::string(n) + "\n";
+  out += std::to_string(rows.size()) + " runs\n";
+  auto known = [](double v) { return std::isfinite(v) ? exact_number(v) : std::string(); };
+  for (const auto& curve : curves) {
+    if (curve)
+      for (const ProgressSample& p : *curve)
+        out += exact_number(p.time_s) + "," + known(p.best_cost) + "," + known(p.best_length_m) + "," +
+               known(p.best_flight_time_s) + "," + std::to_string(p.iterations) + "," +
+               (p.tree_nodes >= 0 ? std::to_string(p.tree_nodes) : std::string()) + "," +
+               std::to_string(p.collision_checks) + ",;";
+    out += "\n";
+  }
+  return out;
+}
+
 std::string log_for_experiment(const ResultsSet& set, const std::string& experiment, const std::vector<RowRef>& rows) {
   const std::vector<std::string> by = default_group_columns(rows);
   const std::vector<Section> sections = make_sections(rows, std::nullopt);
@@ -221,6 +254,7 @@ std::string log_for_experiment(const ResultsSet& set, const std::string& experim
       for (const std::string& v : run_values(r)) out += v + "; ";
       out += "\n";
     }
+    out += progress_block(g.rows);
     out += ".\n";
   }
   return out;

@@ -82,6 +82,14 @@ namespace sarbench {
 std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& x = "time",
                          const std::optional<std::vector<std::string>>& by = std::nullopt);
 
+// Optimising reach trials' progress (DIR/progress/<trial>.csv): the median
+// best cost against planning time per group, its interquartile band, and
+// below it the share of the group's trials holding a path. `cost`:
+// "length", "flight_time", or "" (flight time when every trial minimised
+// it, else length). Groups as plot_pos_svg's.
+std::string plot_progress_svg(const std::vector<ResultsSet>& sets, PlotSize size, const std::string& cost = "",
+                              const std::optional<std::vector<std::string>>& by = std::nullopt);
+
 // A vehicle profile's energy per metre against speed (0 - max_speed) with
 // its minimum and Di Franco & Buttazzo's measured Iris curve.
 std::string plot_energy_curve_svg(const VehicleProfile& profile, double max_speed, PlotSize size);

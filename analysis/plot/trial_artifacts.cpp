@@ -92,6 +92,13 @@ std::vector<std::array<double, 3>> read_trial_curve(const ResultsSet& set, std::
   return parse_artifact(path, parse_curve_csv);
 }
 
+std::optional<std::vector<ProgressSample>> read_trial_progress(const ResultsSet& set, std::uint64_t trial) {
+  const fs::path path = layout_of(set).progress_file(trial);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  return parse_artifact(path, parse_progress_csv);
+}
+
 std::vector<std::pair<Vec3, Vec3>> read_trial_tree(const ResultsSet& set, std::uint64_t trial) {
   const fs::path path = layout_of(set).tree_file(trial);
   std::error_code ec;

@@ -18,6 +18,17 @@
 
 namespace sarbench {
 
+// The last sample at or before t (the best the planner held then), or
+// nullptr when the curve starts later. After its last sample a curve holds.
+inline const ProgressSample* progress_at(const std::vector<ProgressSample>& curve, double t) {
+  const ProgressSample* at = nullptr;
+  for (const ProgressSample& s : curve) {
+    if (s.time_s > t) break;
+    at = &s;
+  }
+  return at;
+}
+
 class PlanProgress {
  public:
   PlanProgress(const PlanRequest& request, const PlanLimits& limits)

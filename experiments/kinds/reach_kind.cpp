@@ -11,6 +11,7 @@
 
 #include "core/kinematics/mission_timing.hpp"
 #include "core/geometry/path_metrics.hpp"
+#include "core/planners/plan_progress.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
@@ -244,6 +245,13 @@ class ReachSpec final : public KindSpec {
         row.set_real(Column::best_path_length_m, res.progress.back().best_length_m);
         row.set_real(Column::best_flight_time_s, res.progress.back().best_flight_time_s);
       }
+      const bool by_time = r.objective == PlanObjective::flight_time;
+      for (auto [share, column] : {std::pair{0.1, Column::cost_at10}, std::pair{0.5, Column::cost_at50},
+                                   std::pair{1.0, Column::cost_at100}}) {
+        const ProgressSample* at = progress_at(res.progress, share * r.time_limit_s);
+        const double cost = at ? (by_time ? at->best_flight_time_s : at->best_length_m) : NAN;
+        if (std::isfinite(cost)) row.set_real(column, cost);
+      }
       row.progress = std::move(res.progress);
     }
     if (flags.keep_path) row.path = std::move(res.path);
@@ -255,7 +263,7 @@ class ReachSpec final : public KindSpec {
             Column::mission_time_s, Column::flight_time_s, Column::tree_nodes,       Column::collision_checks,
             Column::walk_length_m, Column::min_clearance_m, Column::first_path_length_m,
             Column::first_flight_time_s, Column::first_solution_iterations, Column::best_path_length_m,
-            Column::best_flight_time_s};
+            Column::best_flight_time_s, Column::cost_at10, Column::cost_at50, Column::cost_at100};
   }
 
   TrialIsolation isolation(const Trial& t) const override {
