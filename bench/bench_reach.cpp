@@ -244,3 +244,41 @@ void BM_UrbanChecks(benchmark::State& state) {
 BENCHMARK(BM_UrbanChecks)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// What recording a progress curve costs an optimising run: the same solve
+// (the urban world, path length, a fixed iteration bound, seeds cycling)
+// without a curve, at the default interval (a sample every 0.01 s of
+// planning time) and at a sample every iteration (the worst case).
+// range(0): 0 rrt_star (8000 iterations), 1 ompl_rrt_star (3000 motion
+// checks); range(1): 0 no curve, 1 every 0.01 s, 2 every iteration.
+void BM_ProgressRecording(benchmark::State& state) {
+  static const WorldSpec w = bench::urban25();
+  const bool ompl = state.range(0) == 1;
+  const int mode = static_cast<int>(state.range(1));
+  auto planner = make_planner(ompl ? "ompl_rrt_star" : "rrt_star");
+  PlanRequest req;
+  req.start = bench::kUrbanStart;
+  req.goal = bench::kUrbanGoal;
+  req.goal_tolerance = bench::kUrbanGoalTolerance;
+  req.max_iterations = ompl ? 3000 : 8000;
+  req.time_limit_s = 60.0;
+  req.objective = PlanObjective::path_length;
+  req.progress_interval_s = mode == 1 ? 0.01 : 0.0;
+  req.progress_every_iterations = mode == 2 ? 1 : 0;
+  std::int64_t samples = 0, runs = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    CollisionChecker checker(w, bench::kUrbanUavRadius);
+    req.seed = seed++ % 8 + 1;
+    samples += static_cast<std::int64_t>(planner->plan(req, checker).progress.size());
+    ++runs;
+  }
+  state.counters["samples"] = static_cast<double>(samples) / static_cast<double>(runs);
+  static const char* const kModes[] = {"no curve", "every 0.01 s", "every iteration"};
+  state.SetLabel(std::string(ompl ? "ompl_rrt_star" : "rrt_star") + " urban25 " + kModes[mode]);
+}
+BENCHMARK(BM_ProgressRecording)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+
+}  // namespace

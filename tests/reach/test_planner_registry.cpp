@@ -11,7 +11,7 @@ using namespace sarbench;
 
 TEST_CASE("registry lists the planners and their parameters", "[reach][registry]") {
   const std::vector<std::string> expected = {
-      "thesis_rrt",     "thesis_rrt_biased", "thesis_rrt_goal", "rrt",           "ompl_rrt",
+      "thesis_rrt",     "thesis_rrt_biased", "thesis_rrt_goal", "rrt",           "rrt_star",      "ompl_rrt",
       "ompl_rrt_connect", "ompl_rrt_star",   "ompl_informed_rrt_star", "ompl_sorrt_star", "ompl_rrt_sharp",
       "ompl_lbtrrt",    "ompl_bit_star",     "ompl_abit_star",  "ompl_ait_star", "ompl_prm_star",
       "ompl_lazy_prm_star", "ompl_fmt",      "ompl_kpiece1",    "ompl_biest",    "ompl_sbl"};
