@@ -25,6 +25,7 @@ run rrt scenarios/thesis_rrt.json --save-trees
 run sarenv scenarios/sarenv_medium.json --save-curves
 run sorties scenarios/battery_sorties.json
 run fleet scenarios/fleet_sweep.json --save-curves
+run anytime scenarios/anytime_rrt_star.json --seeds 10
 
 plot() {  # plot NAME ARGS...
   local name=$1
@@ -39,6 +40,7 @@ plot reach reach "$tmp/rrt" --trial "$(first_trial "$tmp/rrt/results.csv" algori
 plot box box "$tmp/fleet" --metric total_time_s
 plot success success "$tmp/rrt" --log-x
 plot pos pos "$tmp/fleet"
+plot progress progress "$tmp/anytime"
 "$sarbench" profiles --energy --svg "$tmp/energy.svg" >/dev/null
 for svg in "$tmp"/*.svg; do
   name=$(basename "$svg" .svg)
