@@ -224,7 +224,14 @@ class SequentialPrmStar final : public og::PRMstar {
       if (sampler_->sample(work)) addMilestone(si_->cloneState(work));
       ob::PathPtr found;
       satisfied = maybeConstructSolution(startM_, goalM_, found);
-      if (found) solution = found;
+      if (found) {
+        solution = found;
+        // As OMPL's optimising planners report an improvement.
+        if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
+          const auto& states = found->as<og::PathGeometric>()->getStates();
+          report(this, std::vector<const ob::State*>(states.begin(), states.end()), bestCost_);
+        }
+      }
     }
     si_->freeState(work);
     if (!solution) return ob::PlannerStatus::TIMEOUT;
@@ -305,6 +312,11 @@ struct Allocated {
   std::function<std::vector<Vec3>()> best_path;  // empty: the paths OMPL reports as intermediate solutions
   std::function<std::int64_t()> tree_size;
   std::function<std::int64_t()> own_iterations;
+  // Its best path comes from the paths OMPL reports as intermediate
+  // solutions (whole paths: BIT*'s family, our PRM*). Set only for those:
+  // a callback changes what RRT*'s and RRT#'s solve do (they skip samples
+  // equal to a tree state when one is set).
+  bool reports_paths = false;
 };
 
 Allocated plain(ob::PlannerPtr planner) {
@@ -316,7 +328,7 @@ Allocated plain(ob::PlannerPtr planner) {
 template <typename P>
 Allocated observed(const std::shared_ptr<Observed<P>>& planner) {
   const Observed<P>* p = planner.get();
-  Allocated a{planner, {}, [p] { return p->best_cost_value(); }, {}, [p] { return p->tree_size(); }, {}};
+  Allocated a{planner, {}, [p] { return p->best_cost_value(); }, {}, [p] { return p->tree_size(); }, {}, false};
   if constexpr (Observed<P>::kKnowsBestPath) a.best_path = [p] { return p->best_path(); };
   if constexpr (requires { p->numIterations(); })
     a.own_iterations = [p] { return static_cast<std::int64_t>(p->numIterations()); };
@@ -376,7 +388,7 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       planner->setApproximationFactor(p.at("epsilon"));
       const ObservedLbtRrt* lbt = planner.get();
       return {planner, [lbt] { return lbt->has_solution(); }, [lbt] { return lbt->best_cost_value(); }, {},
-              [lbt] { return lbt->tree_size(); }, {}};
+              [lbt] { return lbt->tree_size(); }, {}, false};
     }
     case OmplAlgorithm::bit_star:
     case OmplAlgorithm::abit_star: {
@@ -395,7 +407,7 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       }
       const og::BITstar* bit = planner.get();
       return {planner, {}, [bit] { return bit->bestCost().value(); }, {}, {},
-              [bit] { return static_cast<std::int64_t>(bit->numIterations()); }};
+              [bit] { return static_cast<std::int64_t>(bit->numIterations()); }, true};
     }
     case OmplAlgorithm::ait_star: {
       auto planner = std::make_shared<og::AITstar>(si);
@@ -409,7 +421,7 @@ Allocated allocate(OmplAlgorithm algorithm, const OmplPlannerParams& p, const ob
       auto planner = std::make_shared<SequentialPrmStar>(si);
       const SequentialPrmStar* prm = planner.get();
       return {planner, {}, [prm] { return prm->best_cost_value(); }, {},
-              [prm] { return static_cast<std::int64_t>(prm->milestoneCount()); }, {}};
+              [prm] { return static_cast<std::int64_t>(prm->milestoneCount()); }, {}, true};
     }
     case OmplAlgorithm::lazy_prm_star: return plain(std::make_shared<og::LazyPRMstar>(si));
     case OmplAlgorithm::fmt: {
@@ -508,7 +520,8 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   // cannot read ourselves), start first.
   std::vector<Vec3> reported;
   std::uint64_t reports = 0;
-  pdef->setIntermediateSolutionCallback(
+  const Allocated allocated = allocate(algorithm, params, si);
+  if (optimize && allocated.reports_paths) pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost) {
         reported.clear();
         for (const ob::State* st : states) reported.push_back(to_vec(st));
@@ -518,7 +531,6 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
         ++reports;
       });
 
-  const Allocated allocated = allocate(algorithm, params, si);
   const ob::PlannerPtr& planner = allocated.planner;
   const bool stop_at_solution = !optimize && allocated.has_solution;
   planner->setProblemDefinition(pdef);
@@ -537,6 +549,11 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   // the planner's run does not depend on when samples fall.
   PlanProgress progress(request, limits);
   const bool recording = optimize && progress.active();
+  // RRT# and LBT-RRT: their best path is out of reach, their cost (with
+  // path_length; LBT-RRT's always) is its length.
+  const bool length_is_cost = !allocated.best_path && !allocated.reports_paths &&
+                              (request.objective != PlanObjective::flight_time || algorithm == OmplAlgorithm::lbtrrt);
+  if (length_is_cost) progress.length_is_cost();
   const std::int64_t checks_before = checker.collision_checks();
   double seen_cost = std::numeric_limits<double>::infinity();
   std::uint64_t seen_reports = 0;
@@ -554,6 +571,9 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
           result.first_length_m = path_length(first);
           result.first_flight_time_s = traverse_time(std::span<const Vec3>(first), request.flight_limits);
           result.first_iterations = motions;
+        } else if (length_is_cost && std::isfinite(cost)) {
+          result.first_length_m = cost;
+          result.first_iterations = motions;
         }
       }
     }
@@ -561,7 +581,7 @@ PlanResult ompl_solve(OmplAlgorithm algorithm, const OmplPlannerParams& params, 
   };
   auto record = [&](std::int64_t motions) {
     const double cost = observe(motions);
-    progress.record(allocated.own_iterations ? allocated.own_iterations() : motions, cost,
+    progress.record(motions, allocated.own_iterations ? allocated.own_iterations() : motions, cost,
                     allocated.tree_size ? allocated.tree_size() : -1, checker.collision_checks() - checks_before,
                     best_path);
   };

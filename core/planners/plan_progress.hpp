@@ -51,11 +51,17 @@ class PlanProgress {
   // measured at the next sample. `version` tells one best path from the next.
   void best_changed() { ++version_; }
 
-  // Records a sample; `best_path` is called only when the best path changed
-  // since the last sample, and returns it (empty: none yet).
+  // A planner whose best path cannot be read but whose cost is its length
+  // (path_length): the length is the cost, the flight time unknown.
+  void length_is_cost() { length_is_cost_ = true; }
+
+  // Records a sample. `counted`: the count due() is asked with (the
+  // iterations the limits count); `iterations`: what the sample reports
+  // (the planner's own). `best_path` is called only when the best path
+  // changed since the last sample, and returns it (empty: not known).
   template <typename BestPath>
-  void record(std::int64_t iterations, double best_cost, std::int64_t tree_nodes, std::int64_t collision_checks,
-              BestPath&& best_path) {
+  void record(std::int64_t counted, std::int64_t iterations, double best_cost, std::int64_t tree_nodes,
+              std::int64_t collision_checks, BestPath&& best_path) {
     const double ms = limits_.elapsed_ms();
     if (measured_version_ != version_) {
       measured_version_ = version_;
@@ -63,6 +69,8 @@ class PlanProgress {
       if (!path.empty()) {
         length_ = path_length(path);
         flight_ = traverse_time(std::span<const Vec3>(path), flight_limits_);
+      } else if (length_is_cost_ && std::isfinite(best_cost)) {
+        length_ = best_cost;
       }
     }
     // OMPL's progress table keys a run's samples by time: never two at one.
@@ -70,7 +78,7 @@ class PlanProgress {
     const double cost = std::isfinite(best_cost) ? best_cost : std::numeric_limits<double>::quiet_NaN();
     samples_.push_back({ms / 1000.0, iterations, cost, length_, flight_, tree_nodes, collision_checks});
     if (every_ > 0) {
-      while (next_iterations_ <= iterations) next_iterations_ += every_;
+      while (next_iterations_ <= counted) next_iterations_ += every_;
     } else if (interval_ms_ > 0.0) {
       while (next_ms_ <= ms) next_ms_ += interval_ms_;
     }
@@ -86,6 +94,7 @@ class PlanProgress {
   std::int64_t next_iterations_;
   double next_ms_;
   std::uint64_t version_ = 0, measured_version_ = 0;
+  bool length_is_cost_ = false;
   double length_ = std::numeric_limits<double>::quiet_NaN();
   double flight_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<ProgressSample> samples_;

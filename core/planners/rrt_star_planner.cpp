@@ -124,7 +124,7 @@ PlanResult RrtStarPlanner::plan(const PlanRequest& request, CollisionChecker& ch
   double best_cost = std::numeric_limits<double>::infinity();
 
   auto record = [&] {
-    progress.record(iterations, best_cost, static_cast<std::int64_t>(tree.size()),
+    progress.record(iterations, iterations, best_cost, static_cast<std::int64_t>(tree.size()),
                     checker.collision_checks() - checks_before,
                     [&] { return best == kNone ? std::vector<Vec3>{} : tree.path_to(best); });
   };

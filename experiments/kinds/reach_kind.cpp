@@ -236,14 +236,18 @@ class ReachSpec final : public KindSpec {
     if (optimising) {
       row.set_text(Column::objective, to_string(r.objective));
       row.set_real(Column::time_limit_s, r.time_limit_s);
+      // Figures a planner does not let us read stay empty.
+      auto set_known = [&row](Column c, double v) {
+        if (std::isfinite(v)) row.set_real(c, v);
+      };
       if (res.first_iterations >= 0) {
-        row.set_real(Column::first_path_length_m, res.first_length_m);
-        row.set_real(Column::first_flight_time_s, res.first_flight_time_s);
+        set_known(Column::first_path_length_m, res.first_length_m);
+        set_known(Column::first_flight_time_s, res.first_flight_time_s);
         row.set_integer(Column::first_solution_iterations, res.first_iterations);
       }
-      if (!res.progress.empty() && std::isfinite(res.progress.back().best_length_m)) {
-        row.set_real(Column::best_path_length_m, res.progress.back().best_length_m);
-        row.set_real(Column::best_flight_time_s, res.progress.back().best_flight_time_s);
+      if (!res.progress.empty()) {
+        set_known(Column::best_path_length_m, res.progress.back().best_length_m);
+        set_known(Column::best_flight_time_s, res.progress.back().best_flight_time_s);
       }
       const bool by_time = r.objective == PlanObjective::flight_time;
       for (auto [share, column] : {std::pair{0.1, Column::cost_at10}, std::pair{0.5, Column::cost_at50},

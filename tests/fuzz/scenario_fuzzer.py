@@ -16,7 +16,8 @@ homes, bases, fleets (1-4 vehicles, strips or balanced), small batteries
 isrid, SAREnv .npy rasters), detection models, cameras, sweep angles
 (numbers and "best"), every coverage pattern with random parameters, the
 mission kind with QGroundControl's test missions, and reach experiments
-with every planner over presets, random obstacles and generated worlds.
+with every planner (optimising ones with a random objective) over presets,
+random obstacles and generated worlds.
 Sizes are kept small so that a scenario runs in about a second.
 
 usage: scenario_fuzzer.py SARBENCH SOURCE_DIR --count N [--seed S] [--faildir DIR]
@@ -34,10 +35,24 @@ import tempfile
 
 PATTERNS = ["parallel_line", "creeping_line", "spiral_long_edge_first", "spiral_short_edge_first",
             "expanding_square", "sector_search", "density_strips", "greedy_lookahead", "orienteering"]
-PLANNERS = ["thesis_rrt", "thesis_rrt_biased", "thesis_rrt_goal", "rrt", "ompl_rrt", "ompl_rrt_connect",
+PLANNERS = ["thesis_rrt", "thesis_rrt_biased", "thesis_rrt_goal", "rrt", "rrt_star", "ompl_rrt", "ompl_rrt_connect",
             "ompl_rrt_star", "ompl_informed_rrt_star", "ompl_sorrt_star", "ompl_rrt_sharp", "ompl_lbtrrt",
             "ompl_bit_star", "ompl_abit_star", "ompl_ait_star", "ompl_prm_star", "ompl_lazy_prm_star", "ompl_fmt",
             "ompl_kpiece1", "ompl_biest", "ompl_sbl"]
+# Those that take an objective (the others refuse one).
+OPTIMISING = {"rrt_star", "ompl_rrt_star", "ompl_informed_rrt_star", "ompl_sorrt_star", "ompl_rrt_sharp",
+              "ompl_lbtrrt", "ompl_bit_star", "ompl_abit_star", "ompl_prm_star"}
+
+
+def reach_planner(name, rng):
+    p = {"name": name, "max_iterations": 1500, "time_limit_s": 0.5}
+    if name in OPTIMISING:
+        objective = rng.choice(["first_solution", "path_length", "flight_time"])
+        if objective != "first_solution":
+            p["objective"] = objective
+            if rng.random() < 0.5:
+                p["progress_every_iterations"] = rng.choice([1, 50, 500])
+    return p
 
 
 def star(rng, r0, n):
@@ -187,7 +202,7 @@ def reach(rng, n):
                          "generators": [{"kind": rng.choice(["forest", "urban"])}]}])
     return {"name": f"w{n}", "kind": "reach", "seeds": 2, "world": world, "start": [5, 5, 5], "goal": [90, 90, 20],
             "goal_tolerance_m": 4,
-            "planners": [{"name": p, "max_iterations": 1500, "time_limit_s": 0.5} for p in rng.sample(PLANNERS, 2)]}
+            "planners": [reach_planner(p, random.Random(f"{n}:{p}")) for p in rng.sample(PLANNERS, 2)]}
 
 
 def scenario(rng, k, src):
