@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 #include "core/kinematics/speed_profile.hpp"
@@ -105,7 +106,9 @@ TEST_CASE("optimising planners improve on their first path: thesis and urban wor
       {"ompl_rrt_star", {}, "ompl_rrt_star"},
       {"ompl_informed_rrt_star", {}, "ompl_informed_rrt_star"},
   };
-  constexpr int kSeeds = 12;
+  // SARBENCH_ANYTIME_SEEDS=50 for the issue's 50 seeds (a few minutes).
+  const char* env = std::getenv("SARBENCH_ANYTIME_SEEDS");
+  const int kSeeds = env ? std::max(4, std::atoi(env)) : 12;
   for (const test::TestWorld& tw : {test::thesis_test_world(), test::urban_test_world()}) {
     for (const PlanObjective objective : {PlanObjective::path_length, PlanObjective::flight_time}) {
       for (const Case& c : cases) {
