@@ -139,7 +139,7 @@ TEST_CASE("optimising planners improve on their first path: thesis and urban wor
             if (std::isfinite(r.progress[i - 1].best_cost)) REQUIRE(r.progress[i].best_cost <= r.progress[i - 1].best_cost);
           }
         }
-        REQUIRE(first.size() >= kSeeds * 3 / 4);
+        REQUIRE(first.size() >= static_cast<std::size_t>(kSeeds * 3 / 4));
         const double m_first = median_of(first), m_final = median_of(final);
         std::cout << "  " << tw.name << " " << c.label << " " << to_string(objective) << ": median first " << m_first
                   << ", final " << m_final << " (" << first.size() << " solved)\n";
