@@ -13,7 +13,7 @@ find_package(Boost REQUIRED)  # Boost.Geometry (header-only) for exact coverage
 # a new file is picked up at the next build): adding a pattern is one new
 # file in coverage/ (it registers itself, core/params/registry.hpp).
 # reach.cmake adds world/, planners/ and backend/.
-set(SARBENCH_CORE_FOLDERS plugin params region geo mission coverage path geometry kinematics energy search fleet
+set(SARBENCH_CORE_FOLDERS plugin params region geo terrain mission coverage path geometry kinematics energy search fleet
                           flight)
 set(SARBENCH_CORE_SOURCES)
 foreach(folder ${SARBENCH_CORE_FOLDERS})

@@ -21,6 +21,8 @@ add_library(sarbench_experiments STATIC
   scenario/parse_scenario.cpp
   areas/vector_file.cpp
   areas/raster_file.cpp
+  areas/raster_placement.cpp
+  areas/terrain_file.cpp
   areas/area_reader.cpp
   ${SARBENCH_KIND_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/kind_list.cpp

@@ -389,7 +389,7 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   FlightFigures f;
   MissionTiming& m = f.timing;
   if (waypoints.empty()) return f;
-  const double altitude = waypoints.front().z;
+  const double altitude = legs.takeoff_height(waypoints.front().z);
   const Vec3 last = waypoints.back();
   const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
   PerThread& scratch = per_thread();
@@ -400,7 +400,8 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   std::vector<Vec3>& flown = scratch.flown;
   flown.clear();
   flown.push_back({takeoff.x, takeoff.y, altitude});
-  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
+  for (std::size_t i = 0; i < legs.outbound.size(); ++i)
+    flown.push_back({legs.outbound[i].x, legs.outbound[i].y, legs.outbound_height(i, waypoints.front().z)});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   double flown_m = 0.0;
   f.pattern_j = traverse_energy(scratch, model, flown, path_limits(p, mission_speed), &m.pattern_s, 0.0, 0.0, &flown_m);

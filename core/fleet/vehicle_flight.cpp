@@ -88,6 +88,14 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
     f = cut_to_mission_time(f, *plan.budget.flight_time_s, conditions);
     if (f.empty()) throw std::invalid_argument("the flight_time_s budget does not even cover the takeoff");
   }
+  // Terrain following added vertices: each new segment is a search track
+  // when the planned segment it lies on is.
+  if (!f.pattern_leg.empty() && !search.empty()) {
+    std::vector<bool> lifted(f.pattern_leg.size(), false);
+    for (std::size_t j = 0; j < lifted.size(); ++j)
+      lifted[j] = f.pattern_leg[j] < search.size() && search[f.pattern_leg[j]];
+    search = std::move(lifted);
+  }
   out.flight = std::move(f);
   out.search = std::move(search);
   return out;

@@ -1,8 +1,12 @@
 #include "core/flight/flight.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include "core/path/transit.hpp"
+#include "core/terrain/terrain_following.hpp"
 
 namespace sarbench {
 
@@ -37,10 +41,51 @@ Flight from_prefix(const Flight& f, const std::vector<Vec3>& kept, std::size_t w
   // the cut falls on the outbound leg, at the cut point itself.
   const std::size_t first = std::min(std::min(whole, corners), kept.size() - 1);
   out.legs.outbound.assign(f.legs.outbound.begin(), f.legs.outbound.begin() + static_cast<std::ptrdiff_t>(first));
+  out.legs.takeoff_z = f.legs.takeoff_z;
+  if (!f.legs.outbound_z.empty())
+    out.legs.outbound_z.assign(f.legs.outbound_z.begin(), f.legs.outbound_z.begin() + static_cast<std::ptrdiff_t>(first));
   out.waypoints.assign(kept.begin() + static_cast<std::ptrdiff_t>(first), kept.end());
+  if (!f.pattern_leg.empty() && first == corners)
+    out.pattern_leg.assign(f.pattern_leg.begin(),
+                           f.pattern_leg.begin() + static_cast<std::ptrdiff_t>(std::min(f.pattern_leg.size(), out.waypoints.size() - 1)));
   if (c.zones && !c.zones->empty()) out.legs.inbound = detour(xy(out.waypoints.back()), out.landing, *c.zones);
   time_flight(out, c);
   return out;
+}
+
+// The outbound leg and the pattern lifted over the ground: the added
+// outbound points become outbound corners (with their heights), the rest
+// the waypoints.
+void follow_ground(Flight& f, const TerrainFollow& t) {
+  if (f.waypoints.empty()) return;
+  const double ref = t.grid->height(f.takeoff);
+  if (std::isnan(ref)) {
+    std::ostringstream s;
+    s << "the terrain model has no data at the takeoff point (" << f.takeoff.x << ", " << f.takeoff.y << ")";
+    throw std::invalid_argument(s.str());
+  }
+  std::vector<Vec2> route;
+  route.reserve(f.waypoints.size() + f.legs.outbound.size() + 1);
+  route.push_back(f.takeoff);
+  route.insert(route.end(), f.legs.outbound.begin(), f.legs.outbound.end());
+  for (const Vec3& w : f.waypoints) route.push_back(xy(w));
+  std::vector<std::uint32_t> leg;
+  const std::vector<Vec3> lifted = follow_terrain(route, *t.grid, ref, t.agl_m, t.tolerance_m, &leg);
+  // Segments on legs 0..K (K outbound corners) are the outbound leg; the
+  // point ending the last of them is the first waypoint.
+  const std::uint32_t transit_legs = static_cast<std::uint32_t>(f.legs.outbound.size() + 1);
+  std::size_t first = 0;
+  while (first < leg.size() && leg[first] < transit_legs) ++first;
+  f.legs.takeoff_z = lifted.front().z;
+  f.legs.outbound.clear();
+  f.legs.outbound_z.clear();
+  for (std::size_t i = 1; i < first; ++i) {
+    f.legs.outbound.push_back(xy(lifted[i]));
+    f.legs.outbound_z.push_back(lifted[i].z);
+  }
+  f.waypoints.assign(lifted.begin() + static_cast<std::ptrdiff_t>(first), lifted.end());
+  f.pattern_leg.clear();
+  for (std::size_t j = first; j < leg.size(); ++j) f.pattern_leg.push_back(leg[j] - transit_legs);
 }
 
 }  // namespace
@@ -50,8 +95,9 @@ std::vector<Vec3> Flight::outbound_and_pattern() const {
   if (waypoints.empty()) return flown;
   const double altitude = waypoints.front().z;
   flown.reserve(waypoints.size() + legs.outbound.size() + 1);
-  flown.push_back({takeoff.x, takeoff.y, altitude});
-  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
+  flown.push_back({takeoff.x, takeoff.y, legs.takeoff_height(altitude)});
+  for (std::size_t i = 0; i < legs.outbound.size(); ++i)
+    flown.push_back({legs.outbound[i].x, legs.outbound[i].y, legs.outbound_height(i, altitude)});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   return flown;
 }
@@ -62,6 +108,7 @@ Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const Flight
   f.landing = landing;
   f.waypoints = std::move(waypoints);
   f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
+  if (c.terrain && c.terrain->grid) follow_ground(f, *c.terrain);
   time_flight(f, c);
   return f;
 }
@@ -119,7 +166,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
 }
 
 TimedPath search_path(const Flight& f, const FlightConditions& c) {
-  return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs.outbound);
+  return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs);
 }
 
 }  // namespace sarbench

@@ -7,6 +7,7 @@
 // timeline and the drawn paths all read this object, so a detour on a home
 // leg counts in each of them alike. A new vehicle type or ground changes
 // how a Flight is flown, not its readers.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "core/kinematics/mission_timing.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "core/region/region.hpp"
+#include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
 
@@ -25,12 +27,23 @@ namespace sarbench {
 // wanted, the vehicle's power model (the same pass then integrates it).
 // Not stored in a Flight: a plan flown at other speeds or by another
 // vehicle is the same Flight flown again (refly).
+// Terrain following (altitude_ref "terrain"): the flight's outbound leg and
+// pattern at `agl_m` above the model's ground, within `tolerance_m`
+// (core/terrain/terrain_following.hpp); the return flies as PX4's does, at
+// the RTL altitude above the takeoff point.
+struct TerrainFollow {
+  const TerrainGrid* grid = nullptr;
+  double agl_m = 0.0;
+  double tolerance_m = 5.0;
+};
+
 struct FlightConditions {
   double speed_m_s = 0.0;
   const VehicleProfile* profile = nullptr;
   const std::vector<Ring>* zones = nullptr;
   const PowerModel* power = nullptr;
-  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr}; }
+  const TerrainFollow* terrain = nullptr;  // null: the waypoints' own heights
+  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr, terrain}; }
 };
 
 struct Flight {
@@ -41,6 +54,9 @@ struct Flight {
   // Flown with a power model: its energy, from the pass that timed it
   // (energy->timing is `timing`).
   std::optional<FlightFigures> energy;
+  // Terrain following adds vertices: for each segment of `waypoints`, the
+  // segment of the planned pattern it lies on (empty: one to one).
+  std::vector<std::uint32_t> pattern_leg;
   bool empty() const { return waypoints.empty(); }
   // What the mission time times: the takeoff point at altitude, the
   // outbound corners, the waypoints.
@@ -48,7 +64,9 @@ struct Flight {
 };
 
 // Flies `waypoints` from `takeoff`, returning to `landing`; the home legs
-// are found once, here.
+// are found once, here, and with conditions.terrain the outbound leg and
+// the pattern are lifted over the ground (the takeoff point's ground is
+// z = 0). Throws std::invalid_argument where the model has no data.
 Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& conditions);
 
 // The same path and legs flown at another speed or by another vehicle.

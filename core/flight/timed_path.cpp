@@ -15,15 +15,16 @@ double TimedPath::time_at_distance(double d) const {
 }
 
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& p, const std::vector<Vec2>& outbound) {
+                           const VehicleProfile& p, const HomeLegs& legs) {
   TimedPath out;
   if (waypoints.empty()) return out;
-  const double altitude = waypoints.front().z;
+  const double altitude = legs.takeoff_height(waypoints.front().z);
   out.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   std::vector<Vec3> flown;
-  flown.reserve(waypoints.size() + outbound.size() + 1);
+  flown.reserve(waypoints.size() + legs.outbound.size() + 1);
   flown.push_back({home.x, home.y, altitude});
-  for (const Vec2& c : outbound) flown.push_back({c.x, c.y, altitude});
+  for (std::size_t i = 0; i < legs.outbound.size(); ++i)
+    flown.push_back({legs.outbound[i].x, legs.outbound[i].y, legs.outbound_height(i, waypoints.front().z)});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   TraverseProfile prof = traverse_profile(flown, path_limits(p, mission_speed));
   out.seg = std::move(prof.segments);

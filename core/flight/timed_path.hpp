@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/kinematics/mission_timing.hpp"
 #include "core/kinematics/speed_profile.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 
@@ -31,10 +32,10 @@ struct TimedPath {
 };
 
 // `waypoints` at mission altitude (their z), `home` on the ground, through
-// the `outbound` corners to the first waypoint; the same trajectory
+// the outbound corners of `legs` to the first waypoint; the same trajectory
 // time_mission times (its end time equals mission_time_s).
 TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
-                           const VehicleProfile& profile, const std::vector<Vec2>& outbound = {});
+                           const VehicleProfile& profile, const HomeLegs& legs = {});
 
 // The points of a polyline from `start` through `points` up to where it is
 // `max_length_m` long, the cut point last (start itself not included);

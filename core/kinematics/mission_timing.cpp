@@ -48,14 +48,15 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
                            const VehicleProfile& p, const HomeLegs& legs) {
   MissionTiming m;
   if (waypoints.empty()) return m;
-  const double altitude = waypoints.front().z;
+  const double altitude = legs.takeoff_height(waypoints.front().z);
   m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
 
   // Reused per thread: sweeps time millions of missions.
   thread_local std::vector<Vec3> flown;
   flown.clear();
   flown.push_back({home.x, home.y, altitude});
-  for (const Vec2& c : legs.outbound) flown.push_back({c.x, c.y, altitude});
+  for (std::size_t i = 0; i < legs.outbound.size(); ++i)
+    flown.push_back({legs.outbound[i].x, legs.outbound[i].y, legs.outbound_height(i, waypoints.front().z)});
   flown.insert(flown.end(), waypoints.begin(), waypoints.end());
   m.pattern_s = traverse_time(flown, path_limits(p, mission_speed));
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);  // keep no huge buffer

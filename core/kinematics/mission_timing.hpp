@@ -3,6 +3,10 @@
 // off at home to the mission altitude, fly to the first waypoint and through
 // the pattern, then return to launch (climb to the RTL altitude, fly home at
 // the return speed, descend, land).
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/geometry/vec.hpp"
@@ -46,11 +50,23 @@ double descent_and_landing_time(double altitude, const VehicleProfile& profile);
 // Corners of the legs between home and the pattern, when they fly round
 // no-fly zones: `outbound` from home to the first waypoint (at mission
 // altitude), `inbound` from the last waypoint home (at the RTL altitude).
+// Over terrain (core/terrain) the outbound leg follows the ground: then
+// `outbound_z` holds each outbound corner's height and `takeoff_z` the
+// height the takeoff climbs to (empty and NaN: the first waypoint's, the
+// flat world's level leg).
 struct HomeLegs {
+  HomeLegs() = default;
+  HomeLegs(std::vector<Vec2> out, std::vector<Vec2> in = {}) : outbound(std::move(out)), inbound(std::move(in)) {}
   std::vector<Vec2> outbound, inbound;
+  std::vector<double> outbound_z;
+  double takeoff_z = std::numeric_limits<double>::quiet_NaN();
+  // The height of outbound corner i, and the takeoff's, given the first waypoint's.
+  double outbound_height(std::size_t i, double first_z) const { return outbound_z.empty() ? first_z : outbound_z[i]; }
+  double takeoff_height(double first_z) const { return std::isnan(takeoff_z) ? first_z : takeoff_z; }
 };
 
-// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0).
+// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0);
+// the takeoff climbs to legs.takeoff_height(first waypoint's z).
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
                            const VehicleProfile& profile, const HomeLegs& legs = {});
 // The same, returning to `landing` instead of the takeoff point.

@@ -20,7 +20,7 @@ namespace {
 // 2.09 m/s then costs 249 W as they measured).
 constexpr ParameterRange kAtLeastZero{0.0, true};
 constexpr ParameterRange kFraction{0.0, false, 1.0, true};
-const std::array<ProfileParameter, 26> kParameters = {{
+const std::array<ProfileParameter, 27> kParameters = {{
     {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s},
     {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2},
     {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero},
@@ -56,6 +56,8 @@ const std::array<ProfileParameter, 26> kParameters = {{
      {0.0, true, 100.0, false}},
     {"swap_time_s", "s", "assumed: land, change the battery, arm and take off again", &VehicleProfile::swap_time_s,
      kAtLeastZero},
+    {"min_clearance_m", "m", "assumed: the least height above the terrain a flight may pass (status `terrain` below it)",
+     &VehicleProfile::min_clearance_m, kAtLeastZero},
 }};
 
 VehicleProfile px4_iris_sitl() {

@@ -56,6 +56,8 @@ struct VehicleProfile {
   double battery_wh = 56.6;
   double reserve_pct = 15.0;           // kept in the battery at every landing
   double swap_time_s = 120.0;          // landed until airborne again with a fresh battery
+  // Over terrain: a flight lower than this above the ground fails (status `terrain`).
+  double min_clearance_m = 10.0;
 };
 
 // The values a profile parameter accepts.

@@ -46,7 +46,7 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
     if (!s.waypoints.empty()) {
       if (k == 0) {
         // From home as the single flight flies it (its home leg searches).
-        const TimedPath p = time_search_path(single.takeoff, s.waypoints, mission_speed, profile, s.legs.outbound);
+        const TimedPath p = time_search_path(single.takeoff, s.waypoints, mission_speed, profile, s.legs);
         append(out, p, 0, start);
         out.takeoff_s = p.takeoff_s;
       } else {

@@ -1,5 +1,7 @@
 #include "experiments/areas/area_reader.hpp"
 
+#include "experiments/areas/terrain_file.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -144,7 +146,7 @@ std::string label_of(Vec2 p) {
 std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader& r, std::size_t index,
                                                                double no_fly_margin_m, GeoContext& geo) {
   r.allow_keys({"name", "length_m", "breadth_m", "polygon", "holes", "parts", "circle", "file", "feature", "no_fly",
-                "no_fly_property", "home"});
+                "no_fly_property", "home", "terrain"});
   const std::string name = r.has("name") ? read_name(r.at("name")) : "region" + std::to_string(index);
   const int forms =
       (r.has("length_m") || r.has("breadth_m")) + r.has("polygon") + r.has("parts") + r.has("circle") + r.has("file");
@@ -268,6 +270,11 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     }
   }
 
+  // The elevation model: the region's own, else the scenario's.
+  std::optional<JsonReader> terrain_at = r.find("terrain");
+  if (!terrain_at) terrain_at = geo.terrain;
+  const std::shared_ptr<const TerrainGrid> terrain = terrain_at ? read_terrain(*terrain_at, geo, origin) : nullptr;
+
   std::vector<std::shared_ptr<const CoverageRegion>> out;
   for (Shape& shape : shapes) {
     CoverageRegion region;
@@ -326,6 +333,18 @@ std::vector<std::shared_ptr<const CoverageRegion>> read_region(const JsonReader&
     for (std::size_t k = 0; k < region.area.keep_out.size(); ++k)
       if (ring_contains(region.area.keep_out[k], region.home))
         (r.has("home") ? r.at("home") : r.at("no_fly")).fail("home lies inside no-fly zone " + std::to_string(k));
+    if (terrain) {
+      // The area, the home and what lies between stand on the model, with data.
+      region.terrain = terrain;
+      const JsonReader& at = r.has("terrain") ? r.at("terrain") : r;
+      for (std::size_t k = 0; k < region.area.part_count(); ++k)
+        for (const Vec2& v : region.area.part(k).outer()) require_on_terrain(at, *terrain, v, "region \"" + name + "\" vertex");
+      require_on_terrain(r.has("home") ? r.at("home") : at, *terrain, region.home, "region \"" + name + "\" home");
+      Box2 b = region.area.bounds();
+      const Vec2 lo{std::min(b.min.x, region.home.x), std::min(b.min.y, region.home.y)};
+      const Vec2 hi{std::max(b.max.x, region.home.x), std::max(b.max.y, region.home.y)};
+      require_terrain_data(at, *terrain, lo, hi, "region \"" + name + "\" (its area and home)");
+    }
     if (region.origin) geo.area_origins.emplace_back(region.name, *region.origin);
     out.push_back(std::make_shared<const CoverageRegion>(std::move(region)));
   }

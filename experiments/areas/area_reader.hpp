@@ -27,6 +27,8 @@ struct GeoContext {
   std::string origin_source;  // "scenario"
   std::vector<std::pair<std::string, GeoPoint>> area_origins;  // per geographic region: its frame's origin
   std::map<std::string, std::vector<VectorFeature>> files;  // each file read once per parse
+  std::optional<JsonReader> terrain;  // the scenario's top-level "terrain", when given
+  std::map<std::string, std::shared_ptr<const TerrainGrid>> terrains;  // each model placed once per frame
 };
 
 // One `regions[i]` entry: one CoverageRegion per length x breadth of a

@@ -1,5 +1,7 @@
 #include "experiments/kinds/bases.hpp"
 
+#include "experiments/areas/terrain_file.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <sstream>
@@ -43,6 +45,7 @@ std::vector<std::vector<Vec2>> read_bases(const JsonReader& r,
         if (ring_contains(region.area.keep_out[z], p))
           b.fail("base " + at.str() + " lies inside no-fly zone " + std::to_string(z) + " of region \"" +
                  region.name + "\"");
+      if (region.terrain) require_on_terrain(b, *region.terrain, p, "base");
       out[k].push_back(p);
     }
   }

@@ -16,7 +16,14 @@ namespace sarbench {
 void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) const {
   auto recipe = std::make_shared<CoverageRecipe>();
   apply_axes(axes_, digits, *recipe, t);
-  if (recipe->camera) recipe->sweep_width_m = camera_footprint(*recipe->camera, recipe->altitude_m).sweep_width_m;
+  recipe->altitude_ref = altitude_ref_;
+  if (altitude_ref_ == AltitudeRef::terrain)
+    recipe->follow = {recipe->region->terrain.get(), recipe->altitude_m, terrain_tolerance_m_};
+  // The camera's height: above sea level less the home's ground for "amsl".
+  recipe->above_home_m = altitude_ref_ == AltitudeRef::amsl && recipe->region->terrain
+                             ? recipe->altitude_m - recipe->region->terrain->height(recipe->region->home)
+                             : recipe->altitude_m;
+  if (recipe->camera) recipe->sweep_width_m = camera_footprint(*recipe->camera, recipe->above_home_m).sweep_width_m;
   // Seed from identity: scenario seed, names and parameter values. Adding
   // a pattern or a sweep value elsewhere leaves this trial's seed unchanged.
   std::uint64_t h = hash_combine(scenario_seed_, fnv1a(experiment_));
@@ -55,7 +62,9 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
 }
 
 FlightConditions CoverageSpec::conditions(const Trial& t, const CoverageRecipe& r) const {
-  return {r.speed_m_s, &t.profile, &r.region->area.keep_out};
+  FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
+  if (r.follow.grid) c.terrain = &r.follow;
+  return c;
 }
 
 // The length a prior-aware pattern may plan: the path-length budget, or
@@ -76,7 +85,9 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
                                         std::optional<Vec2> datum, const FlightConditions& conditions,
                                         double budget_share) const {
   const auto pattern = r.route ? nullptr : make_pattern(*r.pattern, r.pattern_params);
-  CoverageRequest request{area, r.sweep_width_m, r.altitude_m, r.sweep_angle.degrees, datum};
+  // Above sea level: the flight's heights are above its takeoff point's ground.
+  const double altitude = r.altitude_ref == AltitudeRef::amsl ? r.altitude_m - r.region->terrain->height(base) : r.altitude_m;
+  CoverageRequest request{area, r.sweep_width_m, altitude, r.sweep_angle.degrees, datum};
   request.turnaround_m = turnaround_m_;
   if (&area != &r.region->area) request.whole_area = &r.region->area;
   std::optional<ProbabilityGrid> restricted;
@@ -229,7 +240,7 @@ class CoverageKind final : public ExperimentKind {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
             "target",          "budget",        "fleet",  "bases",      "turnaround_m", "time_limit_s",
-            "memory_limit_mb", "limits"};
+            "memory_limit_mb", "limits",        "altitude_ref",  "terrain_tolerance_m"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -11,7 +11,9 @@
 #include "core/coverage/camera.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/fleet/area_partition.hpp"
+#include "core/flight/flight.hpp"
 #include "core/region/search_area.hpp"
+#include "core/terrain/terrain_grid.hpp"
 #include "experiments/kinds/experiment_kind.hpp"
 #include "experiments/kinds/target_spec.hpp"
 
@@ -29,6 +31,8 @@ struct CoverageRegion {
   // areas: the scenario's origin, or the area's own centroid).
   std::optional<GeoPoint> origin;
   std::string pointer;  // its `regions` entry in the scenario (JSON pointer), for warnings
+  // Its elevation model (the region's "terrain", else the scenario's); null: flat.
+  std::shared_ptr<const TerrainGrid> terrain;
 };
 
 // How a trial chooses the direction of its search legs.
@@ -45,6 +49,10 @@ struct FixedRoute {
   std::vector<Vec3> waypoints;  // navigation points, z above home
   double speed_m_s = 0.0;       // the speed it flies at
 };
+
+// What altitude_m is measured from: the home's ground (today's frame), the
+// ground under the vehicle (terrain following), or mean sea level.
+enum class AltitudeRef { home, terrain, amsl };
 
 struct CoverageRecipe final : TrialRecipe {
   std::shared_ptr<const CoverageRegion> region;
@@ -65,6 +73,9 @@ struct CoverageRecipe final : TrialRecipe {
   std::uint64_t plan_key = 0;
   std::uint64_t config_key = 0;
   const std::vector<Vec2>* bases = nullptr;    // the experiment's bases on this region; none: home
+  AltitudeRef altitude_ref = AltitudeRef::home;
+  double above_home_m = 0.0;  // the mission height above the home's ground (altitude_m but for "amsl")
+  TerrainFollow follow;  // altitude_ref terrain: the region's model, altitude_m, the tolerance
 };
 
 // The routes an experiment flies in a region beside its patterns (the

@@ -80,6 +80,42 @@ void CoverageSpec::read_fleet(const JsonReader& f) {
 
 // A part of a multi-part area smaller than one sweep-width square is not
 // flown (core/coverage/part_by_part.hpp): one line per part and sweep width.
+// altitude_ref and terrain_tolerance_m: checked against every region's
+// model (terrain following and AMSL heights need one).
+void CoverageSpec::read_altitude_ref(const JsonReader& e) {
+  if (auto t = e.find("terrain_tolerance_m")) {
+    if (!t->value().is_number() || !(t->as_number() > 0.0))
+      t->fail("must be a number greater than 0 (metres the ground may depart from a straight leg before a waypoint "
+              "is added), got " + t->value().dump());
+    terrain_tolerance_m_ = t->as_number();
+  }
+  const std::optional<JsonReader> ref = e.find("altitude_ref");
+  if (!ref) return;
+  const std::string name = read_known_name(*ref, {"home", "terrain", "amsl"}, "altitude_ref");
+  altitude_ref_ = name == "terrain" ? AltitudeRef::terrain : name == "amsl" ? AltitudeRef::amsl : AltitudeRef::home;
+  if (altitude_ref_ == AltitudeRef::home) return;
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    const CoverageRegion& region = *regions_[i];
+    if (!region.terrain)
+      ref->fail("altitude_ref \"" + name + "\" needs a terrain model, and region \"" + region.name +
+                "\" has none: add \"terrain\": {\"file\": \"dem.tif\"} to the scenario or the region");
+    if (altitude_ref_ != AltitudeRef::amsl) continue;
+    // An AMSL altitude must lie above every takeoff point's ground.
+    std::vector<Vec2> points = {region.home};
+    if (!bases_.empty()) points.insert(points.end(), bases_[i].begin(), bases_[i].end());
+    for (const Vec2& p : points)
+      for (double alt : altitude_m_) {
+        const double ground = region.terrain->height(p);
+        if (alt > ground) continue;
+        std::ostringstream s;
+        s << "altitude_m " << alt << " above sea level is not above the ground at the takeoff point (" << p.x << ", "
+          << p.y << ") of region \"" << region.name << "\", " << ground << " m: with altitude_ref \"amsl\" give the "
+          << "altitude above sea level, not above home";
+        e.at("altitude_m").fail(s.str());
+      }
+  }
+}
+
 void CoverageSpec::warn_small_parts(const std::string& file, std::vector<std::string>& warnings) const {
   std::vector<double> widths = sweep_width_m_;
   if (camera_)
@@ -230,9 +266,11 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
   if (e.has("speed_m_s") && context.warnings) warn_speed_above_limit(e.at("speed_m_s"), vehicle_, *context.warnings);
-  if (e.has("altitude_m") && context.warnings) warn_altitude_above_ceiling(e.at("altitude_m"), *context.warnings);
-  if (context.warnings) warn_small_parts(e.file(), *context.warnings);
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
+  read_altitude_ref(e);
+  if (e.has("altitude_m") && context.warnings && altitude_ref_ != AltitudeRef::amsl)
+    warn_altitude_above_ceiling(e.at("altitude_m"), *context.warnings);
+  if (context.warnings) warn_small_parts(e.file(), *context.warnings);
   // The patterns' reach at their altitudes and speeds (a mission's own is
   // checked when it is flown). A battery that reaches the region but not
   // every point of its pattern fails the trial when it is flown (run()).

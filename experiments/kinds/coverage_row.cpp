@@ -2,7 +2,10 @@
 // coverage columns, and the search figures, each from the plan and flights
 // core/ made (coverage_kind.cpp).
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
+#include "core/flight/flight_agl.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/area_detection.hpp"
 #include "core/search/detection.hpp"
@@ -13,7 +16,7 @@ namespace sarbench {
 
 void CoverageSpec::fill_identity(const Trial& t, ResultRow& row) const {
   const auto& r = static_cast<const CoverageRecipe&>(*t.recipe);
-  if (r.camera) row.set_real(Column::gsd_cm_px, camera_footprint(*r.camera, r.altitude_m).gsd_m_px * 100.0);
+  if (r.camera) row.set_real(Column::gsd_cm_px, camera_footprint(*r.camera, r.above_home_m).gsd_m_px * 100.0);
   row.set_text(Column::region, r.region->name);
   row.set_text(Column::home, r.region->home_label);
   row.set_real(Column::length_m, r.region->length_m);
@@ -40,7 +43,7 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
   std::size_t waypoints = 0;
   std::int64_t photos = 0;
   std::optional<CameraFootprint> foot;
-  if (r.camera) foot = camera_footprint(*r.camera, r.altitude_m);
+  if (r.camera) foot = camera_footprint(*r.camera, r.above_home_m);
   for (std::size_t k = 0; k < flights.size(); ++k) {
     waypoints += flights[k].path().size();
     if (foot) photos += photos_taken(flights[k].path(), flights[k].search, foot->trigger_distance_m);
@@ -89,6 +92,52 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
     row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
     row.set_integer(Column::photos, photos);
   }
+  if (r.region->terrain) fill_terrain_columns(t, r, flights, row);
+}
+
+// Over a terrain model: the height above the ground along every vehicle's
+// flight, and status `terrain` (with where) below the profile's clearance.
+void CoverageSpec::fill_terrain_columns(const Trial& t, const CoverageRecipe& r,
+                                        const std::vector<VehicleFlight>& flights, ResultRow& row) {
+  AglRange all;
+  std::size_t lowest_vehicle = 0;
+  bool lowest_on_return = false;
+  double rtl_alt = 0.0, ret_min = 0.0;
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    const FlightAgl a = flight_agl(flights[k].flight, t.profile, *r.region->terrain);
+    const AglRange whole = a.whole();
+    if (whole.nodata) {
+      std::ostringstream s;
+      s << "the terrain model has no data under the flight at (" << whole.nodata_at.x << ", " << whole.nodata_at.y << ")";
+      throw std::invalid_argument(s.str());
+    }
+    if (!whole.sampled) continue;
+    if (!all.sampled || whole.min_m < all.min_m) {
+      lowest_vehicle = k;
+      lowest_on_return = a.ret.sampled && (!a.mission.sampled || a.ret.min_m < a.mission.min_m);
+      rtl_alt = a.rtl_altitude_m;
+      ret_min = a.ret.min_m;
+    }
+    all.add(whole);
+  }
+  if (!all.sampled) return;
+  row.set_real(Column::min_agl_m, all.min_m);
+  row.set_real(Column::max_agl_m, all.max_m);
+  const double clearance = t.profile.min_clearance_m;
+  if (all.min_m >= clearance) return;
+  std::ostringstream s;
+  s.precision(4);
+  if (flights.size() > 1) s << "vehicle " << lowest_vehicle + 1 << ": ";
+  s << "the flight passes " << all.min_m << " m above the ground (min_clearance_m " << clearance << ") at ("
+    << all.lowest.x << ", " << all.lowest.y << ")";
+  if (lowest_on_return)
+    s << " on the return at " << rtl_alt << " m above home: rtl_altitude_m does not clear the terrain on the way home "
+      << "(it would need " << rtl_alt + clearance - ret_min << " m)";
+  else
+    s << (r.altitude_ref == AltitudeRef::terrain ? " on the mission (terrain following)"
+                                                 : " on the mission: the terrain rises into the flight");
+  row.set_text(Column::status, "terrain");
+  row.set_text(Column::error, s.str());
 }
 
 namespace {

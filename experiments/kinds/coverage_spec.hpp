@@ -69,6 +69,8 @@ class CoverageSpec final : public KindSpec {
   // coverage_row.cpp
   void fill_flight_columns(const Trial& t, const CoverageRecipe& r, const CoveragePlan& plan,
                            const FleetFigures& figures, ResultRow& row) const;
+  static void fill_terrain_columns(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
+                                   ResultRow& row);
   static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
                                   const FleetFigures& figures, const RunFlags& flags, ResultRow& row);
 
@@ -101,6 +103,9 @@ class CoverageSpec final : public KindSpec {
   SharedPlans<CoveragePlan> plans_;
   SharedPlans<FleetFigures> flown_;  // a shared plan's figures at other speeds and profiles
   std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
+  AltitudeRef altitude_ref_ = AltitudeRef::home;
+  double terrain_tolerance_m_ = 5.0;
+  void read_altitude_ref(const JsonReader& e);
 };
 
 }  // namespace sarbench

@@ -1,5 +1,6 @@
 #include "experiments/kinds/target_spec.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "core/geo/local_frame.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/areas/raster_file.hpp"
+#include "experiments/areas/raster_placement.hpp"
 #include "experiments/scenario/param_axes.hpp"
 
 namespace sarbench {
@@ -58,12 +60,8 @@ std::shared_ptr<const ProbabilityGrid> read_raster_prior(const JsonReader& r, co
     // cells as wide as its south-west to north-east diagonal says (north-up
     // rasters in metres; square cells within 1 % in the local frame).
     if (!geo.origin) f.fail("a georeferenced raster needs the scenario's \"origin\" (or give \"centre\" and \"cell_m\")");
-    const LocalFrame frame(*geo.origin);
-    const auto local = [&](int i) {
-      const Vec3 v = frame.to_local({data.corners_lon_lat[2 * i + 1], data.corners_lon_lat[2 * i], 0.0});
-      return Vec2{v.x, v.y};
-    };
-    const Vec2 sw = local(0), ne = local(2);
+    const std::array<Vec2, 4> corners = raster_corners_local(data, LocalFrame(*geo.origin));
+    const Vec2 sw = corners[0], ne = corners[2];
     const double cw = (ne.x - sw.x) / static_cast<double>(data.cols), ch = (ne.y - sw.y) / static_cast<double>(data.rows);
     if (!(cw > 0.0 && ch > 0.0) || std::abs(cw - ch) > 0.01 * std::max(cw, ch)) {
       std::ostringstream s;

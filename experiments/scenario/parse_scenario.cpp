@@ -153,7 +153,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (overridden) apply_overrides(doc, overrides, file);
   const JsonReader root(doc, file);
   root.expect_object();
-  root.allow_keys({"format_version", "name", "description", "seed", "plugins", "vehicle", "origin", "experiments"});
+  root.allow_keys({"format_version", "name", "description", "seed", "plugins", "vehicle", "origin", "terrain", "experiments"});
   Scenario s;
   s.source_file = file;
   s.source_text = text;
@@ -195,6 +195,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
     geo.origin = g;
     geo.origin_source = "scenario";
   }
+  geo.terrain = root.find("terrain");
   VehicleSpec vehicle;
   vehicle.bases = {*find_profile(kDefaultProfile)};
   vehicle.labels = {""};
