@@ -242,3 +242,9 @@ set_tests_properties(layering_forbidden_includes install_and_plugin deb_package 
 add_test(NAME extension_guide
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extending/check_extension_guide.sh ${CMAKE_SOURCE_DIR} 2)
 set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
+
+# Terrain (docs/terrain.md): Davos terrain following checked by an
+# independent sampler (GDAL, pyproj, numpy), a flat model against none,
+# tilted planes against a closed form.
+add_test(NAME terrain_davos_independent_sampler
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_davos_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})

@@ -17,6 +17,32 @@ std::size_t sample_count(double length, const TerrainGrid& grid) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / step)));
 }
 
+// Where a leg a -> b is sampled, as fractions in (0, 1), sorted: every
+// quarter cell, and wherever it crosses a line through cell centres (the
+// bilinear surface has a kink there; between two such lines it is one
+// quadratic along the leg).
+void sample_fractions(Vec2 a, Vec2 b, const TerrainGrid& grid, std::vector<double>& out) {
+  out.clear();
+  const double length = norm(b - a);
+  if (!(length > 0.0)) return;
+  const std::size_t n = sample_count(length, grid);
+  for (std::size_t k = 1; k < n; ++k) out.push_back(static_cast<double>(k) / static_cast<double>(n));
+  const GridPlacement& g = grid.placement();
+  const double ca = g.c0 + g.cx * a.x + g.cy * a.y, cb = g.c0 + g.cx * b.x + g.cy * b.y;
+  const double ra = g.r0 + g.rx * a.x + g.ry * a.y, rb = g.r0 + g.rx * b.x + g.ry * b.y;
+  auto crossings = [&](double u0, double u1) {
+    if (u0 == u1) return;
+    const double lo = std::min(u0, u1), hi = std::max(u0, u1);
+    for (double line = std::floor(lo) + 1.0; line < hi; line += 1.0) {
+      const double t = (line - u0) / (u1 - u0);
+      if (t > 0.0 && t < 1.0) out.push_back(t);
+    }
+  };
+  crossings(ca, cb);
+  crossings(ra, rb);
+  std::sort(out.begin(), out.end());
+}
+
 [[noreturn]] void no_data_at(Vec2 p) {
   std::ostringstream s;
   s << "the terrain model has no data under the flight at (" << p.x << ", " << p.y << ")";
@@ -46,20 +72,16 @@ std::vector<Vec3> follow_terrain(std::span<const Vec2> route, const TerrainGrid&
   };
   out.push_back(lifted(route.front()));
   std::vector<Vec3> samples;
+  std::vector<double> fractions;
   std::vector<std::pair<std::size_t, std::size_t>> stack;
-  std::vector<std::size_t> kept;
   for (std::size_t leg = 0; leg + 1 < route.size(); ++leg) {
     const Vec2 a = route[leg], b = route[leg + 1];
-    const double length = norm(b - a);
-    const std::size_t n = length > 0.0 ? sample_count(length, grid) : 1;
+    sample_fractions(a, b, grid, fractions);
     samples.assign(1, out.back());
-    for (std::size_t k = 1; k < n; ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(n);
-      samples.push_back(lifted(a + t * (b - a)));
-    }
+    for (double t : fractions) samples.push_back(lifted(a + t * (b - a)));
     samples.push_back(lifted(b));
+    const std::size_t n = samples.size() - 1;
     // Douglas-Peucker on the vertical deviation from the chord, by sample index.
-    kept.assign(1, 0);
     stack.assign(1, {0, n});
     std::vector<bool> keep(n + 1, false);
     keep[0] = keep[n] = true;
@@ -70,8 +92,11 @@ std::vector<Vec3> follow_terrain(std::span<const Vec2> route, const TerrainGrid&
       const double zi = samples[i].z, zj = samples[j].z;
       double worst = 0.0;
       std::size_t at = i;
+      // The chord by horizontal distance (the samples are not evenly spaced).
+      const Vec2 pi = xy(samples[i]);
+      const double span = norm(xy(samples[j]) - pi);
       for (std::size_t k = i + 1; k < j; ++k) {
-        const double t = static_cast<double>(k - i) / static_cast<double>(j - i);
+        const double t = span > 0.0 ? norm(xy(samples[k]) - pi) / span : 0.0;
         const double dev = std::abs(samples[k].z - (zi + t * (zj - zi)));
         if (dev > worst) worst = dev, at = k;
       }
@@ -93,6 +118,7 @@ std::vector<Vec3> follow_terrain(std::span<const Vec2> route, const TerrainGrid&
 
 AglRange agl_along(std::span<const Vec3> path, const TerrainGrid& grid, double ground_ref_m) {
   AglRange r;
+  std::vector<double> fractions;
   auto sample = [&](Vec3 p) {
     const double g = grid.height(xy(p));
     if (std::isnan(g)) {
@@ -108,9 +134,8 @@ AglRange agl_along(std::span<const Vec3> path, const TerrainGrid& grid, double g
   sample(path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec3 a = path[i - 1], b = path[i];
-    const double length = norm(xy(b) - xy(a));
-    const std::size_t n = length > 0.0 ? sample_count(length, grid) : 1;
-    for (std::size_t k = 1; k < n; ++k) sample(a + (static_cast<double>(k) / static_cast<double>(n)) * (b - a));
+    sample_fractions(xy(a), xy(b), grid, fractions);
+    for (double t : fractions) sample(a + t * (b - a));
     sample(b);
   }
   return r;

@@ -16,7 +16,8 @@ namespace sarbench {
 // The route's points at `agl_m` above the ground, with points added on a
 // leg where the ground departs from the straight line between the points
 // kept so far by more than `tolerance_m` (Douglas-Peucker on the vertical
-// deviation of the ground sampled every quarter cell; splits at 98 % of
+// deviation of the ground sampled every quarter cell and at every line
+// through cell centres the leg crosses, where the bilinear surface bends; splits at 98 % of
 // the tolerance so that the ground between the samples stays within it).
 // `leg_of_segment`, when given, receives for each segment of the result
 // the index of the route's leg it lies on. Throws std::invalid_argument

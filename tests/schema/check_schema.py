@@ -48,6 +48,10 @@ semantic_only = {"target_budget_fleet_too_small.json", "reach_forest_too_dense.j
                  "mission_wpl_fields.json", "mission_missing_file.json",
                  # bases and batteries: where a base lies, what a battery can reach
                  "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json",
+                 # terrain models: what the raster holds, where it lies, which regions have one
+                 "terrain_missing_file.json", "terrain_unreadable.json", "terrain_no_crs_geographic.json",
+                 "terrain_region_no_crs.json", "terrain_area_outside.json", "terrain_home_outside.json",
+                 "terrain_nodata.json", "terrain_ref_without_model.json", "terrain_amsl_below_ground.json",
                  # which parameters a planner declares (the schema lists their union)
                  "reach_ompl_param_of_another_planner.json"}
 checked = 0
