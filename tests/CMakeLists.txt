@@ -248,3 +248,5 @@ set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
 # tilted planes against a closed form.
 add_test(NAME terrain_davos_independent_sampler
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_davos_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME terrain_flat_model_unchanged
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
