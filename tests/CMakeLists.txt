@@ -250,3 +250,5 @@ add_test(NAME terrain_davos_independent_sampler
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_davos_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_flat_model_unchanged
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME terrain_tilted_plane_closed_form
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
