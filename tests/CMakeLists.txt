@@ -33,6 +33,7 @@ add_executable(sarbench_tests
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
+  terrain/test_terrain.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # Shared test helpers (support/).
