@@ -10,6 +10,7 @@
 #include "core/kinematics/mission_timing.hpp"
 #include "core/geometry/path_metrics.hpp"
 #include "core/random/rng.hpp"
+#include "core/terrain/terrain_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -119,7 +120,33 @@ const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
 
 }  // namespace
 
+// One bilinear terrain height (the raster in memory): a Davos-sized model
+// (559 x 495 cells of 10 m, rotated 1.7 degrees as LV03 is to the local
+// frame there) sampled at 4096 random points inside it, one a iteration.
+void BM_TerrainLookup(benchmark::State& state) {
+  const std::size_t rows = 495, cols = 559;
+  Rng rng(29);
+  std::vector<double> h(rows * cols);
+  for (double& v : h) v = rng.uniform(1536.0, 2843.0);
+  const double a = 1.7 * 3.14159265358979 / 180.0, cell = 10.0;
+  GridPlacement p;
+  p.cx = std::cos(a) / cell, p.cy = std::sin(a) / cell, p.c0 = 0.5 * cols;
+  p.rx = -std::sin(a) / cell, p.ry = std::cos(a) / cell, p.r0 = 0.5 * rows;
+  const TerrainGrid grid(rows, cols, std::move(h), p);
+  std::vector<Vec2> points(4096);
+  for (Vec2& q : points) q = grid.placement().local(rng.uniform(0.0, cols - 1.0), rng.uniform(0.0, rows - 1.0));
+  std::size_t i = 0;
+  double sum = 0.0;
+  for (auto _ : state) {
+    sum += grid.height(points[i]);
+    i = (i + 1) & 4095;
+  }
+  benchmark::DoNotOptimize(sum);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
 BENCHMARK(BM_ThesisRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TerrainLookup)->Unit(benchmark::kNanosecond);
 BENCHMARK(BM_ThesisRegionEnergy)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
