@@ -271,6 +271,8 @@ int main(int argc, char** argv) {
       std::cerr << "sarbench: " << stats.trials << " trial(s): " << stats.ok << " ok, " << stats.failed << " failed, "
                 << stats.timeout << " timeout, " << stats.errors << " error";
       if (stats.crash || stats.memory) std::cerr << ", " << stats.crash << " crash, " << stats.memory << " memory";
+      if (stats.terrain)
+        std::cerr << ", " << stats.terrain << " terrain (lower than min_clearance_m above the ground: where, in `error`)";
       std::cerr << "; results in " << stats.results_csv;
       // Warnings scroll away above a long run: the summary counts them.
       if (!s.warnings.empty()) std::cerr << "; " << s.warnings.size() << " warning(s) when reading the scenario, above";

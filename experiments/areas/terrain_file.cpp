@@ -58,7 +58,10 @@ std::shared_ptr<const TerrainGrid> read_terrain(const JsonReader& t, GeoContext&
   try {
     data = read_raster_file(path);
   } catch (const std::exception& e) {
-    f.fail(std::string("terrain model: ") + e.what() + " (a path relative to the scenario file?)");
+    const std::string what = e.what();
+    f.fail("terrain model: " + what +
+           (what.rfind("no such file", 0) == 0 ? " (a path relative to the scenario file?)"
+                                               : " (not a raster GDAL reads: a GeoTIFF or ESRI ASCII grid?)"));
   }
   if (!data.georeferenced)
     f.fail("terrain model " + f.as_string() + " has no geotransform, so neither its place nor its cell size is "
@@ -79,7 +82,7 @@ std::shared_ptr<const TerrainGrid> read_terrain(const JsonReader& t, GeoContext&
   } else {
     if (origin) {
       std::ostringstream s;
-      s << "terrain model " << f.as_string() << " has a geotransform but no CRS, and this region is geographic "
+      s << "terrain model " << f.as_string() << " has a geotransform but no CRS, and the region's frame is geographic "
         << "(origin " << origin->lat_deg << ", " << origin->lon_deg << "), so sarbench cannot place it: assign its CRS "
         << "(gdal_edit.py -a_srs EPSG:<code>)";
       f.fail(s.str());
@@ -107,8 +110,8 @@ void require_on_terrain(const JsonReader& at, const TerrainGrid& grid, Vec2 p, c
   const Vec2 a = grid.placement().local(-0.5, -0.5);
   const Vec2 b = grid.placement().local(static_cast<double>(grid.cols()) - 0.5, static_cast<double>(grid.rows()) - 0.5);
   std::ostringstream s;
-  s << what << " (" << p.x << ", " << p.y << ") lies outside the terrain model, which spans (" << std::min(a.x, b.x)
-    << ", " << std::min(a.y, b.y) << ") to (" << std::max(a.x, b.x) << ", " << std::max(a.y, b.y)
+  s << what << " (" << p.x << ", " << p.y << ") lies outside the terrain model, which spans (" << std::min(a.x, b.x) + 0.0
+    << ", " << std::min(a.y, b.y) + 0.0 << ") to (" << std::max(a.x, b.x) + 0.0 << ", " << std::max(a.y, b.y) + 0.0
     << ") m in the local frame: the model of another place, or a wrong origin?";
   at.fail(s.str());
 }

@@ -55,6 +55,7 @@ void tally(RunStats& stats, const ResultRow& row) {
   else if (status == "timeout") ++stats.timeout;
   else if (status == "crash") ++stats.crash;
   else if (status == "memory") ++stats.memory;
+  else if (status == "terrain") ++stats.terrain;
   else ++stats.errors;
 }
 

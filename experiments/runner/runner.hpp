@@ -48,6 +48,7 @@ struct RunStats {
   std::uint64_t timeout = 0;  // reach: time limit reached
   std::uint64_t crash = 0;    // worker died on the trial
   std::uint64_t memory = 0;   // memory_limit_mb exceeded
+  std::uint64_t terrain = 0;  // coverage: below min_clearance_m above a terrain model
   std::uint64_t errors = 0;
   std::string results_csv;
   bool already_complete = false;  // --resume on a finished run: nothing was done
