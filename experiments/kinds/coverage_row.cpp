@@ -260,6 +260,11 @@ std::vector<Column> CoverageSpec::metric_columns() const {
     if (target_->targets_per_trial > 0)
       c.insert(c.end(), {Column::found_pct, Column::mean_time_to_find_s, Column::median_time_to_find_s});
   }
+  for (const auto& region : regions_)
+    if (region->terrain) {
+      c.insert(c.end(), {Column::min_agl_m, Column::max_agl_m});
+      break;
+    }
   return c;
 }
 

@@ -174,3 +174,28 @@ TEST_CASE("a flat grid flies as no terrain, to the bit", "[terrain][property]") 
     CHECK(range.mission.max_m == Approx(agl).margin(1e-9));
   }
 }
+
+TEST_CASE("a return at rtl_altitude_m into a ridge is caught on the return", "[terrain]") {
+  // Flat ground at 1000 m with an 80 m ridge along x = 150 between home and
+  // the area: the terrain-following mission clears it, PX4's return at 30 m
+  // above home does not.
+  std::vector<double> h(60 * 60);
+  for (std::size_t r = 0; r < 60; ++r)
+    for (std::size_t c = 0; c < 60; ++c) {
+      const double x = -50.0 + 10.0 * static_cast<double>(c);
+      h[r * 60 + c] = 1000.0 + 80.0 * std::exp(-(x - 150.0) * (x - 150.0) / (30.0 * 30.0));
+    }
+  const TerrainGrid grid = TerrainGrid::north_up(60, 60, std::move(h), {-50, -50}, 10.0);
+  const Waypoints w = {{250, 50, 20}, {350, 50, 20}, {350, 70, 20}, {250, 70, 20}};
+  const VehicleProfile p = iris();
+  const TerrainFollow follow{&grid, 20.0, 2.0};
+  const Flight f = fly({0, 0}, w, {0, 0}, FlightConditions{8.0, &p, nullptr, nullptr, &follow});
+  const FlightAgl a = flight_agl(f, p, grid);
+  CHECK(a.mission.min_m >= 18.0 - 1e-6);
+  CHECK(a.rtl_altitude_m == 30.0);
+  CHECK(a.ret.min_m == Approx(30.0 - 80.0).margin(1.0));
+  CHECK(a.whole().min_m == a.ret.min_m);
+  CHECK(a.ret.lowest.x == Approx(150.0).margin(5.0));
+  // The outbound leg climbs over the ridge: waypoints were added on it.
+  CHECK(f.legs.outbound.size() >= 2);
+}
