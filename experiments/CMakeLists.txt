@@ -21,6 +21,8 @@ add_library(sarbench_experiments STATIC
   scenario/parse_scenario.cpp
   areas/vector_file.cpp
   areas/raster_file.cpp
+  areas/raster_placement.cpp
+  areas/terrain_file.cpp
   areas/area_reader.cpp
   areas/building_file.cpp
   ${SARBENCH_KIND_SOURCES}

@@ -36,6 +36,7 @@ add_executable(sarbench_tests
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
+  terrain/test_terrain.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # Shared test helpers (support/).
@@ -261,3 +262,12 @@ set_tests_properties(extension_guide PROPERTIES LABELS extending TIMEOUT 900)
 
 # A wind sweep: calm rows as without wind, ground time held, headwinds past the maximum airspeed slower.
 add_test(NAME cli_wind_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/wind_sweep.sh $<TARGET_FILE:sarbench>)
+# Terrain (docs/terrain.md): Davos terrain following checked by an
+# independent sampler (GDAL, pyproj, numpy), a flat model against none,
+# tilted planes against a closed form.
+add_test(NAME terrain_davos_independent_sampler
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_davos_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME terrain_flat_model_unchanged
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME terrain_tilted_plane_closed_form
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
