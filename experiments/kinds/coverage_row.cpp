@@ -24,8 +24,11 @@ void CoverageSpec::fill_identity(const Trial& t, ResultRow& row) const {
   row.set_real(Column::sweep_width_m, r.sweep_width_m);
   row.set_real(Column::altitude_m, r.altitude_m);
   row.set_real(Column::speed_m_s, r.speed_m_s);
-  row.set_real(Column::wind_speed_m_s, r.wind_speed_m_s);
-  row.set_real(Column::wind_from_deg, r.wind_from_deg);
+  // Calm air leaves them empty, as results from before winds were.
+  if (r.wind_speed_m_s > 0.0) {
+    row.set_real(Column::wind_speed_m_s, r.wind_speed_m_s);
+    row.set_real(Column::wind_from_deg, r.wind_from_deg);
+  }
 }
 
 // The flight, energy, sortie and coverage columns. A fleet's counts and

@@ -23,9 +23,9 @@ metrics = ["waypoints", "path_length_m", "turns", "mission_time_s", "rtl_time_s"
            "energy_wh", "sorties", "total_time_s", "sweep_angle_deg"]
 fail = 0
 assert all(r["status"] == "ok" for r in calm + wind), "a trial failed"
-checked = slower = 0
+checked = slower = held = 0
 for r in wind:
-    if float(r["wind_speed_m_s"]) == 0.0:
+    if r["wind_speed_m_s"] == "":
         # The calm rows of the sweep: the calm scenario's row of the same pattern and angle choice.
         c = [c for c in calm if c["algorithm"] == r["algorithm"] and (c["sweep_angle_deg"] == r["sweep_angle_deg"])]
         if not c:
@@ -34,18 +34,19 @@ for r in wind:
             if c[0][m] != r[m]:
                 print("FAIL: calm", r["algorithm"], m, c[0][m], "!=", r[m]); fail = 1
         checked += 1
-    elif float(r["wind_speed_m_s"]) == 3.0:
+    elif r["wind_speed_m_s"] == "3":
         # 3 m/s never needs more than 12 m/s of airspeed at 8 m/s over the ground: same time, other energy.
         c = [c for c in calm if c["algorithm"] == r["algorithm"] and c["sweep_angle_deg"] == r["sweep_angle_deg"]]
         if c and c[0]["flight_time_s"] != r["flight_time_s"]:
             print("FAIL: 3 m/s changed the ground time of", r["algorithm"], r["sweep_angle_deg"]); fail = 1
+        held += 1 if c else 0
         if c and c[0]["energy_wh"] == r["energy_wh"]:
             print("FAIL: 3 m/s left the energy of", r["algorithm"], "unchanged"); fail = 1
     else:
         c = [c for c in calm if c["algorithm"] == r["algorithm"]]
         if float(r["flight_time_s"]) > min(float(x["flight_time_s"]) for x in c): slower += 1
-if checked == 0 or slower == 0:
-    print("FAIL: checked", checked, "calm rows,", slower, "slowed by 11 m/s"); fail = 1
+if checked == 0 or slower == 0 or held == 0:
+    print("FAIL: checked", checked, "calm rows,", held, "at 3 m/s,", slower, "slowed by 11 m/s"); fail = 1
 sys.exit(fail)
 PY
 echo "wind sweep ok"
