@@ -15,7 +15,9 @@
 #include "result_format/columns.hpp"
 #include "app/registry_listing.hpp"
 #include "analysis/plot/plots.hpp"
+#include "core/energy/fixed_wing_power.hpp"
 #include "core/energy/speed_curve.hpp"
+#include "core/kinematics/fixed_wing_limits.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
@@ -58,9 +60,37 @@ int cmd_validate(const std::vector<std::string>& files) {
 
 // The energy model of each profile: hover power, endurance, and the
 // optimum-speed curve (energy per metre against speed, one minimum).
+// A fixed-wing profile's drag polar over its airspeed range.
+void print_fixed_wing_energy(const std::string& name, const sarbench::VehicleProfile& p) {
+  const sarbench::FixedWingPower m(p);
+  std::printf("%s (fixed_wing, drag polar)\n", name.c_str());
+  double best_v = p.airspeed_min_m_s, best_jpm = 1e300, least_v = best_v, least_w = 1e300;
+  for (double v = p.airspeed_min_m_s; v <= p.airspeed_max_m_s + 1e-9; v += 0.01) {
+    const double w = m.level_w(v);
+    if (w / v < best_jpm) best_jpm = w / v, best_v = v;
+    if (w < least_w) least_w = w, least_v = v;
+  }
+  const double trim = m.level_w(p.airspeed_trim_m_s);
+  const double tan_bank = std::tan(sarbench::deg_to_rad(p.max_bank_deg));
+  std::printf("  level flight at trim %.1f m/s: %.1f W; in a %.0f degree banked turn %.1f W; climbing at %.1f m/s %.1f W\n",
+              p.airspeed_trim_m_s, trim, p.max_bank_deg, m.power_w(p.airspeed_trim_m_s, 0.0, tan_bank),
+              std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s),
+              m.power_w(p.airspeed_trim_m_s, std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s)));
+  std::printf("  battery %.1f Wh: %.1f min at trim, %.1f min at the best-endurance speed %.1f m/s (%.1f W), to empty; "
+              "%.1f Wh usable above the %.0f %% reserve\n",
+              p.battery_wh, p.battery_wh * 60.0 / trim, p.battery_wh * 60.0 / least_w, least_v, least_w,
+              m.usable_j() / 3600.0, p.reserve_pct);
+  std::printf("  best-range speed %.2f m/s in [%.0f, %.0f]: %.2f J/m (%.1f km per battery to empty)\n", best_v,
+              p.airspeed_min_m_s, p.airspeed_max_m_s, best_jpm, p.battery_wh * 3.6 / best_jpm);
+}
+
 int cmd_profiles_energy(const std::string& svg_file) {
   for (const std::string& name : sarbench::profile_names()) {
     const sarbench::VehicleProfile p = *sarbench::find_profile(name);
+    if (p.type == sarbench::VehicleType::fixed_wing) {
+      print_fixed_wing_energy(name, p);
+      continue;
+    }
     const sarbench::PowerModel m(p);
     const double max_speed = 20.0;
     const sarbench::SpeedPoint best = sarbench::best_range_speed(m, max_speed);
@@ -97,11 +127,16 @@ int cmd_profiles_energy(const std::string& svg_file) {
 int cmd_profiles() {
   for (const std::string& name : sarbench::profile_names()) {
     const sarbench::VehicleProfile p = *sarbench::find_profile(name);
-    std::cout << name << (name == sarbench::kDefaultProfile ? " (default)" : "")
-              << "  corner_model=" << sarbench::corner_model_name(p.corner_model) << "\n";
+    std::cout << name << (name == sarbench::kDefaultProfile ? " (default)" : "");
+    if (p.type == sarbench::VehicleType::fixed_wing)
+      std::cout << "  vehicle_type=fixed_wing  turn radius at trim airspeed "
+                << sarbench::turn_radius_m(p, p.airspeed_trim_m_s) << " m\n";
+    else
+      std::cout << "  corner_model=" << sarbench::corner_model_name(p.corner_model) << "\n";
     for (const sarbench::ProfileParameter& param : sarbench::profile_parameters())
-      std::cout << "  " << param.name << " = " << p.*(param.field) << " " << param.unit << "    [" << param.source
-                << "]\n";
+      if (sarbench::parameter_applies(param, p.type))
+        std::cout << "  " << param.name << " = " << p.*(param.field) << " " << param.unit << "    ["
+                  << sarbench::parameter_source(param, p.type) << "]\n";
   }
   return 0;
 }

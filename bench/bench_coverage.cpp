@@ -115,6 +115,32 @@ void BM_SarenvCircleSpiral(benchmark::State& state) {
   state.counters["waypoints"] = static_cast<double>(waypoints);
 }
 
+// A fixed-wing parallel line over a 2 km x 2 km area (4 km^2), PX4's SITL
+// plane at 15 m/s (turn radius 19.3 m), 30 m sweep (below two radii: the
+// skip order is chosen), every turn a Dubins path: planned, flown with its
+// energy (climb-out, approach) and scored (exact coverage figures).
+void BM_FixedWingParallelLine(benchmark::State& state) {
+  const SearchArea area = SearchArea::plain(Region::rectangle({2000.0, 2000.0}));
+  const PatternEntry& entry = *find_pattern("parallel_line");
+  const auto pattern = entry.make(with_defaults(entry.params, {}));
+  const VehicleProfile profile = *find_profile("px4_plane_sitl");
+  VehiclePlanRequest plan;
+  plan.pattern = pattern.get();
+  std::size_t points = 0;
+  double covered = 0.0;
+  for (auto _ : state) {
+    const PowerModel power(profile);
+    const FlightConditions at{15, &profile, &area.keep_out, &power};
+    const VehicleFlight f = plan_vehicle_flight(plan, {area, 30.0, 80, std::nullopt, std::nullopt}, {0, 0}, at);
+    const CoverageFigures cover = coverage_figures(area, f.path(), 30.0);
+    benchmark::DoNotOptimize(f.flight.timing.flight_time_s);
+    covered = cover.coverage_ratio;
+    points = f.path().size();
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["coverage"] = covered;
+}
+
 const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
 
 }  // namespace
@@ -124,6 +150,7 @@ BENCHMARK(BM_ThesisRegionEnergy)->DenseRange(0, kPatterns - 1)->Unit(benchmark::
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SarenvCircleSpiral)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedWingParallelLine)->Unit(benchmark::kMillisecond);
 
 namespace {
 

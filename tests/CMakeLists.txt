@@ -31,6 +31,7 @@ add_executable(sarbench_tests
   energy/test_energy.cpp
   fleet/test_fleet.cpp
   flight/test_flight.cpp
+  fixed_wing/test_fixed_wing.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
@@ -48,6 +49,17 @@ target_compile_definitions(sarbench_tests PRIVATE
 find_package(Boost REQUIRED)
 target_include_directories(sarbench_tests SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 catch_discover_tests(sarbench_tests)
+
+# Our Dubins paths against OMPL's DubinsStateSpace: the one test (besides
+# the reach backend) that includes OMPL, linked to it directly.
+find_package(ompl REQUIRED)
+list(GET OMPL_LIBRARIES 0 SARBENCH_TEST_OMPL_LIBRARY)
+add_executable(sarbench_dubins_ompl_tests fixed_wing/test_dubins_ompl.cpp)
+target_link_libraries(sarbench_dubins_ompl_tests PRIVATE sarbench_core ${SARBENCH_TEST_OMPL_LIBRARY}
+                      Catch2::Catch2WithMain)
+target_include_directories(sarbench_dubins_ompl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sarbench_dubins_ompl_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+catch_discover_tests(sarbench_dubins_ompl_tests)
 
 # Command-line tests: bad input gives one line and exit code 2.
 add_test(NAME cli_bad_input

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/flight/fixed_wing_flight.hpp"
+
 namespace sarbench {
 
 std::vector<double> candidate_directions(const SearchArea& area) {
@@ -36,9 +38,26 @@ std::vector<double> candidate_directions(const SearchArea& area) {
   return out;
 }
 
+namespace {
+
+// A fixed-wing flies its pattern's corners as Dubins turns, its tracks in a
+// skip order: the path it flies replaces the pattern's waypoints (and its
+// search marks follow it); a multirotor flies the waypoints as they are.
+void as_flown(std::vector<Vec3>& path, std::vector<bool>& search, Vec2 base, const FlightConditions& c,
+              int* turns) {
+  if (c.profile->type != VehicleType::fixed_wing || path.empty()) return;
+  FixedWingPlan p = fixed_wing_plan(base, path, search, *c.profile, c.speed_m_s);
+  path = std::move(p.waypoints);
+  search = std::move(p.search);
+  if (turns) *turns = p.turns;
+}
+
+}  // namespace
+
 VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageRequest request, Vec2 base,
                                   const FlightConditions& conditions) {
   VehicleFlight out;
+  int turns = -1;
   request.home = base;
   std::vector<Vec3> path;
   std::vector<bool> search;
@@ -56,6 +75,8 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
         last_error = e.what();
         continue;
       }
+      int candidate_turns = -1;
+      as_flown(p.waypoints, p.search, base, conditions, &candidate_turns);
       const FlightConditions timing = conditions.timing_only();
       const DirectionCandidate candidate(p.waypoints, base, timing);
       const double score = plan.best->score(candidate);
@@ -65,6 +86,7 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
         else flown.reset();
         path = std::move(p.waypoints);
         search = std::move(p.search);
+        turns = candidate_turns;
       }
     }
     if (!found) throw std::invalid_argument(last_error);
@@ -76,6 +98,7 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
     } else {
       path = *plan.route;
     }
+    as_flown(path, search, base, conditions, &turns);
     out.angle_deg = request.direction_deg;
   }
   // Flown with its energy when it is final; a budget's cut is flown so.
@@ -90,6 +113,7 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
   }
   out.flight = std::move(f);
   out.search = std::move(search);
+  out.turns = turns;
   return out;
 }
 
@@ -102,6 +126,18 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   const PowerModel& model = conditions.power ? *conditions.power : *own;
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
+  if (profile.type == VehicleType::fixed_wing) {
+    // Landing at other bases and battery sorties are the multirotor's
+    // models (core/energy/sorties.hpp); a plane's are not modelled yet.
+    if (!bases.empty()) throw std::invalid_argument("bases are not modelled for fixed-wing profiles yet");
+    out.fits = !flight.empty() && fits_one_battery(out.single, profile);
+    if (!out.fits && !flight.empty()) {
+      out.split.complete = false;
+      out.split.problem = "the flight needs more than one battery, and battery sorties are not modelled for "
+                          "fixed-wing profiles yet";
+    }
+    return out;
+  }
   static const std::vector<Ring> no_zones;
   const std::vector<Ring>& zones = conditions.zones ? *conditions.zones : no_zones;
   if (!bases.empty() && !flight.empty()) {

@@ -25,6 +25,9 @@ struct VehicleFlight {
   // Per segment of path(), whether it is a search track (TrackedPlan);
   // empty when the pattern does not tell them apart or a route is flown.
   std::vector<bool> search;
+  // A fixed-wing's Dubins connections that turn (its path's vertices are
+  // arc samples, not turns); -1 for a multirotor (count_turns of the path).
+  int turns = -1;
   const std::vector<Vec3>& path() const { return flight.waypoints; }
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/flight/fixed_wing_flight.hpp"
 #include "core/path/transit.hpp"
 
 namespace sarbench {
@@ -13,7 +14,16 @@ const std::vector<Ring>& zones_of(const FlightConditions& c) {
   return c.zones ? *c.zones : none;
 }
 
+bool fixed_wing(const FlightConditions& c) { return c.profile->type == VehicleType::fixed_wing; }
+
 void time_flight(Flight& f, const FlightConditions& c) {
+  if (fixed_wing(c)) {
+    const FlightFigures figures = fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s);
+    f.timing = figures.timing;
+    if (c.power) f.energy = figures;
+    else f.energy.reset();
+    return;
+  }
   if (c.power) {
     f.energy = fly_mission(*c.power, f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
     f.timing = f.energy->timing;
@@ -38,7 +48,8 @@ Flight from_prefix(const Flight& f, const std::vector<Vec3>& kept, std::size_t w
   const std::size_t first = std::min(std::min(whole, corners), kept.size() - 1);
   out.legs.outbound.assign(f.legs.outbound.begin(), f.legs.outbound.begin() + static_cast<std::ptrdiff_t>(first));
   out.waypoints.assign(kept.begin() + static_cast<std::ptrdiff_t>(first), kept.end());
-  if (c.zones && !c.zones->empty()) out.legs.inbound = detour(xy(out.waypoints.back()), out.landing, *c.zones);
+  if (c.zones && !c.zones->empty() && !fixed_wing(c))
+    out.legs.inbound = detour(xy(out.waypoints.back()), out.landing, *c.zones);
   time_flight(out, c);
   return out;
 }
@@ -61,7 +72,8 @@ Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const Flight
   f.takeoff = takeoff;
   f.landing = landing;
   f.waypoints = std::move(waypoints);
-  f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
+  // A plane's climb-out and approach are straight (fixed_wing_flight.hpp).
+  if (!fixed_wing(c)) f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
   time_flight(f, c);
   return f;
 }
@@ -73,6 +85,7 @@ Flight refly(const Flight& flight, const FlightConditions& c) {
 }
 
 FlightFigures flight_figures(const Flight& f, const PowerModel& model, const FlightConditions& c) {
+  if (fixed_wing(c)) return fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s);
   return fly_mission(model, f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
 }
 
@@ -97,6 +110,12 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
   auto mission_time = [&](double length) {
     prefix.assign(1, flown.front());
     for (const Vec3& p : cut_polyline(flown.front(), rest, length)) prefix.push_back(p);
+    if (fixed_wing(c)) {
+      // The climb-out (the first segment) is the takeoff's; the rest is flown.
+      if (prefix.size() < 3) return f.timing.takeoff_s;
+      prefix.erase(prefix.begin());
+      return f.timing.takeoff_s + fixed_wing_path_time(prefix, *c.profile, c.speed_m_s);
+    }
     return f.timing.takeoff_s + traverse_time(prefix, limits);
   };
   if (mission_time(0.0) > max_time_s) {
@@ -119,6 +138,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
 }
 
 TimedPath search_path(const Flight& f, const FlightConditions& c) {
+  if (fixed_wing(c)) return fixed_wing_search_path(f.takeoff, f.waypoints, *c.profile, c.speed_m_s);
   return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs.outbound);
 }
 

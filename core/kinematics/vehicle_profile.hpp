@@ -21,8 +21,15 @@ enum class CornerModel {
   stop,
 };
 
+// What flies: a multirotor (the kinematic model of speed_profile.hpp and the
+// rotor power model) or a fixed-wing aircraft (constant airspeed, Dubins
+// turns at the bank-limited radius, the drag-polar power model:
+// docs/fixed_wing.md).
+enum class VehicleType { multirotor, fixed_wing };
+
 struct VehicleProfile {
   std::string name;
+  VehicleType type = VehicleType::multirotor;
   // Horizontal motion.
   double max_speed_xy_m_s = 12.0;     // cap for the mission speed
   double accel_xy_m_s2 = 3.0;
@@ -56,6 +63,21 @@ struct VehicleProfile {
   double battery_wh = 56.6;
   double reserve_pct = 15.0;           // kept in the battery at every landing
   double swap_time_s = 120.0;          // landed until airborne again with a fresh battery
+  // Fixed-wing only (type fixed_wing; core/kinematics/fixed_wing_limits.hpp,
+  // core/energy/fixed_wing_power.hpp). A plane flies at its airspeed: the
+  // mission speed clamped to [min, max].
+  double airspeed_min_m_s = 10.0;
+  double airspeed_trim_m_s = 15.0;
+  double airspeed_max_m_s = 20.0;
+  double max_bank_deg = 50.0;          // turn radius v^2 / (g tan(bank))
+  double fw_climb_rate_m_s = 8.0;      // the climb-out's rate of climb
+  double fw_sink_rate_max_m_s = 2.7;   // the steepest sink the approach may fly
+  double glide_slope_deg = 8.0;        // the landing approach's glide slope
+  double wing_area_m2 = 0.24;
+  double wing_span_m = 1.2;
+  double cd0 = 0.03;                   // zero-lift drag coefficient (on wing area)
+  double oswald_efficiency = 0.8;
+  double propulsion_efficiency = 0.5;  // electrical -> thrust power (propeller x motor x ESC)
 };
 
 // The values a profile parameter accepts.
@@ -73,7 +95,18 @@ struct ProfileParameter {
   std::string_view source;  // the PX4 parameter it mirrors, or how it was set
   double VehicleProfile::*field;
   ParameterRange range = {};  // default: greater than 0
+  // Which vehicle types read it (`sarbench profiles` lists only those).
+  enum class Applies { all, multirotor, fixed_wing } applies = Applies::all;
+  // Where a fixed-wing profile's value comes from, when it is not `source`
+  // (a parameter both types read; empty: `source`).
+  std::string_view fixed_wing_source = {};
+  // The likely slip, appended to an out-of-range message (empty: none).
+  std::string_view slip = {};
 };
+
+// Whether a profile of type `t` reads the parameter, and the source of its value there.
+bool parameter_applies(const ProfileParameter& p, VehicleType t);
+std::string_view parameter_source(const ProfileParameter& p, VehicleType t);
 
 // Empty when `value` is in the parameter's range, else what is wrong
 // ("must be greater than 0, got -1").
@@ -89,9 +122,16 @@ inline constexpr std::string_view kDefaultProfile = "px4_iris_sitl";
 std::string_view corner_model_name(CornerModel m);
 std::optional<CornerModel> parse_corner_model(std::string_view name);
 
+std::string_view vehicle_type_name(VehicleType t);
+
 // The horizontal speed the vehicle flies when asked for `asked`: capped at
 // its max_speed_xy_m_s (the model, the CSV's flown_speed_m_s and exported
-// missions all use this).
-inline double flown_speed(const VehicleProfile& p, double asked) { return asked < p.max_speed_xy_m_s ? asked : p.max_speed_xy_m_s; }
+// missions all use this); a fixed-wing's airspeed is `asked` clamped to
+// [airspeed_min_m_s, airspeed_max_m_s].
+inline double flown_speed(const VehicleProfile& p, double asked) {
+  if (p.type == VehicleType::fixed_wing)
+    return asked < p.airspeed_min_m_s ? p.airspeed_min_m_s : (asked > p.airspeed_max_m_s ? p.airspeed_max_m_s : asked);
+  return asked < p.max_speed_xy_m_s ? asked : p.max_speed_xy_m_s;
+}
 
 }  // namespace sarbench

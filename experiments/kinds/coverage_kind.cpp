@@ -38,7 +38,12 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   // The plan key leaves out the speed and vehicle digits unless the plan
   // reads them: a flight-time budget, "best" by an objective that reads the
   // flight, or a fleet balanced by its timed flights.
-  const bool timed_plan = (recipe->budget && recipe->budget->flight_time_s) ||
+  // A fixed-wing's plan is its flown path, which its speed and turn radius
+  // shape: an experiment with one plans per speed and vehicle.
+  bool fixed_wing = false;
+  for (const VehicleProfile& p : vehicle_.bases) fixed_wing = fixed_wing || p.type == VehicleType::fixed_wing;
+  const bool timed_plan = fixed_wing ||
+                          (recipe->budget && recipe->budget->flight_time_s) ||
                           (recipe->sweep_angle.best && objective_->reads_flight() && recipe->pattern &&
                            recipe->pattern->directional && !recipe->pattern->needs_prior) ||
                           (recipe->vehicles > 1 && recipe->partition == PartitionMethod::balanced);
@@ -64,7 +69,9 @@ FlightConditions CoverageSpec::conditions(const Trial& t, const CoverageRecipe& 
 static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const VehicleProfile& profile) {
   if (b.path_length_m) return *b.path_length_m;
   const double takeoff =
-      vertical_move_time(r.altitude_m, profile.takeoff_speed_m_s, profile.accel_up_m_s2, profile.jerk_m_s3);
+      profile.type == VehicleType::fixed_wing
+          ? 0.0
+          : vertical_move_time(r.altitude_m, profile.takeoff_speed_m_s, profile.accel_up_m_s2, profile.jerk_m_s3);
   return std::max(0.0, *b.flight_time_s - takeoff) * flown_speed(profile, r.speed_m_s);
 }
 
@@ -168,7 +175,7 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   for (const VehicleFlight& f : out->flights) {
     out->lengths_m.push_back(path_length(f.path()));
     out->length_m += out->lengths_m.back();
-    out->turns += count_turns(f.path());
+    out->turns += f.turns >= 0 ? f.turns : count_turns(f.path());
     out->figures.push_back(vehicle_figures(f.flight, bases, with_energy));
   }
   return out;

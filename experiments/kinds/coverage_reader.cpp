@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/coverage/part_by_part.hpp"
+#include "core/kinematics/fixed_wing_limits.hpp"
 #include "experiments/areas/area_reader.hpp"
 #include "experiments/kinds/bases.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
@@ -254,6 +255,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
       if (pats.value().is_array() && pats.at(j).value() == item.value())
         item.fail("pattern \"" + patterns_.back().name + "\" is listed twice");
   }
+  check_fixed_wing_patterns(pats);
   bool prior_aware = false;
   for (const AlgorithmSpec& p : patterns_) prior_aware = prior_aware || find_pattern(p.name)->needs_prior;
   for (const auto& region : regions_) {
@@ -277,6 +279,42 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   }
   if (auto b = e.find("budget")) check_fleet_budget(*b);
   build_axes(routes != nullptr);
+}
+
+// A fixed-wing cannot fly a sector search whose radius is below two turn
+// radii (each leg would be all turn): a given radius_m is checked against
+// every fixed-wing profile, override of the bank angle and speed flown.
+void CoverageSpec::check_fixed_wing_patterns(const JsonReader& pats) const {
+  std::vector<double> banks;
+  for (const ProfileOverride& o : vehicle_.overrides)
+    if (o.parameter->name == "max_bank_deg") banks = o.values;
+  for (std::size_t i = 0; i < patterns_.size(); ++i) {
+    if (patterns_[i].name != "sector_search") continue;
+    for (const NamedAxis& a : patterns_[i].params) {
+      if (a.name != "radius_m") continue;
+      for (std::size_t j = 0; j < a.values.size(); ++j) {
+        const double radius = a.values[j];
+        if (!(radius > 0.0)) continue;  // 0: the largest that fits, checked when planned
+        for (VehicleProfile p : vehicle_.bases) {
+          if (p.type != VehicleType::fixed_wing) continue;
+          for (double bank : banks.empty() ? std::vector<double>{p.max_bank_deg} : banks)
+            for (double v : speed_m_s_) {
+              p.max_bank_deg = bank;
+              const double r = turn_radius_m(p, flown_speed(p, v));
+              if (radius >= 2.0 * r) continue;
+              const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
+              const JsonReader at = item.at("params").at("radius_m");
+              std::ostringstream s;
+              s << "sector_search radius_m " << radius << " m is below two turn radii of profile \"" << p.name
+                << "\" (" << 2.0 * r << " m at " << flown_speed(p, v) << " m/s and a " << bank
+                << " degree bank): a plane cannot fly it; give radius_m >= " << 2.0 * r
+                << " m, or 0 for the largest that fits";
+              (at.value().is_array() ? at.at(j) : at).fail(s.str());
+            }
+        }
+      }
+    }
+  }
 }
 
 // A fleet budget must take every vehicle to its part and back: checked on

@@ -62,6 +62,7 @@ class CoverageSpec final : public KindSpec {
                             std::optional<Vec2> datum, const FlightConditions& conditions,
                             double budget_share = 1.0) const;
   void check_fleet_budget(const JsonReader& at) const;
+  void check_fixed_wing_patterns(const JsonReader& patterns) const;
   std::shared_ptr<const CoveragePlan> plan_trial(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const CoveragePlan> planned(const Trial& t, const CoverageRecipe& r) const;
   std::shared_ptr<const FleetFigures> figures_for(const Trial& t, const CoverageRecipe& r,

@@ -83,6 +83,7 @@ TEST_CASE("the Iris power curve follows Di Franco and Buttazzo's measured polyno
 
 TEST_CASE("energy per metre against speed has exactly one minimum", "[energy]") {
   for (const std::string& name : profile_names()) {
+    if (find_profile(name)->type != VehicleType::multirotor) continue;  // the plane's drag polar: test_fixed_wing.cpp
     const PowerModel m(*find_profile(name));
     int direction_changes = 0;
     double prev = m.level_w(0.5) / 0.5, prev_slope = -1.0;
