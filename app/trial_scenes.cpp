@@ -163,7 +163,11 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
       throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
     p.home = bases[k];
     try {
-      const HomeLegs legs = home_legs(p.home, p.waypoints, c.region->area.keep_out);
+      // A plane's saved path starts at its climb-out's end and its climb-out
+      // and approach are straight (core/flight/fixed_wing_flight.hpp).
+      const HomeLegs legs = r.trial.profile.type == VehicleType::fixed_wing
+                                ? HomeLegs{}
+                                : home_legs(p.home, p.waypoints, c.region->area.keep_out);
       p.outbound = legs.outbound;
       p.inbound = legs.inbound;
     } catch (const std::invalid_argument& e) {
@@ -173,6 +177,7 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     // The speed flown: the model caps the asked speed at the profile's limit.
     p.speed_m_s = flown_speed(r.trial.profile, c.speed_m_s);
     p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
+    p.fixed_wing = r.trial.profile.type == VehicleType::fixed_wing;
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;

@@ -65,6 +65,10 @@ catch_discover_tests(sarbench_dubins_ompl_tests)
 add_test(NAME cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios)
 
+# The plane flies a shipped scenario end to end (issue 30).
+add_test(NAME cli_fixed_wing_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixed_wing_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 
 # scenarios/schema.json and the C++ validator agree.

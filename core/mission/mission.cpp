@@ -41,6 +41,7 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   m.altitude_m = plan.altitude_m;
   m.cruise_speed_m_s = plan.speed_m_s;
   m.hover_speed_m_s = plan.speed_m_s;
+  if (plan.fixed_wing) m.mav_type = 1;
 
   MissionItem takeoff;
   takeoff.command = mav::cmd_nav_takeoff;
@@ -54,7 +55,8 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   MissionItem speed;
   speed.command = mav::cmd_do_change_speed;
   speed.frame = mav::frame_mission;
-  speed.param = {1.0, plan.speed_m_s, -1.0, 0.0};  // ground speed, m/s, throttle unchanged
+  // Speed type (1 ground speed; 0 airspeed for a plane), m/s, throttle unchanged.
+  speed.param = {plan.fixed_wing ? 0.0 : 1.0, plan.speed_m_s, -1.0, 0.0};
   m.items.push_back(speed);
 
   auto waypoint = [&](Vec3 p) {

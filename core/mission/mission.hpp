@@ -44,6 +44,7 @@ struct Mission {
   GeoPoint home;                                // plannedHomePosition; alt is AMSL (the origin's altitude)
   double altitude_m = 0.0;                      // mission altitude above home
   double cruise_speed_m_s = 0.0, hover_speed_m_s = 0.0;
+  int mav_type = 2;                             // MAV_TYPE: 2 quadrotor, 1 fixed wing (.plan vehicleType)
   std::vector<MissionItem> items;               // takeoff, speed, waypoints, RTL
   std::vector<GeoPoint> fence_inclusion;        // the area's outer ring
   std::vector<std::vector<GeoPoint>> area_holes;       // kept for GIS exports; not fenced (holes may be overflown)
@@ -65,6 +66,9 @@ struct FlownPlan {
   double altitude_m = 0.0;
   double speed_m_s = 0.0;
   double acceptance_radius_m = 0.0;  // the vehicle profile's
+  // A fixed-wing's plan: its waypoints are its flown path (Dubins turns
+  // sampled), its speed an airspeed (DO_CHANGE_SPEED type 0).
+  bool fixed_wing = false;
   Region area;                   // outer ring and holes
   std::vector<Region> more_parts;  // the other parts of a multi-part area
   std::vector<Ring> no_fly;      // as given in the scenario

@@ -92,7 +92,7 @@ std::string qgc_plan_text(const Mission& m) {
        {{"cruiseSpeed", m.cruise_speed_m_s},
         {"hoverSpeed", m.hover_speed_m_s},
         {"firmwareType", 12},  // PX4
-        {"vehicleType", 2},    // quadrotor
+        {"vehicleType", m.mav_type},  // MAV_TYPE: 2 quadrotor, 1 fixed wing
         {"globalPlanAltitudeMode", 1},
         {"version", 2},
         {"plannedHomePosition", {m.home.lat_deg, m.home.lon_deg, m.home.alt_m}},
