@@ -2,6 +2,7 @@
 
 #include <array>
 #include <sstream>
+#include <utility>
 
 namespace sarbench {
 
@@ -23,81 +24,72 @@ constexpr ParameterRange kFraction{0.0, false, 1.0, true};
 constexpr ParameterRange kBank{0.0, false, 60.0, true};
 constexpr ParameterRange kSlope{0.0, false, 20.0, true};
 using A = ProfileParameter::Applies;
-constexpr A kMr = A::multirotor, kFw = A::fixed_wing;
-// The fixed-wing values: PX4's fixed-wing defaults (its parameter reference,
-// src/modules/fw_pos_control and fw_att_control params) as the PX4 SITL
-// plane (airframe 1030_gazebo-classic_plane) overrides them, and the
-// Gazebo plane model (PX4-SITL_gazebo-classic models/plane/plane.sdf).
-// The drag polar's coefficients and the battery are assumptions for a
-// small electric airframe of that size, named as such.
+// The fixed-wing values (the last twelve): PX4's fixed-wing defaults (its
+// parameter reference, src/modules/fw_pos_control and fw_att_control
+// params) as the PX4 SITL plane (airframe 1030_gazebo-classic_plane)
+// overrides them, and the Gazebo plane model (PX4-SITL_gazebo-classic
+// models/plane/plane.sdf). The drag polar's coefficients and the battery
+// are assumptions for a small electric airframe of that size, named as such.
 const std::array<ProfileParameter, 38> kParameters = {{
-    {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s, {}, kMr},
-    {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2, {}, kMr},
-    {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero, kMr},
+    {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s},
+    {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2},
+    {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero},
     {"corner_accel_m_s2", "m/s^2", "MPC_XY_TRAJ_P x MPC_ACC_HOR (0.5 x 3); acceptance_radius model",
-     &VehicleProfile::corner_accel_m_s2, {}, kMr},
-    {"acceptance_radius_m", "m", "NAV_ACC_RAD (2); acceptance_radius model", &VehicleProfile::acceptance_radius_m, {},
-     A::all, "NAV_ACC_RAD (15 in PX4's SITL plane airframe 1030); written to exported missions only"},
-    {"takeoff_speed_m_s", "m/s", "MPC_TKO_SPEED (1.5)", &VehicleProfile::takeoff_speed_m_s, {}, kMr},
-    {"climb_speed_m_s", "m/s", "MPC_Z_VEL_MAX_UP (3)", &VehicleProfile::climb_speed_m_s, {}, kMr},
-    {"descent_speed_m_s", "m/s", "MPC_Z_VEL_MAX_DN (1)", &VehicleProfile::descent_speed_m_s, {}, kMr},
-    {"accel_up_m_s2", "m/s^2", "MPC_ACC_UP_MAX (4)", &VehicleProfile::accel_up_m_s2, {}, kMr},
-    {"accel_down_m_s2", "m/s^2", "MPC_ACC_DOWN_MAX (3)", &VehicleProfile::accel_down_m_s2, {}, kMr},
-    {"land_speed_m_s", "m/s", "MPC_LAND_SPEED (0.7)", &VehicleProfile::land_speed_m_s, {}, kMr},
-    {"land_slowdown_alt_high_m", "m", "MPC_LAND_ALT1 (10)", &VehicleProfile::land_slowdown_alt_high_m, kAtLeastZero,
-     kMr},
-    {"land_slowdown_alt_low_m", "m", "MPC_LAND_ALT2 (5)", &VehicleProfile::land_slowdown_alt_low_m, kAtLeastZero,
-     kMr},
+     &VehicleProfile::corner_accel_m_s2},
+    {"acceptance_radius_m", "m", "NAV_ACC_RAD (2); acceptance_radius model", &VehicleProfile::acceptance_radius_m},
+    {"takeoff_speed_m_s", "m/s", "MPC_TKO_SPEED (1.5)", &VehicleProfile::takeoff_speed_m_s},
+    {"climb_speed_m_s", "m/s", "MPC_Z_VEL_MAX_UP (3)", &VehicleProfile::climb_speed_m_s},
+    {"descent_speed_m_s", "m/s", "MPC_Z_VEL_MAX_DN (1)", &VehicleProfile::descent_speed_m_s},
+    {"accel_up_m_s2", "m/s^2", "MPC_ACC_UP_MAX (4)", &VehicleProfile::accel_up_m_s2},
+    {"accel_down_m_s2", "m/s^2", "MPC_ACC_DOWN_MAX (3)", &VehicleProfile::accel_down_m_s2},
+    {"land_speed_m_s", "m/s", "MPC_LAND_SPEED (0.7)", &VehicleProfile::land_speed_m_s},
+    {"land_slowdown_alt_high_m", "m", "MPC_LAND_ALT1 (10)", &VehicleProfile::land_slowdown_alt_high_m, kAtLeastZero},
+    {"land_slowdown_alt_low_m", "m", "MPC_LAND_ALT2 (5)", &VehicleProfile::land_slowdown_alt_low_m, kAtLeastZero},
     {"landing_time_s", "s",
      "land detector (LNDMC_TRIG_TIME) and auto-disarm (COM_DISARM_LAND); calibrated to 5 s from Table 6.4",
-     &VehicleProfile::landing_time_s, kAtLeastZero, A::all,
-     "assumed: flare, roll-out and disarm after touchdown (5 s, as for the multirotor)"},
-    {"rtl_speed_m_s", "m/s", "MPC_XY_CRUISE (5): PX4 returns at cruise speed", &VehicleProfile::rtl_speed_m_s, {},
-     kMr},
-    {"rtl_altitude_m", "m", "RTL_RETURN_ALT (30 in the thesis's runs)", &VehicleProfile::rtl_altitude_m, {}, kMr},
-    {"mass_kg", "kg", "PX4 SITL Iris model (1.5 kg; a 3DR Iris+ with battery is about 1.28 kg)", &VehicleProfile::mass_kg,
-     {}, A::all, "PX4 SITL Gazebo plane model, base_link mass (1.5 kg; plane.sdf)"},
+     &VehicleProfile::landing_time_s, kAtLeastZero},
+    {"rtl_speed_m_s", "m/s", "MPC_XY_CRUISE (5): PX4 returns at cruise speed", &VehicleProfile::rtl_speed_m_s},
+    {"rtl_altitude_m", "m", "RTL_RETURN_ALT (30 in the thesis's runs)", &VehicleProfile::rtl_altitude_m},
+    {"mass_kg", "kg", "PX4 SITL Iris model (1.5 kg; a 3DR Iris+ with battery is about 1.28 kg)", &VehicleProfile::mass_kg},
     {"rotor_disc_area_m2", "m^2", "4 x 10-inch propellers: 4 x pi x 0.127^2 (about 0.051 m^2 each)",
-     &VehicleProfile::rotor_disc_area_m2, {}, kMr},
+     &VehicleProfile::rotor_disc_area_m2},
     {"air_density_kg_m3", "kg/m^3", "ISA sea level", &VehicleProfile::air_density_kg_m3},
     {"figure_of_merit", "", "assumed for small propellers (ideal / actual hover power, 0.5-0.7); splits hover power into induced and profile",
-     &VehicleProfile::figure_of_merit, kFraction, kMr},
+     &VehicleProfile::figure_of_merit, kFraction},
     {"motor_esc_efficiency", "", "calibrated: momentum-theory hover power / figure of merit = 221.3 W, Di Franco & Buttazzo's measured Iris hover",
-     &VehicleProfile::motor_esc_efficiency, kFraction, kMr},
-    {"blade_tip_speed_m_s", "m/s", "10-inch propeller at about 6000 rpm in hover", &VehicleProfile::blade_tip_speed_m_s,
-     {}, kMr},
+     &VehicleProfile::motor_esc_efficiency, kFraction},
+    {"blade_tip_speed_m_s", "m/s", "10-inch propeller at about 6000 rpm in hover", &VehicleProfile::blade_tip_speed_m_s},
     {"drag_area_m2", "m^2", "fitted to Di Franco & Buttazzo's Iris power polynomial, 0-15 m/s (least squares)",
-     &VehicleProfile::drag_area_m2, kAtLeastZero, kMr},
-    {"battery_wh", "Wh", "3S 5100 mAh LiPo x 11.1 V nominal (Iris+)", &VehicleProfile::battery_wh, {}, A::all,
-     "assumed: 3S 5000 mAh LiPo x 11.1 V nominal (the SITL plane models no battery)"},
+     &VehicleProfile::drag_area_m2, kAtLeastZero},
+    {"battery_wh", "Wh", "3S 5100 mAh LiPo x 11.1 V nominal (Iris+)", &VehicleProfile::battery_wh},
     {"reserve_pct", "%", "PX4 BAT_LOW_THR (0.15): land before the low-battery warning", &VehicleProfile::reserve_pct,
      {0.0, true, 100.0, false}},
     {"swap_time_s", "s", "assumed: land, change the battery, arm and take off again", &VehicleProfile::swap_time_s,
      kAtLeastZero},
     {"airspeed_min_m_s", "m/s", "FW_AIRSPD_MIN (PX4 default 10; the SITL plane keeps it)",
-     &VehicleProfile::airspeed_min_m_s, {}, kFw},
+     &VehicleProfile::airspeed_min_m_s, {}, A::fixed_wing},
     {"airspeed_trim_m_s", "m/s", "FW_AIRSPD_TRIM (PX4 default 15; the SITL plane keeps it)",
-     &VehicleProfile::airspeed_trim_m_s, {}, kFw},
+     &VehicleProfile::airspeed_trim_m_s, {}, A::fixed_wing},
     {"airspeed_max_m_s", "m/s", "FW_AIRSPD_MAX (PX4 default 20; the SITL plane keeps it)",
-     &VehicleProfile::airspeed_max_m_s, {}, kFw},
+     &VehicleProfile::airspeed_max_m_s, {}, A::fixed_wing},
     {"max_bank_deg", "deg", "FW_R_LIM (PX4 default 50): the roll limit; turn radius v^2 / (g tan(bank))",
-     &VehicleProfile::max_bank_deg, kBank, kFw, {},
-     "a bank angle in degrees, at most 60 (a 2 g turn; PX4's FW_R_LIM defaults to 50): radians, or a turn rate?"},
+     &VehicleProfile::max_bank_deg, kBank, A::fixed_wing,
+     "a bank angle in degrees, at most 60 (a 2 g turn); PX4's FW_R_LIM defaults to 50"},
     {"fw_climb_rate_m_s", "m/s", "FW_T_CLMB_MAX (8 in PX4's SITL plane airframe 1030; PX4 default 5)",
-     &VehicleProfile::fw_climb_rate_m_s, {}, kFw},
+     &VehicleProfile::fw_climb_rate_m_s, {}, A::fixed_wing},
     {"fw_sink_rate_max_m_s", "m/s", "FW_T_SINK_MAX (2.7 in PX4's SITL plane airframe 1030; PX4 default 5)",
-     &VehicleProfile::fw_sink_rate_max_m_s, {}, kFw},
+     &VehicleProfile::fw_sink_rate_max_m_s, {}, A::fixed_wing},
     {"glide_slope_deg", "deg", "FW_LND_ANG (8 in PX4's SITL plane airframe 1030): the landing approach's slope",
-     &VehicleProfile::glide_slope_deg, kSlope, kFw},
+     &VehicleProfile::glide_slope_deg, kSlope, A::fixed_wing},
     {"wing_area_m2", "m^2", "PX4 SITL Gazebo plane model: two LiftDrag wings of 0.12 m^2 (plane.sdf)",
-     &VehicleProfile::wing_area_m2, {}, kFw},
+     &VehicleProfile::wing_area_m2, {}, A::fixed_wing},
     {"wing_span_m", "m", "assumed from plane.sdf: the wings' centres of pressure at +-0.3 m taken as mid-semispan (aspect ratio 6)",
-     &VehicleProfile::wing_span_m, {}, kFw},
-    {"cd0", "", "assumed: zero-lift drag coefficient of a small UAV airframe (0.02-0.04)", &VehicleProfile::cd0, {}, kFw},
+     &VehicleProfile::wing_span_m, {}, A::fixed_wing},
+    {"cd0", "", "assumed: zero-lift drag coefficient of a small UAV airframe (0.02-0.04)", &VehicleProfile::cd0, {}, A::fixed_wing},
     {"oswald_efficiency", "", "assumed: span efficiency of a straight wing (0.7-0.85)", &VehicleProfile::oswald_efficiency,
-     kFraction, kFw},
+     kFraction, A::fixed_wing},
     {"propulsion_efficiency", "", "assumed: propeller (about 0.7) x motor and ESC (about 0.75)",
-     &VehicleProfile::propulsion_efficiency, kFraction, kFw},
+     &VehicleProfile::propulsion_efficiency, kFraction, A::fixed_wing},
 }};
 
 VehicleProfile px4_iris_sitl() {
@@ -140,15 +132,34 @@ VehicleProfile px4_plane_sitl() {
   return p;
 }
 
+// The multirotor's own parameters (a plane reads none of them), and where
+// a plane's value of a shared one comes from.
+constexpr std::string_view kMultirotorOnly[] = {
+    "max_speed_xy_m_s", "accel_xy_m_s2", "jerk_m_s3", "corner_accel_m_s2", "takeoff_speed_m_s", "climb_speed_m_s",
+    "descent_speed_m_s", "accel_up_m_s2", "accel_down_m_s2", "land_speed_m_s", "land_slowdown_alt_high_m",
+    "land_slowdown_alt_low_m", "rtl_speed_m_s", "rtl_altitude_m", "rotor_disc_area_m2", "figure_of_merit",
+    "motor_esc_efficiency", "blade_tip_speed_m_s", "drag_area_m2"};
+constexpr std::pair<std::string_view, std::string_view> kFixedWingSources[] = {
+    {"acceptance_radius_m", "NAV_ACC_RAD (15 in PX4's SITL plane airframe 1030); written to exported missions only"},
+    {"landing_time_s", "assumed: flare, roll-out and disarm after touchdown (5 s, as for the multirotor)"},
+    {"mass_kg", "PX4 SITL Gazebo plane model, base_link mass (1.5 kg; plane.sdf)"},
+    {"battery_wh", "assumed: 3S 5000 mAh LiPo x 11.1 V nominal (the SITL plane models no battery)"}};
+
 }  // namespace
 
 bool parameter_applies(const ProfileParameter& p, VehicleType t) {
   using A = ProfileParameter::Applies;
-  return p.applies == A::all || (p.applies == A::multirotor) == (t == VehicleType::multirotor);
+  if (p.applies != A::all) return (p.applies == A::multirotor) == (t == VehicleType::multirotor);
+  for (std::string_view name : kMultirotorOnly)
+    if (p.name == name) return t == VehicleType::multirotor;
+  return true;
 }
 
 std::string_view parameter_source(const ProfileParameter& p, VehicleType t) {
-  return t == VehicleType::fixed_wing && !p.fixed_wing_source.empty() ? p.fixed_wing_source : p.source;
+  if (t == VehicleType::fixed_wing)
+    for (const auto& [name, source] : kFixedWingSources)
+      if (p.name == name) return source;
+  return p.source;
 }
 
 std::string_view vehicle_type_name(VehicleType t) {

@@ -95,11 +95,9 @@ struct ProfileParameter {
   std::string_view source;  // the PX4 parameter it mirrors, or how it was set
   double VehicleProfile::*field;
   ParameterRange range = {};  // default: greater than 0
-  // Which vehicle types read it (`sarbench profiles` lists only those).
+  // Which vehicle types read it (`sarbench profiles` lists only those;
+  // parameter_applies also knows the multirotor's own among `all`).
   enum class Applies { all, multirotor, fixed_wing } applies = Applies::all;
-  // Where a fixed-wing profile's value comes from, when it is not `source`
-  // (a parameter both types read; empty: `source`).
-  std::string_view fixed_wing_source = {};
   // The likely slip, appended to an out-of-range message (empty: none).
   std::string_view slip = {};
 };

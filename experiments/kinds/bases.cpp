@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/energy/flight_energy.hpp"
+#include "core/flight/fixed_wing_flight.hpp"
 
 namespace sarbench {
 
@@ -101,8 +102,14 @@ void check_battery_reach(const JsonReader& where, const VehicleSpec& vehicle,
       double cheapest = std::numeric_limits<double>::infinity();
       for (const Vec2& b : ground) {
         const Vec2 q = nearest_point(region.area, b);
-        for (double speed : speeds)
-          cheapest = std::min(cheapest, fly_mission(model, b, {{q.x, q.y, altitude}}, b, speed, p).energy_j());
+        for (double speed : speeds) {
+          const std::vector<Vec3> to{{q.x, q.y, altitude}};
+          // A plane flies there with its climb-out, turns and approach.
+          const double e = p.type == VehicleType::fixed_wing
+                               ? fly_fixed_wing(b, fixed_wing_plan(b, to, {}, p, speed).waypoints, b, p, speed).energy_j()
+                               : fly_mission(model, b, to, b, speed, p).energy_j();
+          cheapest = std::min(cheapest, e);
+        }
       }
       if (cheapest > model.usable_j()) {
         std::ostringstream s;

@@ -74,26 +74,36 @@ TEST_CASE("every turn of the shipped patterns, as the plane flies them, is OMPL'
   const VehicleProfile p = test::plane();
   struct Case {
     double length, breadth, sweep, altitude, speed;
+    Vec2 home;
   };
-  // The thesis's rectangle (sweep below 2r: skip order), a 2 km square
-  // (4 km^2) and a strip wider than 2r apart.
-  const Case cases[] = {{300, 100, 10, 25, 15}, {2000, 2000, 40, 80, 15}, {1200, 400, 60, 60, 20}};
+  // The shipped scenarios' rectangles: thesis_coverage.json and
+  // iamsar_patterns.json (300 x 100 from corner A, 400 x 400 from its
+  // centre, sweeps 10 and 20 m) at their 10 m/s and at the trim 15 m/s,
+  // fixed_wing.json's 1200 x 600 at 30 m, and a 2 km square (4 km^2).
+  const Case cases[] = {{300, 100, 10, 25, 10, {0, 0}},     {300, 100, 10, 25, 15, {0, 0}},
+                        {300, 100, 20, 25, 10, {0, 0}},     {400, 400, 10, 25, 10, {200, 200}},
+                        {400, 400, 20, 25, 15, {200, 200}}, {1200, 600, 30, 60, 15, {0, 0}},
+                        {2000, 2000, 40, 80, 15, {0, 0}}};
   int turns = 0;
   for (const Case& c : cases)
     for (const std::string& name : pattern_names()) {
       const PatternEntry* entry = find_pattern(name);
       if (entry->needs_prior || !entry->plugin.empty()) continue;
       const SearchArea area = SearchArea::plain(Region::rectangle({c.length, c.breadth}));
-      const TrackedPlan plan = test::tracked(name, area, c.sweep, c.altitude, {0.0, 0.0});
-      const FixedWingPlan flown = fixed_wing_plan({0.0, 0.0}, plan.waypoints, plan.search, p, c.speed);
-      const double r = turn_radius_m(p, flown_speed(p, c.speed));
-      REQUIRE(!flown.legs.empty());
-      for (const FlownLeg& leg : flown.legs) {
-        INFO(name << " over " << c.length << " x " << c.breadth << " m, sweep " << c.sweep);
-        REQUIRE(leg.path.radius == r);
-        REQUIRE(std::fabs(leg.path.total() - ompl_distance(leg.from, leg.to, r)) <= 1e-6);
-        ++turns;
+      // The sector search with one pass and two (iamsar_patterns.json).
+      for (double sectors : name == "sector_search" ? std::vector<double>{3, 6} : std::vector<double>{0}) {
+        const ParamValues given = sectors > 0 ? ParamValues{{"sectors", sectors}} : ParamValues{};
+        const TrackedPlan plan = test::tracked(name, area, c.sweep, c.altitude, c.home, given);
+        const FixedWingPlan flown = fixed_wing_plan(c.home, plan.waypoints, plan.search, p, c.speed);
+        const double r = turn_radius_m(p, flown_speed(p, c.speed));
+        REQUIRE(!flown.legs.empty());
+        for (const FlownLeg& leg : flown.legs) {
+          INFO(name << " over " << c.length << " x " << c.breadth << " m, sweep " << c.sweep << ", " << c.speed << " m/s");
+          REQUIRE(leg.path.radius == r);
+          REQUIRE(std::fabs(leg.path.total() - ompl_distance(leg.from, leg.to, r)) <= 1e-6);
+          ++turns;
+        }
       }
     }
-  CHECK(turns > 500);
+  CHECK(turns > 1000);
 }
