@@ -219,7 +219,8 @@ int main(int argc, char** argv) {
   bool profiles_energy = false;
   std::string profiles_svg;
   profiles->add_flag("--energy", profiles_energy,
-                     "Print each profile's power model: hover power, endurance, energy per metre against speed");
+                     "Print each profile's power model: hover power, endurance, energy per metre against speed "
+                     "(a fixed-wing's drag polar: level, turn and climb power, endurance, best range)");
   profiles->add_option("--svg", profiles_svg, "With --energy: also plot the default profile's curve into FILE (SVG)");
   CLI::App* columns = app.add_subcommand("columns", "Print the results.csv column table (Markdown)");
   CLI::App* planners = app.add_subcommand("planners", "List the planners (built in and from plugins) and their parameters");
