@@ -33,6 +33,7 @@ add_executable(sarbench_tests
   energy/test_wind.cpp
   fleet/test_fleet.cpp
   flight/test_flight.cpp
+  fixed_wing/test_fixed_wing.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
@@ -52,9 +53,24 @@ find_package(Boost REQUIRED)
 target_include_directories(sarbench_tests SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 catch_discover_tests(sarbench_tests)
 
+# Our Dubins paths against OMPL's DubinsStateSpace: the one test (besides
+# the reach backend) that includes OMPL, linked to it directly.
+find_package(ompl REQUIRED)
+list(GET OMPL_LIBRARIES 0 SARBENCH_TEST_OMPL_LIBRARY)
+add_executable(sarbench_dubins_ompl_tests fixed_wing/test_dubins_ompl.cpp)
+target_link_libraries(sarbench_dubins_ompl_tests PRIVATE sarbench_core ${SARBENCH_TEST_OMPL_LIBRARY}
+                      Catch2::Catch2WithMain)
+target_include_directories(sarbench_dubins_ompl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sarbench_dubins_ompl_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+catch_discover_tests(sarbench_dubins_ompl_tests)
+
 # Command-line tests: bad input gives one line and exit code 2.
 add_test(NAME cli_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:sarbench> ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios)
+
+# The plane flies a shipped scenario end to end (issue 30).
+add_test(NAME cli_fixed_wing_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixed_wing_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 

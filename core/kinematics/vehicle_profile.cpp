@@ -2,6 +2,7 @@
 
 #include <array>
 #include <sstream>
+#include <utility>
 
 namespace sarbench {
 
@@ -20,7 +21,16 @@ namespace {
 // 2.09 m/s then costs 249 W as they measured).
 constexpr ParameterRange kAtLeastZero{0.0, true};
 constexpr ParameterRange kFraction{0.0, false, 1.0, true};
-const std::array<ProfileParameter, 27> kParameters = {{
+constexpr ParameterRange kBank{0.0, false, 60.0, true};
+constexpr ParameterRange kSlope{0.0, false, 20.0, true};
+using A = ProfileParameter::Applies;
+// The fixed-wing values (the last twelve): PX4's fixed-wing defaults (its
+// parameter reference, src/modules/fw_pos_control and fw_att_control
+// params) as the PX4 SITL plane (airframe 1030_gazebo-classic_plane)
+// overrides them, and the Gazebo plane model (PX4-SITL_gazebo-classic
+// models/plane/plane.sdf). The drag polar's coefficients and the battery
+// are assumptions for a small electric airframe of that size, named as such.
+const std::array<ProfileParameter, 39> kParameters = {{
     {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s},
     {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2},
     {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero},
@@ -58,6 +68,30 @@ const std::array<ProfileParameter, 27> kParameters = {{
      kAtLeastZero},
     {"min_clearance_m", "m", "assumed: the least height above the terrain a flight may pass (status `terrain` below it)",
      &VehicleProfile::min_clearance_m, kAtLeastZero},
+    {"airspeed_min_m_s", "m/s", "FW_AIRSPD_MIN (PX4 default 10; the SITL plane keeps it)",
+     &VehicleProfile::airspeed_min_m_s, {}, A::fixed_wing},
+    {"airspeed_trim_m_s", "m/s", "FW_AIRSPD_TRIM (PX4 default 15; the SITL plane keeps it)",
+     &VehicleProfile::airspeed_trim_m_s, {}, A::fixed_wing},
+    {"airspeed_max_m_s", "m/s", "FW_AIRSPD_MAX (PX4 default 20; the SITL plane keeps it)",
+     &VehicleProfile::airspeed_max_m_s, {}, A::fixed_wing},
+    {"max_bank_deg", "deg", "FW_R_LIM (PX4 default 50): the roll limit; turn radius v^2 / (g tan(bank))",
+     &VehicleProfile::max_bank_deg, kBank, A::fixed_wing,
+     "a bank angle in degrees, at most 60 (a 2 g turn); PX4's FW_R_LIM defaults to 50"},
+    {"fw_climb_rate_m_s", "m/s", "FW_T_CLMB_MAX (8 in PX4's SITL plane airframe 1030; PX4 default 5)",
+     &VehicleProfile::fw_climb_rate_m_s, {}, A::fixed_wing},
+    {"fw_sink_rate_max_m_s", "m/s", "FW_T_SINK_MAX (2.7 in PX4's SITL plane airframe 1030; PX4 default 5)",
+     &VehicleProfile::fw_sink_rate_max_m_s, {}, A::fixed_wing},
+    {"glide_slope_deg", "deg", "FW_LND_ANG (8 in PX4's SITL plane airframe 1030): the landing approach's slope",
+     &VehicleProfile::glide_slope_deg, kSlope, A::fixed_wing},
+    {"wing_area_m2", "m^2", "PX4 SITL Gazebo plane model: two LiftDrag wings of 0.12 m^2 (plane.sdf)",
+     &VehicleProfile::wing_area_m2, {}, A::fixed_wing},
+    {"wing_span_m", "m", "assumed from plane.sdf: the wings' centres of pressure at +-0.3 m taken as mid-semispan (aspect ratio 6)",
+     &VehicleProfile::wing_span_m, {}, A::fixed_wing},
+    {"cd0", "", "assumed: zero-lift drag coefficient of a small UAV airframe (0.02-0.04)", &VehicleProfile::cd0, {}, A::fixed_wing},
+    {"oswald_efficiency", "", "assumed: span efficiency of a straight wing (0.7-0.85)", &VehicleProfile::oswald_efficiency,
+     kFraction, A::fixed_wing},
+    {"propulsion_efficiency", "", "assumed: propeller (about 0.7) x motor and ESC (about 0.75)",
+     &VehicleProfile::propulsion_efficiency, kFraction, A::fixed_wing},
 }};
 
 VehicleProfile px4_iris_sitl() {
@@ -87,7 +121,52 @@ VehicleProfile px4_iris_rounded_corners() {
   return p;
 }
 
+// PX4's SITL plane (airframe 1030_gazebo-classic_plane, the Gazebo plane
+// model) with PX4's fixed-wing defaults where the airframe keeps them; the
+// drag polar and battery are assumptions (their sources say so).
+VehicleProfile px4_plane_sitl() {
+  VehicleProfile p;
+  p.name = "px4_plane_sitl";
+  p.type = VehicleType::fixed_wing;
+  p.acceptance_radius_m = 15.0;
+  p.mass_kg = 1.5;
+  p.battery_wh = 55.5;
+  return p;
+}
+
+// The multirotor's own parameters (a plane reads none of them), and where
+// a plane's value of a shared one comes from.
+constexpr std::string_view kMultirotorOnly[] = {
+    "max_speed_xy_m_s", "accel_xy_m_s2", "jerk_m_s3", "corner_accel_m_s2", "takeoff_speed_m_s", "climb_speed_m_s",
+    "descent_speed_m_s", "accel_up_m_s2", "accel_down_m_s2", "land_speed_m_s", "land_slowdown_alt_high_m",
+    "land_slowdown_alt_low_m", "rtl_speed_m_s", "rtl_altitude_m", "rotor_disc_area_m2", "figure_of_merit",
+    "motor_esc_efficiency", "blade_tip_speed_m_s", "drag_area_m2"};
+constexpr std::pair<std::string_view, std::string_view> kFixedWingSources[] = {
+    {"acceptance_radius_m", "NAV_ACC_RAD (15 in PX4's SITL plane airframe 1030); written to exported missions only"},
+    {"landing_time_s", "assumed: flare, roll-out and disarm after touchdown (5 s, as for the multirotor)"},
+    {"mass_kg", "PX4 SITL Gazebo plane model, base_link mass (1.5 kg; plane.sdf)"},
+    {"battery_wh", "assumed: 3S 5000 mAh LiPo x 11.1 V nominal (the SITL plane models no battery)"}};
+
 }  // namespace
+
+bool parameter_applies(const ProfileParameter& p, VehicleType t) {
+  using A = ProfileParameter::Applies;
+  if (p.applies != A::all) return (p.applies == A::multirotor) == (t == VehicleType::multirotor);
+  for (std::string_view name : kMultirotorOnly)
+    if (p.name == name) return t == VehicleType::multirotor;
+  return true;
+}
+
+std::string_view parameter_source(const ProfileParameter& p, VehicleType t) {
+  if (t == VehicleType::fixed_wing)
+    for (const auto& [name, source] : kFixedWingSources)
+      if (p.name == name) return source;
+  return p.source;
+}
+
+std::string_view vehicle_type_name(VehicleType t) {
+  return t == VehicleType::fixed_wing ? "fixed_wing" : "multirotor";
+}
 
 std::span<const ProfileParameter> profile_parameters() { return kParameters; }
 
@@ -100,6 +179,7 @@ std::string profile_parameter_problem(const ProfileParameter& p, double value) {
   if (r.max >= 1e300) s << "must be " << (r.min_inclusive ? "at least " : "greater than ") << r.min;
   else s << "must be in " << (r.min_inclusive ? "[" : "(") << r.min << ", " << r.max << (r.max_inclusive ? "]" : ")");
   s << ", got " << value;
+  if (!p.slip.empty()) s << " (" << p.slip << ")";
   return s.str();
 }
 
@@ -110,13 +190,14 @@ const ProfileParameter* find_profile_parameter(std::string_view name) {
 }
 
 std::vector<std::string> profile_names() {
-  return {"px4_iris_sitl", "px4_iris_rounded_corners", "ideal_point_mass"};
+  return {"px4_iris_sitl", "px4_iris_rounded_corners", "ideal_point_mass", "px4_plane_sitl"};
 }
 
 std::optional<VehicleProfile> find_profile(std::string_view name) {
   if (name == "px4_iris_sitl") return px4_iris_sitl();
   if (name == "px4_iris_rounded_corners") return px4_iris_rounded_corners();
   if (name == "ideal_point_mass") return ideal_point_mass();
+  if (name == "px4_plane_sitl") return px4_plane_sitl();
   return std::nullopt;
 }
 
