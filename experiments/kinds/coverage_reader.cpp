@@ -96,6 +96,10 @@ void CoverageSpec::read_altitude_ref(const JsonReader& e) {
   const std::string name = read_known_name(*ref, {"home", "terrain", "amsl"}, "altitude_ref");
   altitude_ref_ = name == "terrain" ? AltitudeRef::terrain : name == "amsl" ? AltitudeRef::amsl : AltitudeRef::home;
   if (altitude_ref_ == AltitudeRef::home) return;
+  for (const VehicleProfile& p : vehicle_.bases)
+    if (p.type == VehicleType::fixed_wing)
+      ref->fail("altitude_ref \"" + name + "\" is not modelled for fixed-wing profiles yet (profile " + p.name +
+                "): fly them with altitude_ref \"home\"");
   for (std::size_t i = 0; i < regions_.size(); ++i) {
     const CoverageRegion& region = *regions_[i];
     if (!region.terrain)
@@ -161,6 +165,11 @@ void CoverageSpec::read_wind(const JsonReader& w) {
   if (auto s = w.find("speed_m_s"))
     wind_speed_m_s_ = checked_list(*s, [&](double v) -> std::string {
       if (v < 0.0) return "must be at least 0 (m/s; the direction goes in from_deg)";
+      if (v > 0.0)
+        for (const VehicleProfile& p : vehicle_.bases)
+          if (p.type == VehicleType::fixed_wing)
+            return "a wind is not modelled for fixed-wing profiles yet (profile " + p.name +
+                   "): fly them in calm air (speed_m_s 0)";
       for (const VehicleProfile& p : vehicle_.bases)
         if (v >= p.max_speed_xy_m_s)
         {
