@@ -210,6 +210,16 @@ LineLegend place_line_legend(const std::vector<LegendEntry>& entries, const Plot
   return out;
 }
 
+LinePlotCanvas line_plot_canvas(const std::string& title, const std::string& subtitle,
+                                const std::vector<LegendEntry>& legend, const PlotSize& size) {
+  SvgDocument scratch(size.width, size.height, title);
+  const double plot_top = draw_title(scratch, title, subtitle) + 8;
+  const LineLegend place = place_line_legend(legend, size, plot_top);
+  LinePlotCanvas out{SvgDocument(size.width, place.height, title), plot_top, place};
+  draw_title(out.svg, title, subtitle);
+  return out;
+}
+
 std::string shade_color(const std::string& color, double t) {
   if (color.size() != 7 || color[0] != '#') return color;
   std::string out = "#";

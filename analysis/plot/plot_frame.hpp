@@ -81,6 +81,17 @@ struct LineLegend {
 };
 LineLegend place_line_legend(const std::vector<LegendEntry>& entries, const PlotSize& size, double plot_top);
 
+// A line plot's canvas: its title and subtitle drawn, the plot's top under
+// them and its legend placed (place_line_legend; the canvas as tall as that
+// needs).
+struct LinePlotCanvas {
+  SvgDocument svg;
+  double plot_top;
+  LineLegend place;
+};
+LinePlotCanvas line_plot_canvas(const std::string& title, const std::string& subtitle,
+                                const std::vector<LegendEntry>& legend, const PlotSize& size);
+
 // A lighter (t > 0, towards white) or darker (t < 0, towards black) shade of "#RRGGBB".
 std::string shade_color(const std::string& color, double t);
 

@@ -101,11 +101,7 @@ std::string plot_pos_svg(const std::vector<ResultsSet>& sets, PlotSize size, con
                       palette_color(i), "#333333", palette_dash(i)});
   if (!shared_poa) legend.push_back({LegendEntry::Symbol::dashed_line, "POA (ceiling)", "#555555"});
 
-  SvgDocument scratch(size.width, size.height, title);
-  const double plot_top = draw_title(scratch, title, subtitle) + 8;
-  const LineLegend place = place_line_legend(legend, size, plot_top);
-  SvgDocument svg(size.width, place.height, title);
-  draw_title(svg, title, subtitle);
+  auto [svg, plot_top, place] = line_plot_canvas(title, subtitle, legend, size);
   const AxisScale ys = AxisScale(0, 100.0 * std::max(pos_max, 1e-9), 1, 0).nice();
   const PlotArea area{std::max(60.0, y_axis_margin(ys)), plot_top, place.right, place.plot_bottom};
   const AxisScale xs(x_domain.lo(), x_domain.hi(), area.left, area.right);

@@ -102,11 +102,7 @@ std::string plot_progress_svg(const std::vector<ResultsSet>& sets, PlotSize size
                       palette_color(i), "#333333", palette_dash(i)});
   }
 
-  SvgDocument scratch(size.width, size.height, title);
-  const double plot_top = draw_title(scratch, title, subtitle) + 8;
-  const LineLegend place = place_line_legend(legend, size, plot_top);
-  SvgDocument svg(size.width, place.height, title);
-  draw_title(svg, title, subtitle);
+  auto [svg, plot_top, place] = line_plot_canvas(title, subtitle, legend, size);
   const double pad = 0.05 * std::max(c_max - c_min, 1e-9);
   const AxisScale ys = AxisScale(std::max(0.0, c_min - pad), c_max + pad, 1, 0).nice();
   const AxisScale ss = AxisScale(0, 100, 1, 0);

@@ -53,11 +53,7 @@ std::string plot_success_svg(const std::vector<ResultsSet>& sets, const std::str
   for (std::size_t i = 0; i < curves.size(); ++i)
     legend.push_back({LegendEntry::Symbol::line, curves[i].label + " (" + fixed_number(rates[i], rate_decimals) + " %)",
                       palette_color(i), "#333333", palette_dash(i)});
-  SvgDocument scratch(size.width, size.height, title);
-  const double plot_top = draw_title(scratch, title, subtitle) + 8;
-  const LineLegend place = place_line_legend(legend, size, plot_top);
-  SvgDocument svg(size.width, place.height, title);
-  draw_title(svg, title, subtitle);
+  auto [svg, plot_top, place] = line_plot_canvas(title, subtitle, legend, size);
   const AxisScale ys0(0, 100, 1, 0);
   const PlotArea area{std::max(60.0, y_axis_margin(ys0)), plot_top, place.right, place.plot_bottom};
   const AxisScale xs =

@@ -152,11 +152,48 @@ std::size_t NearestNeighborIndex::insert(Vec3 p) {
   return id;
 }
 
+namespace {
+
+// Max-heap order: the worst of the k kept on top.
+inline bool heap_less(const auto& a, const auto& b) { return better(a.d2, a.id, b.d2, b.id); }
+
+}  // namespace
+
+// What a search keeps: the nearest point so far.
+struct NearestNeighborIndex::KeepNearest {
+  Best best{std::numeric_limits<double>::infinity(), std::numeric_limits<std::uint32_t>::max()};
+  double bound() const { return best.d2; }
+  void offer(double d2, std::uint32_t id) {
+    if (better(d2, id, best.d2, best.id)) best = {d2, id};
+  }
+};
+
+// The k nearest so far, a max-heap (by distance, then id) of at most k; its
+// bound is the k-th's distance (infinite until k are held).
+struct NearestNeighborIndex::KeepK {
+  std::size_t k;
+  std::vector<Best>& heap;
+  double bound() const { return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front().d2; }
+  void offer(double d2, std::uint32_t id) {
+    const auto less = [](const Best& a, const Best& b) { return heap_less(a, b); };
+    if (heap.size() < k) {
+      heap.push_back({d2, id});
+      std::push_heap(heap.begin(), heap.end(), less);
+      return;
+    }
+    if (!better(d2, id, heap.front().d2, heap.front().id)) return;
+    std::pop_heap(heap.begin(), heap.end(), less);
+    heap.back() = {d2, id};
+    std::push_heap(heap.begin(), heap.end(), less);
+  }
+};
+
 // rd: squared distance from q to the current cell, a lower bound built from
 // per-axis offsets off[] (Arya & Mount). A cell is entered only when its
-// bound does not exceed the best so far (<=: an equally near point with a
+// bound does not exceed what `keep` holds (<=: an equally near point with a
 // smaller id may lie there).
-void NearestNeighborIndex::search(std::uint32_t node, double rd, double* off, const double* q, Best& best) const {
+template <class Keep>
+void NearestNeighborIndex::search(std::uint32_t node, double rd, double* off, const double* q, Keep& keep) const {
   for (;;) {
     const Node& n = nodes_[node];
     if (n.leaf != kNoLeaf) {
@@ -166,15 +203,14 @@ void NearestNeighborIndex::search(std::uint32_t node, double rd, double* off, co
       for (std::uint32_t i = 0; i < inline_size; ++i) {
         const double dx = e[i].x[0] - q[0], dy = e[i].x[1] - q[1], dz = e[i].x[2] - q[2];
         const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 <= best.d2 && better(d2, e[i].id, best.d2, best.id)) best = {d2, e[i].id};
+        if (d2 <= keep.bound()) keep.offer(d2, e[i].id);
       }
       if (size > kBucket) {
         for (const Overflow& o : overflow_) {
           if (o.bucket != n.leaf) continue;
           for (const Entry& x : o.entries) {
             const double dx = x.x[0] - q[0], dy = x.x[1] - q[1], dz = x.x[2] - q[2];
-            const double d2 = dx * dx + dy * dy + dz * dz;
-            if (better(d2, x.id, best.d2, best.id)) best = {d2, x.id};
+            keep.offer(dx * dx + dy * dy + dz * dz, x.id);
           }
         }
       }
@@ -185,11 +221,11 @@ void NearestNeighborIndex::search(std::uint32_t node, double rd, double* off, co
     const std::uint32_t far = diff < 0.0 ? n.child[1] : n.child[0];
     const double old = off[n.dim];
     const double far_rd = rd - old * old + diff * diff;
-    if (far_rd <= best.d2) {
-      search(near, rd, off, q, best);
-      if (far_rd <= best.d2) {
+    if (far_rd <= keep.bound()) {
+      search(near, rd, off, q, keep);
+      if (far_rd <= keep.bound()) {
         off[n.dim] = diff;
-        search(far, far_rd, off, q, best);
+        search(far, far_rd, off, q, keep);
         off[n.dim] = old;
       }
       return;
@@ -198,8 +234,8 @@ void NearestNeighborIndex::search(std::uint32_t node, double rd, double* off, co
   }
 }
 
-std::size_t NearestNeighborIndex::nearest(Vec3 q) const {
-  Best best{std::numeric_limits<double>::infinity(), std::numeric_limits<std::uint32_t>::max()};
+template <class Keep>
+void NearestNeighborIndex::search_from_root(Vec3 q, Keep& keep) const {
   const double qa[3] = {q.x, q.y, q.z};
   double off[3];
   double rd = 0.0;
@@ -207,86 +243,21 @@ std::size_t NearestNeighborIndex::nearest(Vec3 q) const {
     off[d] = std::max({root_lo_[d] - qa[d], 0.0, qa[d] - root_hi_[d]});
     rd += off[d] * off[d];
   }
-  search(root_, rd, off, qa, best);
-  return best.id;
+  search(root_, rd, off, qa, keep);
 }
 
-namespace {
-
-// Max-heap order: the worst of the k kept on top.
-inline bool heap_less(const auto& a, const auto& b) { return better(a.d2, a.id, b.d2, b.id); }
-
-}  // namespace
-
-void NearestNeighborIndex::offer(double d2, std::uint32_t id, std::size_t k, std::vector<Best>& heap) const {
-  if (heap.size() < k) {
-    heap.push_back({d2, id});
-    std::push_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
-    return;
-  }
-  if (!better(d2, id, heap.front().d2, heap.front().id)) return;
-  std::pop_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
-  heap.back() = {d2, id};
-  std::push_heap(heap.begin(), heap.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
-}
-
-// As search(), with the k-th nearest so far as the bound (infinite until k
-// are held).
-void NearestNeighborIndex::search_k(std::uint32_t node, double rd, double* off, const double* q, std::size_t k,
-                                    std::vector<Best>& heap) const {
-  const auto bound = [&] { return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.front().d2; };
-  for (;;) {
-    const Node& n = nodes_[node];
-    if (n.leaf != kNoLeaf) {
-      const std::uint32_t size = bucket_size_[n.leaf];
-      const Entry* e = pool_.data() + static_cast<std::size_t>(n.leaf) * kBucket;
-      const std::uint32_t inline_size = std::min<std::uint32_t>(size, kBucket);
-      for (std::uint32_t i = 0; i < inline_size; ++i) {
-        const double dx = e[i].x[0] - q[0], dy = e[i].x[1] - q[1], dz = e[i].x[2] - q[2];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 <= bound()) offer(d2, e[i].id, k, heap);
-      }
-      if (size > kBucket) {
-        for (const Overflow& o : overflow_) {
-          if (o.bucket != n.leaf) continue;
-          for (const Entry& x : o.entries) {
-            const double dx = x.x[0] - q[0], dy = x.x[1] - q[1], dz = x.x[2] - q[2];
-            offer(dx * dx + dy * dy + dz * dz, x.id, k, heap);
-          }
-        }
-      }
-      return;
-    }
-    const double diff = q[n.dim] - n.split;
-    const std::uint32_t near = diff < 0.0 ? n.child[0] : n.child[1];
-    const std::uint32_t far = diff < 0.0 ? n.child[1] : n.child[0];
-    const double old = off[n.dim];
-    const double far_rd = rd - old * old + diff * diff;
-    if (far_rd <= bound()) {
-      search_k(near, rd, off, q, k, heap);
-      if (far_rd <= bound()) {
-        off[n.dim] = diff;
-        search_k(far, far_rd, off, q, k, heap);
-        off[n.dim] = old;
-      }
-      return;
-    }
-    node = near;
-  }
+std::size_t NearestNeighborIndex::nearest(Vec3 q) const {
+  KeepNearest keep;
+  search_from_root(q, keep);
+  return keep.best.id;
 }
 
 void NearestNeighborIndex::k_nearest(Vec3 q, std::size_t k, std::vector<std::size_t>& out) const {
   out.clear();
   if (k == 0 || points_.empty()) return;
   heap_.clear();
-  const double qa[3] = {q.x, q.y, q.z};
-  double off[3];
-  double rd = 0.0;
-  for (int d = 0; d < 3; ++d) {
-    off[d] = std::max({root_lo_[d] - qa[d], 0.0, qa[d] - root_hi_[d]});
-    rd += off[d] * off[d];
-  }
-  search_k(root_, rd, off, qa, k, heap_);
+  KeepK keep{k, heap_};
+  search_from_root(q, keep);
   std::sort_heap(heap_.begin(), heap_.end(), [](const Best& a, const Best& b) { return heap_less(a, b); });
   for (const Best& b : heap_) out.push_back(b.id);
 }

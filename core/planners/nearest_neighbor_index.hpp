@@ -58,11 +58,14 @@ class NearestNeighborIndex {
   void add_to_bucket(std::uint32_t bucket, const Entry& e);
   void grow_root_to(const double* p);
   void split_overfull(std::uint32_t node, double* lo, double* hi);
-  void search(std::uint32_t node, double rd, double* off, const double* q, Best& best) const;
-  // k-nearest: `heap` is a max-heap (by distance, then id) of at most k.
-  void search_k(std::uint32_t node, double rd, double* off, const double* q, std::size_t k,
-                std::vector<Best>& heap) const;
-  void offer(double d2, std::uint32_t id, std::size_t k, std::vector<Best>& heap) const;
+  // One traversal for both queries: `Keep` holds what is found so far
+  // (bound(), offer(d2, id)).
+  struct KeepNearest;
+  struct KeepK;
+  template <class Keep>
+  void search(std::uint32_t node, double rd, double* off, const double* q, Keep& keep) const;
+  template <class Keep>
+  void search_from_root(Vec3 q, Keep& keep) const;
 
   // Bucket b holds bucket_size_[b] entries at pool_[b * kBucket ...]; a cell
   // too small to split (coincident points) spills into overflow_.

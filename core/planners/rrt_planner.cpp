@@ -6,6 +6,7 @@
 #include "core/planners/goal_connection.hpp"
 #include "core/planners/plan_bookkeeping.hpp"
 #include "core/planners/search_tree.hpp"
+#include "core/planners/tree_step.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
 
@@ -47,13 +48,10 @@ PlanResult RrtPlanner::plan(const PlanRequest& request, CollisionChecker& checke
     Vec3 sample = request.goal;
     if (!to_goal) sample = {rng.uniform(lo.x, hi.x), rng.uniform(lo.y, hi.y), rng.uniform(lo.z, hi.z)};
 
-    const std::size_t nearest = tree.nearest(sample);
-    const Vec3 from = tree.point(nearest);
-    const double d = distance(from, sample);
-    if (d == 0.0) continue;
-    const Vec3 to = d <= step_ ? sample : from + (step_ / d) * (sample - from);
-    if (!checker.motion_valid(from, to)) continue;
-    const std::size_t node = tree.add(to, nearest);
+    const std::optional<TreeStep> s = step_toward(tree, sample, step_, checker);
+    if (!s) continue;
+    const Vec3 to = s->to;
+    const std::size_t node = tree.add(to, s->nearest);
     if (distance(to, request.goal) <= request.goal_tolerance) {
       reached = node;
       return done(PlanStatus::ok);

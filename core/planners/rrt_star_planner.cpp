@@ -22,6 +22,7 @@
 #include "core/planners/plan_progress.hpp"
 #include "core/planners/planner_registry.hpp"
 #include "core/planners/search_tree.hpp"
+#include "core/planners/tree_step.hpp"
 #include "core/random/rng.hpp"
 #include "core/world/collision_checker.hpp"
 
@@ -180,12 +181,10 @@ PlanResult RrtStarPlanner::plan(const PlanRequest& request, CollisionChecker& ch
       sample = best != kNone && informed_ ? sampler.informed(rng, best_cost * metres_per_cost + request.goal_tolerance)
                                           : sampler.uniform(rng);
 
-    const std::size_t nearest = tree.nearest(sample);
-    const Vec3 from = tree.point(nearest);
-    const double d = distance(from, sample);
-    if (d == 0.0) continue;
-    const Vec3 to = d <= step_ ? sample : from + (step_ / d) * (sample - from);
-    if (!checker.motion_valid(from, to)) continue;
+    const std::optional<TreeStep> s = step_toward(tree, sample, step_, checker);
+    if (!s) continue;
+    const std::size_t nearest = s->nearest;
+    const Vec3 from = s->from, to = s->to;
 
     // Choose the parent: the cheapest of the k nearest whose edge is free,
     // trying them cheapest first (the nearest's edge is known free).
