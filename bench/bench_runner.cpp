@@ -82,6 +82,27 @@ void BM_BestDirectionZurich(benchmark::State& state) {
 }
 BENCHMARK(BM_BestDirectionZurich)->Arg(0)->Arg(1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
+// Issue target (terrain): terrain following over a 1 km^2 Davos area at
+// 20 m sweep, planned, timed, its energy and its coverage computed, in
+// <= 50 ms a trial. scenarios/davos_terrain.json's area and model (read
+// once, when the scenario is parsed); one parallel line a run through the
+// runner, its CSV included.
+const char* kDavosFollow = R"({
+  "format_version": 1, "name": "bench_davos_follow", "seed": 1,
+  "origin": { "lat_deg": 46.813908, "lon_deg": 9.838104 },
+  "terrain": { "file": "terrain/davos_valley_dem.tif" },
+  "vehicle": { "profile": "px4_iris_sitl", "overrides": { "battery_wh": 400 } },
+  "experiments": [ { "name": "follow", "kind": "coverage",
+    "regions": [ { "name": "west_slope", "file": "terrain/davos_west_slope.geojson",
+                   "home": { "lat_deg": 46.808866, "lon_deg": 9.842467 } } ],
+    "altitude_ref": "terrain", "altitude_m": 60, "sweep_width_m": 20, "speed_m_s": 8, "sweep_angle_deg": 45,
+    "patterns": ["parallel_line"] } ] })";
+
+void BM_TerrainFollowDavos(benchmark::State& state) {
+  run_sweep(state, kDavosFollow, SARBENCH_SCENARIOS_DIR "/bench_davos_follow.json", 1);
+}
+BENCHMARK(BM_TerrainFollowDavos)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
 void BM_RunnerCoverage(benchmark::State& state) { run_sweep(state, kSweep, "bench_runner.json", static_cast<unsigned>(state.range(0))); }
 void BM_RunnerDistinct(benchmark::State& state) { run_sweep(state, kDistinct, "bench_runner_distinct.json", static_cast<unsigned>(state.range(0))); }
 // Wall time: the workers run on their own threads.
