@@ -34,6 +34,7 @@ add_executable(sarbench_tests
   fleet/test_fleet.cpp
   flight/test_flight.cpp
   fixed_wing/test_fixed_wing.cpp
+  fixed_wing/test_fixed_wing_wind.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp

@@ -46,7 +46,7 @@ namespace {
 void as_flown(std::vector<Vec3>& path, std::vector<bool>& search, Vec2 base, const FlightConditions& c,
               int* turns) {
   if (c.profile->type != VehicleType::fixed_wing || path.empty()) return;
-  FixedWingPlan p = fixed_wing_plan(base, path, search, *c.profile, c.speed_m_s);
+  FixedWingPlan p = fixed_wing_plan(base, path, search, *c.profile, c.speed_m_s, true, c.wind);
   path = std::move(p.waypoints);
   search = std::move(p.search);
   if (turns) *turns = p.turns;

@@ -20,6 +20,8 @@ Vec2 unit_or(Vec2 d, Vec2 fallback) {
 
 Vec2 direction_of(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
+bool calm(Vec2 wind) { return wind.x == 0.0 && wind.y == 0.0; }
+
 // Heading change at vertex b of a -> b -> c (radians, 0 when a segment is empty).
 double heading_change(Vec2 a, Vec2 b, Vec2 c) {
   const Vec2 u = b - a, v = c - b;
@@ -28,14 +30,16 @@ double heading_change(Vec2 a, Vec2 b, Vec2 c) {
 }
 
 // The flown path's segments: time at ground speed and energy banked at each
-// segment's curvature, the heading change at its two ends shared half and
-// half between the segments meeting there (exact on sampled arcs, whose
-// chords all turn alike). `before` is the point flown before flown[0].
+// segment's curvature (the bank a circle over the ground of that curvature
+// needs at the segment's ground speed), the heading change at its two ends
+// shared half and half between the segments meeting there (exact on sampled
+// arcs, whose chords all turn alike). `before` is the point flown before
+// flown[0].
 struct PathFigures {
   double time_s = 0.0, energy_j = 0.0;
 };
 PathFigures path_figures(Vec2 before, const std::vector<Vec3>& flown, const VehicleProfile& p, double v,
-                         const FixedWingPower* power) {
+                         const FixedWingPower* power, Vec2 wind) {
   PathFigures out;
   const double max_tan = std::tan(deg_to_rad(p.max_bank_deg));
   const std::size_t n = flown.size();
@@ -44,21 +48,57 @@ PathFigures path_figures(Vec2 before, const std::vector<Vec3>& flown, const Vehi
     const double len = distance(flown[i], flown[i + 1]);
     if (!(len > 0.0)) continue;
     const Vec2 d = at(i + 1) - at(i);
-    const double t = len / fixed_wing_ground_speed(v, unit_or(d, {1.0, 0.0}));
+    const double g = fixed_wing_ground_speed(v, unit_or(d, {1.0, 0.0}), wind);
+    const double t = len / g;
     out.time_s += t;
     if (!power) continue;
     const double start = heading_change(i == 0 ? before : at(i - 1), at(i), at(i + 1));
     const double end = i + 2 < n ? heading_change(at(i), at(i + 1), at(i + 2)) : 0.0;
     const double kappa = 0.5 * (start + end) / norm(d);
-    const double tan_bank = std::min(max_tan, v * v * kappa / kFixedWingGravity);
+    const double tan_bank = std::min(max_tan, g * g * kappa / kFixedWingGravity);
     const double climb = (flown[i + 1].z - flown[i].z) / t;
     out.energy_j += power->power_w(v, climb, tan_bank) * t;
   }
   return out;
 }
 
+// A Dubins path's time and energy in wind: each arc in pieces of at most
+// 15 degrees, Gauss-Legendre over each (ground speed and bank follow the
+// heading), straights level at their ground speed.
+PathFigures dubins_figures_in_wind(Pose2 from, const DubinsPath& path, double v, const FixedWingPower& power,
+                                   Vec2 wind) {
+  constexpr double nodes[3] = {0.1127016653792583, 0.5, 0.8872983346207417};
+  constexpr double weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+  constexpr double piece_rad = std::numbers::pi / 12.0;
+  PathFigures out;
+  double along = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double len = path.length[k];
+    if (!(len > 0.0)) continue;
+    if (path.word[k] == DubinsPiece::straight) {
+      const double t = len / fixed_wing_ground_speed(v, direction_of(dubins_pose_at(from, path, along).heading), wind);
+      out.time_s += t;
+      out.energy_j += power.power_w(v) * t;
+    } else {
+      const int pieces = std::max(1, static_cast<int>(std::ceil(len / (path.radius * piece_rad))));
+      const double step = len / pieces;
+      for (int q = 0; q < pieces; ++q)
+        for (int j = 0; j < 3; ++j) {
+          const double heading = dubins_pose_at(from, path, along + (q + nodes[j]) * step).heading;
+          const double g = fixed_wing_ground_speed(v, direction_of(heading), wind);
+          const double dt = weights[j] * step / g;
+          out.time_s += dt;
+          out.energy_j += power.power_w(v, 0.0, g * g / (kFixedWingGravity * path.radius)) * dt;
+        }
+    }
+    along += len;
+  }
+  return out;
+}
+
 // A Dubins path's time and energy (arcs at the turn's bank, straights level).
-PathFigures dubins_figures(Pose2 from, const DubinsPath& path, double v, const FixedWingPower& power) {
+PathFigures dubins_figures(Pose2 from, const DubinsPath& path, double v, const FixedWingPower& power, Vec2 wind) {
+  if (!calm(wind)) return dubins_figures_in_wind(from, path, v, power, wind);
   PathFigures out;
   const double tan_bank = v * v / (kFixedWingGravity * path.radius);
   Pose2 q = from;
@@ -67,8 +107,6 @@ PathFigures dubins_figures(Pose2 from, const DubinsPath& path, double v, const F
     const double len = path.length[k];
     if (!(len > 0.0)) continue;
     const bool arc = path.word[k] != DubinsPiece::straight;
-    // An arc's ground speed varies with its heading: Gauss-Legendre over it
-    // (exact in still air, where it is constant).
     double t = 0.0;
     if (!arc) {
       t = len / fixed_wing_ground_speed(v, direction_of(q.heading));
@@ -96,11 +134,11 @@ double last_heading(Vec2 takeoff, const std::vector<Vec3>& flown) {
 }  // namespace
 
 FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, const std::vector<bool>& search,
-                              const VehicleProfile& p, double mission_speed, bool allow_skip) {
+                              const VehicleProfile& p, double mission_speed, bool allow_skip, Vec2 wind) {
   FixedWingPlan out;
   if (pattern.empty()) return out;
   const double v = flown_speed(p, mission_speed);
-  const double r = turn_radius_m(p, v);
+  const double r = turn_radius_in_wind(p, v, wind);
   const TrackedWaypoints ordered = allow_skip ? skip_ordered(pattern, search, r) : TrackedWaypoints{pattern, search, 1};
   out.skip = ordered.skip;
   const Vec3 first = ordered.waypoints.front();
@@ -108,7 +146,10 @@ FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, co
   const std::vector<Pose2> poses = waypoint_poses(ordered.waypoints, ordered.search);
   const Vec2 u = unit_or(xy(first) - takeoff, direction_of(poses.front().heading));
   const ClimbOut c = climb_out(p, v, first.z);
-  const Vec2 end = takeoff + c.horizontal_m * u;
+  const double ground_m =
+      calm(wind) ? c.horizontal_m
+                 : fixed_wing_ground_speed(std::sqrt(v * v - c.climb_rate * c.climb_rate), u, wind) * c.time_s;
+  const Vec2 end = takeoff + ground_m * u;
   std::vector<Vec3> w;
   w.reserve(ordered.waypoints.size() + 1);
   w.push_back({end.x, end.y, first.z});
@@ -126,24 +167,25 @@ FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, co
   return out;
 }
 
-double fixed_wing_path_time(const std::vector<Vec3>& flown, const VehicleProfile& p, double mission_speed) {
+double fixed_wing_path_time(const std::vector<Vec3>& flown, const VehicleProfile& p, double mission_speed,
+                            Vec2 wind) {
   if (flown.empty()) return 0.0;
-  return path_figures(xy(flown.front()), flown, p, flown_speed(p, mission_speed), nullptr).time_s;
+  return path_figures(xy(flown.front()), flown, p, flown_speed(p, mission_speed), nullptr, wind).time_s;
 }
 
 FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 landing, const VehicleProfile& p,
-                             double mission_speed) {
+                             double mission_speed, Vec2 wind) {
   FlightFigures f;
   MissionTiming& m = f.timing;
   if (flown.empty()) return f;
   const FixedWingPower power(p);
   const double v = flown_speed(p, mission_speed);
-  const double r = turn_radius_m(p, v);
+  const double r = turn_radius_in_wind(p, v, wind);
   const double altitude = flown.front().z;
   const ClimbOut c = climb_out(p, v, altitude);
   m.takeoff_s = c.time_s;
   f.takeoff_j = power.power_w(v, c.climb_rate) * c.time_s;
-  const PathFigures pattern = path_figures(takeoff, flown, p, v, &power);
+  const PathFigures pattern = path_figures(takeoff, flown, p, v, &power, wind);
   m.pattern_s = pattern.time_s;
   f.pattern_j = pattern.energy_j;
   m.mission_time_s = m.takeoff_s + m.pattern_s;
@@ -155,16 +197,21 @@ FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 
   const Vec2 in = unit_or(landing - from.p, direction_of(from.heading));
   const Pose2 entry{landing - a.horizontal_m * in, heading_of(in)};
   const DubinsPath back = shortest_dubins(from, entry, r);
-  const PathFigures cruise = dubins_figures(from, back, v, power);
+  const PathFigures cruise = dubins_figures(from, back, v, power, wind);
   m.rtl_climb_s = 0.0;
   m.rtl_cruise_s = cruise.time_s;
-  const double glide_s = a.time_s * v / fixed_wing_ground_speed(v, in);
+  // The glide slope is held over the ground: in wind its time is its ground
+  // length at the ground speed of the glide's horizontal airspeed.
+  const double glide_s =
+      calm(wind) ? a.time_s
+                 : a.horizontal_m / fixed_wing_ground_speed(std::sqrt(v * v - a.sink_rate * a.sink_rate), in, wind);
   m.rtl_descent_s = glide_s + p.landing_time_s;
   m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
   // The glide at the sink rate (power only where drag exceeds what gravity
   // gives); on the ground after touchdown, none.
-  f.rtl_j = cruise.energy_j + power.power_w(v, -a.sink_rate) * glide_s;
+  const double sink = calm(wind) || !(glide_s > 0.0) ? a.sink_rate : last.z / glide_s;
+  f.rtl_j = cruise.energy_j + power.power_w(v, -sink) * glide_s;
   f.outbound_m = norm(xy(flown.front()) - takeoff);
   f.transit_m = f.outbound_m + back.total() + a.horizontal_m;
   f.pattern_m = path_length(flown);
@@ -172,7 +219,7 @@ FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 
 }
 
 TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, const VehicleProfile& p,
-                                 double mission_speed) {
+                                 double mission_speed, Vec2 wind) {
   TimedPath out;
   if (flown.empty()) return out;
   const double v = flown_speed(p, mission_speed);
@@ -196,8 +243,9 @@ TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, c
     const double len = distance(flown[i], flown[i + 1]);
     if (!(len > 0.0)) continue;
     const Vec2 d = xy(flown[i + 1]) - xy(flown[i]);
-    const double dt = len / fixed_wing_ground_speed(v, unit_or(d, {1.0, 0.0}));
-    out.seg.push_back(constant(len, dt, v));
+    const double g = fixed_wing_ground_speed(v, unit_or(d, {1.0, 0.0}), wind);
+    const double dt = len / g;
+    out.seg.push_back(constant(len, dt, g));
     s += len, t += dt;
     out.xy.push_back(xy(flown[i + 1])), out.s.push_back(s), out.t.push_back(t);
   }

@@ -1,28 +1,46 @@
 #pragma once
-// A fixed-wing aircraft's flight, in still air: a straight climb-out from
+// A fixed-wing aircraft's flight, in a steady wind or still air: a straight climb-out from
 // the takeoff point at the climb rate and the flown airspeed, the pattern
 // as flown (core/flight/fixed_wing_path.hpp: Dubins turns, skip order), the
 // return as a Dubins path to the landing approach, and a straight approach
 // on the glide slope to touchdown at the landing point, then the landing
 // time on the ground. The airspeed is constant (the mission speed clamped
-// to the profile's airspeed range: flown_speed); every piece is timed at
-// its ground speed, which fixed_wing_ground_speed gives for a heading (the
-// airspeed in still air; the wind triangle's place). Energy: the drag-polar
-// power model (core/energy/fixed_wing_power.hpp), banked at each arc's
-// curvature. docs/fixed_wing.md.
+// to the profile's airspeed range: flown_speed); the aircraft crabs into
+// the wind, and every piece is timed at its ground speed along its track
+// (the wind triangle). Turns are circles over the ground at the radius the
+// highest ground speed allows at the maximum bank (turn_radius_in_wind), the
+// bank following the ground speed round them. Energy: the drag-polar power
+// model (core/energy/fixed_wing_power.hpp) at the airspeed, banked at each
+// arc's curvature. `wind` is the air's velocity over the ground (zero:
+// calm). docs/fixed_wing.md.
+#include <cmath>
 #include <vector>
 
 #include "core/energy/flight_energy.hpp"
 #include "core/flight/fixed_wing_path.hpp"
 #include "core/flight/timed_path.hpp"
 #include "core/geometry/vec.hpp"
+#include "core/kinematics/fixed_wing_limits.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 
 namespace sarbench {
 
-// Ground speed flying along the unit direction `dir` at `airspeed`: in
-// still air the airspeed.
-inline double fixed_wing_ground_speed(double airspeed, Vec2 /*dir*/) { return airspeed; }
+// Ground speed along the unit direction `dir` at `airspeed` in `wind`, the
+// aircraft crabbing so that its track is `dir`: w.d + sqrt(v^2 - (w x d)^2)
+// (the airspeed in calm air). Needs |wind| < airspeed.
+inline double fixed_wing_ground_speed(double airspeed, Vec2 dir, Vec2 wind = {}) {
+  if (wind.x == 0.0 && wind.y == 0.0) return airspeed;
+  const double along = wind.x * dir.x + wind.y * dir.y;
+  const double across = wind.x * dir.y - wind.y * dir.x;
+  return along + std::sqrt(airspeed * airspeed - across * across);
+}
+
+// The radius of a turn flown as a circle over the ground: the bank-limited
+// radius at the highest ground speed of the circle, airspeed + |wind|, so
+// that the bank never exceeds max_bank_deg (turn_radius_m in calm air).
+inline double turn_radius_in_wind(const VehicleProfile& p, double airspeed, Vec2 wind) {
+  return turn_radius_m(p, airspeed + std::hypot(wind.x, wind.y));
+}
 
 // The path flown from `takeoff` through a pattern: the climb-out's end (at
 // the pattern's first height, on the line from the takeoff point to the
@@ -38,7 +56,8 @@ struct FixedWingPlan {
 };
 // `allow_skip` false flies the tracks in the pattern's own order.
 FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, const std::vector<bool>& search,
-                              const VehicleProfile& profile, double mission_speed, bool allow_skip = true);
+                              const VehicleProfile& profile, double mission_speed, bool allow_skip = true,
+                              Vec2 wind = {});
 
 // The figures of a flight whose flown path is `flown` (fixed_wing_plan's
 // waypoints, or a cut of them), returning to `landing`. timing.takeoff_s is
@@ -46,14 +65,15 @@ FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, co
 // the approach, rtl_descent_s the glide and the landing time (rtl_climb_s
 // is 0: the return is flown at the pattern's height).
 FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 landing,
-                             const VehicleProfile& profile, double mission_speed);
+                             const VehicleProfile& profile, double mission_speed, Vec2 wind = {});
 
 // The flown path's time from the climb-out's end (pattern_s).
-double fixed_wing_path_time(const std::vector<Vec3>& flown, const VehicleProfile& profile, double mission_speed);
+double fixed_wing_path_time(const std::vector<Vec3>& flown, const VehicleProfile& profile, double mission_speed,
+                            Vec2 wind = {});
 
 // The search trajectory on the mission clock: the climb-out from the
 // takeoff point (searching as it climbs), then the flown path.
 TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, const VehicleProfile& profile,
-                                 double mission_speed);
+                                 double mission_speed, Vec2 wind = {});
 
 }  // namespace sarbench

@@ -22,7 +22,7 @@ bool fixed_wing(const FlightConditions& c) { return c.profile->type == VehicleTy
 
 void time_flight(Flight& f, const FlightConditions& c) {
   if (fixed_wing(c)) {
-    const FlightFigures figures = fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s);
+    const FlightFigures figures = fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s, c.wind);
     f.timing = figures.timing;
     if (c.power) f.energy = figures;
     else f.energy.reset();
@@ -132,7 +132,7 @@ Flight refly(const Flight& flight, const FlightConditions& c) {
 }
 
 FlightFigures flight_figures(const Flight& f, const PowerModel& model, const FlightConditions& c) {
-  if (fixed_wing(c)) return fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s);
+  if (fixed_wing(c)) return fly_fixed_wing(f.takeoff, f.waypoints, f.landing, *c.profile, c.speed_m_s, c.wind);
   return fly_mission(model, f.takeoff, f.waypoints, f.landing, c.speed_m_s, *c.profile, f.legs);
 }
 
@@ -161,7 +161,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
       // The climb-out (the first segment) is the takeoff's; the rest is flown.
       if (prefix.size() < 3) return f.timing.takeoff_s;
       prefix.erase(prefix.begin());
-      return f.timing.takeoff_s + fixed_wing_path_time(prefix, *c.profile, c.speed_m_s);
+      return f.timing.takeoff_s + fixed_wing_path_time(prefix, *c.profile, c.speed_m_s, c.wind);
     }
     return f.timing.takeoff_s + traverse_time(prefix, limits);
   };
@@ -185,7 +185,7 @@ Flight cut_to_mission_time(const Flight& f, double max_time_s, const FlightCondi
 }
 
 TimedPath search_path(const Flight& f, const FlightConditions& c) {
-  if (fixed_wing(c)) return fixed_wing_search_path(f.takeoff, f.waypoints, *c.profile, c.speed_m_s);
+  if (fixed_wing(c)) return fixed_wing_search_path(f.takeoff, f.waypoints, *c.profile, c.speed_m_s, c.wind);
   return time_search_path(f.takeoff, f.waypoints, c.speed_m_s, *c.profile, f.legs, c.wind);
 }
 

@@ -56,4 +56,13 @@ inline Approach approach(const VehicleProfile& p, double airspeed, double altitu
   return a;
 }
 
+// The slowest horizontal airspeed of a flight at airspeed v: the climb-out's
+// (its climb rate at most v / 2) or the approach's glide. A wind at or above
+// it stops the aircraft making headway somewhere.
+inline double headway_airspeed(const VehicleProfile& p, double airspeed) {
+  const double climb = std::min(p.fw_climb_rate_m_s, 0.5 * airspeed);
+  const double sink = approach(p, airspeed, 1.0).sink_rate;
+  return std::sqrt(airspeed * airspeed - std::max(climb * climb, sink * sink));
+}
+
 }  // namespace sarbench

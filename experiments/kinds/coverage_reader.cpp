@@ -165,13 +165,8 @@ void CoverageSpec::read_wind(const JsonReader& w) {
   if (auto s = w.find("speed_m_s"))
     wind_speed_m_s_ = checked_list(*s, [&](double v) -> std::string {
       if (v < 0.0) return "must be at least 0 (m/s; the direction goes in from_deg)";
-      if (v > 0.0)
-        for (const VehicleProfile& p : vehicle_.bases)
-          if (p.type == VehicleType::fixed_wing)
-            return "a wind is not modelled for fixed-wing profiles yet (profile " + p.name +
-                   "): fly them in calm air (speed_m_s 0)";
       for (const VehicleProfile& p : vehicle_.bases)
-        if (v >= p.max_speed_xy_m_s)
+        if (p.type != VehicleType::fixed_wing && v >= p.max_speed_xy_m_s)
         {
           std::ostringstream m;
           m << "is at or above profile " << p.name << "'s max_speed_xy_m_s (" << p.max_speed_xy_m_s
@@ -186,6 +181,25 @@ void CoverageSpec::read_wind(const JsonReader& w) {
         return "must be in [0, 360): the direction the wind blows from, degrees clockwise from north (0 north, 90 east)";
       return "";
     });
+}
+
+// A plane flies at its airspeed: a wind at or above its slowest horizontal
+// airspeed (climbing out or gliding in) leaves it no headway there.
+void CoverageSpec::check_headway(const JsonReader& wind_speed) const {
+  const double wind = *std::max_element(wind_speed_m_s_.begin(), wind_speed_m_s_.end());
+  for (const VehicleProfile& p : vehicle_.bases) {
+    if (p.type != VehicleType::fixed_wing) continue;
+    for (double asked : speed_m_s_) {
+      const double v = flown_speed(p, asked);
+      const double headway = headway_airspeed(p, v);
+      if (wind < headway) continue;
+      std::ostringstream m;
+      m << "wind speed " << wind << " m/s is at or above what profile " << p.name << " makes headway against ("
+        << headway << " m/s horizontal airspeed climbing out or gliding in at " << v
+        << " m/s airspeed): it cannot fly its pattern; fly faster or in less wind";
+      wind_speed.fail(m.str());
+    }
+  }
 }
 
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
@@ -320,6 +334,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   altitude_m_ = e.has("altitude_m") || with_patterns ? e.at("altitude_m").as_positive_list() : std::vector<double>{0.0};
   speed_m_s_ = e.has("speed_m_s") || with_patterns ? e.at("speed_m_s").as_positive_list() : std::vector<double>{0.0};
   if (e.has("speed_m_s") && context.warnings) warn_speed_above_limit(e.at("speed_m_s"), vehicle_, *context.warnings);
+  if (e.has("wind") && e.at("wind").has("speed_m_s")) check_headway(e.at("wind").at("speed_m_s"));
   if (auto b = e.find("bases")) bases_ = read_bases(*b, regions_, *context.geo);
   read_altitude_ref(e);
   if (e.has("altitude_m") && context.warnings && altitude_ref_ != AltitudeRef::amsl)
@@ -391,13 +406,17 @@ void CoverageSpec::check_fixed_wing_patterns(const JsonReader& pats) const {
           for (double bank : banks.empty() ? std::vector<double>{p.max_bank_deg} : banks)
             for (double v : speed_m_s_) {
               p.max_bank_deg = bank;
-              const double r = turn_radius_m(p, flown_speed(p, v));
+              const double wind = *std::max_element(wind_speed_m_s_.begin(), wind_speed_m_s_.end());
+              const double r = turn_radius_m(p, flown_speed(p, v) + wind);
               if (radius >= 2.0 * r) continue;
               const JsonReader item = pats.value().is_array() ? pats.at(i) : pats;
               const JsonReader at = item.at("params").at("radius_m");
               std::ostringstream s;
               s << "sector_search radius_m " << radius << " m is below two turn radii of profile \"" << p.name
-                << "\" (" << 2.0 * r << " m at " << flown_speed(p, v) << " m/s and a " << bank
+                << "\" (" << 2.0 * r << " m at " << flown_speed(p, v) << " m/s"
+                << (wind > 0.0 ? " in a " : "");
+              if (wind > 0.0) s << wind << " m/s wind";
+              s << " and a " << bank
                 << " degree bank): a plane cannot fly it; give radius_m >= " << 2.0 * r
                 << " m, or 0 for the largest that fits";
               (at.value().is_array() ? at.at(j) : at).fail(s.str());

@@ -86,6 +86,7 @@ class CoverageSpec final : public KindSpec {
   const DirectionObjective* objective_ = nullptr;  // "best"'s (flight_time unless given)
   std::optional<Vec2> datum_;
   void read_wind(const JsonReader& w);
+  void check_headway(const JsonReader& wind_speed) const;
   double turnaround_m_ = 0.0;  // flown past each track end (lawnmowers)
   std::vector<double> wind_speed_m_s_{0.0}, wind_from_deg_{0.0};  // sweep axes
   std::vector<AlgorithmSpec> patterns_;
