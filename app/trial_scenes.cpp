@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
+#include "core/flight/fixed_wing_sorties.hpp"
 #include "core/path/transit.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/reach_kind.hpp"
@@ -120,8 +121,10 @@ namespace {
 // path with the trial's vehicle, as the kind flies it); empty when one
 // battery suffices.
 std::vector<FlownPlan> sortie_plans(const CoverageRecipe& c, const VehicleProfile& profile, const FlownPlan& whole) {
-  const PowerModel power(profile);
-  const FlightConditions conditions{c.speed_m_s, &profile, &c.region->area.keep_out, &power};
+  const Vec2 wind = c.wind();
+  const PowerModel power(profile, wind);
+  FlightConditions conditions{c.speed_m_s, &profile, &c.region->area.keep_out, &power};
+  conditions.wind = wind;
   const Flight flight = fly(whole.home, whole.waypoints, whole.home, conditions);
   const VehicleFigures figures = vehicle_figures(flight, c.bases ? *c.bases : std::vector<Vec2>{}, conditions);
   std::vector<FlownPlan> out;
@@ -130,10 +133,17 @@ std::vector<FlownPlan> sortie_plans(const CoverageRecipe& c, const VehicleProfil
   for (const Sortie& s : figures.split.sorties) {
     FlownPlan p = whole;
     p.home = s.takeoff;
-    p.waypoints = s.waypoints;
-    p.outbound = s.legs.outbound;
-    p.inbound = s.legs.inbound;
     p.landing = s.landing;
+    if (whole.fixed_wing) {
+      // A plane's mission is its flown path: the turn onto the path included.
+      p.waypoints = fixed_wing_sortie_path(s);
+      p.outbound.clear();
+      p.inbound.clear();
+    } else {
+      p.waypoints = s.waypoints;
+      p.outbound = s.legs.outbound;
+      p.inbound = s.legs.inbound;
+    }
     out.push_back(std::move(p));
   }
   return out;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/flight/fixed_wing_flight.hpp"
+#include "core/flight/fixed_wing_sorties.hpp"
 
 namespace sarbench {
 
@@ -135,15 +136,17 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
   if (profile.type == VehicleType::fixed_wing) {
-    // Landing at other bases and battery sorties are the multirotor's
-    // models (core/energy/sorties.hpp); a plane's are not modelled yet.
-    if (!bases.empty()) throw std::invalid_argument("bases are not modelled for fixed-wing profiles yet");
-    out.fits = !flight.empty() && fits_one_battery(out.single, profile);
-    if (!out.fits && !flight.empty()) {
-      out.split.complete = false;
-      out.split.problem = "the flight needs more than one battery, and battery sorties are not modelled for "
-                          "fixed-wing profiles yet";
-    }
+    // A plane lands at the base nearest to where it stops, in a straight
+    // line; its sorties are cut from its flown path (fixed_wing_sorties.hpp).
+    if (flight.empty()) return out;
+    const Vec2 landing = nearest_base_straight(xy(flight.waypoints.back()), bases, flight.takeoff);
+    if (landing != flight.landing)
+      out.single = fly_fixed_wing(flight.takeoff, flight.waypoints, landing, profile, conditions.speed_m_s,
+                                  conditions.wind);
+    out.fits = fits_one_battery(out.single, profile);
+    if (!out.fits)
+      out.split = plan_fixed_wing_sorties(flight.takeoff, flight.waypoints, bases, profile, conditions.speed_m_s,
+                                          conditions.wind);
     return out;
   }
   static const std::vector<Ring> no_zones;

@@ -1,6 +1,10 @@
 #include "core/search/sortie_timeline.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "core/flight/fixed_wing_flight.hpp"
+#include "core/flight/fixed_wing_sorties.hpp"
 
 namespace sarbench {
 
@@ -32,6 +36,24 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
   }
 }
 
+// The first vertex of `p` from `from` on at `resume` (a sortie's piece
+// starts there).
+std::size_t resume_vertex(const TimedPath& p, Vec2 resume, std::size_t from) {
+  std::size_t j = std::min(from, p.xy.size());
+  while (j < p.xy.size() && norm(p.xy[j] - resume) > 1e-6) ++j;
+  if (j == p.xy.size()) throw std::logic_error("time_sortie_search: a sortie's path misses its resume point");
+  return j;
+}
+
+// An empty timeline starts at vertex j of `p`.
+void start_at(TimedPath& out, const TimedPath& p, std::size_t j, double shift) {
+  if (out.xy.empty() && j < p.segments()) {
+    out.xy.push_back(p.xy[j]);
+    out.s.push_back(0.0);
+    out.t.push_back(p.t[j] + shift);
+  }
+}
+
 }  // namespace
 
 TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const FlightConditions& conditions) {
@@ -41,9 +63,19 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
   TimedPath out;
   double start = 0.0;
   std::vector<Vec3> flown;
+  const bool plane = profile.type == VehicleType::fixed_wing;
   for (std::size_t k = 0; k < plan.sorties.size(); ++k) {
     const Sortie& s = plan.sorties[k];
-    if (!s.waypoints.empty()) {
+    if (!s.waypoints.empty() && plane) {
+      // The climb-out searches on the first sortie, as the single flight's;
+      // later ones search from where they turn onto the path.
+      const TimedPath p = fixed_wing_search_path(s.takeoff, fixed_wing_sortie_path(s), profile, mission_speed,
+                                                 conditions.wind);
+      const std::size_t j = k == 0 ? 0 : resume_vertex(p, xy(s.waypoints.front()), 1);
+      if (k == 0) out.takeoff_s = p.takeoff_s;
+      start_at(out, p, j, start);
+      append(out, p, j, start);
+    } else if (!s.waypoints.empty()) {
       if (k == 0) {
         // From home as the single flight flies it (its home leg searches).
         const TimedPath p = time_search_path(single.takeoff, s.waypoints, mission_speed, profile, s.legs);
@@ -57,15 +89,8 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
         flown.insert(flown.end(), s.waypoints.begin(), s.waypoints.end());
         const TimedPath p = time_search_path(s.takeoff, flown, mission_speed, profile);
         // The piece starts at the first vertex at its resume point.
-        const Vec2 resume = xy(s.waypoints.front());
-        std::size_t j = 0;
-        while (j < p.xy.size() && norm(p.xy[j] - resume) > 1e-6) ++j;
-        if (j == p.xy.size()) throw std::logic_error("time_sortie_search: a sortie's path misses its resume point");
-        if (out.xy.empty() && j < p.segments()) {
-          out.xy.push_back(p.xy[j]);
-          out.s.push_back(0.0);
-          out.t.push_back(p.t[j] + start);
-        }
+        const std::size_t j = resume_vertex(p, xy(s.waypoints.front()), 0);
+        start_at(out, p, j, start);
         append(out, p, j, start);
       }
     }

@@ -68,17 +68,17 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   t.recipe = std::move(recipe);
 }
 
-// The air's velocity (east, north) of a wind blowing from `from_deg`,
-// clockwise from north: it moves toward from_deg + 180.
-static Vec2 wind_vector(double speed, double from_deg) {
-  if (speed == 0.0) return {};
-  const double a = from_deg * std::numbers::pi / 180.0;
-  return {-speed * std::sin(a), -speed * std::cos(a)};
+// Blowing from `wind_from_deg`, clockwise from north, the air moves toward
+// wind_from_deg + 180.
+Vec2 CoverageRecipe::wind() const {
+  if (wind_speed_m_s == 0.0) return {};
+  const double a = wind_from_deg * std::numbers::pi / 180.0;
+  return {-wind_speed_m_s * std::sin(a), -wind_speed_m_s * std::cos(a)};
 }
 
 FlightConditions CoverageSpec::conditions(const Trial& t, const CoverageRecipe& r) {
   FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
-  c.wind = wind_vector(r.wind_speed_m_s, r.wind_from_deg);
+  c.wind = r.wind();
   if (r.follow.grid) c.terrain = &r.follow;
   return c;
 }
@@ -142,7 +142,7 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   const Vec2 home = r.region->home;
   // The final flights are flown with their energy in the same pass; a
   // balanced partition's trial flights only timed.
-  const PowerModel power(t.profile, wind_vector(r.wind_speed_m_s, r.wind_from_deg));
+  const PowerModel power(t.profile, r.wind());
   FlightConditions with_energy = conditions(t, r);
   with_energy.power = &power;
   if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
@@ -210,7 +210,7 @@ std::shared_ptr<const FleetFigures> CoverageSpec::figures_for(const Trial& t, co
                                                               const CoveragePlan& plan) const {
   return flown_.get(r.config_key, [&] {
     auto out = std::make_shared<FleetFigures>();
-    const PowerModel power(t.profile, wind_vector(r.wind_speed_m_s, r.wind_from_deg));
+    const PowerModel power(t.profile, r.wind());
     FlightConditions c = conditions(t, r);
     c.power = &power;
     const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};

@@ -65,6 +65,7 @@ struct CoverageRecipe final : TrialRecipe {
   // clockwise from north (0: calm).
   double wind_speed_m_s = 0.0;
   double wind_from_deg = 0.0;
+  Vec2 wind() const;  // the air's velocity over the ground (east, north)
   const PatternEntry* pattern = nullptr;  // null when `route` is flown
   ParamValues pattern_params;  // complete, validated when the scenario was read
   std::shared_ptr<const FixedRoute> route;  // an imported mission (its region's home is the mission's)
