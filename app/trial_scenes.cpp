@@ -165,7 +165,12 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
   // did (core/fleet: vehicle_bases); one vehicle at home.
   const std::vector<Vec2> bases =
       paths.size() > 1 ? fleet_bases(c, paths.size()) : std::vector<Vec2>(paths.size(), c.region->home);
+  const std::vector<VehicleProfile> profiles = vehicle_profiles(r.trial.profile, c, r.trial.experiment->vehicle);
+  if (profiles.size() < paths.size())
+    throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + std::to_string(paths.size()) +
+                             " saved paths for " + std::to_string(profiles.size()) + " vehicles");
   for (std::size_t k = 0; k < paths.size(); ++k) {
+    const VehicleProfile& profile = profiles[k];
     TrialFlight out;
     FlownPlan& p = out.plan;
     p.waypoints = std::move(paths[k]);
@@ -175,7 +180,7 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     try {
       // A plane's saved path starts at its climb-out's end and its climb-out
       // and approach are straight (core/flight/fixed_wing_flight.hpp).
-      const HomeLegs legs = r.trial.profile.type == VehicleType::fixed_wing
+      const HomeLegs legs = profile.type == VehicleType::fixed_wing
                                 ? HomeLegs{}
                                 : home_legs(p.home, p.waypoints, c.region->area.keep_out);
       p.outbound = legs.outbound;
@@ -185,16 +190,16 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     }
     p.altitude_m = c.altitude_m;
     // The speed flown: the model caps the asked speed at the profile's limit.
-    p.speed_m_s = flown_speed(r.trial.profile, c.speed_m_s);
-    p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
-    p.fixed_wing = r.trial.profile.type == VehicleType::fixed_wing;
+    p.speed_m_s = flown_speed(profile, c.speed_m_s);
+    p.acceptance_radius_m = profile.acceptance_radius_m;
+    p.fixed_wing = profile.type == VehicleType::fixed_wing;
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;
     out.origin = c.region->origin;
     out.algorithm = r.trial.algorithm;
-    out.profile = r.trial.profile;
-    out.sorties = sortie_plans(c, r.trial.profile, p);
+    out.profile = profile;
+    out.sorties = sortie_plans(c, profile, p);
     flights.push_back(std::move(out));
   }
   return flights;

@@ -108,6 +108,9 @@ add_test(NAME search_bounds
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/search_bounds_check.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/bench 3 ${CMAKE_SOURCE_DIR}/scenarios/sarenv/map_1.npy)
 # pos <= poa on every trial of every shipped scenario with a target.
+# Mixed fleets against the fleets they must equal (issue 30).
+add_test(NAME fleet_mixed_profiles
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/fleet/check_mixed_fleet.py $<TARGET_FILE:sarbench>)
 add_test(NAME shipped_pos_within_poa
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/search/check_shipped_pos.py $<TARGET_FILE:sarbench>
           ${CMAKE_SOURCE_DIR}/scenarios)

@@ -51,6 +51,9 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   // shape: an experiment with one plans per speed and vehicle.
   bool fixed_wing = false;
   for (const VehicleProfile& p : vehicle_.bases) fixed_wing = fixed_wing || p.type == VehicleType::fixed_wing;
+  if (recipe->fleet_mix)
+    for (const std::string& name : *recipe->fleet_mix)
+      fixed_wing = fixed_wing || find_profile(name)->type == VehicleType::fixed_wing;
   const bool timed_plan = fixed_wing ||
                           (recipe->budget && recipe->budget->flight_time_s) ||
                           (recipe->sweep_angle.best && objective_->reads_flight() && recipe->pattern &&
@@ -76,11 +79,28 @@ Vec2 CoverageRecipe::wind() const {
   return {-wind_speed_m_s * std::sin(a), -wind_speed_m_s * std::cos(a)};
 }
 
-FlightConditions CoverageSpec::conditions(const Trial& t, const CoverageRecipe& r) {
-  FlightConditions c{r.speed_m_s, &t.profile, &r.region->area.keep_out};
+FlightConditions CoverageSpec::conditions(const VehicleProfile& profile, const CoverageRecipe& r) {
+  FlightConditions c{r.speed_m_s, &profile, &r.region->area.keep_out};
   c.wind = r.wind();
   if (r.follow.grid) c.terrain = &r.follow;
   return c;
+}
+
+std::vector<VehicleProfile> vehicle_profiles(const VehicleProfile& trial_profile, const CoverageRecipe& r,
+                                             const VehicleSpec& vehicle) {
+  if (!r.fleet_mix) return std::vector<VehicleProfile>(std::max<std::size_t>(1, r.vehicles), trial_profile);
+  std::vector<VehicleProfile> out;
+  out.reserve(r.fleet_mix->size());
+  for (const std::string& name : *r.fleet_mix) {
+    VehicleProfile p = *find_profile(name);
+    for (const ProfileOverride& o : vehicle.overrides) p.*(o.parameter->field) = trial_profile.*(o.parameter->field);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::vector<VehicleProfile> CoverageSpec::vehicle_profiles(const Trial& t, const CoverageRecipe& r) const {
+  return sarbench::vehicle_profiles(t.profile, r, vehicle_);
 }
 
 // The length a prior-aware pattern may plan: the path-length budget, or
@@ -99,7 +119,7 @@ static double planning_budget_m(const Budget& b, const CoverageRecipe& r, const 
 // with `budget_share` of the budget (a fleet budget's split). A
 // prior-aware pattern plans from the prior restricted to `area` (the
 // region, or the vehicle's part of it): the mass it may count.
-VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
+VehicleFlight CoverageSpec::plan_flight(const CoverageRecipe& r, const SearchArea& area, Vec2 base,
                                         std::optional<Vec2> datum, const FlightConditions& conditions,
                                         double budget_share) const {
   const auto pattern = r.route ? nullptr : make_pattern(*r.pattern, r.pattern_params);
@@ -115,7 +135,7 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
   } else if (r.target) {
     request.prior = r.target->grid.get();
   }
-  if (r.budget) request.budget_m = budget_share * planning_budget_m(*r.budget, r, t.profile);
+  if (r.budget) request.budget_m = budget_share * planning_budget_m(*r.budget, r, *conditions.profile);
   // A route (an imported mission) is flown as given, in no direction; a
   // pattern that ignores the direction does not report one either; a
   // prior-aware pattern asked for "best" picks its own by the prior.
@@ -142,11 +162,17 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   const Vec2 home = r.region->home;
   // The final flights are flown with their energy in the same pass; a
   // balanced partition's trial flights only timed.
-  const PowerModel power(t.profile, r.wind());
-  FlightConditions with_energy = conditions(t, r);
-  with_energy.power = &power;
+  const std::vector<VehicleProfile> profiles = vehicle_profiles(t, r);
+  std::vector<PowerModel> powers;
+  std::vector<FlightConditions> with_energy;
+  powers.reserve(profiles.size());
+  for (const VehicleProfile& p : profiles) powers.emplace_back(p, r.wind());
+  for (std::size_t k = 0; k < profiles.size(); ++k) {
+    with_energy.push_back(conditions(profiles[k], r));
+    with_energy.back().power = &powers[k];
+  }
   if (r.vehicles == 1 || r.route) {  // an imported mission is one vehicle's
-    out->flights.push_back(plan_flight(t, r, area, home, datum_, with_energy));
+    out->flights.push_back(plan_flight(r, area, home, datum_, with_energy.front()));
   } else {
     // The parts run along the sweep direction: the given one, else the
     // long side of the area (the parallel track's default).
@@ -176,14 +202,14 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
             ? strips_partition(area, r.vehicles, direction)
             : balanced_partition(area, r.vehicles, direction, [&](std::size_t k, const SearchArea& part) {
                 return for_vehicle(k, [&] {
-                  return plan_flight(t, r, part, base[k], datum_in(part), with_energy.timing_only(), share(part))
+                  return plan_flight(r, part, base[k], datum_in(part), with_energy[k].timing_only(), share(part))
                       .flight.timing.flight_time_s;
                 });
               });
     for (std::size_t k = 0; k < split.parts.size(); ++k)
       out->flights.push_back(for_vehicle(
           k, [&] {
-            return plan_flight(t, r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy,
+            return plan_flight(r, split.parts[k], base[k], datum_in(split.parts[k]), with_energy[k],
                                share(split.parts[k]));
           }));
   }
@@ -194,11 +220,12 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
                                          : coverage_figures(area, paths, r.sweep_width_m);
   const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
-  for (const VehicleFlight& f : out->flights) {
+  for (std::size_t k = 0; k < out->flights.size(); ++k) {
+    const VehicleFlight& f = out->flights[k];
     out->lengths_m.push_back(path_length(f.path()));
     out->length_m += out->lengths_m.back();
     out->turns += f.turns >= 0 ? f.turns : count_turns(f.path());
-    out->figures.push_back(vehicle_figures(f.flight, bases, with_energy));
+    out->figures.push_back(vehicle_figures(f.flight, bases, with_energy[k]));
   }
   return out;
 }
@@ -210,11 +237,14 @@ std::shared_ptr<const FleetFigures> CoverageSpec::figures_for(const Trial& t, co
                                                               const CoveragePlan& plan) const {
   return flown_.get(r.config_key, [&] {
     auto out = std::make_shared<FleetFigures>();
-    const PowerModel power(t.profile, r.wind());
-    FlightConditions c = conditions(t, r);
-    c.power = &power;
+    const std::vector<VehicleProfile> profiles = vehicle_profiles(t, r);
     const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
-    for (const VehicleFlight& f : plan.flights) out->push_back(vehicle_figures(refly(f.flight, c), bases, c));
+    for (std::size_t k = 0; k < plan.flights.size(); ++k) {
+      const PowerModel power(profiles[k], r.wind());
+      FlightConditions c = conditions(profiles[k], r);
+      c.power = &power;
+      out->push_back(vehicle_figures(refly(plan.flights[k].flight, c), bases, c));
+    }
     return std::shared_ptr<const FleetFigures>(std::move(out));
   });
 }

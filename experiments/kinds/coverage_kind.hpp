@@ -72,6 +72,9 @@ struct CoverageRecipe final : TrialRecipe {
   std::shared_ptr<const RegionTarget> target;  // the experiment's target on this region, or none
   const Budget* budget = nullptr;              // the experiment's budget, or none
   std::size_t vehicles = 1;                    // the fleet's size (1: no partition)
+  // A mixed fleet: each vehicle's preset (fleet.vehicles as profile names);
+  // null: every vehicle is the trial's.
+  std::shared_ptr<const std::vector<std::string>> fleet_mix;
   PartitionMethod partition = PartitionMethod::strips;
   // Which trials fly the same plan: equal plan keys share the waypoints and
   // coverage figures; equal config keys (all but the seed) the timing too.
@@ -82,6 +85,12 @@ struct CoverageRecipe final : TrialRecipe {
   double above_home_m = 0.0;  // the mission height above the home's ground (altitude_m but for "amsl")
   TerrainFollow follow;  // altitude_ref terrain: the region's model, altitude_m, the tolerance
 };
+
+// Each vehicle's profile in a coverage trial: the trial's own
+// (`trial_profile`), or a mixed fleet's presets with the experiment's
+// overridden parameters (`vehicle.overrides`) at the trial's values.
+std::vector<VehicleProfile> vehicle_profiles(const VehicleProfile& trial_profile, const CoverageRecipe& r,
+                                             const VehicleSpec& vehicle);
 
 // The routes an experiment flies in a region beside its patterns (the
 // mission kind's imported missions in that region's local frame); fails

@@ -50,23 +50,65 @@ CameraSpec read_camera(const JsonReader& c) {
 
 }  // namespace
 
-// "fleet": {"vehicles": N or [N, ...], "partition": "strips" | "balanced"
-// or a list of them}; both may be sweep axes.
+namespace {
+
+// A mixed fleet: profile names, each a preset.
+std::shared_ptr<const std::vector<std::string>> read_fleet_mix(const JsonReader& names) {
+  auto mix = std::make_shared<std::vector<std::string>>();
+  for (std::size_t i = 0; i < names.array_size(); ++i) {
+    const JsonReader item = names.at(i);
+    const std::string name = item.as_string();
+    if (!find_profile(name)) {
+      const std::string hint = closest_match(name, profile_names());
+      item.fail("unknown profile \"" + name + "\"" + (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)") +
+                "; a mixed fleet lists vehicle profiles (known: " + join(profile_names()) + ")");
+    }
+    mix->push_back(name);
+  }
+  if (mix->empty()) names.fail("a mixed fleet needs at least 1 vehicle profile");
+  if (mix->size() > 64) names.fail("at most 64 vehicles, got " + std::to_string(mix->size()));
+  return mix;
+}
+
+}  // namespace
+
+// "fleet": {"vehicles": ..., "partition": "strips" | "balanced" or a list
+// of them}; both may be sweep axes. vehicles: N, a list of profile names
+// (one mixed fleet), or a list whose items are either (a sweep axis).
 void CoverageSpec::read_fleet(const JsonReader& f) {
   f.expect_object();
   f.allow_keys({"vehicles", "partition"});
   fleet_ = true;
   const JsonReader v = f.at("vehicles");
-  const std::size_t nv = v.value().is_array() ? v.array_size() : 1;
-  if (nv == 0) v.fail("expected a positive integer or a non-empty list of them");
   fleet_vehicles_.clear();
-  for (std::size_t i = 0; i < nv; ++i) {
-    const JsonReader item = v.value().is_array() ? v.at(i) : v;
-    if (!item.value().is_number()) item.fail("expected a positive integer, got " + item.type_name());
+  fleet_mixes_.clear();
+  auto one = [&](const JsonReader& item) {
+    if (item.value().is_array()) {
+      const auto mix = read_fleet_mix(item);
+      for (const std::string& name : *mix)
+        if (std::none_of(presets_.begin(), presets_.end(), [&](const VehicleProfile& p) { return p.name == name; }))
+          presets_.push_back(*find_profile(name));
+      fleet_vehicles_.push_back(static_cast<std::int64_t>(mix->size()));
+      fleet_mixes_.push_back(mix);
+      return;
+    }
+    if (!item.value().is_number())
+      item.fail("expected a positive integer, a list of vehicle profiles, or a list of them, got " + item.type_name());
     const std::int64_t n = item.as_integer();
     if (n < 1) item.fail("a fleet needs at least 1 vehicle, got " + std::to_string(n));
     if (n > 64) item.fail("at most 64 vehicles, got " + std::to_string(n));
     fleet_vehicles_.push_back(n);
+    fleet_mixes_.push_back(nullptr);
+  };
+  const bool all_names = v.value().is_array() && v.array_size() > 0 &&
+                         std::all_of(v.value().begin(), v.value().end(), [](const auto& x) { return x.is_string(); });
+  if (all_names) {
+    one(v);
+  } else if (v.value().is_array()) {
+    if (v.array_size() == 0) v.fail("expected a positive integer or a non-empty list");
+    for (std::size_t i = 0; i < v.array_size(); ++i) one(v.at(i));
+  } else {
+    one(v);
   }
   if (auto p = f.find("partition")) {
     fleet_partitions_.clear();
@@ -96,7 +138,7 @@ void CoverageSpec::read_altitude_ref(const JsonReader& e) {
   const std::string name = read_known_name(*ref, {"home", "terrain", "amsl"}, "altitude_ref");
   altitude_ref_ = name == "terrain" ? AltitudeRef::terrain : name == "amsl" ? AltitudeRef::amsl : AltitudeRef::home;
   if (altitude_ref_ == AltitudeRef::home) return;
-  for (const VehicleProfile& p : vehicle_.bases)
+  for (const VehicleProfile& p : presets_)
     if (p.type == VehicleType::fixed_wing)
       ref->fail("altitude_ref \"" + name + "\" is not modelled for fixed-wing profiles yet (profile " + p.name +
                 "): fly them with altitude_ref \"home\"");
@@ -165,7 +207,7 @@ void CoverageSpec::read_wind(const JsonReader& w) {
   if (auto s = w.find("speed_m_s"))
     wind_speed_m_s_ = checked_list(*s, [&](double v) -> std::string {
       if (v < 0.0) return "must be at least 0 (m/s; the direction goes in from_deg)";
-      for (const VehicleProfile& p : vehicle_.bases)
+      for (const VehicleProfile& p : presets_)
         if (p.type != VehicleType::fixed_wing && v >= p.max_speed_xy_m_s)
         {
           std::ostringstream m;
@@ -187,7 +229,7 @@ void CoverageSpec::read_wind(const JsonReader& w) {
 // airspeed (climbing out or gliding in) leaves it no headway there.
 void CoverageSpec::check_headway(const JsonReader& wind_speed) const {
   const double wind = *std::max_element(wind_speed_m_s_.begin(), wind_speed_m_s_.end());
-  for (const VehicleProfile& p : vehicle_.bases) {
+  for (const VehicleProfile& p : presets_) {
     if (p.type != VehicleType::fixed_wing) continue;
     for (double asked : speed_m_s_) {
       const double v = flown_speed(p, asked);
@@ -202,9 +244,17 @@ void CoverageSpec::check_headway(const JsonReader& wind_speed) const {
   }
 }
 
+// The vehicle spec with every preset a trial may fly (a mixed fleet's too).
+VehicleSpec CoverageSpec::presets_spec() const {
+  VehicleSpec v = vehicle_;
+  v.bases = presets_;
+  return v;
+}
+
 CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, const ExperimentKind& kind,
                            const RoutesForRegion* routes)
-    : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
+    : kind_(&kind), scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle),
+      presets_(vehicle_.bases) {
   double margin = 0.0;
   if (auto m = e.find("no_fly_margin_m")) {
     margin = m->as_number();
@@ -214,6 +264,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
     turnaround_m_ = t->as_number();
     if (turnaround_m_ < 0.0) t->fail("must be at least 0 (metres flown past each track end before turning)");
   }
+  if (auto f = e.find("fleet")) read_fleet(*f);
   if (auto w = e.find("wind")) read_wind(*w);
   const JsonReader regions = e.at("regions");
   const std::size_t n = regions.array_size();
@@ -289,7 +340,6 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   if (auto b = e.find("budget")) budget_ = read_budget(*b);
   if (auto t = e.find("time_limit_s")) time_limit_s_ = t->as_positive();
   if (auto m = e.find("memory_limit_mb")) memory_limit_mb_ = m->as_positive();
-  if (auto f = e.find("fleet")) read_fleet(*f);
   const WorkLimits limits = read_work_limits(e);
   if (auto tg = e.find("target")) {
     target_ = read_target(*tg, *context.geo);
@@ -344,7 +394,7 @@ CoverageSpec::CoverageSpec(const JsonReader& e, const KindContext& context, cons
   // checked when it is flown). A battery that reaches the region but not
   // every point of its pattern fails the trial when it is flown (run()).
   if (with_patterns)
-    check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), vehicle_, regions_,
+    check_battery_reach(e.has("bases") ? e.at("bases") : e.at("regions"), presets_spec(), regions_,
                         bases_.empty() ? std::vector<std::vector<Vec2>>(regions_.size()) : bases_, altitude_m_,
                         speed_m_s_);
   const JsonReader pats = with_patterns ? e.at("patterns") : e;
@@ -401,7 +451,7 @@ void CoverageSpec::check_fixed_wing_patterns(const JsonReader& pats) const {
       for (std::size_t j = 0; j < a.values.size(); ++j) {
         const double radius = a.values[j];
         if (!(radius > 0.0)) continue;  // 0: the largest that fits, checked when planned
-        for (VehicleProfile p : vehicle_.bases) {
+        for (VehicleProfile p : presets_) {
           if (p.type != VehicleType::fixed_wing) continue;
           for (double bank : banks.empty() ? std::vector<double>{p.max_bank_deg} : banks)
             for (double v : speed_m_s_) {
@@ -434,7 +484,7 @@ void CoverageSpec::check_fixed_wing_patterns(const JsonReader& pats) const {
 void CoverageSpec::check_fleet_budget(const JsonReader& at) const {
   if (!budget_ || budget_->per_vehicle || !fleet_) return;
   double speed = 0.0;
-  for (const VehicleProfile& p : vehicle_.bases)
+  for (const VehicleProfile& p : presets_)
     for (double v : speed_m_s_) speed = std::max(speed, flown_speed(p, v));
   const double length = budget_->path_length_m ? *budget_->path_length_m : *budget_->flight_time_s * speed;
   for (std::size_t i = 0; i < regions_.size(); ++i) {
@@ -511,7 +561,8 @@ void CoverageSpec::build_axes(bool with_routes) {
     axes_.push_back({{"fleet.vehicles", fleet_vehicles_.size(), true},
                      [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {
                        r.vehicles = static_cast<std::size_t>(fleet_vehicles_[i]);
-                       t.add_label("vehicles=" + std::to_string(fleet_vehicles_[i]));
+                       r.fleet_mix = fleet_mixes_[i];
+                       t.add_label("vehicles=" + (r.fleet_mix ? join(*r.fleet_mix, "+") : std::to_string(fleet_vehicles_[i])));
                      }});
     axes_.push_back({{"fleet.partition", fleet_partitions_.size(), true},
                      [this](std::uint64_t i, CoverageRecipe& r, Trial& t) {

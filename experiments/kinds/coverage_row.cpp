@@ -55,7 +55,7 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
   }
   row.set_integer(Column::waypoints, static_cast<std::int64_t>(waypoints));
   row.set_real(Column::path_length_m, plan.length_m);
-  row.set_real(Column::flown_speed_m_s, flown_speed(t.profile, r.speed_m_s));
+  row.set_real(Column::flown_speed_m_s, flown_speed(vehicle_profiles(t, r).front(), r.speed_m_s));
   row.set_integer(Column::turns, plan.turns);
   row.set_real(Column::mission_time_s, timing.mission_time_s);
   row.set_real(Column::rtl_time_s, timing.rtl_time_s);
@@ -103,13 +103,14 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
 // Over a terrain model: the height above the ground along every vehicle's
 // flight, and status `terrain` (with where) below the profile's clearance.
 void CoverageSpec::fill_terrain_columns(const Trial& t, const CoverageRecipe& r,
-                                        const std::vector<VehicleFlight>& flights, ResultRow& row) {
+                                        const std::vector<VehicleFlight>& flights, ResultRow& row) const {
+  const std::vector<VehicleProfile> profiles = vehicle_profiles(t, r);
   AglRange all;
   std::size_t lowest_vehicle = 0;
   bool lowest_on_return = false;
   double rtl_alt = 0.0, ret_min = 0.0;
   for (std::size_t k = 0; k < flights.size(); ++k) {
-    const FlightAgl a = flight_agl(flights[k].flight, t.profile, *r.region->terrain);
+    const FlightAgl a = flight_agl(flights[k].flight, profiles[k], *r.region->terrain);
     const AglRange whole = a.whole();
     if (whole.nodata) {
       std::ostringstream s;
@@ -128,7 +129,7 @@ void CoverageSpec::fill_terrain_columns(const Trial& t, const CoverageRecipe& r,
   if (!all.sampled) return;
   row.set_real(Column::min_agl_m, all.min_m);
   row.set_real(Column::max_agl_m, all.max_m);
-  const double clearance = t.profile.min_clearance_m;
+  const double clearance = profiles[lowest_vehicle].min_clearance_m;
   if (all.min_m >= clearance) return;
   std::ostringstream s;
   s.precision(4);
@@ -186,16 +187,17 @@ double fleet_time_at_distance(const std::vector<const TimedPath*>& paths, double
 // One sortie: the single flight as timed. A fleet merges every vehicle's.
 void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
                                        const std::vector<VehicleFlight>& flights, const FleetFigures& figures,
-                                       const RunFlags& flags, ResultRow& row) {
+                                       const RunFlags& flags, ResultRow& row) const {
   const RegionTarget& target = *r.target;
   std::vector<TimedPath> timed;
-  const FlightConditions c = conditions(t, r);
+  const std::vector<VehicleProfile> profiles = vehicle_profiles(t, r);
   const SortiePlan one;  // a vehicle that needs one battery: its single flight
   timed.reserve(flights.size());
-  // The search reads the flight's path and legs; `c` flies them at this
-  // trial's speed and vehicle.
+  // The search reads the flight's path and legs, flown at this trial's
+  // speed by each vehicle.
   for (std::size_t k = 0; k < flights.size(); ++k)
-    timed.push_back(time_sortie_search(flights[k].flight, figures[k].fits ? one : figures[k].split, c));
+    timed.push_back(time_sortie_search(flights[k].flight, figures[k].fits ? one : figures[k].split,
+                                       conditions(profiles[k], r)));
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
   const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);

@@ -54,11 +54,15 @@ class CoverageSpec final : public KindSpec {
  private:
   // coverage_reader.cpp
   void read_fleet(const JsonReader& f);
+  VehicleSpec presets_spec() const;
   void build_axes(bool with_routes);
   void warn_small_parts(const std::string& file, std::vector<std::string>& warnings) const;
   // coverage_kind.cpp
-  static FlightConditions conditions(const Trial& t, const CoverageRecipe& r);
-  VehicleFlight plan_flight(const Trial& t, const CoverageRecipe& r, const SearchArea& area, Vec2 base,
+  static FlightConditions conditions(const VehicleProfile& profile, const CoverageRecipe& r);
+  // Each vehicle's profile: the trial's, or a mixed fleet's presets with the
+  // experiment's overridden parameters at this trial's values.
+  std::vector<VehicleProfile> vehicle_profiles(const Trial& t, const CoverageRecipe& r) const;
+  VehicleFlight plan_flight(const CoverageRecipe& r, const SearchArea& area, Vec2 base,
                             std::optional<Vec2> datum, const FlightConditions& conditions,
                             double budget_share = 1.0) const;
   void check_fleet_budget(const JsonReader& at) const;
@@ -70,15 +74,16 @@ class CoverageSpec final : public KindSpec {
   // coverage_row.cpp
   void fill_flight_columns(const Trial& t, const CoverageRecipe& r, const CoveragePlan& plan,
                            const FleetFigures& figures, ResultRow& row) const;
-  static void fill_terrain_columns(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
-                                   ResultRow& row);
-  static void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
-                                  const FleetFigures& figures, const RunFlags& flags, ResultRow& row);
+  void fill_terrain_columns(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
+                            ResultRow& row) const;
+  void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
+                           const FleetFigures& figures, const RunFlags& flags, ResultRow& row) const;
 
   const ExperimentKind* kind_;
   std::uint64_t scenario_seed_;
   std::string experiment_;
   VehicleSpec vehicle_;
+  std::vector<VehicleProfile> presets_;  // every preset a trial flies: vehicle_.bases, then a mixed fleet's
   std::vector<std::shared_ptr<const CoverageRegion>> regions_;
   std::vector<double> sweep_width_m_, altitude_m_, speed_m_s_;
   std::optional<CameraSpec> camera_;  // instead of sweep_width_m
@@ -101,6 +106,8 @@ class CoverageSpec final : public KindSpec {
   double time_limit_s_ = 0.0, memory_limit_mb_ = 0.0;  // 0: none
   bool fleet_ = false;  // a "fleet" key: its axes are swept (none: one vehicle, seeds as before)
   std::vector<std::int64_t> fleet_vehicles_ = {1};
+  // Per fleet.vehicles value: a mixed fleet's presets, or null (N of the trial's vehicle).
+  std::vector<std::shared_ptr<const std::vector<std::string>>> fleet_mixes_ = {nullptr};
   std::vector<PartitionMethod> fleet_partitions_ = {PartitionMethod::strips};
   std::size_t speed_axis_ = 0, patterns_axis_ = 0;  // [speed, patterns): axes the waypoints do not read
   bool plans_repeat_ = false;                        // those axes hold more than one trial

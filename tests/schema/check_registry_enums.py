@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """scenarios/schema.json names what the registries hold: its pattern,
-planner, generator, experiment-kind and best_angle_objective enums must
+planner, generator, experiment-kind, vehicle-profile and best_angle_objective enums must
 equal the names the sarbench binary lists (built-ins only, no plugins), as
 sets. Fails naming
 the differences, so that a pattern registered beside its code without the
@@ -38,6 +38,12 @@ def kinds():
     return [k.strip() for k in m.group(1).split(",")]
 
 
+def profiles():
+    """The presets `sarbench profiles` prints: each starts an unindented line."""
+    out = subprocess.run([sarbench, "profiles"], check=True, capture_output=True, text=True).stdout
+    return [m.group(1) for m in re.finditer(r"^([a-z0-9_]+)[ (]", out, re.M)]
+
+
 def objective_enums(node, path="schema"):
     """Every best_angle_objective enum of the schema (one per kind that has
     the key), by its place in the schema."""
@@ -63,6 +69,7 @@ schema_sets = {
     "planners (object form)": defs["planner"]["oneOf"][1]["properties"]["name"]["enum"],
     "generators": [g["properties"]["kind"]["const"] for g in defs["generator"]["oneOf"]],
     "kinds": defs["experiment"]["properties"]["kind"]["enum"],
+    "profiles": defs["profile_name"]["enum"],
     **objectives_in_schema,
 }
 binary_sets = {
@@ -71,6 +78,7 @@ binary_sets = {
     "planners (object form)": listed("planners"),
     "generators": listed("generators"),
     "kinds": kinds(),
+    "profiles": profiles(),
     **{what: listed("objectives") for what in objectives_in_schema},
 }
 failures = 0
