@@ -25,6 +25,7 @@ add_library(sarbench_experiments STATIC
   areas/terrain_file.cpp
   areas/area_reader.cpp
   areas/building_file.cpp
+  areas/terrain_world.cpp
   ${SARBENCH_KIND_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/generated/kind_list.cpp
   sweep/trial_space.cpp

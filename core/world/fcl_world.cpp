@@ -1,6 +1,7 @@
 // The FCL side of CollisionChecker (core/world/collision_checker.hpp), in
-// libsarbench_reach_backend.so: one broadphase manager over the obstacles
-// and reused query objects.
+// libsarbench_reach_backend.so: one broadphase manager over the obstacles,
+// the terrain's triangle mesh (a BVH of its own, queried with the UAV
+// radius plus the terrain clearance) and reused query objects.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,6 +11,7 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/convex.h>
@@ -107,9 +109,27 @@ bool first_contact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* raw
 
 fcl::Vector3d to_fcl(Vec3 v) { return {v.x, v.y, v.z}; }
 
+// The terrain's triangles as one FCL mesh: a surface, not a solid (the
+// checker refuses points below it, core/world/collision_checker.cpp).
+std::unique_ptr<fcl::CollisionObjectd> make_terrain_object(const TerrainMesh& mesh) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> points;
+  points.reserve(mesh.vertices().size());
+  for (const Vec3& v : mesh.vertices()) points.push_back(to_fcl(v));
+  std::vector<fcl::Triangle> triangles;
+  for (const auto& t : mesh.triangles()) triangles.emplace_back(t[0], t[1], t[2]);
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  model->addSubModel(points, triangles);
+  model->endModel();
+  auto object = std::make_unique<fcl::CollisionObjectd>(model);
+  object->computeAABB();
+  return object;
+}
+
 struct FclWorld {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles;
   fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::unique_ptr<fcl::CollisionObjectd> terrain;
 
   // Reused query objects; their geometry is resized in place.
   fcl::Capsuled* capsule = nullptr;
@@ -119,6 +139,11 @@ struct FclWorld {
   std::unique_ptr<fcl::CollisionObjectd> probe_sphere_query;
   std::unique_ptr<fcl::CollisionObjectd> probe_capsule_query;
 
+  // The terrain's query shapes: the UAV radius plus the clearance.
+  fcl::Capsuled* terrain_capsule = nullptr;
+  std::unique_ptr<fcl::CollisionObjectd> terrain_sphere_query;
+  std::unique_ptr<fcl::CollisionObjectd> terrain_capsule_query;
+
   bool collides(fcl::CollisionObjectd& query) {
     if (obstacles.empty()) return false;
     CollideData data;
@@ -126,14 +151,32 @@ struct FclWorld {
     return data.hit;
   }
 
+  bool touches_terrain(fcl::CollisionObjectd& query) {
+    if (!terrain) return false;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&query, terrain.get(), request, result);
+    return result.isCollision();
+  }
+
   double distance(fcl::CollisionObjectd& query) {
-    if (obstacles.empty()) return std::numeric_limits<double>::infinity();
-    fcl::DefaultDistanceData<double> data;
-    // FCL's own GJK: libccd's distance for capsules against cylinders and
-    // cones is off by millimetres, the built-in solver by ~1e-6 m.
-    data.request.gjk_solver_type = fcl::GST_INDEP;
-    manager.distance(&query, &data, fcl::DefaultDistanceFunction<double>);
-    return data.result.min_distance;
+    double best = std::numeric_limits<double>::infinity();
+    if (!obstacles.empty()) {
+      fcl::DefaultDistanceData<double> data;
+      // FCL's own GJK: libccd's distance for capsules against cylinders and
+      // cones is off by millimetres, the built-in solver by ~1e-6 m.
+      data.request.gjk_solver_type = fcl::GST_INDEP;
+      manager.distance(&query, &data, fcl::DefaultDistanceFunction<double>);
+      best = data.result.min_distance;
+    }
+    if (terrain) {
+      fcl::DistanceRequestd request;
+      request.gjk_solver_type = fcl::GST_INDEP;
+      fcl::DistanceResultd result;
+      fcl::distance(&query, terrain.get(), request, result);
+      best = std::min(best, result.min_distance);
+    }
+    return best;
   }
 
   static void place_point(fcl::CollisionObjectd& query, Vec3 p) {
@@ -170,6 +213,14 @@ void* make_fcl_world(const WorldSpec& world, double uav_radius) {
     w->manager.registerObjects(raw);
     w->manager.setup();
   }
+  if (world.terrain) {
+    w->terrain = make_terrain_object(*world.terrain);
+    const double rt = std::max(uav_radius + world.terrain_clearance_m, kProbeRadius);
+    w->terrain_sphere_query = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(rt));
+    auto tc = std::make_shared<fcl::Capsuled>(rt, 1.0);
+    w->terrain_capsule = tc.get();
+    w->terrain_capsule_query = std::make_unique<fcl::CollisionObjectd>(tc);
+  }
   // A zero UAV radius still needs a proper shape for FCL: use the probe size.
   const double r = std::max(uav_radius, kProbeRadius);
   w->sphere_query = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(r));
@@ -188,13 +239,19 @@ void free_fcl_world(void* world) { delete static_cast<FclWorld*>(world); }
 bool sphere_free(void* world, Vec3 p) {
   FclWorld& w = *static_cast<FclWorld*>(world);
   FclWorld::place_point(*w.sphere_query, p);
-  return !w.collides(*w.sphere_query);
+  if (w.collides(*w.sphere_query)) return false;
+  if (!w.terrain) return true;
+  FclWorld::place_point(*w.terrain_sphere_query, p);
+  return !w.touches_terrain(*w.terrain_sphere_query);
 }
 
 bool capsule_free(void* world, Vec3 a, Vec3 b) {
   FclWorld& w = *static_cast<FclWorld*>(world);
   FclWorld::place_segment(*w.capsule_query, *w.capsule, a, b);
-  return !w.collides(*w.capsule_query);
+  if (w.collides(*w.capsule_query)) return false;
+  if (!w.terrain) return true;
+  FclWorld::place_segment(*w.terrain_capsule_query, *w.terrain_capsule, a, b);
+  return !w.touches_terrain(*w.terrain_capsule_query);
 }
 
 double point_clearance(void* world, Vec3 p) {

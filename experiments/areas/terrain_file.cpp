@@ -44,7 +44,11 @@ std::shared_ptr<const TerrainGrid> read_terrain(const JsonReader& t, GeoContext&
   }
   t.expect_object();
   t.allow_keys({"file"});
-  const JsonReader f = t.at("file");
+  return read_terrain_model(t.at("file"), geo, origin);
+}
+
+std::shared_ptr<const TerrainGrid> read_terrain_model(const JsonReader& f, GeoContext& geo,
+                                                      const std::optional<GeoPoint>& origin) {
   const std::string path = resolve_path(geo, f.as_string());
   std::ostringstream key;
   key.precision(17);

@@ -19,6 +19,11 @@ struct GeoContext;
 std::shared_ptr<const TerrainGrid> read_terrain(const JsonReader& terrain, GeoContext& geo,
                                                 const std::optional<GeoPoint>& origin);
 
+// The model the string `file` names (the reader of a terrain's "file"
+// key), placed as above; each file is read and placed once per frame.
+std::shared_ptr<const TerrainGrid> read_terrain_model(const JsonReader& file, GeoContext& geo,
+                                                      const std::optional<GeoPoint>& origin);
+
 // Fails at `at` unless `p` lies inside the model's outline.
 void require_on_terrain(const JsonReader& at, const TerrainGrid& grid, Vec2 p, const std::string& what);
 

@@ -18,6 +18,7 @@
 #include "core/world/generator_registry.hpp"
 #include "core/world/thesis_world.hpp"
 #include "experiments/areas/building_file.hpp"
+#include "experiments/areas/terrain_world.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
 
 namespace sarbench {
@@ -154,6 +155,11 @@ ReachPlanner read_planner(const JsonReader& r) {
 }
 
 class ReachSpec final : public KindSpec {
+  // Fails at `at` when p is below the terrain or too close to it.
+  // Fails at `at` when p is below the terrain or within the UAV radius
+  // plus the clearance of it; returns when the terrain is not the problem.
+  void terrain_problem(const JsonReader& at, const char* what, Vec3 p, double radius) const;
+
  public:
   ReachSpec(const JsonReader& e, const KindContext& context);
 
@@ -298,13 +304,33 @@ class ReachSpec final : public KindSpec {
 ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     : scenario_seed_(context.scenario_seed), experiment_(context.experiment), vehicle_(*context.vehicle) {
   const JsonReader w = e.at("world");
-  w.allow_keys({"preset", "bounds", "obstacles", "generators", "buildings"});
+  w.allow_keys({"preset", "bounds", "obstacles", "generators", "buildings", "terrain"});
   if (auto preset = w.find("preset")) {
     if (preset->as_string() != "thesis") preset->fail("unknown world preset \"" + preset->as_string() + "\"; known presets: thesis");
     if (w.has("buildings")) w.at("buildings").fail("a world is a \"preset\" or has \"buildings\", not both");
+    if (w.has("terrain")) w.at("terrain").fail("a world is a \"preset\" or has a \"terrain\", not both");
     world_ = thesis_world();
-  } else if (!w.has("bounds") && !w.has("buildings")) {
-    w.fail("missing required key \"bounds\" (or a \"preset\", or \"buildings\")");
+  } else if (!w.has("bounds") && !w.has("buildings") && !w.has("terrain")) {
+    w.fail("missing required key \"bounds\" (or a \"preset\", \"buildings\" or a \"terrain\")");
+  }
+  // The ground from an elevation model: its window bounds the world unless
+  // "bounds" are given. Buildings and generators stand on flat ground (z =
+  // 0, the bounds' floor), which a terrain world does not have.
+  if (auto t = w.find("terrain")) {
+    if (w.has("buildings"))
+      w.at("buildings").fail("buildings stand on flat ground at z = 0, which a world with a \"terrain\" does not "
+                             "have; give one or the other");
+    if (w.has("generators"))
+      w.at("generators").fail("world generators place their solids on flat ground (the bounds' floor), which a "
+                              "world with a \"terrain\" does not have; give obstacles[] (z in metres above sea "
+                              "level) instead");
+    const std::vector<double> radii =
+        e.has("uav_radius_m") ? e.at("uav_radius_m").as_positive_list() : std::vector<double>{1.0};
+    TerrainWorld terrain = read_terrain_world(*t, *context.geo, *std::max_element(radii.begin(), radii.end()));
+    world_.bounds_min = terrain.bounds_min;
+    world_.bounds_max = terrain.bounds_max;
+    world_.terrain = std::move(terrain.mesh);
+    world_.terrain_clearance_m = terrain.clearance_m;
   }
   // Buildings from a GIS file: their footprints and heights bound the
   // world unless "bounds" are given.
@@ -323,6 +349,7 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     world_.bounds_max = read_vec3(b->at("max"));
     const Vec3 lo = world_.bounds_min, hi = world_.bounds_max;
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) b->at("max").fail("bounds max must exceed min on every axis");
+    if (world_.terrain) require_inside_mesh(*b, *world_.terrain, lo, hi, "the bounds'");
   }
   if (auto obs = w.find("obstacles")) {
     const std::size_t n = obs->array_size();
@@ -345,6 +372,7 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     CollisionChecker checker(world_, radius);
     for (auto [p, at, what] : {std::tuple{start_, &start, "start"}, std::tuple{goal_, &goal, "goal"}}) {
       if (!checker.inside_bounds(p)) at->fail(std::string(what) + " lies outside the world bounds");
+      if (world_.terrain && !checker.point_valid(p)) terrain_problem(*at, what, p, radius);
       if (!checker.point_valid(p)) {
         std::ostringstream s;
         s << what << " is in collision with an obstacle (UAV radius " << radius << " m)";
@@ -416,6 +444,23 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
                      t.algorithm = c.algorithm->name;
                      t.add_label(c.label);
                    }});
+}
+
+void ReachSpec::terrain_problem(const JsonReader& at, const char* what, Vec3 p, double radius) const {
+  const double ground = world_.terrain->height({p.x, p.y});
+  std::ostringstream s;
+  s << what << " (" << p.x << ", " << p.y << ", " << p.z << ")";
+  if (!(p.z > ground)) {
+    s << " is " << ground - p.z << " m below the ground (the terrain is " << ground << " m high there; a terrain "
+      << "world's z is metres above sea level)";
+    at.fail(s.str());
+  }
+  WorldSpec ground_only{world_.bounds_min, world_.bounds_max, {}, world_.terrain, world_.terrain_clearance_m};
+  CollisionChecker terrain(ground_only, radius);
+  if (terrain.point_valid(p)) return;
+  s << " is " << terrain.clearance(p) << " m from the terrain, within uav_radius_m " << radius << " + clearance_m "
+    << world_.terrain_clearance_m << " of it: raise it (the ground is " << ground << " m high there)";
+  at.fail(s.str());
 }
 
 class ReachKind final : public ExperimentKind {
