@@ -163,6 +163,12 @@ add_test(NAME cli_anytime
 add_test(NAME cli_buildings_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/buildings_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_buildings_world PROPERTIES TIMEOUT 600)
+# Terrain worlds: RRT and RRT-Connect over a Davos ridge, 50 seeds each,
+# every path checked against the raster's own triangles exactly (GDAL,
+# pyproj, closed-form segment-triangle distances; no FCL).
+add_test(NAME cli_terrain_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_terrain_world PROPERTIES TIMEOUT 600)
 add_test(NAME cli_determinism_buildings_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/buildings_world.json)
 

@@ -371,6 +371,9 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
   for (double radius : uav_radius_m_) {
     CollisionChecker checker(world_, radius);
     for (auto [p, at, what] : {std::tuple{start_, &start, "start"}, std::tuple{goal_, &goal, "goal"}}) {
+      // Under the ground first: the bounds' floor is the lowest ground.
+      if (world_.terrain && !checker.above_ground(p) && std::isfinite(world_.terrain->height({p.x, p.y})))
+        terrain_problem(*at, what, p, radius);
       if (!checker.inside_bounds(p)) at->fail(std::string(what) + " lies outside the world bounds");
       if (world_.terrain && !checker.point_valid(p)) terrain_problem(*at, what, p, radius);
       if (!checker.point_valid(p)) {

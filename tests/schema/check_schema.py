@@ -57,7 +57,12 @@ semantic_only = {"wind_fixed_wing.json", "fixed_wing_sector_radius.json", "wind_
                  # building files: what they hold, and the origin they need
                  "buildings_no_polygons.json", "buildings_negative_height.json", "buildings_missing_file.json",
                  "buildings_height_property_absent.json", "buildings_no_origin.json", "buildings_height_not_number.json",
-                 "buildings_bow_tie.json"}
+                 "buildings_bow_tie.json",
+                 # terrain worlds: where start, goal, window and bounds lie against the model; what goes with it
+                 "terrain_world_start_below.json", "terrain_world_goal_too_close.json",
+                 "terrain_world_window_outside.json", "terrain_world_nodata.json", "terrain_world_missing_file.json",
+                 "terrain_world_generators.json", "terrain_world_bounds_outside.json",
+                 "terrain_world_latlon_no_origin.json", "terrain_world_buildings.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
     try:
