@@ -36,6 +36,7 @@ add_library(sarbench_analysis STATIC
   plot/plot_coverage.cpp
   plot/prior_layer.cpp
   plot/plot_reach.cpp
+  plot/terrain_layer.cpp
   plot/plot_box.cpp
   plot/plot_success.cpp
   plot/plot_progress.cpp

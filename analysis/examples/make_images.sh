@@ -51,6 +51,13 @@ echo "$here/reach_path_length_box.svg"
 trial=$(first_trial "$tmp/buildings/results.csv" algorithm=ompl_rrt_connect status=ok)
 "$sarbench" plot reach "$tmp/buildings" --trial "$trial" --out "$here/reach_buildings.svg"
 echo "$here/reach_buildings.svg"
+# RRT-Connect over the Davos ridge of the terrain-world test: contours on
+# top, the ground under the path and the highest ground in the side view.
+"$sarbench" run "$root/tests/data/terrain/davos_ridge_reach.json" --out "$tmp/ridge" --force --save-paths --save-trees \
+  --quiet --seeds 1 >/dev/null 2>&1
+trial=$(first_trial "$tmp/ridge/results.csv" algorithm=ompl_rrt_connect status=ok)
+"$sarbench" plot reach "$tmp/ridge" --trial "$trial" --out "$here/reach_terrain_ridge.svg"
+echo "$here/reach_terrain_ridge.svg"
 # A fleet: four vehicles over the valley of fleet_sweep.json, the area
 # balanced by their timed flights, each vehicle in its own colour.
 "$sarbench" run "$root/scenarios/fleet_sweep.json" --out "$tmp/fleet" --force --save-paths --quiet >/dev/null 2>&1
