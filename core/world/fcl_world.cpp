@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numbers>
 #include <vector>
 
@@ -111,19 +112,28 @@ fcl::Vector3d to_fcl(Vec3 v) { return {v.x, v.y, v.z}; }
 
 // The terrain's triangles as one FCL mesh: a surface, not a solid (the
 // checker refuses points below it, core/world/collision_checker.cpp).
-std::unique_ptr<fcl::CollisionObjectd> make_terrain_object(const TerrainMesh& mesh) {
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+// Built once per TerrainMesh and shared by every checker over it (the
+// trials of an experiment, on any thread: queries only read it), since the
+// BVH of a whole model takes seconds to build.
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> terrain_model(const std::shared_ptr<const TerrainMesh>& mesh) {
+  using Model = fcl::BVHModel<fcl::OBBRSSd>;
+  static std::mutex mutex;
+  static std::vector<std::pair<std::weak_ptr<const TerrainMesh>, std::shared_ptr<Model>>> built;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::erase_if(built, [](const auto& e) { return e.first.expired(); });
+  for (const auto& [owner, model] : built)
+    if (owner.lock() == mesh) return model;
+  auto model = std::make_shared<Model>();
   std::vector<fcl::Vector3d> points;
-  points.reserve(mesh.vertices().size());
-  for (const Vec3& v : mesh.vertices()) points.push_back(to_fcl(v));
+  points.reserve(mesh->vertices().size());
+  for (const Vec3& v : mesh->vertices()) points.push_back(to_fcl(v));
   std::vector<fcl::Triangle> triangles;
-  for (const auto& t : mesh.triangles()) triangles.emplace_back(t[0], t[1], t[2]);
+  for (const auto& t : mesh->triangles()) triangles.emplace_back(t[0], t[1], t[2]);
   model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
   model->addSubModel(points, triangles);
   model->endModel();
-  auto object = std::make_unique<fcl::CollisionObjectd>(model);
-  object->computeAABB();
-  return object;
+  built.emplace_back(mesh, model);
+  return model;
 }
 
 struct FclWorld {
@@ -214,7 +224,8 @@ void* make_fcl_world(const WorldSpec& world, double uav_radius) {
     w->manager.setup();
   }
   if (world.terrain) {
-    w->terrain = make_terrain_object(*world.terrain);
+    w->terrain = std::make_unique<fcl::CollisionObjectd>(terrain_model(world.terrain));
+    w->terrain->computeAABB();
     const double rt = std::max(uav_radius + world.terrain_clearance_m, kProbeRadius);
     w->terrain_sphere_query = std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(rt));
     auto tc = std::make_shared<fcl::Capsuled>(rt, 1.0);
