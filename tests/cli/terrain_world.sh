@@ -9,7 +9,7 @@
 # the straight line runs through the ground. The checker can fail (a
 # waypoint moved under the crest, one 3 m above it). The same window given
 # in latitude and longitude, and the whole model without a window, plan and
-# check too.
+# check too; plot reach draws the ground.
 # Usage: terrain_world.sh SARBENCH SOURCE_DIR
 set -euo pipefail
 sarbench=$1
@@ -23,6 +23,14 @@ fail=0
 "$sarbench" run "$scenario" --out "$tmp/ridge" --save-paths --force -q >/dev/null 2>"$tmp/ridge.err" ||
   { cat "$tmp/ridge.err"; exit 1; }
 /usr/bin/python3 "$check" "$scenario" "$tmp/ridge" --all-ok --min-paths 50 | tee "$tmp/ridge.out" || fail=1
+
+# The figure draws the ground: contours on top, the ground under the path
+# in the side view, which runs along y (start and goal lie north and south).
+"$sarbench" plot reach "$tmp/ridge" --trial 0 --out "$tmp/ridge.svg" || { echo "FAIL: plot reach"; fail=1; }
+for text in "side view (y-z)" "ground, contours every 50 m" "ground under the path" "z, above sea level"; do
+  grep -qF "$text" "$tmp/ridge.svg" || { echo "FAIL: the terrain figure lacks \"$text\""; fail=1; }
+done
+[ "$(grep -c '<path d="M' "$tmp/ridge.svg")" -ge 1 ] || { echo "FAIL: no contour lines in the terrain figure"; fail=1; }
 
 # The checker can fail: a waypoint of the first path moved under the crest,
 # then one 3 m above the ground there (closer than radius 1 + clearance 5).
