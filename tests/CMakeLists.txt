@@ -170,6 +170,8 @@ set_tests_properties(cli_buildings_world PROPERTIES TIMEOUT 600)
 add_test(NAME cli_terrain_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_terrain_world PROPERTIES TIMEOUT 600)
+add_test(NAME cli_determinism_terrain_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/tests/data/terrain/davos_ridge_reach.json)
 add_test(NAME cli_determinism_buildings_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/buildings_world.json)
 
