@@ -146,13 +146,19 @@ TerrainWorld read_terrain_world(const JsonReader& r, GeoContext& geo, double rea
       (window ? *window : file).fail(s.str());
     }
   out.mesh = std::make_shared<const TerrainMesh>(*grid, cells);
+  out.windowed = window.has_value();
   if (!window) inscribed_box(*out.mesh, lo, hi);
   out.bounds_min = {lo.x, lo.y, out.mesh->min_height()};
   out.bounds_max = {hi.x, hi.y, out.mesh->max_height() + std::max(margin, 1.0)};
   return out;
 }
 
-void require_inside_mesh(const JsonReader& at, const TerrainMesh& mesh, Vec3 lo, Vec3 hi, const std::string& what) {
+void require_inside_terrain(const JsonReader& at, const TerrainWorld& terrain, Vec3 lo, Vec3 hi) {
+  const Vec3 wl = terrain.bounds_min, wh = terrain.bounds_max;
+  if (terrain.windowed && (lo.x < wl.x || lo.y < wl.y || hi.x > wh.x || hi.y > wh.y))
+    at.fail("the bounds' rectangle " + box_text({lo.x, lo.y}, {hi.x, hi.y}) + " leaves the terrain's window " +
+            box_text({wl.x, wl.y}, {wh.x, wh.y}) + ": widen the window or shrink the bounds");
+  const TerrainMesh& mesh = *terrain.mesh;
   for (const Vec2 q : {Vec2{lo.x, lo.y}, Vec2{hi.x, lo.y}, Vec2{hi.x, hi.y}, Vec2{lo.x, hi.y}}) {
     if (mesh.covers(q)) continue;
     Vec2 a = mesh.outline()[0], b = a;
@@ -161,8 +167,8 @@ void require_inside_mesh(const JsonReader& at, const TerrainMesh& mesh, Vec3 lo,
       b = {std::max(b.x, o.x), std::max(b.y, o.y)};
     }
     std::ostringstream s;
-    s << what << " corner (" << q.x << ", " << q.y << ") lies outside the terrain mesh, which spans about "
-      << box_text(a, b) << " between its outer cell centres: shrink the bounds or widen the terrain's window";
+    s << "the bounds' corner (" << q.x << ", " << q.y << ") lies outside the terrain mesh, which spans about "
+      << box_text(a, b) << " between its outer cell centres: shrink the bounds";
     at.fail(s.str());
   }
 }

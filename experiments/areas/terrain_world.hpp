@@ -20,6 +20,9 @@ struct TerrainWorld {
   // The window (or the largest box centred in the model) from the lowest
   // ground to the highest plus margin_m.
   Vec3 bounds_min{}, bounds_max{};
+  // Whether a window was given: given bounds must then lie inside it (the
+  // mesh reaches round the window, not round wider bounds).
+  bool windowed = false;
 };
 
 // `reach`: the largest UAV radius; the mesh extends the bounds by it plus
@@ -31,7 +34,8 @@ struct TerrainWorld {
 // a negative clearance or margin.
 TerrainWorld read_terrain_world(const JsonReader& r, GeoContext& geo, double reach);
 
-// Fails at `at` unless the xy rectangle of [lo, hi] lies within the mesh.
-void require_inside_mesh(const JsonReader& at, const TerrainMesh& mesh, Vec3 lo, Vec3 hi, const std::string& what);
+// Fails at `at` unless the xy rectangle of given bounds [lo, hi] lies
+// within the terrain's window (when it has one) and its mesh.
+void require_inside_terrain(const JsonReader& at, const TerrainWorld& terrain, Vec3 lo, Vec3 hi);
 
 }  // namespace sarbench

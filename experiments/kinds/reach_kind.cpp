@@ -316,6 +316,7 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
   // The ground from an elevation model: its window bounds the world unless
   // "bounds" are given. Buildings and generators stand on flat ground (z =
   // 0, the bounds' floor), which a terrain world does not have.
+  std::optional<TerrainWorld> terrain;
   if (auto t = w.find("terrain")) {
     if (w.has("buildings"))
       w.at("buildings").fail("buildings stand on flat ground at z = 0, which a world with a \"terrain\" does not "
@@ -326,11 +327,11 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
                               "level) instead");
     const std::vector<double> radii =
         e.has("uav_radius_m") ? e.at("uav_radius_m").as_positive_list() : std::vector<double>{1.0};
-    TerrainWorld terrain = read_terrain_world(*t, *context.geo, *std::max_element(radii.begin(), radii.end()));
-    world_.bounds_min = terrain.bounds_min;
-    world_.bounds_max = terrain.bounds_max;
-    world_.terrain = std::move(terrain.mesh);
-    world_.terrain_clearance_m = terrain.clearance_m;
+    terrain = read_terrain_world(*t, *context.geo, *std::max_element(radii.begin(), radii.end()));
+    world_.bounds_min = terrain->bounds_min;
+    world_.bounds_max = terrain->bounds_max;
+    world_.terrain = terrain->mesh;
+    world_.terrain_clearance_m = terrain->clearance_m;
   }
   // Buildings from a GIS file: their footprints and heights bound the
   // world unless "bounds" are given.
@@ -349,7 +350,7 @@ ReachSpec::ReachSpec(const JsonReader& e, const KindContext& context)
     world_.bounds_max = read_vec3(b->at("max"));
     const Vec3 lo = world_.bounds_min, hi = world_.bounds_max;
     if (!(lo.x < hi.x && lo.y < hi.y && lo.z < hi.z)) b->at("max").fail("bounds max must exceed min on every axis");
-    if (world_.terrain) require_inside_mesh(*b, *world_.terrain, lo, hi, "the bounds'");
+    if (terrain) require_inside_terrain(*b, *terrain, lo, hi);
   }
   if (auto obs = w.find("obstacles")) {
     const std::size_t n = obs->array_size();

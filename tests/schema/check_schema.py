@@ -61,7 +61,7 @@ semantic_only = {"wind_fixed_wing.json", "fixed_wing_sector_radius.json", "wind_
                  # terrain worlds: where start, goal, window and bounds lie against the model; what goes with it
                  "terrain_world_start_below.json", "terrain_world_goal_too_close.json",
                  "terrain_world_window_outside.json", "terrain_world_nodata.json", "terrain_world_missing_file.json",
-                 "terrain_world_generators.json", "terrain_world_bounds_outside.json",
+                 "terrain_world_generators.json", "terrain_world_bounds_outside.json", "terrain_world_bounds_outside_model.json",
                  "terrain_world_latlon_no_origin.json", "terrain_world_buildings.json"}
 checked = 0
 for path in sorted(corpus.glob("*.json")):
