@@ -155,7 +155,6 @@ ReachPlanner read_planner(const JsonReader& r) {
 }
 
 class ReachSpec final : public KindSpec {
-  // Fails at `at` when p is below the terrain or too close to it.
   // Fails at `at` when p is below the terrain or within the UAV radius
   // plus the clearance of it; returns when the terrain is not the problem.
   void terrain_problem(const JsonReader& at, const char* what, Vec3 p, double radius) const;
