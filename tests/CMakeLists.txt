@@ -16,6 +16,7 @@ add_executable(sarbench_tests
   areas/test_spiral_polygons.cpp
   areas/test_lawnmower_frames.cpp
   areas/test_building_file.cpp
+  areas/test_terrain_world_file.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp
@@ -168,6 +169,14 @@ add_test(NAME cli_anytime
 add_test(NAME cli_buildings_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/buildings_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_buildings_world PROPERTIES TIMEOUT 600)
+# Terrain worlds: RRT and RRT-Connect over a Davos ridge, 50 seeds each,
+# every path checked against the raster's own triangles exactly (GDAL,
+# pyproj, closed-form segment-triangle distances; no FCL).
+add_test(NAME cli_terrain_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/terrain_world.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_terrain_world PROPERTIES TIMEOUT 600)
+add_test(NAME cli_determinism_terrain_world
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/tests/data/terrain/davos_ridge_reach.json)
 add_test(NAME cli_determinism_buildings_world
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR}/scenarios/buildings_world.json)
 
