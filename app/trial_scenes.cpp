@@ -4,12 +4,15 @@
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/energy/power_model.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "core/path/transit.hpp"
+#include "core/terrain/terrain_following.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/reach_kind.hpp"
 #include "experiments/plugins/plugin_loader.hpp"
@@ -134,9 +137,51 @@ std::vector<FlownPlan> sortie_plans(const CoverageRecipe& c, const VehicleProfil
     p.outbound = s.legs.outbound;
     p.inbound = s.legs.inbound;
     p.landing = s.landing;
+    // Over a model the trial's heights stay above its takeoff point's ground.
+    p.outbound_z = s.legs.outbound_z;
+    p.takeoff_z = s.legs.takeoff_z;
+    if (whole.terrain) p.z0_amsl_m = whole.terrain->height(whole.home);
     out.push_back(std::move(p));
   }
   return out;
+}
+
+// Over an elevation model: the home's ground from the model, the heights
+// as altitude_ref states them (QGroundControl's "calculated above terrain"
+// for terrain following, AMSL for "amsl", relative to home for "home"),
+// and the takeoff and outbound leg as the flight flew them: terrain
+// following lifts the leg to the first waypoint as it lifted the pattern
+// (core/flight: the same legs, the same points).
+void over_terrain(const CoverageRecipe& c, const VehicleProfile& profile, FlownPlan& p) {
+  p.terrain = c.region->terrain;
+  // The return's height: the inbound corners fly there, not into a slope.
+  p.inbound_z = std::max(profile.rtl_altitude_m, p.waypoints.back().z);
+  switch (c.altitude_ref) {
+    case AltitudeRef::home:
+      p.altitude_frame = MissionAltitude::relative_to_home;
+      return;
+    case AltitudeRef::amsl:
+      p.altitude_frame = MissionAltitude::amsl;
+      p.altitude_m = p.takeoff_z = p.waypoints.front().z;  // above the takeoff point's ground
+      return;
+    case AltitudeRef::terrain:
+      break;
+  }
+  p.altitude_frame = MissionAltitude::above_terrain;
+  const TerrainGrid& grid = *c.region->terrain;
+  const double ref = grid.height(p.home);
+  if (std::isnan(ref)) throw std::invalid_argument("the terrain model has no data at the home");
+  std::vector<Vec2> route = {p.home};
+  route.insert(route.end(), p.outbound.begin(), p.outbound.end());
+  route.push_back(xy(p.waypoints.front()));
+  const std::vector<Vec3> lifted = follow_terrain(route, grid, ref, c.follow.agl_m, c.follow.tolerance_m);
+  p.takeoff_z = lifted.front().z;
+  p.outbound.clear();
+  p.outbound_z.clear();
+  for (std::size_t i = 1; i + 1 < lifted.size(); ++i) {
+    p.outbound.push_back(xy(lifted[i]));
+    p.outbound_z.push_back(lifted[i].z);
+  }
 }
 
 }  // namespace
@@ -181,6 +226,13 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;
+    if (c.region->terrain) {
+      try {
+        over_terrain(c, r.trial.profile, p);
+      } catch (const std::invalid_argument& e) {
+        throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": " + e.what());
+      }
+    }
     out.origin = c.region->origin;
     out.algorithm = r.trial.algorithm;
     out.profile = r.trial.profile;

@@ -29,6 +29,7 @@ add_executable(sarbench_tests
   search/test_search_properties.cpp
   search/test_orienteering.cpp
   mission/test_mission_export.cpp
+  mission/test_mission_terrain.cpp
   energy/test_energy.cpp
   energy/test_wind.cpp
   fleet/test_fleet.cpp

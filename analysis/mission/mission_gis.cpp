@@ -39,6 +39,7 @@ RenderFn gis_writer() {
 MissionGis mission_gis(const Mission& mission, const GeoPoint& origin, const std::vector<double>& arrival_s) {
   MissionGis g;
   g.origin = origin;
+  g.altitude_mode = mission.altitude_mode;
   g.area.push_back(mission.fence_inclusion);
   g.area.insert(g.area.end(), mission.area_holes.begin(), mission.area_holes.end());
   g.more_parts = mission.more_parts;
@@ -57,6 +58,7 @@ MissionGis mission_gis(const Mission& mission, const GeoPoint& origin, const std
     w.item = static_cast<int>(i) + 1;
     w.at = {it.lat_deg, it.lon_deg, alt};
     w.arrival_s = arrival_s[g.waypoints.size()];
+    if (it.altitude_mode == qgc::altitude_above_terrain) w.above_ground_m = it.alt_m - it.ground_amsl_m;
     g.waypoints.push_back(w);
     g.path.push_back(w.at);
   }

@@ -11,10 +11,14 @@
 namespace sarbench {
 
 // What the GIS files show, in WGS84 degrees. Altitudes are AMSL: the
-// home's (the origin's) altitude plus the height above home, as the .plan
-// states them (flat ground, no geoid model).
+// home's altitude (the model's ground there over an elevation model, else
+// the origin's) plus the height above home, as the .plan states them (no
+// geoid model).
 struct MissionGis {
   GeoPoint origin;  // of the scenario's local frame, so readers can convert back
+  // The mission's QGroundControl altitude mode (qgc::altitude_*): how the
+  // .plan and WPL state the heights the GIS files give as AMSL.
+  int altitude_mode = qgc::altitude_relative;
   std::vector<std::vector<GeoPoint>> area;    // outer ring, then holes (open rings)
   std::vector<std::vector<std::vector<GeoPoint>>> more_parts;  // a multi-part area's others, each as `area`
   std::vector<std::vector<GeoPoint>> no_fly;  // as given (no margin)
@@ -26,6 +30,7 @@ struct MissionGis {
     int item = 0;      // the mission item's doJumpId / WPL row
     GeoPoint at;
     double arrival_s = 0.0;  // planned, since takeoff on the ground
+    double above_ground_m = mission_unset;  // over a model in mode 3: the height above its ground
   };
   std::vector<Waypoint> waypoints;
 };

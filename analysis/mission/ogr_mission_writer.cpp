@@ -5,6 +5,7 @@
 #include <gdal/ogrsf_frmts.h>
 
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -78,6 +79,9 @@ class Writer {
       add_field(l, "origin_lat_deg", OFTReal);
       add_field(l, "origin_lon_deg", OFTReal);
       add_field(l, "origin_alt_m", OFTReal);
+      add_field(l, "altitude_frame", OFTString);
+      add_field(l, "altitude_mode", OFTString);
+      add_field(l, "above_ground_m", OFTReal);
       geojson_layer_ = l;
     }
     return l;
@@ -117,8 +121,25 @@ class Writer {
   OGRLayer* geojson_layer_ = nullptr;
 };
 
+// Which frame the coordinates' z is in (always AMSL here) and how the
+// mission files state the heights.
+const char* altitude_mode_name(int mode) {
+  switch (mode) {
+    case qgc::altitude_absolute:
+      return "amsl";
+    case qgc::altitude_above_terrain:
+      return "above_terrain";
+    default:
+      return "relative_to_home";
+  }
+}
+
 void write(const MissionGis& gis, const char* driver, const char* path) {
   Writer w(driver, path);
+  const auto heights = [&](OGRFeature& f) {
+    f.SetField("altitude_frame", "amsl");
+    f.SetField("altitude_mode", altitude_mode_name(gis.altitude_mode));
+  };
   {
     // A multi-part area as one MultiPolygon feature (read back as the same area).
     OGRPolygon area = polygon_of(gis.area);
@@ -147,6 +168,7 @@ void write(const MissionGis& gis, const char* driver, const char* path) {
       f.SetField("origin_lat_deg", gis.origin.lat_deg);
       f.SetField("origin_lon_deg", gis.origin.lon_deg);
       f.SetField("origin_alt_m", gis.origin.alt_m);
+      heights(f);
     });
   }
   if (!w.kml()) {
@@ -157,6 +179,8 @@ void write(const MissionGis& gis, const char* driver, const char* path) {
         f.SetField("index", p.index);
         f.SetField("item", p.item);
         f.SetField("arrival_s", p.arrival_s);
+        heights(f);
+        if (!std::isnan(p.above_ground_m)) f.SetField("above_ground_m", p.above_ground_m);
       });
     }
   }

@@ -1,5 +1,7 @@
 #include "core/fleet/vehicle_flight.hpp"
 
+#include <limits>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -103,7 +105,9 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
   }
   // Flown with its energy when it is final; a budget's cut is flown so.
   const bool cut = plan.budget.path_length_m || plan.budget.flight_time_s;
-  Flight f = flown ? std::move(*flown) : fly(base, std::move(path), base, cut ? conditions.timing_only() : conditions);
+  Flight f = flown ? std::move(*flown)
+                   : fly(base, std::move(path), base, cut ? conditions.timing_only() : conditions,
+                         plan.route ? plan.route_takeoff_z : std::numeric_limits<double>::quiet_NaN());
   // The budget: the search stops there (return and landing follow).
   if (plan.budget.path_length_m) {
     f = cut_to_length(f, *plan.budget.path_length_m, conditions);

@@ -7,6 +7,7 @@
 // speed and vehicle: the energy, the landing at the nearest base and the
 // battery sorties.
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,7 @@ struct FlightBudget {
 struct VehiclePlanRequest {
   const CoveragePattern* pattern = nullptr;  // null: fly `route`
   const std::vector<Vec3>* route = nullptr;
+  double route_takeoff_z = std::numeric_limits<double>::quiet_NaN();  // the route's takeoff height (NaN: its first point's)
   // Every candidate direction of the area, the best by this objective
   // (directional patterns only; null: request.direction_deg as given).
   const DirectionObjective* best = nullptr;

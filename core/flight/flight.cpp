@@ -113,13 +113,16 @@ std::vector<Vec3> Flight::outbound_and_pattern() const {
   return flown;
 }
 
-Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& c) {
+Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& c, double takeoff_z) {
   Flight f;
   f.takeoff = takeoff;
   f.landing = landing;
   f.waypoints = std::move(waypoints);
   // A plane's climb-out and approach are straight (fixed_wing_flight.hpp).
-  if (!fixed_wing(c)) f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
+  if (!fixed_wing(c)) {
+    f.legs = home_legs(takeoff, f.waypoints, landing, zones_of(c));
+    f.legs.takeoff_z = takeoff_z;
+  }
   if (c.terrain && c.terrain->grid) follow_ground(f, *c.terrain);
   time_flight(f, c);
   return f;

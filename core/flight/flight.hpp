@@ -8,6 +8,7 @@
 // leg counts in each of them alike. A new vehicle type or ground changes
 // how a Flight is flown, not its readers.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -69,8 +70,12 @@ struct Flight {
 // Flies `waypoints` from `takeoff`, returning to `landing`; the home legs
 // are found once, here, and with conditions.terrain the outbound leg and
 // the pattern are lifted over the ground (the takeoff point's ground is
-// z = 0). Throws std::invalid_argument where the model has no data.
-Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& conditions);
+// z = 0). `takeoff_z`: the height the takeoff climbs to before the
+// flight goes on to its first waypoint (NaN: that waypoint's; terrain
+// following sets its own). Throws std::invalid_argument where the model
+// has no data.
+Flight fly(Vec2 takeoff, std::vector<Vec3> waypoints, Vec2 landing, const FlightConditions& conditions,
+           double takeoff_z = std::numeric_limits<double>::quiet_NaN());
 
 // The same path and legs flown at another speed or by another vehicle.
 Flight refly(const Flight& flight, const FlightConditions& conditions);

@@ -1,6 +1,7 @@
 #include "core/mission/mission.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/kinematics/mission_timing.hpp"
@@ -32,24 +33,66 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   if (!(plan.speed_m_s > 0.0) || !std::isfinite(plan.speed_m_s))
     throw std::invalid_argument("the mission speed must be positive");
   if (!finite(plan.home)) throw std::invalid_argument("the home is not finite");
+  if (plan.altitude_frame != MissionAltitude::relative_to_home && !plan.terrain)
+    throw std::invalid_argument("AMSL and above-terrain altitudes need a terrain model");
+  if (!plan.outbound_z.empty() && plan.outbound_z.size() != plan.outbound.size())
+    throw std::invalid_argument("outbound_z does not have one height per outbound corner");
   const LocalFrame frame(origin);
+  // The ground under a point, AMSL: the model's, or the origin's altitude.
+  auto ground = [&](Vec2 p) {
+    if (!plan.terrain) return origin.alt_m;
+    const double g = plan.terrain->height(p);
+    if (std::isnan(g)) {
+      std::ostringstream s;
+      s << "the terrain model has no data at (" << p.x << ", " << p.y << ")";
+      throw std::invalid_argument(s.str());
+    }
+    return g;
+  };
   Mission m;
+  const double home_amsl = ground(plan.home);
   {
     const GeoPoint h = frame.to_geodetic(Vec3{plan.home.x, plan.home.y, 0.0});
-    m.home = {h.lat_deg, h.lon_deg, origin.alt_m};
+    m.home = {h.lat_deg, h.lon_deg, home_amsl};
   }
-  m.altitude_m = plan.altitude_m;
+  // The plan's heights are above z0 (the ground at home unless a sortie's).
+  const double z0 = std::isnan(plan.z0_amsl_m) ? home_amsl : plan.z0_amsl_m;
+  const auto above_home = [&](double z) { return z0 == home_amsl ? z : z0 + z - home_amsl; };
+  // Unset: the flat world's mission altitude; over a model the first
+  // waypoint's height, as the kinematic model climbs to it.
+  const double takeoff_z = !std::isnan(plan.takeoff_z) ? plan.takeoff_z
+                           : plan.terrain              ? plan.waypoints.front().z
+                                                       : plan.altitude_m;
+  if (!(above_home(takeoff_z) > 0.0) || !std::isfinite(takeoff_z))
+    throw std::invalid_argument("the takeoff height must be above home");
+  m.altitude_m = above_home(takeoff_z);
   m.cruise_speed_m_s = plan.speed_m_s;
   m.hover_speed_m_s = plan.speed_m_s;
   if (plan.fixed_wing) m.mav_type = 1;
+  m.altitude_mode = plan.altitude_frame == MissionAltitude::relative_to_home ? qgc::altitude_relative
+                    : plan.altitude_frame == MissionAltitude::amsl            ? qgc::altitude_absolute
+                                                                              : qgc::altitude_above_terrain;
+
+  // The item's height: z above home (frame 3), or the home's ground + z
+  // above sea level (frame 0), with the ground under it in mode 3.
+  auto set_height = [&](MissionItem& it, Vec2 at, double z) {
+    it.altitude_mode = m.altitude_mode;
+    if (m.altitude_mode == qgc::altitude_relative) {
+      it.frame = mav::frame_global_relative_alt;
+      it.alt_m = above_home(z);
+      return;
+    }
+    it.frame = mav::frame_global;
+    it.alt_m = z0 + z;
+    if (m.altitude_mode == qgc::altitude_above_terrain) it.ground_amsl_m = ground(at);
+  };
 
   MissionItem takeoff;
   takeoff.command = mav::cmd_nav_takeoff;
-  takeoff.frame = mav::frame_global_relative_alt;
   takeoff.param = {0.0, 0.0, 0.0, mission_unset};  // pitch, -, -, yaw (unset: keep heading)
   takeoff.lat_deg = m.home.lat_deg;
   takeoff.lon_deg = m.home.lon_deg;
-  takeoff.alt_m = plan.altitude_m;
+  set_height(takeoff, plan.home, takeoff_z);
   m.items.push_back(takeoff);
 
   MissionItem speed;
@@ -61,31 +104,36 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
 
   auto waypoint = [&](Vec3 p) {
     if (!finite(Vec2{p.x, p.y}) || !std::isfinite(p.z)) throw std::invalid_argument("a waypoint is not finite");
+    // The horizontal position at the point's height above home (the
+    // readers invert it at the same height).
     const GeoPoint g = frame.to_geodetic(p);
     MissionItem w;
     w.command = mav::cmd_nav_waypoint;
-    w.frame = mav::frame_global_relative_alt;
     // hold time, acceptance radius, pass radius, yaw (unset: autopilot's choice)
     w.param = {0.0, plan.acceptance_radius_m, 0.0, mission_unset};
     w.lat_deg = g.lat_deg;
     w.lon_deg = g.lon_deg;
-    w.alt_m = p.z;  // the local z is the height above the (flat) ground at home
+    set_height(w, Vec2{p.x, p.y}, p.z);  // the local z is the height above the ground at home
     m.items.push_back(w);
   };
-  for (const Vec2& c : plan.outbound) waypoint(Vec3{c.x, c.y, plan.waypoints.front().z});
+  for (std::size_t i = 0; i < plan.outbound.size(); ++i) {
+    const Vec2 c = plan.outbound[i];
+    waypoint(Vec3{c.x, c.y, plan.outbound_z.empty() ? plan.waypoints.front().z : plan.outbound_z[i]});
+  }
   for (const Vec3& p : plan.waypoints) waypoint(p);
-  for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, plan.waypoints.back().z});
+  const double inbound_z = std::isnan(plan.inbound_z) ? plan.waypoints.back().z : plan.inbound_z;
+  for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, inbound_z});
 
   if (plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y)) {
     if (!finite(*plan.landing)) throw std::invalid_argument("the landing point is not finite");
     const GeoPoint g = frame.to_geodetic(Vec3{plan.landing->x, plan.landing->y, 0.0});
     MissionItem land;
     land.command = mav::cmd_nav_land;
-    land.frame = mav::frame_global_relative_alt;
     land.param = {0.0, 0.0, 0.0, mission_unset};  // abort altitude, precision mode, -, yaw
     land.lat_deg = g.lat_deg;
     land.lon_deg = g.lon_deg;
-    land.alt_m = 0.0;
+    // On the ground there: above home by the ground's rise from home.
+    set_height(land, *plan.landing, plan.terrain ? ground(*plan.landing) - z0 : 0.0);
     m.items.push_back(land);
   } else {
     MissionItem rtl;
@@ -126,11 +174,14 @@ std::vector<Vec3> mission_local_points(const Mission& mission, const GeoPoint& o
 
 std::vector<double> waypoint_arrival_times(const FlownPlan& plan, const VehicleProfile& profile) {
   if (plan.waypoints.empty()) return {};
-  const double altitude = plan.waypoints.front().z;
+  const double altitude = std::isnan(plan.takeoff_z) ? plan.waypoints.front().z : plan.takeoff_z;
   std::vector<Vec3> flown = {{plan.home.x, plan.home.y, altitude}};
-  for (const Vec2& c : plan.outbound) flown.push_back({c.x, c.y, altitude});
+  for (std::size_t i = 0; i < plan.outbound.size(); ++i)
+    flown.push_back({plan.outbound[i].x, plan.outbound[i].y,
+                     plan.outbound_z.empty() ? plan.waypoints.front().z : plan.outbound_z[i]});
   flown.insert(flown.end(), plan.waypoints.begin(), plan.waypoints.end());
-  for (const Vec2& c : plan.inbound) flown.push_back({c.x, c.y, plan.waypoints.back().z});
+  const double inbound_z = std::isnan(plan.inbound_z) ? plan.waypoints.back().z : plan.inbound_z;
+  for (const Vec2& c : plan.inbound) flown.push_back({c.x, c.y, inbound_z});
   const TraverseProfile timed = traverse_profile(flown, path_limits(profile, plan.speed_m_s));
   // traverse_profile drops zero-length segments: a repeated point is
   // reached when the one before it is.

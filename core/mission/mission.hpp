@@ -5,12 +5,14 @@
 // analysis/mission/ turn a Mission into text.
 #include <array>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/geo/local_frame.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "core/region/region.hpp"
+#include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
 
@@ -26,23 +28,45 @@ inline constexpr int frame_mission = 2;              // no coordinate
 inline constexpr int frame_global_relative_alt = 3;  // altitude above home
 }  // namespace mav
 
+// QGroundControl's altitude modes (.plan `AltitudeMode` per item and
+// `globalPlanAltitudeMode`): relative to home (frame 3), absolute AMSL
+// (frame 0), and "calculated above terrain": AMSL altitudes (frame 0)
+// computed from a terrain model, `Altitude` the height above it.
+namespace qgc {
+inline constexpr int altitude_relative = 1;
+inline constexpr int altitude_absolute = 2;
+inline constexpr int altitude_above_terrain = 3;
+}  // namespace qgc
+
+inline constexpr double mission_unset = std::numeric_limits<double>::quiet_NaN();
+
 // One MAVLink mission item. params 1-4 as MAVLink defines them per
 // command (NaN = unset, written as null / 0); lat/lon in degrees and alt in
-// metres relative to home for frame 3. Items without a coordinate (frame 2)
-// have lat = lon = alt = 0.
+// metres relative to home for frame 3, above sea level for frame 0. Items
+// without a coordinate (frame 2) have lat = lon = alt = 0.
 struct MissionItem {
   int command = 0;
   int frame = mav::frame_mission;
   std::array<double, 4> param{};
   double lat_deg = 0.0, lon_deg = 0.0, alt_m = 0.0;
   bool autocontinue = true;
+  // QGroundControl's AltitudeMode (qgc::altitude_*; 0: not stated, the
+  // frame's: 1 for frame 3, 2 for frame 0), and in mode 3 the terrain's
+  // height above sea level under the item (`Altitude` = alt_m - it).
+  int altitude_mode = 0;
+  double ground_amsl_m = mission_unset;
 };
 
-inline constexpr double mission_unset = std::numeric_limits<double>::quiet_NaN();
+// What a flown plan's heights are exported as: relative to home (frame 3,
+// the flat world's), above sea level (frame 0, altitude_ref "amsl" over a
+// model) or QGroundControl's "calculated above terrain" (frame 0 AMSL
+// altitudes, altitude_ref "terrain").
+enum class MissionAltitude { relative_to_home, amsl, above_terrain };
 
 struct Mission {
-  GeoPoint home;                                // plannedHomePosition; alt is AMSL (the origin's altitude)
-  double altitude_m = 0.0;                      // mission altitude above home
+  GeoPoint home;                                // plannedHomePosition; alt is AMSL (the ground's over a model, else the origin's)
+  double altitude_m = 0.0;                      // the takeoff's height above home
+  int altitude_mode = qgc::altitude_relative;   // globalPlanAltitudeMode
   double cruise_speed_m_s = 0.0, hover_speed_m_s = 0.0;
   int mav_type = 2;                             // MAV_TYPE: 2 quadrotor, 1 fixed wing (.plan vehicleType)
   std::vector<MissionItem> items;               // takeoff, speed, waypoints, RTL
@@ -72,6 +96,22 @@ struct FlownPlan {
   Region area;                   // outer ring and holes
   std::vector<Region> more_parts;  // the other parts of a multi-part area
   std::vector<Ring> no_fly;      // as given in the scenario
+  // Over an elevation model: the model (the home's ground AMSL is its
+  // height at `home`, the flight's z = 0), how the heights are written,
+  // the height the takeoff climbs to (NaN: altitude_m) and each outbound
+  // corner's (terrain following lifts them; empty: the first waypoint's).
+  std::shared_ptr<const TerrainGrid> terrain;
+  MissionAltitude altitude_frame = MissionAltitude::relative_to_home;
+  // The AMSL height of the z = 0 of the waypoints' heights when it is not
+  // the ground at `home` (a battery sortie from another base keeps the
+  // trial's heights, above the trial's takeoff point); NaN: that ground.
+  double z0_amsl_m = mission_unset;
+  double takeoff_z = mission_unset;
+  std::vector<double> outbound_z;
+  // The inbound corners' height (NaN: the last waypoint's). Over a model
+  // the return's, as the kinematic model flies it: rtl_altitude_m above
+  // home unless the last waypoint is higher.
+  double inbound_z = mission_unset;
 };
 
 // PX4 SITL's default home: the origin used for scenarios in plain local metres.
@@ -81,9 +121,13 @@ inline constexpr GeoPoint px4_sitl_default_home{47.397742, 8.545594, 488.0};
 // (178, ground speed), NAV_WAYPOINT (16, frame 3, acceptance radius in
 // param 2) for every outbound corner, waypoint and inbound corner, then
 // RETURN_TO_LAUNCH (20), or with a landing elsewhere than home NAV_LAND
-// (21) there. Local points go through LocalFrame(origin); the
-// origin's altitude is taken as the home's AMSL altitude (flat ground).
-// Throws std::invalid_argument for an empty plan or non-finite numbers.
+// (21) there. Local points go through LocalFrame(origin) at their height
+// above home; the origin's altitude is taken as the home's AMSL altitude
+// (flat ground). Over a model (plan.terrain) the home's altitude is the
+// model's ground there and, unless relative_to_home, every item with a
+// coordinate is in frame 0 at the home's ground + its z (mode 3: with the
+// model's ground under it). Throws std::invalid_argument for an empty
+// plan, non-finite numbers or no model data under an item.
 Mission make_mission(const FlownPlan& plan, const GeoPoint& origin);
 
 // The navigation points of a mission back in the local frame: every item

@@ -50,9 +50,44 @@ void check_coordinate(const MissionItem& it, const std::string& name, const std:
 
 bool has_coordinate(const MissionItem& it) { return it.frame != mav::frame_mission; }
 
+// The item's QGroundControl altitude mode: as stated, else its frame's.
+int altitude_mode_of(const MissionItem& it) {
+  if (it.altitude_mode != 0) return it.altitude_mode;
+  return it.frame == mav::frame_global ? qgc::altitude_absolute : qgc::altitude_relative;
+}
+
 void check_frame(int frame, const std::string& name, const std::string& where) {
   if (frame != mav::frame_global && frame != mav::frame_mission && frame != mav::frame_global_relative_alt)
     bad(name, where, "unsupported frame " + std::to_string(frame) + " (0, 2 and 3 are read)");
+}
+
+// QGroundControl's AltitudeMode beside the frame: 1 relative (frame 3), 2
+// absolute (frame 0), 3 calculated above terrain (frame 0, params[6] the
+// AMSL altitude, AMSLAltAboveTerrain the same, Altitude the height above
+// the terrain). Mode 4 is the terrain frame (10), refused with it.
+void read_altitude_mode(const json& ij, MissionItem& it, const std::string& name, const std::string& where) {
+  if (!ij.contains("AltitudeMode") || ij["AltitudeMode"].is_null()) return;
+  if (!ij["AltitudeMode"].is_number_integer()) bad(name, where, "AltitudeMode is not an integer");
+  const int mode = ij["AltitudeMode"].get<int>();
+  const int want = mode == qgc::altitude_relative ? mav::frame_global_relative_alt
+                   : mode == qgc::altitude_absolute || mode == qgc::altitude_above_terrain ? mav::frame_global
+                                                                                          : -1;
+  if (want < 0)
+    bad(name, where, "AltitudeMode " + std::to_string(mode) + " is not read (1 relative, 2 absolute, 3 above terrain)");
+  if (it.frame != want)
+    bad(name, where, "AltitudeMode " + std::to_string(mode) + " with frame " + std::to_string(it.frame) +
+                         " (QGroundControl writes it with frame " + std::to_string(want) + ")");
+  it.altitude_mode = mode;
+  if (mode != qgc::altitude_above_terrain) return;
+  // params[6] is what the autopilot flies; the copies must agree with it.
+  if (ij.contains("AMSLAltAboveTerrain") && !ij["AMSLAltAboveTerrain"].is_null()) {
+    const double amsl = item_number(ij["AMSLAltAboveTerrain"], name, where, "AMSLAltAboveTerrain", false);
+    if (std::abs(amsl - it.alt_m) > 0.005)
+      bad(name, where, "AMSLAltAboveTerrain " + number_text(amsl) + " is not the item's AMSL altitude " +
+                           number_text(it.alt_m) + " (params[6])");
+  }
+  if (ij.contains("Altitude") && !ij["Altitude"].is_null())
+    it.ground_amsl_m = it.alt_m - item_number(ij["Altitude"], name, where, "Altitude", false);
 }
 
 }  // namespace
@@ -73,10 +108,15 @@ std::string qgc_plan_text(const Mission& m) {
                  {"params", params},
                  {"autoContinue", it.autocontinue},
                  {"doJumpId", jump++}};
-    if (coord && it.frame == mav::frame_global_relative_alt) {
-      item["Altitude"] = it.alt_m;
-      item["AltitudeMode"] = 1;  // relative to home
-      item["AMSLAltAboveTerrain"] = nullptr;
+    if (coord) {
+      // QGroundControl's altitude fields: the height as the mode states it
+      // (mode 3: above the terrain under the item, whose AMSL altitude is
+      // params[6] and AMSLAltAboveTerrain).
+      const int mode = altitude_mode_of(it);
+      const bool terrain = mode == qgc::altitude_above_terrain;
+      item["Altitude"] = terrain ? it.alt_m - it.ground_amsl_m : it.alt_m;
+      item["AltitudeMode"] = mode;
+      item["AMSLAltAboveTerrain"] = terrain ? json(it.alt_m) : json(nullptr);
     }
     items.push_back(std::move(item));
   }
@@ -93,7 +133,7 @@ std::string qgc_plan_text(const Mission& m) {
         {"hoverSpeed", m.hover_speed_m_s},
         {"firmwareType", 12},  // PX4
         {"vehicleType", m.mav_type},  // MAV_TYPE: 2 quadrotor, 1 fixed wing
-        {"globalPlanAltitudeMode", 1},
+        {"globalPlanAltitudeMode", m.altitude_mode},
         {"version", 2},
         {"plannedHomePosition", {m.home.lat_deg, m.home.lon_deg, m.home.alt_m}},
         {"items", items}}},
@@ -145,6 +185,8 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
     probe.lat_deg = m.home.lat_deg, probe.lon_deg = m.home.lon_deg, probe.alt_m = m.home.alt_m;
     check_coordinate(probe, name, "plannedHomePosition");
   }
+  if (mj.contains("globalPlanAltitudeMode") && mj["globalPlanAltitudeMode"].is_number_integer())
+    m.altitude_mode = mj["globalPlanAltitudeMode"].get<int>();
   if (mj.contains("cruiseSpeed") && mj["cruiseSpeed"].is_number()) m.cruise_speed_m_s = mj["cruiseSpeed"].get<double>();
   if (mj.contains("hoverSpeed") && mj["hoverSpeed"].is_number()) m.hover_speed_m_s = mj["hoverSpeed"].get<double>();
   if (!mj.contains("items") || !mj["items"].is_array()) bad(name, "mission", "items is not a list");
@@ -178,6 +220,7 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
       check_coordinate(it, name, where);
     }
     it.autocontinue = !ij.contains("autoContinue") || ij["autoContinue"] == true;
+    if (has_coordinate(it)) read_altitude_mode(ij, it, name, where);
     m.items.push_back(it);
   };
   for (std::size_t i = 0; i < items.size(); ++i) {

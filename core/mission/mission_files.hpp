@@ -10,7 +10,8 @@
 namespace sarbench {
 
 // fileType "Plan", version 1, mission.version 2 with SimpleItems (doJumpId
-// 1..n), geoFence version 2 (the area as inclusion polygon, every no-fly
+// 1..n; Altitude, AltitudeMode and AMSLAltAboveTerrain as QGroundControl
+// writes them for the item's mode), geoFence version 2 (the area as inclusion polygon, every no-fly
 // zone as exclusion polygon), rallyPoints version 2 (no points).
 std::string qgc_plan_text(const Mission& mission);
 
@@ -22,7 +23,10 @@ std::string wpl_text(const Mission& mission);
 // Readers: the items of a .plan (SimpleItems in either QGroundControl form,
 // and the SimpleItems survey / corridor-scan ComplexItems store in
 // TransectStyleComplexItem.Items), its geoFence version 2 polygons, the
-// home; a WPL 110 file's rows. Frames 0, 2 and 3 only. Every command is kept
+// home; a WPL 110 file's rows. Frames 0, 2 and 3 only; a .plan item's
+// AltitudeMode 1 (frame 3), 2 or 3 ("calculated above terrain", frame 0,
+// AMSLAltAboveTerrain equal to params[6] within 5 mm, the terrain under it
+// from Altitude) and globalPlanAltitudeMode are kept. Every command is kept
 // (the caller picks the navigation ones). Throw std::invalid_argument with
 // `name` and the item index or line number on malformed input.
 Mission read_qgc_plan(const std::string& text, const std::string& name);

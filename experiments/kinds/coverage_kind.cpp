@@ -124,6 +124,7 @@ VehicleFlight CoverageSpec::plan_flight(const Trial& t, const CoverageRecipe& r,
   VehiclePlanRequest plan;
   plan.pattern = pattern.get();
   plan.route = r.route ? &r.route->waypoints : nullptr;
+  if (r.route) plan.route_takeoff_z = r.route->takeoff_z;
   if (r.sweep_angle.best && r.pattern && r.pattern->directional && !r.pattern->needs_prior) plan.best = objective_;
   if (r.budget) {
     const auto share = [&](std::optional<double> v) { return v ? std::optional<double>(budget_share * *v) : v; };

@@ -3,6 +3,7 @@
 // vehicle x pattern configurations x seeds. A trial generates its pattern,
 // times it with the kinematic model and measures the swept coverage.
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -48,6 +49,7 @@ struct FixedRoute {
   Vec2 home;                    // where it takes off and returns to (the mission's home)
   std::vector<Vec3> waypoints;  // navigation points, z above home
   double speed_m_s = 0.0;       // the speed it flies at
+  double takeoff_z = std::numeric_limits<double>::quiet_NaN();  // its takeoff's height (NaN: the first point's)
 };
 
 // What altitude_m is measured from: the home's ground (today's frame), the

@@ -116,9 +116,21 @@ class MissionKind final : public ExperimentKind {
         const ImportedMission& m = (*missions)[i];
         MissionRoute r;
         try {
-          r = mission_route(m.mission, origin, list.at(i).as_string());
+          r = mission_route(m.mission, origin, list.at(i).as_string(), region.terrain.get());
         } catch (const std::invalid_argument& ex) {
           list.at(i).fail(ex.what());
+        }
+        // AMSL items are read relative to the mission's home altitude; the
+        // flight's heights are relative to the model's ground there.
+        if (region.terrain && context.warnings) {
+          const double ground = region.terrain->height(r.home);
+          if (std::isfinite(ground) && std::abs(ground - m.mission.home.alt_m) > 1.0) {
+            std::ostringstream w;
+            w << std::fixed << std::setprecision(1) << list.at(i).file() << ": " << list.at(i).pointer() << ": mission "
+              << m.name << ": its home altitude " << m.mission.home.alt_m << " m is not the terrain model's ground there ("
+              << ground << " m): its heights are flown relative to the home altitude it states";
+            context.warnings->push_back(w.str());
+          }
         }
         if (!warned && !r.skipped.empty() && context.warnings)
           context.warnings->push_back(m.name + ": " + skipped_line(r.skipped));
@@ -126,6 +138,7 @@ class MissionKind final : public ExperimentKind {
         route->name = m.name;
         route->home = r.home;
         route->waypoints = std::move(r.waypoints);
+        route->takeoff_z = r.takeoff_z;
         // Its own DO_CHANGE_SPEED, else the experiment's speed_m_s, else the
         // speed QGroundControl planned it at.
         route->speed_m_s = r.speed_m_s > 0.0                   ? r.speed_m_s
@@ -156,11 +169,15 @@ class MissionKind final : public ExperimentKind {
 
 }  // namespace
 
-MissionRoute mission_route(const Mission& mission, const GeoPoint& origin, const std::string& name) {
+MissionRoute mission_route(const Mission& mission, const GeoPoint& origin, const std::string& name,
+                           const TerrainGrid* terrain) {
   const LocalFrame frame(origin);
   MissionRoute r;
-  const Vec3 home = frame.to_local(mission.home);
+  // On the origin's tangent plane, as the exporter placed it (its
+  // altitude is the ground's, not a height in the local frame).
+  const Vec3 home = frame.to_local(GeoPoint{mission.home.lat_deg, mission.home.lon_deg, origin.alt_m});
   r.home = {home.x, home.y};
+  const double home_ground = terrain ? terrain->height(r.home) : std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < mission.items.size(); ++i) {
     const MissionItem& it = mission.items[i];
     if (it.command == mav::cmd_nav_return_to_launch) break;  // the model times the return
@@ -173,16 +190,27 @@ MissionRoute mission_route(const Mission& mission, const GeoPoint& origin, const
       continue;
     }
     const double height = it.frame == mav::frame_global ? it.alt_m - mission.home.alt_m : it.alt_m;
-    if (!(height > 0.0))
-      throw std::invalid_argument(name + ": item " + std::to_string(i) + ": altitude " + std::to_string(height) +
-                                  " m is not above home");
     // The horizontal position at the height it is flown at (the exporter's
     // convention: z above the origin's tangent plane).
     const Vec3 p = frame.to_local(GeoPoint{it.lat_deg, it.lon_deg, origin.alt_m + height});
-    // A takeoff right above home is the model's vertical climb.
+    // Over a model a point may be below home (a valley), not below the
+    // ground under it (where the model has data: elsewhere the flight's
+    // own check names the point).
+    const double ground = std::isnan(home_ground) ? std::numeric_limits<double>::quiet_NaN()
+                                                  : terrain->height({p.x, p.y}) - home_ground;
+    if (std::isnan(ground) && !(height > 0.0))
+      throw std::invalid_argument(name + ": item " + std::to_string(i) + ": altitude " + std::to_string(height) +
+                                  " m is not above home");
+    if (!std::isnan(ground) && !(height > ground))
+      throw std::invalid_argument(name + ": item " + std::to_string(i) + ": altitude " + std::to_string(height) +
+                                  " m above home is not above the terrain model's ground there (" +
+                                  std::to_string(ground) + " m above home)");
+    // A takeoff right above home is the model's vertical climb, to its height.
     if (it.command == mav::cmd_nav_takeoff && (std::hypot(p.x - r.home.x, p.y - r.home.y) < 0.5 ||
-                                               (it.lat_deg == 0.0 && it.lon_deg == 0.0)))
+                                               (it.lat_deg == 0.0 && it.lon_deg == 0.0))) {
+      if (r.waypoints.empty() && std::isnan(r.takeoff_z)) r.takeoff_z = height;
       continue;
+    }
     r.waypoints.push_back({p.x, p.y, height});
   }
   if (r.waypoints.empty()) throw std::invalid_argument(name + ": no navigation waypoint (empty mission)");
