@@ -120,7 +120,8 @@ add_test(NAME prior_paths_inside_shapely
 add_test(NAME mission_files_schema
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_mission_files.py $<TARGET_FILE:sarbench>
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json
-          ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json)
+          ${CMAKE_SOURCE_DIR}/scenarios/area_sweep.json ${CMAKE_SOURCE_DIR}/scenarios/thesis_coverage.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/terrain/davos_slope.json)
 # A trial flown in 13 battery sorties exports 13 missions, each valid,
 # taking off where the last landed, together flying the trial's path.
 add_test(NAME mission_sortie_exports
@@ -286,6 +287,12 @@ add_test(NAME terrain_davos_independent_sampler
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_davos_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_flat_model_unchanged
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# Mission files over terrain (acceptance 4): .plan (schema, mode 3), KML
+# (OGR) and GeoJSON (geopandas) at the model's ground + altitude_m within
+# 0.1 m by an independent sampler; imported back, the same times.
+add_test(NAME mission_terrain_exports
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_terrain_exports.py $<TARGET_FILE:sarbench>
+          ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_tilted_plane_closed_form
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 

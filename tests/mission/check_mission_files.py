@@ -1,6 +1,8 @@
 """Mission files of every coverage trial of the given scenarios, checked by
 readers independent of sarbench: each .plan validates against
-qgc_plan.schema.json (python3-jsonschema) and has increasing doJumpIds; each
+qgc_plan.schema.json (python3-jsonschema), has increasing doJumpIds and,
+in QGroundControl's "calculated above terrain" mode (3), AMSLAltAboveTerrain
+equal to the AMSL altitude params[6] and a matching globalPlanAltitudeMode; each
 WPL file has the QGC WPL 110 header and rows of exactly 12 tab-separated
 fields (what pymavlink's MAVWPLoader requires), numbered from 0.
 
@@ -21,6 +23,17 @@ def check_plan(path, validator):
     errors = sorted(validator.iter_errors(doc), key=lambda e: list(e.path))
     for e in errors[:3]:
         print(f"{path}: {'/'.join(map(str, e.path))}: {e.message}")
+    # What JSON Schema cannot say: in mode 3 AMSLAltAboveTerrain is the
+    # AMSL altitude params[6], and a plan with one mode states it globally.
+    items = doc["mission"]["items"]
+    modes = {it["AltitudeMode"] for it in items if "AltitudeMode" in it}
+    for it in items:
+        if it.get("AltitudeMode") == 3 and it["AMSLAltAboveTerrain"] != it["params"][6]:
+            print(f"{path}: item {it['doJumpId']}: AMSLAltAboveTerrain {it['AMSLAltAboveTerrain']} is not params[6]")
+            return False
+    if len(modes) == 1 and doc["mission"].get("globalPlanAltitudeMode") not in (0, *modes):
+        print(f"{path}: globalPlanAltitudeMode {doc['mission'].get('globalPlanAltitudeMode')} with items in mode {modes}")
+        return False
     ids = [it["doJumpId"] for it in doc["mission"]["items"]]
     if ids != list(range(1, len(ids) + 1)):
         print(f"{path}: doJumpId is not 1..n")
@@ -65,6 +78,12 @@ def main():
                                  ("mission version 1", lambda d: d["mission"].update(version=1)),
                                  ("latitude 95", lambda d: d["mission"]["items"][-2]["params"].__setitem__(4, 95)),
                                  ("6 params", lambda d: d["mission"]["items"][0]["params"].pop()),
+                                 ("an AltitudeMode in the other frame", lambda d: d["mission"]["items"][-2].update(
+                                     frame=3 if d["mission"]["items"][-2]["frame"] == 0 else 0)),
+                                 ("AltitudeMode 5", lambda d: d["mission"]["items"][-2].update(AltitudeMode=5)),
+                                 ("AltitudeMode 3 without AMSLAltAboveTerrain", lambda d: d["mission"]["items"][-2].update(
+                                     AltitudeMode=3, frame=0, AMSLAltAboveTerrain=None)),
+                                 ("globalPlanAltitudeMode 7", lambda d: d["mission"].update(globalPlanAltitudeMode=7)),
                                  ("survey version 4", lambda d: d["mission"]["items"].append(
                                      {"type": "ComplexItem", "complexItemType": "survey", "version": 4,
                                       "TransectStyleComplexItem": {}}))):

@@ -41,7 +41,16 @@ class Sampler:
         return self.to_crs.transform(lon, lat)
 
     def height(self, x, y):
+        """At local metres (east, north of the origin)."""
         X, Y = self.crs_xy(x, y)
+        return self.height_crs(X, Y)
+
+    def height_lonlat(self, lon, lat):
+        """At WGS84 degrees, projected straight into the raster's CRS."""
+        X, Y = self.to_crs.transform(np.asarray(lon, float), np.asarray(lat, float))
+        return self.height_crs(X, Y)
+
+    def height_crs(self, X, Y):
         g = self.g
         u = self.inv[0] * (X - g[0]) + self.inv[1] * (Y - g[3])
         v = self.inv[2] * (X - g[0]) + self.inv[3] * (Y - g[3])
