@@ -1,8 +1,7 @@
 #include "core/fleet/vehicle_flight.hpp"
 
-#include <limits>
-
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
