@@ -17,6 +17,8 @@
 #include "support/random_terrain.hpp"
 
 using namespace sarbench;
+using sarbench::test::random_grid;
+using sarbench::test::random_relief;
 
 namespace {
 

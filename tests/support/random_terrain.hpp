@@ -1,7 +1,6 @@
 #pragma once
-// Random elevation grids for the property tests: rotated grids of random
-// cell size, heights from a function of the local point (planes and
-// gaussian bumps), drawn from one Rng.
+// Random elevation models for the property tests: rotated grids whose
+// heights are planes and gaussian bumps, drawn from one Rng.
 #include <array>
 #include <cmath>
 #include <functional>
@@ -11,12 +10,12 @@
 #include "core/random/rng.hpp"
 #include "core/terrain/terrain_grid.hpp"
 
-namespace sarbench {
+namespace sarbench::test {
 
 // A rotated grid of `cell` metres over [-half, half]^2 (and more), heights
 // from `f` at the cell centres.
 template <class F>
-TerrainGrid random_grid(Rng& rng, double half, double cell, F f) {
+inline TerrainGrid random_grid(Rng& rng, double half, double cell, F f) {
   const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
   const double c = std::cos(angle), s = std::sin(angle);
   const std::size_t n = static_cast<std::size_t>(std::ceil(2.0 * 1.5 * half / cell)) + 2;
@@ -53,4 +52,4 @@ inline std::function<double(Vec2)> random_relief(Rng& rng, double half) {
   };
 }
 
-}  // namespace sarbench
+}  // namespace sarbench::test
