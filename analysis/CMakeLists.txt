@@ -30,11 +30,14 @@ add_library(sarbench_analysis STATIC
   svg/svg_document.cpp
   svg/axis_scale.cpp
   svg/text_metrics.cpp
+  svg/png_image.cpp
   plot/plot_frame.cpp
   plot/trial_artifacts.cpp
   plot/group_labels.cpp
   plot/plot_coverage.cpp
   plot/prior_layer.cpp
+  plot/terrain_layer.cpp
+  plot/plot_profile.cpp
   plot/plot_reach.cpp
   plot/plot_box.cpp
   plot/plot_success.cpp
@@ -57,6 +60,8 @@ add_custom_command(
   COMMENT "Embedding the results page template"
   VERBATIM)
 sarbench_expose_headers(sarbench_analysis analysis)
+find_package(ZLIB REQUIRED)  # a hillshade's PNG (svg/png_image.cpp)
+target_link_libraries(sarbench_analysis PRIVATE ZLIB::ZLIB)
 target_link_libraries(sarbench_analysis PUBLIC sarbench_core sarbench_result_format nlohmann_json::nlohmann_json
                                          ${CMAKE_DL_LIBS})
 # GeoJSON and KML mission exports through GDAL/OGR, in a module of their

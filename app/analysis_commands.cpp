@@ -77,7 +77,7 @@ struct AnalysisCommands::State {
   CLI::App *report = nullptr, *compare = nullptr, *export_cmd = nullptr, *export_ompl = nullptr, *export_mission = nullptr,
            *plot = nullptr;
   CLI::App *plot_coverage = nullptr, *plot_reach = nullptr, *plot_box = nullptr, *plot_success = nullptr,
-           *plot_pos = nullptr, *plot_progress = nullptr;
+           *plot_pos = nullptr, *plot_progress = nullptr, *plot_profile = nullptr;
 
   std::vector<std::string> inputs;
   std::vector<std::string> by, metrics;
@@ -103,6 +103,8 @@ struct AnalysisCommands::State {
   std::string progress_cost;
   bool log_x = false;
   bool footprint = false;
+  bool no_terrain = false;
+  std::size_t vehicle = 0;  // plot profile: 0 every vehicle
   PlotSize size;
   std::string plot_format;  // svg, png or pdf; empty: from --out's extension
   std::vector<CLI::Option*> height_options;
@@ -190,7 +192,16 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.plot_coverage->add_option("results", s.results, "Results directory")->required();
   s.plot_coverage->add_option("--trial", s.trial, "Trial index (default 0)");
   s.plot_coverage->add_flag("--footprint", s.footprint, "Shade the area the square sensor footprint sweeps");
+  s.plot_coverage->add_flag("--no-terrain", s.no_terrain,
+                            "Leave out the elevation model's hillshade and contour lines (drawn when the region has one)");
   common(s.plot_coverage);
+  s.plot_profile = s.plot->add_subcommand(
+      "profile", "A coverage trial over terrain: ground and flight height along the path (run with --save-paths)");
+  s.plot_profile->add_option("results", s.results, "Results directory")->required();
+  s.plot_profile->add_option("--trial", s.trial, "Trial index (default 0)");
+  s.plot_profile->add_option("--vehicle", s.vehicle, "A fleet's vehicle K (1-based; default: every vehicle, a panel each)")
+      ->check(CLI::PositiveNumber);
+  common(s.plot_profile);
   s.plot_reach = s.plot->add_subcommand("reach", "A reach trial: obstacles, tree, path; top and side views");
   s.plot_reach->add_option("results", s.results, "Results directory")->required();
   s.plot_reach->add_option("--trial", s.trial, "Trial index (default 0)");
@@ -456,7 +467,12 @@ int AnalysisCommands::State::run_plot() {
       scene.sorties.clear();
       std::cerr << "sarbench: warning: trial " << trial << ": sorties not drawn: " << e.what() << "\n";
     }
+    if (no_terrain) scene.terrain.reset();
     svg = plot_coverage_svg(set, trial, scene, size, footprint);
+  } else if (*plot_profile) {
+    const ResultsSet set = load_results(results);
+    const ProfileScene scene = profile_scene(set, trial, vehicle ? std::optional<std::size_t>(vehicle) : std::nullopt);
+    svg = plot_profile_svg(set, trial, scene, size);
   } else if (*plot_reach) {
     const ResultsSet set = load_results(results);
     svg = plot_reach_svg(set, trial, reach_scene(set, trial), size);

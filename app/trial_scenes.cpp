@@ -3,6 +3,7 @@
 #include "core/fleet/area_partition.hpp"
 #include "core/fleet/vehicle_flight.hpp"
 #include "core/energy/power_model.hpp"
+#include "core/flight/flight_agl.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -102,9 +103,68 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   }
   CoverageScene scene{c.region->area.region, c.region->area.more_parts, c.region->area.no_fly,
                       c.region->area.keep_out, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
-                      origin, {}, nullptr, {}};
+                      origin, {}, nullptr, {}, nullptr};
   if (c.vehicles > 1) scene.vehicle_bases = fleet_bases(c, c.vehicles);
   if (c.target) scene.prior = c.target->grid;
+  scene.terrain = c.region->terrain;
+  return scene;
+}
+
+ProfileScene profile_scene(const ResultsSet& set, std::uint64_t trial, std::optional<std::size_t> vehicle) {
+  const Rebuilt r = rebuild(set, trial);
+  const auto& c = recipe_of<CoverageRecipe>(set, r, "coverage", "sarbench plot reach");
+  const std::string which = set.name + ": trial " + std::to_string(trial);
+  if (!c.region->terrain)
+    throw AnalysisInputError(which + " flies over flat ground (region " + c.region->name +
+                             " has no \"terrain\" model): a profile needs one (docs/terrain.md)");
+  std::vector<std::vector<Vec3>> paths = read_trial_paths(set, trial);
+  if (vehicle && (*vehicle < 1 || *vehicle > paths.size()))
+    throw AnalysisInputError("--vehicle " + std::to_string(*vehicle) + ": " + which + " has " +
+                             std::to_string(paths.size()) + (paths.size() == 1 ? " vehicle" : " vehicles"));
+  const std::vector<Vec2> bases =
+      paths.size() > 1 ? fleet_bases(c, paths.size()) : std::vector<Vec2>(paths.size(), c.region->home);
+  const TerrainGrid& grid = *c.region->terrain;
+  ProfileScene scene;
+  scene.terrain = c.region->terrain;
+  scene.algorithm = r.trial.algorithm;
+  scene.region_name = c.region->name;
+  scene.min_clearance_m = r.trial.profile.min_clearance_m;
+  char buf[160];
+  switch (c.altitude_ref) {
+    case AltitudeRef::terrain:
+      std::snprintf(buf, sizeof buf, "%g m above the terrain (tolerance %g m)", c.altitude_m, c.follow.tolerance_m);
+      break;
+    case AltitudeRef::amsl: std::snprintf(buf, sizeof buf, "%g m above sea level", c.altitude_m); break;
+    default: std::snprintf(buf, sizeof buf, "%g m above home", c.altitude_m); break;
+  }
+  scene.altitude_text = buf;
+  const FlightConditions conditions{flown_speed(r.trial.profile, c.speed_m_s), &r.trial.profile,
+                                    &c.region->area.keep_out, nullptr,
+                                    c.altitude_ref == AltitudeRef::terrain ? &c.follow : nullptr};
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    if (vehicle && k + 1 != *vehicle) continue;
+    if (paths[k].empty()) throw AnalysisInputError(which + ": the saved path is empty");
+    Flight f;
+    try {
+      f = fly(bases[k], paths[k], bases[k], conditions);
+    } catch (const std::invalid_argument& e) {
+      throw AnalysisInputError(which + ": " + e.what());
+    }
+    ProfileFlight out;
+    if (paths.size() > 1) out.label = "vehicle " + std::to_string(k + 1);
+    out.ground_ref_m = grid.height(f.takeoff);
+    using Part = ProfileFlight::Part;
+    const std::vector<Vec3> flown = f.outbound_and_pattern();
+    const std::size_t corners = f.legs.outbound.size();
+    out.pieces.push_back({Part::takeoff, {{f.takeoff.x, f.takeoff.y, 0.0}, flown.front()}});
+    out.pieces.push_back({Part::outbound, std::vector<Vec3>(flown.begin(), flown.begin() + static_cast<std::ptrdiff_t>(corners + 2))});
+    out.pieces.push_back({Part::pattern, f.waypoints});
+    std::vector<Vec3> ret = return_path(f, r.trial.profile, &scene.rtl_altitude_m);
+    const Vec3 over_landing = ret.back();
+    out.pieces.push_back({Part::ret, std::move(ret)});
+    out.pieces.push_back({Part::landing, {over_landing, {f.landing.x, f.landing.y, grid.height(f.landing) - out.ground_ref_m}}});
+    scene.flights.push_back(std::move(out));
+  }
   return scene;
 }
 

@@ -17,6 +17,11 @@ namespace sarbench {
 // manifest, is of another kind, or its seed differs (edited files).
 CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial);
 ReachScene reach_scene(const ResultsSet& set, std::uint64_t trial);
+// A coverage trial over an elevation model, its flight rebuilt from the
+// saved path as the runner flew it (terrain following lifts the outbound
+// leg again); `vehicle` (1-based) picks one of a fleet. AnalysisInputError
+// without a model, a saved path, or that vehicle.
+ProfileScene profile_scene(const ResultsSet& set, std::uint64_t trial, std::optional<std::size_t> vehicle);
 
 // A coverage trial's flown plan for a mission export: its saved path
 // (AnalysisInputError without --save-paths), home, detours round the no-fly

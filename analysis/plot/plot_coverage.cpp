@@ -9,6 +9,7 @@
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
 #include "analysis/plot/prior_layer.hpp"
+#include "analysis/plot/terrain_layer.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 #include "core/path/transit.hpp"
 #include "core/region/region.hpp"
@@ -178,6 +179,13 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   if (!t.no_fly.empty()) legend.push_back({LegendEntry::Symbol::hatch, "no-fly zone", "url(#nofly)", "#CC0000"});
   if (footprint) legend.push_back({LegendEntry::Symbol::box, "footprint swept", kFootprintColor});
   if (t.prior) legend.push_back({LegendEntry::Symbol::box, "prior (scale below)", "#fd8d3c"});
+  // The contour interval is known once the map's window is: the entry's
+  // text is filled in below, its width reserved here.
+  const std::size_t terrain_entry = legend.size();
+  if (t.terrain) {
+    legend.push_back({LegendEntry::Symbol::box, "hillshade (sun 315\u00b0, 45\u00b0)", "#a8a8a8"});
+    legend.push_back({LegendEntry::Symbol::line, "contours every 0000 m (0000-0000 m)", "#7a5230"});
+  }
 
   // The row's figures under the legend, each at its column's precision.
   std::vector<std::string> extra;
@@ -235,7 +243,11 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const PlotArea area{left, top, right, static_cast<double>(svg.height()) - bottom_margin};
   const auto [xs, ys] = equal_aspect_scales(box.min.x - pad, box.max.x + pad, box.min.y - pad, box.max.y + pad, area);
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
-  const std::string region_style = R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
+  // The relief under everything; the area tinted over it, not hiding it.
+  TerrainLayer relief;
+  if (t.terrain) relief = draw_hillshade(svg, *t.terrain, xs, ys, area);
+  const std::string region_style = relief.drawn ? R"(fill="#dbe9f6" fill-opacity="0.45" stroke="#333333" stroke-width="1.5")"
+                                                : R"(fill="#eef3f8" stroke="#333333" stroke-width="1.5")";
   // Every part of a multi-part area, each with its holes.
   auto draw_parts = [&](const std::string& part_style, const std::string& hole_style) {
     for (std::size_t k = 0; k <= t.more_parts.size(); ++k) {
@@ -256,9 +268,16 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     draw_parts(region_style, R"(fill="#ffffff" stroke="#333333" stroke-width="1")");
   // The prior over the region (its outline drawn again on top), so that a
   // reader sees where the mass is that the path went for.
+  if (relief.drawn) {
+    draw_contours(svg, *t.terrain, xs, ys, area, relief);
+    legend[terrain_entry + 1].label = "contours every " + fixed_number(relief.interval_m, relief.interval_m < 1 ? 1 : 0) +
+                                      " m (" + fixed_number(relief.lo_m, 0) + "-" + fixed_number(relief.hi_m, 0) + " m)";
+  } else if (t.terrain) {
+    legend.erase(legend.begin() + static_cast<std::ptrdiff_t>(terrain_entry), legend.begin() + static_cast<std::ptrdiff_t>(terrain_entry) + 2);
+  }
   PriorLayer prior;
   if (t.prior) {
-    prior = draw_prior(svg, *t.prior, xs, ys);
+    prior = draw_prior(svg, *t.prior, xs, ys, relief.drawn ? 0.6 : 0.85);
     draw_parts(R"(fill="none" stroke="#333333" stroke-width="1.5")", R"(fill="none" stroke="#333333" stroke-width="1")");
   }
   // No-fly zones, hatched.

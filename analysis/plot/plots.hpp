@@ -14,6 +14,7 @@
 #include "core/region/region.hpp"
 #include "core/region/search_area.hpp"
 #include "core/search/probability_grid.hpp"
+#include "core/terrain/terrain_grid.hpp"
 #include "core/world/world.hpp"
 
 namespace sarbench {
@@ -36,6 +37,30 @@ struct CoverageScene {
   // landing base); a vehicle with none flies once. Each is drawn in its
   // own shade, the base swaps between them marked.
   std::vector<std::vector<FlownPlan>> sorties;
+  // The region's elevation model, drawn as a hillshade with contour lines
+  // under the area (none: flat, or `--no-terrain`).
+  std::shared_ptr<const TerrainGrid> terrain;
+};
+// What `plot profile` draws of a coverage trial over an elevation model:
+// each vehicle's flight in its parts, heights above its takeoff point's
+// ground (as the flight's are), and the model.
+struct ProfileFlight {
+  enum class Part { takeoff, outbound, pattern, ret, landing };
+  struct Piece {
+    Part part;
+    std::vector<Vec3> points;  // consecutive pieces share their end point
+  };
+  std::string label;           // "vehicle 2"; empty for one vehicle
+  double ground_ref_m = 0.0;   // the takeoff point's ground (AMSL): z = 0
+  std::vector<Piece> pieces;   // in flight order
+};
+struct ProfileScene {
+  std::shared_ptr<const TerrainGrid> terrain;
+  std::vector<ProfileFlight> flights;
+  std::string algorithm, region_name;
+  std::string altitude_text;   // "40 m above the terrain (tolerance 5 m)"
+  double min_clearance_m = 0.0;
+  double rtl_altitude_m = 0.0;
 };
 struct ReachScene {
   WorldSpec world;
@@ -59,6 +84,11 @@ struct PlotSize {
 // (the coverage model of coverage_ratio), shaded.
 std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const CoverageScene& scene, PlotSize size,
                               bool footprint = false);
+// Ground and flight height (AMSL) against the distance along the ground
+// track, one panel per vehicle: the ground filled, the flight's parts in
+// their colours, ground + min_clearance_m dashed, the lowest point above
+// the ground (takeoff and landing aside) marked.
+std::string plot_profile_svg(const ResultsSet& set, std::uint64_t trial, const ProfileScene& scene, PlotSize size);
 // A reach trial: obstacles, tree (DIR/trees/<trial>.csv, optional) and path,
 // top (x-y) and side (x-z) views.
 std::string plot_reach_svg(const ResultsSet& set, std::uint64_t trial, const ReachScene& scene, PlotSize size);

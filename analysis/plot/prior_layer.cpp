@@ -23,7 +23,8 @@ constexpr double kMinBlockPx = 3.0;
 
 }  // namespace
 
-PriorLayer draw_prior(SvgDocument& svg, const ProbabilityGrid& grid, const AxisScale& xs, const AxisScale& ys) {
+PriorLayer draw_prior(SvgDocument& svg, const ProbabilityGrid& grid, const AxisScale& xs, const AxisScale& ys,
+                      double opacity) {
   PriorLayer layer;
   if (grid.cols == 0 || grid.rows == 0 || !(grid.cell_m > 0.0)) return layer;
   const double x0 = std::min(xs.lo(), xs.hi()), x1 = std::max(xs.lo(), xs.hi());
@@ -65,7 +66,7 @@ PriorLayer draw_prior(SvgDocument& svg, const ProbabilityGrid& grid, const AxisS
     return std::min(8, static_cast<int>(d / top * 9.0));
   };
   // Each row's runs of one step as one rectangle.
-  svg.begin_group(R"(fill-opacity="0.85" shape-rendering="crispEdges")");
+  svg.begin_group("fill-opacity=\"" + SvgDocument::num(opacity) + R"(" shape-rendering="crispEdges")");
   for (std::size_t r = 0; r < h; ++r) {
     const double ya = grid.origin.y + static_cast<double>(r0 + r) * block, yb = ya + block;
     for (std::size_t c = 0; c < w;) {

@@ -16,7 +16,9 @@ struct PriorLayer {
 };
 
 // The cells of `grid` within the scales' window, drawn as rectangles.
-PriorLayer draw_prior(SvgDocument& svg, const ProbabilityGrid& grid, const AxisScale& xs, const AxisScale& ys);
+// `opacity`: lower over a hillshade, so that the relief shows through.
+PriorLayer draw_prior(SvgDocument& svg, const ProbabilityGrid& grid, const AxisScale& xs, const AxisScale& ys,
+                      double opacity = 0.85);
 
 // The ramp's nine steps left to right from (x, y), `width` px long, with
 // its scale under it (0 and the maximum density, per km^2).

@@ -10,15 +10,21 @@ FlightAgl flight_agl(const Flight& f, const VehicleProfile& p, const TerrainGrid
   if (f.empty()) return out;
   const double ref = grid.height(f.takeoff);
   out.mission = agl_along(f.outbound_and_pattern(), grid, ref);
+  out.ret = agl_along(return_path(f, p, &out.rtl_altitude_m), grid, ref);
+  return out;
+}
+
+std::vector<Vec3> return_path(const Flight& f, const VehicleProfile& p, double* rtl_altitude_m) {
+  if (f.empty()) return {};
   const Vec3 last = f.waypoints.back();
   // As time_mission flies the return: climb to the RTL altitude if lower,
   // then straight (or round the zones) at it.
-  out.rtl_altitude_m = std::max(p.rtl_altitude_m, last.z);
-  std::vector<Vec3> ret = {last, {last.x, last.y, out.rtl_altitude_m}};
-  for (const Vec2& c : f.legs.inbound) ret.push_back({c.x, c.y, out.rtl_altitude_m});
-  ret.push_back({f.landing.x, f.landing.y, out.rtl_altitude_m});
-  out.ret = agl_along(ret, grid, ref);
-  return out;
+  const double rtl = std::max(p.rtl_altitude_m, last.z);
+  if (rtl_altitude_m) *rtl_altitude_m = rtl;
+  std::vector<Vec3> ret = {last, {last.x, last.y, rtl}};
+  for (const Vec2& c : f.legs.inbound) ret.push_back({c.x, c.y, rtl});
+  ret.push_back({f.landing.x, f.landing.y, rtl});
+  return ret;
 }
 
 }  // namespace sarbench

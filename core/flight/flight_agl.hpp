@@ -21,6 +21,12 @@ struct FlightAgl {
   }
 };
 
+// The return as flown (time_mission): from the last waypoint the climb to
+// the RTL altitude (if it is lower), then round the zones at it to over
+// the landing point; the landing descent aside. Heights above the takeoff
+// point; `rtl_altitude_m` receives the altitude flown.
+std::vector<Vec3> return_path(const Flight& flight, const VehicleProfile& profile, double* rtl_altitude_m = nullptr);
+
 // Heights relative to the takeoff point's ground, as the flight's are.
 FlightAgl flight_agl(const Flight& flight, const VehicleProfile& profile, const TerrainGrid& grid);
 
