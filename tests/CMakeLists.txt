@@ -38,8 +38,12 @@ add_executable(sarbench_tests
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
   terrain/test_terrain.cpp
+  terrain/test_terrain_relief.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
+# zlib decodes the hillshade's PNG back (terrain/test_terrain_relief.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(sarbench_tests PRIVATE ZLIB::ZLIB)
 # Shared test helpers (support/).
 target_include_directories(sarbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GeographicLib's geodesics check imported missions' path lengths independently.
