@@ -291,6 +291,10 @@ add_test(NAME terrain_flat_model_unchanged
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_tilted_plane_closed_form
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# The terrain figures (plot coverage's hillshade and contours, plot
+# profile) against closed forms, gdaldem, the saved paths and the sampler.
+add_test(NAME analysis_plots_terrain
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_terrain_plots.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The tracked building extract is what its script makes from the Debian package.
 add_test(NAME buildings_extract_current

@@ -243,6 +243,9 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const PlotArea area{left, top, right, static_cast<double>(svg.height()) - bottom_margin};
   const auto [xs, ys] = equal_aspect_scales(box.min.x - pad, box.max.x + pad, box.min.y - pad, box.max.y + pad, area);
   draw_axes(svg, area, xs, ys, "x, east (m)", "y, north (m)");
+  // The metres-to-pixel map (px = a + b x), for readers that check the figure's numbers.
+  svg.raw("<desc id=\"map-scale\">x " + fixed_number(xs(0.0), 4) + " " + fixed_number(xs(1.0) - xs(0.0), 6) + " y " +
+          fixed_number(ys(0.0), 4) + " " + fixed_number(ys(1.0) - ys(0.0), 6) + "</desc>\n");
   // The relief under everything; the area tinted over it, not hiding it.
   TerrainLayer relief;
   if (t.terrain) relief = draw_hillshade(svg, *t.terrain, xs, ys, area);
@@ -360,6 +363,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     if (!px.empty())
       svg.circle(px.front().first, px.front().second, 5, "fill=\"" + kStartColor + R"(" stroke="#333333")");
   }
+  draw_contour_labels(svg, relief);
   svg.rect(xs(t.home.x) - 6, ys(t.home.y) - 6, 12, 12, "fill=\"" + kHomeColor + "\"");
   for (const Vec2& b : other_bases)
     svg.rect(xs(b.x) - 6, ys(b.y) - 6, 12, 12, "fill=\"" + kBaseColor + "\" stroke=\"" + kHomeColor + "\" stroke-width=\"2\"");

@@ -159,13 +159,17 @@ void draw_contours(SvgDocument& svg, const TerrainGrid& grid, const AxisScale& x
       label_markup += "<text x=\"" + SvgDocument::num(bx) + "\" y=\"" + SvgDocument::num(by) +
                       "\" transform=\"rotate(" + SvgDocument::num(angle) + " " + SvgDocument::num(bx) + " " +
                       SvgDocument::num(by) + ")\" text-anchor=\"middle\" font-size=\"10\" fill=\"" +
-                      kContourColor + "\" stroke=\"#ffffff\" stroke-width=\"2.5\" stroke-opacity=\"0.8\" "
+                      kContourColor + "\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-opacity=\"0.9\" "
                       "paint-order=\"stroke\">" + text + "</text>\n";
     }
     if (!d.empty()) svg.raw("<path d=\"" + d + "\"/>\n");
   }
   svg.raw("</g>\n");
-  svg.raw(label_markup);
+  layer.labels = label_markup;
+}
+
+void draw_contour_labels(SvgDocument& svg, const TerrainLayer& layer) {
+  if (!layer.labels.empty()) svg.raw("<g id=\"contour-labels\">\n" + layer.labels + "</g>\n");
 }
 
 }  // namespace sarbench

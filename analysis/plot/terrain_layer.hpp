@@ -15,13 +15,19 @@ struct TerrainLayer {
   double lo_m = 0.0, hi_m = 0.0;  // heights within the map (AMSL)
   double interval_m = 0.0;        // between contour lines
   std::size_t block_cells = 1;    // image pixel side in cells
+  // The contour labels' markup, to be added last (over the paths, each
+  // with a white halo) by draw_contour_labels.
+  std::string labels;
 };
 
 // The hillshade over the plot area (clipped to it).
 TerrainLayer draw_hillshade(SvgDocument& svg, const TerrainGrid& grid, const AxisScale& xs, const AxisScale& ys,
                             const PlotArea& area);
-// The contour lines of the same window, with labels; `layer` from draw_hillshade.
+// The contour lines of the same window; `layer` from draw_hillshade
+// receives their interval and labels.
 void draw_contours(SvgDocument& svg, const TerrainGrid& grid, const AxisScale& xs, const AxisScale& ys,
                    const PlotArea& area, TerrainLayer& layer);
+// The labels, over everything drawn so far.
+void draw_contour_labels(SvgDocument& svg, const TerrainLayer& layer);
 
 }  // namespace sarbench
