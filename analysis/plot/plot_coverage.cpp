@@ -169,7 +169,7 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
       {LegendEntry::Symbol::square, "home " + (named_home ? home_label + " " : "") + position_text(t.home, pos_decimals),
        kHomeColor, "none"},
       {LegendEntry::Symbol::dashed_line, "takeoff, return", kTransitColor},
-      {LegendEntry::Symbol::box, "region", "#eef3f8"}});
+      {LegendEntry::Symbol::box, "region", t.terrain ? "#dbe9f6" : "#eef3f8"}});
   if (!other_bases.empty())
     legend.push_back({LegendEntry::Symbol::square,
                       other_bases.size() == 1 ? "other base" : "other bases (" + std::to_string(other_bases.size()) + ")",

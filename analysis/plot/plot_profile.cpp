@@ -176,7 +176,7 @@ std::string plot_profile_svg(const ResultsSet& set, std::uint64_t trial, const P
     const AxisScale ys = AxisScale(zlo - pad, zhi + pad, area.bottom, area.top).nice();
     const std::string who = scene.flights[v].label;
     draw_axes(svg, area, xs, ys, "distance along the ground track (m)",
-              (who.empty() ? std::string() : who + ": ") + "height above sea level (m)");
+              who.empty() ? std::string("height above sea level (m)") : who + ": height AMSL (m)");
     const double px_bottom = ys(ys.lo());
     // The ground, filled down to the frame.
     std::vector<Point2> ground;
@@ -208,7 +208,9 @@ std::string plot_profile_svg(const ResultsSet& set, std::uint64_t trial, const P
       const double x = xs(t.lowest.d), yf = ys(t.lowest.flight), yg = ys(t.lowest.ground);
       svg.line(x, yf, x, yg, R"(stroke="#000000" stroke-width="1" stroke-dasharray="2 2")");
       svg.circle(x, yf, 5, R"(fill="none" stroke="#000000" stroke-width="2")");
-      const std::string text = "lowest " + fixed_number(t.lowest.flight - t.lowest.ground, 1) + " m above the ground";
+      const double agl = t.lowest.flight - t.lowest.ground;
+      const std::string text = agl >= 0 ? "lowest: " + fixed_number(agl, 1) + " m above the ground"
+                                        : "lowest: " + fixed_number(-agl, 1) + " m below the ground";
       const bool right_half = x > (area.left + area.right) / 2;
       const double ty = yf - 10 - 12 < area.top ? yf + 20 : yf - 10;
       svg.text(right_half ? x - 8 : x + 8, ty, text,
