@@ -63,13 +63,14 @@ std::vector<Sample> sample_piece(const std::vector<Vec3>& pts, const TerrainGrid
 }
 
 // The points a pixel column shows of a line: its first, lowest, highest
-// and last (x grows along the line), so that nothing visible is lost.
+// and last (x grows along the line), so that nothing visible is lost and
+// a path of 10 km stays a few thousand points.
 std::vector<Point2> thin(const std::vector<Point2>& pts) {
   std::vector<Point2> out;
   for (std::size_t i = 0; i < pts.size();) {
-    const double col = std::floor(pts[i].first * 2.0);
+    const double col = std::floor(pts[i].first);
     std::size_t j = i, lo = i, hi = i;
-    while (j < pts.size() && std::floor(pts[j].first * 2.0) == col) {
+    while (j < pts.size() && std::floor(pts[j].first) == col) {
       if (pts[j].second < pts[lo].second) lo = j;
       if (pts[j].second > pts[hi].second) hi = j;
       ++j;
@@ -186,13 +187,17 @@ std::string plot_profile_svg(const ResultsSet& set, std::uint64_t trial, const P
     fill.push_back({ground.back().first, px_bottom});
     fill.push_back({ground.front().first, px_bottom});
     svg.polygon(fill, "fill=\"" + kGroundFill + "\" stroke=\"none\"");
-    svg.polyline(ground, "id=\"ground-" + std::to_string(v + 1) + "\" fill=\"none\" stroke=\"" + kGroundLine +
-                             "\" stroke-width=\"1\" stroke-linejoin=\"round\"");
-    // The least height the flight may pass at, over the flown distance.
-    std::vector<Point2> clear;
-    for (const Sample& s : t.ground) clear.push_back({xs(s.d), ys(s.ground + scene.min_clearance_m)});
-    svg.polyline(thin(clear), "fill=\"none\" stroke=\"" + kClearanceColor +
-                                  R"(" stroke-width="1.2" stroke-dasharray="5 3" stroke-linejoin="round")");
+    // The ground line once, drawn twice: as itself, and raised by
+    // min_clearance_m (the least height the flight may pass at).
+    const std::string id = "ground-" + std::to_string(v + 1);
+    svg.raw("<defs>");
+    svg.polyline(ground, "id=\"" + id + "\"");
+    svg.raw("</defs>\n");
+    svg.raw("<use href=\"#" + id + "\" fill=\"none\" stroke=\"" + kGroundLine +
+            "\" stroke-width=\"1\" stroke-linejoin=\"round\"/>\n");
+    svg.raw("<use id=\"clearance-" + std::to_string(v + 1) + "\" href=\"#" + id + "\" transform=\"translate(0 " +
+            SvgDocument::num(ys(scene.min_clearance_m) - ys(0.0)) + ")\" fill=\"none\" stroke=\"" + kClearanceColor +
+            R"(" stroke-width="1.2" stroke-dasharray="5 3" stroke-linejoin="round"/>)" + "\n");
     // The flight, part by part.
     for (const auto& [part, samples] : t.pieces) {
       if (samples.empty()) continue;

@@ -304,6 +304,11 @@ with tempfile.TemporaryDirectory() as tmp:
         gerr = np.abs(to_h(gnd) - sampler.height(gx, gy))
         if gerr.max() > tol_h + 0.01:
             fail(f"trial {trial}: a ground vertex {gerr.max():.3f} m off the model")
+        # The clearance line: the ground raised by min_clearance_m (10 m, px4_iris_sitl's).
+        cl = by_id(root, "clearance-1")
+        dy = float(re.match(r"translate\(0 ([-0-9.]+)\)", cl.get("transform")).group(1))
+        if cl.get("href") != "#ground-1" or abs(dy - 10 * sy) > 0.006:
+            fail(f"trial {trial}: the clearance line is raised {dy / sy:.3f} m, not 10")
         # The return: up to the RTL altitude over the last waypoint, then level home.
         rtl = max(rtl_setting, path[-1, 2])
         ret = points(by_id(root, "return-1"))
