@@ -86,7 +86,7 @@ TEST_CASE("hillshade of tilted planes on turned grids is the closed form, edges 
   CHECK(hillshade({-100, 100}) == 0.0);
 }
 
-TEST_CASE("a no-data cell has no hillshade; its neighbours use the cell itself", "[terrain][relief]") {
+TEST_CASE("a no-data cell has no hillshade, its neighbours take the cell itself for it", "[terrain][relief]") {
   std::vector<double> h(25);
   for (std::size_t i = 0; i < 25; ++i) h[i] = 100.0 + 2.0 * static_cast<double>(i % 5);
   h[12] = std::nan("");
