@@ -184,7 +184,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
     p->add_option("--format", s.plot_format, "svg, png or pdf (default: from --out's extension, else svg); png and pdf through rsvg-convert");
     p->add_option("--width", s.size.width, "Width in px (default 800)")->check(CLI::Range(300, 4000));
     s.height_options.push_back(
-        p->add_option("--height", s.size.height, "Height in px (default 500; coverage: from the area's aspect ratio)")
+        p->add_option("--height", s.size.height, "Height in px (default 500; coverage: from the area's aspect ratio; profile: 320 px a panel)")
             ->check(CLI::Range(200, 4000)));
   };
   s.plot_coverage =
@@ -200,7 +200,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : state_(std::make_unique<Stat
   s.plot_profile->add_option("results", s.results, "Results directory")->required();
   s.plot_profile->add_option("--trial", s.trial, "Trial index (default 0)");
   s.plot_profile->add_option("--vehicle", s.vehicle, "A fleet's vehicle K (1-based; default: every vehicle, a panel each)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(std::size_t{1}, std::size_t{10000}));
   common(s.plot_profile);
   s.plot_reach = s.plot->add_subcommand("reach", "A reach trial: obstacles, tree, path; top and side views");
   s.plot_reach->add_option("results", s.results, "Results directory")->required();

@@ -159,7 +159,7 @@ ProfileScene profile_scene(const ResultsSet& set, std::uint64_t trial, std::opti
     out.pieces.push_back({Part::takeoff, {{f.takeoff.x, f.takeoff.y, 0.0}, flown.front()}});
     out.pieces.push_back({Part::outbound, std::vector<Vec3>(flown.begin(), flown.begin() + static_cast<std::ptrdiff_t>(corners + 2))});
     out.pieces.push_back({Part::pattern, f.waypoints});
-    std::vector<Vec3> ret = return_path(f, r.trial.profile, &scene.rtl_altitude_m);
+    std::vector<Vec3> ret = return_path(f, r.trial.profile, &out.rtl_altitude_m);
     const Vec3 over_landing = ret.back();
     out.pieces.push_back({Part::ret, std::move(ret)});
     out.pieces.push_back({Part::landing, {over_landing, {f.landing.x, f.landing.y, grid.height(f.landing) - out.ground_ref_m}}});

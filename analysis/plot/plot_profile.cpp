@@ -136,8 +136,13 @@ std::string plot_profile_svg(const ResultsSet& set, std::uint64_t trial, const P
   const std::string title = scene.algorithm + ", trial " + std::to_string(trial) + ": height profile";
   const std::string experiment = set.cell(row, "experiment");
   std::string subtitle = (experiment.empty() ? std::string() : "experiment " + experiment + ", ") + "region " +
-                         scene.region_name + ", flown at " + scene.altitude_text + ", return at " +
-                         fixed_number(scene.rtl_altitude_m, 0) + " m above home";
+                         scene.region_name + ", flown at " + scene.altitude_text + ", return at ";
+  // A fleet's returns: each at its own (its last waypoint may be higher than rtl_altitude_m).
+  double rtl_lo = INFINITY, rtl_hi = -INFINITY;
+  for (const ProfileFlight& f : scene.flights) rtl_lo = std::min(rtl_lo, f.rtl_altitude_m), rtl_hi = std::max(rtl_hi, f.rtl_altitude_m);
+  subtitle += (fixed_number(rtl_lo, 0) == fixed_number(rtl_hi, 0) ? fixed_number(rtl_hi, 0)
+                                                                   : fixed_number(rtl_lo, 0) + "-" + fixed_number(rtl_hi, 0)) +
+              " m above " + (scene.flights.size() > 1 ? "the takeoff points" : "home");
   const std::string min_agl = cell_text(set, row, "min_agl_m"), max_agl = cell_text(set, row, "max_agl_m");
   if (!min_agl.empty()) subtitle += "; min_agl_m " + min_agl + ", max_agl_m " + max_agl;
   const std::string status = set.cell(row, "status");

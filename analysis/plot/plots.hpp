@@ -52,6 +52,7 @@ struct ProfileFlight {
   };
   std::string label;           // "vehicle 2"; empty for one vehicle
   double ground_ref_m = 0.0;   // the takeoff point's ground (AMSL): z = 0
+  double rtl_altitude_m = 0.0; // the return's, above the takeoff point
   std::vector<Piece> pieces;   // in flight order
 };
 struct ProfileScene {
@@ -60,7 +61,6 @@ struct ProfileScene {
   std::string algorithm, region_name;
   std::string altitude_text;   // "40 m above the terrain (tolerance 5 m)"
   double min_clearance_m = 0.0;
-  double rtl_altitude_m = 0.0;
 };
 struct ReachScene {
   WorldSpec world;
