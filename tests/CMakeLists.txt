@@ -42,8 +42,12 @@ add_executable(sarbench_tests
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
   terrain/test_terrain.cpp
+  terrain/test_terrain_relief.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
+# zlib decodes the hillshade's PNG back (terrain/test_terrain_relief.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(sarbench_tests PRIVATE ZLIB::ZLIB)
 # Shared test helpers (support/).
 target_include_directories(sarbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GeographicLib's geodesics check imported missions' path lengths independently.
@@ -309,6 +313,10 @@ add_test(NAME mission_terrain_exports
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_tilted_plane_closed_form
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# The terrain figures (plot coverage's hillshade and contours, plot
+# profile) against closed forms, gdaldem, the saved paths and the sampler.
+add_test(NAME analysis_plots_terrain
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_terrain_plots.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The tracked building extract is what its script makes from the Debian package.
 add_test(NAME buildings_extract_current

@@ -10,7 +10,7 @@
 #include "analysis/number_format.hpp"
 #include "analysis/plot/plot_frame.hpp"
 #include "analysis/plot/plots.hpp"
-#include "analysis/plot/terrain_layer.hpp"
+#include "analysis/plot/terrain_mesh_layer.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
 
 namespace sarbench {
