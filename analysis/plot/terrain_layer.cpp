@@ -45,13 +45,13 @@ TerrainLayer draw_hillshade(SvgDocument& svg, const TerrainGrid& grid, const Axi
   TerrainLayer layer;
   const auto [lo, hi] = area_box(xs, ys, area);
   const CellWindow w = cells_within(grid, lo, hi, 2);
-  if (w.row0 >= w.row1 || w.col0 >= w.col1) return layer;
+  if (w.row0 >= w.row1() || w.col0 >= w.col1()) return layer;
   // Blocks of k x k cells when a cell is under a pixel.
   const double px_per_m = std::abs(xs(1.0) - xs(0.0));
   const double cell_px = grid.resolution_m() * px_per_m;
   const std::size_t k = cell_px >= 1.0 ? 1 : static_cast<std::size_t>(std::ceil(1.0 / cell_px));
   layer.block_cells = k;
-  const std::size_t W = (w.col1 - w.col0 + k - 1) / k, H = (w.row1 - w.row0 + k - 1) / k;
+  const std::size_t W = (w.col1() - w.col0 + k - 1) / k, H = (w.row1() - w.row0 + k - 1) / k;
   std::vector<std::uint8_t> px(2 * W * H, 0);
   double zlo = INFINITY, zhi = -INFINITY;
   const Sun sun;
@@ -59,8 +59,8 @@ TerrainLayer draw_hillshade(SvgDocument& svg, const TerrainGrid& grid, const Axi
     for (std::size_t i = 0; i < W; ++i) {
       double sum = 0.0;
       std::size_t n = 0;
-      for (std::size_t r = w.row0 + j * k; r < std::min(w.row1, w.row0 + (j + 1) * k); ++r)
-        for (std::size_t c = w.col0 + i * k; c < std::min(w.col1, w.col0 + (i + 1) * k); ++c) {
+      for (std::size_t r = w.row0 + j * k; r < std::min(w.row1(), w.row0 + (j + 1) * k); ++r)
+        for (std::size_t c = w.col0 + i * k; c < std::min(w.col1(), w.col0 + (i + 1) * k); ++c) {
           const Vec2 g = cell_gradient(grid, r, c);
           if (std::isnan(g.x)) continue;
           sum += hillshade(g, sun), ++n;

@@ -7,7 +7,7 @@
 
 namespace sarbench {
 
-CellWindow whole_grid(const TerrainGrid& grid) { return {0, grid.rows(), 0, grid.cols()}; }
+CellWindow whole_grid(const TerrainGrid& grid) { return {0, 0, grid.rows(), grid.cols()}; }
 
 CellWindow cells_within(const TerrainGrid& grid, Vec2 lo, Vec2 hi, std::size_t margin) {
   const GridPlacement& p = grid.placement();
@@ -22,9 +22,9 @@ CellWindow cells_within(const TerrainGrid& grid, Vec2 lo, Vec2 hi, std::size_t m
   };
   CellWindow w;
   w.col0 = clamp_to(std::floor(c_lo - m), grid.cols());
-  w.col1 = clamp_to(std::ceil(c_hi + m) + 1.0, grid.cols());
+  w.cols = std::max(w.col0, clamp_to(std::ceil(c_hi + m) + 1.0, grid.cols())) - w.col0;
   w.row0 = clamp_to(std::floor(r_lo - m), grid.rows());
-  w.row1 = clamp_to(std::ceil(r_hi + m) + 1.0, grid.rows());
+  w.rows = std::max(w.row0, clamp_to(std::ceil(r_hi + m) + 1.0, grid.rows())) - w.row0;
   return w;
 }
 
@@ -42,8 +42,8 @@ std::vector<std::vector<Vec2>> contour_lines(const TerrainGrid& grid, double lev
                 : grid.placement().local(static_cast<double>(c) + t, static_cast<double>(r));
   };
   std::vector<std::array<std::size_t, 2>> pieces;
-  for (std::size_t r = w.row0; r + 1 < w.row1; ++r)
-    for (std::size_t c = w.col0; c + 1 < w.col1; ++c) {
+  for (std::size_t r = w.row0; r + 1 < w.row1(); ++r)
+    for (std::size_t c = w.col0; c + 1 < w.col1(); ++c) {
       // Corners counter-clockwise in index space: (r, c), (r, c+1), (r+1, c+1), (r+1, c).
       const double z[4] = {grid.at(r, c), grid.at(r, c + 1), grid.at(r + 1, c + 1), grid.at(r + 1, c)};
       if (std::isnan(z[0]) || std::isnan(z[1]) || std::isnan(z[2]) || std::isnan(z[3])) continue;

@@ -7,13 +7,10 @@
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/terrain/cell_window.hpp"
 #include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
-
-struct CellWindow {
-  std::size_t row0 = 0, row1 = 0, col0 = 0, col1 = 0;  // cells [row0, row1) x [col0, col1)
-};
 
 // The whole grid.
 CellWindow whole_grid(const TerrainGrid& grid);

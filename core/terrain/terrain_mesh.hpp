@@ -14,14 +14,12 @@
 #include <vector>
 
 #include "core/geometry/vec.hpp"
+#include "core/terrain/cell_window.hpp"
 #include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
 
 // A block of a grid's cells: rows [row0, row0 + rows), columns [col0, col0 + cols).
-struct CellWindow {
-  std::size_t row0 = 0, col0 = 0, rows = 0, cols = 0;
-};
 
 // The smallest block of cells whose centres' mesh covers the local box
 // [lo, hi]; nullopt when the box leaves the area between the grid's outer
