@@ -55,7 +55,7 @@ inline constexpr std::size_t text_slot(Column c) { return detail::kTextSlots[sta
 
 // The newest `since` in the table: written to manifests. Readers accept any
 // version, older (fewer columns) or newer (more), and read columns by name.
-inline constexpr int kCsvSchemaVersion = 7;
+inline constexpr int kCsvSchemaVersion = 8;
 
 struct ColumnInfo {
   std::string_view name;

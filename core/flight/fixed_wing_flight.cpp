@@ -185,12 +185,12 @@ TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, c
     return g;
   };
   double s = 0.0, t = 0.0;
-  out.xy.push_back(takeoff), out.s.push_back(s), out.t.push_back(t);
+  out.xy.push_back(takeoff), out.s.push_back(s), out.t.push_back(t), out.z.push_back(0.0);
   const double climb_len = std::hypot(norm(xy(flown.front()) - takeoff), flown.front().z);
   if (climb_len > 0.0) {
     out.seg.push_back(constant(climb_len, c.time_s, v));
     s += climb_len, t += c.time_s;
-    out.xy.push_back(xy(flown.front())), out.s.push_back(s), out.t.push_back(t);
+    out.xy.push_back(xy(flown.front())), out.s.push_back(s), out.t.push_back(t), out.z.push_back(flown.front().z);
   }
   for (std::size_t i = 0; i + 1 < flown.size(); ++i) {
     const double len = distance(flown[i], flown[i + 1]);
@@ -199,7 +199,7 @@ TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, c
     const double dt = len / fixed_wing_ground_speed(v, unit_or(d, {1.0, 0.0}));
     out.seg.push_back(constant(len, dt, v));
     s += len, t += dt;
-    out.xy.push_back(xy(flown[i + 1])), out.s.push_back(s), out.t.push_back(t);
+    out.xy.push_back(xy(flown[i + 1])), out.s.push_back(s), out.t.push_back(t), out.z.push_back(flown[i + 1].z);
   }
   return out;
 }

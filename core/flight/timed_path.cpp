@@ -31,9 +31,11 @@ TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double
   out.xy.reserve(prof.vertices.size());
   out.s.reserve(prof.vertices.size());
   out.t.reserve(prof.vertices.size());
+  out.z.reserve(prof.vertices.size());
   double s = 0.0, t = out.takeoff_s;
   for (std::size_t i = 0; i < prof.vertices.size(); ++i) {
     out.xy.push_back(xy(prof.vertices[i]));
+    out.z.push_back(prof.vertices[i].z);
     out.s.push_back(s);
     out.t.push_back(t);
     if (i < out.seg.size()) {

@@ -21,6 +21,10 @@ struct TimedPath {
   std::vector<double> s;        // path distance at each vertex (3D length, metres)
   std::vector<double> t;        // time at each vertex since takeoff on the ground
   std::vector<SegmentTiming> seg;  // xy.size() - 1 segments
+  // Height at each vertex above the ground at the flight's takeoff point
+  // (the sensor over terrain reads it; empty where not known).
+  std::vector<double> z;
+  double ground_ref_m = 0.0;  // that ground's height above sea level
   double takeoff_s = 0.0;
   std::size_t segments() const { return seg.size(); }
   double length() const { return s.empty() ? 0.0 : s.back(); }

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/search/event_figures.hpp"
+#include "core/terrain/sensor_scale.hpp"
 
 namespace sarbench {
 
@@ -76,6 +77,108 @@ bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double&
   lo = std::clamp(u - half, 0.0, s.length);
   hi = std::clamp(u + half, 0.0, s.length);
   return true;
+}
+
+// Over terrain: each path's sensor scale (segments() == 0: the nominal size).
+std::vector<SensorScale> path_scales(const std::vector<const TimedPath*>& paths, const DetectionModel& m) {
+  std::vector<SensorScale> out;
+  if (!m.terrain || m.terrain->flat() || m.kind == DetectionModel::Kind::inverse_cube) return out;
+  std::vector<Vec3> v;
+  for (const TimedPath* p : paths) {
+    out.emplace_back();
+    if (p->z.size() != p->xy.size()) continue;
+    v.clear();
+    for (std::size_t i = 0; i < p->xy.size(); ++i) v.push_back({p->xy[i].x, p->xy[i].y, p->z[i]});
+    out.back() = sensor_scale(v, *m.terrain, p->ground_ref_m, m.nominal_agl_m);
+  }
+  return out;
+}
+
+// The largest scale on segment i (1 without a scale).
+double max_scale(const SensorScale* sc, std::size_t i) {
+  if (!sc || sc->segments() == 0) return 1.0;
+  double k = 0.0;
+  for (std::size_t j = sc->first[i]; j < sc->first[i + 1]; ++j) k = std::max(k, sc->k[j]);
+  return k;
+}
+
+// inside_interval with the sensor's size scaled along the segment: the
+// first and last along-distance at which p is inside (a pass that leaves
+// and re-enters within the segment is one: closer than a footprint length).
+// Per piece between the scale's stations the size is linear in u, so the
+// disc's condition (u - u_p)^2 + x^2 <= r(u)^2 is a quadratic inequality
+// and the footprint's |x| <= h(u), |u - u_p| <= h(u) linear ones.
+bool scaled_interval(const Segment2& s, Vec2 p, const DetectionModel& m, const SensorScale& sc, std::size_t i,
+                     double& lo, double& hi) {
+  const Vec2 q = p - s.a;
+  const double up = dot(q, s.d), x = dot(q, s.n);
+  const bool disc = m.kind == DetectionModel::Kind::disc;
+  const double size = disc ? m.radius_m : 0.5 * m.width_m;
+  bool any = false;
+  for (std::size_t j = sc.first[i] + 1; j < sc.first[i + 1]; ++j) {
+    const double u0 = sc.t[j - 1] * s.length, u1 = sc.t[j] * s.length, len = u1 - u0;
+    const double r0 = size * sc.k[j - 1], r1 = size * sc.k[j];
+    if (!(len > 0.0)) {
+      // A zero-length segment (or piece): the sensor at one point.
+      const double e2 = (up - u0) * (up - u0) + x * x;
+      const bool in = disc ? e2 <= r0 * r0 : std::fabs(x) <= r0 && std::fabs(up - u0) <= r0;
+      if (in) lo = any ? std::min(lo, u0) : u0, hi = any ? std::max(hi, u0) : u0, any = true;
+      continue;
+    }
+    const double mr = (r1 - r0) / len;  // r(u0 + v) = r0 + mr v, v in [0, len]
+    double a = 0.0, b = len;
+    if (disc) {
+      // f(v) = (1 - mr^2) v^2 - 2 (w + mr r0) v + w^2 + x^2 - r0^2 <= 0, w = u_p - u0.
+      const double w = up - u0;
+      const double A = 1.0 - mr * mr, B = -2.0 * (w + mr * r0), C = w * w + x * x - r0 * r0;
+      auto f = [&](double v) { return (A * v + B) * v + C; };
+      double cand[4] = {0.0, len, 0.0, 0.0};
+      int n = 2;
+      if (std::fabs(A) > 1e-12) {
+        const double disc_q = B * B - 4.0 * A * C;
+        if (disc_q >= 0.0) {
+          const double sq = std::sqrt(disc_q);
+          for (double v : {(-B - sq) / (2.0 * A), (-B + sq) / (2.0 * A)})
+            if (v > 0.0 && v < len) cand[n++] = v;
+        }
+      } else if (B != 0.0) {
+        const double v = -C / B;
+        if (v > 0.0 && v < len) cand[n++] = v;
+      }
+      std::sort(cand, cand + n);
+      a = len + 1.0, b = -1.0;
+      for (int c = 0; c + 1 < n; ++c) {
+        if (!(cand[c + 1] > cand[c]) || f(0.5 * (cand[c] + cand[c + 1])) > 0.0) continue;
+        a = std::min(a, cand[c]), b = std::max(b, cand[c + 1]);
+      }
+      if (!(b >= a)) {
+        // Touching at an end only.
+        if (f(0.0) <= 0.0) a = b = 0.0;
+        else if (f(len) <= 0.0) a = b = len;
+        else continue;
+      }
+    } else {
+      // alpha + beta v >= 0 for each side of the square.
+      auto keep = [&](double alpha, double beta) {
+        if (beta == 0.0) {
+          if (alpha < 0.0) a = len + 1.0;
+          return;
+        }
+        const double v = -alpha / beta;
+        if (beta > 0.0) a = std::max(a, v);
+        else b = std::min(b, v);
+      };
+      const double w = up - u0;
+      keep(r0 - std::fabs(x), mr);   // |x| <= r(v)
+      keep(r0 + w, mr - 1.0);        // v - w <= r(v)
+      keep(r0 - w, mr + 1.0);        // w - v <= r(v)
+      if (!(b >= a)) continue;
+    }
+    lo = any ? std::min(lo, u0 + a) : u0 + a;
+    hi = any ? std::max(hi, u0 + b) : u0 + b;
+    any = true;
+  }
+  return any;
 }
 
 // Koopman exposure of p from the segment: c * [z / (x^2 sqrt(x^2 + z^2))]
@@ -194,14 +297,16 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
   const bool cube = model.kind == DetectionModel::Kind::inverse_cube;
   const double miss = 1.0 - model.pd;
   const double gap = model.pass_gap_m();
+  const std::vector<SensorScale> scales = path_scales(paths, model);
   // Passes and exposures, path by path (a pass never continues from one
   // vehicle's path onto another's).
-  for (const TimedPath* path_ptr : paths) {
-    const TimedPath& path = *path_ptr;
+  for (std::size_t pi = 0; pi < paths.size(); ++pi) {
+    const TimedPath& path = *paths[pi];
+    const SensorScale* sc = scales.empty() || scales[pi].segments() == 0 ? nullptr : &scales[pi];
     st.begin(grid.mass.size());
     for (std::size_t i = 0; i < path.segments(); ++i) {
       const Segment2 s = segment(path, i);
-      for_each_candidate_row(s, reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
+      for_each_candidate_row(s, sc ? reach * max_scale(sc, i) : reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
                              [&](std::size_t r, std::size_t c0, std::size_t c1) {
         const std::size_t base = r * grid.cols;
         for (std::size_t c = c0; c <= c1; ++c) {
@@ -219,7 +324,7 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
             continue;
           }
           double lo, hi;
-          if (!inside_interval(s, p, model, lo, hi)) continue;
+          if (!(sc ? scaled_interval(s, p, model, *sc, i, lo, hi) : inside_interval(s, p, model, lo, hi))) continue;
           st.touch(k);
           const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
           if (g_lo <= st.last_exit[k] + gap) {  // the same pass (across a waypoint, a corner)
@@ -289,7 +394,14 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
     b.min.x = std::min(b.min.x, p.x), b.min.y = std::min(b.min.y, p.y);
     b.max.x = std::max(b.max.x, p.x), b.max.y = std::max(b.max.y, p.y);
   }
-  const double reach = model.reach_m();
+  const std::vector<SensorScale> scales = path_scales(paths, model);
+  double reach = model.reach_m();
+  {
+    double k = 1.0;
+    for (const SensorScale& sc : scales)
+      for (double v : sc.k) k = std::max(k, v);
+    reach *= k;
+  }
   const double extent = std::max({b.width(), b.height(), 1e-6});
   const double bucket = std::max(reach, extent / 512.0);
   const std::size_t cols = static_cast<std::size_t>(b.width() / bucket) + 1;
@@ -318,8 +430,9 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
     std::uint32_t target;
   };
   std::vector<Hit> hits;
-  for (const TimedPath* path_ptr : paths) {
-    const TimedPath& path = *path_ptr;
+  for (std::size_t pi = 0; pi < paths.size(); ++pi) {
+    const TimedPath& path = *paths[pi];
+    const SensorScale* sc = scales.empty() || scales[pi].segments() == 0 ? nullptr : &scales[pi];
     if (merge) std::fill(last_exit.begin(), last_exit.end(), -std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < path.segments(); ++i) {
       const Segment2 s = segment(path, i);
@@ -346,7 +459,7 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
               continue;
             }
             double lo, hi;
-            if (!inside_interval(s, p, model, lo, hi)) continue;
+            if (!(sc ? scaled_interval(s, p, model, *sc, i, lo, hi) : inside_interval(s, p, model, lo, hi))) continue;
             const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
             if (g_lo <= last_exit[t] + gap) {
               last_exit[t] = std::max(last_exit[t], g_hi);

@@ -32,6 +32,7 @@
 #include "core/random/rng.hpp"
 #include "core/search/probability_grid.hpp"
 #include "core/flight/timed_path.hpp"
+#include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
 
@@ -40,6 +41,14 @@ struct DetectionModel {
   double pd = 1.0;       // footprint and disc
   double width_m = 0.0;  // footprint side, or the inverse-cube sweep width W
   double radius_m = 0.0; // disc
+  // Over an elevation model that is not flat: the disc's radius and the
+  // footprint's side are those at `nominal_agl_m` above the ground and
+  // scale with the true height above the ground along each path (its
+  // TimedPath::z over its ground_ref_m; core/terrain/sensor_scale.hpp),
+  // piecewise linear between the model's samples. A path without heights,
+  // and the inverse-cube model, keep the nominal size.
+  const TerrainGrid* terrain = nullptr;
+  double nominal_agl_m = 0.0;
   // How far from a segment a target can be detected.
   double reach_m() const;
   // A target that leaves the sensor and is back within this path distance

@@ -19,6 +19,7 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
   for (std::size_t i = from; i < p.segments(); ++i) {
     if (out.xy.empty()) {
       out.xy.push_back(p.xy[i]);
+      if (!p.z.empty()) out.z.push_back(p.z[i]);
       out.s.push_back(0.0);
       out.t.push_back(p.t[i] + shift);
     } else {
@@ -27,6 +28,7 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
     }
     out.seg.push_back(p.seg[i]);
     out.xy.push_back(p.xy[i + 1]);
+    if (!p.z.empty()) out.z.push_back(p.z[i + 1]);
     out.s.push_back(out.s.back() + p.seg[i].length);
     out.t.push_back(p.t[i + 1] + shift);
   }
@@ -63,6 +65,7 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
         if (j == p.xy.size()) throw std::logic_error("time_sortie_search: a sortie's path misses its resume point");
         if (out.xy.empty() && j < p.segments()) {
           out.xy.push_back(p.xy[j]);
+          if (!p.z.empty()) out.z.push_back(p.z[j]);
           out.s.push_back(0.0);
           out.t.push_back(p.t[j] + start);
         }

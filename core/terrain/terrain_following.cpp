@@ -17,11 +17,11 @@ std::size_t sample_count(double length, const TerrainGrid& grid) {
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / step)));
 }
 
-// Where a leg a -> b is sampled, as fractions in (0, 1), sorted: every
-// quarter cell, and wherever it crosses a line through cell centres (the
-// bilinear surface has a kink there; between two such lines it is one
-// quadratic along the leg).
-void sample_fractions(Vec2 a, Vec2 b, const TerrainGrid& grid, std::vector<double>& out) {
+}  // namespace
+
+// Between two lines through cell centres the ground is one quadratic
+// along the leg.
+void terrain_sample_fractions(Vec2 a, Vec2 b, const TerrainGrid& grid, std::vector<double>& out) {
   out.clear();
   const double length = norm(b - a);
   if (!(length > 0.0)) return;
@@ -42,6 +42,8 @@ void sample_fractions(Vec2 a, Vec2 b, const TerrainGrid& grid, std::vector<doubl
   crossings(ra, rb);
   std::sort(out.begin(), out.end());
 }
+
+namespace {
 
 [[noreturn]] void no_data_at(Vec2 p) {
   std::ostringstream s;
@@ -76,7 +78,7 @@ std::vector<Vec3> follow_terrain(std::span<const Vec2> route, const TerrainGrid&
   std::vector<std::pair<std::size_t, std::size_t>> stack;
   for (std::size_t leg = 0; leg + 1 < route.size(); ++leg) {
     const Vec2 a = route[leg], b = route[leg + 1];
-    sample_fractions(a, b, grid, fractions);
+    terrain_sample_fractions(a, b, grid, fractions);
     samples.assign(1, out.back());
     for (double t : fractions) samples.push_back(lifted(a + t * (b - a)));
     samples.push_back(lifted(b));
@@ -134,7 +136,7 @@ AglRange agl_along(std::span<const Vec3> path, const TerrainGrid& grid, double g
   sample(path.front());
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec3 a = path[i - 1], b = path[i];
-    sample_fractions(xy(a), xy(b), grid, fractions);
+    terrain_sample_fractions(xy(a), xy(b), grid, fractions);
     for (double t : fractions) sample(a + t * (b - a));
     sample(b);
   }

@@ -25,6 +25,12 @@ namespace sarbench {
 std::vector<Vec3> follow_terrain(std::span<const Vec2> route, const TerrainGrid& grid, double ground_ref_m,
                                  double agl_m, double tolerance_m, std::vector<std::uint32_t>* leg_of_segment = nullptr);
 
+// Where a leg a -> b is sampled over the model, as fractions in (0, 1),
+// sorted: every quarter cell, and wherever it crosses a line through cell
+// centres (the bilinear surface has a kink there). Between two samples the
+// ground along the leg is taken as linear.
+void terrain_sample_fractions(Vec2 a, Vec2 b, const TerrainGrid& grid, std::vector<double>& out);
+
 // The lowest and highest height above the ground along a 3D path (z above
 // the ground at the reference), sampled every quarter cell and at every
 // vertex.

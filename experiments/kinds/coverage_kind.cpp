@@ -10,7 +10,9 @@
 #include <string>
 
 #include "core/geometry/path_metrics.hpp"
+#include "core/coverage/terrain_coverage.hpp"
 #include "core/random/fnv1a.hpp"
+#include "core/terrain/sensor_scale.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
 
 namespace sarbench {
@@ -191,8 +193,20 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   std::vector<Waypoints> paths;
   if (out->flights.size() > 1)
     for (const VehicleFlight& f : out->flights) paths.push_back(f.path());
-  out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
-                                         : coverage_figures(area, paths, r.sweep_width_m);
+  if (const TerrainGrid* grid = r.region->terrain.get(); grid && !grid->flat()) {
+    // The footprint follows the true height above the ground; the nominal
+    // is the height the sweep width was planned for.
+    std::vector<const Waypoints*> each;
+    std::vector<const SensorScale*> scales;
+    for (const VehicleFlight& f : out->flights)
+      out->scales.push_back(sensor_scale(f.path(), *grid, grid->height(f.flight.takeoff), r.above_home_m));
+    for (std::size_t k = 0; k < out->flights.size(); ++k)
+      each.push_back(&out->flights[k].path()), scales.push_back(&out->scales[k]);
+    out->cover = scaled_coverage_figures(area, each, scales, r.sweep_width_m);
+  } else {
+    out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
+                                           : coverage_figures(area, paths, r.sweep_width_m);
+  }
   const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
   for (const VehicleFlight& f : out->flights) {
     out->lengths_m.push_back(path_length(f.path()));

@@ -1,6 +1,7 @@
 // A coverage trial's row: its identity, the flight, energy, sortie and
 // coverage columns, and the search figures, each from the plan and flights
 // core/ made (coverage_kind.cpp).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -94,7 +95,27 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
   row.set_real(Column::covered_area_m2, cover.covered_area_m2);
   row.set_real(Column::overlap_ratio, cover.overlap_ratio);
   if (foot) {
-    row.set_real(Column::gsd_cm_px, foot->gsd_m_px * 100.0);
+    // Over a terrain model the sampling distance follows the height above
+    // the ground along the search tracks; flat: the nominal everywhere.
+    double k_min = 1.0, k_mean = 1.0, k_max = 1.0;
+    if (!plan.scales.empty()) {
+      double length = 0.0, sum = 0.0;
+      bool any = false;
+      for (std::size_t k = 0; k < flights.size(); ++k) {
+        const ScaleStats s = scale_stats(flights[k].path(), plan.scales[k], flights[k].search);
+        if (!s.any) continue;
+        k_min = any ? std::min(k_min, s.min) : s.min;
+        k_max = any ? std::max(k_max, s.max) : s.max;
+        if (!any) k_mean = s.mean;
+        length += s.length_m, sum += s.length_m * s.mean;
+        any = true;
+      }
+      if (length > 0.0) k_mean = sum / length;
+    }
+    const double gsd_min = k_min * foot->gsd_m_px, gsd_mean = k_mean * foot->gsd_m_px, gsd_max = k_max * foot->gsd_m_px;
+    row.set_real(Column::gsd_cm_px, gsd_mean * 100.0);
+    row.set_real(Column::gsd_min_cm_px, gsd_min * 100.0);
+    row.set_real(Column::gsd_max_cm_px, gsd_max * 100.0);
     row.set_integer(Column::photos, photos);
   }
   if (r.region->terrain) fill_terrain_columns(t, r, flights, row);
@@ -194,11 +215,19 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   timed.reserve(flights.size());
   // The search reads the flight's path and legs; `c` flies them at this
   // trial's speed and vehicle.
-  for (std::size_t k = 0; k < flights.size(); ++k)
+  for (std::size_t k = 0; k < flights.size(); ++k) {
     timed.push_back(time_sortie_search(flights[k].flight, figures[k].fits ? one : figures[k].split, c));
+    if (r.region->terrain) timed.back().ground_ref_m = r.region->terrain->height(flights[k].flight.takeoff);
+  }
   std::vector<const TimedPath*> paths;
   for (const TimedPath& p : timed) paths.push_back(&p);
-  const DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.altitude_m);
+  DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.above_home_m);
+  // The sensor's size follows the true height above the ground (the
+  // nominal is the height the sweep width was planned for).
+  if (r.region->terrain && !r.region->terrain->flat()) {
+    model.terrain = r.region->terrain.get();
+    model.nominal_agl_m = r.above_home_m;
+  }
   // POS after a quarter, half and three quarters of the budget: the
   // moments the fleet has flown that share of its whole budget (summed over
   // its vehicles, all on one clock), or of the mission time.

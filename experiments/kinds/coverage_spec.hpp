@@ -12,6 +12,7 @@
 #include "core/coverage/direction_objective.hpp"
 #include "core/coverage/swept_coverage.hpp"
 #include "core/fleet/vehicle_flight.hpp"
+#include "core/terrain/sensor_scale.hpp"
 #include "experiments/kinds/coverage_kind.hpp"
 #include "experiments/kinds/shared_plans.hpp"
 #include "experiments/kinds/sweep_axes.hpp"
@@ -25,6 +26,10 @@ struct CoveragePlan {
   std::uint64_t config_key = 0;
   double plan_ms = 0.0;
   CoverageFigures cover;               // of all the flights together
+  // Over a terrain model that is not flat: per vehicle, how its sensor's
+  // size follows the height above the ground along path() (empty: the
+  // nominal size everywhere, the flat world's figures).
+  std::vector<SensorScale> scales;
   std::vector<double> lengths_m;       // per vehicle
   double length_m = 0.0;               // the fleet's total
   std::int64_t turns = 0;              // the fleet's total
