@@ -38,6 +38,7 @@ add_executable(sarbench_tests
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
   terrain/test_terrain.cpp
+  terrain/test_sensor_terrain.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # Shared test helpers (support/).
@@ -287,6 +288,10 @@ add_test(NAME terrain_flat_model_unchanged
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_flat_terrain.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 add_test(NAME terrain_tilted_plane_closed_form
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_plane.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# Footprints scaled by the true height above the ground over tilted planes
+# against shapely, built by the script from the saved paths and GDAL's heights.
+add_test(NAME terrain_tilted_plane_coverage_shapely
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_coverage.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The tracked building extract is what its script makes from the Debian package.
 add_test(NAME buildings_extract_current
