@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/geometry/path_metrics.hpp"
+#include "core/coverage/occluded_coverage.hpp"
 #include "core/coverage/terrain_coverage.hpp"
 #include "core/random/fnv1a.hpp"
 #include "core/terrain/sensor_scale.hpp"
@@ -193,7 +194,7 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   std::vector<Waypoints> paths;
   if (out->flights.size() > 1)
     for (const VehicleFlight& f : out->flights) paths.push_back(f.path());
-  if (const TerrainGrid* grid = r.region->terrain.get(); grid && !grid->flat()) {
+  if (const TerrainGrid* grid = r.region->terrain.get(); grid && (occlusion_ || !grid->flat())) {
     // The footprint follows the true height above the ground; the nominal
     // is the height the sweep width was planned for.
     std::vector<const Waypoints*> each;
@@ -202,7 +203,13 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
       out->scales.push_back(sensor_scale(f.path(), *grid, grid->height(f.flight.takeoff), r.above_home_m));
     for (std::size_t k = 0; k < out->flights.size(); ++k)
       each.push_back(&out->flights[k].path()), scales.push_back(&out->scales[k]);
-    out->cover = scaled_coverage_figures(area, each, scales, r.sweep_width_m);
+    if (occlusion_) {
+      std::vector<double> refs;
+      for (const VehicleFlight& f : out->flights) refs.push_back(grid->height(f.flight.takeoff));
+      out->cover = occluded_coverage_figures(area, each, scales, refs, r.sweep_width_m, *grid);
+    } else {
+      out->cover = scaled_coverage_figures(area, each, scales, r.sweep_width_m);
+    }
   } else {
     out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
                                            : coverage_figures(area, paths, r.sweep_width_m);
@@ -272,7 +279,7 @@ class CoverageKind final : public ExperimentKind {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
             "target",          "budget",        "fleet",  "bases",      "turnaround_m", "time_limit_s", "wind",
-            "memory_limit_mb", "limits",        "altitude_ref",  "terrain_tolerance_m"};
+            "memory_limit_mb", "limits",        "altitude_ref",  "terrain_tolerance_m", "occlusion"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);

@@ -91,6 +91,13 @@ void CoverageSpec::read_altitude_ref(const JsonReader& e) {
               "is added), got " + t->value().dump());
     terrain_tolerance_m_ = t->as_number();
   }
+  if (auto o = e.find("occlusion")) {
+    occlusion_ = o->as_bool();
+    for (const auto& region : regions_)
+      if (occlusion_ && !region->terrain)
+        o->fail("occlusion needs a terrain model, and region \"" + region->name +
+                "\" has none: add \"terrain\": {\"file\": \"dem.tif\"} to the scenario or the region");
+  }
   const std::optional<JsonReader> ref = e.find("altitude_ref");
   if (!ref) return;
   const std::string name = read_known_name(*ref, {"home", "terrain", "amsl"}, "altitude_ref");

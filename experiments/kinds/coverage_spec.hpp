@@ -113,6 +113,7 @@ class CoverageSpec final : public KindSpec {
   std::vector<std::vector<Vec2>> bases_;  // per region; empty: home
   AltitudeRef altitude_ref_ = AltitudeRef::home;
   double terrain_tolerance_m_ = 5.0;
+  bool occlusion_ = false;  // "occlusion": true (core/coverage/occluded_coverage.hpp)
   void read_altitude_ref(const JsonReader& e);
 };
 

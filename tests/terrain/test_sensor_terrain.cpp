@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/coverage/pattern_registry.hpp"
+#include "core/coverage/occluded_coverage.hpp"
 #include "core/coverage/swept_coverage.hpp"
 #include "core/coverage/terrain_coverage.hpp"
 #include "core/flight/flight.hpp"
@@ -212,4 +213,47 @@ TEST_CASE("the disc detection radius follows the height above the ground", "[ter
   const TerrainGrid level = grid_of(400.0, 2.0, [](Vec2) { return 1000.0; });
   m.terrain = &level;
   CHECK(evaluate_search(g, tp, m, 1.0).pos == flat);
+}
+
+TEST_CASE("occlusion behind a ridge: the hidden band in closed form", "[terrain][sensor]") {
+  // Level ground at 500 m with a ridge of height H along y at x = xr
+  // (triangular, half-width 5 m, on a 1 m grid, so the bilinear model is the
+  // triangle itself). A pass along x = 0 at Z above the ground sees over the
+  // crest down to x* = Z xr / (Z - H); the far slope (steeper than the sight
+  // lines) and the ground before x* are hidden. The footprint covers the
+  // whole area, so coverage is 1 - (x* - xr) / L, to a cell.
+  const double xr = 30.0, H = 12.5, L = 100.0;
+  const TerrainGrid grid = [&] {
+    const std::size_t cols = 200, rows = 100;
+    std::vector<double> h(rows * cols);
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t c = 0; c < cols; ++c) {
+        const double x = -50.0 + static_cast<double>(c);
+        h[r * cols + c] = 500.0 + H * std::max(0.0, 1.0 - std::abs(x - xr) / 5.0);
+      }
+    return TerrainGrid::north_up(rows, cols, std::move(h), {-50.0, -40.0}, 1.0);
+  }();
+  const SearchArea area = SearchArea::plain(Region(Ring{{0, 0}, {L, 0}, {L, 20}, {0, 20}}, {}));
+  for (double Z : {25.0, 37.5, 60.0}) {
+    const Waypoints path = {{0.0, -10.0, Z}, {0.0, 30.0, Z}};
+    const SensorScale sc = sensor_scale(path, grid, 500.0, Z);
+    for (double k : sc.k) REQUIRE(k == Approx(1.0));
+    const CoverageFigures f = occluded_coverage_figures(area, {&path}, {&sc}, {500.0}, 2.1 * L, grid);
+    const double x_star = Z * xr / (Z - H);
+    const double want = 1.0 - (std::min(x_star, L) - xr) / L;
+    INFO("Z " << Z << " x* " << x_star);
+    CHECK(f.coverage_ratio == Approx(want).margin(1.0 / L));
+    CHECK(f.covered_area_m2 == Approx(want * L * 20.0).margin(20.0));
+    CHECK(f.overlap_ratio == 0.0);
+    // The sight lines themselves: just beyond x* seen, just before hidden.
+    CHECK(line_of_sight({0.0, 10.0, 500.0 + Z}, {x_star + 0.5, 10.0}, grid));
+    CHECK(!line_of_sight({0.0, 10.0, 500.0 + Z}, {x_star - 0.5, 10.0}, grid));
+    CHECK(!line_of_sight({0.0, 10.0, 500.0 + Z}, {xr + 0.5, 10.0}, grid));
+    CHECK(line_of_sight({0.0, 10.0, 500.0 + Z}, {xr - 0.5, 10.0}, grid));
+  }
+  // Level ground: nothing hidden, every cell seen.
+  const TerrainGrid level = TerrainGrid::north_up(100, 200, std::vector<double>(100 * 200, 500.0), {-50.0, -40.0}, 1.0);
+  const Waypoints path = {{0.0, -10.0, 25.0}, {0.0, 30.0, 25.0}};
+  const SensorScale sc = sensor_scale(path, level, 500.0, 25.0);
+  CHECK(occluded_coverage_figures(area, {&path}, {&sc}, {500.0}, 2.1 * L, level).coverage_ratio == 1.0);
 }
