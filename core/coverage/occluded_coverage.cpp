@@ -120,8 +120,13 @@ CoverageFigures occluded_coverage_figures(const SearchArea& area, const std::vec
           if (still) {
             const double h = half * sc.at_start;
             if (!(std::fabs(u) <= h && std::fabs(x) <= h)) continue;
-          } else if (!footprint_stretch(u, x, len, sc, i - 1, half, lo, hi)) {
-            continue;
+          } else {
+            // In the sweep of the coverage model (the pieces' trapezoids, the
+            // end squares), then seen from where the square holds it.
+            const double h0 = half * sc.k[sc.first[i - 1]], h1 = half * sc.k[sc.first[i] - 1];
+            const bool in = (u >= 0.0 && u <= len && std::fabs(x) <= half * sc.at(i - 1, u / len)) ||
+                            (std::fabs(u) <= h0 && std::fabs(x) <= h0) || (std::fabs(u - len) <= h1 && std::fabs(x) <= h1);
+            if (!in || !footprint_stretch(u, x, len, sc, i - 1, half, lo, hi)) continue;
           }
           const int samples = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
           bool visible = false;

@@ -4,8 +4,9 @@
 // it clears the terrain. Polygons cannot express that, so the searchable
 // area is cut into square cells of the model's resolution (axis-aligned,
 // from the area's south-west corner) and each cell is judged at its centre:
-// a segment sees it when, at one of the positions along the segment whose
-// footprint holds the centre (sampled every quarter cell, both ends of that
+// a segment sees it when the centre lies in the segment's sweep (the
+// trapezoids and end squares of terrain_coverage.hpp) and, at one of the
+// positions along the segment whose square footprint holds the centre (sampled every quarter cell, both ends of that
 // stretch included), the sight line from the vehicle to the ground at the
 // centre stays above the ground. The sight line is sampled where terrain
 // following samples a leg (every quarter cell and at every line through

@@ -257,3 +257,28 @@ TEST_CASE("occlusion behind a ridge: the hidden band in closed form", "[terrain]
   const SensorScale sc = sensor_scale(path, level, 500.0, 25.0);
   CHECK(occluded_coverage_figures(area, {&path}, {&sc}, {500.0}, 2.1 * L, level).coverage_ratio == 1.0);
 }
+
+TEST_CASE("occlusion over a plane: the cells of the exact sweep", "[terrain][sensor][property]") {
+  // Nothing hides the ground of a plane from above it: the cell count
+  // approaches the exact polygon figures as the cells shrink (here to the
+  // cells the footprint edges cut).
+  Rng rng(9029);
+  for (int n = 0; n < 6; ++n) {
+    const auto [area, r0] = test::random_area(rng, n % 2 == 0, false);
+    const double cell = rng.uniform(2.0, 4.0);
+    const double ga = rng.uniform(-0.03, 0.03), gb = rng.uniform(-0.03, 0.03);
+    const TerrainGrid plane = grid_of(1.6 * r0, cell, [&](Vec2 p) { return 800.0 + ga * p.x + gb * p.y; });
+    const double sweep = rng.uniform(0.1, 0.25) * r0;
+    const Waypoints w0 = generate_pattern("parallel_line", CoverageRequest{area, sweep, 60.0, std::nullopt, std::nullopt});
+    const Vec2 takeoff = xy(w0.front());
+    const double ref = plane.height(takeoff);
+    Waypoints w = w0;
+    for (Vec3& q : w) q.z = 100.0;  // constant height: 100 m above the takeoff point's ground, +-40 m elsewhere
+    const SensorScale sc = sensor_scale(w, plane, ref, 100.0);
+    const CoverageFigures exact = scaled(area, w, sc, sweep);
+    const CoverageFigures cells = occluded_coverage_figures(area, {&w}, {&sc}, {ref}, sweep, plane);
+    INFO("exact " << exact.coverage_ratio << " cells " << cells.coverage_ratio << " cell " << cell << " r0 " << r0);
+    CHECK(cells.coverage_ratio == Approx(exact.coverage_ratio).margin(0.01));
+    CHECK(cells.overlap_ratio == Approx(exact.overlap_ratio).margin(0.01));
+  }
+}
