@@ -52,6 +52,7 @@ semantic_only = {"wind_fixed_wing.json", "fixed_wing_sector_radius.json", "wind_
                  "terrain_missing_file.json", "terrain_unreadable.json", "terrain_no_crs_geographic.json",
                  "terrain_region_no_crs.json", "terrain_area_outside.json", "terrain_home_outside.json",
                  "terrain_nodata.json", "terrain_ref_without_model.json", "terrain_amsl_below_ground.json",
+                 "terrain_occlusion_without_model.json",
                  # which parameters a planner declares (the schema lists their union)
                  "reach_ompl_param_of_another_planner.json",
                  # building files: what they hold, and the origin they need
