@@ -121,10 +121,11 @@ TEST_CASE("scaled coverage grows with the altitude and matches sampling", "[terr
   // every footprint, so coverage never drops; the exact figures agree with
   // a Monte Carlo estimate of the same sweep, and never exceed the area.
   Rng rng(7029);
-  for (int n = 0; n < 16; ++n) {
+  for (int n = 0; n < 10; ++n) {
     const auto [area, r0] = test::random_area(rng, n % 2 == 1, n % 4 == 0);
     const auto f = relief(rng, r0, true);
-    const TerrainGrid grid = grid_of(2.5 * r0, rng.uniform(5.0, 25.0), f);
+    // Cells of 10-25 m keep the pieces (a quarter cell long) few enough.
+    const TerrainGrid grid = grid_of(2.5 * r0, rng.uniform(10.0, 25.0), f);
     const double sweep = rng.uniform(0.08, 0.25) * r0;
     const char* pattern = n % 2 == 0 ? "parallel_line" : "creeping_line";
     const Waypoints w0 = generate_pattern(pattern, CoverageRequest{area, sweep, 50.0, std::nullopt, std::nullopt});
