@@ -10,6 +10,10 @@ whose sides are the sweep width x the true height above the ground / the
 nominal height at its two ends, plus a square of the scaled side at each
 end; one segment's pieces are one sweep (their union), different
 segments' sweeps overlap as the flat model's do.
+With a camera (its track spacing the sweep width) gsd_min_cm_px and
+gsd_max_cm_px are the nominal GSD x the extremes of the height above the
+ground over the path's vertices (a parallel line's track ends), and
+terrain following keeps gsd_cm_px at the nominal.
 Usage: check_tilted_coverage.py SARBENCH SOURCE_DIR"""
 import csv
 import json
@@ -26,6 +30,8 @@ from shapely.geometry import Polygon, box
 from shapely.ops import unary_union
 
 sarbench = sys.argv[1]
+CAMERA = {"sensor_width_mm": 13.2, "sensor_height_mm": 8.8, "focal_length_mm": 8.8, "image_width_px": 5472,
+          "side_overlap_pct": 80, "front_overlap_pct": 70}
 
 
 def write_plane(path, a, b, c):
@@ -126,6 +132,11 @@ with tempfile.TemporaryDirectory() as tmp:
                     "vehicle": {"profile": "px4_iris_sitl", "overrides": {"battery_wh": 1000, "rtl_altitude_m": 200}},
                     "experiments": [dict(base, name="follow", altitude_ref="terrain"),
                                     dict(base, name="constant", altitude_ref="home")]}
+        # With a camera: its track spacing is the sweep width, its GSD follows the height.
+        cam = dict(base, camera=CAMERA)
+        del cam["sweep_width_m"]
+        scenario["experiments"] += [dict(cam, name="follow_cam", altitude_ref="terrain"),
+                                    dict(cam, name="constant_cam", altitude_ref="home")]
         sp = tmp / f"plane{seed}.json"
         sp.write_text(json.dumps(scenario))
         out = tmp / f"out{seed}"
@@ -138,7 +149,24 @@ with tempfile.TemporaryDirectory() as tmp:
         for row in csv.DictReader(open(out / "results.csv")):
             path = [tuple(map(float, (r["x_m"], r["y_m"], r["z_m"])))
                     for r in csv.DictReader(open(out / "paths" / f"{row['trial']}.csv"))]
+            sw = float(row["sweep_width_m"])
             ratio, overlap, covered = figures(sweeps(path, ground, ref, alt, sw), area)
+            if row["experiment"].endswith("_cam"):
+                # A parallel line's vertices are its tracks' ends: the extremes of
+                # the height above the ground along the tracks (linear on a plane).
+                nominal = alt * CAMERA["sensor_width_mm"] / CAMERA["focal_length_mm"] / CAMERA["image_width_px"] * 100
+                k = [(z + ref - ground(x, y)) / alt for x, y, z in path]
+                for col, want in (("gsd_min_cm_px", nominal * min(k)), ("gsd_max_cm_px", nominal * max(k))):
+                    if abs(float(row[col]) - want) > 1e-6 * want:
+                        print(f"FAIL seed {seed} {row['experiment']}: {col} {row[col]}, expected {want}")
+                        failures += 1
+                mean = float(row["gsd_cm_px"])
+                if not (float(row["gsd_min_cm_px"]) - 1e-12 <= mean <= float(row["gsd_max_cm_px"]) + 1e-12):
+                    print(f"FAIL seed {seed} {row['experiment']}: gsd_cm_px {mean} outside [min, max]")
+                    failures += 1
+                if row["experiment"] == "follow_cam" and abs(mean - nominal) > 1e-9 * nominal:
+                    print(f"FAIL seed {seed}: terrain following gsd_cm_px {mean}, nominal {nominal}")
+                    failures += 1
             got = float(row["coverage_ratio"]), float(row["overlap_ratio"]), float(row["covered_area_m2"])
             dev = max(abs(got[0] - ratio), abs(got[1] - overlap), abs(got[2] - covered) / area.area)
             worst = max(worst, dev)
@@ -146,9 +174,10 @@ with tempfile.TemporaryDirectory() as tmp:
             flat = figures(sweeps([(x, y, 0.0) for x, y, _ in path], lambda x, y: 0.0, alt, alt, sw), area)[0]
             ok = row["status"] == "ok" and dev <= 1e-3
             failures += 0 if ok else 1
-            print(f"{'ok  ' if ok else 'FAIL'} seed {seed} {row['experiment']:8} a={a:+.3f} b={b:+.3f} alt={alt} "
-                  f"sw={sw} angle={angle}: coverage {got[0]:.6f} vs shapely {ratio:.6f} (flat footprint {flat:.4f}), "
-                  f"overlap {got[1]:.6f} vs {overlap:.6f}, status {row['status']}")
+            gsd = f", gsd {float(row['gsd_min_cm_px']):.3f}/{float(row['gsd_cm_px']):.3f}/{float(row['gsd_max_cm_px']):.3f} cm/px" if row["gsd_cm_px"] else ""
+            print(f"{'ok  ' if ok else 'FAIL'} seed {seed} {row['experiment']:12} a={a:+.3f} b={b:+.3f} alt={alt} "
+                  f"sw={sw:g} angle={angle}: coverage {got[0]:.6f} vs shapely {ratio:.6f} (flat footprint {flat:.4f}), "
+                  f"overlap {got[1]:.6f} vs {overlap:.6f}, status {row['status']}{gsd}")
 print(f"largest difference {worst:.2e}")
 print("ok" if failures == 0 else f"{failures} failures")
 sys.exit(1 if failures else 0)
