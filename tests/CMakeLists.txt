@@ -43,6 +43,7 @@ add_executable(sarbench_tests
   mission/test_qgc_missions.cpp
   terrain/test_terrain.cpp
   terrain/test_terrain_relief.cpp
+  terrain/test_sensor_terrain.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # zlib decodes the hillshade's PNG back (terrain/test_terrain_relief.cpp).
@@ -317,6 +318,10 @@ add_test(NAME terrain_tilted_plane_closed_form
 # profile) against closed forms, gdaldem, the saved paths and the sampler.
 add_test(NAME analysis_plots_terrain
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_terrain_plots.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# Footprints scaled by the true height above the ground over tilted planes
+# against shapely, built by the script from the saved paths and GDAL's heights.
+add_test(NAME terrain_tilted_plane_coverage_shapely
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_coverage.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The tracked building extract is what its script makes from the Debian package.
 add_test(NAME buildings_extract_current

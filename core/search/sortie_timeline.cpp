@@ -23,6 +23,7 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
   for (std::size_t i = from; i < p.segments(); ++i) {
     if (out.xy.empty()) {
       out.xy.push_back(p.xy[i]);
+      if (!p.z.empty()) out.z.push_back(p.z[i]);
       out.s.push_back(0.0);
       out.t.push_back(p.t[i] + shift);
     } else {
@@ -31,6 +32,7 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
     }
     out.seg.push_back(p.seg[i]);
     out.xy.push_back(p.xy[i + 1]);
+    if (!p.z.empty()) out.z.push_back(p.z[i + 1]);
     out.s.push_back(out.s.back() + p.seg[i].length);
     out.t.push_back(p.t[i + 1] + shift);
   }
@@ -49,6 +51,7 @@ std::size_t resume_vertex(const TimedPath& p, Vec2 resume, std::size_t from) {
 void start_at(TimedPath& out, const TimedPath& p, std::size_t j, double shift) {
   if (out.xy.empty() && j < p.segments()) {
     out.xy.push_back(p.xy[j]);
+    if (!p.z.empty()) out.z.push_back(p.z[j]);
     out.s.push_back(0.0);
     out.t.push_back(p.t[j] + shift);
   }

@@ -10,7 +10,10 @@
 #include <string>
 
 #include "core/geometry/path_metrics.hpp"
+#include "core/coverage/occluded_coverage.hpp"
+#include "core/coverage/terrain_coverage.hpp"
 #include "core/random/fnv1a.hpp"
+#include "core/terrain/sensor_scale.hpp"
 #include "experiments/kinds/coverage_spec.hpp"
 
 namespace sarbench {
@@ -218,8 +221,26 @@ std::shared_ptr<const CoveragePlan> CoverageSpec::plan_trial(const Trial& t, con
   std::vector<Waypoints> paths;
   if (out->flights.size() > 1)
     for (const VehicleFlight& f : out->flights) paths.push_back(f.path());
-  out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
-                                         : coverage_figures(area, paths, r.sweep_width_m);
+  if (const TerrainGrid* grid = r.region->terrain.get(); grid && (occlusion_ || !grid->flat())) {
+    // The footprint follows the true height above the ground; the nominal
+    // is the height the sweep width was planned for.
+    std::vector<const Waypoints*> each;
+    std::vector<const SensorScale*> scales;
+    for (const VehicleFlight& f : out->flights)
+      out->scales.push_back(sensor_scale(f.path(), *grid, grid->height(f.flight.takeoff), r.above_home_m));
+    for (std::size_t k = 0; k < out->flights.size(); ++k)
+      each.push_back(&out->flights[k].path()), scales.push_back(&out->scales[k]);
+    if (occlusion_) {
+      std::vector<double> refs;
+      for (const VehicleFlight& f : out->flights) refs.push_back(grid->height(f.flight.takeoff));
+      out->cover = occluded_coverage_figures(area, each, scales, refs, r.sweep_width_m, *grid);
+    } else {
+      out->cover = scaled_coverage_figures(area, each, scales, r.sweep_width_m);
+    }
+  } else {
+    out->cover = out->flights.size() == 1 ? coverage_figures(area, out->flights.front().path(), r.sweep_width_m)
+                                           : coverage_figures(area, paths, r.sweep_width_m);
+  }
   const std::vector<Vec2> bases = r.bases ? *r.bases : std::vector<Vec2>{};
   for (std::size_t k = 0; k < out->flights.size(); ++k) {
     const VehicleFlight& f = out->flights[k];
@@ -289,7 +310,7 @@ class CoverageKind final : public ExperimentKind {
     return {"regions",         "sweep_width_m", "camera", "sweep_angle_deg", "best_angle_objective",
             "no_fly_margin_m", "datum",         "altitude_m", "speed_m_s",   "patterns",
             "target",          "budget",        "fleet",  "bases",      "turnaround_m", "time_limit_s", "wind",
-            "memory_limit_mb", "limits",        "altitude_ref",  "terrain_tolerance_m"};
+            "memory_limit_mb", "limits",        "altitude_ref",  "terrain_tolerance_m", "occlusion"};
   }
   std::shared_ptr<const KindSpec> parse(const JsonReader& e, const KindContext& context) const override {
     return std::make_shared<const CoverageSpec>(e, context);
