@@ -16,8 +16,11 @@
 #include "app/registry_listing.hpp"
 #include "analysis/plot/plots.hpp"
 #include "core/energy/fixed_wing_power.hpp"
+#include "core/energy/power_model.hpp"
+#include "core/energy/vtol_power.hpp"
 #include "core/energy/speed_curve.hpp"
 #include "core/kinematics/fixed_wing_limits.hpp"
+#include "core/kinematics/vtol_transitions.hpp"
 #include "core/kinematics/vehicle_profile.hpp"
 #include "experiments/runner/merge.hpp"
 #include "experiments/runner/plan.hpp"
@@ -63,7 +66,18 @@ int cmd_validate(const std::vector<std::string>& files) {
 // A fixed-wing profile's drag polar over its airspeed range.
 void print_fixed_wing_energy(const std::string& name, const sarbench::VehicleProfile& p) {
   const sarbench::FixedWingPower m(p);
-  std::printf("%s (fixed_wing, drag polar)\n", name.c_str());
+  const bool vtol = p.type == sarbench::VehicleType::vtol;
+  std::printf("%s (%s, drag polar)\n", name.c_str(), vtol ? "vtol: rotor hover, transitions" : "fixed_wing");
+  if (vtol) {
+    const sarbench::PowerModel rotors(p);
+    const sarbench::ForwardTransition f = sarbench::forward_transition(p);
+    const sarbench::BackTransition b = sarbench::back_transition(p, p.airspeed_trim_m_s);
+    std::printf("  hover: %.1f W electrical (momentum theory ideal %.1f W / figure of merit %.2f / efficiency %.3f)\n",
+                rotors.hover_w(), rotors.ideal_hover_w(), p.figure_of_merit, p.motor_esc_efficiency);
+    std::printf("  forward transition: %.1f s, %.1f m, %.0f J; back transition from trim: %.1f s, %.1f m, %.0f J\n",
+                f.time_s, f.distance_m, sarbench::forward_transition_energy_j(rotors, p), b.time_s(), b.distance_m(),
+                sarbench::back_transition_energy_j(rotors, p, p.airspeed_trim_m_s, {1.0, 0.0}));
+  }
   double best_v = p.airspeed_min_m_s, best_jpm = 1e300, least_v = best_v, least_w = 1e300;
   for (double v = p.airspeed_min_m_s; v <= p.airspeed_max_m_s + 1e-9; v += 0.01) {
     const double w = m.level_w(v);
@@ -72,10 +86,12 @@ void print_fixed_wing_energy(const std::string& name, const sarbench::VehiclePro
   }
   const double trim = m.level_w(p.airspeed_trim_m_s);
   const double tan_bank = std::tan(sarbench::deg_to_rad(p.max_bank_deg));
-  std::printf("  level flight at trim %.1f m/s: %.1f W; in a %.0f degree banked turn %.1f W; climbing at %.1f m/s %.1f W\n",
-              p.airspeed_trim_m_s, trim, p.max_bank_deg, m.power_w(p.airspeed_trim_m_s, 0.0, tan_bank),
-              std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s),
-              m.power_w(p.airspeed_trim_m_s, std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s)));
+  std::printf("  level flight at trim %.1f m/s: %.1f W; in a %.0f degree banked turn %.1f W", p.airspeed_trim_m_s, trim,
+              p.max_bank_deg, m.power_w(p.airspeed_trim_m_s, 0.0, tan_bank));
+  if (vtol) std::printf("\n");  // it climbs and descends as a multirotor
+  else
+    std::printf("; climbing at %.1f m/s %.1f W\n", std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s),
+                m.power_w(p.airspeed_trim_m_s, std::min(p.fw_climb_rate_m_s, 0.5 * p.airspeed_trim_m_s)));
   std::printf("  battery %.1f Wh: %.1f min at trim, %.1f min at the best-endurance speed %.1f m/s (%.1f W), to empty; "
               "%.1f Wh usable above the %.0f %% reserve\n",
               p.battery_wh, p.battery_wh * 60.0 / trim, p.battery_wh * 60.0 / least_w, least_v, least_w,
@@ -87,7 +103,7 @@ void print_fixed_wing_energy(const std::string& name, const sarbench::VehiclePro
 int cmd_profiles_energy(const std::string& svg_file) {
   for (const std::string& name : sarbench::profile_names()) {
     const sarbench::VehicleProfile p = *sarbench::find_profile(name);
-    if (p.type == sarbench::VehicleType::fixed_wing) {
+    if (sarbench::cruises_as_plane(p)) {
       print_fixed_wing_energy(name, p);
       continue;
     }
@@ -128,8 +144,8 @@ int cmd_profiles() {
   for (const std::string& name : sarbench::profile_names()) {
     const sarbench::VehicleProfile p = *sarbench::find_profile(name);
     std::cout << name << (name == sarbench::kDefaultProfile ? " (default)" : "");
-    if (p.type == sarbench::VehicleType::fixed_wing)
-      std::cout << "  vehicle_type=fixed_wing  turn radius at trim airspeed "
+    if (sarbench::cruises_as_plane(p))
+      std::cout << "  vehicle_type=" << sarbench::vehicle_type_name(p.type) << "  turn radius at trim airspeed "
                 << sarbench::turn_radius_m(p, p.airspeed_trim_m_s) << " m\n";
     else
       std::cout << "  corner_model=" << sarbench::corner_model_name(p.corner_model) << "\n";

@@ -163,9 +163,10 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
       throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
     p.home = bases[k];
     try {
-      // A plane's saved path starts at its climb-out's end and its climb-out
-      // and approach are straight (core/flight/fixed_wing_flight.hpp).
-      const HomeLegs legs = r.trial.profile.type == VehicleType::fixed_wing
+      // A plane's saved path starts at its climb-out's end (a VTOL's at its
+      // forward transition's) and its climb-out and approach are straight
+      // (core/flight/fixed_wing_flight.hpp).
+      const HomeLegs legs = cruises_as_plane(r.trial.profile)
                                 ? HomeLegs{}
                                 : home_legs(p.home, p.waypoints, c.region->area.keep_out);
       p.outbound = legs.outbound;
@@ -177,7 +178,8 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     // The speed flown: the model caps the asked speed at the profile's limit.
     p.speed_m_s = flown_speed(r.trial.profile, c.speed_m_s);
     p.acceptance_radius_m = r.trial.profile.acceptance_radius_m;
-    p.fixed_wing = r.trial.profile.type == VehicleType::fixed_wing;
+    p.fixed_wing = cruises_as_plane(r.trial.profile);
+    p.vtol = r.trial.profile.type == VehicleType::vtol;
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;

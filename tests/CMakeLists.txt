@@ -35,6 +35,7 @@ add_executable(sarbench_tests
   flight/test_flight.cpp
   fixed_wing/test_fixed_wing.cpp
   fixed_wing/test_fixed_wing_wind.cpp
+  fixed_wing/test_vtol.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp

@@ -372,6 +372,10 @@ double takeoff_energy_j(const PowerModel& m, double altitude, const VehicleProfi
   return vertical_energy(m, altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
 }
 
+double descent_energy_j(const PowerModel& m, double altitude, const VehicleProfile& p) {
+  return descent_energy(m, altitude, p);
+}
+
 double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
                        const VehicleProfile& p, MissionTiming* timing) {
   return return_energy(per_thread(), m, last, corners, landing, p, timing, last.z);

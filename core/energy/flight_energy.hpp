@@ -32,6 +32,10 @@ double traverse_energy_j(const PowerModel& model, std::span<const Vec3> path, co
 // The takeoff to `altitude` (time_mission's takeoff_s), J.
 double takeoff_energy_j(const PowerModel& model, double altitude, const VehicleProfile& profile);
 
+// The descent from `altitude` to touchdown and the landing time
+// (descent_and_landing_time), J.
+double descent_energy_j(const PowerModel& model, double altitude, const VehicleProfile& profile);
+
 // A whole flight's figures: the timing time_mission gives (to the last
 // bit when `landing` is the takeoff point) and the energy of each part.
 struct FlightFigures {

@@ -45,7 +45,7 @@ namespace {
 // search marks follow it); a multirotor flies the waypoints as they are.
 void as_flown(std::vector<Vec3>& path, std::vector<bool>& search, Vec2 base, const FlightConditions& c,
               int* turns) {
-  if (c.profile->type != VehicleType::fixed_wing || path.empty()) return;
+  if (!cruises_as_plane(*c.profile) || path.empty()) return;
   FixedWingPlan p = fixed_wing_plan(base, path, search, *c.profile, c.speed_m_s, true, c.wind);
   path = std::move(p.waypoints);
   search = std::move(p.search);
@@ -134,15 +134,15 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   const PowerModel& model = conditions.power ? *conditions.power : *own;
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
-  if (profile.type == VehicleType::fixed_wing) {
+  if (cruises_as_plane(profile)) {
     // Landing at other bases and battery sorties are the multirotor's
-    // models (core/energy/sorties.hpp); a plane's are not modelled yet.
-    if (!bases.empty()) throw std::invalid_argument("bases are not modelled for fixed-wing profiles yet");
+    // models (core/energy/sorties.hpp); a plane's or VTOL's are not modelled yet.
+    if (!bases.empty()) throw std::invalid_argument("bases are not modelled for fixed-wing and VTOL profiles yet");
     out.fits = !flight.empty() && fits_one_battery(out.single, profile);
     if (!out.fits && !flight.empty()) {
       out.split.complete = false;
       out.split.problem = "the flight needs more than one battery, and battery sorties are not modelled for "
-                          "fixed-wing profiles yet";
+                          "fixed-wing and VTOL profiles yet";
     }
     return out;
   }

@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/energy/fixed_wing_power.hpp"
+#include "core/energy/power_model.hpp"
+#include "core/energy/vtol_power.hpp"
 #include "core/geometry/path_metrics.hpp"
 #include "core/kinematics/dubins.hpp"
 #include "core/kinematics/fixed_wing_limits.hpp"
+#include "core/kinematics/mission_timing.hpp"
+#include "core/kinematics/vtol_transitions.hpp"
 
 namespace sarbench {
 
@@ -21,6 +26,18 @@ Vec2 unit_or(Vec2 d, Vec2 fallback) {
 Vec2 direction_of(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
 bool calm(Vec2 wind) { return wind.x == 0.0 && wind.y == 0.0; }
+
+bool vtol(const VehicleProfile& p) { return p.type == VehicleType::vtol; }
+
+// The ground distance from the takeoff point to where the cruise starts,
+// along `u`: a plane's climb-out at its ground speed, or a VTOL's forward
+// transition (flown over the ground as in still air: docs/vtol.md).
+double departure_ground_m(const VehicleProfile& p, double v, double altitude, Vec2 u, Vec2 wind) {
+  if (vtol(p)) return forward_transition(p).distance_m;
+  const ClimbOut c = climb_out(p, v, altitude);
+  return calm(wind) ? c.horizontal_m
+                    : fixed_wing_ground_speed(std::sqrt(v * v - c.climb_rate * c.climb_rate), u, wind) * c.time_s;
+}
 
 // Heading change at vertex b of a -> b -> c (radians, 0 when a segment is empty).
 double heading_change(Vec2 a, Vec2 b, Vec2 c) {
@@ -145,11 +162,7 @@ FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, co
   // Climb out towards the first waypoint (along its heading when it lies above the takeoff point).
   const std::vector<Pose2> poses = waypoint_poses(ordered.waypoints, ordered.search);
   const Vec2 u = unit_or(xy(first) - takeoff, direction_of(poses.front().heading));
-  const ClimbOut c = climb_out(p, v, first.z);
-  const double ground_m =
-      calm(wind) ? c.horizontal_m
-                 : fixed_wing_ground_speed(std::sqrt(v * v - c.climb_rate * c.climb_rate), u, wind) * c.time_s;
-  const Vec2 end = takeoff + ground_m * u;
+  const Vec2 end = takeoff + departure_ground_m(p, v, first.z, u, wind) * u;
   std::vector<Vec3> w;
   w.reserve(ordered.waypoints.size() + 1);
   w.push_back({end.x, end.y, first.z});
@@ -182,38 +195,57 @@ FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 
   const double v = flown_speed(p, mission_speed);
   const double r = turn_radius_in_wind(p, v, wind);
   const double altitude = flown.front().z;
-  const ClimbOut c = climb_out(p, v, altitude);
-  m.takeoff_s = c.time_s;
-  f.takeoff_j = power.power_w(v, c.climb_rate) * c.time_s;
+  // A VTOL's hover and transitions: the multirotor's power model in the wind.
+  const std::optional<PowerModel> rotors = vtol(p) ? std::optional<PowerModel>(PowerModel(p, wind)) : std::nullopt;
+  if (rotors) {
+    m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3) +
+                  forward_transition(p).time_s;
+    f.takeoff_j = takeoff_energy_j(*rotors, altitude, p) + forward_transition_energy_j(*rotors, p);
+  } else {
+    const ClimbOut c = climb_out(p, v, altitude);
+    m.takeoff_s = c.time_s;
+    f.takeoff_j = power.power_w(v, c.climb_rate) * c.time_s;
+  }
   const PathFigures pattern = path_figures(takeoff, flown, p, v, &power, wind);
   m.pattern_s = pattern.time_s;
   f.pattern_j = pattern.energy_j;
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
-  // The return: a Dubins path to the approach's start, then the glide.
+  // The return: a Dubins path to where the plane's glide or the VTOL's
+  // back transition starts, on the line from the last waypoint to the
+  // landing point.
   const Vec3 last = flown.back();
   const Pose2 from{xy(last), last_heading(takeoff, flown)};
-  const Approach a = approach(p, v, last.z);
   const Vec2 in = unit_or(landing - from.p, direction_of(from.heading));
-  const Pose2 entry{landing - a.horizontal_m * in, heading_of(in)};
+  const Approach a = rotors ? Approach{} : approach(p, v, last.z);
+  const BackTransition b = rotors ? back_transition(p, v) : BackTransition{};
+  const double arrival_m = rotors ? b.distance_m() : a.horizontal_m;
+  const Pose2 entry{landing - arrival_m * in, heading_of(in)};
   const DubinsPath back = shortest_dubins(from, entry, r);
   const PathFigures cruise = dubins_figures(from, back, v, power, wind);
   m.rtl_climb_s = 0.0;
   m.rtl_cruise_s = cruise.time_s;
-  // The glide slope is held over the ground: in wind its time is its ground
-  // length at the ground speed of the glide's horizontal airspeed.
-  const double glide_s =
-      calm(wind) ? a.time_s
-                 : a.horizontal_m / fixed_wing_ground_speed(std::sqrt(v * v - a.sink_rate * a.sink_rate), in, wind);
-  m.rtl_descent_s = glide_s + p.landing_time_s;
+  if (rotors) {
+    // The back transition over the landing point, then the multirotor's
+    // descent and landing.
+    m.rtl_descent_s = b.time_s() + descent_and_landing_time(last.z, p);
+    f.rtl_j = cruise.energy_j + back_transition_energy_j(*rotors, p, v, in) + descent_energy_j(*rotors, last.z, p);
+  } else {
+    // The glide slope is held over the ground: in wind its time is its ground
+    // length at the ground speed of the glide's horizontal airspeed.
+    const double glide_s =
+        calm(wind) ? a.time_s
+                   : a.horizontal_m / fixed_wing_ground_speed(std::sqrt(v * v - a.sink_rate * a.sink_rate), in, wind);
+    m.rtl_descent_s = glide_s + p.landing_time_s;
+    // The glide at the sink rate (power only where drag exceeds what gravity
+    // gives); on the ground after touchdown, none.
+    const double sink = calm(wind) || !(glide_s > 0.0) ? a.sink_rate : last.z / glide_s;
+    f.rtl_j = cruise.energy_j + power.power_w(v, -sink) * glide_s;
+  }
   m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
-  // The glide at the sink rate (power only where drag exceeds what gravity
-  // gives); on the ground after touchdown, none.
-  const double sink = calm(wind) || !(glide_s > 0.0) ? a.sink_rate : last.z / glide_s;
-  f.rtl_j = cruise.energy_j + power.power_w(v, -sink) * glide_s;
   f.outbound_m = norm(xy(flown.front()) - takeoff);
-  f.transit_m = f.outbound_m + back.total() + a.horizontal_m;
+  f.transit_m = f.outbound_m + back.total() + arrival_m;
   f.pattern_m = path_length(flown);
   return f;
 }
@@ -223,7 +255,6 @@ TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, c
   TimedPath out;
   if (flown.empty()) return out;
   const double v = flown_speed(p, mission_speed);
-  const ClimbOut c = climb_out(p, v, flown.front().z);
   auto constant = [](double length, double time, double speed) {
     SegmentTiming g;
     g.length = length;
@@ -232,12 +263,33 @@ TimedPath fixed_wing_search_path(Vec2 takeoff, const std::vector<Vec3>& flown, c
     return g;
   };
   double s = 0.0, t = 0.0;
+  if (vtol(p)) {
+    // The vertical climb over the takeoff point, then the forward
+    // transition's constant acceleration from hover (searching as it flies).
+    out.takeoff_s = vertical_move_time(flown.front().z, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+    t = out.takeoff_s;
+  }
   out.xy.push_back(takeoff), out.s.push_back(s), out.t.push_back(t);
-  const double climb_len = std::hypot(norm(xy(flown.front()) - takeoff), flown.front().z);
-  if (climb_len > 0.0) {
-    out.seg.push_back(constant(climb_len, c.time_s, v));
-    s += climb_len, t += c.time_s;
-    out.xy.push_back(xy(flown.front())), out.s.push_back(s), out.t.push_back(t);
+  if (vtol(p)) {
+    const ForwardTransition ft = forward_transition(p);
+    const double len = norm(xy(flown.front()) - takeoff);
+    if (len > 0.0) {
+      SegmentTiming g;
+      g.length = g.d_up = len;
+      g.peak = g.v_out = ft.end_speed_m_s;
+      g.time_s = g.t_up = ft.time_s;
+      out.seg.push_back(g);
+      s += len, t += ft.time_s;
+      out.xy.push_back(xy(flown.front())), out.s.push_back(s), out.t.push_back(t);
+    }
+  } else {
+    const ClimbOut c = climb_out(p, v, flown.front().z);
+    const double climb_len = std::hypot(norm(xy(flown.front()) - takeoff), flown.front().z);
+    if (climb_len > 0.0) {
+      out.seg.push_back(constant(climb_len, c.time_s, v));
+      s += climb_len, t += c.time_s;
+      out.xy.push_back(xy(flown.front())), out.s.push_back(s), out.t.push_back(t);
+    }
   }
   for (std::size_t i = 0; i + 1 < flown.size(); ++i) {
     const double len = distance(flown[i], flown[i + 1]);

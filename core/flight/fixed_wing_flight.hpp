@@ -13,6 +13,12 @@
 // model (core/energy/fixed_wing_power.hpp) at the airspeed, banked at each
 // arc's curvature. `wind` is the air's velocity over the ground (zero:
 // calm). docs/fixed_wing.md.
+//
+// A VTOL (type vtol) flies the same cruise between its multirotor parts:
+// a vertical takeoff to the pattern's height and a forward transition
+// towards the pattern in place of the climb-out, a back transition ending
+// over the landing point and the multirotor's descent and landing in place
+// of the glide (core/kinematics/vtol_transitions.hpp, docs/vtol.md).
 #include <cmath>
 #include <vector>
 
@@ -63,7 +69,9 @@ FixedWingPlan fixed_wing_plan(Vec2 takeoff, const std::vector<Vec3>& pattern, co
 // waypoints, or a cut of them), returning to `landing`. timing.takeoff_s is
 // the climb-out, pattern_s the flown path, rtl_cruise_s the Dubins return to
 // the approach, rtl_descent_s the glide and the landing time (rtl_climb_s
-// is 0: the return is flown at the pattern's height).
+// is 0: the return is flown at the pattern's height). A VTOL's takeoff_s is
+// its vertical climb and forward transition, its rtl_descent_s the back
+// transition, the descent and the landing.
 FlightFigures fly_fixed_wing(Vec2 takeoff, const std::vector<Vec3>& flown, Vec2 landing,
                              const VehicleProfile& profile, double mission_speed, Vec2 wind = {});
 

@@ -18,7 +18,8 @@ const std::vector<Ring>& zones_of(const FlightConditions& c) {
   return c.zones ? *c.zones : none;
 }
 
-bool fixed_wing(const FlightConditions& c) { return c.profile->type == VehicleType::fixed_wing; }
+// A plane, or a VTOL (whose cruise is a plane's: fixed_wing_flight.hpp).
+bool fixed_wing(const FlightConditions& c) { return cruises_as_plane(*c.profile); }
 
 void time_flight(Flight& f, const FlightConditions& c) {
   if (fixed_wing(c)) {

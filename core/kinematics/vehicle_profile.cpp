@@ -30,7 +30,9 @@ using A = ProfileParameter::Applies;
 // overrides them, and the Gazebo plane model (PX4-SITL_gazebo-classic
 // models/plane/plane.sdf). The drag polar's coefficients and the battery
 // are assumptions for a small electric airframe of that size, named as such.
-const std::array<ProfileParameter, 39> kParameters = {{
+// The VTOL's transition parameters (the last six) are PX4's VTOL defaults
+// (vtol_att_control's parameters), which the standard VTOL airframe keeps.
+const std::array<ProfileParameter, 45> kParameters = {{
     {"max_speed_xy_m_s", "m/s", "MPC_XY_VEL_MAX (12)", &VehicleProfile::max_speed_xy_m_s},
     {"accel_xy_m_s2", "m/s^2", "MPC_ACC_HOR (3)", &VehicleProfile::accel_xy_m_s2},
     {"jerk_m_s3", "m/s^3", "MPC_JERK_AUTO (4)", &VehicleProfile::jerk_m_s3, kAtLeastZero},
@@ -92,6 +94,19 @@ const std::array<ProfileParameter, 39> kParameters = {{
      kFraction, A::fixed_wing},
     {"propulsion_efficiency", "", "assumed: propeller (about 0.7) x motor and ESC (about 0.75)",
      &VehicleProfile::propulsion_efficiency, kFraction, A::fixed_wing},
+    {"transition_time_s", "s", "VT_F_TRANS_DUR (PX4 default 5): the forward transition's duration, hover to transition airspeed",
+     &VehicleProfile::transition_time_s, {}, A::vtol},
+    {"transition_min_time_s", "s", "VT_TRANS_MIN_TM (PX4 default 2): PX4 ends no forward transition sooner",
+     &VehicleProfile::transition_min_time_s, kAtLeastZero, A::vtol},
+    {"transition_airspeed_m_s", "m/s", "VT_ARSP_TRANS (PX4 default 10): the airspeed at which the forward transition ends",
+     &VehicleProfile::transition_airspeed_m_s, {}, A::vtol},
+    {"back_transition_time_s", "s", "VT_B_TRANS_DUR (PX4 default 4): the longest back transition",
+     &VehicleProfile::back_transition_time_s, {}, A::vtol},
+    {"back_transition_decel_m_s2", "m/s^2", "VT_B_DEC_MSS (PX4 default 2): the back transition's deceleration",
+     &VehicleProfile::back_transition_decel_m_s2, {}, A::vtol},
+    {"back_transition_end_speed_m_s", "m/s",
+     "MPC_XY_CRUISE (PX4 default 5): PX4 ends the back transition at the multicopter cruise speed",
+     &VehicleProfile::back_transition_end_speed_m_s, kAtLeastZero, A::vtol},
 }};
 
 VehicleProfile px4_iris_sitl() {
@@ -134,6 +149,28 @@ VehicleProfile px4_plane_sitl() {
   return p;
 }
 
+// PX4's SITL standard VTOL (airframe 1040_gazebo-classic_standard_vtol,
+// the Gazebo standard_vtol model: four lift rotors and a pusher on an X8
+// wing): the multicopter part as the Iris's PX4 defaults where PX4's VTOL
+// defaults keep them, the fixed-wing part as the airframe and the model
+// give it; the battery and drag coefficients are assumptions.
+VehicleProfile px4_standard_vtol_sitl() {
+  VehicleProfile p;
+  p.name = "px4_standard_vtol_sitl";
+  p.type = VehicleType::vtol;
+  p.accel_xy_m_s2 = 2.0;
+  p.acceptance_radius_m = 5.0;
+  p.mass_kg = 5.0;
+  p.rotor_disc_area_m2 = 0.1257;
+  p.drag_area_m2 = 0.04;
+  p.battery_wh = 222.0;
+  p.airspeed_max_m_s = 25.0;
+  p.wing_area_m2 = 1.0;
+  p.wing_span_m = 2.144;
+  p.cd0 = 0.04;
+  return p;
+}
+
 // The multirotor's own parameters (a plane reads none of them), and where
 // a plane's value of a shared one comes from.
 constexpr std::string_view kMultirotorOnly[] = {
@@ -146,11 +183,43 @@ constexpr std::pair<std::string_view, std::string_view> kFixedWingSources[] = {
     {"landing_time_s", "assumed: flare, roll-out and disarm after touchdown (5 s, as for the multirotor)"},
     {"mass_kg", "PX4 SITL Gazebo plane model, base_link mass (1.5 kg; plane.sdf)"},
     {"battery_wh", "assumed: 3S 5000 mAh LiPo x 11.1 V nominal (the SITL plane models no battery)"}};
+// What a VTOL does not read (its climb-out and approach are vertical, its
+// return the plane's Dubins path), and where its values come from.
+constexpr std::string_view kVtolUnused[] = {"max_speed_xy_m_s",  "corner_accel_m_s2",    "climb_speed_m_s",
+                                            "rtl_speed_m_s",     "rtl_altitude_m",       "fw_climb_rate_m_s",
+                                            "fw_sink_rate_max_m_s", "glide_slope_deg"};
+constexpr std::pair<std::string_view, std::string_view> kVtolSources[] = {
+    {"accel_xy_m_s2", "MPC_ACC_HOR_MAX (2 in PX4's rc.vtol_defaults): the multicopter's braking after the back transition"},
+    {"jerk_m_s3", "MPC_JERK_AUTO (4): the vertical moves and the braking after the back transition"},
+    {"acceptance_radius_m", "NAV_ACC_RAD (5 in PX4's SITL standard VTOL airframe 1040); written to exported missions only"},
+    {"landing_time_s", "land detector and auto-disarm after touchdown (5 s, as for the Iris)"},
+    {"mass_kg", "PX4 SITL Gazebo standard_vtol model, base_link mass (5 kg; standard_vtol.sdf)"},
+    {"rotor_disc_area_m2", "standard_vtol.sdf: 4 lift rotors of radius 0.1 m (4 x pi x 0.1^2)"},
+    {"figure_of_merit", "assumed as the Iris's (small propellers, 0.5-0.7)"},
+    {"motor_esc_efficiency", "assumed as the Iris's calibrated value (the SITL model gives no electrical figures)"},
+    {"blade_tip_speed_m_s", "assumed as the Iris's (80 m/s)"},
+    {"drag_area_m2", "assumed: the wing's parasitic drag, cd0 x wing area (1.0 x 0.04), for hovering in wind"},
+    {"battery_wh", "assumed: 6S 10000 mAh LiPo x 22.2 V nominal (the SITL model has no battery)"},
+    {"airspeed_min_m_s", "FW_AIRSPD_MIN (PX4 default 10; airframe 1040 keeps it)"},
+    {"airspeed_trim_m_s", "FW_AIRSPD_TRIM (PX4 default 15; airframe 1040 keeps it)"},
+    {"airspeed_max_m_s", "FW_AIRSPD_MAX (25 in PX4's SITL standard VTOL airframe 1040)"},
+    {"max_bank_deg", "FW_R_LIM (PX4 default 50; airframe 1040 keeps it): turn radius v^2 / (g tan(bank))"},
+    {"wing_area_m2", "standard_vtol.sdf: two LiftDrag wings of 0.50 m^2"},
+    {"wing_span_m", "standard_vtol.sdf: the X8 wing's collision box, 2.144 m wide (aspect ratio 4.6)"},
+    {"cd0", "assumed: the plane's 0.03 plus the lift rotors and their booms (0.04)"},
+    {"propulsion_efficiency", "assumed: the pusher propeller (about 0.7) x motor and ESC (about 0.75), as the plane's"}};
 
 }  // namespace
 
 bool parameter_applies(const ProfileParameter& p, VehicleType t) {
   using A = ProfileParameter::Applies;
+  if (p.applies == A::vtol) return t == VehicleType::vtol;
+  if (t == VehicleType::vtol) {
+    if (p.applies == A::multirotor) return false;
+    for (std::string_view name : kVtolUnused)
+      if (p.name == name) return false;
+    return true;
+  }
   if (p.applies != A::all) return (p.applies == A::multirotor) == (t == VehicleType::multirotor);
   for (std::string_view name : kMultirotorOnly)
     if (p.name == name) return t == VehicleType::multirotor;
@@ -158,6 +227,9 @@ bool parameter_applies(const ProfileParameter& p, VehicleType t) {
 }
 
 std::string_view parameter_source(const ProfileParameter& p, VehicleType t) {
+  if (t == VehicleType::vtol)
+    for (const auto& [name, source] : kVtolSources)
+      if (p.name == name) return source;
   if (t == VehicleType::fixed_wing)
     for (const auto& [name, source] : kFixedWingSources)
       if (p.name == name) return source;
@@ -165,7 +237,12 @@ std::string_view parameter_source(const ProfileParameter& p, VehicleType t) {
 }
 
 std::string_view vehicle_type_name(VehicleType t) {
-  return t == VehicleType::fixed_wing ? "fixed_wing" : "multirotor";
+  switch (t) {
+    case VehicleType::multirotor: return "multirotor";
+    case VehicleType::fixed_wing: return "fixed_wing";
+    case VehicleType::vtol: return "vtol";
+  }
+  return "unknown";
 }
 
 std::span<const ProfileParameter> profile_parameters() { return kParameters; }
@@ -190,7 +267,7 @@ const ProfileParameter* find_profile_parameter(std::string_view name) {
 }
 
 std::vector<std::string> profile_names() {
-  return {"px4_iris_sitl", "px4_iris_rounded_corners", "ideal_point_mass", "px4_plane_sitl"};
+  return {"px4_iris_sitl", "px4_iris_rounded_corners", "ideal_point_mass", "px4_plane_sitl", "px4_standard_vtol_sitl"};
 }
 
 std::optional<VehicleProfile> find_profile(std::string_view name) {
@@ -198,6 +275,7 @@ std::optional<VehicleProfile> find_profile(std::string_view name) {
   if (name == "px4_iris_rounded_corners") return px4_iris_rounded_corners();
   if (name == "ideal_point_mass") return ideal_point_mass();
   if (name == "px4_plane_sitl") return px4_plane_sitl();
+  if (name == "px4_standard_vtol_sitl") return px4_standard_vtol_sitl();
   return std::nullopt;
 }
 

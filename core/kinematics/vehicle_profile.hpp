@@ -22,10 +22,11 @@ enum class CornerModel {
 };
 
 // What flies: a multirotor (the kinematic model of speed_profile.hpp and the
-// rotor power model) or a fixed-wing aircraft (constant airspeed, Dubins
+// rotor power model), a fixed-wing aircraft (constant airspeed, Dubins
 // turns at the bank-limited radius, the drag-polar power model:
-// docs/fixed_wing.md).
-enum class VehicleType { multirotor, fixed_wing };
+// docs/fixed_wing.md) or a VTOL (a multirotor's vertical takeoff and
+// landing, transitions, a fixed-wing's cruise between them: docs/vtol.md).
+enum class VehicleType { multirotor, fixed_wing, vtol };
 
 struct VehicleProfile {
   std::string name;
@@ -80,6 +81,17 @@ struct VehicleProfile {
   double cd0 = 0.03;                   // zero-lift drag coefficient (on wing area)
   double oswald_efficiency = 0.8;
   double propulsion_efficiency = 0.5;  // electrical -> thrust power (propeller x motor x ESC)
+  // VTOL only (type vtol; core/kinematics/vtol_transitions.hpp): the
+  // forward transition accelerates from hover to the transition airspeed
+  // in max(duration, minimum time); the back transition decelerates at
+  // its rate until the multicopter cruise speed or its duration, the
+  // multicopter then braking to a stop.
+  double transition_time_s = 5.0;               // VT_F_TRANS_DUR
+  double transition_min_time_s = 2.0;           // VT_TRANS_MIN_TM
+  double transition_airspeed_m_s = 10.0;        // VT_ARSP_TRANS
+  double back_transition_time_s = 4.0;          // VT_B_TRANS_DUR
+  double back_transition_decel_m_s2 = 2.0;      // VT_B_DEC_MSS
+  double back_transition_end_speed_m_s = 5.0;   // MPC_XY_CRUISE
 };
 
 // The values a profile parameter accepts.
@@ -99,7 +111,9 @@ struct ProfileParameter {
   ParameterRange range = {};  // default: greater than 0
   // Which vehicle types read it (`sarbench profiles` lists only those;
   // parameter_applies also knows the multirotor's own among `all`).
-  enum class Applies { all, multirotor, fixed_wing } applies = Applies::all;
+  // fixed_wing: a plane's, and a VTOL's cruise (but for the plane's climb-out
+  // and glide); vtol: a VTOL's transitions.
+  enum class Applies { all, multirotor, fixed_wing, vtol } applies = Applies::all;
   // The likely slip, appended to an out-of-range message (empty: none).
   std::string_view slip = {};
 };
@@ -124,12 +138,17 @@ std::optional<CornerModel> parse_corner_model(std::string_view name);
 
 std::string_view vehicle_type_name(VehicleType t);
 
+// Whether the vehicle cruises as a fixed-wing aircraft: a plane, or a VTOL
+// between its transitions (its pattern flown with Dubins turns at its
+// airspeed, docs/fixed_wing.md).
+inline bool cruises_as_plane(const VehicleProfile& p) { return p.type != VehicleType::multirotor; }
+
 // The horizontal speed the vehicle flies when asked for `asked`: capped at
 // its max_speed_xy_m_s (the model, the CSV's flown_speed_m_s and exported
 // missions all use this); a fixed-wing's airspeed is `asked` clamped to
-// [airspeed_min_m_s, airspeed_max_m_s].
+// [airspeed_min_m_s, airspeed_max_m_s] (a VTOL's too).
 inline double flown_speed(const VehicleProfile& p, double asked) {
-  if (p.type == VehicleType::fixed_wing)
+  if (cruises_as_plane(p))
     return asked < p.airspeed_min_m_s ? p.airspeed_min_m_s : (asked > p.airspeed_max_m_s ? p.airspeed_max_m_s : asked);
   return asked < p.max_speed_xy_m_s ? asked : p.max_speed_xy_m_s;
 }

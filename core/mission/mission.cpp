@@ -41,12 +41,16 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   m.altitude_m = plan.altitude_m;
   m.cruise_speed_m_s = plan.speed_m_s;
   m.hover_speed_m_s = plan.speed_m_s;
-  if (plan.fixed_wing) m.mav_type = 1;
+  if (plan.fixed_wing) m.mav_type = mav::type_fixed_wing;
+  if (plan.vtol) m.mav_type = mav::type_vtol_fixedrotor;
 
   MissionItem takeoff;
-  takeoff.command = mav::cmd_nav_takeoff;
+  takeoff.command = plan.vtol ? mav::cmd_nav_vtol_takeoff : mav::cmd_nav_takeoff;
   takeoff.frame = mav::frame_global_relative_alt;
-  takeoff.param = {0.0, 0.0, 0.0, mission_unset};  // pitch, -, -, yaw (unset: keep heading)
+  // NAV_TAKEOFF: pitch, -, -, yaw (unset: keep heading). NAV_VTOL_TAKEOFF:
+  // -, transition heading 1 (VTOL_TRANSITION_HEADING_NEXT_WAYPOINT, what
+  // PX4 flies whatever it is given), -, yaw.
+  takeoff.param = {0.0, plan.vtol ? 1.0 : 0.0, 0.0, mission_unset};
   takeoff.lat_deg = m.home.lat_deg;
   takeoff.lon_deg = m.home.lon_deg;
   takeoff.alt_m = plan.altitude_m;
@@ -76,13 +80,18 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   for (const Vec3& p : plan.waypoints) waypoint(p);
   for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, plan.waypoints.back().z});
 
-  if (plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y)) {
-    if (!finite(*plan.landing)) throw std::invalid_argument("the landing point is not finite");
-    const GeoPoint g = frame.to_geodetic(Vec3{plan.landing->x, plan.landing->y, 0.0});
+  const bool elsewhere = plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y);
+  if (elsewhere || plan.vtol) {
+    const Vec2 at = elsewhere ? *plan.landing : plan.home;
+    if (!finite(at)) throw std::invalid_argument("the landing point is not finite");
+    const GeoPoint g = frame.to_geodetic(Vec3{at.x, at.y, 0.0});
     MissionItem land;
-    land.command = mav::cmd_nav_land;
+    land.command = plan.vtol ? mav::cmd_nav_vtol_land : mav::cmd_nav_land;
     land.frame = mav::frame_global_relative_alt;
-    land.param = {0.0, 0.0, 0.0, mission_unset};  // abort altitude, precision mode, -, yaw
+    // NAV_LAND: abort altitude, precision mode, -, yaw. NAV_VTOL_LAND: land
+    // options (0 default), -, approach altitude (unset), yaw.
+    land.param = plan.vtol ? std::array<double, 4>{0.0, 0.0, mission_unset, mission_unset}
+                           : std::array<double, 4>{0.0, 0.0, 0.0, mission_unset};
     land.lat_deg = g.lat_deg;
     land.lon_deg = g.lon_deg;
     land.alt_m = 0.0;

@@ -20,7 +20,13 @@ inline constexpr int cmd_nav_waypoint = 16;
 inline constexpr int cmd_nav_return_to_launch = 20;
 inline constexpr int cmd_nav_land = 21;
 inline constexpr int cmd_nav_takeoff = 22;
+inline constexpr int cmd_nav_vtol_takeoff = 84;
+inline constexpr int cmd_nav_vtol_land = 85;
 inline constexpr int cmd_do_change_speed = 178;
+// MAV_TYPE (the .plan's vehicleType).
+inline constexpr int type_fixed_wing = 1;
+inline constexpr int type_quadrotor = 2;
+inline constexpr int type_vtol_fixedrotor = 22;  // separate hover and cruise rotors: PX4's standard VTOL
 inline constexpr int frame_global = 0;               // altitude AMSL
 inline constexpr int frame_mission = 2;              // no coordinate
 inline constexpr int frame_global_relative_alt = 3;  // altitude above home
@@ -44,7 +50,7 @@ struct Mission {
   GeoPoint home;                                // plannedHomePosition; alt is AMSL (the origin's altitude)
   double altitude_m = 0.0;                      // mission altitude above home
   double cruise_speed_m_s = 0.0, hover_speed_m_s = 0.0;
-  int mav_type = 2;                             // MAV_TYPE: 2 quadrotor, 1 fixed wing (.plan vehicleType)
+  int mav_type = 2;                             // MAV_TYPE: 2 quadrotor, 1 fixed wing, 22 VTOL (.plan vehicleType)
   std::vector<MissionItem> items;               // takeoff, speed, waypoints, RTL
   std::vector<GeoPoint> fence_inclusion;        // the area's outer ring
   std::vector<std::vector<GeoPoint>> area_holes;       // kept for GIS exports; not fenced (holes may be overflown)
@@ -69,6 +75,9 @@ struct FlownPlan {
   // A fixed-wing's plan: its waypoints are its flown path (Dubins turns
   // sampled), its speed an airspeed (DO_CHANGE_SPEED type 0).
   bool fixed_wing = false;
+  // A VTOL's plan (fixed_wing too: it cruises as a plane): it takes off
+  // and lands vertically (VTOL_TAKEOFF, VTOL_LAND).
+  bool vtol = false;
   Region area;                   // outer ring and holes
   std::vector<Region> more_parts;  // the other parts of a multi-part area
   std::vector<Ring> no_fly;      // as given in the scenario
@@ -81,7 +90,9 @@ inline constexpr GeoPoint px4_sitl_default_home{47.397742, 8.545594, 488.0};
 // (178, ground speed), NAV_WAYPOINT (16, frame 3, acceptance radius in
 // param 2) for every outbound corner, waypoint and inbound corner, then
 // RETURN_TO_LAUNCH (20), or with a landing elsewhere than home NAV_LAND
-// (21) there. Local points go through LocalFrame(origin); the
+// (21) there. A VTOL's: NAV_VTOL_TAKEOFF (84, transitioning towards the
+// next waypoint) in place of the takeoff and NAV_VTOL_LAND (85) at the
+// landing point (home or elsewhere) in place of the RTL. Local points go through LocalFrame(origin); the
 // origin's altitude is taken as the home's AMSL altitude (flat ground).
 // Throws std::invalid_argument for an empty plan or non-finite numbers.
 Mission make_mission(const FlownPlan& plan, const GeoPoint& origin);

@@ -92,7 +92,7 @@ std::string qgc_plan_text(const Mission& m) {
        {{"cruiseSpeed", m.cruise_speed_m_s},
         {"hoverSpeed", m.hover_speed_m_s},
         {"firmwareType", 12},  // PX4
-        {"vehicleType", m.mav_type},  // MAV_TYPE: 2 quadrotor, 1 fixed wing
+        {"vehicleType", m.mav_type},  // MAV_TYPE: 2 quadrotor, 1 fixed wing, 22 VTOL
         {"globalPlanAltitudeMode", 1},
         {"version", 2},
         {"plannedHomePosition", {m.home.lat_deg, m.home.lon_deg, m.home.alt_m}},
@@ -147,6 +147,7 @@ Mission read_qgc_plan(const std::string& text, const std::string& name) {
   }
   if (mj.contains("cruiseSpeed") && mj["cruiseSpeed"].is_number()) m.cruise_speed_m_s = mj["cruiseSpeed"].get<double>();
   if (mj.contains("hoverSpeed") && mj["hoverSpeed"].is_number()) m.hover_speed_m_s = mj["hoverSpeed"].get<double>();
+  if (mj.contains("vehicleType") && mj["vehicleType"].is_number_integer()) m.mav_type = mj["vehicleType"].get<int>();
   if (!mj.contains("items") || !mj["items"].is_array()) bad(name, "mission", "items is not a list");
   const json& items = mj["items"];
   // One SimpleItem, also those a ComplexItem stores (its "type" may be absent there).

@@ -22,7 +22,7 @@ std::string wpl_text(const Mission& mission);
 // Readers: the items of a .plan (SimpleItems in either QGroundControl form,
 // and the SimpleItems survey / corridor-scan ComplexItems store in
 // TransectStyleComplexItem.Items), its geoFence version 2 polygons, the
-// home; a WPL 110 file's rows. Frames 0, 2 and 3 only. Every command is kept
+// home and vehicleType (mav_type); a WPL 110 file's rows. Frames 0, 2 and 3 only. Every command is kept
 // (the caller picks the navigation ones). Throw std::invalid_argument with
 // `name` and the item index or line number on malformed input.
 Mission read_qgc_plan(const std::string& text, const std::string& name);

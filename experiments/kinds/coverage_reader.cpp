@@ -97,8 +97,8 @@ void CoverageSpec::read_altitude_ref(const JsonReader& e) {
   altitude_ref_ = name == "terrain" ? AltitudeRef::terrain : name == "amsl" ? AltitudeRef::amsl : AltitudeRef::home;
   if (altitude_ref_ == AltitudeRef::home) return;
   for (const VehicleProfile& p : vehicle_.bases)
-    if (p.type == VehicleType::fixed_wing)
-      ref->fail("altitude_ref \"" + name + "\" is not modelled for fixed-wing profiles yet (profile " + p.name +
+    if (cruises_as_plane(p))
+      ref->fail("altitude_ref \"" + name + "\" is not modelled for fixed-wing and VTOL profiles yet (profile " + p.name +
                 "): fly them with altitude_ref \"home\"");
   for (std::size_t i = 0; i < regions_.size(); ++i) {
     const CoverageRegion& region = *regions_[i];
@@ -166,7 +166,7 @@ void CoverageSpec::read_wind(const JsonReader& w) {
     wind_speed_m_s_ = checked_list(*s, [&](double v) -> std::string {
       if (v < 0.0) return "must be at least 0 (m/s; the direction goes in from_deg)";
       for (const VehicleProfile& p : vehicle_.bases)
-        if (p.type != VehicleType::fixed_wing && v >= p.max_speed_xy_m_s)
+        if (p.type == VehicleType::multirotor && v >= p.max_speed_xy_m_s)
         {
           std::ostringstream m;
           m << "is at or above profile " << p.name << "'s max_speed_xy_m_s (" << p.max_speed_xy_m_s
@@ -184,19 +184,22 @@ void CoverageSpec::read_wind(const JsonReader& w) {
 }
 
 // A plane flies at its airspeed: a wind at or above its slowest horizontal
-// airspeed (climbing out or gliding in) leaves it no headway there.
+// airspeed (climbing out or gliding in; a VTOL's cruise airspeed, its
+// transitions being flown as in still air) leaves it no headway there.
 void CoverageSpec::check_headway(const JsonReader& wind_speed) const {
   const double wind = *std::max_element(wind_speed_m_s_.begin(), wind_speed_m_s_.end());
   for (const VehicleProfile& p : vehicle_.bases) {
-    if (p.type != VehicleType::fixed_wing) continue;
+    if (!cruises_as_plane(p)) continue;
     for (double asked : speed_m_s_) {
       const double v = flown_speed(p, asked);
-      const double headway = headway_airspeed(p, v);
+      const double headway = p.type == VehicleType::vtol ? v : headway_airspeed(p, v);
       if (wind < headway) continue;
       std::ostringstream m;
       m << "wind speed " << wind << " m/s is at or above what profile " << p.name << " makes headway against ("
-        << headway << " m/s horizontal airspeed climbing out or gliding in at " << v
-        << " m/s airspeed): it cannot fly its pattern; fly faster or in less wind";
+        << headway;
+      if (p.type == VehicleType::vtol) m << " m/s, its cruise airspeed";
+      else m << " m/s horizontal airspeed climbing out or gliding in at " << v << " m/s airspeed";
+      m << "): it cannot fly its pattern; fly faster or in less wind";
       wind_speed.fail(m.str());
     }
   }
@@ -402,7 +405,7 @@ void CoverageSpec::check_fixed_wing_patterns(const JsonReader& pats) const {
         const double radius = a.values[j];
         if (!(radius > 0.0)) continue;  // 0: the largest that fits, checked when planned
         for (VehicleProfile p : vehicle_.bases) {
-          if (p.type != VehicleType::fixed_wing) continue;
+          if (!cruises_as_plane(p)) continue;
           for (double bank : banks.empty() ? std::vector<double>{p.max_bank_deg} : banks)
             for (double v : speed_m_s_) {
               p.max_bank_deg = bank;

@@ -31,6 +31,7 @@ bool is_navigation_point(int command) {
     case 19:  // LOITER_TIME
     case 21:  // LAND
     case mav::cmd_nav_takeoff:
+    case mav::cmd_nav_vtol_takeoff:
       return true;
     default:
       return false;
@@ -163,7 +164,8 @@ MissionRoute mission_route(const Mission& mission, const GeoPoint& origin, const
   r.home = {home.x, home.y};
   for (std::size_t i = 0; i < mission.items.size(); ++i) {
     const MissionItem& it = mission.items[i];
-    if (it.command == mav::cmd_nav_return_to_launch) break;  // the model times the return
+    // The model times the return (and a VTOL's landing).
+    if (it.command == mav::cmd_nav_return_to_launch || it.command == mav::cmd_nav_vtol_land) break;
     if (it.command == mav::cmd_do_change_speed) {
       if (r.speed_m_s == 0.0 && std::isfinite(it.param[1]) && it.param[1] > 0.0) r.speed_m_s = it.param[1];
       continue;
@@ -180,8 +182,8 @@ MissionRoute mission_route(const Mission& mission, const GeoPoint& origin, const
     // convention: z above the origin's tangent plane).
     const Vec3 p = frame.to_local(GeoPoint{it.lat_deg, it.lon_deg, origin.alt_m + height});
     // A takeoff right above home is the model's vertical climb.
-    if (it.command == mav::cmd_nav_takeoff && (std::hypot(p.x - r.home.x, p.y - r.home.y) < 0.5 ||
-                                               (it.lat_deg == 0.0 && it.lon_deg == 0.0)))
+    const bool takeoff = it.command == mav::cmd_nav_takeoff || it.command == mav::cmd_nav_vtol_takeoff;
+    if (takeoff && (std::hypot(p.x - r.home.x, p.y - r.home.y) < 0.5 || (it.lat_deg == 0.0 && it.lon_deg == 0.0)))
       continue;
     r.waypoints.push_back({p.x, p.y, height});
   }

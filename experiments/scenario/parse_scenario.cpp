@@ -31,6 +31,36 @@ std::string fnv1a_hex(const std::string& text) {
 
 namespace {
 
+// A VTOL's forward transition ends at its transition airspeed: above the
+// highest airspeed it may fly (airspeed_max_m_s), it never would. Checked
+// over every preset and swept value of the two, failing at the override
+// that makes it so.
+void check_vtol_transition_airspeed(const VehicleSpec& v, const JsonReader& overrides) {
+  const ProfileOverride* trans = nullptr;
+  const ProfileOverride* top = nullptr;
+  for (const ProfileOverride& o : v.overrides) {
+    if (o.parameter->name == "transition_airspeed_m_s") trans = &o;
+    if (o.parameter->name == "airspeed_max_m_s") top = &o;
+  }
+  for (const VehicleProfile& p : v.bases) {
+    if (p.type != VehicleType::vtol) continue;
+    const std::vector<double> ts = trans ? trans->values : std::vector<double>{p.transition_airspeed_m_s};
+    const std::vector<double> ms = top ? top->values : std::vector<double>{p.airspeed_max_m_s};
+    for (std::size_t i = 0; i < ts.size(); ++i)
+      for (std::size_t j = 0; j < ms.size(); ++j) {
+        if (ts[i] <= ms[j]) continue;
+        const std::string key = trans ? "transition_airspeed_m_s" : "airspeed_max_m_s";
+        const std::size_t at = trans ? i : j;
+        const JsonReader item = overrides.at(key);
+        std::ostringstream m;
+        m << "transition_airspeed_m_s " << ts[i] << " m/s is above airspeed_max_m_s " << ms[j] << " m/s of VTOL profile "
+          << p.name << ": its forward transition would never end (PX4's VT_ARSP_TRANS lies between FW_AIRSPD_MIN "
+          << "and FW_AIRSPD_MAX)";
+        (item.value().is_array() ? item.at(at) : item).fail(m.str());
+      }
+  }
+}
+
 VehicleSpec read_vehicle(const JsonReader& r) {
   r.allow_keys({"profile", "overrides"});
   VehicleSpec v;
@@ -101,6 +131,7 @@ VehicleSpec read_vehicle(const JsonReader& r) {
           (item.value().is_array() ? item.at(i) : item).fail(problem);
       v.overrides.push_back({param, std::move(values)});
     }
+    check_vtol_transition_airspeed(v, *o);
   }
   return v;
 }

@@ -24,7 +24,7 @@ for path in shipped:
 
 # Corpus files whose problem is structural (types, keys, ranges, enums).
 corpus = root / "tests" / "bad_scenarios"
-semantic_only = {"wind_fixed_wing_no_headway.json", "fixed_wing_sector_radius.json", "wind_above_max_speed.json", "target_budget_fleet_too_small.json", "reach_forest_too_dense.json", "reach_goal_in_collision.json", "reach_start_outside.json", "reach_zero_step.json", "infinite_sweep.json", "sweep_too_wide.json", "huge_product.json", "duplicate_experiment.json", "bad_version.json",
+semantic_only = {"wind_fixed_wing_no_headway.json", "wind_vtol_no_headway.json", "vtol_transition_airspeed_above_max.json", "fixed_wing_sector_radius.json", "wind_above_max_speed.json", "target_budget_fleet_too_small.json", "reach_forest_too_dense.json", "reach_goal_in_collision.json", "reach_start_outside.json", "reach_zero_step.json", "infinite_sweep.json", "sweep_too_wide.json", "huge_product.json", "duplicate_experiment.json", "bad_version.json",
                  # geometry and files: what the polygons are, what the files hold
                  "area_corner_home_polygon.json", "area_feature_missing.json", "area_feature_name.json",
                  "area_hole_outside.json", "area_missing_file.json", "area_no_fly_covers_all.json",

@@ -21,7 +21,7 @@ gdal.UseExceptions()
 sarbench, src = sys.argv[1], Path(sys.argv[2])
 IGNORED = {"plan_time_ms", "min_agl_m", "max_agl_m"}
 HEIGHT = 1234.5
-PLANE_REFUSAL = "not modelled for fixed-wing profiles"
+PLANE_REFUSAL = "not modelled for fixed-wing"
 
 
 def write_flat(path, x0, y0, x1, y1, cell, wgs84):
