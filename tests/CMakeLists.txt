@@ -73,6 +73,8 @@ add_test(NAME cli_bad_input
 # The plane flies a shipped scenario end to end (issue 30).
 add_test(NAME cli_fixed_wing_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixed_wing_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_vtol_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vtol_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 
