@@ -198,7 +198,7 @@ TEST_CASE("a VTOL flight: the multirotor's takeoff, the transitions, the plane's
   CHECK(f.takeoff_j > as_plane.takeoff_j);
 }
 
-TEST_CASE("a VTOL Flight: fly, cut and search path agree; the search path climbs, then transitions", "[vtol]") {
+TEST_CASE("a VTOL Flight: fly, cut and search path agree, the search path climbing, then transitioning", "[vtol]") {
   const VehicleProfile p = vtol();
   const SearchArea area = SearchArea::plain(Region::rectangle({1500, 600}));
   const TrackedPlan plan = test::tracked("parallel_line", area, 25.0, 60.0, {0, 0});
