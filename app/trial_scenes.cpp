@@ -283,9 +283,10 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
       throw AnalysisInputError(set.name + ": trial " + std::to_string(trial) + ": the saved path is empty");
     p.home = bases[k];
     try {
-      // A plane's saved path starts at its climb-out's end and its climb-out
-      // and approach are straight (core/flight/fixed_wing_flight.hpp).
-      const HomeLegs legs = profile.type == VehicleType::fixed_wing
+      // A plane's saved path starts at its climb-out's end (a VTOL's at its
+      // forward transition's) and its climb-out and approach are straight
+      // (core/flight/fixed_wing_flight.hpp).
+      const HomeLegs legs = cruises_as_plane(profile)
                                 ? HomeLegs{}
                                 : home_legs(p.home, p.waypoints, c.region->area.keep_out);
       p.outbound = legs.outbound;
@@ -297,7 +298,8 @@ std::vector<TrialFlight> coverage_flights(const ResultsSet& set, std::uint64_t t
     // The speed flown: the model caps the asked speed at the profile's limit.
     p.speed_m_s = flown_speed(profile, c.speed_m_s);
     p.acceptance_radius_m = profile.acceptance_radius_m;
-    p.fixed_wing = profile.type == VehicleType::fixed_wing;
+    p.fixed_wing = cruises_as_plane(profile);
+    p.vtol = profile.type == VehicleType::vtol;
     p.area = c.region->area.region;
     p.more_parts = c.region->area.more_parts;
     p.no_fly = c.region->area.no_fly;

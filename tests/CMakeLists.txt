@@ -38,6 +38,7 @@ add_executable(sarbench_tests
   fixed_wing/test_fixed_wing.cpp
   fixed_wing/test_fixed_wing_wind.cpp
   fixed_wing/test_fixed_wing_sorties.cpp
+  fixed_wing/test_vtol.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
@@ -80,6 +81,8 @@ add_test(NAME cli_bad_input
 # The plane flies a shipped scenario end to end (issue 30).
 add_test(NAME cli_fixed_wing_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fixed_wing_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_vtol_run
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vtol_run.sh $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/reach.cmake OPTIONAL)
 

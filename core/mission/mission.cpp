@@ -68,7 +68,8 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   m.altitude_m = above_home(takeoff_z);
   m.cruise_speed_m_s = plan.speed_m_s;
   m.hover_speed_m_s = plan.speed_m_s;
-  if (plan.fixed_wing) m.mav_type = 1;
+  if (plan.fixed_wing) m.mav_type = mav::type_fixed_wing;
+  if (plan.vtol) m.mav_type = mav::type_vtol_fixedrotor;
   m.altitude_mode = plan.altitude_frame == MissionAltitude::relative_to_home ? qgc::altitude_relative
                     : plan.altitude_frame == MissionAltitude::amsl            ? qgc::altitude_absolute
                                                                               : qgc::altitude_above_terrain;
@@ -88,8 +89,11 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   };
 
   MissionItem takeoff;
-  takeoff.command = mav::cmd_nav_takeoff;
-  takeoff.param = {0.0, 0.0, 0.0, mission_unset};  // pitch, -, -, yaw (unset: keep heading)
+  takeoff.command = plan.vtol ? mav::cmd_nav_vtol_takeoff : mav::cmd_nav_takeoff;
+  // NAV_TAKEOFF: pitch, -, -, yaw (unset: keep heading). NAV_VTOL_TAKEOFF:
+  // -, transition heading 1 (VTOL_TRANSITION_HEADING_NEXT_WAYPOINT, what
+  // PX4 flies whatever it is given), -, yaw.
+  takeoff.param = {0.0, plan.vtol ? 1.0 : 0.0, 0.0, mission_unset};
   takeoff.lat_deg = m.home.lat_deg;
   takeoff.lon_deg = m.home.lon_deg;
   set_height(takeoff, plan.home, takeoff_z);
@@ -124,12 +128,17 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
   const double inbound_z = std::isnan(plan.inbound_z) ? plan.waypoints.back().z : plan.inbound_z;
   for (const Vec2& c : plan.inbound) waypoint(Vec3{c.x, c.y, inbound_z});
 
-  if (plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y)) {
-    if (!finite(*plan.landing)) throw std::invalid_argument("the landing point is not finite");
-    const GeoPoint g = frame.to_geodetic(Vec3{plan.landing->x, plan.landing->y, 0.0});
+  const bool elsewhere = plan.landing && !(plan.landing->x == plan.home.x && plan.landing->y == plan.home.y);
+  if (elsewhere || plan.vtol) {
+    const Vec2 at = elsewhere ? *plan.landing : plan.home;
+    if (!finite(at)) throw std::invalid_argument("the landing point is not finite");
+    const GeoPoint g = frame.to_geodetic(Vec3{at.x, at.y, 0.0});
     MissionItem land;
-    land.command = mav::cmd_nav_land;
-    land.param = {0.0, 0.0, 0.0, mission_unset};  // abort altitude, precision mode, -, yaw
+    land.command = plan.vtol ? mav::cmd_nav_vtol_land : mav::cmd_nav_land;
+    // NAV_LAND: abort altitude, precision mode, -, yaw. NAV_VTOL_LAND: land
+    // options (0 default), -, approach altitude (unset), yaw.
+    land.param = plan.vtol ? std::array<double, 4>{0.0, 0.0, mission_unset, mission_unset}
+                           : std::array<double, 4>{0.0, 0.0, 0.0, mission_unset};
     land.lat_deg = g.lat_deg;
     land.lon_deg = g.lon_deg;
     // On the ground there: above home by the ground's rise from home.

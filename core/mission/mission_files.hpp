@@ -23,7 +23,7 @@ std::string wpl_text(const Mission& mission);
 // Readers: the items of a .plan (SimpleItems in either QGroundControl form,
 // and the SimpleItems survey / corridor-scan ComplexItems store in
 // TransectStyleComplexItem.Items), its geoFence version 2 polygons, the
-// home; a WPL 110 file's rows. Frames 0, 2 and 3 only; a .plan item's
+// home and vehicleType (mav_type); a WPL 110 file's rows. Frames 0, 2 and 3 only; a .plan item's
 // AltitudeMode 1 (frame 3), 2 or 3 ("calculated above terrain", frame 0,
 // AMSLAltAboveTerrain equal to params[6] within 5 mm, the terrain under it
 // from Altitude) and globalPlanAltitudeMode are kept. Every command is kept

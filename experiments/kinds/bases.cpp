@@ -108,7 +108,7 @@ void check_battery_reach(const JsonReader& where, const VehicleSpec& vehicle,
         for (double speed : speeds) {
           const std::vector<Vec3> to{{q.x, q.y, altitude}};
           // A plane flies there with its climb-out, turns and approach.
-          const double e = p.type == VehicleType::fixed_wing
+          const double e = cruises_as_plane(p)
                                ? fly_fixed_wing(b, fixed_wing_plan(b, to, {}, p, speed).waypoints, b, p, speed).energy_j()
                                : fly_mission(model, b, to, b, speed, p).energy_j();
           cheapest = std::min(cheapest, e);

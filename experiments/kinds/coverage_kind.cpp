@@ -53,10 +53,10 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   // A fixed-wing's plan is its flown path, which its speed and turn radius
   // shape: an experiment with one plans per speed and vehicle.
   bool fixed_wing = false;
-  for (const VehicleProfile& p : vehicle_.bases) fixed_wing = fixed_wing || p.type == VehicleType::fixed_wing;
+  for (const VehicleProfile& p : vehicle_.bases) fixed_wing = fixed_wing || cruises_as_plane(p);
   if (recipe->fleet_mix)
     for (const std::string& name : *recipe->fleet_mix)
-      fixed_wing = fixed_wing || find_profile(name)->type == VehicleType::fixed_wing;
+      fixed_wing = fixed_wing || cruises_as_plane(*find_profile(name));
   const bool timed_plan = fixed_wing ||
                           (recipe->budget && recipe->budget->flight_time_s) ||
                           (recipe->sweep_angle.best && objective_->reads_flight() && recipe->pattern &&
