@@ -84,7 +84,7 @@ class Splitter {
       whole_flight = whole.flight;
       if (whole.flight.energy_j() <= model_.usable_j()) {
         plan.whole_energy_j = whole_flight.energy_j(), plan.whole_flight_time_s = whole_flight.timing.flight_time_s;
-        add(plan, std::move(whole));
+        plan.add(std::move(whole));
         plan.total_time_s = plan.flight_time_s;
         return plan;
       }
@@ -123,24 +123,16 @@ class Splitter {
         break;
       }
       const bool done = next->pattern_to_m >= along_.back();
-      add(plan, std::move(*next));
+      plan.add(std::move(*next));
       if (done) break;
       from = plan.sorties.back().landing;
       s0 = plan.sorties.back().pattern_to_m;
     }
-    if (!plan.sorties.empty())
-      plan.total_time_s = plan.flight_time_s + p_.swap_time_s * static_cast<double>(plan.sorties.size() - 1);
+    plan.close(p_.swap_time_s);
     return plan;
   }
 
  private:
-  void add(SortiePlan& plan, Sortie s) const {
-    plan.flight_time_s += s.flight.timing.flight_time_s;
-    plan.transit_m += s.flight.transit_m;
-    plan.energy_j += s.flight.energy_j();
-    plan.sorties.push_back(std::move(s));
-  }
-
   // Index of the last pattern vertex at or before distance s.
   std::size_t vertex_before(double s) const {
     return static_cast<std::size_t>(std::upper_bound(along_.begin(), along_.end(), s) - along_.begin()) - 1;

@@ -35,6 +35,17 @@ struct SortiePlan {
   double energy_j = 0.0;
   double energy_wh() const { return energy_j / 3600.0; }
   double mean_power_w() const { return flight_time_s > 0.0 ? energy_j / flight_time_s : 0.0; }
+  // Appends a sortie and adds its figures.
+  void add(Sortie s) {
+    flight_time_s += s.flight.timing.flight_time_s;
+    transit_m += s.flight.transit_m;
+    energy_j += s.flight.energy_j();
+    sorties.push_back(std::move(s));
+  }
+  // The flights plus a battery swap between consecutive ones.
+  void close(double swap_time_s) {
+    if (!sorties.empty()) total_time_s = flight_time_s + swap_time_s * static_cast<double>(sorties.size() - 1);
+  }
 };
 
 // What to split: the pattern (`waypoints` at mission altitude, flown at

@@ -74,16 +74,12 @@ class FixedWingSplitter {
         }
       }
       const bool done = next.pattern_to_m >= total;
-      plan.flight_time_s += next.flight.timing.flight_time_s;
-      plan.transit_m += next.flight.transit_m;
-      plan.energy_j += next.flight.energy_j();
-      plan.sorties.push_back(std::move(next));
+      plan.add(std::move(next));
       if (done) break;
       from = plan.sorties.back().landing;
       s0 = plan.sorties.back().pattern_to_m;
     }
-    if (!plan.sorties.empty())
-      plan.total_time_s = plan.flight_time_s + p_.swap_time_s * static_cast<double>(plan.sorties.size() - 1);
+    plan.close(p_.swap_time_s);
     return plan;
   }
 
