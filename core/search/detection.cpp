@@ -145,7 +145,10 @@ bool scaled_interval(const Segment2& s, Vec2 p, const DetectionModel& m, const S
         const double v = -C / B;
         if (v > 0.0 && v < len) cand[n++] = v;
       }
-      std::sort(cand, cand + n);
+      // At most four: an insertion sort (std::sort's inlined threshold of 16
+      // draws GCC's -Warray-bounds on a 4-element array).
+      for (int i = 1; i < n; ++i)
+        for (int j = i; j > 0 && cand[j] < cand[j - 1]; --j) std::swap(cand[j], cand[j - 1]);
       a = len + 1.0, b = -1.0;
       for (int c = 0; c + 1 < n; ++c) {
         if (!(cand[c + 1] > cand[c]) || f(0.5 * (cand[c] + cand[c + 1])) > 0.0) continue;
