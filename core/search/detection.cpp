@@ -25,6 +25,9 @@ double DetectionModel::pass_gap_m() const {
 
 namespace {
 
+// How far outside a footprint's side a point still counts as inside (m).
+constexpr double kEdgeSlack_m = 1e-9;
+
 struct Segment2 {
   Vec2 a, b, d, n;  // ends, unit direction, unit normal
   double length;
@@ -71,7 +74,9 @@ bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double&
     hi = std::clamp(u + h, 0.0, s.length);
     return true;
   }
-  const double half = 0.5 * m.width_m;
+  // A point on a lane's edge is seen: the path's rounding (1e-13 m) must not
+  // open a gap between adjacent lanes that the coverage (closed) does not have.
+  const double half = 0.5 * m.width_m + kEdgeSlack_m;
   if (std::fabs(dot(q, s.n)) > half) return false;
   if (u + half < 0.0 || u - half > s.length) return false;
   lo = std::clamp(u - half, 0.0, s.length);
@@ -172,7 +177,7 @@ bool scaled_interval(const Segment2& s, Vec2 p, const DetectionModel& m, const S
         else b = std::min(b, v);
       };
       const double w = up - u0;
-      keep(r0 - std::fabs(x), mr);   // |x| <= r(v)
+      keep(r0 + kEdgeSlack_m - std::fabs(x), mr);   // |x| <= r(v), the edge seen
       keep(r0 + w, mr - 1.0);        // v - w <= r(v)
       keep(r0 - w, mr + 1.0);        // w - v <= r(v)
       if (!(b >= a)) continue;
