@@ -2,8 +2,8 @@
 // against the single sweep over every piece it replaced
 // (support/reference_scaled_coverage.hpp): random areas with holes and
 // zones over random planes and bumps, terrain-following and level flights
-// (some below the ground: pieces of no width), one path or a fleet's two,
-// any number of bands.
+// (some below the ground: pieces of no width), legs parallel or off by a
+// few rounding errors, one path or a fleet's two, any number of bands.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -78,6 +78,11 @@ TEST_CASE("the banded scaled coverage equals the single sweep over every piece",
       const double z = rng.uniform(0.3, 1.5) * nominal;
       for (Vec3& q : w) q.z = z;
     }
+    // Parallel legs off by a few rounding errors: across-track sides about
+    // as wide in x as the sweep's event merge (which lets the narrower ones
+    // add no crossing events).
+    if (n % 4 == 1)
+      for (Vec3& q : w) q.x += rng.uniform(-1e-6, 1e-6), q.y += rng.uniform(-1e-6, 1e-6);
     // One path, or the pattern cut in two (a fleet of two).
     std::vector<Waypoints> paths;
     if (n % 3 == 1) {
