@@ -6,7 +6,8 @@
 // at u metres along it):
 //   footprint     the square sensor footprint of side `width` centred under
 //                 the vehicle and aligned with the segment (the coverage
-//                 model): inside while |x| <= w/2 and |s - u| <= w/2;
+//                 model): inside while |x| <= w/2 and |s - u| <= w/2 (a
+//                 point on a side, within 1e-9 m, is inside);
 //   disc          a disc of radius r (SAREnv: altitude x tan(fov / 2)):
 //                 inside while the distance is <= r.
 //   Both detect with probability pd on each pass: a stretch of the path

@@ -109,6 +109,27 @@ TEST_CASE("acceptance 1: uniform prior, footprint pd 1 and 0.7", "[search][accep
   }
 }
 
+TEST_CASE("a target on the shared side of two lanes' footprints is seen whatever the path's rounding", "[search]") {
+  // Cell centres on rows y = 0, 10, ..., 60; two lanes of a 20 m footprint
+  // at y = 10 and 30 whose shared side, y = 20, runs through a row. The
+  // lanes are moved apart by a rounding error: the row stays seen.
+  ProbabilityGrid g;
+  g.origin = {0, -5};
+  g.cell_m = 10;
+  g.cols = 10;
+  g.rows = 7;
+  g.mass.assign(g.cols * g.rows, 1.0 / 70.0);
+  const DetectionModel footprint{DetectionModel::Kind::footprint, 1.0, 20.0};
+  for (double gap : {0.0, 1e-13, 4e-12}) {
+    INFO("lanes " << gap << " m further apart than the footprint");
+    const double lo = 10.0 - 0.5 * gap, hi = 30.0 + 0.5 * gap;
+    const std::vector<Vec3> w = {{0, lo, 25}, {100, lo, 25}, {100, hi, 25}, {0, hi, 25}};
+    const TimedPath tp = time_search_path({0, lo}, w, 8, iris());
+    // Rows 0-40 are inside a lane's footprint; rows 50 and 60 are not.
+    CHECK(evaluate_search(g, tp, footprint, 1.0).pos == Approx(50.0 / 70.0).epsilon(1e-12));
+  }
+}
+
 TEST_CASE("acceptance 2: found_pct of 10^4 targets agrees with pos", "[search][acceptance]") {
   const std::string field = R"({"name": "field", "file": "areas/f2c_test_field.geojson", "home": "centre"})";
   for (const std::string& region : {kThesis, field})
