@@ -17,6 +17,7 @@ add_executable(sarbench_tests
   areas/test_lawnmower_frames.cpp
   areas/test_building_file.cpp
   areas/test_terrain_world_file.cpp
+  areas/test_swept_coverage_reference.cpp
   test_coverage_patterns.cpp
   test_coverage_properties.cpp
   test_kinematics.cpp

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <limits>
 #include <functional>
 #include <vector>
 
@@ -298,18 +299,39 @@ void sort_mostly_sorted(It first, It last, Less less) {
 }
 
 // Areas covered at least once and at least twice by convex footprints,
-// inside the rings (even-odd). Between consecutive event abscissae (every
-// vertex and every crossing of two edges) each footprint and ring meets a
-// vertical line in intervals whose ends move linearly and keep their order,
-// so the covered length is linear in x there and the midpoint rule
-// integrates it exactly. Only intervals are compared: nothing depends on
-// the topology that makes polygon unions fragile with nearly coincident
-// edges (neighbouring tracks share their long sides).
+// inside the rings (even-odd). Between consecutive event abscissae each
+// footprint and ring meets a vertical line in intervals whose ends move
+// linearly, so the covered length is linear in x there and the midpoint
+// rule integrates it exactly. The events are the abscissae of the vertices
+// of the covered regions: footprint corners, crossings of two edges, the
+// rings' vertices. Only intervals are compared: nothing depends on the
+// topology that makes polygon unions fragile with nearly coincident edges
+// (neighbouring tracks share their long sides).
 //
 // The sweep runs across the path's longest leg (the frame is rotated so
 // that leg is vertical): a sweep pattern's tracks then each span a narrow
 // range of x, and a slab meets only the few footprints and boundary edges
 // active there (kept in lists as the sweep advances), not all of them.
+//
+// Paths with many short oblique legs (a plane's Dubins turns, a spiral
+// round a circle) make most of the work: each short chord's footprint
+// overlaps dozens of its neighbours and crosses them all. Two things keep
+// that local:
+// - A corner or crossing strictly inside two other footprints has the
+//   twice-covered region on every side: it bends neither length and is no
+//   event. The legs next to its own along the path are asked (a turn's
+//   chords overlap their neighbours almost whole); one not found inside
+//   two of them stays an event, so the test only ever drops true non-events.
+// - The oblique footprints cluster along y (a parallel line's turns at the
+//   two ends of its tracks): the plane is cut into bands at the gaps
+//   between clusters and each band swept on its own, the footprints
+//   clipped to it, so a turn's events make slabs only in its own band. No
+//   oblique footprint meets a band's edge; a ring edge that does adds its
+//   crossing there as an event.
+constexpr std::size_t kBandMinOblique = 64;  // fewer: one band
+constexpr std::size_t kMaxBands = 8;         // boxes spanning every band are swept once a band
+constexpr std::size_t kNeighbourLegs = 3;    // either side of a crossing's legs, asked for the deep test
+
 std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<const Ring*>& rings_in) {
   // The frame: the longest footprint side becomes the y axis.
   Vec2 dir{0.0, 1.0};
@@ -330,11 +352,11 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // Footprints by the left end of their x extent, made active as the sweep
   // reaches it and dropped once it has passed. Most are boxes, rectangles
   // square to this frame (a track, a step between tracks): their interval
-  // is the same all along their extent, and only they are kept (as spans);
-  // the corners are kept only for the others.
+  // is the same all along their extent (their bounding box stands for
+  // them); the others are intersected edge by edge.
   struct Span {
     double x0, x1;
-    std::size_t index;  // oblique footprints: into `oblique_feet`; ring edges: into `edges`
+    std::size_t index;  // footprints: into `quads`; ring edges: into `edges`
     bool box = false;
     double y0 = 0.0, y1 = 0.0;
   };
@@ -356,17 +378,16 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // are all vertical or horizontal within this is a box.
   const double flat = 1e-9 * (1.0 + std::max(std::abs(lo_x), std::abs(hi_x)));
   std::vector<Span> foot_spans;
-  std::vector<std::array<Vec2, 4>> oblique_feet;
-  std::vector<double> xs;
+  std::vector<std::array<Vec2, 4>> quads;  // every footprint in this frame, in path order
   std::size_t ring_edges = 0;
   for (const Ring* r : rings_in) ring_edges += r->size();
   foot_spans.reserve(n_feet);
-  // Two abscissae a box, a few crossings where tracks end at the boundary.
-  xs.reserve(4 * n_feet + 2 * ring_edges + 64);
+  quads.reserve(n_feet);
+  std::size_t n_oblique = 0;
   feet_in.each([&](const std::array<Vec2, 4>& f_in) {
     std::array<Vec2, 4> f;
     for (int i = 0; i < 4; ++i) f[i] = to_frame(f_in[i]);
-    Span sp{f[0].x, f[0].x, 0};
+    Span sp{f[0].x, f[0].x, quads.size()};
     sp.y0 = sp.y1 = f[0].y;
     sp.box = true;
     for (int j = 0; j < 4; ++j) {
@@ -375,18 +396,12 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       sp.y0 = std::min(sp.y0, a.y), sp.y1 = std::max(sp.y1, a.y);
       if (std::abs(b.x - a.x) > flat && std::abs(b.y - a.y) > flat) sp.box = false;
     }
-    if (sp.box) {
-      xs.push_back(sp.x0);
-      xs.push_back(sp.x1);
-    } else {
-      sp.index = oblique_feet.size();
-      oblique_feet.push_back(f);
-    }
+    n_oblique += !sp.box;
+    quads.push_back(f);
     foot_spans.push_back(sp);
   });
 
-  // The boundary's edges (only they are kept as edges; footprints keep
-  // their corners or their box).
+  // The boundary's edges.
   struct Edge {
     Vec2 a, b;
     double x0, x1;
@@ -398,174 +413,291 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       const Vec2 a = to_frame((*r)[i]), b = to_frame((*r)[(i + 1) % r->size()]);
       edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x)});
     }
-  // The abscissae come in runs that are each mostly in order (boxes and
-  // crossings in path or sweep order): each run sorted, then merged.
-  std::vector<std::size_t> runs = {0, xs.size()};
-  for (const Edge& e : edges) xs.push_back(e.a.x);
-  for (const auto& f : oblique_feet)
-    for (const Vec2& p : f) xs.push_back(p.x);
-  runs.push_back(xs.size());
   auto by_x0 = [](const Span& a, const Span& b) { return a.x0 < b.x0; };
   sort_mostly_sorted(foot_spans.begin(), foot_spans.end(), by_x0);
   std::vector<Span> ring_spans;
   ring_spans.reserve(edges.size());
-  for (std::size_t i = 0; i < edges.size(); ++i) ring_spans.push_back({edges[i].x0, edges[i].x1, i});
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Edge& e = edges[i];
+    ring_spans.push_back({e.x0, e.x1, i, false, std::min(e.a.y, e.b.y), std::max(e.a.y, e.b.y)});
+  }
   std::sort(ring_spans.begin(), ring_spans.end(), by_x0);
 
-  // Crossings: every pair of items (footprints and boundary edges) whose x
-  // extents meet, by a sweep over them in x0 order, their sides compared.
-  // Sides vertical in this frame (a track's long sides) cross others only
-  // at their own abscissa, already an event: left out. Two boxes' sides
-  // never cross (parallel or vertical), and a convex footprint's own sides
-  // meet only at its corners.
-  {
-    struct Item {
-      double x0, x1;
-      std::uint32_t index;  // into foot_spans, or ring_spans
-      bool ring;
-    };
-    std::vector<Item> items;
-    items.reserve(foot_spans.size() + ring_spans.size());
-    for (std::size_t f = 0, r = 0; f < foot_spans.size() || r < ring_spans.size();) {
-      const bool ring = f == foot_spans.size() || (r < ring_spans.size() && ring_spans[r].x0 < foot_spans[f].x0);
-      const Span& sp = ring ? ring_spans[r] : foot_spans[f];
-      items.push_back({sp.x0, sp.x1, static_cast<std::uint32_t>(ring ? r++ : f++), ring});
-    }
-    auto sides = [&](const Item& it, std::array<std::pair<Vec2, Vec2>, 4>& out) -> int {
-      int n = 0;
-      auto add = [&](Vec2 a, Vec2 b) {
-        if (std::abs(b.x - a.x) > flat) out[n++] = {a, b};
-      };
-      if (it.ring) {
-        const Edge& e = edges[ring_spans[it.index].index];
-        add(e.a, e.b);
-      } else if (const Span& sp = foot_spans[it.index]; sp.box) {
-        add({sp.x0, sp.y0}, {sp.x1, sp.y0});
-        add({sp.x0, sp.y1}, {sp.x1, sp.y1});
-      } else {
-        const auto& f = oblique_feet[sp.index];
-        for (int j = 0; j < 4; ++j) add(f[j], f[(j + 1) % 4]);
+  // The band edges: gaps between the oblique footprints' y extents, each
+  // band holding at least its share of them.
+  std::vector<double> band_edges;
+  if (n_oblique >= kBandMinOblique) {
+    std::vector<std::pair<double, double>> extents;
+    extents.reserve(n_oblique);
+    for (const Span& sp : foot_spans)
+      if (!sp.box) extents.emplace_back(sp.y0, sp.y1);
+    std::sort(extents.begin(), extents.end());
+    const std::size_t share = std::max<std::size_t>(kBandMinOblique / 2, extents.size() / kMaxBands);
+    double end = extents.front().second;
+    std::size_t in_band = 0;
+    for (std::size_t k = 0; k < extents.size(); ++k) {
+      if (extents[k].first > end && in_band >= share && extents.size() - k >= share) {
+        band_edges.push_back(0.5 * (end + extents[k].first));
+        in_band = 0;
       }
-      return n;
-    };
-    auto cross = [&](std::pair<Vec2, Vec2> e, std::pair<Vec2, Vec2> g) {
-      if (std::max(e.first.y, e.second.y) < std::min(g.first.y, g.second.y) ||
-          std::max(g.first.y, g.second.y) < std::min(e.first.y, e.second.y))
-        return;
-      const Vec2 d = e.second - e.first, h = g.second - g.first;
-      double den = d.x * h.y - d.y * h.x;
-      if (den == 0.0) return;
-      const Vec2 w = g.first - e.first;
-      double tn = w.x * h.y - w.y * h.x, un = w.x * d.y - w.y * d.x;
-      if (den < 0.0) den = -den, tn = -tn, un = -un;
-      // Strictly inside both (t, u in (0, 1)), decided before dividing.
-      if (tn > 0.0 && tn < den && un > 0.0 && un < den) xs.push_back(e.first.x + (tn / den) * d.x);
-    };
-    std::array<std::pair<Vec2, Vec2>, 4> si, sj;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const Item& a = items[i];
-      const bool a_box = !a.ring && foot_spans[a.index].box;
-      int ni = -1;
-      for (std::size_t j = i + 1; j < items.size() && items[j].x0 <= a.x1; ++j) {
-        const Item& b = items[j];
-        if (a_box && !b.ring && foot_spans[b.index].box) continue;
-        if (ni < 0) ni = sides(a, si);
-        const int nj = sides(b, sj);
-        for (int p = 0; p < ni; ++p)
-          for (int q = 0; q < nj; ++q) cross(si[p], sj[q]);
-      }
+      end = std::max(end, extents[k].second);
+      ++in_band;
     }
-  }
-  runs.push_back(xs.size());
-  for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
-    sort_mostly_sorted(xs.begin() + runs[r], xs.begin() + runs[r + 1], std::less<double>());
-    if (r > 0) std::inplace_merge(xs.begin(), xs.begin() + runs[r], xs.begin() + runs[r + 1]);
-  }
-  // Events closer than rounding are one event: a crossing with a side that
-  // is vertical in this frame (a track's) lies at that side's abscissa but
-  // for the rotation's last bits. A slab that thin holds no area worth the
-  // work (width 1e-9 of the extent).
-  {
-    const double tol = 1e-9 * std::max({1.0, std::abs(xs.front()), std::abs(xs.back())});
-    std::size_t kept = 0;
-    for (double x : xs)
-      if (kept == 0 || x - xs[kept - 1] > tol) xs[kept++] = x;
-    xs.resize(kept);
   }
 
-  std::vector<std::size_t> feet_on, rings_on;  // indices into the span lists
-  std::size_t next_foot = 0, next_ring = 0;
-  auto advance = [](double x, const std::vector<Span>& spans, std::size_t& next, std::vector<std::size_t>& on) {
-    while (next < spans.size() && spans[next].x0 < x) on.push_back(next++);
-    std::erase_if(on, [&](std::size_t i) { return !(spans[i].x1 > x); });
+  // Strictly inside a footprint, by more than the flat tolerance.
+  auto well_inside = [&](const std::array<Vec2, 4>& q, Vec2 p) {
+    for (int j = 0; j < 4; ++j) {
+      const Vec2 a = q[j], e = q[(j + 1) % 4] - a;
+      const double c = e.x * (p.y - a.y) - e.y * (p.x - a.x);  // |e| times the distance inside
+      if (!(c > 0.0 && c * c > flat * flat * dot(e, e))) return false;
+    }
+    return true;
+  };
+  // Inside two footprints other than those of legs a and b (path order),
+  // found among their neighbours along the path.
+  auto deep = [&](Vec2 p, std::size_t a, std::size_t b) {
+    if (a > b) std::swap(a, b);
+    const std::size_t k = kNeighbourLegs, n = quads.size();
+    const std::size_t lo_a = a > k ? a - k : 0, hi_a = std::min(n - 1, a + k);
+    const std::size_t lo_b = b > k ? b - k : 0, hi_b = std::min(n - 1, b + k);
+    int found = 0;
+    auto scan = [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t c = lo; c <= hi && found < 2; ++c)
+        if (c != a && c != b && well_inside(quads[c], p)) ++found;
+    };
+    if (lo_b <= hi_a + 1) {
+      scan(lo_a, hi_b);
+    } else {
+      scan(lo_a, hi_a);
+      scan(lo_b, hi_b);
+    }
+    return found >= 2;
   };
 
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<Span> feet;  // the band's footprints, by x0
+  std::vector<double> xs;
   std::vector<double> cuts;
-  std::vector<std::pair<double, int>> events;
+  struct FootEvent {
+    double y;
+    std::uint32_t foot;  // into feet
+    int delta;
+  };
+  std::vector<FootEvent> events;
+  std::vector<std::size_t> feet_on, rings_on, fresh;  // indices into the span lists; fresh: feet_on's newcomers
+  std::vector<char> on_flag;                          // feet: in feet_on
+  std::vector<double> lo_of, hi_of;                   // feet: their interval at the slab's x
   double once = 0.0, twice = 0.0;
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    const double xa = xs[i], xb = xs[i + 1];
-    if (!(xb - xa > 0.0)) continue;
-    const double x = 0.5 * (xa + xb);
-    advance(x, foot_spans, next_foot, feet_on);
-    advance(x, ring_spans, next_ring, rings_on);
-    // Where the searchable rings are at x (even-odd pairs).
-    if (feet_on.empty()) continue;
-    cuts.clear();
-    for (std::size_t r : rings_on) {
-      const Edge& e = edges[ring_spans[r].index];
-      if ((e.a.x < x) != (e.b.x < x)) cuts.push_back(e.a.y + (x - e.a.x) * (e.b.y - e.a.y) / (e.b.x - e.a.x));
+
+  for (std::size_t band = 0; band <= band_edges.size(); ++band) {
+    const double y_lo = band == 0 ? -kInf : band_edges[band - 1];
+    const double y_hi = band == band_edges.size() ? kInf : band_edges[band];
+    feet.clear();
+    for (const Span& sp : foot_spans)
+      if (sp.y1 > y_lo && sp.y0 < y_hi) feet.push_back(sp);
+    if (feet.empty()) continue;
+    xs.clear();
+    for (const Span& sp : feet)
+      if (sp.box) xs.push_back(sp.x0), xs.push_back(sp.x1);
+    // The abscissae come in runs that are each mostly in order (boxes and
+    // crossings in path or sweep order): each run sorted, then merged.
+    std::vector<std::size_t> runs = {0, xs.size()};
+    for (const Edge& e : edges) {
+      xs.push_back(e.a.x);
+      // Where it crosses the band's edges.
+      for (const double y : {y_lo, y_hi})
+        if (std::isfinite(y) && (e.a.y < y) != (e.b.y < y)) xs.push_back(e.a.x + (y - e.a.y) * (e.b.x - e.a.x) / (e.b.y - e.a.y));
     }
-    if (cuts.size() < 2) continue;
-    insertion_sort(cuts.begin(), cuts.end(), [](double a, double b) { return a < b; });
-    // Footprint intervals at x: +1 at the bottom, -1 at the top.
-    events.clear();
-    for (std::size_t fi : feet_on) {
-      const Span& sp = foot_spans[fi];
-      if (sp.box) {  // the same interval all along its x extent
-        events.emplace_back(sp.y0, +1);
-        events.emplace_back(sp.y1, -1);
-        continue;
+    for (const Span& sp : feet)
+      if (!sp.box)
+        for (const Vec2& p : quads[sp.index])
+          if (!deep(p, sp.index, sp.index)) xs.push_back(p.x);
+    runs.push_back(xs.size());
+
+    // Crossings: every pair of items (footprints and boundary edges) whose
+    // x extents meet, by a sweep over them in x0 order, their sides
+    // compared. Sides vertical in this frame (a track's long sides) cross
+    // others only at their own abscissa, already an event: left out. Two
+    // boxes' sides never cross (parallel or vertical), and a convex
+    // footprint's own sides meet only at its corners.
+    {
+      struct Item {
+        double x0, x1;
+        std::uint32_t index;  // into feet, or ring_spans
+        bool ring;
+      };
+      std::vector<Item> items;
+      items.reserve(feet.size() + ring_spans.size());
+      for (std::size_t f = 0, r = 0; f < feet.size() || r < ring_spans.size();) {
+        if (r < ring_spans.size() && !(ring_spans[r].y1 >= y_lo && ring_spans[r].y0 <= y_hi)) {
+          ++r;
+          continue;
+        }
+        const bool ring = f == feet.size() || (r < ring_spans.size() && ring_spans[r].x0 < feet[f].x0);
+        const Span& sp = ring ? ring_spans[r] : feet[f];
+        items.push_back({sp.x0, sp.x1, static_cast<std::uint32_t>(ring ? r++ : f++), ring});
       }
-      const auto& f = oblique_feet[sp.index];
-      double lo = 1e300, hi = -1e300;
-      for (int j = 0; j < 4; ++j) {
-        const Vec2 a = f[j], b = f[(j + 1) % 4];
-        if ((a.x < x) != (b.x < x)) {
-          const double y = a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x);
-          lo = std::min(lo, y), hi = std::max(hi, y);
+      auto sides = [&](const Item& it, std::array<std::pair<Vec2, Vec2>, 4>& out) -> int {
+        int n = 0;
+        auto add = [&](Vec2 a, Vec2 b) {
+          if (std::abs(b.x - a.x) > flat) out[n++] = {a, b};
+        };
+        if (it.ring) {
+          const Edge& e = edges[ring_spans[it.index].index];
+          add(e.a, e.b);
+        } else if (const Span& sp = feet[it.index]; sp.box) {
+          add({sp.x0, sp.y0}, {sp.x1, sp.y0});
+          add({sp.x0, sp.y1}, {sp.x1, sp.y1});
+        } else {
+          const auto& f = quads[sp.index];
+          for (int j = 0; j < 4; ++j) add(f[j], f[(j + 1) % 4]);
+        }
+        return n;
+      };
+      // Two footprints' crossing (legs fa and fb) is asked whether it is
+      // deep; one with a ring edge (no leg) always counts.
+      constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
+      auto cross = [&](std::pair<Vec2, Vec2> e, std::pair<Vec2, Vec2> g, std::size_t fa, std::size_t fb) {
+        if (std::max(e.first.y, e.second.y) < std::min(g.first.y, g.second.y) ||
+            std::max(g.first.y, g.second.y) < std::min(e.first.y, e.second.y))
+          return;
+        const Vec2 d = e.second - e.first, h = g.second - g.first;
+        double den = d.x * h.y - d.y * h.x;
+        if (den == 0.0) return;
+        const Vec2 w = g.first - e.first;
+        double tn = w.x * h.y - w.y * h.x, un = w.x * d.y - w.y * d.x;
+        if (den < 0.0) den = -den, tn = -tn, un = -un;
+        // Strictly inside both (t, u in (0, 1)), decided before dividing.
+        if (!(tn > 0.0 && tn < den && un > 0.0 && un < den)) return;
+        const double t = tn / den;
+        const Vec2 p{e.first.x + t * d.x, e.first.y + t * d.y};
+        if (p.y < y_lo || p.y > y_hi) return;  // another band's
+        if (fa != kNoLeg && fb != kNoLeg && deep(p, fa, fb)) return;
+        xs.push_back(p.x);
+      };
+      auto leg = [&](const Item& it) { return it.ring ? kNoLeg : feet[it.index].index; };
+      std::array<std::pair<Vec2, Vec2>, 4> si, sj;
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        const Item& a = items[i];
+        const bool a_box = !a.ring && feet[a.index].box;
+        int ni = -1;
+        for (std::size_t j = i + 1; j < items.size() && items[j].x0 <= a.x1; ++j) {
+          const Item& b = items[j];
+          if (a_box && !b.ring && feet[b.index].box) continue;
+          if (ni < 0) ni = sides(a, si);
+          const int nj = sides(b, sj);
+          for (int p = 0; p < ni; ++p)
+            for (int q = 0; q < nj; ++q) cross(si[p], sj[q], leg(a), leg(b));
         }
       }
-      if (hi > lo) {
-        events.emplace_back(lo, +1);
-        events.emplace_back(hi, -1);
-      }
     }
-    if (events.empty()) continue;
-    // By position only: events at the same y enclose nothing, in any order.
-    // Mostly in order when the footprints are tracks stacked along y (the
-    // lawnmowers); in no order over rings of a spiral: sorted then.
-    sort_mostly_sorted(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    // The footprint events merged with the area's cuts (already in order;
-    // even ones enter the area, odd ones leave it).
-    int feet_here = 0, inside = 0;
-    double len1 = 0.0, len2 = 0.0;
-    std::size_t fe = 0, ce = 0;
-    double y_prev = 0.0;
-    bool started = false;
-    while (fe < events.size() || ce < cuts.size()) {
-      const bool take_cut = fe == events.size() || (ce < cuts.size() && cuts[ce] < events[fe].first);
-      const double y = take_cut ? cuts[ce] : events[fe].first;
-      if (started && inside > 0 && feet_here >= 1) {
-        len1 += y - y_prev;
-        if (feet_here >= 2) len2 += y - y_prev;
-      }
-      if (take_cut) inside += (ce++ % 2 == 0) ? 1 : -1;
-      else feet_here += events[fe++].second;
-      y_prev = y, started = true;
+    runs.push_back(xs.size());
+    for (std::size_t r = 0; r + 1 < runs.size(); ++r) {
+      sort_mostly_sorted(xs.begin() + runs[r], xs.begin() + runs[r + 1], std::less<double>());
+      if (r > 0) std::inplace_merge(xs.begin(), xs.begin() + runs[r], xs.begin() + runs[r + 1]);
     }
-    once += len1 * (xb - xa);
-    twice += len2 * (xb - xa);
+    if (xs.empty()) continue;
+    // Events closer than rounding are one event: a crossing with a side
+    // that is vertical in this frame (a track's) lies at that side's
+    // abscissa but for the rotation's last bits. A slab that thin holds no
+    // area worth the work (width 1e-9 of the extent).
+    {
+      const double tol = 1e-9 * std::max({1.0, std::abs(xs.front()), std::abs(xs.back())});
+      std::size_t kept = 0;
+      for (double x : xs)
+        if (kept == 0 || x - xs[kept - 1] > tol) xs[kept++] = x;
+      xs.resize(kept);
+    }
+
+    feet_on.clear(), rings_on.clear(), events.clear(), fresh.clear();
+    on_flag.assign(feet.size(), 0);
+    lo_of.resize(feet.size()), hi_of.resize(feet.size());
+    std::size_t next_foot = 0, next_ring = 0;
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+      const double xa = xs[i], xb = xs[i + 1];
+      if (!(xb - xa > 0.0)) continue;
+      const double x = 0.5 * (xa + xb);
+      while (next_foot < feet.size() && feet[next_foot].x0 < x) {
+        on_flag[next_foot] = 1;
+        feet_on.push_back(next_foot), fresh.push_back(next_foot);
+        ++next_foot;
+      }
+      std::erase_if(feet_on, [&](std::size_t f) {
+        if (feet[f].x1 > x) return false;
+        on_flag[f] = 0;
+        return true;
+      });
+      while (next_ring < ring_spans.size() && ring_spans[next_ring].x0 < x) rings_on.push_back(next_ring++);
+      std::erase_if(rings_on, [&](std::size_t r) { return !(ring_spans[r].x1 > x); });
+      // Where the searchable rings are at x (even-odd pairs): every ring
+      // edge, those outside the band too (they decide the pairing).
+      if (feet_on.empty()) continue;
+      cuts.clear();
+      for (std::size_t r : rings_on) {
+        const Edge& e = edges[ring_spans[r].index];
+        if ((e.a.x < x) != (e.b.x < x)) cuts.push_back(e.a.y + (x - e.a.x) * (e.b.y - e.a.y) / (e.b.x - e.a.x));
+      }
+      if (cuts.size() < 2) continue;
+      insertion_sort(cuts.begin(), cuts.end(), [](double a, double b) { return a < b; });
+      // Footprint intervals at x, clipped to the band (an empty one as a
+      // point: it encloses nothing).
+      for (std::size_t fi : feet_on) {
+        const Span& sp = feet[fi];
+        double lo = sp.y0, hi = sp.y1;  // a box: the same interval all along its x extent
+        if (!sp.box) {
+          const auto& f = quads[sp.index];
+          lo = 1e300, hi = -1e300;
+          for (int j = 0; j < 4; ++j) {
+            const Vec2 a = f[j], b = f[(j + 1) % 4];
+            if ((a.x < x) != (b.x < x)) {
+              const double y = a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x);
+              lo = std::min(lo, y), hi = std::max(hi, y);
+            }
+          }
+        }
+        lo = std::max(lo, y_lo), hi = std::min(hi, y_hi);
+        if (!(hi > lo)) hi = lo = y_lo;
+        lo_of[fi] = lo, hi_of[fi] = hi;
+      }
+      // The events, +1 at an interval's bottom and -1 at its top, kept in
+      // the last slab's order: it changes only where ends cross, so the
+      // sort that follows has little to move. The footprints gone are
+      // dropped, the new ones added.
+      std::size_t kept = 0;
+      for (const FootEvent& ev : events)
+        if (on_flag[ev.foot]) events[kept++] = {ev.delta > 0 ? lo_of[ev.foot] : hi_of[ev.foot], ev.foot, ev.delta};
+      events.resize(kept);
+      for (std::size_t fi : fresh)
+        if (on_flag[fi]) {
+          events.push_back({lo_of[fi], static_cast<std::uint32_t>(fi), +1});
+          events.push_back({hi_of[fi], static_cast<std::uint32_t>(fi), -1});
+        }
+      fresh.clear();
+      // By position only: events at the same y enclose nothing, in any
+      // order.
+      sort_mostly_sorted(events.begin(), events.end(), [](const FootEvent& a, const FootEvent& b) { return a.y < b.y; });
+      // The footprint events merged with the area's cuts (already in
+      // order; even ones enter the area, odd ones leave it).
+      int feet_here = 0, inside = 0;
+      double len1 = 0.0, len2 = 0.0;
+      std::size_t fe = 0, ce = 0;
+      double y_prev = 0.0;
+      bool started = false;
+      while (fe < events.size() || ce < cuts.size()) {
+        const bool take_cut = fe == events.size() || (ce < cuts.size() && cuts[ce] < events[fe].y);
+        const double y = take_cut ? cuts[ce] : events[fe].y;
+        if (started && inside > 0 && feet_here >= 1) {
+          len1 += y - y_prev;
+          if (feet_here >= 2) len2 += y - y_prev;
+        }
+        if (take_cut) inside += (ce++ % 2 == 0) ? 1 : -1;
+        else feet_here += events[fe++].delta;
+        y_prev = y, started = true;
+      }
+      once += len1 * (xb - xa);
+      twice += len2 * (xb - xa);
+    }
   }
   return {once, twice};
 }
