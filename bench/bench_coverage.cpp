@@ -120,7 +120,12 @@ void BM_SarenvCircleSpiral(benchmark::State& state) {
 // plane at 15 m/s (turn radius 19.3 m), 30 m sweep (below two radii: the
 // skip order is chosen), every turn a Dubins path: planned, flown with its
 // energy (climb-out, approach) and scored (exact coverage figures).
+// Argument 0: calm; 1: a 5 m/s wind from 30 degrees (clockwise from north,
+// as the scenarios' "wind" gives it).
 void BM_FixedWingParallelLine(benchmark::State& state) {
+  const bool windy = state.range(0) != 0;
+  const double from = 30.0 * 3.14159265358979323846 / 180.0;
+  const Vec2 wind = windy ? Vec2{-5.0 * std::sin(from), -5.0 * std::cos(from)} : Vec2{};
   const SearchArea area = SearchArea::plain(Region::rectangle({2000.0, 2000.0}));
   const PatternEntry& entry = *find_pattern("parallel_line");
   const auto pattern = entry.make(with_defaults(entry.params, {}));
@@ -130,8 +135,9 @@ void BM_FixedWingParallelLine(benchmark::State& state) {
   std::size_t points = 0;
   double covered = 0.0;
   for (auto _ : state) {
-    const PowerModel power(profile);
-    const FlightConditions at{15, &profile, &area.keep_out, &power};
+    const PowerModel power(profile, wind);
+    FlightConditions at{15, &profile, &area.keep_out, &power};
+    at.wind = wind;
     const VehicleFlight f = plan_vehicle_flight(plan, {area, 30.0, 80, std::nullopt, std::nullopt}, {0, 0}, at);
     const CoverageFigures cover = coverage_figures(area, f.path(), 30.0);
     benchmark::DoNotOptimize(f.flight.timing.flight_time_s);
@@ -140,6 +146,7 @@ void BM_FixedWingParallelLine(benchmark::State& state) {
   }
   state.counters["points"] = static_cast<double>(points);
   state.counters["coverage"] = covered;
+  state.SetLabel(windy ? "wind 5 m/s from 30 deg" : "calm");
 }
 
 const auto kPatterns = static_cast<std::int64_t>(pattern_entries().size());
@@ -177,7 +184,7 @@ BENCHMARK(BM_ThesisRegionEnergy)->DenseRange(0, kPatterns - 1)->Unit(benchmark::
 BENCHMARK(BM_TenKmRegion)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CoverageRatio)->DenseRange(0, kPatterns - 1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SarenvCircleSpiral)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FixedWingParallelLine)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FixedWingParallelLine)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 namespace {
 

@@ -445,49 +445,83 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     }
   }
 
-  // Strictly inside a footprint, by more than the flat tolerance.
-  auto well_inside = [&](const std::array<Vec2, 4>& q, Vec2 p) {
-    for (int j = 0; j < 4; ++j) {
-      const Vec2 a = q[j], e = q[(j + 1) % 4] - a;
-      const double c = e.x * (p.y - a.y) - e.y * (p.x - a.x);  // |e| times the distance inside
-      if (!(c > 0.0 && c * c > flat * flat * dot(e, e))) return false;
-    }
-    return true;
+  // Strictly inside a footprint, by more than the flat tolerance: each
+  // footprint as a rectangle about its centre, its half sides less that.
+  struct Inner {
+    Vec2 c, u;  // centre, unit vector along the first side
+    double hu, hv;
+  };
+  std::vector<Inner> inner;
+  inner.reserve(quads.size());
+  for (const auto& q : quads) {
+    const Vec2 s0 = q[1] - q[0], s1 = q[2] - q[1];
+    const double l0 = norm(s0), l1 = norm(s1);
+    inner.push_back({0.5 * (q[0] + q[2]), l0 > 0.0 ? (1.0 / l0) * s0 : Vec2{1.0, 0.0}, 0.5 * l0 - flat, 0.5 * l1 - flat});
+  }
+  auto well_inside = [&](const Inner& r, Vec2 p) {
+    const Vec2 d = p - r.c;
+    const double along = dot(d, r.u), across = r.u.x * d.y - r.u.y * d.x;
+    return std::abs(along) < r.hu && std::abs(across) < r.hv;
   };
   // Inside two footprints other than those of legs a and b (path order),
-  // found among their neighbours along the path.
+  // found among their neighbours along the path, the nearest first.
   auto deep = [&](Vec2 p, std::size_t a, std::size_t b) {
-    if (a > b) std::swap(a, b);
-    const std::size_t k = kNeighbourLegs, n = quads.size();
-    const std::size_t lo_a = a > k ? a - k : 0, hi_a = std::min(n - 1, a + k);
-    const std::size_t lo_b = b > k ? b - k : 0, hi_b = std::min(n - 1, b + k);
+    const std::size_t n = quads.size();
     int found = 0;
-    auto scan = [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t c = lo; c <= hi && found < 2; ++c)
-        if (c != a && c != b && well_inside(quads[c], p)) ++found;
+    auto ask = [&](std::size_t base, std::size_t k, bool after) {
+      if (after ? base + k >= n : base < k) return false;
+      const std::size_t c = after ? base + k : base - k;
+      if (c == a || c == b || (base == b && a != b && (c + kNeighbourLegs >= a && c <= a + kNeighbourLegs)))
+        return false;  // a's own, or one a's side asks too
+      return well_inside(inner[c], p) && ++found == 2;
     };
-    if (lo_b <= hi_a + 1) {
-      scan(lo_a, hi_b);
-    } else {
-      scan(lo_a, hi_a);
-      scan(lo_b, hi_b);
-    }
-    return found >= 2;
+    for (std::size_t k = 1; k <= kNeighbourLegs; ++k)
+      if (ask(a, k, false) || ask(a, k, true) || (a != b && (ask(b, k, false) || ask(b, k, true)))) return true;
+    return false;
   };
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<Span> feet;  // the band's footprints, by x0
   std::vector<double> xs;
   std::vector<double> cuts;
+  // Each footprint's bottom and top where a vertical line at x strictly
+  // inside its x extent meets them: a box's are constant; an oblique
+  // one's bottom lies on the chain of two sides from its leftmost corner
+  // through the corner below the diagonal to its rightmost one, its top on
+  // the chain through the corner above (no side of it is vertical: it is
+  // no box).
+  struct End {
+    double x1;      // the footprint's right end: gone past it
+    double lx, ly;  // the chain's first corner
+    double mx, my;  // its middle corner
+    double s1, s2;  // the slopes of its two sides
+    double at(double x) const { return x < mx ? ly + (x - lx) * s1 : my + (x - mx) * s2; }
+  };
+  std::vector<End> ends(2 * quads.size());  // the bottoms, then the tops
+  End* bottoms = ends.data();
+  End* tops = ends.data() + quads.size();
+  for (const Span& sp : foot_spans) {
+    if (sp.box) {
+      bottoms[sp.index] = {sp.x1, sp.x0, sp.y0, sp.x0, sp.y0, 0.0, 0.0};
+      tops[sp.index] = {sp.x1, sp.x0, sp.y1, sp.x0, sp.y1, 0.0, 0.0};
+      continue;
+    }
+    std::array<Vec2, 4> c = quads[sp.index];
+    std::sort(c.begin(), c.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    const Vec2 l = c[0], r = c[3], diag = r - l, m = c[1] - l;
+    const bool first_below = diag.x * m.y - diag.y * m.x < 0.0;
+    const Vec2 d = first_below ? c[1] : c[2], u = first_below ? c[2] : c[1];
+    auto slope = [](Vec2 a, Vec2 b) { return b.x > a.x ? (b.y - a.y) / (b.x - a.x) : 0.0; };
+    bottoms[sp.index] = {sp.x1, l.x, l.y, d.x, d.y, slope(l, d), slope(d, r)};
+    tops[sp.index] = {sp.x1, l.x, l.y, u.x, u.y, slope(l, u), slope(u, r)};
+  }
   struct FootEvent {
     double y;
-    std::uint32_t foot;  // into feet
-    int delta;
+    std::uint32_t end;  // into ends
+    int delta;          // +1: a footprint's bottom, -1: its top
   };
   std::vector<FootEvent> events;
-  std::vector<std::size_t> feet_on, rings_on, fresh;  // indices into the span lists; fresh: feet_on's newcomers
-  std::vector<char> on_flag;                          // feet: in feet_on
-  std::vector<double> lo_of, hi_of;                   // feet: their interval at the slab's x
+  std::vector<std::size_t> rings_on, fresh;  // into ring_spans; feet reached since the events were last made
   double once = 0.0, twice = 0.0;
 
   for (std::size_t band = 0; band <= band_edges.size(); ++band) {
@@ -522,10 +556,14 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     // boxes' sides never cross (parallel or vertical), and a convex
     // footprint's own sides meet only at its corners.
     {
+      // Each item with its sides, found once.
+      constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
       struct Item {
-        double x0, x1;
-        std::uint32_t index;  // into feet, or ring_spans
-        bool ring;
+        double x0, x1, y0, y1;
+        std::size_t leg;  // into quads; kNoLeg: a ring edge
+        bool box;
+        int n_sides;
+        std::array<std::pair<Vec2, Vec2>, 4> sides;
       };
       std::vector<Item> items;
       items.reserve(feet.size() + ring_spans.size());
@@ -535,29 +573,25 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
           continue;
         }
         const bool ring = f == feet.size() || (r < ring_spans.size() && ring_spans[r].x0 < feet[f].x0);
-        const Span& sp = ring ? ring_spans[r] : feet[f];
-        items.push_back({sp.x0, sp.x1, static_cast<std::uint32_t>(ring ? r++ : f++), ring});
-      }
-      auto sides = [&](const Item& it, std::array<std::pair<Vec2, Vec2>, 4>& out) -> int {
-        int n = 0;
+        const Span& sp = ring ? ring_spans[r++] : feet[f++];
+        Item it{sp.x0, sp.x1, sp.y0, sp.y1, ring ? kNoLeg : sp.index, !ring && sp.box, 0, {}};
         auto add = [&](Vec2 a, Vec2 b) {
-          if (std::abs(b.x - a.x) > flat) out[n++] = {a, b};
+          if (std::abs(b.x - a.x) > flat) it.sides[it.n_sides++] = {a, b};
         };
-        if (it.ring) {
-          const Edge& e = edges[ring_spans[it.index].index];
+        if (ring) {
+          const Edge& e = edges[sp.index];
           add(e.a, e.b);
-        } else if (const Span& sp = feet[it.index]; sp.box) {
+        } else if (sp.box) {
           add({sp.x0, sp.y0}, {sp.x1, sp.y0});
           add({sp.x0, sp.y1}, {sp.x1, sp.y1});
         } else {
-          const auto& f = quads[sp.index];
-          for (int j = 0; j < 4; ++j) add(f[j], f[(j + 1) % 4]);
+          const auto& q = quads[sp.index];
+          for (int j = 0; j < 4; ++j) add(q[j], q[(j + 1) % 4]);
         }
-        return n;
-      };
+        items.push_back(it);
+      }
       // Two footprints' crossing (legs fa and fb) is asked whether it is
       // deep; one with a ring edge (no leg) always counts.
-      constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
       auto cross = [&](std::pair<Vec2, Vec2> e, std::pair<Vec2, Vec2> g, std::size_t fa, std::size_t fb) {
         if (std::max(e.first.y, e.second.y) < std::min(g.first.y, g.second.y) ||
             std::max(g.first.y, g.second.y) < std::min(e.first.y, e.second.y))
@@ -576,19 +610,13 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
         if (fa != kNoLeg && fb != kNoLeg && deep(p, fa, fb)) return;
         xs.push_back(p.x);
       };
-      auto leg = [&](const Item& it) { return it.ring ? kNoLeg : feet[it.index].index; };
-      std::array<std::pair<Vec2, Vec2>, 4> si, sj;
       for (std::size_t i = 0; i < items.size(); ++i) {
         const Item& a = items[i];
-        const bool a_box = !a.ring && feet[a.index].box;
-        int ni = -1;
         for (std::size_t j = i + 1; j < items.size() && items[j].x0 <= a.x1; ++j) {
           const Item& b = items[j];
-          if (a_box && !b.ring && feet[b.index].box) continue;
-          if (ni < 0) ni = sides(a, si);
-          const int nj = sides(b, sj);
-          for (int p = 0; p < ni; ++p)
-            for (int q = 0; q < nj; ++q) cross(si[p], sj[q], leg(a), leg(b));
+          if ((a.box && b.box) || b.y0 > a.y1 || a.y0 > b.y1) continue;
+          for (int p = 0; p < a.n_sides; ++p)
+            for (int q = 0; q < b.n_sides; ++q) cross(a.sides[p], b.sides[q], a.leg, b.leg);
         }
       }
     }
@@ -610,29 +638,18 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       xs.resize(kept);
     }
 
-    feet_on.clear(), rings_on.clear(), events.clear(), fresh.clear();
-    on_flag.assign(feet.size(), 0);
-    lo_of.resize(feet.size()), hi_of.resize(feet.size());
+    rings_on.clear(), events.clear(), fresh.clear();
     std::size_t next_foot = 0, next_ring = 0;
     for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
       const double xa = xs[i], xb = xs[i + 1];
       if (!(xb - xa > 0.0)) continue;
       const double x = 0.5 * (xa + xb);
-      while (next_foot < feet.size() && feet[next_foot].x0 < x) {
-        on_flag[next_foot] = 1;
-        feet_on.push_back(next_foot), fresh.push_back(next_foot);
-        ++next_foot;
-      }
-      std::erase_if(feet_on, [&](std::size_t f) {
-        if (feet[f].x1 > x) return false;
-        on_flag[f] = 0;
-        return true;
-      });
+      while (next_foot < feet.size() && feet[next_foot].x0 < x) fresh.push_back(next_foot++);
       while (next_ring < ring_spans.size() && ring_spans[next_ring].x0 < x) rings_on.push_back(next_ring++);
       std::erase_if(rings_on, [&](std::size_t r) { return !(ring_spans[r].x1 > x); });
       // Where the searchable rings are at x (even-odd pairs): every ring
       // edge, those outside the band too (they decide the pairing).
-      if (feet_on.empty()) continue;
+      if (events.empty() && fresh.empty()) continue;
       cuts.clear();
       for (std::size_t r : rings_on) {
         const Edge& e = edges[ring_spans[r].index];
@@ -640,47 +657,44 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       }
       if (cuts.size() < 2) continue;
       insertion_sort(cuts.begin(), cuts.end(), [](double a, double b) { return a < b; });
-      // Footprint intervals at x, clipped to the band (an empty one as a
-      // point: it encloses nothing).
-      for (std::size_t fi : feet_on) {
-        const Span& sp = feet[fi];
-        double lo = sp.y0, hi = sp.y1;  // a box: the same interval all along its x extent
-        if (!sp.box) {
-          const auto& f = quads[sp.index];
-          lo = 1e300, hi = -1e300;
-          for (int j = 0; j < 4; ++j) {
-            const Vec2 a = f[j], b = f[(j + 1) % 4];
-            if ((a.x < x) != (b.x < x)) {
-              const double y = a.y + (x - a.x) * (b.y - a.y) / (b.x - a.x);
-              lo = std::min(lo, y), hi = std::max(hi, y);
-            }
-          }
-        }
-        lo = std::max(lo, y_lo), hi = std::min(hi, y_hi);
-        if (!(hi > lo)) hi = lo = y_lo;
-        lo_of[fi] = lo, hi_of[fi] = hi;
-      }
-      // The events, +1 at an interval's bottom and -1 at its top, kept in
-      // the last slab's order: it changes only where ends cross, so the
-      // sort that follows has little to move. The footprints gone are
-      // dropped, the new ones added.
+      // The footprints' ends at x, clipped to the band (an interval outside
+      // it becomes a point: it encloses nothing), kept in the last slab's
+      // order: it changes only where ends cross, so the sort that follows
+      // has little to move. The footprints passed are dropped, the new
+      // ones added.
       std::size_t kept = 0;
       for (const FootEvent& ev : events)
-        if (on_flag[ev.foot]) events[kept++] = {ev.delta > 0 ? lo_of[ev.foot] : hi_of[ev.foot], ev.foot, ev.delta};
+        if (const End& e = ends[ev.end]; e.x1 > x) events[kept++] = {std::clamp(e.at(x), y_lo, y_hi), ev.end, ev.delta};
       events.resize(kept);
       for (std::size_t fi : fresh)
-        if (on_flag[fi]) {
-          events.push_back({lo_of[fi], static_cast<std::uint32_t>(fi), +1});
-          events.push_back({hi_of[fi], static_cast<std::uint32_t>(fi), -1});
+        if (feet[fi].x1 > x) {
+          const auto b = static_cast<std::uint32_t>(feet[fi].index), t = static_cast<std::uint32_t>(quads.size() + b);
+          events.push_back({std::clamp(ends[b].at(x), y_lo, y_hi), b, +1});
+          events.push_back({std::clamp(ends[t].at(x), y_lo, y_hi), t, -1});
         }
       fresh.clear();
+      if (events.empty()) continue;
       // By position only: events at the same y enclose nothing, in any
       // order.
       sort_mostly_sorted(events.begin(), events.end(), [](const FootEvent& a, const FootEvent& b) { return a.y < b.y; });
+      double len1 = 0.0, len2 = 0.0;
+      if (cuts.size() == 2) {
+        // One searchable interval: the events clipped to it.
+        int feet_here = 0;
+        double y_prev = cuts[0];
+        for (const FootEvent& ev : events) {
+          const double y = std::clamp(ev.y, cuts[0], cuts[1]);
+          if (feet_here >= 1) len1 += y - y_prev;
+          if (feet_here >= 2) len2 += y - y_prev;
+          feet_here += ev.delta, y_prev = y;
+        }
+        once += len1 * (xb - xa);
+        twice += len2 * (xb - xa);
+        continue;
+      }
       // The footprint events merged with the area's cuts (already in
       // order; even ones enter the area, odd ones leave it).
       int feet_here = 0, inside = 0;
-      double len1 = 0.0, len2 = 0.0;
       std::size_t fe = 0, ce = 0;
       double y_prev = 0.0;
       bool started = false;
