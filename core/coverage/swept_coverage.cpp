@@ -356,9 +356,10 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // them); the others are intersected edge by edge.
   struct Span {
     double x0, x1;
-    std::size_t index;  // footprints: into `quads`; ring edges: into `edges`
+    std::size_t index;  // footprints: their leg (path order); ring edges: into `edges`
     bool box = false;
     double y0 = 0.0, y1 = 0.0;
+    std::uint32_t quad = 0;  // oblique footprints: into `quads`
   };
   // The flat tolerance scales with the frame's x extent.
   double lo_x = 1e300, hi_x = -1e300;
@@ -377,17 +378,29 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // only at its own abscissa, already an event; a footprint whose sides
   // are all vertical or horizontal within this is a box.
   const double flat = 1e-9 * (1.0 + std::max(std::abs(lo_x), std::abs(hi_x)));
-  std::vector<Span> foot_spans;
-  std::vector<std::array<Vec2, 4>> quads;  // every footprint in this frame, in path order
+  thread_local std::vector<Span> kept_foot_spans;
+  std::vector<Span>& foot_spans = kept_foot_spans;
+  foot_spans.clear();
+  thread_local std::vector<std::array<Vec2, 4>> kept_quads;  // the oblique footprints in this frame
+  std::vector<std::array<Vec2, 4>>& quads = kept_quads;
+  quads.clear();
+  // Strictly inside a footprint, by more than the flat tolerance: each
+  // footprint as a rectangle about its centre, its half sides less that
+  // (a box as its bounding box, which stands for it in the sweep).
+  struct Inner {
+    Vec2 c, u;  // centre, unit vector along the first side
+    double hu, hv;
+  };
+  thread_local std::vector<Inner> kept_inner;  // every footprint, in path order
+  std::vector<Inner>& inner = kept_inner;
+  inner.clear();
   std::size_t ring_edges = 0;
   for (const Ring* r : rings_in) ring_edges += r->size();
   foot_spans.reserve(n_feet);
-  quads.reserve(n_feet);
-  std::size_t n_oblique = 0;
   feet_in.each([&](const std::array<Vec2, 4>& f_in) {
     std::array<Vec2, 4> f;
     for (int i = 0; i < 4; ++i) f[i] = to_frame(f_in[i]);
-    Span sp{f[0].x, f[0].x, quads.size()};
+    Span sp{f[0].x, f[0].x, foot_spans.size()};
     sp.y0 = sp.y1 = f[0].y;
     sp.box = true;
     for (int j = 0; j < 4; ++j) {
@@ -396,10 +409,29 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       sp.y0 = std::min(sp.y0, a.y), sp.y1 = std::max(sp.y1, a.y);
       if (std::abs(b.x - a.x) > flat && std::abs(b.y - a.y) > flat) sp.box = false;
     }
-    n_oblique += !sp.box;
-    quads.push_back(f);
+    if (!sp.box) {
+      sp.quad = static_cast<std::uint32_t>(quads.size());
+      quads.push_back(f);
+    }
     foot_spans.push_back(sp);
   });
+  const std::size_t n_oblique = quads.size();
+  // Only crossings and corners of oblique footprints are asked (two
+  // boxes' sides never cross).
+  if (n_oblique > 0) {
+    inner.reserve(foot_spans.size());
+    for (const Span& sp : foot_spans) {  // still in path order
+      if (sp.box) {
+        inner.push_back({{0.5 * (sp.x0 + sp.x1), 0.5 * (sp.y0 + sp.y1)}, {1.0, 0.0}, 0.5 * (sp.x1 - sp.x0) - flat,
+                         0.5 * (sp.y1 - sp.y0) - flat});
+        continue;
+      }
+      const auto& f = quads[sp.quad];
+      const Vec2 s0 = f[1] - f[0], s1 = f[2] - f[1];
+      const double l0 = norm(s0), l1 = norm(s1);
+      inner.push_back({0.5 * (f[0] + f[2]), l0 > 0.0 ? (1.0 / l0) * s0 : Vec2{1.0, 0.0}, 0.5 * l0 - flat, 0.5 * l1 - flat});
+    }
+  }
 
   // The boundary's edges.
   struct Edge {
@@ -445,19 +477,6 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     }
   }
 
-  // Strictly inside a footprint, by more than the flat tolerance: each
-  // footprint as a rectangle about its centre, its half sides less that.
-  struct Inner {
-    Vec2 c, u;  // centre, unit vector along the first side
-    double hu, hv;
-  };
-  std::vector<Inner> inner;
-  inner.reserve(quads.size());
-  for (const auto& q : quads) {
-    const Vec2 s0 = q[1] - q[0], s1 = q[2] - q[1];
-    const double l0 = norm(s0), l1 = norm(s1);
-    inner.push_back({0.5 * (q[0] + q[2]), l0 > 0.0 ? (1.0 / l0) * s0 : Vec2{1.0, 0.0}, 0.5 * l0 - flat, 0.5 * l1 - flat});
-  }
   auto well_inside = [&](const Inner& r, Vec2 p) {
     const Vec2 d = p - r.c;
     const double along = dot(d, r.u), across = r.u.x * d.y - r.u.y * d.x;
@@ -466,7 +485,7 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // Inside two footprints other than those of legs a and b (path order),
   // found among their neighbours along the path, the nearest first.
   auto deep = [&](Vec2 p, std::size_t a, std::size_t b) {
-    const std::size_t n = quads.size();
+    const std::size_t n = inner.size();
     int found = 0;
     auto ask = [&](std::size_t base, std::size_t k, bool after) {
       if (after ? base + k >= n : base < k) return false;
@@ -481,8 +500,12 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   };
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<Span> feet;  // the band's footprints, by x0
-  std::vector<double> xs;
+  thread_local std::vector<Span> kept_band_feet;  // a band's footprints, by x0, when there are bands
+  std::vector<Span>& band_feet = kept_band_feet;
+  band_feet.clear();
+  thread_local std::vector<double> kept_xs;
+  std::vector<double>& xs = kept_xs;
+  xs.clear();
   std::vector<double> cuts;
   // Each footprint's bottom and top where a vertical line at x strictly
   // inside its x extent meets them: a box's are constant; an oblique
@@ -497,39 +520,50 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     double s1, s2;  // the slopes of its two sides
     double at(double x) const { return x < mx ? ly + (x - lx) * s1 : my + (x - mx) * s2; }
   };
-  std::vector<End> ends(2 * quads.size());  // the bottoms, then the tops
+  thread_local std::vector<End> kept_ends;  // the oblique footprints' bottoms, then their tops
+  std::vector<End>& ends = kept_ends;
+  ends.resize(2 * n_oblique);
   End* bottoms = ends.data();
-  End* tops = ends.data() + quads.size();
+  End* tops = ends.data() + n_oblique;
   for (const Span& sp : foot_spans) {
-    if (sp.box) {
-      bottoms[sp.index] = {sp.x1, sp.x0, sp.y0, sp.x0, sp.y0, 0.0, 0.0};
-      tops[sp.index] = {sp.x1, sp.x0, sp.y1, sp.x0, sp.y1, 0.0, 0.0};
-      continue;
-    }
-    std::array<Vec2, 4> c = quads[sp.index];
+    if (sp.box) continue;
+    std::array<Vec2, 4> c = quads[sp.quad];
     std::sort(c.begin(), c.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     const Vec2 l = c[0], r = c[3], diag = r - l, m = c[1] - l;
     const bool first_below = diag.x * m.y - diag.y * m.x < 0.0;
     const Vec2 d = first_below ? c[1] : c[2], u = first_below ? c[2] : c[1];
     auto slope = [](Vec2 a, Vec2 b) { return b.x > a.x ? (b.y - a.y) / (b.x - a.x) : 0.0; };
-    bottoms[sp.index] = {sp.x1, l.x, l.y, d.x, d.y, slope(l, d), slope(d, r)};
-    tops[sp.index] = {sp.x1, l.x, l.y, u.x, u.y, slope(l, u), slope(u, r)};
+    bottoms[sp.quad] = {sp.x1, l.x, l.y, d.x, d.y, slope(l, d), slope(d, r)};
+    tops[sp.quad] = {sp.x1, l.x, l.y, u.x, u.y, slope(l, u), slope(u, r)};
   }
   struct FootEvent {
     double y;
-    std::uint32_t end;  // into ends
+    std::uint32_t ref;  // an oblique footprint's end: into ends; a box: kBoxRef + its index in feet
     int delta;          // +1: a footprint's bottom, -1: its top
   };
-  std::vector<FootEvent> events;
+  constexpr std::uint32_t kBoxRef = 0x80000000u;
+  thread_local std::vector<FootEvent> kept_events;
+  std::vector<FootEvent>& events = kept_events;
+  events.clear();
   std::vector<std::size_t> rings_on, fresh;  // into ring_spans; feet reached since the events were last made
+  constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
+  struct Item {
+    double x0, x1, y0, y1;
+    std::uint32_t index;  // into feet, or ring_spans
+    bool ring, box;
+  };
+  thread_local std::vector<Item> kept_items;
+  std::vector<Item>& items = kept_items;
   double once = 0.0, twice = 0.0;
 
   for (std::size_t band = 0; band <= band_edges.size(); ++band) {
     const double y_lo = band == 0 ? -kInf : band_edges[band - 1];
     const double y_hi = band == band_edges.size() ? kInf : band_edges[band];
-    feet.clear();
-    for (const Span& sp : foot_spans)
-      if (sp.y1 > y_lo && sp.y0 < y_hi) feet.push_back(sp);
+    band_feet.clear();
+    if (!band_edges.empty())
+      for (const Span& sp : foot_spans)
+        if (sp.y1 > y_lo && sp.y0 < y_hi) band_feet.push_back(sp);
+    const std::vector<Span>& feet = band_edges.empty() ? foot_spans : band_feet;
     if (feet.empty()) continue;
     xs.clear();
     for (const Span& sp : feet)
@@ -545,7 +579,7 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     }
     for (const Span& sp : feet)
       if (!sp.box)
-        for (const Vec2& p : quads[sp.index])
+        for (const Vec2& p : quads[sp.quad])
           if (!deep(p, sp.index, sp.index)) xs.push_back(p.x);
     runs.push_back(xs.size());
 
@@ -556,16 +590,7 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     // boxes' sides never cross (parallel or vertical), and a convex
     // footprint's own sides meet only at its corners.
     {
-      // Each item with its sides, found once.
-      constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
-      struct Item {
-        double x0, x1, y0, y1;
-        std::size_t leg;  // into quads; kNoLeg: a ring edge
-        bool box;
-        int n_sides;
-        std::array<std::pair<Vec2, Vec2>, 4> sides;
-      };
-      std::vector<Item> items;
+      items.clear();
       items.reserve(feet.size() + ring_spans.size());
       for (std::size_t f = 0, r = 0; f < feet.size() || r < ring_spans.size();) {
         if (r < ring_spans.size() && !(ring_spans[r].y1 >= y_lo && ring_spans[r].y0 <= y_hi)) {
@@ -573,23 +598,28 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
           continue;
         }
         const bool ring = f == feet.size() || (r < ring_spans.size() && ring_spans[r].x0 < feet[f].x0);
-        const Span& sp = ring ? ring_spans[r++] : feet[f++];
-        Item it{sp.x0, sp.x1, sp.y0, sp.y1, ring ? kNoLeg : sp.index, !ring && sp.box, 0, {}};
+        const Span& sp = ring ? ring_spans[r] : feet[f];
+        items.push_back({sp.x0, sp.x1, sp.y0, sp.y1, static_cast<std::uint32_t>(ring ? r++ : f++), ring, !ring && sp.box});
+      }
+      using Side = std::pair<Vec2, Vec2>;
+      auto sides = [&](const Item& it, std::array<Side, 4>& out) -> int {
+        int n = 0;
         auto add = [&](Vec2 a, Vec2 b) {
-          if (std::abs(b.x - a.x) > flat) it.sides[it.n_sides++] = {a, b};
+          if (std::abs(b.x - a.x) > flat) out[n++] = {a, b};
         };
-        if (ring) {
-          const Edge& e = edges[sp.index];
+        if (it.ring) {
+          const Edge& e = edges[ring_spans[it.index].index];
           add(e.a, e.b);
-        } else if (sp.box) {
+        } else if (const Span& sp = feet[it.index]; sp.box) {
           add({sp.x0, sp.y0}, {sp.x1, sp.y0});
           add({sp.x0, sp.y1}, {sp.x1, sp.y1});
         } else {
-          const auto& q = quads[sp.index];
+          const auto& q = quads[sp.quad];
           for (int j = 0; j < 4; ++j) add(q[j], q[(j + 1) % 4]);
         }
-        items.push_back(it);
-      }
+        return n;
+      };
+      auto leg = [&](const Item& it) { return it.ring ? kNoLeg : feet[it.index].index; };
       // Two footprints' crossing (legs fa and fb) is asked whether it is
       // deep; one with a ring edge (no leg) always counts.
       auto cross = [&](std::pair<Vec2, Vec2> e, std::pair<Vec2, Vec2> g, std::size_t fa, std::size_t fb) {
@@ -610,13 +640,27 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
         if (fa != kNoLeg && fb != kNoLeg && deep(p, fa, fb)) return;
         xs.push_back(p.x);
       };
+      // Only sides that reach into the other's bounding box can cross it.
+      auto reaches = [](const Side& e, const Item& o) {
+        return std::max(e.first.x, e.second.x) >= o.x0 && std::min(e.first.x, e.second.x) <= o.x1 &&
+               std::max(e.first.y, e.second.y) >= o.y0 && std::min(e.first.y, e.second.y) <= o.y1;
+      };
+      std::array<Side, 4> si, sj;
       for (std::size_t i = 0; i < items.size(); ++i) {
         const Item& a = items[i];
+        int ni = -1;
         for (std::size_t j = i + 1; j < items.size() && items[j].x0 <= a.x1; ++j) {
           const Item& b = items[j];
           if ((a.box && b.box) || b.y0 > a.y1 || a.y0 > b.y1) continue;
-          for (int p = 0; p < a.n_sides; ++p)
-            for (int q = 0; q < b.n_sides; ++q) cross(a.sides[p], b.sides[q], a.leg, b.leg);
+          if (ni < 0) ni = sides(a, si);
+          const int nj = sides(b, sj);
+          int nb = 0;
+          for (int q = 0; q < nj; ++q)
+            if (reaches(sj[q], a)) sj[nb++] = sj[q];
+          if (nb == 0) continue;
+          for (int p = 0; p < ni; ++p)
+            if (reaches(si[p], b))
+              for (int k = 0; k < nb; ++k) cross(si[p], sj[k], leg(a), leg(b));
         }
       }
     }
@@ -664,13 +708,24 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       // ones added.
       std::size_t kept = 0;
       for (const FootEvent& ev : events)
-        if (const End& e = ends[ev.end]; e.x1 > x) events[kept++] = {std::clamp(e.at(x), y_lo, y_hi), ev.end, ev.delta};
+        if (ev.ref >= kBoxRef) {
+          if (feet[ev.ref - kBoxRef].x1 > x) events[kept++] = ev;  // a box's ends stay put
+        } else if (const End& e = ends[ev.ref]; e.x1 > x) {
+          events[kept++] = {std::clamp(e.at(x), y_lo, y_hi), ev.ref, ev.delta};
+        }
       events.resize(kept);
       for (std::size_t fi : fresh)
         if (feet[fi].x1 > x) {
-          const auto b = static_cast<std::uint32_t>(feet[fi].index), t = static_cast<std::uint32_t>(quads.size() + b);
-          events.push_back({std::clamp(ends[b].at(x), y_lo, y_hi), b, +1});
-          events.push_back({std::clamp(ends[t].at(x), y_lo, y_hi), t, -1});
+          const Span& sp = feet[fi];
+          if (sp.box) {
+            const auto ref = static_cast<std::uint32_t>(kBoxRef + fi);
+            events.push_back({std::clamp(sp.y0, y_lo, y_hi), ref, +1});
+            events.push_back({std::clamp(sp.y1, y_lo, y_hi), ref, -1});
+          } else {
+            const std::uint32_t b = sp.quad, t = static_cast<std::uint32_t>(n_oblique + b);
+            events.push_back({std::clamp(ends[b].at(x), y_lo, y_hi), b, +1});
+            events.push_back({std::clamp(ends[t].at(x), y_lo, y_hi), t, -1});
+          }
         }
       fresh.clear();
       if (events.empty()) continue;
