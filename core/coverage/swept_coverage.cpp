@@ -298,6 +298,47 @@ void sort_mostly_sorted(It first, It last, Less less) {
   }
 }
 
+// The pieces of slab_areas' sweep (described there).
+struct Span {
+  double x0, x1;
+  std::size_t index;  // footprints: their leg (path order); ring edges: into `edges`
+  bool box = false;
+  double y0 = 0.0, y1 = 0.0;
+  std::uint32_t quad = 0;  // oblique footprints: into `quads`
+};
+struct Inner {
+  Vec2 c, u;  // centre, unit vector along the first side
+  double hu, hv;
+};
+struct End {
+  double x1;      // the footprint's right end: gone past it
+  double lx, ly;  // the chain's first corner
+  double mx, my;  // its middle corner
+  double s1, s2;  // the slopes of its two sides
+  double at(double x) const { return x < mx ? ly + (x - lx) * s1 : my + (x - mx) * s2; }
+};
+struct FootEvent {
+  double y;
+  std::uint32_t ref;  // an oblique footprint's end: into ends; a box: kBoxRef + its index in feet
+  int delta;          // +1: a footprint's bottom, -1: its top
+};
+struct Item {
+  double x0, x1, y0, y1;
+  std::uint32_t index;  // into feet, or ring_spans
+  bool ring, box;
+};
+// slab_areas' vectors, kept per thread: a long path's footprints would be
+// fresh pages on every call.
+struct SlabScratch {
+  std::vector<Span> foot_spans, band_feet;
+  std::vector<std::array<Vec2, 4>> quads;
+  std::vector<Inner> inner;
+  std::vector<double> xs;
+  std::vector<End> ends;
+  std::vector<FootEvent> events;
+  std::vector<Item> items;
+};
+
 // Areas covered at least once and at least twice by convex footprints,
 // inside the rings (even-odd). Between consecutive event abscissae each
 // footprint and ring meets a vertical line in intervals whose ends move
@@ -333,6 +374,8 @@ constexpr std::size_t kMaxBands = 8;         // boxes spanning every band are sw
 constexpr std::size_t kNeighbourLegs = 3;    // either side of a crossing's legs, asked for the deep test
 
 std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<const Ring*>& rings_in) {
+  thread_local SlabScratch kept;  // one thread_local: each costs a call in a shared library
+  SlabScratch& scratch = kept;
   // The frame: the longest footprint side becomes the y axis.
   Vec2 dir{0.0, 1.0};
   double longest = -1.0;
@@ -354,13 +397,6 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // square to this frame (a track, a step between tracks): their interval
   // is the same all along their extent (their bounding box stands for
   // them); the others are intersected edge by edge.
-  struct Span {
-    double x0, x1;
-    std::size_t index;  // footprints: their leg (path order); ring edges: into `edges`
-    bool box = false;
-    double y0 = 0.0, y1 = 0.0;
-    std::uint32_t quad = 0;  // oblique footprints: into `quads`
-  };
   // The flat tolerance scales with the frame's x extent.
   double lo_x = 1e300, hi_x = -1e300;
   feet_in.each([&](const std::array<Vec2, 4>& f) {
@@ -378,21 +414,14 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // only at its own abscissa, already an event; a footprint whose sides
   // are all vertical or horizontal within this is a box.
   const double flat = 1e-9 * (1.0 + std::max(std::abs(lo_x), std::abs(hi_x)));
-  thread_local std::vector<Span> kept_foot_spans;
-  std::vector<Span>& foot_spans = kept_foot_spans;
+  std::vector<Span>& foot_spans = scratch.foot_spans;
   foot_spans.clear();
-  thread_local std::vector<std::array<Vec2, 4>> kept_quads;  // the oblique footprints in this frame
-  std::vector<std::array<Vec2, 4>>& quads = kept_quads;
+  std::vector<std::array<Vec2, 4>>& quads = scratch.quads;  // the oblique footprints in this frame
   quads.clear();
   // Strictly inside a footprint, by more than the flat tolerance: each
   // footprint as a rectangle about its centre, its half sides less that
   // (a box as its bounding box, which stands for it in the sweep).
-  struct Inner {
-    Vec2 c, u;  // centre, unit vector along the first side
-    double hu, hv;
-  };
-  thread_local std::vector<Inner> kept_inner;  // every footprint, in path order
-  std::vector<Inner>& inner = kept_inner;
+  std::vector<Inner>& inner = scratch.inner;  // every footprint, in path order
   inner.clear();
   std::size_t ring_edges = 0;
   for (const Ring* r : rings_in) ring_edges += r->size();
@@ -428,7 +457,7 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
       }
       const auto& f = quads[sp.quad];
       const Vec2 s0 = f[1] - f[0], s1 = f[2] - f[1];
-      const double l0 = norm(s0), l1 = norm(s1);
+      const double l0 = std::sqrt(dot(s0, s0)), l1 = std::sqrt(dot(s1, s1));  // (no overflow: metres)
       inner.push_back({0.5 * (f[0] + f[2]), l0 > 0.0 ? (1.0 / l0) * s0 : Vec2{1.0, 0.0}, 0.5 * l0 - flat, 0.5 * l1 - flat});
     }
   }
@@ -500,11 +529,9 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   };
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  thread_local std::vector<Span> kept_band_feet;  // a band's footprints, by x0, when there are bands
-  std::vector<Span>& band_feet = kept_band_feet;
+  std::vector<Span>& band_feet = scratch.band_feet;  // a band's footprints, by x0, when there are bands
   band_feet.clear();
-  thread_local std::vector<double> kept_xs;
-  std::vector<double>& xs = kept_xs;
+  std::vector<double>& xs = scratch.xs;
   xs.clear();
   std::vector<double> cuts;
   // Each footprint's bottom and top where a vertical line at x strictly
@@ -513,15 +540,7 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
   // through the corner below the diagonal to its rightmost one, its top on
   // the chain through the corner above (no side of it is vertical: it is
   // no box).
-  struct End {
-    double x1;      // the footprint's right end: gone past it
-    double lx, ly;  // the chain's first corner
-    double mx, my;  // its middle corner
-    double s1, s2;  // the slopes of its two sides
-    double at(double x) const { return x < mx ? ly + (x - lx) * s1 : my + (x - mx) * s2; }
-  };
-  thread_local std::vector<End> kept_ends;  // the oblique footprints' bottoms, then their tops
-  std::vector<End>& ends = kept_ends;
+  std::vector<End>& ends = scratch.ends;  // the oblique footprints' bottoms, then their tops
   ends.resize(2 * n_oblique);
   End* bottoms = ends.data();
   End* tops = ends.data() + n_oblique;
@@ -536,24 +555,12 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     bottoms[sp.quad] = {sp.x1, l.x, l.y, d.x, d.y, slope(l, d), slope(d, r)};
     tops[sp.quad] = {sp.x1, l.x, l.y, u.x, u.y, slope(l, u), slope(u, r)};
   }
-  struct FootEvent {
-    double y;
-    std::uint32_t ref;  // an oblique footprint's end: into ends; a box: kBoxRef + its index in feet
-    int delta;          // +1: a footprint's bottom, -1: its top
-  };
   constexpr std::uint32_t kBoxRef = 0x80000000u;
-  thread_local std::vector<FootEvent> kept_events;
-  std::vector<FootEvent>& events = kept_events;
+  std::vector<FootEvent>& events = scratch.events;
   events.clear();
   std::vector<std::size_t> rings_on, fresh;  // into ring_spans; feet reached since the events were last made
   constexpr std::size_t kNoLeg = static_cast<std::size_t>(-1);
-  struct Item {
-    double x0, x1, y0, y1;
-    std::uint32_t index;  // into feet, or ring_spans
-    bool ring, box;
-  };
-  thread_local std::vector<Item> kept_items;
-  std::vector<Item>& items = kept_items;
+  std::vector<Item>& items = scratch.items;
   double once = 0.0, twice = 0.0;
 
   for (std::size_t band = 0; band <= band_edges.size(); ++band) {
