@@ -39,6 +39,7 @@ add_executable(sarbench_tests
   fixed_wing/test_fixed_wing_wind.cpp
   fixed_wing/test_fixed_wing_sorties.cpp
   fixed_wing/test_vtol.cpp
+  fixed_wing/test_vtol_sorties.cpp
   test_registry.cpp
   mission/test_mission_kind.cpp
   mission/test_qgc_missions.cpp
@@ -141,6 +142,12 @@ add_test(NAME mission_files_schema
 add_test(NAME mission_sortie_exports
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_sortie_missions.py $<TARGET_FILE:sarbench>
           ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json ${CMAKE_CURRENT_SOURCE_DIR}/data/sorties_13.json)
+# A VTOL's trial in 3 battery sorties: one VTOL mission per sortie
+# (VTOL_TAKEOFF at its base, VTOL_LAND at the next), valid, together
+# flying the trial's path.
+add_test(NAME mission_vtol_sortie_exports
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/mission/check_sortie_missions.py $<TARGET_FILE:sarbench>
+          ${CMAKE_CURRENT_SOURCE_DIR}/mission/qgc_plan.schema.json ${CMAKE_CURRENT_SOURCE_DIR}/data/vtol_sorties.json 3 vtol)
 # GeoJSON and KML exports of the same trials read back by ogrinfo and
 # geopandas: counts, types, the local frame within 1 cm, arrival times.
 add_test(NAME mission_gis_readers

@@ -138,20 +138,11 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   const PowerModel& model = conditions.power ? *conditions.power : *own;
   const FlightFigures home = flight.energy ? *flight.energy : flight_figures(flight, model, conditions);
   out.single = home;
-  if (profile.type == VehicleType::vtol) {
-    // Landing at other bases and battery sorties are not modelled for VTOLs yet.
-    if (!bases.empty()) throw std::invalid_argument("bases are not modelled for VTOL profiles yet");
-    out.fits = !flight.empty() && fits_one_battery(out.single, profile);
-    if (!out.fits && !flight.empty()) {
-      out.split.complete = false;
-      out.split.problem = "the flight needs more than one battery, and battery sorties are not modelled for "
-                          "VTOL profiles yet";
-    }
-    return out;
-  }
-  if (profile.type == VehicleType::fixed_wing) {
-    // A plane lands at the base nearest to where it stops, in a straight
-    // line; its sorties are cut from its flown path (fixed_wing_sorties.hpp).
+  if (cruises_as_plane(profile)) {
+    // A plane or VTOL lands at the base nearest to where it stops, in a
+    // straight line; its sorties are cut from its flown path
+    // (fixed_wing_sorties.hpp), each flown by its own model (a VTOL's
+    // vertical takeoff, transitions and vertical landing at the bases).
     if (flight.empty()) return out;
     const Vec2 landing = nearest_base_straight(xy(flight.waypoints.back()), bases, flight.takeoff);
     if (landing != flight.landing)

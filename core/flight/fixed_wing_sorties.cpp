@@ -66,7 +66,8 @@ class FixedWingSplitter {
           const Vec3 q = point_at(s0);
           std::ostringstream msg;
           msg << "battery too small: " << p_.battery_wh << " Wh with a " << p_.reserve_pct
-              << " % reserve cannot fly the plane from (" << from.x << ", " << from.y << ") to the path point (" << q.x
+              << " % reserve cannot fly the "
+              << (p_.type == VehicleType::vtol ? "VTOL" : "plane") << " from (" << from.x << ", " << from.y << ") to the path point (" << q.x
               << ", " << q.y << ") and return to a base";
           plan.complete = false;
           plan.problem = msg.str();

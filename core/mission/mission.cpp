@@ -142,7 +142,7 @@ Mission make_mission(const FlownPlan& plan, const GeoPoint& origin) {
     land.lat_deg = g.lat_deg;
     land.lon_deg = g.lon_deg;
     // On the ground there: above home by the ground's rise from home.
-    set_height(land, *plan.landing, plan.terrain ? ground(*plan.landing) - z0 : 0.0);
+    set_height(land, at, plan.terrain ? ground(at) - z0 : 0.0);
     m.items.push_back(land);
   } else {
     MissionItem rtl;

@@ -66,7 +66,7 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
   TimedPath out;
   double start = 0.0;
   std::vector<Vec3> flown;
-  const bool plane = profile.type == VehicleType::fixed_wing;
+  const bool plane = cruises_as_plane(profile);  // a plane's or a VTOL's flown path
   for (std::size_t k = 0; k < plan.sorties.size(); ++k) {
     const Sortie& s = plan.sorties[k];
     if (!s.waypoints.empty() && plane) {

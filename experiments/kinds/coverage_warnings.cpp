@@ -21,21 +21,30 @@ bool rings_meet(const Ring& a, const Ring& b) {
 
 }  // namespace
 
-// The vehicle flies no faster than its profile's max_speed_xy_m_s (the
-// highest over its swept presets and overrides): a speed above it is
-// capped in flight, which is said here, with the likely slip.
+// The vehicle flies no faster than its profile's limit: a multirotor's
+// max_speed_xy_m_s, a plane's or VTOL's airspeed_max_m_s (the highest
+// over its swept presets and overrides of the one it reads): a speed above
+// it is capped in flight, which is said here, with the likely slip.
 void warn_speed_above_limit(const JsonReader& speeds, const VehicleSpec& vehicle, std::vector<std::string>& warnings) {
   double limit = 0.0;
-  for (const VehicleProfile& p : vehicle.bases) limit = std::max(limit, p.max_speed_xy_m_s);
-  for (const ProfileOverride& o : vehicle.overrides)
-    if (o.parameter && o.parameter->name == std::string("max_speed_xy_m_s"))
-      for (double v : o.values) limit = std::max(limit, v);
+  std::string name;
+  auto raise = [&](double v, const char* parameter) {
+    if (v > limit) limit = v, name = parameter;
+  };
+  for (const VehicleProfile& p : vehicle.bases) {
+    const bool plane = cruises_as_plane(p);
+    const char* parameter = plane ? "airspeed_max_m_s" : "max_speed_xy_m_s";
+    raise(plane ? p.airspeed_max_m_s : p.max_speed_xy_m_s, parameter);
+    for (const ProfileOverride& o : vehicle.overrides)
+      if (o.parameter && o.parameter->name == std::string(parameter))
+        for (double v : o.values) raise(v, parameter);
+  }
   if (!(limit > 0.0)) return;
   for (double v : speeds.as_positive_list()) {
     if (v <= limit) continue;
     std::ostringstream s;
-    s << where(speeds) << "speed_m_s " << v << " is above the vehicle's maximum " << limit
-      << " m/s (max_speed_xy_m_s); it flies at " << limit << " m/s";
+    s << where(speeds) << "speed_m_s " << v << " is above the vehicle's maximum " << limit << " m/s (" << name
+      << "); it flies at " << limit << " m/s";
     if (v > 1.5 * limit && v / 3.6 <= limit) s << " (km/h typed as m/s? " << v << " km/h is " << std::setprecision(3) << v / 3.6 << " m/s)";
     warnings.push_back(s.str());
     return;  // one line per experiment

@@ -7,7 +7,12 @@ point); and their waypoints on the pattern, read back to local metres
 sarbench's GeographicLib frame), are the trial's saved path in order, from
 its first waypoint to its last, split where each sortie stopped.
 
-usage: check_sortie_missions.py SARBENCH SCHEMA SCENARIO
+With "vtol" (tests/data/vtol_sorties.json: a VTOL in 3 sorties, in wind)
+every sortie's mission is a VTOL's: vehicleType 22, VTOL_TAKEOFF (84)
+first at its takeoff point, VTOL_LAND (85) last at its base, no other
+takeoff, land or RTL.
+
+usage: check_sortie_missions.py SARBENCH SCHEMA SCENARIO [SORTIES [vtol]]
 """
 import csv
 import json
@@ -46,6 +51,8 @@ def fail(text):
 
 def main():
     sarbench, schema, scenario = sys.argv[1], json.loads(pathlib.Path(sys.argv[2]).read_text()), sys.argv[3]
+    expected = int(sys.argv[4]) if len(sys.argv) > 4 else 13
+    vtol = len(sys.argv) > 5 and sys.argv[5] == "vtol"
     validator = jsonschema.Draft202012Validator(schema)
     tmp = pathlib.Path(tempfile.mkdtemp())
     subprocess.run([sarbench, "run", scenario, "--save-paths", "-q", "--out", str(tmp / "r")], check=True,
@@ -54,13 +61,13 @@ def main():
     if row["status"] != "ok":
         fail(f"the trial did not end ok: {row['error']}")
     sorties = int(row["sorties"])
-    if sorties != 13:
-        fail(f"expected a 13-sortie trial, got {sorties}")
+    if sorties != expected:
+        fail(f"expected a {expected}-sortie trial, got {sorties}")
     (tmp / "m").mkdir()
     subprocess.run([sarbench, "export", "mission", str(tmp / "r"), "--trial", "0", "--format", "plan", "--out",
                     str(tmp / "m" / "t.plan")], check=True, stderr=subprocess.DEVNULL)
     files = sorted((tmp / "m").glob("*.plan"), key=lambda p: int(p.stem.split("-s")[1]))
-    if [p.name for p in files] != [f"t-s{k}.plan" for k in range(1, 14)]:
+    if [p.name for p in files] != [f"t-s{k}.plan" for k in range(1, expected + 1)]:
         fail(f"files: {[p.name for p in files]}")
     manifest = json.loads((tmp / "r" / "manifest.json").read_text())
     o = manifest.get("mission_origin") or {}
@@ -98,7 +105,22 @@ def main():
             fail(f"{f.name} takes off at {start}, not where the last landed ({takeoff})")
         items = doc["mission"]["items"]
         last = items[-1]
-        if last["command"] == 20:
+        if vtol:
+            if doc["mission"]["vehicleType"] != 22:
+                fail(f"{f.name}: vehicleType {doc['mission']['vehicleType']}, not 22 (VTOL)")
+            first_item = items[0]
+            if first_item["command"] != 84:
+                fail(f"{f.name} starts with command {first_item['command']}, not VTOL_TAKEOFF (84)")
+            if math.dist(enu(origin, first_item["params"][4], first_item["params"][5], origin[2]), start) > 1e-3:
+                fail(f"{f.name}: its VTOL_TAKEOFF is not at its takeoff point")
+            if last["command"] != 85:
+                fail(f"{f.name} ends with command {last['command']}, not VTOL_LAND (85)")
+            if [it["command"] for it in items if it["command"] in (20, 21, 22, 84, 85)] != [84, 85]:
+                fail(f"{f.name}: takeoff, land or RTL items other than one VTOL_TAKEOFF and one VTOL_LAND")
+            takeoff = enu(origin, last["params"][4], last["params"][5], origin[2])
+            if math.dist(takeoff, start) > 1e-3:
+                lands += 1
+        elif last["command"] == 20:
             takeoff = start
         elif last["command"] == 21:
             lands += 1
@@ -123,7 +145,7 @@ def main():
         fail("no sortie lands at the other base (the scenario's two bases should both be used)")
     if abs(at - cum[-1]) > 1e-3:
         fail(f"the sorties stop at {at:.3f} m of the {cum[-1]:.3f} m path")
-    print(f"13 sorties exported, each valid and taking off where the last landed ({lands} land at another base); "
+    print(f"{expected} {'VTOL ' if vtol else ''}sorties exported, each valid and taking off where the last landed ({lands} land at another base); "
           f"together they fly the {cum[-1]:.0f} m path")
 
 
