@@ -2,7 +2,10 @@
 // each full-coverage pattern's path and its coverage figures, as JSON, for
 // tests/areas/shapely_figures_check.py to recompute with shapely (GEOS):
 // the first 20 areas of test_full_coverage.cpp (the same draws) and 5
-// random multi-part areas, each with the 5 full-coverage patterns.
+// random multi-part areas, each with the 5 full-coverage patterns; and a
+// plane's flown parallel line in wind over the first 10 areas, whose turns
+// loop outside the area (the footprints that do not meet the area are
+// left out of the sweep: the check says none that do is).
 //   sarbench_coverage_sample OUT.json
 #include <fstream>
 #include <iostream>
@@ -10,6 +13,7 @@
 
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/swept_coverage.hpp"
+#include "core/flight/fixed_wing_flight.hpp"
 #include "core/random/rng.hpp"
 #include "support/multipart_areas.hpp"
 #include "support/nonstar_areas.hpp"
@@ -68,6 +72,16 @@ int main(int argc, char** argv) {
       cases.push_back(case_json("multi-part " + std::to_string(n) + " (" + a.description + ")", a.area, e.name, sw, w));
     }
   }
+  const VehicleProfile plane = *find_profile("px4_plane_sitl");
+  for_each_full_coverage_case(20261218, 10, [&](int n, const NonStarArea& a, double sw, const PatternEntry& e,
+                                                std::optional<double> deg) {
+    if (e.name != "parallel_line") return;
+    const TrackedPlan p = make_pattern(e, {})->plan_tracks(CoverageRequest{a.area, sw, 30, deg, std::nullopt});
+    const double angle = 0.7 * n;
+    const Vec2 wind{6.0 * std::cos(angle), 6.0 * std::sin(angle)};
+    const Waypoints w = fixed_wing_plan(xy(p.waypoints.front()), p.waypoints, p.search, plane, 15.0, true, wind).waypoints;
+    cases.push_back(case_json("plane, case " + std::to_string(n) + " (" + a.describe() + ")", a.area, e.name, sw, w));
+  });
   std::ofstream out(argv[1]);
   out << json{{"cases", cases}}.dump() << "\n";
   return out ? 0 : 1;
