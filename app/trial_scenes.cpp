@@ -107,10 +107,12 @@ CoverageScene coverage_scene(const ResultsSet& set, std::uint64_t trial) {
   }
   CoverageScene scene{c.region->area.region, c.region->area.more_parts, c.region->area.no_fly,
                       c.region->area.keep_out, c.region->name, c.region->home, c.sweep_width_m, r.trial.algorithm,
-                      origin, {}, nullptr, {}, nullptr};
+                      origin, {}, nullptr, {}, nullptr, {}};
   if (c.vehicles > 1) scene.vehicle_bases = fleet_bases(c, c.vehicles);
   if (c.target) scene.prior = c.target->grid;
   scene.terrain = c.region->terrain;
+  for (const VehicleProfile& p : vehicle_profiles(r.trial.profile, c, r.trial.experiment->vehicle))
+    scene.flies_arcs.push_back(cruises_as_plane(p));
   return scene;
 }
 

@@ -3,6 +3,7 @@
 // each in their own colour.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "analysis/analysis_error.hpp"
 #include "analysis/number_format.hpp"
@@ -11,6 +12,7 @@
 #include "analysis/plot/prior_layer.hpp"
 #include "analysis/plot/terrain_layer.hpp"
 #include "analysis/plot/trial_artifacts.hpp"
+#include "core/kinematics/fixed_wing_limits.hpp"
 #include "core/path/transit.hpp"
 #include "core/region/region.hpp"
 
@@ -133,9 +135,26 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const std::string subtitle = (experiment.empty() ? std::string() : "experiment " + experiment + ", ") + "region " +
                                t.region_name + " (" + size_text + "), sweep width " + sweep + " m" +
                                (fleet ? ", " + std::to_string(paths.size()) + " vehicles" : "");
-  std::size_t turns = 0;
-  for (const std::vector<Vec3>& path : paths)
-    for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
+  // A corner is a turn; on a flown path a run of arc chords (no longer
+  // than an arc's sampling step, turning at an end) is one arc.
+  auto arcs_of = [&](std::size_t v) { return v < t.flies_arcs.size() && t.flies_arcs[v]; };
+  const double longest_chord = arc_sample_step_m(std::numeric_limits<double>::infinity()) * (1.0 + 1e-9);
+  auto arc_chord = [&](const std::vector<Vec3>& path, std::size_t i) {  // the segment i -> i + 1
+    if (i + 1 >= path.size() || std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y) > longest_chord)
+      return false;
+    return (i > 0 && is_turn(path[i - 1], path[i], path[i + 1])) ||
+           (i + 2 < path.size() && is_turn(path[i], path[i + 1], path[i + 2]));
+  };
+  std::size_t turns = 0, arcs = 0;
+  for (std::size_t v = 0; v < paths.size(); ++v) {
+    const std::vector<Vec3>& path = paths[v];
+    if (arcs_of(v)) {
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) arcs += arc_chord(path, i) && !(i > 0 && arc_chord(path, i - 1)) ? 1 : 0;
+    } else {
+      for (std::size_t i = 1; i + 1 < path.size(); ++i) turns += is_turn(path[i - 1], path[i], path[i + 1]) ? 1 : 0;
+    }
+  }
+  const bool any_arcs = std::any_of(t.flies_arcs.begin(), t.flies_arcs.end(), [](bool b) { return b; });
   std::vector<LegendEntry> legend;
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const std::size_t n = flights[k].size();
@@ -164,7 +183,10 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
   const bool named_home = !home_label.empty() && home_label.front() != '(';
   legend.insert(legend.end(), {
       {LegendEntry::Symbol::arrow, "direction", color_of(0)},
-      {LegendEntry::Symbol::ring, "turn (" + std::to_string(turns) + ")", kTurnColor},
+  });
+  if (!any_arcs || turns > 0) legend.push_back({LegendEntry::Symbol::ring, "turn (" + std::to_string(turns) + ")", kTurnColor});
+  if (any_arcs) legend.push_back({LegendEntry::Symbol::line, "turn, flown as an arc (" + std::to_string(arcs) + ")", kTurnColor});
+  legend.insert(legend.end(), {
       {LegendEntry::Symbol::dot, "start", kStartColor},
       {LegendEntry::Symbol::square, "home " + (named_home ? home_label + " " : "") + position_text(t.home, pos_decimals),
        kHomeColor, "none"},
@@ -357,9 +379,22 @@ std::string plot_coverage_svg(const ResultsSet& set, std::uint64_t trial, const 
     const std::vector<Vec3>& path = paths[v];
     std::vector<Point2> px;
     for (const Vec3& p : path) px.push_back({xs(p.x), ys(p.y)});
-    for (std::size_t i = 1; i + 1 < path.size(); ++i)
-      if (is_turn(path[i - 1], path[i], path[i + 1]))
-        svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
+    if (arcs_of(v)) {
+      // Each arc over the path, its chords in the turn colour.
+      for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        if (!arc_chord(path, i)) continue;
+        std::size_t j = i;
+        while (arc_chord(path, j + 1)) ++j;
+        svg.polyline(std::vector<Point2>(px.begin() + static_cast<std::ptrdiff_t>(i),
+                                         px.begin() + static_cast<std::ptrdiff_t>(j + 2)),
+                     "fill=\"none\" stroke=\"" + kTurnColor + R"(" stroke-width="2.5" stroke-linejoin="round")");
+        i = j;
+      }
+    } else {
+      for (std::size_t i = 1; i + 1 < path.size(); ++i)
+        if (is_turn(path[i - 1], path[i], path[i + 1]))
+          svg.circle(px[i].first, px[i].second, 3.5, "fill=\"#ffffff\" stroke=\"" + kTurnColor + R"(" stroke-width="2")");
+    }
     if (!px.empty())
       svg.circle(px.front().first, px.front().second, 5, "fill=\"" + kStartColor + R"(" stroke="#333333")");
   }

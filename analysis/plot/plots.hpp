@@ -40,6 +40,9 @@ struct CoverageScene {
   // The region's elevation model, drawn as a hillshade with contour lines
   // under the area (none: flat, or `--no-terrain`).
   std::shared_ptr<const TerrainGrid> terrain;
+  // Per vehicle, whether its path's turns are flown arcs sampled in short
+  // chords (a plane's or a VTOL's): drawn as arcs, not a mark per sample.
+  std::vector<bool> flies_arcs;
 };
 // What `plot profile` draws of a coverage trial over an elevation model:
 // each vehicle's flight in its parts, heights above its takeoff point's
