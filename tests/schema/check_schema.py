@@ -48,6 +48,9 @@ semantic_only = {"wind_fixed_wing_no_headway.json", "wind_vtol_no_headway.json",
                  "mission_wpl_fields.json", "mission_missing_file.json",
                  # bases and batteries: where a base lies, what a battery can reach
                  "energy_base_outside.json", "energy_base_in_no_fly.json", "energy_battery_too_small.json",
+                 "vtol_battery_too_small.json",
+                 # what a vehicle type models: a VTOL's altitude reference
+                 "vtol_altitude_ref_terrain.json",
                  # terrain models: what the raster holds, where it lies, which regions have one
                  "terrain_missing_file.json", "terrain_unreadable.json", "terrain_no_crs_geographic.json",
                  "terrain_region_no_crs.json", "terrain_area_outside.json", "terrain_home_outside.json",
