@@ -145,6 +145,12 @@ TEST_CASE("a VTOL's battery sorties: each a VTOL flight from a base, landing wit
     for (std::size_t j = 1; j < timeline.t.size(); ++j) CHECK(timeline.t[j] >= timeline.t[j - 1]);
     CHECK(timeline.end_time() > single.end_time() + p.swap_time_s * static_cast<double>(s.sorties.size() - 1));
     CHECK(timeline.takeoff_s == single.takeoff_s);
+    // Sortie 1 flies as the single flight does (the VTOL's vertical climb,
+    // its transition at constant acceleration, the cruise at ground
+    // speed): the same times up to where it stops.
+    const std::size_t first = s.sorties.front().waypoints.size();
+    REQUIRE(timeline.t.size() > first);
+    for (std::size_t j = 0; j < first; ++j) CHECK(timeline.t[j] == Approx(single.t[j]).epsilon(1e-12));
   }
   CHECK(split >= 15);
   CHECK(windy_split >= 8);
