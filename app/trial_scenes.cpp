@@ -189,7 +189,13 @@ std::vector<FlownPlan> sortie_plans(const CoverageRecipe& c, const VehicleProfil
   FlightConditions conditions{c.speed_m_s, &profile, &c.region->area.keep_out, &power};
   conditions.wind = wind;
   const Flight flight = fly(whole.home, whole.waypoints, whole.home, conditions);
-  const VehicleFigures figures = vehicle_figures(flight, c.bases ? *c.bases : std::vector<Vec2>{}, conditions);
+  // Split as the runner splits it: over a model each sortie on its bases'
+  // ground, its transits at the trial's altitude reference (the saved
+  // path is already lifted: only the split follows the terrain).
+  FlightConditions split = conditions;
+  if (c.region->terrain && !c.region->terrain->flat()) split.ground = c.region->terrain.get();
+  if (c.follow.grid) split.terrain = &c.follow;
+  const VehicleFigures figures = vehicle_figures(flight, c.bases ? *c.bases : std::vector<Vec2>{}, split);
   std::vector<FlownPlan> out;
   if (figures.fits) return out;
   if (!figures.split.complete) throw AnalysisInputError("the battery sorties do not complete: " + figures.split.problem);

@@ -46,6 +46,7 @@ add_executable(sarbench_tests
   terrain/test_terrain_relief.cpp
   terrain/test_sensor_terrain.cpp
   terrain/test_scaled_coverage_bands.cpp
+  terrain/test_terrain_sorties.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # zlib decodes the hillshade's PNG back (terrain/test_terrain_relief.cpp).

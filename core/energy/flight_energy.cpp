@@ -97,7 +97,7 @@ struct VerticalParts {
 struct PerThread {
   Memo memo;
   struct {
-    std::array<double, 15> key{};
+    std::array<double, 16> key{};
     VerticalParts parts{};
     bool used = false;
   } vertical;
@@ -303,9 +303,9 @@ namespace {
 // landing): their times and energies depend on the altitudes and the
 // profile only, the same in trial after trial of a sweep. The last one is
 // kept per thread; the whole key is compared.
-VerticalParts vertical_parts(PerThread& t, const PowerModel& m, double altitude, double last_z, double rtl_alt,
-                             const VehicleProfile& p) {
-  const std::array<double, 15> key{std::bit_cast<double>(m.fingerprint()), altitude, last_z, rtl_alt,
+VerticalParts vertical_parts(PerThread& t, const PowerModel& m, double climb_m, double last_z, double rtl_alt,
+                             double descent_m, const VehicleProfile& p) {
+  const std::array<double, 16> key{std::bit_cast<double>(m.fingerprint()), climb_m, last_z, rtl_alt, descent_m,
                                    p.takeoff_speed_m_s, p.climb_speed_m_s, p.accel_up_m_s2, p.accel_down_m_s2,
                                    p.jerk_m_s3, p.descent_speed_m_s, p.land_speed_m_s, p.land_slowdown_alt_high_m,
                                    p.land_slowdown_alt_low_m, p.landing_time_s, p.rtl_altitude_m};
@@ -313,12 +313,12 @@ VerticalParts vertical_parts(PerThread& t, const PowerModel& m, double altitude,
   // Bitwise, so that a NaN or -0 key is never confused with another.
   if (k.used && std::memcmp(k.key.data(), key.data(), sizeof(key)) == 0) return k.parts;
   VerticalParts& parts = k.parts;
-  parts.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
-  parts.takeoff_j = takeoff_energy_j(m, altitude, p);
+  parts.takeoff_s = vertical_move_time(climb_m, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  parts.takeoff_j = takeoff_energy_j(m, climb_m, p);
   parts.climb_s = vertical_move_time(rtl_alt - last_z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   parts.climb_j = vertical_energy(m, rtl_alt - last_z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3, true);
-  parts.descent_s = descent_and_landing_time(rtl_alt, p);
-  parts.descent_j = descent_energy(m, rtl_alt, p);
+  parts.descent_s = descent_and_landing_time(descent_m, p);
+  parts.descent_j = descent_energy(m, descent_m, p);
   k.key = key;
   k.used = true;
   return parts;
@@ -334,9 +334,9 @@ double traverse_energy(PerThread& t, const PowerModel& m, std::span<const Vec3> 
 }
 
 double return_energy(PerThread& t, const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
-                     const VehicleProfile& p, MissionTiming* timing, double takeoff_altitude) {
-  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
-  const VerticalParts vertical = vertical_parts(t, m, takeoff_altitude, last.z, rtl_alt, p);
+                     const VehicleProfile& p, MissionTiming* timing, double takeoff_climb_m, double landing_z) {
+  const double rtl_alt = std::max(landing_z + p.rtl_altitude_m, last.z);  // HomeLegs::return_altitude
+  const VerticalParts vertical = vertical_parts(t, m, takeoff_climb_m, last.z, rtl_alt, rtl_alt - landing_z, p);
   double e = vertical.climb_j;
   double cruise_t = 0.0;
   const PathLimits limits = path_limits(p, p.rtl_speed_m_s, m.wind());
@@ -377,8 +377,8 @@ double descent_energy_j(const PowerModel& m, double altitude, const VehicleProfi
 }
 
 double return_energy_j(const PowerModel& m, Vec3 last, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& p, MissionTiming* timing) {
-  return return_energy(per_thread(), m, last, corners, landing, p, timing, last.z);
+                       const VehicleProfile& p, MissionTiming* timing, double landing_z) {
+  return return_energy(per_thread(), m, last, corners, landing, p, timing, last.z, landing_z);
 }
 
 FlightFigures fly_mission(Vec2 takeoff, const std::vector<Vec3>& waypoints, Vec2 landing, double mission_speed,
@@ -394,9 +394,10 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   if (waypoints.empty()) return f;
   const double altitude = legs.takeoff_height(waypoints.front().z);
   const Vec3 last = waypoints.back();
-  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
+  const double rtl_alt = legs.return_altitude(p.rtl_altitude_m, last.z);
   PerThread& scratch = per_thread();
-  const VerticalParts vertical = vertical_parts(scratch, model, altitude, last.z, rtl_alt, p);
+  const VerticalParts vertical =
+      vertical_parts(scratch, model, altitude - legs.ground_z, last.z, rtl_alt, rtl_alt - legs.landing_z, p);
   m.takeoff_s = vertical.takeoff_s;
   f.takeoff_j = vertical.takeoff_j;
 
@@ -411,7 +412,7 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
   if (flown.capacity() > (1u << 16)) std::vector<Vec3>().swap(flown);
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
-  f.rtl_j = return_energy(scratch, model, last, legs.inbound, landing, p, &m, altitude);
+  f.rtl_j = return_energy(scratch, model, last, legs.inbound, landing, p, &m, altitude - legs.ground_z, legs.landing_z);
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
   f.outbound_m = horizontal_length(takeoff, legs.outbound, xy(waypoints.front()));
   f.transit_m = f.outbound_m + horizontal_length(xy(last), legs.inbound, landing);
@@ -420,10 +421,11 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
 }
 
 FlightFigures land_elsewhere(const PowerModel& model, const FlightFigures& flight, Vec3 last,
-                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& p) {
+                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& p,
+                             double landing_z) {
   FlightFigures f = flight;
   MissionTiming& m = f.timing;
-  f.rtl_j = return_energy_j(model, last, corners, landing, p, &m);
+  f.rtl_j = return_energy_j(model, last, corners, landing, p, &m, landing_z);
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
   f.transit_m = f.outbound_m + horizontal_length(xy(last), corners, landing);
   return f;

@@ -59,16 +59,17 @@ FlightFigures fly_mission(const PowerModel& model, Vec2 takeoff, const std::vect
                           double mission_speed, const VehicleProfile& profile, const HomeLegs& legs = {});
 
 // The same flight (`flight`, of waypoints, the last being `last`) landing at
-// `landing` through `corners` instead: the takeoff and pattern as flown, the
-// return flown anew.
+// `landing` (its ground at `landing_z` in the flight's heights) through
+// `corners` instead: the takeoff and pattern as flown, the return flown anew.
 FlightFigures land_elsewhere(const PowerModel& model, const FlightFigures& flight, Vec3 last,
-                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& profile);
+                             const std::vector<Vec2>& corners, Vec2 landing, const VehicleProfile& profile,
+                             double landing_z = 0.0);
 
 // The return alone: from `from` at `altitude` (the last waypoint) to landed
-// at `landing` through `corners`. `timing`, when given, receives the rtl_*
-// times (as time_mission computes them).
+// at `landing` (its ground at `landing_z`) through `corners`. `timing`,
+// when given, receives the rtl_* times (as time_mission computes them).
 double return_energy_j(const PowerModel& model, Vec3 from, const std::vector<Vec2>& corners, Vec2 landing,
-                       const VehicleProfile& profile, MissionTiming* timing = nullptr);
+                       const VehicleProfile& profile, MissionTiming* timing = nullptr, double landing_z = 0.0);
 
 // Energy of hovering for `seconds` (the check of the model: seconds x hover power).
 inline double hover_energy_j(const PowerModel& model, double seconds) { return model.hover_w() * seconds; }

@@ -8,8 +8,14 @@
 
 #include "core/path/transit.hpp"
 #include "core/geometry/path_metrics.hpp"
+#include "core/terrain/terrain_following.hpp"
 
 namespace sarbench {
+
+double ground_z_at(const TerrainGrid* ground, Vec2 home, Vec2 p) {
+  if (!ground || ground->flat()) return 0.0;
+  return ground->height(p) - ground->height(home);
+}
 
 BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector<Ring>& keep_out) {
   BaseRoute best;
@@ -59,6 +65,7 @@ class Splitter {
       : r_(r), p_(*r.profile), model_(p_, r.wind), limits_(path_limits(p_, r.mission_speed, r.wind)), bases_(r.bases) {
     if (bases_.empty()) bases_.push_back(r.home);
     if (r.keep_out) zones_ = *r.keep_out;
+    if (r.ground && !r.ground->flat()) grid_ = r.ground, ref_m_ = r.ground->height(r.home);
     for (const Vec3& w : *r.waypoints) append_distinct(pattern_, w);
     along_.push_back(0.0);
     for (std::size_t i = 1; i < pattern_.size(); ++i) along_.push_back(along_.back() + distance(pattern_[i - 1], pattern_[i]));
@@ -157,13 +164,47 @@ class Splitter {
     return out;
   }
 
+  // The ground at p in the pattern's heights.
+  double ground_z(Vec2 p) const { return grid_ ? grid_->height(p) - ref_m_ : 0.0; }
+
+  // The transit from the ground point `from` to the resume point: round the
+  // zones, from `from`'s own ground; following the terrain at the
+  // trial's height above it when the pattern does. The pattern's height at
+  // the resume point is within the tolerance of that, not on it: the
+  // transit then ends over the resume point at the trial's height and
+  // climbs or descends to it there (flying straight at it would add the
+  // two departures up).
+  HomeLegs transit_from(Vec2 from, Vec3 resume) const {
+    HomeLegs legs;
+    if (!zones_.empty()) legs.outbound = detour(from, xy(resume), zones_);
+    legs.ground_z = ground_z(from);
+    if (grid_ && !std::isnan(r_.follow_agl_m)) {
+      std::vector<Vec2> route = {from};
+      route.insert(route.end(), legs.outbound.begin(), legs.outbound.end());
+      route.push_back(xy(resume));
+      const std::vector<Vec3> lifted = follow_terrain(route, *grid_, ref_m_, r_.follow_agl_m, r_.follow_tolerance_m);
+      legs.takeoff_z = lifted.front().z;
+      legs.outbound.clear();
+      for (std::size_t i = 1; i + 1 < lifted.size(); ++i) {
+        legs.outbound.push_back(xy(lifted[i]));
+        legs.outbound_z.push_back(lifted[i].z);
+      }
+      if (lifted.size() > 1 && std::abs(lifted.back().z - resume.z) > kResumeStep_m) {
+        legs.outbound.push_back(xy(resume));
+        legs.outbound_z.push_back(lifted.back().z);
+      }
+    }
+    return legs;
+  }
+
   Sortie fly(Vec2 from, std::vector<Vec3> piece, double a, double b) const {
     Sortie s;
     s.takeoff = from;
     const BaseRoute land = nearest_base(xy(piece.back()), bases_, zones_);
     s.landing = land.base;
-    if (!zones_.empty()) s.legs.outbound = detour(from, xy(piece.front()), zones_);
+    s.legs = transit_from(from, piece.front());
     s.legs.inbound = land.corners;
+    s.legs.landing_z = ground_z(land.base);
     s.flight = fly_mission(model_, from, piece, s.landing, r_.mission_speed, p_, s.legs);
     s.waypoints = std::move(piece);
     s.pattern_from_m = a;
@@ -173,7 +214,7 @@ class Splitter {
 
   double return_j(Vec3 q) const {
     const BaseRoute land = nearest_base(xy(q), bases_, zones_);
-    return return_energy_j(model_, q, land.corners, land.base, p_);
+    return return_energy_j(model_, q, land.corners, land.base, p_, nullptr, ground_z(land.base));
   }
 
   // The longest sortie that resumes the pattern at s0 (flying from `from`)
@@ -188,10 +229,12 @@ class Splitter {
     const double altitude = pattern_.front().z;
     // What the sortie flies: takeoff point, the way round the zones, the
     // resume point, then the pattern's vertices, appended as far as needed.
+    const HomeLegs transit = transit_from(from, point_at(s0));
+    const double takeoff_height = transit.takeoff_height(altitude);
     std::vector<Vec3> flown;
-    append_distinct(flown, {from.x, from.y, altitude});
-    if (!zones_.empty())
-      for (const Vec2& c : detour(from, xy(point_at(s0)), zones_)) append_distinct(flown, {c.x, c.y, altitude});
+    append_distinct(flown, {from.x, from.y, takeoff_height});
+    for (std::size_t i = 0; i < transit.outbound.size(); ++i)
+      append_distinct(flown, {transit.outbound[i].x, transit.outbound[i].y, transit.outbound_height(i, altitude)});
     append_distinct(flown, point_at(s0));
     const std::size_t k0 = flown.size() - 1;
     std::vector<double> pattern_s(flown.size(), s0);  // the pattern distance of each flown vertex from k0 on
@@ -210,7 +253,7 @@ class Splitter {
     };
     auto at_end = [&](std::size_t m) { return next == pattern_.size() && m + 1 == flown.size(); };
 
-    const double takeoff = takeoff_energy_j(model_, altitude, p_);
+    const double takeoff = takeoff_energy_j(model_, takeoff_height - transit.ground_z, p_);
     const double usable = model_.usable_j();
     Recorder rec(model_);
     std::size_t exact = 0;  // the last vertex whose through-flight energy and speed are the whole remainder's
@@ -262,8 +305,11 @@ class Splitter {
     // A lower bound of stop_at(i) that grows along the path: the takeoff,
     // the through-flight up to where a stop at i starts to change it, and
     // the cheapest return (its climb and descent, no cruise).
+    // Over terrain the descent alone (at least rtl_altitude_m, whatever the
+    // bases' ground and the point left from).
     const Vec2 b0 = bases_.front();
-    const double r_min = return_energy_j(model_, {b0.x, b0.y, altitude}, {}, b0, p_);
+    const double r_min = grid_ ? descent_energy_j(model_, p_.rtl_altitude_m, p_)
+                               : return_energy_j(model_, {b0.x, b0.y, altitude}, {}, b0, p_);
     auto lower = [&](std::size_t i) { return takeoff + rec.energy[window_start(i, flown[i])] + r_min; };
     // Integrate as far as a battery could go, further until the bound says no further.
     double reach_m = j_per_m_ > 0.0 ? usable / j_per_m_ : 1e300;
@@ -344,6 +390,8 @@ class Splitter {
   PathLimits limits_;
   std::vector<Vec2> bases_;
   std::vector<Ring> zones_;
+  const TerrainGrid* grid_ = nullptr;  // a model that is not flat
+  double ref_m_ = 0.0;                 // its ground at home: the pattern's z = 0
   std::vector<Vec3> pattern_;
   std::vector<double> along_;
   double brake_m_ = 0.0, j_per_m_ = 0.0;
@@ -366,6 +414,7 @@ SortiePlan plan_sorties(const SortieRequest& request, const FlightFigures* singl
     const std::vector<Ring>& zones = request.keep_out ? *request.keep_out : none;
     s.legs = request.home_legs ? *request.home_legs : home_legs(request.home, *request.waypoints, zones);
     if (s.landing != request.home && !zones.empty()) s.legs.inbound = detour(xy(request.waypoints->back()), s.landing, zones);
+    s.legs.landing_z = ground_z_at(request.ground, request.home, s.landing);
     s.waypoints = *request.waypoints;
     s.pattern_to_m = single->pattern_m;
     s.flight = *single;

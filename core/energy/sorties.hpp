@@ -4,18 +4,24 @@
 // base with the reserve left, leaves it at the last such point, lands there,
 // swaps the battery, flies back to where it stopped and continues. Transits
 // fly round the no-fly zones (core/path/transit.hpp).
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "core/energy/flight_energy.hpp"
 #include "core/region/region.hpp"
+#include "core/terrain/terrain_grid.hpp"
 
 namespace sarbench {
 
 struct Sortie {
   Vec2 takeoff, landing;         // ground points: home or a base, then a base
   std::vector<Vec3> waypoints;   // its piece of the pattern, from the resume point to the stop point
-  HomeLegs legs;                 // corners takeoff -> first waypoint, last waypoint -> landing
+  // Corners takeoff -> first waypoint (with their heights when the transit
+  // follows the terrain), last waypoint -> landing; over an elevation
+  // model the takeoff's and the landing's ground (ground_z, landing_z).
+  // Heights are above the ground at the plan's home, as the pattern's.
+  HomeLegs legs;
   double pattern_from_m = 0.0, pattern_to_m = 0.0;  // the piece, as distances along the pattern
   FlightFigures flight;          // its time and energy (fly_mission)
 };
@@ -60,6 +66,15 @@ struct SortieRequest {
   const std::vector<Ring>* keep_out = nullptr;  // none when null
   const HomeLegs* home_legs = nullptr;  // the whole flight's legs from and to home, when already found
   Vec2 wind{};                          // the air's velocity (calm: zero)
+  // Over an elevation model (null or flat: flat ground): every base stands
+  // on its own ground, heights stay above the ground at `home` (the
+  // waypoints' frame), and with `follow_agl_m` (altitude_ref terrain) each
+  // transit from a base to the pattern follows the ground at that height
+  // within `follow_tolerance_m` (core/terrain/terrain_following.hpp); NaN:
+  // the transit flies level at the pattern's altitude.
+  const TerrainGrid* ground = nullptr;
+  double follow_agl_m = std::numeric_limits<double>::quiet_NaN();
+  double follow_tolerance_m = 5.0;
 };
 
 // The base nearest to `p` by the route round the zones, and that route's corners.
@@ -69,6 +84,15 @@ struct BaseRoute {
   double length_m = 0.0;
 };
 BaseRoute nearest_base(Vec2 p, const std::vector<Vec2>& bases, const std::vector<Ring>& keep_out);
+
+// A terrain-following transit ends over its resume point at the trial's
+// height above the ground and, when the pattern is further off it than
+// this there, moves vertically onto the pattern.
+inline constexpr double kResumeStep_m = 1e-6;
+
+// The ground at `p` in the heights of a flight from `home` (0 without a
+// model or on a flat one).
+double ground_z_at(const TerrainGrid* ground, Vec2 home, Vec2 p);
 
 // Splits the mission into sorties; one sortie (the whole mission, landing
 // at the nearest base) when the battery suffices. `single`, when given, is

@@ -167,14 +167,21 @@ VehicleFigures vehicle_figures(const Flight& flight, const std::vector<Vec2>& ba
   const std::vector<Ring>& zones = conditions.zones ? *conditions.zones : no_zones;
   if (!bases.empty() && !flight.empty()) {
     const BaseRoute land = nearest_base(xy(flight.waypoints.back()), bases, zones);
-    out.single = land_elsewhere(model, home, flight.waypoints.back(), land.corners, land.base, profile);
+    out.single = land_elsewhere(model, home, flight.waypoints.back(), land.corners, land.base, profile,
+                                ground_z_at(conditions.ground, flight.takeoff, land.base));
   }
   // No waypoints: no sortie (split stays the empty plan).
   out.fits = !flight.empty() && fits_one_battery(out.single, profile);
-  if (!out.fits && !flight.empty())
-    out.split = plan_sorties(
-        {flight.takeoff, &flight.waypoints, conditions.speed_m_s, &profile, bases, &zones, &flight.legs, conditions.wind},
-        &out.single);
+  if (!out.fits && !flight.empty()) {
+    SortieRequest request{flight.takeoff, &flight.waypoints, conditions.speed_m_s, &profile, bases, &zones,
+                          &flight.legs, conditions.wind};
+    request.ground = conditions.ground;
+    if (conditions.ground && conditions.terrain && conditions.terrain->grid) {
+      request.follow_agl_m = conditions.terrain->agl_m;
+      request.follow_tolerance_m = conditions.terrain->tolerance_m;
+    }
+    out.split = plan_sorties(request, &out.single);
+  }
   return out;
 }
 

@@ -47,7 +47,10 @@ struct FlightConditions {
   const PowerModel* power = nullptr;
   const TerrainFollow* terrain = nullptr;  // null: the waypoints' own heights
   Vec2 wind{};
-  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr, terrain, wind}; }
+  // The elevation model the ground points (home, bases) stand on: a
+  // battery sortie takes off and lands on its base's own ground (null: flat).
+  const TerrainGrid* ground = nullptr;
+  FlightConditions timing_only() const { return {speed_m_s, profile, zones, nullptr, terrain, wind, ground}; }
 };
 
 struct Flight {

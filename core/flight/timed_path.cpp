@@ -19,7 +19,7 @@ TimedPath time_search_path(Vec2 home, const std::vector<Vec3>& waypoints, double
   TimedPath out;
   if (waypoints.empty()) return out;
   const double altitude = legs.takeoff_height(waypoints.front().z);
-  out.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  out.takeoff_s = vertical_move_time(altitude - legs.ground_z, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   std::vector<Vec3> flown;
   flown.reserve(waypoints.size() + legs.outbound.size() + 1);
   flown.push_back({home.x, home.y, altitude});

@@ -49,7 +49,7 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
   MissionTiming m;
   if (waypoints.empty()) return m;
   const double altitude = legs.takeoff_height(waypoints.front().z);
-  m.takeoff_s = vertical_move_time(altitude, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
+  m.takeoff_s = vertical_move_time(altitude - legs.ground_z, p.takeoff_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
 
   // Reused per thread: sweeps time millions of missions.
   thread_local std::vector<Vec3> flown;
@@ -63,7 +63,7 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
   m.mission_time_s = m.takeoff_s + m.pattern_s;
 
   const Vec3 last = waypoints.back();
-  const double rtl_alt = std::max(p.rtl_altitude_m, last.z);
+  const double rtl_alt = legs.return_altitude(p.rtl_altitude_m, last.z);
   m.rtl_climb_s = vertical_move_time(rtl_alt - last.z, p.climb_speed_m_s, p.accel_up_m_s2, p.jerk_m_s3);
   if (legs.inbound.empty()) {
     const Vec3 leg[2] = {{last.x, last.y, rtl_alt}, {landing.x, landing.y, rtl_alt}};
@@ -74,7 +74,7 @@ MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, Vec2 l
     leg.push_back({landing.x, landing.y, rtl_alt});
     m.rtl_cruise_s = traverse_time(leg, path_limits(p, p.rtl_speed_m_s, wind));
   }
-  m.rtl_descent_s = descent_and_landing_time(rtl_alt, p);
+  m.rtl_descent_s = descent_and_landing_time(rtl_alt - legs.landing_z, p);
   m.rtl_time_s = m.rtl_climb_s + m.rtl_cruise_s + m.rtl_descent_s;
   m.flight_time_s = m.mission_time_s + m.rtl_time_s;
   return m;

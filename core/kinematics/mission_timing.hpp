@@ -4,6 +4,7 @@
 // the pattern, then return to launch (climb to the RTL altitude, fly home at
 // the return speed, descend, land).
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -60,13 +61,25 @@ struct HomeLegs {
   std::vector<Vec2> outbound, inbound;
   std::vector<double> outbound_z;
   double takeoff_z = std::numeric_limits<double>::quiet_NaN();
+  // The ground at the takeoff and at the landing point, in the flight's
+  // heights (over an elevation model a sortie's bases stand on their own
+  // ground, not the frame's z = 0; flat: both 0).
+  double ground_z = 0.0, landing_z = 0.0;
   // The height of outbound corner i, and the takeoff's, given the first waypoint's.
   double outbound_height(std::size_t i, double first_z) const { return outbound_z.empty() ? first_z : outbound_z[i]; }
   double takeoff_height(double first_z) const { return std::isnan(takeoff_z) ? first_z : takeoff_z; }
+  // The return's altitude from a last waypoint at last_z: rtl_altitude_m
+  // above the landing point's ground (PX4's return altitude is the
+  // destination's plus RTL_RETURN_ALT), or the last waypoint's if higher.
+  double return_altitude(double rtl_altitude_m, double last_z) const {
+    return std::max(landing_z + rtl_altitude_m, last_z);
+  }
 };
 
-// `waypoints` are at mission altitude (their z), `home` on the ground (z = 0);
-// the takeoff climbs to legs.takeoff_height(first waypoint's z).
+// `waypoints` are at mission altitude (their z), `home` on the ground
+// (legs.ground_z, 0 on flat ground); the takeoff climbs to
+// legs.takeoff_height(first waypoint's z), the landing descends to
+// legs.landing_z.
 // `wind` the air's velocity (path_limits).
 MissionTiming time_mission(Vec2 home, const std::vector<Vec3>& waypoints, double mission_speed,
                            const VehicleProfile& profile, const HomeLegs& legs = {}, Vec2 wind = {});

@@ -1,6 +1,8 @@
 #include "core/search/sortie_timeline.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/flight/fixed_wing_flight.hpp"
@@ -39,10 +41,15 @@ void append(TimedPath& out, const TimedPath& p, std::size_t from, double shift) 
 }
 
 // The first vertex of `p` from `from` on at `resume` (a sortie's piece
-// starts there).
-std::size_t resume_vertex(const TimedPath& p, Vec2 resume, std::size_t from) {
+// starts there); at height `z` too unless NaN (a terrain-following
+// transit may end over the resume point at another height).
+std::size_t resume_vertex(const TimedPath& p, Vec2 resume, std::size_t from,
+                          double z = std::numeric_limits<double>::quiet_NaN()) {
   std::size_t j = std::min(from, p.xy.size());
-  while (j < p.xy.size() && norm(p.xy[j] - resume) > 1e-6) ++j;
+  auto at_resume = [&](std::size_t i) {
+    return norm(p.xy[i] - resume) <= 1e-6 && (std::isnan(z) || p.z.empty() || std::abs(p.z[i] - z) <= 0.5 * kResumeStep_m);
+  };
+  while (j < p.xy.size() && !at_resume(j)) ++j;
   if (j == p.xy.size()) throw std::logic_error("time_sortie_search: a sortie's path misses its resume point");
   return j;
 }
@@ -65,7 +72,6 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
   const VehicleProfile& profile = *conditions.profile;
   TimedPath out;
   double start = 0.0;
-  std::vector<Vec3> flown;
   const bool plane = profile.type == VehicleType::fixed_wing;
   for (std::size_t k = 0; k < plan.sorties.size(); ++k) {
     const Sortie& s = plan.sorties[k];
@@ -85,14 +91,11 @@ TimedPath time_sortie_search(const Flight& single, const SortiePlan& plan, const
         append(out, p, 0, start);
         out.takeoff_s = p.takeoff_s;
       } else {
-        // Out from the base round the zones (not searching), then the piece.
-        const double altitude = s.waypoints.front().z;
-        flown.clear();
-        for (const Vec2& c : s.legs.outbound) flown.push_back({c.x, c.y, altitude});
-        flown.insert(flown.end(), s.waypoints.begin(), s.waypoints.end());
-        const TimedPath p = time_search_path(s.takeoff, flown, mission_speed, profile);
+        // Out from the base round the zones (not searching; over terrain
+        // from its own ground, following it as the pattern does), then the piece.
+        const TimedPath p = time_search_path(s.takeoff, s.waypoints, mission_speed, profile, s.legs);
         // The piece starts at the first vertex at its resume point.
-        const std::size_t j = resume_vertex(p, xy(s.waypoints.front()), 0);
+        const std::size_t j = resume_vertex(p, xy(s.waypoints.front()), 0, s.waypoints.front().z);
         start_at(out, p, j, start);
         append(out, p, j, start);
       }

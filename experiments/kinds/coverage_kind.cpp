@@ -86,6 +86,7 @@ FlightConditions CoverageSpec::conditions(const VehicleProfile& profile, const C
   FlightConditions c{r.speed_m_s, &profile, &r.region->area.keep_out};
   c.wind = r.wind();
   if (r.follow.grid) c.terrain = &r.follow;
+  if (r.region->terrain && !r.region->terrain->flat()) c.ground = r.region->terrain.get();
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/flight/fixed_wing_flight.hpp"
 #include "core/flight/flight_agl.hpp"
 #include "core/random/rng.hpp"
 #include "core/search/area_detection.hpp"
@@ -118,27 +119,29 @@ void CoverageSpec::fill_flight_columns(const Trial& t, const CoverageRecipe& r, 
     row.set_real(Column::gsd_max_cm_px, gsd_max * 100.0);
     row.set_integer(Column::photos, photos);
   }
-  if (r.region->terrain) fill_terrain_columns(t, r, flights, row);
+  if (r.region->terrain) fill_terrain_columns(t, r, flights, figures, row);
 }
 
 // Over a terrain model: the height above the ground along every vehicle's
-// flight, and status `terrain` (with where) below the profile's clearance.
+// flight and, when it is split, along each of its battery sorties (their
+// transits and returns), and status `terrain` (with where) below the
+// profile's clearance.
 void CoverageSpec::fill_terrain_columns(const Trial& t, const CoverageRecipe& r,
-                                        const std::vector<VehicleFlight>& flights, ResultRow& row) const {
+                                        const std::vector<VehicleFlight>& flights, const FleetFigures& figures,
+                                        ResultRow& row) const {
   const std::vector<VehicleProfile> profiles = vehicle_profiles(t, r);
   AglRange all;
   std::size_t lowest_vehicle = 0;
   bool lowest_on_return = false;
   double rtl_alt = 0.0, ret_min = 0.0;
-  for (std::size_t k = 0; k < flights.size(); ++k) {
-    const FlightAgl a = flight_agl(flights[k].flight, profiles[k], *r.region->terrain);
+  auto add = [&](std::size_t k, const FlightAgl& a) {
     const AglRange whole = a.whole();
     if (whole.nodata) {
       std::ostringstream s;
       s << "the terrain model has no data under the flight at (" << whole.nodata_at.x << ", " << whole.nodata_at.y << ")";
       throw std::invalid_argument(s.str());
     }
-    if (!whole.sampled) continue;
+    if (!whole.sampled) return;
     if (!all.sampled || whole.min_m < all.min_m) {
       lowest_vehicle = k;
       lowest_on_return = a.ret.sampled && (!a.mission.sampled || a.ret.min_m < a.mission.min_m);
@@ -146,6 +149,15 @@ void CoverageSpec::fill_terrain_columns(const Trial& t, const CoverageRecipe& r,
       ret_min = a.ret.min_m;
     }
     all.add(whole);
+  };
+  const TerrainGrid& grid = *r.region->terrain;
+  for (std::size_t k = 0; k < flights.size(); ++k) {
+    add(k, flight_agl(flights[k].flight, profiles[k], grid));
+    // A plane's sorties are cut from its flown path (not over terrain yet).
+    if (k < figures.size() && !figures[k].fits && !cruises_as_plane(profiles[k]) && !flights[k].flight.empty()) {
+      const double ref = grid.height(flights[k].flight.takeoff);
+      for (const Sortie& s : figures[k].split.sorties) add(k, sortie_agl(s, profiles[k], grid, ref));
+    }
   }
   if (!all.sampled) return;
   row.set_real(Column::min_agl_m, all.min_m);

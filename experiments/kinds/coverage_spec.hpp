@@ -80,6 +80,7 @@ class CoverageSpec final : public KindSpec {
   void fill_flight_columns(const Trial& t, const CoverageRecipe& r, const CoveragePlan& plan,
                            const FleetFigures& figures, ResultRow& row) const;
   void fill_terrain_columns(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
+                            const FleetFigures& figures,
                             ResultRow& row) const;
   void fill_search_figures(const Trial& t, const CoverageRecipe& r, const std::vector<VehicleFlight>& flights,
                            const FleetFigures& figures, const RunFlags& flags, ResultRow& row) const;
