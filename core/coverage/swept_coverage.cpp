@@ -310,12 +310,18 @@ struct Inner {
   Vec2 c, u;  // centre, unit vector along the first side
   double hu, hv;
 };
+// A footprint's bottom is convex, its top concave: each the larger
+// (smaller) of its two sides' lines over the footprint's extent, so no
+// branch picks the side (which side is due flips unpredictably from end to
+// end of a slab). A top is kept negated (sign -1), its lines too, so that
+// both are a max.
 struct End {
   double x1;      // the footprint's right end: gone past it
   double lx, ly;  // the chain's first corner
   double mx, my;  // its middle corner
   double s1, s2;  // the slopes of its two sides
-  double at(double x) const { return x < mx ? ly + (x - lx) * s1 : my + (x - mx) * s2; }
+  double sign;    // +1: a bottom; -1: a top, ly, my, s1 and s2 negated
+  double at(double x) const { return sign * std::max(ly + (x - lx) * s1, my + (x - mx) * s2); }
 };
 struct FootEvent {
   double y;
@@ -551,9 +557,18 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     const Vec2 l = c[0], r = c[3], diag = r - l, m = c[1] - l;
     const bool first_below = diag.x * m.y - diag.y * m.x < 0.0;
     const Vec2 d = first_below ? c[1] : c[2], u = first_below ? c[2] : c[1];
-    auto slope = [](Vec2 a, Vec2 b) { return b.x > a.x ? (b.y - a.y) / (b.x - a.x) : 0.0; };
-    bottoms[sp.quad] = {sp.x1, l.x, l.y, d.x, d.y, slope(l, d), slope(d, r)};
-    tops[sp.quad] = {sp.x1, l.x, l.y, u.x, u.y, slope(l, u), slope(u, r)};
+    // A side vertical in this frame (its ends' x equal) is never met
+    // strictly inside the extent: the chain's other side stands for it.
+    auto chain = [&](Vec2 m, double sign) {
+      const bool first = m.x > l.x, second = r.x > m.x;
+      const double s1 = first ? (m.y - l.y) / (m.x - l.x) : 0.0, s2 = second ? (r.y - m.y) / (r.x - m.x) : 0.0;
+      End e{sp.x1, l.x, l.y, m.x, m.y, first ? s1 : s2, second ? s2 : s1, sign};
+      if (!first) e.lx = m.x, e.ly = m.y;
+      e.ly *= sign, e.my *= sign, e.s1 *= sign, e.s2 *= sign;
+      return e;
+    };
+    bottoms[sp.quad] = chain(d, 1.0);
+    tops[sp.quad] = chain(u, -1.0);
   }
   constexpr std::uint32_t kBoxRef = 0x80000000u;
   std::vector<FootEvent>& events = scratch.events;
