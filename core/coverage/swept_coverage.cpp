@@ -343,6 +343,26 @@ struct SlabScratch {
   std::vector<End> ends;
   std::vector<FootEvent> events;
   std::vector<Item> items;
+  std::vector<std::uint32_t> cell_start, cell_feet;  // NearGrid's
+};
+
+// The footprints near a point, for the deep test's second look: a grid
+// over a band's oblique footprints, each cell listing the footprints (path
+// order) whose bounding box meets it. A footprint that would fill more
+// than kCellsPerFoot cells is left out: the test then asks fewer
+// footprints and keeps more events, never drops a true one.
+struct NearGrid {
+  static constexpr std::size_t kMaxSide = 256, kCellsPerFoot = 36;
+  double x0 = 0.0, y0 = 0.0, inv_w = 0.0, inv_h = 0.0;
+  std::size_t nx = 0, ny = 0;  // 0: no grid
+  std::vector<std::uint32_t>* start = nullptr;
+  std::vector<std::uint32_t>* feet = nullptr;
+  // The cell holding a coordinate, clamped to the grid (NaN: the first).
+  static std::size_t cell(double g, std::size_t n) {
+    return g > 0.0 ? static_cast<std::size_t>(std::min(g, static_cast<double>(n) - 1.0)) : 0;
+  }
+  std::size_t cell_x(double x) const { return cell((x - x0) * inv_w, nx); }
+  std::size_t cell_y(double y) const { return cell((y - y0) * inv_h, ny); }
 };
 
 // Areas covered at least once and at least twice by convex footprints,
@@ -367,8 +387,10 @@ struct SlabScratch {
 // - A corner or crossing strictly inside two other footprints has the
 //   twice-covered region on every side: it bends neither length and is no
 //   event. The legs next to its own along the path are asked (a turn's
-//   chords overlap their neighbours almost whole); one not found inside
-//   two of them stays an event, so the test only ever drops true non-events.
+//   chords overlap their neighbours almost whole), then, if not found
+//   there, the footprints near it on a grid (a track's end under a turn,
+//   another turn looping over it). One not found inside two stays an
+//   event, so the test only ever drops true non-events.
 // - The oblique footprints cluster along y (a parallel line's turns at the
 //   two ends of its tracks): the plane is cut into bands at the gaps
 //   between clusters and each band swept on its own, the footprints
@@ -517,8 +539,68 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     const double along = dot(d, r.u), across = r.u.x * d.y - r.u.y * d.x;
     return std::abs(along) < r.hu && std::abs(across) < r.hv;
   };
+  NearGrid grid;
+  grid.start = &scratch.cell_start, grid.feet = &scratch.cell_feet;
+  // The band's grid, made when the deep test first needs it: cells about
+  // a third as large as the band's oblique footprints.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::vector<Span>* band_now = nullptr;
+  enum class GridState { unbuilt, built, off } grid_state = GridState::unbuilt;
+  std::size_t grid_asked = 0, grid_found = 0;  // over the whole sweep
+  auto build_grid = [&] {
+    const std::vector<Span>& feet = *band_now;
+    grid.nx = 0;
+    grid_state = GridState::built;
+    double gx0 = kInf, gy0 = kInf, gx1 = -kInf, gy1 = -kInf, sides = 0.0;
+    std::size_t n_obl = 0;
+    for (const Span& sp : feet)
+      if (!sp.box) {
+        gx0 = std::min(gx0, sp.x0), gx1 = std::max(gx1, sp.x1), gy0 = std::min(gy0, sp.y0), gy1 = std::max(gy1, sp.y1);
+        sides += (sp.x1 - sp.x0) + (sp.y1 - sp.y0), ++n_obl;
+      }
+    double cell = n_obl > 0 ? sides / (6.0 * static_cast<double>(n_obl)) : 0.0;  // a third of their mean side
+    // No more cells than a few per oblique footprint (sparse ones over a
+    // wide area: the grid would cost more to clear than it saves).
+    if (const double cap = 4.0 * static_cast<double>(n_obl) + 16.0; cell > 0.0 && (gx1 - gx0) * (gy1 - gy0) > cap * cell * cell)
+      cell = std::sqrt((gx1 - gx0) * (gy1 - gy0) / cap);
+    if (n_obl > 0 && cell > 0.0 && gx1 > gx0 && gy1 > gy0) {
+      auto side = [&](double extent) {
+        return static_cast<std::size_t>(std::clamp(std::ceil(extent / cell), 1.0, static_cast<double>(NearGrid::kMaxSide)));
+      };
+      grid.nx = side(gx1 - gx0), grid.ny = side(gy1 - gy0);
+      grid.x0 = gx0, grid.y0 = gy0;
+      grid.inv_w = static_cast<double>(grid.nx) / (gx1 - gx0), grid.inv_h = static_cast<double>(grid.ny) / (gy1 - gy0);
+      std::vector<std::uint32_t>& start = *grid.start;
+      std::vector<std::uint32_t>& cells = *grid.feet;
+      start.assign(grid.nx * grid.ny + 1, 0);
+      // Counted, then placed (the counts' prefix sums are the cells' starts).
+      for (int pass = 0; pass < 2; ++pass) {
+        for (const Span& sp : feet) {
+          if (sp.x1 < gx0 || sp.x0 > gx1 || sp.y1 < gy0 || sp.y0 > gy1) continue;
+          const std::size_t ix0 = grid.cell_x(sp.x0), ix1 = grid.cell_x(sp.x1);
+          const std::size_t iy0 = grid.cell_y(sp.y0), iy1 = grid.cell_y(sp.y1);
+          if ((ix1 - ix0 + 1) * (iy1 - iy0 + 1) > NearGrid::kCellsPerFoot) continue;
+          for (std::size_t iy = iy0; iy <= iy1; ++iy)
+            for (std::size_t ix = ix0; ix <= ix1; ++ix) {
+              const std::size_t c = iy * grid.nx + ix;
+              if (pass == 0) ++start[c + 1];
+              else cells[start[c]++] = static_cast<std::uint32_t>(sp.index);
+            }
+        }
+        if (pass == 0) {
+          for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+          cells.resize(start.back());
+          // Placing advances each cell's start to the next one's: shifted back after.
+        } else {
+          for (std::size_t c = start.size() - 1; c > 0; --c) start[c] = start[c - 1];
+          start[0] = 0;
+        }
+      }
+    }
+  };
   // Inside two footprints other than those of legs a and b (path order),
-  // found among their neighbours along the path, the nearest first.
+  // found among their neighbours along the path, the nearest first, then
+  // on the grid.
   auto deep = [&](Vec2 p, std::size_t a, std::size_t b) {
     const std::size_t n = inner.size();
     int found = 0;
@@ -531,10 +613,24 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
     };
     for (std::size_t k = 1; k <= kNeighbourLegs; ++k)
       if (ask(a, k, false) || ask(a, k, true) || (a != b && (ask(b, k, false) || ask(b, k, true)))) return true;
+    // Not found among the neighbours: the footprints near it (a track's
+    // end under a turn, another turn), counted afresh. Given up once it
+    // seldom finds any (sparse oblique legs, a lawnmower's boundary steps).
+    if (grid_state == GridState::off) return false;
+    if (grid_state == GridState::unbuilt) build_grid();
+    if (++grid_asked >= 512 && 8 * grid_found < grid_asked) grid_state = GridState::off;
+    if (grid.nx == 0) return false;
+    const double gx = (p.x - grid.x0) * grid.inv_w, gy = (p.y - grid.y0) * grid.inv_h;
+    if (!(gx >= 0.0 && gx < static_cast<double>(grid.nx) && gy >= 0.0 && gy < static_cast<double>(grid.ny))) return false;
+    const std::size_t cell = grid.cell_y(p.y) * grid.nx + grid.cell_x(p.x);
+    found = 0;
+    for (std::uint32_t k = (*grid.start)[cell]; k < (*grid.start)[cell + 1]; ++k) {
+      const std::uint32_t c = (*grid.feet)[k];
+      if (c != a && c != b && well_inside(inner[c], p) && ++found == 2) return ++grid_found, true;
+    }
     return false;
   };
 
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<Span>& band_feet = scratch.band_feet;  // a band's footprints, by x0, when there are bands
   band_feet.clear();
   std::vector<double>& xs = scratch.xs;
@@ -587,6 +683,8 @@ std::pair<double, double> slab_areas(const PathFeet& feet_in, const std::vector<
         if (sp.y1 > y_lo && sp.y0 < y_hi) band_feet.push_back(sp);
     const std::vector<Span>& feet = band_edges.empty() ? foot_spans : band_feet;
     if (feet.empty()) continue;
+    band_now = &feet;
+    if (grid_state != GridState::off) grid_state = GridState::unbuilt;
     xs.clear();
     for (const Span& sp : feet)
       if (sp.box) xs.push_back(sp.x0), xs.push_back(sp.x1);

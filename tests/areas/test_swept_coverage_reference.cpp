@@ -238,3 +238,22 @@ TEST_CASE("swept coverage equals the slab reference with turn clusters along the
     check_against_reference(area, {w}, sw);
   }
 }
+
+TEST_CASE("swept coverage equals the slab reference where turns lie over other turns and the tracks' ends",
+          "[coverage][property]") {
+  // Narrow spacing for the sweep and finely sampled turns: each turn's
+  // chords lie inside the tracks' ends and the neighbouring turns, which
+  // are no neighbours along the path (the deep test's grid finds them).
+  Rng rng(3004);
+  for (int trial = 0; trial < 3; ++trial) {
+    const double sw = rng.uniform(20.0, 30.0), spacing = sw * rng.uniform(0.5, 0.8);
+    const double radius = rng.uniform(0.6, 1.0) * spacing, step = rng.uniform(0.6, 1.2);
+    const double heading = trial == 0 ? std::numbers::pi / 2 : rng.uniform(0.0, std::numbers::pi);
+    const Waypoints w = plane_line(rng, {0.0, 0.0}, heading, rng.uniform(150.0, 300.0), spacing, 8, radius, step);
+    const double span = 400.0 + 30.0 * spacing;
+    const SearchArea area =
+        trial == 2 ? star_with_holes(rng, 0.8 * span, 6, 3)
+                   : SearchArea::plain(Region({{-span, -span}, {span, -span}, {span, span}, {-span, span}}));
+    check_against_reference(area, {w}, sw);
+  }
+}
