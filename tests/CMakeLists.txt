@@ -45,6 +45,7 @@ add_executable(sarbench_tests
   terrain/test_terrain.cpp
   terrain/test_terrain_relief.cpp
   terrain/test_sensor_terrain.cpp
+  terrain/test_detection_terrain.cpp
 )
 target_link_libraries(sarbench_tests PRIVATE sarbench_experiments sarbench_analysis Catch2::Catch2WithMain)
 # zlib decodes the hillshade's PNG back (terrain/test_terrain_relief.cpp).

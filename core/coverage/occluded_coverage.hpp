@@ -8,16 +8,15 @@
 // trapezoids and end squares of terrain_coverage.hpp) and, at one of the
 // positions along the segment whose square footprint holds the centre (sampled every quarter cell, both ends of that
 // stretch included), the sight line from the vehicle to the ground at the
-// centre stays above the ground. The sight line is sampled where terrain
-// following samples a leg (every quarter cell and at every line through
-// cell centres, where the bilinear ground bends), the ground point itself
-// aside. coverage_ratio and overlap_ratio are then cell counts (cells seen
+// centre stays above the ground (core/terrain/line_of_sight.hpp).
+// coverage_ratio and overlap_ratio are then cell counts (cells seen
 // once or more, twice or more, over the cells whose centres are
 // searchable); covered_area_m2 is coverage_ratio x the exact searchable
 // area.
 #include <vector>
 
 #include "core/coverage/swept_coverage.hpp"
+#include "core/terrain/line_of_sight.hpp"
 #include "core/terrain/sensor_scale.hpp"
 #include "core/terrain/terrain_grid.hpp"
 
@@ -30,9 +29,5 @@ CoverageFigures occluded_coverage_figures(const SearchArea& area, const std::vec
                                           const std::vector<const SensorScale*>& scales,
                                           const std::vector<double>& ground_ref_m, double sweep_width,
                                           const TerrainGrid& grid);
-
-// Whether the ground at `target` is visible from `eye` (x, y and the height
-// above sea level), for tests.
-bool line_of_sight(Vec3 eye, Vec2 target, const TerrainGrid& grid);
 
 }  // namespace sarbench

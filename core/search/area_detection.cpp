@@ -5,9 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <stdexcept>
+#include <utility>
 
 #include "core/search/event_figures.hpp"
+#include "core/search/segment_sensing.hpp"
 
 namespace sarbench {
 
@@ -15,16 +18,28 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// One segment's sweep: a capsule (disc) or a rectangle (footprint).
+// One segment's sweep: a capsule (disc) or a rectangle (footprint). Over
+// terrain the sensor's size changes along a segment, and the sweep of each
+// piece between the scale's stations is the convex hull of the sensor at
+// its two ends (the union of linearly scaled homothetic shapes is): for
+// the footprint a convex polygon; for the disc the circle at every
+// station and, between two, the polygon through the outer tangent points.
 struct Shape {
-  Vec2 a, b, d, n;
-  double len = 0.0, half = 0.0;  // disc: r; footprint: w / 2
+  enum class Form { capsule, rectangle, polygon, circle } form = Form::capsule;
+  Vec2 a, b, d, n;  // polygon: the piece's ends; circle: a = b = the centre; d, n the segment's
+  double len = 0.0, half = 0.0;  // disc: r; footprint: w / 2 (polygon: its largest half side)
   double phn = 0.0, phd = 0.0;   // angles of n and d
   bool disc = true;
   bool joined = false;  // the path's previous segment ends at a (its disc holds this back cap)
   std::size_t path = 0, seg = 0;
+  double u0 = 0.0;  // where a lies along the segment
   double t_start = 0.0;
   Box2 box;
+  // Polygon: counter-clockwise vertices, each edge's outward unit normal
+  // and offset (inside: dot(normal, p) < offset).
+  std::array<Vec2, 8> v{}, nrm{};
+  std::array<double, 8> off{};
+  int nv = 0;
 };
 
 // A boundary piece: a line P + t D (t in [0, len]) or an arc of radius
@@ -40,7 +55,35 @@ struct Piece {
 
 double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
-std::array<Piece, 4> pieces_of(const Shape& s) {
+std::array<Piece, 4> capsule_or_rectangle_pieces(const Shape& s);
+
+struct Pieces {
+  std::array<Piece, 8> p{};
+  int n = 0;
+};
+
+Pieces pieces_of(const Shape& s) {
+  Pieces out;
+  if (s.form == Shape::Form::circle) {
+    out.p[0] = Piece{true, s.a, {}, 2.0 * kPi, 0.0, s.half};
+    out.n = 1;
+    return out;
+  }
+  if (s.form == Shape::Form::polygon) {
+    for (int i = 0; i < s.nv; ++i) {
+      const Vec2 a = s.v[static_cast<std::size_t>(i)], b = s.v[static_cast<std::size_t>((i + 1) % s.nv)];
+      const double l = norm(b - a);
+      out.p[static_cast<std::size_t>(out.n++)] = Piece{false, a, (1.0 / l) * (b - a), l, 0.0, 0.0};
+    }
+    return out;
+  }
+  out.n = 4;
+  const std::array<Piece, 4> four = capsule_or_rectangle_pieces(s);
+  std::copy(four.begin(), four.end(), out.p.begin());
+  return out;
+}
+
+std::array<Piece, 4> capsule_or_rectangle_pieces(const Shape& s) {
   const Vec2 rn = s.half * s.n;
   if (s.disc) {
     const double phn = s.phn;
@@ -63,6 +106,16 @@ double segment_distance(const Shape& s, Vec2 p) {
 
 // Whether p lies in the shape shrunk by eps (its interior).
 bool inside(const Shape& s, Vec2 p, double eps) {
+  if (s.form == Shape::Form::circle) {
+    const Vec2 e = p - s.a;
+    const double h = s.half - eps;
+    return dot(e, e) < h * h;
+  }
+  if (s.form == Shape::Form::polygon) {
+    for (int i = 0; i < s.nv; ++i)
+      if (!(dot(s.nrm[static_cast<std::size_t>(i)], p) < s.off[static_cast<std::size_t>(i)] - eps)) return false;
+    return true;
+  }
   const Vec2 q = p - s.a;
   const double u = dot(q, s.d), x = dot(q, s.n), h = s.half - eps;
   if (s.disc) {
@@ -88,6 +141,26 @@ void clip(double alpha, double beta, double lo, double hi, double& t0, double& t
 // The t of the line P + t D (|D| = 1) inside the shape shrunk by eps, as
 // [t0, t1] (empty when t0 >= t1); the shape is convex, so it is one interval.
 void line_interval(const Shape& s, Vec2 P, Vec2 D, double eps, double& t0, double& t1) {
+  if (s.form == Shape::Form::polygon) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    t0 = -inf, t1 = inf;
+    for (int i = 0; i < s.nv && t0 < t1; ++i) {
+      const Vec2 nv = s.nrm[static_cast<std::size_t>(i)];
+      clip(dot(nv, P), dot(nv, D), -inf, s.off[static_cast<std::size_t>(i)] - eps, t0, t1);
+    }
+    return;
+  }
+  if (s.form == Shape::Form::circle) {
+    const Vec2 e = P - s.a;
+    const double h = s.half - eps, bq = dot(D, e), cq = dot(e, e) - h * h, disc = bq * bq - cq;
+    if (disc <= 0.0) {
+      t0 = 1.0, t1 = 0.0;
+      return;
+    }
+    const double sq = std::sqrt(disc);
+    t0 = -bq - sq, t1 = -bq + sq;
+    return;
+  }
   const Vec2 q = P - s.a;
   const double x0 = dot(q, s.n), xd = dot(D, s.n), u0 = dot(q, s.d), ud = dot(D, s.d);
   const double h = s.half - eps;
@@ -132,6 +205,19 @@ struct Cover {
 // where a shrunk one would (near tangent points, of width sqrt(eps)).
 void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, bool before, std::vector<Cover>& out) {
   const double h = k.half + eps;
+  if (k.form == Shape::Form::circle) {
+    const Vec2 e = pc.p - k.a;
+    const double de = std::sqrt(dot(e, e));
+    if (de < eps && std::fabs(pc.r - k.half) < eps) {  // the same circle: the earlier one's
+      if (before) out.push_back({0.0, pc.len, order, before});
+      return;
+    }
+    if (de >= pc.r + h) return;
+    if (de + pc.r < h) {
+      out.push_back({0.0, pc.len, order, before});
+      return;
+    }
+  }
   bool same_circle = false;
   if (k.disc) {
     const Vec2 ea = k.a - pc.p, eb = k.b - pc.p;
@@ -144,19 +230,27 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
     }
   }
   thread_local std::vector<double> cand;
-  cand.assign({0.0, kPi});
+  cand.assign({0.0, pc.len});
   auto add_cos = [&](double phase, double v) {  // cos(theta - phase) = v
     if (v < -1.0 || v > 1.0) return;
     const double ac = std::acos(v);
     for (const double th : {phase + ac, phase - ac}) {
       const double t = wrap(th - pc.th0);
-      if (t > 0.0 && t < kPi) cand.push_back(t);
+      if (t > 0.0 && t < pc.len) cand.push_back(t);
     }
   };
   const double phn = k.phn, phd = k.phd;
   const Vec2 q = pc.p - k.a;
   const double xq = dot(q, k.n), uq = dot(q, k.d);
-  if (k.disc) {  // its boundary: the side lines where 0 <= u <= len, and the end circles
+  if (k.form == Shape::Form::circle) {
+    const double de = std::sqrt(dot(q, q));
+    if (de >= 1e-12) add_cos(std::atan2(-q.y, -q.x), (de * de + pc.r * pc.r - h * h) / (2.0 * pc.r * de));
+  } else if (k.form == Shape::Form::polygon) {
+    for (int i = 0; i < k.nv; ++i) {
+      const Vec2 nv = k.nrm[static_cast<std::size_t>(i)];
+      add_cos(std::atan2(nv.y, nv.x), (k.off[static_cast<std::size_t>(i)] + eps - dot(nv, pc.p)) / pc.r);
+    }
+  } else if (k.disc) {  // its boundary: the side lines where 0 <= u <= len, and the end circles
     for (const double side : {h, -h}) {
       const double v = (side - xq) / pc.r;
       if (v < -1.0 || v > 1.0) continue;
@@ -165,7 +259,7 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
         const double u = uq - pc.r * sg * sv;  // cos(theta - phd) = -sin(theta - phn)
         if (u < -eps || u > k.len + eps) continue;
         const double t = wrap(phn + sg * ac - pc.th0);
-        if (t > 0.0 && t < kPi) cand.push_back(t);
+        if (t > 0.0 && t < pc.len) cand.push_back(t);
       }
     }
     if (same_circle) {  // where its own cap arc ends (u = 0, u = len)
@@ -203,9 +297,9 @@ void arc_cover(const Piece& pc, const Shape& k, double eps, std::size_t order, b
 
 // Boundary of a shape coinciding with the piece in the same direction:
 // owned by the earlier shape.
-void coincident_cover(const Piece& pc, const std::array<Piece, 4>& k, double eps, std::size_t order,
-                      std::vector<Cover>& out) {
-  for (const Piece& o : k) {
+void coincident_cover(const Piece& pc, const Pieces& k, double eps, std::size_t order, std::vector<Cover>& out) {
+  for (int i = 0; i < k.n; ++i) {
+    const Piece& o = k.p[static_cast<std::size_t>(i)];
     if (o.arc != pc.arc) continue;
     if (pc.arc) {
       const Vec2 dq = o.p - pc.p;
@@ -285,12 +379,130 @@ void integrate(const Piece& pc, double s0, double s1, std::size_t order, std::si
   }
 }
 
-std::vector<Shape> shapes_of(const std::vector<const TimedPath*>& paths, const DetectionModel& model) {
+// A convex polygon from points (its hull; duplicates and collinear points
+// dropped). False when it has no area.
+bool set_polygon(Shape& s, std::span<const Vec2> pts) {
+  std::array<Vec2, 16> p{};
+  std::size_t n = std::min(pts.size(), p.size());
+  std::copy(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(n), p.begin());
+  std::sort(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(n),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  // Andrew's monotone chain.
+  std::array<Vec2, 32> h{};
+  std::size_t k = 0;
+  const double tiny = 1e-12 * std::max(1.0, s.half * s.half);
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k >= 2 && cross(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= tiny) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = n - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 1] - h[k - 2], p[i] - h[k - 2]) <= tiny) --k;
+    h[k++] = p[i];
+  }
+  if (k > 0) --k;  // the first point again
+  if (k < 3 || k > s.v.size()) return false;
+  s.nv = static_cast<int>(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    s.v[i] = h[i];
+    const Vec2 e = h[(i + 1) % k] - h[i];
+    const double l = norm(e);
+    s.nrm[i] = {e.y / l, -e.x / l};
+    s.off[i] = dot(s.nrm[i], h[i]);
+  }
+  s.box = {h[0], h[0]};
+  for (std::size_t i = 0; i < k; ++i) {
+    s.box.min.x = std::min(s.box.min.x, h[i].x), s.box.min.y = std::min(s.box.min.y, h[i].y);
+    s.box.max.x = std::max(s.box.max.x, h[i].x), s.box.max.y = std::max(s.box.max.y, h[i].y);
+  }
+  return true;
+}
+
+// Over terrain: segment i of path k (scale `sc`, null: the nominal size)
+// as one shape per piece between its stations (the footprint), or a circle
+// per station and a tangent polygon per piece (the disc).
+void scaled_shapes(const TimedPath& p, std::size_t k, std::size_t i, const SensorScale* sc, bool disc, double half,
+                   std::vector<Shape>& out) {
+  Shape base;
+  base.a = p.xy[i], base.b = p.xy[i + 1];
+  const double len = norm(base.b - base.a);
+  if (!(len > 1e-9)) return;
+  base.d = (1.0 / len) * (base.b - base.a);
+  base.n = {-base.d.y, base.d.x};
+  base.phn = std::atan2(base.n.y, base.n.x);
+  base.phd = std::atan2(base.d.y, base.d.x);
+  base.disc = false;
+  base.path = k, base.seg = i;
+  std::array<double, 2> unit_t{0.0, 1.0}, unit_k{1.0, 1.0};
+  const double* ts = sc ? sc->t.data() + sc->first[i] : unit_t.data();
+  const double* ks = sc ? sc->k.data() + sc->first[i] : unit_k.data();
+  const std::size_t m = sc ? sc->first[i + 1] - sc->first[i] : 2;
+  auto station = [&](std::size_t j) { return base.a + (ts[j] * len) * base.d; };
+  auto timed = [&](Shape& s, double u) {
+    s.u0 = u;
+    s.t_start = p.time_at(i, u);
+  };
+  const double e_box = disc ? 1.0 : std::numbers::sqrt2;
+  // The shape's box, widened uniformly round its core a..b (the buckets read the margin back).
+  auto box_round = [&](Shape& s, double h) {
+    const double e = e_box * h;
+    s.box = {{std::min(s.a.x, s.b.x) - e, std::min(s.a.y, s.b.y) - e}, {std::max(s.a.x, s.b.x) + e, std::max(s.a.y, s.b.y) + e}};
+  };
+  for (std::size_t j = 0; j < m; ++j) {
+    const Vec2 c = station(j);
+    const double r = half * ks[j];
+    if (disc && r > 0.0 && !(j == 0 && i > 0 && !out.empty() && out.back().path == k && out.back().seg + 1 == i)) {
+      Shape s = base;
+      s.form = Shape::Form::circle;
+      s.a = s.b = c;
+      s.len = 0.0;
+      s.half = r;
+      timed(s, ts[j] * len);
+      box_round(s, r);
+      out.push_back(s);
+    }
+    if (j + 1 == m) break;
+    const Vec2 c1 = station(j + 1);
+    const double r1 = half * ks[j + 1], plen = (ts[j + 1] - ts[j]) * len;
+    if (!(plen > 1e-9) || !(std::max(r, r1) > 0.0)) continue;
+    Shape s = base;
+    s.form = Shape::Form::polygon;
+    s.a = c, s.b = c1, s.len = plen, s.half = std::max(r, r1);
+    timed(s, ts[j] * len);
+    std::array<Vec2, 8> pts{};
+    std::size_t np = 0;
+    if (disc) {
+      const double sa = (r1 - r) / plen;
+      if (std::fabs(sa) >= 1.0) continue;  // one disc holds the other
+      const double ca = std::sqrt(1.0 - sa * sa);
+      const Vec2 up = ca * base.n - sa * base.d, down = -ca * base.n - sa * base.d;
+      pts = {c + r * down, c1 + r1 * down, c1 + r1 * up, c + r * up};
+      np = 4;
+    } else {
+      for (const auto& [q, h] : {std::pair{c, r}, std::pair{c1, r1}})
+        for (const double sd : {-1.0, 1.0})
+          for (const double sn : {-1.0, 1.0}) pts[np++] = q + (sd * h) * base.d + (sn * h) * base.n;
+    }
+    if (!set_polygon(s, std::span<const Vec2>(pts.data(), np))) continue;
+    box_round(s, s.half);
+    out.push_back(s);
+  }
+}
+
+std::vector<Shape> shapes_of(const std::vector<const TimedPath*>& paths, const DetectionModel& model,
+                             const std::vector<SensorScale>& scales = {}) {
   if (model.kind == DetectionModel::Kind::inverse_cube)
     throw std::invalid_argument("the area evaluation needs the disc or footprint detection model");
   std::vector<Shape> shapes;
   const bool disc = model.kind == DetectionModel::Kind::disc;
   const double half = disc ? model.radius_m : 0.5 * model.width_m;
+  if (!scales.empty()) {
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      const SensorScale* sc = scales[k].segments() == 0 ? nullptr : &scales[k];
+      for (std::size_t i = 0; i < paths[k]->segments(); ++i) scaled_shapes(*paths[k], k, i, sc, disc, half, shapes);
+    }
+    std::stable_sort(shapes.begin(), shapes.end(), [](const Shape& x, const Shape& y) { return x.t_start < y.t_start; });
+    return shapes;
+  }
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const TimedPath& p = *paths[k];
     for (std::size_t i = 0; i < p.segments(); ++i) {
@@ -304,6 +516,7 @@ std::vector<Shape> shapes_of(const std::vector<const TimedPath*>& paths, const D
       s.phd = std::atan2(s.d.y, s.d.x);
       s.half = half;
       s.disc = disc;
+      s.form = disc ? Shape::Form::capsule : Shape::Form::rectangle;
       s.path = k, s.seg = i;
       s.t_start = p.t[i];
       s.joined = !shapes.empty() && shapes.back().path == k && shapes.back().seg + 1 == i;
@@ -372,16 +585,16 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
   thread_local std::vector<Cover> covers;
   thread_local std::vector<double> bps;
   constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-  thread_local std::vector<std::array<Piece, 4>> pieces;
+  thread_local std::vector<Pieces> pieces;
   thread_local std::vector<Box2> boxes;
   pieces.resize(shapes.size());
   boxes.resize(shapes.size());
   for (std::size_t j = 0; j < shapes.size(); ++j) pieces[j] = pieces_of(shapes[j]), boxes[j] = shapes[j].box;
   for (std::size_t j = 0; j < shapes.size(); ++j) {
-    for (std::size_t pi = 0; pi < 4; ++pi) {
+    for (std::size_t pi = 0; pi < static_cast<std::size_t>(pieces[j].n); ++pi) {
       // A joined capsule's back cap lies in the previous capsule: never on U's boundary.
-      if (pi == 3 && shapes[j].disc && shapes[j].joined) continue;
-      const Piece& pc = pieces[j][pi];
+      if (pi == 3 && shapes[j].form == Shape::Form::capsule && shapes[j].joined) continue;
+      const Piece& pc = pieces[j].p[pi];
       // Shapes near the piece.
       Box2 pb;
       if (pc.arc) pb = {{pc.p.x - pc.r, pc.p.y - pc.r}, {pc.p.x + pc.r, pc.p.y + pc.r}};
@@ -419,7 +632,7 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
         }
         if (before) coincident_cover(pc, pieces[k], eps, k, covers);
       }
-      const double end = pc.arc ? kPi : pc.len;
+      const double end = pc.len;
       bps.assign({0.0, end});
       for (const Cover& cv : covers) bps.push_back(cv.t0), bps.push_back(cv.t1);
       std::sort(bps.begin(), bps.end());
@@ -500,18 +713,23 @@ std::vector<Contribution> contributions(const ProbabilityGrid& g, const std::vec
 
 // Per cell, the mean of 1 - (1 - pd)^n over its 5 x 5 sub-cell centres
 // that the sensor sees, n their passes (the point model's).
+// Over terrain (`scales` not empty) the passes are those of the centre
+// evaluation at the true size (segment_sensing.hpp), with occlusion only
+// those in sight; the mean is then over the sub-cell centres the sensor
+// passes over, a centre the terrain hides from every pass adding 0.
 std::vector<double> pass_weights(const ProbabilityGrid& g, const std::vector<const TimedPath*>& paths,
                                  const std::vector<Shape>& shapes, const DetectionModel& model,
-                                 const std::vector<std::size_t>& cells) {
+                                 const std::vector<std::size_t>& cells, const std::vector<SensorScale>& scales,
+                                 bool occlude) {
   const double c = g.cell_m, miss = 1.0 - model.pd, gap = model.pass_gap_m();
-  const double reach = (shapes.empty() ? 0.0 : (shapes.front().disc ? 1.0 : std::numbers::sqrt2) * shapes.front().half) +
-                       0.5 * c * std::numbers::sqrt2;
   // Shapes near each cell, in flight order.
   std::vector<std::pair<std::size_t, std::uint32_t>> pairs;
   std::vector<char> want(g.mass.size(), 0);
   for (const std::size_t k : cells) want[k] = 1;
   for (std::size_t j = 0; j < shapes.size(); ++j) {
     const Shape& s = shapes[j];
+    const bool round = s.form == Shape::Form::capsule || s.form == Shape::Form::circle;
+    const double reach = (round ? 1.0 : std::numbers::sqrt2) * s.half + 0.5 * c * std::numbers::sqrt2;
     const double r0 = std::max(0.0, std::floor((s.box.min.y - 0.5 * c - g.origin.y) / c));
     const double r1 = std::min(static_cast<double>(g.rows) - 1.0, std::floor((s.box.max.y + 0.5 * c - g.origin.y) / c));
     for (double fr = r0; fr <= r1; fr += 1.0) {
@@ -538,7 +756,54 @@ std::vector<double> pass_weights(const ProbabilityGrid& g, const std::vector<con
   std::sort(pairs.begin(), pairs.end());
   std::vector<double> weight(g.mass.size(), model.pd);
   std::vector<double> last(paths.size());
-  for (std::size_t i = 0; i < pairs.size();) {
+  std::vector<std::size_t> last_seg(paths.size());
+  std::vector<char> in_sight(paths.size());
+  constexpr std::size_t no_seg = std::numeric_limits<std::size_t>::max();
+  for (std::size_t i = 0; i < pairs.size() && !scales.empty();) {
+    std::size_t e = i;
+    while (e < pairs.size() && pairs[e].first == pairs[i].first) ++e;
+    const std::size_t k = pairs[i].first;
+    const double ox = g.origin.x + static_cast<double>(k % g.cols) * c, oy = g.origin.y + static_cast<double>(k / g.cols) * c;
+    double sum = 0.0;
+    int in_sweep = 0;
+    for (int sy = 0; sy < 5; ++sy)
+      for (int sx = 0; sx < 5; ++sx) {
+        const Vec2 p{ox + (sx + 0.5) * c / 5.0, oy + (sy + 0.5) * c / 5.0};
+        std::fill(last.begin(), last.end(), -std::numeric_limits<double>::infinity());
+        std::fill(last_seg.begin(), last_seg.end(), no_seg);
+        std::fill(in_sight.begin(), in_sight.end(), 0);
+        int n = 0;
+        bool inside_any = false;
+        for (std::size_t q = i; q < e; ++q) {
+          const Shape& s = shapes[pairs[q].second];
+          if (last_seg[s.path] == s.seg) continue;  // its segment's other pieces: done
+          last_seg[s.path] = s.seg;
+          const TimedPath& path = *paths[s.path];
+          const SensorScale* sc = scales[s.path].segments() == 0 ? nullptr : &scales[s.path];
+          const Segment2 sg = segment(path, s.seg);
+          double lo, hi;
+          if (!(sc ? scaled_interval(sg, p, model, *sc, s.seg, lo, hi) : inside_interval(sg, p, model, lo, hi))) continue;
+          inside_any = true;
+          const double g_lo = path.s[s.seg] + lo, g_hi = path.s[s.seg] + hi;
+          const bool same = g_lo <= last[s.path] + gap;
+          last[s.path] = same ? std::max(last[s.path], g_hi) : g_hi;
+          if (!same) in_sight[s.path] = 0;
+          if (!occlude) {
+            if (!same) ++n;
+            continue;
+          }
+          // A pass counts once, if the terrain leaves the point in sight at some moment of it.
+          if (in_sight[s.path] || !visible_stretch(path, s.seg, sg, p, *model.terrain, lo, hi)) continue;
+          in_sight[s.path] = 1;
+          ++n;
+        }
+        if (inside_any) ++in_sweep;
+        if (n > 0) sum += 1.0 - std::pow(miss, n);
+      }
+    if (in_sweep > 0) weight[k] = sum / in_sweep;
+    i = e;
+  }
+  for (std::size_t i = 0; i < pairs.size() && scales.empty();) {
     std::size_t e = i;
     while (e < pairs.size() && pairs[e].first == pairs[i].first) ++e;
     const std::size_t k = pairs[i].first;
@@ -586,7 +851,7 @@ std::vector<double> pass_weights(const ProbabilityGrid& g, const std::vector<con
 std::vector<double> swept_share(const ProbabilityGrid& grid, const std::vector<const TimedPath*>& paths,
                                 const DetectionModel& model) {
   std::vector<double> share(grid.mass.size(), 0.0);
-  const std::vector<Shape> shapes = shapes_of(paths, model);
+  const std::vector<Shape> shapes = shapes_of(paths, model, path_scales(paths, model));
   for (const Contribution& c : contributions(grid, shapes)) share[c.cell] += c.area;
   const double a = grid.cell_m * grid.cell_m;
   for (double& s : share) s /= a;
@@ -602,7 +867,9 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
                                    const DetectionModel& model, double poa, std::size_t curve_points,
                                    const std::vector<char>* counted, const PosMarks& marks) {
   SearchFigures out;
-  const std::vector<Shape> shapes = shapes_of(paths, model);
+  const std::vector<SensorScale> scales = path_scales(paths, model);
+  const bool occlude = model.occlusion && model.terrain && !model.terrain->flat();
+  const std::vector<Shape> shapes = shapes_of(paths, model, scales);
   std::vector<Contribution> con = contributions(grid, shapes);
   // Net area each shape adds to each cell.
   {  // by order (counting), then by cell within each order
@@ -628,12 +895,12 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
   }
   con.resize(kept);
   std::vector<double> weight;
-  if (model.pd < 1.0) {
+  if (model.pd < 1.0 || occlude) {
     std::vector<std::size_t> cells;
     for (const Contribution& c : con) cells.push_back(c.cell);
     std::sort(cells.begin(), cells.end());
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    weight = pass_weights(grid, paths, shapes, model, cells);
+    weight = pass_weights(grid, paths, shapes, model, cells, scales, occlude);
   }
   struct Ev {
     double t, s, value;
@@ -641,13 +908,13 @@ SearchFigures evaluate_search_area(const ProbabilityGrid& grid, const std::vecto
   std::vector<Ev> events;
   events.reserve(con.size());
   const double area = grid.cell_m * grid.cell_m;
-  const double lead = (shapes.empty() ? 0.0 : shapes.front().half) + 0.5 * grid.cell_m * std::numbers::sqrt2;
   for (const Contribution& c : con) {
     const Shape& s = shapes[c.order];
     const TimedPath& p = *paths[s.path];
     const Vec2 centre = grid.centre(c.cell / grid.cols, c.cell % grid.cols);
-    // Timed when the segment reaches the cell.
-    const double along = std::clamp(dot(centre - s.a, s.d) - lead, 0.0, s.len);
+    // Timed when the segment (the piece) reaches the cell.
+    const double lead = s.half + 0.5 * grid.cell_m * std::numbers::sqrt2;
+    const double along = s.u0 + std::clamp(dot(centre - s.a, s.d) - lead, 0.0, s.len);
     const double w = weight.empty() ? 1.0 : weight[c.cell];
     const double value = grid.mass[c.cell] * w * c.area / area;
     // Outside the searchable area: reported apart, never in pos.

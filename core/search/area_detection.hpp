@@ -25,6 +25,21 @@
 // disjoint parts of the cell, otherwise within the sub-cell resolution.
 // The inverse-cube model has no swept region: not supported (the reader
 // refuses it).
+//
+// Over an elevation model that is not flat (DetectionModel::terrain) the
+// sensor's size follows the true height above the ground, piecewise
+// linear between the scale's stations (core/terrain/sensor_scale.hpp):
+// each piece between two stations sweeps the convex hull of the sensor at
+// its ends (footprint: a convex polygon of up to eight corners, the square
+// sliding and growing along the piece; disc: the circles at the stations
+// and the polygon through their outer tangent points), exact as above.
+// The passes for pd < 1 are the centre evaluation's at the true size.
+// With occlusion the covered share stays the sensor's, weighted per cell
+// by the mean, over its 5 x 5 sub-cell centres that the sensor passes
+// over, of 1 - (1 - pd)^n with n the passes during which the terrain
+// leaves that centre in sight at some sampled moment (segment_sensing.hpp;
+// 0 for a centre hidden from every pass); a cell whose covered share
+// holds none of its sub-cell centres keeps the weight pd.
 #include <cstddef>
 #include <vector>
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/search/event_figures.hpp"
+#include "core/search/segment_sensing.hpp"
 #include "core/terrain/sensor_scale.hpp"
 
 namespace sarbench {
@@ -24,191 +25,6 @@ double DetectionModel::pass_gap_m() const {
 }
 
 namespace {
-
-// How far outside a footprint's side a point still counts as inside (m).
-constexpr double kEdgeSlack_m = 1e-9;
-
-struct Segment2 {
-  Vec2 a, b, d, n;  // ends, unit direction, unit normal
-  double length;
-};
-
-Segment2 segment(const TimedPath& p, std::size_t i) {
-  Segment2 s;
-  s.a = p.xy[i];
-  s.b = p.xy[i + 1];
-  const Vec2 v = s.b - s.a;
-  s.length = norm(v);
-  s.d = s.length > 0.0 ? (1.0 / s.length) * v : Vec2{1.0, 0.0};
-  s.n = {-s.d.y, s.d.x};
-  return s;
-}
-
-// Whether p lies within `reach` of the segment's rectangle (a cheap
-// rejection before the inverse-cube exposure).
-bool within_reach(const Segment2& s, Vec2 p, double reach) {
-  const Vec2 q = p - s.a;
-  const double u = dot(q, s.d), x = dot(q, s.n);
-  return !(std::fabs(x) > reach || u < -reach || u > s.length + reach);
-}
-
-// The along-segment interval [lo, hi] during which p is inside the sensor
-// (footprint or disc); false when it never is.
-bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double& lo, double& hi) {
-  const Vec2 q = p - s.a;
-  const double u = dot(q, s.d);
-  if (m.kind == DetectionModel::Kind::disc) {
-    // Inclusion by the distance to the segment (the clamped projection), the
-    // definition SAREnv's score uses; the interval gives the entry time.
-    const Vec2 ab = s.b - s.a;
-    const double len2 = dot(ab, ab);
-    double t = len2 > 0.0 ? dot(q, ab) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    const Vec2 c = s.a + t * ab;
-    const Vec2 e = p - c;
-    const double r2 = m.radius_m * m.radius_m;
-    if (dot(e, e) > r2) return false;
-    const double x = dot(q, s.n);
-    const double h = std::sqrt(std::max(0.0, r2 - x * x));
-    lo = std::clamp(u - h, 0.0, s.length);
-    hi = std::clamp(u + h, 0.0, s.length);
-    return true;
-  }
-  // A point on a lane's edge is seen: the path's rounding (1e-13 m) must not
-  // open a gap between adjacent lanes that the coverage (closed) does not have.
-  const double half = 0.5 * m.width_m + kEdgeSlack_m;
-  if (std::fabs(dot(q, s.n)) > half) return false;
-  if (u + half < 0.0 || u - half > s.length) return false;
-  lo = std::clamp(u - half, 0.0, s.length);
-  hi = std::clamp(u + half, 0.0, s.length);
-  return true;
-}
-
-// Over terrain: each path's sensor scale (segments() == 0: the nominal size).
-std::vector<SensorScale> path_scales(const std::vector<const TimedPath*>& paths, const DetectionModel& m) {
-  std::vector<SensorScale> out;
-  if (!m.terrain || m.terrain->flat() || m.kind == DetectionModel::Kind::inverse_cube) return out;
-  std::vector<Vec3> v;
-  for (const TimedPath* p : paths) {
-    out.emplace_back();
-    if (p->z.size() != p->xy.size()) continue;
-    v.clear();
-    for (std::size_t i = 0; i < p->xy.size(); ++i) v.push_back({p->xy[i].x, p->xy[i].y, p->z[i]});
-    out.back() = sensor_scale(v, *m.terrain, p->ground_ref_m, m.nominal_agl_m);
-  }
-  return out;
-}
-
-// The largest scale on segment i (1 without a scale).
-double max_scale(const SensorScale* sc, std::size_t i) {
-  if (!sc || sc->segments() == 0) return 1.0;
-  double k = 0.0;
-  for (std::size_t j = sc->first[i]; j < sc->first[i + 1]; ++j) k = std::max(k, sc->k[j]);
-  return k;
-}
-
-// inside_interval with the sensor's size scaled along the segment: the
-// first and last along-distance at which p is inside (a pass that leaves
-// and re-enters within the segment is one: closer than a footprint length).
-// Per piece between the scale's stations the size is linear in u, so the
-// disc's condition (u - u_p)^2 + x^2 <= r(u)^2 is a quadratic inequality
-// and the footprint's |x| <= h(u), |u - u_p| <= h(u) linear ones.
-bool scaled_interval(const Segment2& s, Vec2 p, const DetectionModel& m, const SensorScale& sc, std::size_t i,
-                     double& lo, double& hi) {
-  const Vec2 q = p - s.a;
-  const double up = dot(q, s.d), x = dot(q, s.n);
-  const bool disc = m.kind == DetectionModel::Kind::disc;
-  const double size = disc ? m.radius_m : 0.5 * m.width_m;
-  bool any = false;
-  for (std::size_t j = sc.first[i] + 1; j < sc.first[i + 1]; ++j) {
-    const double u0 = sc.t[j - 1] * s.length, u1 = sc.t[j] * s.length, len = u1 - u0;
-    const double r0 = size * sc.k[j - 1], r1 = size * sc.k[j];
-    if (!(len > 0.0)) {
-      // A zero-length segment (or piece): the sensor at one point.
-      const double e2 = (up - u0) * (up - u0) + x * x;
-      const bool in = disc ? e2 <= r0 * r0 : std::fabs(x) <= r0 && std::fabs(up - u0) <= r0;
-      if (in) lo = any ? std::min(lo, u0) : u0, hi = any ? std::max(hi, u0) : u0, any = true;
-      continue;
-    }
-    const double mr = (r1 - r0) / len;  // r(u0 + v) = r0 + mr v, v in [0, len]
-    double a = 0.0, b = len;
-    if (disc) {
-      // f(v) = (1 - mr^2) v^2 - 2 (w + mr r0) v + w^2 + x^2 - r0^2 <= 0, w = u_p - u0.
-      const double w = up - u0;
-      const double A = 1.0 - mr * mr, B = -2.0 * (w + mr * r0), C = w * w + x * x - r0 * r0;
-      auto f = [&](double v) { return (A * v + B) * v + C; };
-      double cand[4] = {0.0, len, 0.0, 0.0};
-      int n = 2;
-      if (std::fabs(A) > 1e-12) {
-        const double disc_q = B * B - 4.0 * A * C;
-        if (disc_q >= 0.0) {
-          const double sq = std::sqrt(disc_q);
-          for (double v : {(-B - sq) / (2.0 * A), (-B + sq) / (2.0 * A)})
-            if (v > 0.0 && v < len) cand[n++] = v;
-        }
-      } else if (B != 0.0) {
-        const double v = -C / B;
-        if (v > 0.0 && v < len) cand[n++] = v;
-      }
-      // At most four: an insertion sort (std::sort's inlined threshold of 16
-      // draws GCC's -Warray-bounds on a 4-element array).
-      for (int i = 1; i < n; ++i)
-        for (int j = i; j > 0 && cand[j] < cand[j - 1]; --j) std::swap(cand[j], cand[j - 1]);
-      a = len + 1.0, b = -1.0;
-      for (int c = 0; c + 1 < n; ++c) {
-        if (!(cand[c + 1] > cand[c]) || f(0.5 * (cand[c] + cand[c + 1])) > 0.0) continue;
-        a = std::min(a, cand[c]), b = std::max(b, cand[c + 1]);
-      }
-      if (!(b >= a)) {
-        // Touching at an end only.
-        if (f(0.0) <= 0.0) a = b = 0.0;
-        else if (f(len) <= 0.0) a = b = len;
-        else continue;
-      }
-    } else {
-      // alpha + beta v >= 0 for each side of the square.
-      auto keep = [&](double alpha, double beta) {
-        if (beta == 0.0) {
-          if (alpha < 0.0) a = len + 1.0;
-          return;
-        }
-        const double v = -alpha / beta;
-        if (beta > 0.0) a = std::max(a, v);
-        else b = std::min(b, v);
-      };
-      const double w = up - u0;
-      keep(r0 + kEdgeSlack_m - std::fabs(x), mr);   // |x| <= r(v), the edge seen
-      keep(r0 + w, mr - 1.0);        // v - w <= r(v)
-      keep(r0 - w, mr + 1.0);        // w - v <= r(v)
-      if (!(b >= a)) continue;
-    }
-    lo = any ? std::min(lo, u0 + a) : u0 + a;
-    hi = any ? std::max(hi, u0 + b) : u0 + b;
-    any = true;
-  }
-  return any;
-}
-
-// Koopman exposure of p from the segment: c * [z / (x^2 sqrt(x^2 + z^2))]
-// for z from -u to length - u, and its inverse (the along-distance at which
-// the partial exposure reaches e).
-struct Exposure {
-  double c, x2, u;
-  static double prim(double z, double x2) { return z / (x2 * std::sqrt(x2 + z * z)); }
-  double upto(double along) const { return c * (prim(along - u, x2) - prim(-u, x2)); }
-  double along_at(double e) const {
-    const double w = (e / c + prim(-u, x2)) * x2;  // z / sqrt(x^2 + z^2)
-    if (w >= 1.0) return std::numeric_limits<double>::infinity();
-    return u + w * std::sqrt(x2) / std::sqrt(1.0 - w * w);
-  }
-};
-
-Exposure exposure_of(const Segment2& s, Vec2 p, const DetectionModel& m) {
-  const Vec2 q = p - s.a;
-  const double x = dot(q, s.n);
-  const double floor_x = 1e-9 * m.width_m;
-  return {m.width_m * m.width_m / (8.0 * std::numbers::pi), std::max(x * x, floor_x * floor_x), dot(q, s.d)};
-}
 
 // Calls f(row, col_lo, col_hi) for the rows of a grid (origin o, cell size
 // `cell`, rows x cols) whose cells' centres may lie within `reach` of the
@@ -244,6 +60,18 @@ void for_each_candidate_row(const Segment2& s, double reach, Vec2 o, double cell
   }
 }
 
+// How far from segment i a target can be detected: the nominal reach, the
+// sensor's size scaled by the segment's largest scale (inverse cube: the
+// rate is, so the reach by its square root).
+double segment_reach(const DetectionModel& m, const SensorScale* sc, std::size_t i) {
+  if (!sc) return m.reach_m();
+  const double k = max_scale(sc, i);
+  return m.reach_m() * (m.kind == DetectionModel::Kind::inverse_cube ? std::sqrt(k) : k);
+}
+
+// Occlusion over a flat model hides nothing.
+bool occludes(const DetectionModel& m) { return m.occlusion && m.terrain && !m.terrain->flat(); }
+
 // Per-cell (or per-target) state of one evaluation, reused by the thread:
 // a generation stamp marks which entries belong to the current evaluation.
 struct State {
@@ -251,6 +79,7 @@ struct State {
   std::vector<double> last_exit;  // path distance where the current pass ended
   std::vector<double> exposure;   // inverse cube
   std::vector<std::uint32_t> passes;
+  std::vector<char> seen;  // with occlusion: the current pass has been in sight
   std::uint32_t generation = 0;
   void begin(std::size_t n) {
     if (stamp.size() < n) {
@@ -258,6 +87,7 @@ struct State {
       last_exit.resize(n);
       exposure.resize(n);
       passes.resize(n);
+      seen.resize(n);
     }
     if (++generation == 0) {
       std::fill(stamp.begin(), stamp.end(), 0);
@@ -270,6 +100,7 @@ struct State {
       last_exit[i] = -std::numeric_limits<double>::infinity();
       exposure[i] = 0.0;
       passes[i] = 0;
+      seen[i] = 0;
     }
   }
 };
@@ -301,11 +132,11 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
   State& st = scratch_state();
   thread_local std::vector<Event> events;
   events.clear();
-  const double reach = model.reach_m();
   const bool cube = model.kind == DetectionModel::Kind::inverse_cube;
   const double miss = 1.0 - model.pd;
   const double gap = model.pass_gap_m();
   const std::vector<SensorScale> scales = path_scales(paths, model);
+  const bool occlude = occludes(model);
   // Passes and exposures, path by path (a pass never continues from one
   // vehicle's path onto another's).
   for (std::size_t pi = 0; pi < paths.size(); ++pi) {
@@ -314,7 +145,8 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
     st.begin(grid.mass.size());
     for (std::size_t i = 0; i < path.segments(); ++i) {
       const Segment2 s = segment(path, i);
-      for_each_candidate_row(s, sc ? reach * max_scale(sc, i) : reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
+      const double seg_reach = segment_reach(model, sc, i);
+      for_each_candidate_row(s, seg_reach, grid.origin, grid.cell_m, grid.rows, grid.cols,
                              [&](std::size_t r, std::size_t c0, std::size_t c1) {
         const std::size_t base = r * grid.cols;
         for (std::size_t c = c0; c <= c1; ++c) {
@@ -323,9 +155,16 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
           const Vec2 p = grid.centre(r, c);
           const std::size_t k = base + c;
           if (cube) {
-            if (!within_reach(s, p, reach)) continue;
-            const Exposure e = exposure_of(s, p, model);
-            const double add = e.upto(s.length);
+            if (!within_reach(s, p, seg_reach)) continue;
+            double add;
+            if (occlude) {
+              add = occluded_exposure(path, i, s, p, model, sc, *model.terrain);
+            } else if (sc) {
+              add = scaled_exposure_upto(s, p, model, *sc, i, s.length);
+            } else {
+              const Exposure e = exposure_of(s, p, model);
+              add = e.upto(s.length);
+            }
             if (!(add > 0.0)) continue;
             const double along = std::clamp(dot(p - s.a, s.d), 0.0, s.length);
             events.push_back({path.time_at(i, along), path.s[i] + along, add, k});
@@ -335,6 +174,18 @@ SearchFigures evaluate_search(const ProbabilityGrid& grid, const std::vector<con
           if (!(sc ? scaled_interval(s, p, model, *sc, i, lo, hi) : inside_interval(s, p, model, lo, hi))) continue;
           st.touch(k);
           const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
+          if (occlude) {
+            // Passes are the sensor's, in sight or not; one detects (once)
+            // from its first position in sight.
+            const bool same = g_lo <= st.last_exit[k] + gap;
+            st.last_exit[k] = same ? std::max(st.last_exit[k], g_hi) : g_hi;
+            if (!same) st.seen[k] = 0;
+            if (st.seen[k] || !visible_stretch(path, i, s, p, *model.terrain, lo, hi)) continue;
+            st.seen[k] = 1;
+            if (st.passes[k]++ > 0 && miss <= 0.0) continue;
+            events.push_back({path.time_at(i, lo), path.s[i] + lo, 0.0, k});
+            continue;
+          }
           if (g_lo <= st.last_exit[k] + gap) {  // the same pass (across a waypoint, a corner)
             st.last_exit[k] = std::max(st.last_exit[k], g_hi);
             continue;
@@ -403,6 +254,7 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
     b.max.x = std::max(b.max.x, p.x), b.max.y = std::max(b.max.y, p.y);
   }
   const std::vector<SensorScale> scales = path_scales(paths, model);
+  const bool occlude = occludes(model);
   double reach = model.reach_m();
   {
     double k = 1.0;
@@ -427,6 +279,7 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
     for (std::size_t i = 0; i < n; ++i) order[fill[bucket_of(targets[i])]++] = static_cast<std::uint32_t>(i);
   }
   std::vector<double> last_exit(n, -std::numeric_limits<double>::infinity()), got(n, 0.0), when(n, -1.0);
+  std::vector<char> seen(n, 0);
   // A bucket's centre within reach + half its diagonal may hold a target in reach.
   const double bucket_reach = reach + bucket * std::numbers::sqrt2 * 0.5;
   const double gap = model.pass_gap_m();
@@ -441,9 +294,13 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
   for (std::size_t pi = 0; pi < paths.size(); ++pi) {
     const TimedPath& path = *paths[pi];
     const SensorScale* sc = scales.empty() || scales[pi].segments() == 0 ? nullptr : &scales[pi];
-    if (merge) std::fill(last_exit.begin(), last_exit.end(), -std::numeric_limits<double>::infinity());
+    if (merge) {
+      std::fill(last_exit.begin(), last_exit.end(), -std::numeric_limits<double>::infinity());
+      std::fill(seen.begin(), seen.end(), 0);
+    }
     for (std::size_t i = 0; i < path.segments(); ++i) {
       const Segment2 s = segment(path, i);
+      const double seg_reach = segment_reach(model, sc, i);
       for_each_candidate_row(s, bucket_reach, b.min, bucket, rows, cols, [&](std::size_t r, std::size_t c0, std::size_t c1) {
         for (std::size_t c = c0; c <= c1; ++c) {
           const std::size_t k = r * cols + c;
@@ -452,16 +309,21 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
             if (when[t] >= 0.0) continue;
             const Vec2 p = targets[t];
             if (cube) {
-              if (!within_reach(s, p, reach)) continue;
+              if (!within_reach(s, p, seg_reach)) continue;
               const Exposure e = exposure_of(s, p, model);
-              const double add = e.upto(s.length);
+              const double add = occlude ? occluded_exposure(path, i, s, p, model, sc, *model.terrain)
+                                 : sc    ? scaled_exposure_upto(s, p, model, *sc, i, s.length)
+                                         : e.upto(s.length);
               if (merge) {  // at the closest approach within the segment
                 hits.push_back({path.time_at(i, std::clamp(dot(p - s.a, s.d), 0.0, s.length)), add, t});
                 continue;
               }
               if (got[t] + add >= need[t]) {
-                const double along = std::clamp(e.along_at(need[t] - got[t]), 0.0, s.length);
-                when[t] = path.time_at(i, along);
+                double at;
+                if (occlude) occluded_exposure(path, i, s, p, model, sc, *model.terrain, need[t] - got[t], &at);
+                else if (sc) at = scaled_exposure_along_at(s, p, model, *sc, i, need[t] - got[t]);
+                else at = e.along_at(need[t] - got[t]);
+                when[t] = path.time_at(i, std::clamp(at, 0.0, s.length));
               }
               got[t] += add;
               continue;
@@ -469,11 +331,18 @@ TargetFigures find_targets(const std::vector<Vec2>& targets, const std::vector<c
             double lo, hi;
             if (!(sc ? scaled_interval(s, p, model, *sc, i, lo, hi) : inside_interval(s, p, model, lo, hi))) continue;
             const double g_lo = path.s[i] + lo, g_hi = path.s[i] + hi;
-            if (g_lo <= last_exit[t] + gap) {
+            if (occlude) {  // as evaluate_search: a pass counts once, from its first position in sight
+              const bool same = g_lo <= last_exit[t] + gap;
+              last_exit[t] = same ? std::max(last_exit[t], g_hi) : g_hi;
+              if (!same) seen[t] = 0;
+              if (seen[t] || !visible_stretch(path, i, s, p, *model.terrain, lo, hi)) continue;
+              seen[t] = 1;
+            } else if (g_lo <= last_exit[t] + gap) {
               last_exit[t] = std::max(last_exit[t], g_hi);
               continue;
+            } else {
+              last_exit[t] = g_hi;
             }
-            last_exit[t] = g_hi;
             if (merge) {
               hits.push_back({path.time_at(i, lo), 1.0, t});
               continue;

@@ -45,10 +45,18 @@ struct DetectionModel {
   // footprint's side are those at `nominal_agl_m` above the ground and
   // scale with the true height above the ground along each path (its
   // TimedPath::z over its ground_ref_m; core/terrain/sensor_scale.hpp),
-  // piecewise linear between the model's samples. A path without heights,
-  // and the inverse-cube model, keep the nominal size.
+  // piecewise linear between the model's samples; the inverse-cube rate is
+  // Koopman's k h / r^3 with the true height h, c x agl / nominal_agl_m
+  // (its reach 5 W sqrt(the segment's largest scale)). A path without
+  // heights keeps the nominal size.
   const TerrainGrid* terrain = nullptr;
   double nominal_agl_m = 0.0;
+  // With `terrain`: a target point is detected only at the moments the
+  // terrain leaves the line of sight from the vehicle to it clear
+  // (core/search/segment_sensing.hpp: a pass starts at its first position
+  // in sight and ends at its last, sampled every quarter cell; inverse
+  // cube: the exposure of the quarter-cell pieces in sight).
+  bool occlusion = false;
   // How far from a segment a target can be detected.
   double reach_m() const;
   // A target that leaves the sensor and is back within this path distance

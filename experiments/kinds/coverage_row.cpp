@@ -225,10 +225,12 @@ void CoverageSpec::fill_search_figures(const Trial& t, const CoverageRecipe& r,
   for (const TimedPath& p : timed) paths.push_back(&p);
   DetectionModel model = target.spec->detection.model(r.sweep_width_m, r.above_home_m);
   // The sensor's size follows the true height above the ground (the
-  // nominal is the height the sweep width was planned for).
-  if (r.region->terrain && !r.region->terrain->flat()) {
+  // nominal is the height the sweep width was planned for), and the
+  // terrain may hide a target from it.
+  if (r.region->terrain && (occlusion_ || !r.region->terrain->flat())) {
     model.terrain = r.region->terrain.get();
     model.nominal_agl_m = r.above_home_m;
+    model.occlusion = occlusion_;
   }
   // POS after a quarter, half and three quarters of the budget: the
   // moments the fleet has flown that share of its whole budget (summed over
