@@ -326,6 +326,13 @@ add_test(NAME analysis_plots_terrain
 # against shapely, built by the script from the saved paths and GDAL's heights.
 add_test(NAME terrain_tilted_plane_coverage_shapely
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_coverage.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+# The area evaluation of a prior at the true footprint and disc over tilted
+# planes against shapely's covered share of each cell; POS with occlusion
+# over random hills against a line-of-sight sampler of the script's own.
+add_test(NAME terrain_tilted_plane_area_pos_shapely
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_tilted_area_pos.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
+add_test(NAME terrain_occluded_pos_sampler
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/terrain/check_occluded_pos.py $<TARGET_FILE:sarbench> ${CMAKE_SOURCE_DIR})
 
 # The tracked building extract is what its script makes from the Debian package.
 add_test(NAME buildings_extract_current
