@@ -9,50 +9,8 @@
 
 namespace sarbench {
 
-Segment2 segment(const TimedPath& p, std::size_t i) {
-  Segment2 s;
-  s.a = p.xy[i];
-  s.b = p.xy[i + 1];
-  const Vec2 v = s.b - s.a;
-  s.length = norm(v);
-  s.d = s.length > 0.0 ? (1.0 / s.length) * v : Vec2{1.0, 0.0};
-  s.n = {-s.d.y, s.d.x};
-  return s;
-}
 
-bool within_reach(const Segment2& s, Vec2 p, double reach) {
-  const Vec2 q = p - s.a;
-  const double u = dot(q, s.d), x = dot(q, s.n);
-  return !(std::fabs(x) > reach || u < -reach || u > s.length + reach);
-}
 
-bool inside_interval(const Segment2& s, Vec2 p, const DetectionModel& m, double& lo, double& hi) {
-  const Vec2 q = p - s.a;
-  const double u = dot(q, s.d);
-  if (m.kind == DetectionModel::Kind::disc) {
-    // Inclusion by the distance to the segment (the clamped projection), the
-    // definition SAREnv's score uses; the interval gives the entry time.
-    const Vec2 ab = s.b - s.a;
-    const double len2 = dot(ab, ab);
-    double t = len2 > 0.0 ? dot(q, ab) / len2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    const Vec2 c = s.a + t * ab;
-    const Vec2 e = p - c;
-    const double r2 = m.radius_m * m.radius_m;
-    if (dot(e, e) > r2) return false;
-    const double x = dot(q, s.n);
-    const double h = std::sqrt(std::max(0.0, r2 - x * x));
-    lo = std::clamp(u - h, 0.0, s.length);
-    hi = std::clamp(u + h, 0.0, s.length);
-    return true;
-  }
-  const double half = 0.5 * m.width_m + kFootprintEdgeSlack_m;
-  if (std::fabs(dot(q, s.n)) > half) return false;
-  if (u + half < 0.0 || u - half > s.length) return false;
-  lo = std::clamp(u - half, 0.0, s.length);
-  hi = std::clamp(u + half, 0.0, s.length);
-  return true;
-}
 
 std::vector<SensorScale> path_scales(const std::vector<const TimedPath*>& paths, const DetectionModel& m) {
   std::vector<SensorScale> out;
@@ -157,22 +115,6 @@ bool scaled_interval(const Segment2& s, Vec2 p, const DetectionModel& m, const S
   return any;
 }
 
-double Exposure::prim(double z, double x2) { return z / (x2 * std::sqrt(x2 + z * z)); }
-
-double Exposure::upto(double along) const { return c * (prim(along - u, x2) - prim(-u, x2)); }
-
-double Exposure::along_at(double e) const {
-  const double w = (e / c + prim(-u, x2)) * x2;  // z / sqrt(x^2 + z^2)
-  if (w >= 1.0) return std::numeric_limits<double>::infinity();
-  return u + w * std::sqrt(x2) / std::sqrt(1.0 - w * w);
-}
-
-Exposure exposure_of(const Segment2& s, Vec2 p, const DetectionModel& m) {
-  const Vec2 q = p - s.a;
-  const double x = dot(q, s.n);
-  const double floor_x = 1e-9 * m.width_m;
-  return {m.width_m * m.width_m / (8.0 * std::numbers::pi), std::max(x * x, floor_x * floor_x), dot(q, s.d)};
-}
 
 namespace {
 
