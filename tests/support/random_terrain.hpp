@@ -37,6 +37,18 @@ inline TerrainGrid random_grid(Rng& rng, double half, double cell, F f) {
   return TerrainGrid(n, n, std::move(h), p);
 }
 
+// A north-up grid of `cell` metres over [-half, half]^2 (and a cell more),
+// heights from `f` at the cell centres.
+inline TerrainGrid north_up_grid(double half, double cell, const std::function<double(Vec2)>& f) {
+  const std::size_t n = static_cast<std::size_t>(std::ceil(2.0 * half / cell)) + 3;
+  const Vec2 first{-half - cell, -half - cell};
+  std::vector<double> h(n * n);
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < n; ++c)
+      h[r * n + c] = f({first.x + cell * static_cast<double>(c), first.y + cell * static_cast<double>(r)});
+  return TerrainGrid::north_up(n, n, std::move(h), first, cell);
+}
+
 // Planes and gaussian bumps (a few hills and hollows up to 80 m).
 inline std::function<double(Vec2)> random_relief(Rng& rng, double half) {
   const double a = rng.uniform(-0.3, 0.3), b = rng.uniform(-0.3, 0.3), c = rng.uniform(0.0, 3000.0);

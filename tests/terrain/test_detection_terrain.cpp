@@ -14,21 +14,11 @@
 #include "core/search/detection.hpp"
 #include "core/terrain/terrain_grid.hpp"
 #include "support/random_areas.hpp"
+#include "support/random_terrain.hpp"
 
 using namespace sarbench;
 
 namespace {
-
-// A north-up grid of `cell` metres over [-half, half]^2, heights from f.
-TerrainGrid grid_of(double half, double cell, const std::function<double(Vec2)>& f) {
-  const std::size_t n = static_cast<std::size_t>(std::ceil(2.0 * half / cell)) + 3;
-  const Vec2 first{-half - cell, -half - cell};
-  std::vector<double> h(n * n);
-  for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t c = 0; c < n; ++c)
-      h[r * n + c] = f({first.x + cell * static_cast<double>(c), first.y + cell * static_cast<double>(r)});
-  return TerrainGrid::north_up(n, n, std::move(h), first, cell);
-}
 
 // Flown at 1 m/s, the heights kept (above the ground at `ground_ref`).
 TimedPath timed(const std::vector<Vec3>& w, double ground_ref) {
@@ -117,7 +107,7 @@ TEST_CASE("inverse cube over tilted planes: Koopman's rate at the true height ag
   for (int n = 0; n < 8; ++n) {
     const double ga = rng.uniform(-0.25, 0.25), gb = rng.uniform(-0.25, 0.25), gc = rng.uniform(300.0, 2500.0);
     auto plane = [=](Vec2 p) { return gc + ga * p.x + gb * p.y; };
-    const TerrainGrid grid = grid_of(150.0, rng.uniform(4.0, 12.0), plane);
+    const TerrainGrid grid = test::north_up_grid(150.0, rng.uniform(4.0, 12.0), plane);
     const double W = rng.uniform(18.0, 30.0), nominal = rng.uniform(50.0, 90.0);
     // Three legs inside a 40 m box, at constant heights above the first point's ground.
     std::vector<Vec3> w;
@@ -232,7 +222,7 @@ TEST_CASE("occlusion over random terrains: pos <= poa and never above the unoccl
       for (const auto& q : hills) z += q[2] * std::exp(-((p.x - q[0]) * (p.x - q[0]) + (p.y - q[1]) * (p.y - q[1])) / (q[3] * q[3]));
       return z;
     };
-    const TerrainGrid grid = grid_of(1.6 * r0, r0 / 15.0, f);
+    const TerrainGrid grid = test::north_up_grid(1.6 * r0, r0 / 15.0, f);
     const double sweep = rng.uniform(0.12, 0.25) * r0, height = rng.uniform(60.0, 150.0);
     Waypoints w = generate_pattern("parallel_line", CoverageRequest{area, sweep, height, std::nullopt, std::nullopt});
     for (Vec3& q : w) q.z = height + 150.0;  // above every hill: a constant height over the takeoff point

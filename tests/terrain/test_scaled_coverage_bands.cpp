@@ -16,22 +16,12 @@
 #include "core/terrain/terrain_following.hpp"
 #include "core/terrain/terrain_grid.hpp"
 #include "support/random_areas.hpp"
+#include "support/random_terrain.hpp"
 #include "support/reference_scaled_coverage.hpp"
 
 using namespace sarbench;
 
 namespace {
-
-// A north-up grid of `cell` metres over [-half, half]^2, heights from f.
-TerrainGrid grid_of(double half, double cell, const std::function<double(Vec2)>& f) {
-  const std::size_t n = static_cast<std::size_t>(std::ceil(2.0 * half / cell)) + 3;
-  const Vec2 first{-half - cell, -half - cell};
-  std::vector<double> h(n * n);
-  for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t c = 0; c < n; ++c)
-      h[r * n + c] = f({first.x + cell * static_cast<double>(c), first.y + cell * static_cast<double>(r)});
-  return TerrainGrid::north_up(n, n, std::move(h), first, cell);
-}
 
 // A plane with up to five Gaussian bumps (none for `plane`).
 std::function<double(Vec2)> relief(Rng& rng, double half, bool plane) {
@@ -57,7 +47,7 @@ TEST_CASE("the banded scaled coverage equals the single sweep over every piece",
   for (int n = 0; n < 16; ++n) {
     const auto [area, r0] = test::random_area(rng, n % 2 == 0, n % 3 == 0);
     const auto f = relief(rng, 2.5 * r0, n % 5 == 4);
-    const TerrainGrid grid = grid_of(2.5 * r0, rng.uniform(12.0, 30.0), f);
+    const TerrainGrid grid = test::north_up_grid(2.5 * r0, rng.uniform(12.0, 30.0), f);
     const double sweep = rng.uniform(0.1, 0.3) * r0, nominal = rng.uniform(30.0, 90.0);
     Waypoints w;
     try {

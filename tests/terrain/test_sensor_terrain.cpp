@@ -19,21 +19,11 @@
 #include "core/terrain/terrain_following.hpp"
 #include "core/terrain/terrain_grid.hpp"
 #include "support/random_areas.hpp"
+#include "support/random_terrain.hpp"
 
 using namespace sarbench;
 
 namespace {
-
-// A north-up grid of `cell` metres over [-half, half]^2, heights from f.
-TerrainGrid grid_of(double half, double cell, const std::function<double(Vec2)>& f) {
-  const std::size_t n = static_cast<std::size_t>(std::ceil(2.0 * half / cell)) + 3;
-  const Vec2 first{-half - cell, -half - cell};
-  std::vector<double> h(n * n);
-  for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t c = 0; c < n; ++c)
-      h[r * n + c] = f({first.x + cell * static_cast<double>(c), first.y + cell * static_cast<double>(r)});
-  return TerrainGrid::north_up(n, n, std::move(h), first, cell);
-}
 
 std::function<double(Vec2)> relief(Rng& rng, double half, bool bumps) {
   const double a = rng.uniform(-0.3, 0.3), b = rng.uniform(-0.3, 0.3), c = rng.uniform(0.0, 2000.0);
@@ -86,7 +76,7 @@ TEST_CASE("scaled footprints at scale 1 are the flat footprints", "[terrain][sen
   int checked = 0;
   for (int n = 0; n < 24; ++n) {
     const auto [area, r0] = test::random_area(rng, n % 2 == 0, n % 3 == 0);
-    const TerrainGrid plane = grid_of(2.5 * r0, rng.uniform(4.0, 25.0), relief(rng, r0, false));
+    const TerrainGrid plane = test::north_up_grid(2.5 * r0, rng.uniform(4.0, 25.0), relief(rng, r0, false));
     const double agl = rng.uniform(20.0, 90.0), sweep = rng.uniform(0.06, 0.2) * r0;
     for (const char* pattern : {"parallel_line", "creeping_line", "spiral_long_edge_first", "expanding_square"}) {
       Waypoints w;
@@ -125,7 +115,7 @@ TEST_CASE("scaled coverage grows with the altitude and matches sampling", "[terr
     const auto [area, r0] = test::random_area(rng, n % 2 == 1, n % 4 == 0);
     const auto f = relief(rng, r0, true);
     // Cells of 10-25 m keep the pieces (a quarter cell long) few enough.
-    const TerrainGrid grid = grid_of(2.5 * r0, rng.uniform(10.0, 25.0), f);
+    const TerrainGrid grid = test::north_up_grid(2.5 * r0, rng.uniform(10.0, 25.0), f);
     const double sweep = rng.uniform(0.08, 0.25) * r0;
     const char* pattern = n % 2 == 0 ? "parallel_line" : "creeping_line";
     const Waypoints w0 = generate_pattern(pattern, CoverageRequest{area, sweep, 50.0, std::nullopt, std::nullopt});
@@ -166,7 +156,7 @@ TEST_CASE("the disc detection radius follows the height above the ground", "[ter
   // A straight pass at 40 m above home over ground that falls 20 m at
   // x = 0 (a step smoothed over one cell): before it the height above the
   // ground is 40 m (the nominal, radius 20 m), after it 60 m (radius 30 m).
-  const TerrainGrid grid = grid_of(400.0, 2.0, [](Vec2 p) { return p.x < 0.0 ? 1000.0 : 980.0; });
+  const TerrainGrid grid = test::north_up_grid(400.0, 2.0, [](Vec2 p) { return p.x < 0.0 ? 1000.0 : 980.0; });
   ProbabilityGrid g;
   g.origin = {-300.0, -60.0};
   g.cell_m = 1.0;
@@ -211,7 +201,7 @@ TEST_CASE("the disc detection radius follows the height above the ground", "[ter
   CHECK(over == Approx(want_over).margin(2.0 * g.mass[0]));
   CHECK(over > flat + 0.05);
   // A flat model: the nominal radius, to the bit.
-  const TerrainGrid level = grid_of(400.0, 2.0, [](Vec2) { return 1000.0; });
+  const TerrainGrid level = test::north_up_grid(400.0, 2.0, [](Vec2) { return 1000.0; });
   m.terrain = &level;
   CHECK(evaluate_search(g, tp, m, 1.0).pos == flat);
 }
@@ -268,7 +258,7 @@ TEST_CASE("occlusion over a plane: the cells of the exact sweep", "[terrain][sen
     const auto [area, r0] = test::random_area(rng, n % 2 == 0, false);
     const double cell = rng.uniform(2.0, 4.0);
     const double ga = rng.uniform(-0.03, 0.03), gb = rng.uniform(-0.03, 0.03);
-    const TerrainGrid plane = grid_of(1.6 * r0, cell, [&](Vec2 p) { return 800.0 + ga * p.x + gb * p.y; });
+    const TerrainGrid plane = test::north_up_grid(1.6 * r0, cell, [&](Vec2 p) { return 800.0 + ga * p.x + gb * p.y; });
     const double sweep = rng.uniform(0.1, 0.25) * r0;
     const Waypoints w0 = generate_pattern("parallel_line", CoverageRequest{area, sweep, 60.0, std::nullopt, std::nullopt});
     const Vec2 takeoff = xy(w0.front());
