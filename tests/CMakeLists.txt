@@ -29,6 +29,7 @@ add_executable(sarbench_tests
   search/test_area_detection.cpp
   search/test_search_properties.cpp
   search/test_orienteering.cpp
+  search/test_wind_planners.cpp
   mission/test_mission_export.cpp
   mission/test_mission_terrain.cpp
   energy/test_energy.cpp

@@ -15,6 +15,7 @@
 namespace sarbench {
 
 struct ProbabilityGrid;
+struct FlightConditions;
 
 struct CoverageRequest {
   const SearchArea& area;
@@ -43,6 +44,15 @@ struct CoverageRequest {
   // The whole area when `area` is a fleet vehicle's part of it: where the
   // vehicle may fly between the pieces of its part (null: `area` itself).
   const SearchArea* whole_area = nullptr;
+  // The flight the plan is for (core/flight/flight.hpp: speed, vehicle,
+  // wind; set by the vehicle's flight planner, null elsewhere) and a
+  // flight-time budget (the mission time from takeoff, s; 0: none), of
+  // which budget_m is the distance the mission speed covers. In wind the
+  // prior-aware patterns plan by the legs' ground time unless the budget
+  // is a path length (core/coverage/leg_clock.hpp), and fit the flight
+  // time (core/coverage/prior_planning.hpp).
+  const FlightConditions* flight = nullptr;
+  double budget_s = 0.0;
   // The area's one region. Full-coverage patterns plan a multi-part area
   // one part at a time (part_by_part, through make_pattern) and never see
   // more; reaching one here is a wiring error, not a silent first part.

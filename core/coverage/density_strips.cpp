@@ -5,7 +5,9 @@
 // overlap) are each flown boustrophedon, one after another (next: the most
 // mass per metre of transit and flying). The size of the selection is the
 // largest whose flight fits the budget (more when a longer plan cut to the
-// budget holds more mass); every direction tried, the best kept.
+// budget holds more mass); every direction tried, the best kept. In wind
+// the transits and legs cost their ground time (leg_clock.hpp), so each
+// cell is flown from the corner whose legs are cheap in the wind.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include <numeric>
 #include <queue>
 
+#include "core/coverage/leg_clock.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
 #include "core/coverage/prior_planning.hpp"
@@ -94,10 +97,14 @@ struct Plan {
   double length = 0.0;  // before the cut
 };
 
+// The cost of flying from a to b: its length, or on the wind's clock.
+double leg_cost(const LegClock* clock, Vec2 a, Vec2 b) { return clock ? clock->cost(a, b) : norm(b - a); }
+
 // The route over the selected tiles; `score` counts each run's tile mass
-// pro rata of the part flown within the budget.
+// pro rata of the part flown within the budget; lengths are costs on
+// `clock` when there is one.
 Plan route_selection(const Tiles& t, const std::vector<char>& selected, std::size_t bridge, Vec2 start, double alt,
-                     double budget) {
+                     double budget, const LegClock* clock) {
   std::vector<Run> runs;
   for (std::size_t k = 0; k < t.tracks; ++k) {
     std::size_t j = 0;
@@ -176,10 +183,10 @@ Plan route_selection(const Tiles& t, const std::vector<char>& selected, std::siz
     for (std::size_t n = 0; n < cell.size(); ++n) {
       const Run& r = runs[cell[from_top ? cell.size() - 1 - n : n]];
       const auto [a, b] = leg_ends(r, fw);
-      if (!c.points.empty()) c.length += norm(a - c.points.back());
+      if (!c.points.empty()) c.length += leg_cost(clock, c.points.back(), a);
       c.points.push_back(a);
       c.points.push_back(b);
-      c.length += norm(b - a);
+      c.length += leg_cost(clock, a, b);
       c.run_value.push_back(r.value);
       c.value += r.value;
       fw = !fw;
@@ -204,7 +211,7 @@ Plan route_selection(const Tiles& t, const std::vector<char>& selected, std::siz
       if (done[i]) continue;
       for (int corner = 0; corner < 4; ++corner) {
         const CellRoute& c = routes[i][corner];
-        const double cost = norm(c.points.front() - at) + c.length;
+        const double cost = leg_cost(clock, at, c.points.front()) + c.length;
         const double rate = c.value / std::max(cost, 1e-9);
         if (rate > best_rate) best_rate = rate, best = i, best_corner = corner;
       }
@@ -214,8 +221,8 @@ Plan route_selection(const Tiles& t, const std::vector<char>& selected, std::siz
     // Score: the legs' mass, pro rata of the part flown within the budget.
     Vec2 p = at;
     for (std::size_t n = 0; n < best_route.points.size(); n += 2) {
-      const double transit = norm(best_route.points[n] - p);
-      const double leg = norm(best_route.points[n + 1] - best_route.points[n]);
+      const double transit = leg_cost(clock, p, best_route.points[n]);
+      const double leg = leg_cost(clock, best_route.points[n], best_route.points[n + 1]);
       if (budget <= 0.0 || used + transit + leg <= budget) plan.score += best_route.run_value[n / 2];
       else if (used + transit < budget && leg > 0.0)
         plan.score += best_route.run_value[n / 2] * (budget - used - transit) / leg;
@@ -284,7 +291,13 @@ class DensityStrips final : public CoveragePattern {
       : directions_(directions), bridge_(static_cast<std::size_t>(bridge)), split_(split), phases_(phases) {}
 
   Waypoints plan(const CoverageRequest& req) const override {
+    return plan_within_flight_time(req, [this](const CoverageRequest& r) { return plan_once(r); });
+  }
+
+ private:
+  Waypoints plan_once(const CoverageRequest& req) const {
     const ProbabilityGrid& grid = require_prior(req, "density_strips");
+    const std::optional<LegClock> clock = planning_clock(req);
     const Vec2 start = planning_start(req);
     std::vector<double> angles;
     if (req.direction_deg) angles.push_back(*req.direction_deg);
@@ -320,7 +333,7 @@ class DensityStrips final : public CoveragePattern {
         const auto plan_top = [&](std::size_t m) {
           std::vector<char> sel(t.value.size(), 0);
           for (std::size_t i = 0; i < m; ++i) sel[order[i]] = 1;
-          return route_selection(t, sel, bridge_, start, req.altitude, req.budget_m);
+          return route_selection(t, sel, bridge_, start, req.altitude, req.budget_m, clock ? &*clock : nullptr);
         };
         std::size_t fit = order.size();
         if (req.budget_m > 0.0) {
@@ -355,7 +368,6 @@ class DensityStrips final : public CoveragePattern {
     return best;
   }
 
- private:
   int directions_;
   std::size_t bridge_;
   int split_, phases_;

@@ -6,7 +6,8 @@
 // within the lookahead is left, it flies straight to the lattice point with
 // the most undetected mass around it per metre of transit. Moves stay in
 // the region and out of the no-fly zones; the plan stops at the budget (or
-// when no mass is left).
+// when no mass is left). In wind a move's metres are its ground time's
+// (leg_clock.hpp): the rates favour the moves the wind makes cheap.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/coverage/leg_clock.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/route.hpp"
 #include "core/coverage/prior_planning.hpp"
@@ -31,11 +33,26 @@ class Greedy final : public CoveragePattern {
   Greedy(int depth, double step) : depth_(depth), step_(step) {}
 
   Waypoints plan(const CoverageRequest& req) const override {
+    return plan_within_flight_time(req, [this](const CoverageRequest& r) { return plan_once(r); });
+  }
+
+ private:
+  Waypoints plan_once(const CoverageRequest& req) const {
     const ProbabilityGrid& grid = require_prior(req, "greedy_lookahead");
+    const std::optional<LegClock> clock = planning_clock(req);
     // w: the lattice spacing; r: the detection disc the gains count.
     const double w = req.sweep_width * step_, r = 0.5 * req.sweep_width, r2 = r * r;
     const Vec2 start = planning_start(req);
     const double budget = req.budget_m > 0.0 ? req.budget_m : 1e300;
+    // A move's cost in direction d: its length, or on the wind's clock.
+    double move_cost[kDirs];
+    for (int d = 0; d < kDirs; ++d) {
+      const double len = (d % 2 ? std::numbers::sqrt2 : 1.0) * w;
+      move_cost[d] = clock ? len * clock->per_metre({kDx[d] / (d % 2 ? std::numbers::sqrt2 : 1.0),
+                                                     kDy[d] / (d % 2 ? std::numbers::sqrt2 : 1.0)})
+                           : len;
+    }
+    const auto cost = [&](Vec2 a, Vec2 b) { return clock ? clock->cost(a, b) : norm(b - a); };
     std::vector<char> seen(grid.mass.size(), 0);
     double remaining = 0.0;
     for (double m : grid.mass) remaining += m;
@@ -129,7 +146,7 @@ class Greedy final : public CoveragePattern {
         if (!(moves[n] & (1u << d))) continue;
         const int q = n + kDy[d] * nx + kDx[d];
         if (std::find(trail.begin(), trail.end(), q) != trail.end()) continue;
-        Best here{move_gain(n, d), (d % 2 ? std::numbers::sqrt2 : 1.0) * w, d};
+        Best here{move_gain(n, d), move_cost[d], d};
         if (depth > 1) {
           trail.push_back(q);
           const Best rest = search(q, depth - 1);
@@ -171,7 +188,7 @@ class Greedy final : public CoveragePattern {
     int idle = 0;
     if (norm(point(at) - start) > 1e-9) {
       found += gain(start, point(at));
-      used += norm(point(at) - start);
+      used += cost(start, point(at));
       append_waypoint(out, {point(at).x, point(at).y, req.altitude});
     }
     mark(start, point(at));
@@ -193,7 +210,7 @@ class Greedy final : public CoveragePattern {
           if (!searchable[q] || q == at) continue;
           const double g = gain(point(q), point(q));
           if (!(g > 0.0)) continue;
-          const double rate = g / (norm(point(q) - point(at)) + w);
+          const double rate = g / (cost(point(at), point(q)) + w);
           if (rate > best_jump) best_jump = rate, next = q;
         }
         if (local > best_jump && !stuck) next = -1;
@@ -207,7 +224,7 @@ class Greedy final : public CoveragePattern {
       idle = got > 0.0 ? 0 : idle + 1;
       found += got;
       mark(point(at), point(next));
-      used += norm(point(next) - point(at));
+      used += cost(point(at), point(next));
       at = next;
       append_waypoint(out, {point(at).x, point(at).y, req.altitude});
     }
@@ -215,7 +232,6 @@ class Greedy final : public CoveragePattern {
     return finish_plan(req, std::move(out));
   }
 
- private:
   int depth_;
   double step_;
 };

@@ -15,7 +15,9 @@
 // and, only if reached first, `time_limit_s`. `early` then reorders the
 // chosen runs by mass per metre from where the vehicle is, so the mass is
 // found sooner. Every direction (and track offset) tried, the best kept by
-// the prior mass its finished flight detects.
+// the prior mass its finished flight detects. In wind every run and transit
+// costs its ground time (leg_clock.hpp): a run flown with the wind is
+// cheaper than against it, and the budget holds what the time allows.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +27,7 @@
 #include <unordered_map>
 
 #include "core/coverage/inside_transit.hpp"
+#include "core/coverage/leg_clock.hpp"
 #include "core/coverage/pattern_registry.hpp"
 #include "core/coverage/prior_planning.hpp"
 #include "core/coverage/swaths.hpp"
@@ -137,8 +140,10 @@ struct Run {
 // Plans over one family: transit lengths, the tour and its moves.
 class Planner {
  public:
-  Planner(const Family& f, const InsideTransits& transits, Vec2 home, double budget)
-      : f_(f), transits_(transits), home_(home), budget_(budget), taken_(f.mass.size(), 0) {
+  // `clock`: runs and transits cost their ground time in the wind (null:
+  // their lengths).
+  Planner(const Family& f, const InsideTransits& transits, Vec2 home, double budget, const LegClock* clock)
+      : f_(f), transits_(transits), home_(home), budget_(budget), clock_(clock), taken_(f.mass.size(), 0) {
     for (std::size_t j = 0; j < f.mass.size(); ++j)
       if (f.mass[j] > 0.0) by_mass_.push_back(j);
     std::stable_sort(by_mass_.begin(), by_mass_.end(), [&](std::size_t a, std::size_t b) { return f.mass[a] > f.mass[b]; });
@@ -151,14 +156,16 @@ class Planner {
 
   Vec2 entry(const Run& r) const { return r.forward ? start_of(r) : end_of(r); }
   Vec2 exit(const Run& r) const { return r.forward ? end_of(r) : start_of(r); }
-  double length(const Run& r) const { return ends(r).second - ends(r).first; }
+  double length(const Run& r) const {
+    return clock_ ? clock_->cost(entry(r), exit(r)) : ends(r).second - ends(r).first;
+  }
   double transit(Vec2 a, Vec2 b) const {
-    const double d = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+    const double d = clock_ ? clock_->cost(a, b) : std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
     if (transits_.trivial()) return d;
     // The same ends recur (run ends on a lattice): each pair routed once.
     const Key k{a.x, a.y, b.x, b.y};
     if (const auto it = memo_.find(k); it != memo_.end()) return it->second;
-    const double len = transits_.clear(a, b) ? d : transits_.length(a, b);
+    const double len = transits_.clear(a, b) ? d : routed(a, b);
     memo_.emplace(k, len);
     return len;
   }
@@ -224,6 +231,15 @@ class Planner {
     t.cost = cost_of(t);
   }
 
+  // The transit a -> b round the area's edges and the zones.
+  double routed(Vec2 a, Vec2 b) const {
+    if (!clock_) return transits_.length(a, b);
+    Waypoints via;
+    for (const Vec2& c : transits_.corners(a, b)) via.push_back({c.x, c.y, 0.0});
+    via.push_back({b.x, b.y, 0.0});
+    return clock_->cost(a, via);
+  }
+
   // 2-opt of the visiting order (a reversed stretch flies each run the
   // other way), first improvement, until none.
   void two_opt(Tour& t) const {
@@ -237,12 +253,23 @@ class Planner {
         // Stretches of at most kWindow runs, and every prefix (the first
         // run flown).
         const std::size_t end = i == 0 ? n : std::min(n, i + kWindow);
+        // In wind a leg's cost depends on its sense: the stretch's runs and
+        // the transits between them, flown the other way.
+        double flips = 0.0;
         for (std::size_t j = i; j < end; ++j) {
           const bool last = j + 1 == n;
           const double old_out = last ? 0.0 : transit(exit(t.runs[j]), entry(t.runs[j + 1]));
           const double new_in = transit(a, exit(t.runs[j]));
           const double new_out = last ? 0.0 : transit(entry(t.runs[i]), entry(t.runs[j + 1]));
-          const double delta = new_in + new_out - old_in - old_out;
+          double delta = new_in + new_out - old_in - old_out;
+          if (clock_) {
+            Run flipped = t.runs[j];
+            flipped.forward = !flipped.forward;
+            flips += length(flipped) - length(t.runs[j]);
+            if (j > i)
+              flips += transit(entry(t.runs[j]), exit(t.runs[j - 1])) - transit(exit(t.runs[j - 1]), entry(t.runs[j]));
+            delta += flips;
+          }
           if (delta < -1e-7) {
             std::reverse(t.runs.begin() + static_cast<long>(i), t.runs.begin() + static_cast<long>(j) + 1);
             for (std::size_t k = i; k <= j; ++k) t.runs[k].forward = !t.runs[k].forward;
@@ -530,6 +557,7 @@ class Planner {
   const InsideTransits& transits_;
   Vec2 home_;
   double budget_;
+  const LegClock* clock_;
   std::vector<char> taken_;
   std::vector<std::size_t> by_mass_;
   struct Key {
@@ -570,7 +598,13 @@ class Orienteering final : public CoveragePattern {
         seed_(seed), early_(early) {}
 
   Waypoints plan(const CoverageRequest& req) const override {
+    return plan_within_flight_time(req, [this](const CoverageRequest& r) { return plan_once(r); });
+  }
+
+ private:
+  Waypoints plan_once(const CoverageRequest& req) const {
     const ProbabilityGrid& grid = require_prior(req, "orienteering");
+    const std::optional<LegClock> clock = planning_clock(req);
     const Vec2 start = planning_start(req);
     // The disc the plan counts on: half the sweep width less 1 %, so that a
     // run that ends where its last cell just comes into view still sees it
@@ -634,7 +668,7 @@ class Orienteering final : public CoveragePattern {
     double best_pos = -1.0;
     for (std::size_t s = 0; s < settings.size(); ++s) {
       const Family f = make_family(req.area, cells, settings[s].angle, settings[s].spacing, settings[s].offset, piece, r);
-      Planner planner(f, transits, start, budget);
+      Planner planner(f, transits, start, budget, clock ? &*clock : nullptr);
       Rng rng(seed_ * 1000003ULL + s);
       const Planner::Tour t = planner.search(rng, budget < kInf ? per : 0, deadline, early_);
       if (t.runs.empty()) continue;
@@ -646,7 +680,6 @@ class Orienteering final : public CoveragePattern {
     return best;
   }
 
- private:
   int directions_;
   bool lattice_;
   long iterations_;

@@ -3,9 +3,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/coverage/leg_clock.hpp"
+#include "core/flight/fixed_wing_flight.hpp"
+#include "core/flight/flight.hpp"
+#include "core/flight/timed_path.hpp"
 #include "core/path/inside_transit.hpp"
 #include "core/path/transit.hpp"
-#include "core/flight/timed_path.hpp"
 
 namespace sarbench {
 
@@ -60,8 +63,57 @@ Waypoints finish_plan(const CoverageRequest& request, Waypoints waypoints) {
     waypoints = route_around(with_start, request.area.keep_out);
     waypoints.erase(waypoints.begin());
   }
-  if (request.budget_m > 0.0) waypoints = cut_to_length(planning_start(request), waypoints, request.budget_m);
+  if (request.budget_m > 0.0) {
+    if (const std::optional<LegClock> clock = planning_clock(request))
+      waypoints = cut_to_cost(planning_start(request), waypoints, request.budget_m, *clock);
+    else
+      waypoints = cut_to_length(planning_start(request), waypoints, request.budget_m);
+  }
   return waypoints;
+}
+
+double planned_mission_time(const CoverageRequest& request, const Waypoints& waypoints) {
+  const FlightConditions c = request.flight->timing_only();
+  const Vec2 base = planning_start(request);
+  std::vector<Vec3> path = waypoints;
+  if (cruises_as_plane(*c.profile) && !path.empty())
+    path = fixed_wing_plan(base, path, {}, *c.profile, c.speed_m_s, true, c.wind).waypoints;
+  return fly(base, std::move(path), base, c).timing.mission_time_s;
+}
+
+Waypoints plan_within_flight_time(const CoverageRequest& request,
+                                  const std::function<Waypoints(const CoverageRequest&)>& plan_once) {
+  const std::optional<LegClock> clock = planning_clock(request);
+  if (!clock || !(request.budget_s > 0.0) || !(request.budget_m > 0.0)) return plan_once(request);
+  constexpr int kPlans = 4;
+  const auto fits = [&](const Waypoints& w) { return w.empty() || planned_mission_time(request, w) <= request.budget_s; };
+  CoverageRequest r = request;
+  Waypoints w;
+  for (int k = 0; k < kPlans; ++k) {
+    w = plan_once(r);
+    if (w.empty()) return w;
+    const double t = planned_mission_time(request, w);
+    if (t <= request.budget_s) return w;
+    if (k + 1 == kPlans) break;
+    // The corners' slow-downs (and a plane's turns) the clock leaves out:
+    // the search part's overrun shrinks the distance planned.
+    const double t0 = planned_mission_time(request, {w.front()});
+    const double room = request.budget_s - t0, flown = t - t0;
+    if (!(room > 0.0) || !(flown > 0.0)) break;
+    r.budget_m *= 0.99 * std::min(1.0, room / flown);
+  }
+  // Still over: the last plan cut where its flight fits (bisection on its
+  // cost on the clock).
+  const Vec2 start = planning_start(request);
+  double lo = 0.0, hi = clock->cost(start, w);
+  Waypoints kept;
+  for (int i = 0; i < 40 && hi - lo > 1e-3; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    Waypoints cut = cut_to_cost(start, w, mid, *clock);
+    if (fits(cut)) lo = mid, kept = std::move(cut);
+    else hi = mid;
+  }
+  return kept;
 }
 
 const ProbabilityGrid& require_prior(const CoverageRequest& request, const char* pattern) {

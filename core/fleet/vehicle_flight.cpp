@@ -61,6 +61,11 @@ VehicleFlight plan_vehicle_flight(const VehiclePlanRequest& plan, CoverageReques
   VehicleFlight out;
   int turns = -1;
   request.home = base;
+  // The prior-aware patterns plan for this flight (in wind by their legs'
+  // ground time) and fit a flight-time budget as it flies.
+  const FlightConditions planned_for = conditions.timing_only();
+  request.flight = &planned_for;
+  if (plan.budget.flight_time_s && !plan.budget.path_length_m) request.budget_s = *plan.budget.flight_time_s;
   std::vector<Vec3> path;
   std::vector<bool> search;
   std::optional<Flight> flown;  // the flight of `path`, when the objective flew it

@@ -57,7 +57,11 @@ void CoverageSpec::decode(const std::vector<std::uint64_t>& digits, Trial& t) co
   if (recipe->fleet_mix)
     for (const std::string& name : *recipe->fleet_mix)
       fixed_wing = fixed_wing || cruises_as_plane(*find_profile(name));
-  const bool timed_plan = fixed_wing ||
+  // A prior-aware pattern in wind plans by its legs' ground time, which the
+  // speed and vehicle set (not under a path-length budget).
+  const bool wind_planned = recipe->wind_speed_m_s > 0.0 && recipe->pattern && recipe->pattern->needs_prior &&
+                            !(recipe->budget && recipe->budget->path_length_m);
+  const bool timed_plan = fixed_wing || wind_planned ||
                           (recipe->budget && recipe->budget->flight_time_s) ||
                           (recipe->sweep_angle.best && objective_->reads_flight() && recipe->pattern &&
                            recipe->pattern->directional && !recipe->pattern->needs_prior) ||
