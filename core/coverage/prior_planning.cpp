@@ -81,39 +81,69 @@ double planned_mission_time(const CoverageRequest& request, const Waypoints& way
   return fly(base, std::move(path), base, c).timing.mission_time_s;
 }
 
+namespace {
+
+double score_of(const CoverageRequest& request, const Waypoints& w) {
+  return request.prior ? planning_score(*request.prior, planning_start(request), w, request.sweep_width) : 0.0;
+}
+
+// `w` cut where its flight fits request.budget_s (bisection on its cost on
+// the clock, to a millionth).
+Waypoints cut_to_fit(const CoverageRequest& request, const Waypoints& w, const LegClock& clock) {
+  const Vec2 start = planning_start(request);
+  double lo = 0.0, hi = clock.cost(start, w);
+  Waypoints kept;
+  for (int i = 0; i < 60 && hi - lo > 1e-6 * (1.0 + hi); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    Waypoints cut = cut_to_cost(start, w, mid, clock);
+    if (cut.empty() || planned_mission_time(request, cut) <= request.budget_s) lo = mid, kept = std::move(cut);
+    else hi = mid;
+  }
+  return kept;
+}
+
+// plan_once's plan for `planned` (the request, or it without its flight)
+// fitted to request.budget_s as flown: the better (by the prior mass it
+// detects) of the first plan cut where it fits and a plan made again with
+// budget_m shrunk by the overrun until it fits (a few times).
+Waypoints fitted(const CoverageRequest& request, CoverageRequest planned, const LegClock& clock,
+                 const std::function<Waypoints(const CoverageRequest&)>& plan_once) {
+  constexpr int kPlans = 4;
+  const Waypoints first = plan_once(planned);
+  if (first.empty() || planned_mission_time(request, first) <= request.budget_s) return first;
+  const Waypoints cut = cut_to_fit(request, first, clock);
+  Waypoints w = first;
+  for (int k = 1; k < kPlans; ++k) {
+    // The corners' slow-downs (and a plane's turns) the clock leaves out:
+    // the search part's overrun shrinks the distance planned.
+    const double t = planned_mission_time(request, w), t0 = planned_mission_time(request, {w.front()});
+    const double room = request.budget_s - t0, flown = t - t0;
+    if (!(room > 0.0) || !(flown > 0.0)) break;
+    planned.budget_m *= 0.99 * std::min(1.0, room / flown);
+    w = plan_once(planned);
+    if (w.empty()) break;
+    if (planned_mission_time(request, w) <= request.budget_s)
+      return score_of(request, w) > score_of(request, cut) ? w : cut;
+  }
+  return cut;
+}
+
+}  // namespace
+
 Waypoints plan_within_flight_time(const CoverageRequest& request,
                                   const std::function<Waypoints(const CoverageRequest&)>& plan_once) {
   const std::optional<LegClock> clock = planning_clock(request);
   if (!clock || !(request.budget_s > 0.0) || !(request.budget_m > 0.0)) return plan_once(request);
-  constexpr int kPlans = 4;
-  const auto fits = [&](const Waypoints& w) { return w.empty() || planned_mission_time(request, w) <= request.budget_s; };
-  CoverageRequest r = request;
-  Waypoints w;
-  for (int k = 0; k < kPlans; ++k) {
-    w = plan_once(r);
-    if (w.empty()) return w;
-    const double t = planned_mission_time(request, w);
-    if (t <= request.budget_s) return w;
-    if (k + 1 == kPlans) break;
-    // The corners' slow-downs (and a plane's turns) the clock leaves out:
-    // the search part's overrun shrinks the distance planned.
-    const double t0 = planned_mission_time(request, {w.front()});
-    const double room = request.budget_s - t0, flown = t - t0;
-    if (!(room > 0.0) || !(flown > 0.0)) break;
-    r.budget_m *= 0.99 * std::min(1.0, room / flown);
-  }
-  // Still over: the last plan cut where its flight fits (bisection on its
-  // cost on the clock).
-  const Vec2 start = planning_start(request);
-  double lo = 0.0, hi = clock->cost(start, w);
-  Waypoints kept;
-  for (int i = 0; i < 40 && hi - lo > 1e-3; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    Waypoints cut = cut_to_cost(start, w, mid, *clock);
-    if (fits(cut)) lo = mid, kept = std::move(cut);
-    else hi = mid;
-  }
-  return kept;
+  // The plan by the wind's clock, and the still-air plan, each fitted; the
+  // one that detects more is kept (the clock leaves the corners out, and a
+  // myopic planner that shuns the headwind legs can turn more).
+  Waypoints by_wind = fitted(request, request, *clock, plan_once);
+  CoverageRequest still = request;
+  still.flight = nullptr;
+  still.budget_s = 0.0;
+  Waypoints by_length = fitted(request, still, *clock, plan_once);
+  if (by_length.empty()) return by_wind;
+  return score_of(request, by_wind) >= score_of(request, by_length) ? by_wind : by_length;
 }
 
 const ProbabilityGrid& require_prior(const CoverageRequest& request, const char* pattern) {

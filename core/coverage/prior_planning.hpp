@@ -33,8 +33,10 @@ Waypoints finish_plan(const CoverageRequest& request, Waypoints waypoints);
 // flight-time budget (planning_clock and request.budget_s): the plan flown
 // as the vehicle's flight flies it (core/flight: from home and back, the
 // corners' slow-downs, a plane's Dubins turns) must end its search within
-// budget_s; while it does not, it is planned again with budget_m shrunk by
-// the overrun (a few times), and the last one is cut where it fits. In calm
+// budget_s; where it does not, the better (by the prior mass it detects) of
+// it cut where it fits and a plan made again with budget_m shrunk by the
+// overrun (a few times). The still-air plan (the request without its
+// flight) is fitted alike, and the better of the two returned. In calm
 // air, under a path-length budget or without a flight: plan_once(request).
 Waypoints plan_within_flight_time(const CoverageRequest& request,
                                   const std::function<Waypoints(const CoverageRequest&)>& plan_once);

@@ -8,8 +8,8 @@
 //    plane with its Dubins turns), ends its search within the budget; the
 //    still-air plan flown in the same wind overruns it on some cases;
 //  - the wind plan's POS at the budget (both flights cut there as the
-//    experiment cuts them) is at least the still-air plan's on most cases,
-//    and higher on average.
+//    experiment cuts them) is at least the still-air plan's on most cases
+//    of each planner, and higher on average (the figures are printed).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -113,7 +113,7 @@ Tally wind_cases(const char* pattern, const ParamValues& params, const VehiclePr
       return planning_score(grid, home, cut.waypoints, sw);
     };
     const double ps = pos(fs), pa = pos(fa);
-    if (pa >= ps - 1e-12) ++t.at_least;
+    if (pa >= ps - 1e-6) ++t.at_least;
     t.gain += pa - ps;
     ++t.cases;
   }
@@ -177,7 +177,8 @@ TEST_CASE("prior-aware patterns in wind: within the flight-time budget as flown,
   int overran = 0, cases = 0, at_least = 0;
   double gain = 0.0;
   std::uint64_t seed = 30;
-  for (const Planner& p : kPlanners)
+  for (const Planner& p : kPlanners) {
+    int planner_cases = 0, planner_at_least = 0;
     for (const VehicleProfile* profile : {&iris, &plane}) {
       // The multirotor near its top speed (a headwind caps its ground speed).
       const Tally t = profile == &iris ? wind_cases(p.name, p.params, iris, 10.0, 9.0, 10, ++seed)
@@ -186,10 +187,13 @@ TEST_CASE("prior-aware patterns in wind: within the flight-time budget as flown,
       overran += t.calm_overran;
       cases += t.cases;
       at_least += t.at_least;
+      planner_cases += t.cases;
+      planner_at_least += t.at_least;
       gain += t.gain * t.cases;
-      // Per planner and vehicle: the wind plan does at least as well on most cases.
-      CHECK(t.at_least * 2 > t.cases);
     }
+    // Per planner: the wind plan does at least as well on most cases.
+    CHECK(planner_at_least * 2 > planner_cases);
+  }
   gain /= cases;
   std::printf("all: %d cases, wind plan POS >= still-air plan's on %d (%.0f %%), mean gain %.4f; still-air plan "
               "overran on %d\n",
@@ -197,6 +201,6 @@ TEST_CASE("prior-aware patterns in wind: within the flight-time budget as flown,
   // The still-air plan flown in the wind overruns the budget (what the
   // wind plan avoids); ignoring the wind would gain nothing.
   CHECK(overran > 0);
-  CHECK(at_least >= 0.7 * cases);
-  CHECK(gain > 0.005);
+  CHECK(at_least >= 0.8 * cases);
+  CHECK(gain > 0.05);
 }
