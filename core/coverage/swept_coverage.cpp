@@ -260,80 +260,21 @@ void insertion_sort(It first, It last, Less less) {
   }
 }
 
-// Whether a convex footprint meets the region inside the rings (even-odd):
-// a corner inside it, a ring vertex inside the footprint, or sides that
-// meet. One that does not lies wholly outside and adds nothing to either
-// area, so the sweep may leave it out: a plane's turns beyond the tracks'
-// ends in wind, each arc sampled in short chords whose wide footprints all
-// cross one another, would otherwise make most of its events.
-class RingsFilter {
- public:
-  explicit RingsFilter(const std::vector<const Ring*>& rings) : rings_(rings) {
-    for (const Ring* r : rings_)
-      for (const Vec2& p : *r) lo_ = {std::min(lo_.x, p.x), std::min(lo_.y, p.y)}, hi_ = {std::max(hi_.x, p.x), std::max(hi_.y, p.y)};
-  }
-  bool meets(const std::array<Vec2, 4>& f) const {
-    Vec2 lo = f[0], hi = f[0];
-    for (const Vec2& p : f) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
-    if (hi.x < lo_.x || lo.x > hi_.x || hi.y < lo_.y || lo.y > hi_.y) return false;
-    for (const Vec2& p : f) {
-      bool inside = false;
-      for (const Ring* r : rings_) inside ^= ring_contains(*r, p);
-      if (inside) return true;
-    }
-    for (const Ring* r : rings_)
-      for (std::size_t i = 0; i < r->size(); ++i) {
-        const Vec2 a = (*r)[i], b = (*r)[(i + 1) % r->size()];
-        if (std::max(a.x, b.x) < lo.x || std::min(a.x, b.x) > hi.x || std::max(a.y, b.y) < lo.y ||
-            std::min(a.y, b.y) > hi.y)
-          continue;
-        if (inside_or_on(f, a)) return true;
-        for (int j = 0; j < 4; ++j)
-          if (segments_may_meet(f[j], f[(j + 1) % 4], a, b)) return true;
-      }
-    return false;
-  }
-
- private:
-  static double cross(Vec2 o, Vec2 a, Vec2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
-  // Conservative: true for segments that meet (touching included), and for
-  // some collinear ones that do not (a footprint kept needlessly).
-  static bool segments_may_meet(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
-    return cross(p, q, a) * cross(p, q, b) <= 0.0 && cross(a, b, p) * cross(a, b, q) <= 0.0;
-  }
-  // A convex quadrilateral's corners in either winding.
-  static bool inside_or_on(const std::array<Vec2, 4>& f, Vec2 p) {
-    bool neg = false, pos = false;
-    for (int j = 0; j < 4; ++j) {
-      const double c = cross(f[j], f[(j + 1) % 4], p);
-      neg = neg || c < 0.0, pos = pos || c > 0.0;
-    }
-    return !(neg && pos);
-  }
-  const std::vector<const Ring*>& rings_;
-  Vec2 lo_{1e300, 1e300}, hi_{-1e300, -1e300};
-};
-
 // The footprints of the paths' legs (one square for a path that does not
 // move), in path order, computed where they are visited rather than
-// stored: a long path's would be fresh memory on every call. With
-// `within`, only those that meet its region.
+// stored: a long path's would be fresh memory on every call.
 struct PathFeet {
   std::span<const Waypoints* const> paths;
   double half;
-  const RingsFilter* within = nullptr;
   template <class Visit>
   void each(Visit&& visit) const {
-    auto offer = [&](const std::array<Vec2, 4>& f) {
-      if (!within || within->meets(f)) visit(f);
-    };
     for (const Waypoints* one : paths) {
       const Waypoints& path = *one;
       if (path.empty()) continue;
       bool moved = false;
       for (std::size_t i = 1; i < path.size(); ++i)
-        if (!(xy(path[i - 1]) == xy(path[i]))) offer(leg_footprint(xy(path[i - 1]), xy(path[i]), half)), moved = true;
-      if (!moved) offer(leg_footprint(xy(path[0]), xy(path[0]), half));
+        if (!(xy(path[i - 1]) == xy(path[i]))) visit(leg_footprint(xy(path[i - 1]), xy(path[i]), half)), moved = true;
+      if (!moved) visit(leg_footprint(xy(path[0]), xy(path[0]), half));
     }
   }
 };
@@ -1002,8 +943,7 @@ CoverageFigures figures_of(const SearchArea& area, std::span<const Waypoints* co
       rings.push_back(&r.outer());
       for (const Ring& h : r.holes()) rings.push_back(&h);
     }
-    const RingsFilter within(rings);
-    std::tie(once, twice) = slab_areas(PathFeet{paths, half, &within}, rings);
+    std::tie(once, twice) = slab_areas(PathFeet{paths, half}, rings);
   }
   f.covered_area_m2 = std::min(once, f.area_m2);
   f.coverage_ratio = std::clamp(once / f.area_m2, 0.0, 1.0);
